@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(omnisteer VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Trajectory tracking and vehicle dynamics for four-wheel-steered, four-wheel-driven vehicles")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(OMNISTEER_WERROR "Treat compiler warnings as errors" OFF)
+option(OMNISTEER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OMNISTEER_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(BUILD_TESTING "Build the tests" ON)
+
+include(GNUInstallDirs)
+include(cmake/OmnisteerHelpers.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+if(BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+add_subdirectory(omnisteer)
+add_subdirectory(apps/omnisteer)
+if(BUILD_TESTING)
+  add_subdirectory(tests/integration)
+endif()
+if(OMNISTEER_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# --- install and package config: find_package(omnisteer CONFIG) ---
+include(CMakePackageConfigHelpers)
+install(EXPORT omnisteerTargets NAMESPACE omnisteer:: FILE omnisteerTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/omnisteer)
+configure_package_config_file(cmake/omnisteerConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/omnisteerConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/omnisteer)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/omnisteerConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/omnisteerConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/omnisteerConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/omnisteer)
+install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer/scenarios)

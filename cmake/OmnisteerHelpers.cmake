@@ -1,0 +1,60 @@
+# Helpers shared by every module: one library target per module, unit tests, benchmarks.
+
+# Warnings (and -Werror when OMNISTEER_WERROR) and sanitizers for a target of this project.
+function(omnisteer_target_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                         -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast)
+  if(OMNISTEER_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(OMNISTEER_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                           -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# omnisteer_add_module(<name> SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])
+# Creates target omnisteer_<name>, alias omnisteer::<name>, exported as omnisteer::<name>.
+function(omnisteer_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  set(target omnisteer_${name})
+  add_library(${target} ${ARG_SOURCES})
+  add_library(omnisteer::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  target_link_libraries(${target} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  omnisteer_target_options(${target})
+  install(TARGETS ${target} EXPORT omnisteerTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/omnisteer/${name}
+          FILES_MATCHING PATTERN "*.h" PATTERN "test" EXCLUDE)
+endfunction()
+
+# omnisteer_add_unit_test(<name> SOURCES ... DEPS ... [LABELS ...])
+function(omnisteer_add_test name)
+  if(NOT BUILD_TESTING)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  omnisteer_target_options(${name})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# omnisteer_add_benchmark(<name> SOURCES ... DEPS ...)
+function(omnisteer_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark benchmark::benchmark_main)
+  omnisteer_target_options(${name})
+endfunction()

@@ -1,0 +1,6 @@
+omnisteer_add_module(core
+  SOURCES diagnostics.cc
+  DEPS Eigen3::Eigen)
+omnisteer_add_test(core_test
+  SOURCES test/diagnostics_test.cc
+  DEPS omnisteer::core)

@@ -1,0 +1,50 @@
+#include "omnisteer/core/diagnostics.h"
+
+namespace omnisteer {
+
+std::string Problem::ToString() const {
+  std::string out;
+  if (!file.empty()) {
+    out += file;
+    if (line > 0) {
+      out += ':' + std::to_string(line);
+      if (column > 0) out += ':' + std::to_string(column);
+    }
+    out += ": ";
+  }
+  if (!key_path.empty()) out += key_path + ": ";
+  out += message;
+  return out;
+}
+
+void Diagnostics::Add(std::string key_path, std::string message) {
+  Problem p;
+  p.key_path = std::move(key_path);
+  p.message = std::move(message);
+  problems_.push_back(std::move(p));
+}
+
+namespace {
+std::string Join(const std::vector<Problem>& problems) {
+  std::string out;
+  for (const Problem& p : problems) {
+    if (!out.empty()) out += '\n';
+    out += p.ToString();
+  }
+  return out;
+}
+}  // namespace
+
+std::string Diagnostics::ToString() const { return Join(problems_); }
+
+void Diagnostics::ThrowIfAny() const {
+  if (!problems_.empty()) throw InputError(problems_);
+}
+
+InputError::InputError(std::vector<Problem> problems)
+    : std::runtime_error(Join(problems)), problems_(std::move(problems)) {}
+
+InputError::InputError(std::string key_path, std::string message)
+    : InputError(std::vector<Problem>{Problem{{}, 0, 0, std::move(key_path), std::move(message)}}) {}
+
+}  // namespace omnisteer

@@ -1,0 +1,61 @@
+#pragma once
+/// @file
+/// Problems found in user input, collected all at once (STYLE.md "Errors").
+///
+/// A `Validate`/`Read` function appends one `Problem` per defect to a
+/// `Diagnostics` and throws `InputError` at the end when any was found, so the
+/// user sees every problem of a file in one go. Each problem names where it is
+/// (file, line and key path) , what was found and what was expected.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace omnisteer {
+
+/// One defect of a user input.
+struct Problem {
+  std::string file;      ///< file name, empty when the input is not a file
+  int line = 0;          ///< 1-based line, 0 when unknown
+  int column = 0;        ///< 1-based column, 0 when unknown
+  std::string key_path;  ///< e.g. `waypoints[2].v`; empty for whole-file problems
+  std::string message;   ///< what was found and what was expected
+
+  /// `file:line:column: key_path: message`, leaving out the parts that are unknown.
+  [[nodiscard]] std::string ToString() const;
+};
+
+/// An ordered collection of problems.
+class Diagnostics {
+ public:
+  void Add(Problem problem) { problems_.push_back(std::move(problem)); }
+  /// Adds a problem without file position.
+  void Add(std::string key_path, std::string message);
+
+  [[nodiscard]] bool empty() const { return problems_.empty(); }
+  [[nodiscard]] std::size_t size() const { return problems_.size(); }
+  [[nodiscard]] const std::vector<Problem>& problems() const { return problems_; }
+
+  /// One problem per line.
+  [[nodiscard]] std::string ToString() const;
+
+  /// Throws `InputError` holding every problem when there is any.
+  void ThrowIfAny() const;
+
+ private:
+  std::vector<Problem> problems_;
+};
+
+/// Thrown for bad user input or API misuse; `what()` lists every problem, one per line.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(std::vector<Problem> problems);
+  /// A single problem without position.
+  InputError(std::string key_path, std::string message);
+  [[nodiscard]] const std::vector<Problem>& problems() const { return problems_; }
+
+ private:
+  std::vector<Problem> problems_;
+};
+
+}  // namespace omnisteer

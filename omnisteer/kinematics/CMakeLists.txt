@@ -1,0 +1,6 @@
+# (filled in by the kinematics module)
+add_library(omnisteer_kinematics INTERFACE)
+add_library(omnisteer::kinematics ALIAS omnisteer_kinematics)
+set_target_properties(omnisteer_kinematics PROPERTIES EXPORT_NAME kinematics)
+target_link_libraries(omnisteer_kinematics INTERFACE omnisteer_geometry)
+install(TARGETS omnisteer_kinematics EXPORT omnisteerTargets)

@@ -1,0 +1,6 @@
+# (filled in by the trajectory module)
+add_library(omnisteer_trajectory INTERFACE)
+add_library(omnisteer::trajectory ALIAS omnisteer_trajectory)
+set_target_properties(omnisteer_trajectory PROPERTIES EXPORT_NAME trajectory)
+target_link_libraries(omnisteer_trajectory INTERFACE omnisteer_geometry)
+install(TARGETS omnisteer_trajectory EXPORT omnisteerTargets)

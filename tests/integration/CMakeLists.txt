@@ -1,0 +1,1 @@
+# integration tests: end-to-end runs of the omnisteer tool
