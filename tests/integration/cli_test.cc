@@ -1,0 +1,147 @@
+// End-to-end tests of the omnisteer command-line tool: exit codes, output files and numbers.
+// Run from the project root (CTest sets the working directory).
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result Run(const std::string& args) {
+  const std::string cmd = std::string(OMNISTEER_CLI) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path TempDir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("omnisteer_cli_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::vector<std::string> ReadLines(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<double> SplitNumbers(const std::string& line) {
+  std::vector<double> v;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+  return v;
+}
+
+TEST(KinematicsCliTest, StrafeJsonGivesNinetyDegreesOnEveryWheel) {
+  const Result r = Run("kinematics --twist 0,1.5,0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  ASSERT_EQ(j.at("wheels").size(), 4u);
+  for (const auto& w : j.at("wheels")) {
+    EXPECT_NEAR(w.at("steer_angle").get<double>(), M_PI / 2, 1e-12);
+    EXPECT_NEAR(w.at("speed").get<double>(), 1.5, 1e-12);
+  }
+}
+
+TEST(KinematicsCliTest, SpinAboutGivenCentreOfRotation) {
+  // two wheels at (1,0) and (-1,0), rotation 1 rad/s about (1,0): wheel 0 stands still,
+  // wheel 1 moves at 2 m/s perpendicular to the x-axis (velocity (0,-2): heading -90 deg).
+  const Result r = Run("kinematics --wheels \"1,0;-1,0\" --twist 0,0,1 --cor 1,0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  ASSERT_EQ(j.at("wheels").size(), 2u);
+  EXPECT_NEAR(j["wheels"][0]["speed"].get<double>(), 0.0, 1e-12);
+  EXPECT_NEAR(std::abs(j["wheels"][1]["speed"].get<double>()), 2.0, 1e-12);
+  const double a = j["wheels"][1]["steer_angle"].get<double>();
+  const double s = j["wheels"][1]["speed"].get<double>();
+  EXPECT_NEAR(s * std::cos(a), 0.0, 1e-12);
+  EXPECT_NEAR(s * std::sin(a), -2.0, 1e-12);
+}
+
+TEST(KinematicsCliTest, BadTwistIsExitTwoWithMessage) {
+  const Result r = Run("kinematics --twist 1,abc");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--twist"), std::string::npos) << r.output;
+}
+
+TEST(TrajectoryCliTest, WritesTableWithExactHeaderAndReportsFeasible) {
+  const fs::path dir = TempDir("corner");
+  const fs::path csv = dir / "corner.csv";
+  const Result r = Run("trajectory scenarios/examples/corner_robot.yaml --csv " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto lines = ReadLines(csv);
+  ASSERT_GT(lines.size(), 100u);
+  EXPECT_EQ(lines[0], "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point");
+  int user_points = 0;
+  double last_t = -1e9;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto v = SplitNumbers(lines[i]);
+    ASSERT_EQ(v.size(), 13u) << "row " << i;
+    for (double x : v) ASSERT_TRUE(std::isfinite(x)) << "row " << i;
+    EXPECT_GT(v[5], last_t) << "time must increase, row " << i;
+    last_t = v[5];
+    EXPECT_NEAR(std::hypot(v[6], v[7]), 1.0, 1e-9) << "unit tangent, row " << i;
+    user_points += v[12] == 1.0 ? 1 : 0;
+  }
+  EXPECT_GE(user_points, 3);
+}
+
+TEST(TrajectoryCliTest, InfeasibleTurnIsExitThreeAndNamesTheWaypoint) {
+  const Result r = Run("trajectory scenarios/examples/infeasible_tight_turn.yaml");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("waypoint"), std::string::npos) << r.output;
+}
+
+TEST(TrajectoryCliTest, BadFileReportsEveryProblemAndKeepsExistingOutput) {
+  const fs::path dir = TempDir("bad");
+  const fs::path yaml = dir / "bad.yaml";
+  std::ofstream(yaml) << "waypoints:\n"
+                         "  - {x: 0, y: 0, v: 2.0}\n"
+                         "  - {x: abc, y: 0, v: 2.0}\n"
+                         "  - {x: 20, y: 0, v: -1}\n"
+                         "  - {x: 30, y: 0, v: 2.0, colour: red}\n";
+  const fs::path csv = dir / "keep.csv";
+  std::ofstream(csv) << "previous results\n";
+  const Result r = Run("trajectory " + yaml.string() + " --csv " + csv.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("waypoints[1].x"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("waypoints[2].v"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("waypoints[3].colour"), std::string::npos) << r.output;
+  const auto lines = ReadLines(csv);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], "previous results");
+}
+
+TEST(TrajectoryCliTest, MissingFileIsExitTwo) {
+  const Result r = Run("trajectory no/such/file.yaml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no/such/file.yaml"), std::string::npos) << r.output;
+}
+
+}  // namespace
