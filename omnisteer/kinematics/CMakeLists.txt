@@ -1,6 +1,7 @@
-# (filled in by the kinematics module)
-add_library(omnisteer_kinematics INTERFACE)
-add_library(omnisteer::kinematics ALIAS omnisteer_kinematics)
-set_target_properties(omnisteer_kinematics PROPERTIES EXPORT_NAME kinematics)
-target_link_libraries(omnisteer_kinematics INTERFACE omnisteer_geometry)
-install(TARGETS omnisteer_kinematics EXPORT omnisteerTargets)
+omnisteer_add_module(kinematics
+  SOURCES wheel_layout.cc inverse_kinematics.cc forward_kinematics.cc
+  DEPS omnisteer::geometry omnisteer::core)
+omnisteer_add_test(kinematics_test
+  SOURCES test/wheel_layout_test.cc test/inverse_kinematics_test.cc
+          test/forward_kinematics_test.cc test/allocation_test.cc
+  DEPS omnisteer::kinematics GTest::gmock)

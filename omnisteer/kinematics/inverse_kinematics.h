@@ -36,15 +36,22 @@ struct WheelCommand {
 
 /// Summary of one inverse-kinematics evaluation.
 struct InverseKinematicsStatus {
-  int held_wheels = 0;         ///< wheels whose angle was held
-  int reversed_wheels = 0;     ///< wheels driving backwards
-  int unreachable_wheels = 0;  ///< wheels whose heading is not reachable within the stops
-  double max_abs_travel = 0.0; ///< largest |δ − δ_prev| over the wheels [rad]
+  int held_wheels = 0;          ///< wheels whose angle was held
+  int reversed_wheels = 0;      ///< wheels driving backwards
+  int unreachable_wheels = 0;   ///< wheels whose heading is not reachable within the stops
+  double max_abs_travel = 0.0;  ///< largest |δ − δ_prev| over the wheels [rad]
+  /// Wheels with a non-finite velocity (NaN/inf twist: angle held, speed 0) or a non-finite
+  /// previous angle (taken as 0, clamped into the stops).
+  int non_finite_wheels = 0;
 };
 
 /// Inverse kinematics of a twist given about the CoG.
 /// `previous_angles` and `commands` must have layout.positions_B.size() elements
-/// (checked: an always-on check aborts otherwise). Allocation-free, noexcept.
+/// (checked: an always-on check aborts otherwise). The previous angles are those the wheels hold
+/// now, within the stops; a held angle is the previous one clamped into the stops. When neither
+/// setting fits, the stop nearest the heading line is taken (ties: the one nearer the previous
+/// angle, then the one rolling forwards) and the speed is v_i projected on it.
+/// Allocation-free, noexcept.
 InverseKinematicsStatus InverseKinematics(const WheelLayout& layout, const Twist2& twist_B,
                                           std::span<const double> previous_angles,
                                           std::span<WheelCommand> commands) noexcept;
@@ -55,6 +62,9 @@ InverseKinematicsStatus InverseKinematicsAbout(const WheelLayout& layout, const 
                                                const Vector2& centre_B,
                                                std::span<const double> previous_angles,
                                                std::span<WheelCommand> commands) noexcept;
+
+/// The same motion as a twist about the CoG: v_cog = v + ω × (0 − c), ω unchanged [m/s, rad/s, B].
+[[nodiscard]] Twist2 TwistAboutCog(const Twist2& twist, const Vector2& centre_B) noexcept;
 
 /// Velocity of wheel centre i for a twist about the CoG: v + ω × r_i (eq. 4.36) [m/s, B].
 [[nodiscard]] Vector2 WheelVelocity(const Twist2& twist_B, const Vector2& position_B) noexcept;

@@ -23,7 +23,7 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-Result Run(const std::string& args) {
+Result RunCli(const std::string& args) {
   const std::string cmd = std::string(OMNISTEER_CLI) + " " + args + " 2>&1";
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -58,7 +58,7 @@ std::vector<double> SplitNumbers(const std::string& line) {
 }
 
 TEST(KinematicsCliTest, StrafeJsonGivesNinetyDegreesOnEveryWheel) {
-  const Result r = Run("kinematics --twist 0,1.5,0 --json");
+  const Result r = RunCli("kinematics --twist 0,1.5,0 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   ASSERT_EQ(j.at("wheels").size(), 4u);
@@ -71,7 +71,7 @@ TEST(KinematicsCliTest, StrafeJsonGivesNinetyDegreesOnEveryWheel) {
 TEST(KinematicsCliTest, SpinAboutGivenCentreOfRotation) {
   // two wheels at (1,0) and (-1,0), rotation 1 rad/s about (1,0): wheel 0 stands still,
   // wheel 1 moves at 2 m/s perpendicular to the x-axis (velocity (0,-2): heading -90 deg).
-  const Result r = Run("kinematics --wheels \"1,0;-1,0\" --twist 0,0,1 --cor 1,0 --json");
+  const Result r = RunCli("kinematics --wheels \"1,0;-1,0\" --twist 0,0,1 --cor 1,0 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   ASSERT_EQ(j.at("wheels").size(), 2u);
@@ -84,7 +84,7 @@ TEST(KinematicsCliTest, SpinAboutGivenCentreOfRotation) {
 }
 
 TEST(KinematicsCliTest, BadTwistIsExitTwoWithMessage) {
-  const Result r = Run("kinematics --twist 1,abc");
+  const Result r = RunCli("kinematics --twist 1,abc");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--twist"), std::string::npos) << r.output;
 }
@@ -92,7 +92,7 @@ TEST(KinematicsCliTest, BadTwistIsExitTwoWithMessage) {
 TEST(TrajectoryCliTest, WritesTableWithExactHeaderAndReportsFeasible) {
   const fs::path dir = TempDir("corner");
   const fs::path csv = dir / "corner.csv";
-  const Result r = Run("trajectory scenarios/examples/corner_robot.yaml --csv " + csv.string());
+  const Result r = RunCli("trajectory scenarios/examples/corner_robot.yaml --csv " + csv.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto lines = ReadLines(csv);
   ASSERT_GT(lines.size(), 100u);
@@ -112,7 +112,7 @@ TEST(TrajectoryCliTest, WritesTableWithExactHeaderAndReportsFeasible) {
 }
 
 TEST(TrajectoryCliTest, InfeasibleTurnIsExitThreeAndNamesTheWaypoint) {
-  const Result r = Run("trajectory scenarios/examples/infeasible_tight_turn.yaml");
+  const Result r = RunCli("trajectory scenarios/examples/infeasible_tight_turn.yaml");
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("waypoint"), std::string::npos) << r.output;
 }
@@ -127,7 +127,7 @@ TEST(TrajectoryCliTest, BadFileReportsEveryProblemAndKeepsExistingOutput) {
                          "  - {x: 30, y: 0, v: 2.0, colour: red}\n";
   const fs::path csv = dir / "keep.csv";
   std::ofstream(csv) << "previous results\n";
-  const Result r = Run("trajectory " + yaml.string() + " --csv " + csv.string());
+  const Result r = RunCli("trajectory " + yaml.string() + " --csv " + csv.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("bad.yaml:3"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("waypoints[1].x"), std::string::npos) << r.output;
@@ -139,7 +139,7 @@ TEST(TrajectoryCliTest, BadFileReportsEveryProblemAndKeepsExistingOutput) {
 }
 
 TEST(TrajectoryCliTest, MissingFileIsExitTwo) {
-  const Result r = Run("trajectory no/such/file.yaml");
+  const Result r = RunCli("trajectory no/such/file.yaml");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("no/such/file.yaml"), std::string::npos) << r.output;
 }
