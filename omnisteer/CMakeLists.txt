@@ -4,6 +4,7 @@ add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(kinematics)
 add_subdirectory(trajectory)
+add_subdirectory(plant)
 add_subdirectory(scenario)
 
 # umbrella target: omnisteer::omnisteer
@@ -11,5 +12,5 @@ add_library(omnisteer_omnisteer INTERFACE)
 add_library(omnisteer::omnisteer ALIAS omnisteer_omnisteer)
 set_target_properties(omnisteer_omnisteer PROPERTIES EXPORT_NAME omnisteer)
 target_link_libraries(omnisteer_omnisteer INTERFACE
-  omnisteer_core omnisteer_geometry omnisteer_kinematics omnisteer_trajectory omnisteer_scenario)
+  omnisteer_core omnisteer_geometry omnisteer_kinematics omnisteer_trajectory omnisteer_plant omnisteer_scenario)
 install(TARGETS omnisteer_omnisteer EXPORT omnisteerTargets)

@@ -26,5 +26,7 @@ using CommandRunner = std::function<int()>;
 CommandRunner RegisterTrajectoryCommand(CLI::App& app);
 /// `omnisteer kinematics [--wheels ...] --twist vx,vy,omega [--cor x,y] [--json]`
 CommandRunner RegisterKinematicsCommand(CLI::App& app);
+/// `omnisteer tire FILE.tir --fz N --kappa K --alpha A [--gamma G] [--vx V] --csv OUT.csv`
+CommandRunner RegisterTireCommand(CLI::App& app);
 
 }  // namespace omnisteer::cli

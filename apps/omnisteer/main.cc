@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   };
   add(&RegisterTrajectoryCommand);
   add(&RegisterKinematicsCommand);
+  add(&RegisterTireCommand);
 
   try {
     app.parse(argc, argv);

@@ -1,11 +1,86 @@
+// `omnisteer trajectory FILE.yaml [--csv OUT.csv]`: builds the reference trajectory (matrix M,
+// §4.3.2) of a waypoint file, writes it as CSV and prints the feasibility report.
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <system_error>
+
 #include "apps/omnisteer/command.h"
+#include "omnisteer/core/diagnostics.h"
+#include "omnisteer/scenario/trajectory_file.h"
+#include "omnisteer/trajectory/feasibility.h"
+#include "omnisteer/trajectory/reference_builder.h"
 
 namespace omnisteer::cli {
 
-// placeholder until the trajectory module lands
+namespace {
+
+struct FileCloser {
+  void operator()(std::FILE* f) const {
+    if (f != nullptr) std::fclose(f);
+  }
+};
+
+// writes the table next to `path` and renames it into place, so that a failed run neither leaves
+// half a file nor destroys an existing one
+void WriteCsv(const ReferenceTable& table, const std::string& path) {
+  const std::filesystem::path target(path);
+  std::filesystem::path temp = target;
+  temp += ".tmp";
+  {
+    std::unique_ptr<std::FILE, FileCloser> f(std::fopen(temp.string().c_str(), "wb"));
+    if (!f)
+      throw InputError("--csv", "cannot write '" + temp.string() + "' (does the directory exist?)");
+    std::string out = "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point\n";
+    for (const ReferenceRow& r : table.rows()) {
+      fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.x, r.y,
+                     r.s, r.beta, r.v, r.t, r.tx, r.ty, r.curvature, r.cx, r.cy, r.a,
+                     r.user_point ? 1 : 0);
+    }
+    const bool ok =
+        std::fwrite(out.data(), 1, out.size(), f.get()) == out.size() && std::fflush(f.get()) == 0;
+    if (!ok || std::fclose(f.release()) != 0) {
+      std::error_code ignored;
+      std::filesystem::remove(temp, ignored);
+      throw InputError("--csv", "writing '" + temp.string() + "' failed");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, target, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw InputError("--csv", "cannot replace '" + path + "': " + ec.message());
+  }
+}
+
+}  // namespace
+
 CommandRunner RegisterTrajectoryCommand(CLI::App& app) {
-  app.add_subcommand("trajectory", "(not built yet)");
-  return [] { return kExitFailure; };
+  CLI::App* sub = app.add_subcommand(
+      "trajectory",
+      "Build the reference trajectory (matrix M) of a waypoint file, check its feasibility and "
+      "optionally write it as CSV (x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point).");
+  auto file = std::make_shared<std::string>();
+  auto csv = std::make_shared<std::string>();
+  sub->add_option("file", *file, "waypoint file (YAML)")->required();
+  sub->add_option("--csv", *csv, "write the table to this CSV file");
+  return [file, csv]() -> int {
+    const TrajectorySpec spec = ReadTrajectoryFile(*file);
+    const ReferenceTable table = BuildReference(spec);
+    FeasibilityOptions options;
+    options.lateral_acceleration_limit = spec.lateral_acceleration_limit_g * kGravity;
+    const FeasibilityReport report = CheckFeasibility(table, options);
+    if (!csv->empty()) WriteCsv(table, *csv);
+    fmt::print("{}: {} user points, {} rows, length {:.3f} m, duration {:.3f} s\n", *file,
+               table.user_point_count(), table.size(), table.length(), table.duration());
+    fmt::print("{}", report.ToString());
+    return report.feasible() ? kExitOk : kExitLimitExceeded;
+  };
 }
 
 }  // namespace omnisteer::cli

@@ -1,6 +1,7 @@
-# (filled in by the trajectory module)
-add_library(omnisteer_trajectory INTERFACE)
-add_library(omnisteer::trajectory ALIAS omnisteer_trajectory)
-set_target_properties(omnisteer_trajectory PROPERTIES EXPORT_NAME trajectory)
-target_link_libraries(omnisteer_trajectory INTERFACE omnisteer_geometry)
-install(TARGETS omnisteer_trajectory EXPORT omnisteerTargets)
+omnisteer_add_module(trajectory
+  SOURCES path.cc waypoints.cc reference_table.cc reference_builder.cc feasibility.cc
+  DEPS omnisteer::kinematics omnisteer::geometry omnisteer::core)
+omnisteer_add_test(trajectory_test
+  SOURCES test/path_test.cc test/reference_builder_test.cc test/reference_table_test.cc
+          test/feasibility_test.cc
+  DEPS omnisteer::trajectory)

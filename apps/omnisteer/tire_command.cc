@@ -1,0 +1,246 @@
+// `omnisteer tire`: the steady-state Magic Formula tyre (PAC2002) of a `.tir` file, evaluated
+// over a sweep of slip ratio and slip angle and written as CSV (docs/tyre_model.md).
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include "apps/omnisteer/command.h"
+#include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/units.h"
+#include "omnisteer/plant/tyre/magic_formula.h"
+#include "omnisteer/plant/tyre/magic_formula_params.h"
+
+namespace omnisteer::cli {
+
+namespace {
+
+struct TireOptions {
+  std::string file;                  // the .tir property file
+  std::string fz;                    // vertical load [N]
+  std::string kappa;                 // slip ratio [-]: a number or start:stop:count
+  std::string alpha;                 // slip angle [rad]: a number or start:stop:count
+  std::string gamma = "0";           // inclination angle [rad]
+  std::string vx;                    // wheel-centre speed [m/s]; empty for the file's LONGVL
+  std::string friction_scale = "1";  // road mu / nominal mu
+  std::string csv;                   // output file
+  bool pure = false;                 // no combined-slip weighting (USE_MODE 3)
+};
+
+/// A list of values: one number, or `count` evenly spaced values from start to stop inclusive.
+struct Sweep {
+  std::vector<double> values;
+};
+
+constexpr long kMaxCount = 1000000;
+constexpr std::size_t kMaxRows = 10000000;
+
+std::optional<double> ParseDouble(std::string_view token) {
+  while (!token.empty() && token.front() == ' ') token.remove_prefix(1);
+  while (!token.empty() && token.back() == ' ') token.remove_suffix(1);
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  if (token.empty()) return std::nullopt;
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (error != std::errc() || end != token.data() + token.size() || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+/// A finite number within [lo, hi]; a problem naming `option` otherwise.
+std::optional<double> ParseNumber(std::string_view option, const std::string& text, double lo,
+                                  double hi, std::string_view expected, Diagnostics* diagnostics) {
+  const std::optional<double> value = ParseDouble(text);
+  if (!value || *value < lo || *value > hi) {
+    diagnostics->Add(std::string(option), fmt::format("found \"{}\"; expected {}", text, expected));
+    return std::nullopt;
+  }
+  return value;
+}
+
+/// `x` or `start:stop:count` (inclusive ends, count >= 1), every value within [lo, hi].
+std::optional<Sweep> ParseSweep(std::string_view option, const std::string& text, double lo,
+                                double hi, std::string_view unit, Diagnostics* diagnostics) {
+  const std::string expected = fmt::format(
+      "a number or a range start:stop:count (inclusive ends, count an integer >= 1) "
+      "with values in [{:.4g}, {:.4g}] {}",
+      lo, hi, unit);
+  std::vector<std::string_view> parts;
+  std::string_view rest(text);
+  while (true) {
+    const std::size_t colon = rest.find(':');
+    parts.push_back(rest.substr(0, colon));
+    if (colon == std::string_view::npos) break;
+    rest.remove_prefix(colon + 1);
+  }
+  const auto bad = [&](const std::string& what) {
+    diagnostics->Add(std::string(option),
+                     fmt::format("found \"{}\"{}; expected {}", text, what, expected));
+    return std::nullopt;
+  };
+  if (parts.size() != 1 && parts.size() != 3) {
+    return bad(fmt::format(" with {} colon-separated parts", parts.size()));
+  }
+  const std::optional<double> start = ParseDouble(parts[0]);
+  if (!start) return bad(fmt::format(" (\"{}\" is not a finite number)", parts[0]));
+  Sweep sweep;
+  if (parts.size() == 1) {
+    if (*start < lo || *start > hi) return bad("");
+    sweep.values.push_back(*start);
+    return sweep;
+  }
+  const std::optional<double> stop = ParseDouble(parts[1]);
+  if (!stop) return bad(fmt::format(" (stop \"{}\" is not a finite number)", parts[1]));
+  const std::optional<double> count = ParseDouble(parts[2]);
+  if (!count || *count < 1.0 || *count != std::floor(*count) ||
+      *count > static_cast<double>(kMaxCount)) {
+    return bad(fmt::format(" (count \"{}\" is not an integer in [1, {}])", parts[2], kMaxCount));
+  }
+  if (*start < lo || *start > hi || *stop < lo || *stop > hi) return bad(" (outside the range)");
+  const long n = static_cast<long>(*count);
+  for (long i = 0; i < n; ++i) {
+    const double t = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
+    sweep.values.push_back(i == n - 1 && n > 1 ? *stop : *start + (*stop - *start) * t);
+  }
+  return sweep;
+}
+
+struct Row {
+  double kappa = 0.0;
+  double alpha = 0.0;
+  plant::MagicFormulaOutput out;
+};
+
+/// Writes the CSV to a temporary file next to `path`, then renames it into place.
+void WriteCsv(const std::string& path, const plant::MagicFormulaInput& base,
+              const std::vector<Row>& rows) {
+  const std::string temp = path + ".tmp";
+  std::FILE* f = std::fopen(temp.c_str(), "w");
+  if (f == nullptr) {
+    throw InputError("--csv", fmt::format("cannot write \"{}\"; expected a writable path", path));
+  }
+  std::string text = "fz,kappa,alpha,gamma,vx,fx,fy,mz\n";
+  for (const Row& r : rows) {
+    text +=
+        fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", base.fz,
+                    r.kappa, r.alpha, base.gamma, base.vx, r.out.fx, r.out.fy, r.out.mz);
+  }
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const bool closed = std::fclose(f) == 0;
+  std::error_code ec;
+  if (!written || !closed) {
+    std::filesystem::remove(temp, ec);
+    throw InputError("--csv", fmt::format("writing \"{}\" failed; expected a writable path", path));
+  }
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::filesystem::remove(temp, ec);
+    throw InputError("--csv", fmt::format("cannot rename the output into \"{}\"", path));
+  }
+}
+
+int Run(const TireOptions& options) {
+  Diagnostics diagnostics;
+  const std::optional<double> fz =
+      ParseNumber("--fz", options.fz, 0.0, 1e7, "a vertical load in [0, 1e7] N", &diagnostics);
+  const std::optional<Sweep> kappa =
+      ParseSweep("--kappa", options.kappa, -10.0, 10.0, "(slip ratio)", &diagnostics);
+  const std::optional<Sweep> alpha = ParseSweep("--alpha", options.alpha, -kPi / 2, kPi / 2,
+                                                "rad (slip angle in radians)", &diagnostics);
+  const std::optional<double> gamma =
+      ParseNumber("--gamma", options.gamma, -kPi / 2, kPi / 2,
+                  "an inclination angle in [-pi/2, pi/2] rad", &diagnostics);
+  std::optional<double> vx;
+  if (!options.vx.empty()) {
+    vx = ParseNumber("--vx", options.vx, -1e3, 1e3, "a speed in [-1000, 1000] m/s", &diagnostics);
+  }
+  const std::optional<double> mu = ParseNumber("--friction-scale", options.friction_scale, 0.0,
+                                               10.0, "a friction scale in [0, 10]", &diagnostics);
+  if (kappa && alpha && kappa->values.size() * alpha->values.size() > kMaxRows) {
+    diagnostics.Add("--kappa", fmt::format("{} x {} rows; expected at most {} rows in total",
+                                           kappa->values.size(), alpha->values.size(), kMaxRows));
+  }
+  diagnostics.ThrowIfAny();
+
+  // every problem of the tyre file at once (file, line, [SECTION].KEY)
+  const plant::MagicFormulaParams params = plant::LoadMagicFormulaParams(options.file);
+
+  plant::MagicFormulaInput base;
+  base.fz = *fz;
+  base.gamma = *gamma;
+  base.vx = vx.value_or(params.model.longvl);
+  base.friction_scale = *mu;
+  const plant::SlipCombination combination =
+      options.pure ? plant::SlipCombination::kPure : plant::SlipCombination::kCombined;
+
+  std::vector<Row> rows;
+  rows.reserve(kappa->values.size() * alpha->values.size());
+  for (const double k : kappa->values) {
+    for (const double a : alpha->values) {
+      plant::MagicFormulaInput in = base;
+      in.kappa = k;
+      in.alpha = a;
+      rows.push_back(Row{k, a, plant::EvaluateMagicFormula(params, in, combination)});
+    }
+  }
+  WriteCsv(options.csv, base, rows);
+
+  // summary: the largest |Fx| and |Fy| found and where
+  const Row* peak_x = &rows.front();
+  const Row* peak_y = &rows.front();
+  for (const Row& r : rows) {
+    if (std::abs(r.out.fx) > std::abs(peak_x->out.fx)) peak_x = &r;
+    if (std::abs(r.out.fy) > std::abs(peak_y->out.fy)) peak_y = &r;
+  }
+  const auto mu_of = [&](double f) { return *fz > 0.0 ? std::abs(f) / *fz : 0.0; };
+  std::printf(
+      "tyre %s (FITTYP %d, FNOMIN %.6g N, R0 %.6g m), %s slip, Fz %.6g N, gamma %.6g rad, "
+      "vx %.6g m/s\n",
+      options.file.c_str(), params.model.fittyp, params.vertical.fnomin,
+      params.dimension.unloaded_radius, options.pure ? "pure" : "combined", base.fz, base.gamma,
+      base.vx);
+  std::printf("largest |Fx|: Fx = %.6g N (|Fx|/Fz %.4f) at kappa %.6g, alpha %.6g rad\n",
+              peak_x->out.fx, mu_of(peak_x->out.fx), peak_x->kappa, peak_x->alpha);
+  std::printf("largest |Fy|: Fy = %.6g N (|Fy|/Fz %.4f) at kappa %.6g, alpha %.6g rad\n",
+              peak_y->out.fy, mu_of(peak_y->out.fy), peak_y->kappa, peak_y->alpha);
+  std::printf("%zu rows written to %s (ISO axes: Fx forward, Fy left, Mz about +z up)\n",
+              rows.size(), options.csv.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+CommandRunner RegisterTireCommand(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand(
+      "tire",
+      "Evaluate the steady-state Magic Formula tyre (PAC2002) of a .tir file over slip ratio and\n"
+      "slip angle and write fz,kappa,alpha,gamma,vx,fx,fy,mz as CSV (SI, radians, ISO axes).");
+  auto options = std::make_shared<TireOptions>();
+  sub->add_option("file", options->file, "tyre property file (.tir)")->required();
+  sub->add_option("--fz", options->fz, "vertical load [N]")->required();
+  sub->add_option("--kappa", options->kappa,
+                  "slip ratio [-]: a number or start:stop:count (inclusive)")
+      ->required();
+  sub->add_option("--alpha", options->alpha,
+                  "slip angle [rad]: a number or start:stop:count (inclusive)")
+      ->required();
+  sub->add_option("--gamma", options->gamma, "inclination angle [rad] (default 0)");
+  sub->add_option("--vx", options->vx, "wheel-centre speed [m/s] (default: the file's LONGVL)");
+  sub->add_option("--friction-scale", options->friction_scale,
+                  "road friction / nominal friction, scales LMUX and LMUY (default 1)");
+  sub->add_flag("--pure", options->pure, "pure slip: no combined-slip weighting (USE_MODE 3)");
+  sub->add_option("--csv", options->csv, "output CSV file")->required();
+  return [options] { return Run(*options); };
+}
+
+}  // namespace omnisteer::cli

@@ -1,0 +1,25 @@
+# plant: the vehicle model (tyre first; chassis, wheels, roads and motors follow).
+omnisteer_add_module(plant
+  SOURCES
+    tyre/tir_file.cc
+    tyre/magic_formula_params.cc
+    tyre/magic_formula.cc
+    tyre/relaxation.cc
+    road/road.cc
+  DEPS omnisteer::core omnisteer::geometry)
+
+omnisteer_add_test(tyre_tir_file_test
+  SOURCES tyre/test/tir_file_test.cc
+  DEPS omnisteer::plant)
+omnisteer_add_test(tyre_magic_formula_params_test
+  SOURCES tyre/test/magic_formula_params_test.cc
+  DEPS omnisteer::plant)
+omnisteer_add_test(tyre_magic_formula_test
+  SOURCES tyre/test/magic_formula_test.cc
+  DEPS omnisteer::plant)
+omnisteer_add_test(tyre_relaxation_test
+  SOURCES tyre/test/relaxation_test.cc
+  DEPS omnisteer::plant)
+omnisteer_add_test(plant_road_test
+  SOURCES road/test/road_test.cc
+  DEPS omnisteer::plant)

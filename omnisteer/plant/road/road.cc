@@ -1,0 +1,308 @@
+#include "omnisteer/plant/road/road.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <utility>
+
+#include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/units.h"
+
+namespace omnisteer::plant {
+
+namespace {
+
+/// ISO 8608 reference spatial frequency n0 [cycles/m].
+constexpr double kReferenceWavenumber = 0.1;
+/// Length of the cosine ramp at each end of the rough section [m].
+constexpr double kFadeLength = 1.0;
+/// Largest profile a spec may ask for (samples per track).
+constexpr double kMaxSamples = 1e8;
+/// Samples between exact re-evaluations of the phasors in the synthesis.
+constexpr std::size_t kBlock = 256;
+
+std::string Format(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", value);
+  return buffer;
+}
+
+// the number of grid intervals N of a profile: the period N·spacing is the first grid point at
+// or beyond the length (the tolerance keeps 500 / 0.02 from becoming 25001)
+std::size_t IntervalCount(const RoughnessSpec& r) {
+  return static_cast<std::size_t>(std::ceil(r.length / r.sample_spacing - 1e-9));
+}
+
+std::vector<Problem> CollectProblems(const RoadSpec& spec) {
+  std::vector<Problem> problems;
+  const auto add = [&problems](std::string key, std::string message) {
+    problems.push_back(Problem{{}, 0, 0, std::move(key), std::move(message)});
+  };
+  const auto found = [](double v) { return "found " + Format(v) + ", expected "; };
+
+  if (spec.rough) {
+    const RoughnessSpec& r = spec.roughness;
+    const std::string k = "road.roughness.";
+    const int road_class = static_cast<int>(r.road_class);
+    if (road_class < static_cast<int>(RoadClass::kA) ||
+        road_class > static_cast<int>(RoadClass::kH)) {
+      add(k + "road_class",
+          "found class index " + std::to_string(road_class) + ", expected one of A … H");
+    }
+    const bool length_ok = std::isfinite(r.length) && r.length > 0.0;
+    if (!length_ok) add(k + "length", found(r.length) + "a finite length > 0 m");
+    if (!std::isfinite(r.x_start)) add(k + "x_start", found(r.x_start) + "a finite position");
+    bool spacing_ok = std::isfinite(r.sample_spacing) && r.sample_spacing > 0.0;
+    if (!spacing_ok) {
+      add(k + "sample_spacing", found(r.sample_spacing) + "a finite spacing > 0 m");
+    } else if (length_ok && r.sample_spacing > r.length) {
+      add(k + "sample_spacing",
+          found(r.sample_spacing) + "at most the length " + Format(r.length) + " m");
+      spacing_ok = false;
+    } else if (length_ok && r.length / r.sample_spacing + 1.0 > kMaxSamples) {
+      add(k + "sample_spacing", found(r.sample_spacing) + "a grid of at most 1e8 samples (" +
+                                    Format(r.length / r.sample_spacing + 1.0) +
+                                    " asked for); coarsen the grid or shorten the road");
+      spacing_ok = false;
+    }
+    const bool min_ok = std::isfinite(r.min_wavenumber) && r.min_wavenumber > 0.0;
+    const bool max_ok = std::isfinite(r.max_wavenumber) && r.max_wavenumber > 0.0;
+    if (!min_ok) add(k + "min_wavenumber", found(r.min_wavenumber) + "a finite value > 0 cycles/m");
+    if (!max_ok) add(k + "max_wavenumber", found(r.max_wavenumber) + "a finite value > 0 cycles/m");
+    if (min_ok && max_ok && r.min_wavenumber >= r.max_wavenumber) {
+      add(k + "max_wavenumber", found(r.max_wavenumber) + "more than min_wavenumber " +
+                                    Format(r.min_wavenumber) + " cycles/m");
+    }
+    if (min_ok && length_ok && r.min_wavenumber * r.length < 1.0) {
+      add(k + "min_wavenumber",
+          found(r.min_wavenumber) + "at least 1/length = " + Format(1.0 / r.length) +
+              " cycles/m (a profile cannot hold a wavelength longer than itself)");
+    }
+    if (max_ok && spacing_ok && r.max_wavenumber > 0.5 / r.sample_spacing) {
+      add(k + "max_wavenumber", found(r.max_wavenumber) + "at most the Nyquist wavenumber " +
+                                    Format(0.5 / r.sample_spacing) +
+                                    " cycles/m of the grid (1/(2·sample_spacing))");
+    }
+    if (!std::isfinite(r.waviness) || r.waviness <= 0.0) {
+      add(k + "waviness", found(r.waviness) + "a finite exponent > 0 (ISO 8608: 2)");
+    }
+    const bool left_ok = std::isfinite(r.track_left_y);
+    const bool right_ok = std::isfinite(r.track_right_y);
+    if (!left_ok) add(k + "track_left_y", found(r.track_left_y) + "a finite position");
+    if (!right_ok) add(k + "track_right_y", found(r.track_right_y) + "a finite position");
+    if (left_ok && right_ok && r.track_left_y <= r.track_right_y) {
+      add(k + "track_left_y", found(r.track_left_y) + "more than track_right_y " +
+                                  Format(r.track_right_y) + " m (y points left)");
+    }
+    if (!(r.track_correlation >= 0.0 && r.track_correlation <= 1.0)) {
+      add(k + "track_correlation", found(r.track_correlation) + "a value in [0, 1]");
+    }
+  }
+
+  const FrictionSpec& f = spec.friction;
+  const auto check_mu = [&](const std::string& key, double mu) {
+    if (!std::isfinite(mu) || mu < 0.0) add(key, found(mu) + "a finite friction coefficient ≥ 0");
+  };
+  check_mu("road.friction.mu", f.mu);
+  if (f.split) {
+    check_mu("road.friction.mu_left", f.mu_left);
+    check_mu("road.friction.mu_right", f.mu_right);
+    if (!std::isfinite(f.split_y)) add("road.friction.split_y", found(f.split_y) + "a finite y");
+    if (std::isnan(f.split_x_start)) {
+      add("road.friction.split_x_start", found(f.split_x_start) + "a position");
+    }
+  }
+  for (std::size_t i = 0; i < f.patches.size(); ++i) {
+    const FrictionPatch& p = f.patches[i];
+    const std::string key = "road.friction.patches[" + std::to_string(i) + "].";
+    if (!(p.x_min < p.x_max)) {
+      add(key + "x_max", found(p.x_max) + "more than x_min " + Format(p.x_min) + " m");
+    }
+    if (!(p.y_min < p.y_max)) {
+      add(key + "y_max", found(p.y_max) + "more than y_min " + Format(p.y_min) + " m");
+    }
+    check_mu(key + "mu", p.mu);
+  }
+  return problems;
+}
+
+/// SplitMix64 finaliser (Steele, Lea, Flood 2014): spreads a seed over all 64 bits.
+std::uint64_t SplitMix64(std::uint64_t z) {
+  z += 0x9E3779B97F4A7C15ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+/// A double uniform in [0, 1) from the top 53 bits (exact, the same on every platform).
+double UnitInterval(std::uint64_t bits) {
+  return static_cast<double>(bits >> 11) * 0x1.0p-53;
+}
+
+/// ∫_a^b Gd(n0)·(n/n0)^(−w) dn.
+double PsdIntegral(double gd0, double w, double a, double b) {
+  const double n0 = kReferenceWavenumber;
+  if (std::abs(w - 1.0) < 1e-12) return gd0 * n0 * std::log(b / a);
+  return gd0 * std::pow(n0, w) * (std::pow(b, 1.0 - w) - std::pow(a, 1.0 - w)) / (1.0 - w);
+}
+
+/// One track of the profile on the grid j = 0 … N of the period P = N·Δx:
+///   z_j = Σ_k A_k·cos(2π·k·j/N + φ_k),  A_k = sqrt(2·∫_bin_k Gd(n) dn),
+/// with bin k = [(k − ½)/P, (k + ½)/P] ∩ [n_min, n_max] (so A_k² = 2·Gd(n_k)·Δn in the
+/// interior, Δn = 1/P) and φ_k uniform in [0, 2π) from stream `stream` of the seed. The phases
+/// are drawn for k = 1, 2, … in order, so a bin keeps its phase when the band changes.
+std::vector<double> SynthesiseTrack(const RoughnessSpec& r, std::uint64_t stream) {
+  const std::size_t n = IntervalCount(r);
+  const double period = static_cast<double>(n) * r.sample_spacing;
+  const double gd0 = Iso8608Gd0(r.road_class);
+  const auto k_lo = static_cast<std::size_t>(
+      std::max(1.0, std::ceil(r.min_wavenumber * period - 0.5)));
+  const auto k_hi = std::min(static_cast<std::size_t>(std::floor(r.max_wavenumber * period + 0.5)),
+                             n / 2);
+
+  std::mt19937_64 generator(SplitMix64(r.seed ^ SplitMix64(stream)));
+  // per bin: phasor A·e^{iφ} and the rotation e^{i2πk/N} per grid step
+  std::vector<std::size_t> wave;
+  std::vector<double> amplitude, phase;
+  for (std::size_t k = 1; k <= k_hi; ++k) {
+    const double phi = 2.0 * kPi * UnitInterval(generator());
+    if (k < k_lo) continue;
+    const double lo = std::max(r.min_wavenumber, (static_cast<double>(k) - 0.5) / period);
+    const double hi = std::min(r.max_wavenumber, (static_cast<double>(k) + 0.5) / period);
+    if (hi <= lo) continue;
+    wave.push_back(k);
+    amplitude.push_back(std::sqrt(2.0 * PsdIntegral(gd0, r.waviness, lo, hi)));
+    phase.push_back(phi);
+  }
+  const std::size_t count = wave.size();
+  std::vector<double> re(count), im(count), rot_re(count), rot_im(count);
+  for (std::size_t m = 0; m < count; ++m) {
+    const double step = 2.0 * kPi * static_cast<double>(wave[m]) / static_cast<double>(n);
+    rot_re[m] = std::cos(step);
+    rot_im[m] = std::sin(step);
+  }
+
+  std::vector<double> z(n + 1, 0.0);
+  for (std::size_t j0 = 0; j0 < n; j0 += kBlock) {
+    // exact phasors at the block start (integer argument reduction), then rotate sample by
+    // sample: the rounding error stays below kBlock·eps of the amplitude
+    for (std::size_t m = 0; m < count; ++m) {
+      const auto turns = static_cast<double>((wave[m] * j0) % n) / static_cast<double>(n);
+      const double angle = 2.0 * kPi * turns + phase[m];
+      re[m] = amplitude[m] * std::cos(angle);
+      im[m] = amplitude[m] * std::sin(angle);
+    }
+    const std::size_t j1 = std::min(j0 + kBlock, n);
+    for (std::size_t j = j0; j < j1; ++j) {
+      // four partial sums break the add chain; their order is fixed, so results are too
+      double acc[4] = {0.0, 0.0, 0.0, 0.0};
+      std::size_t m = 0;
+      for (; m + 4 <= count; m += 4) {
+        for (std::size_t q = 0; q < 4; ++q) {
+          const double a = re[m + q];
+          const double b = im[m + q];
+          acc[q] += a;
+          re[m + q] = a * rot_re[m + q] - b * rot_im[m + q];
+          im[m + q] = a * rot_im[m + q] + b * rot_re[m + q];
+        }
+      }
+      for (; m < count; ++m) {
+        const double a = re[m];
+        const double b = im[m];
+        acc[0] += a;
+        re[m] = a * rot_re[m] - b * rot_im[m];
+        im[m] = a * rot_im[m] + b * rot_re[m];
+      }
+      z[j] = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    }
+  }
+  z[n] = z[0];  // periodic
+  return z;
+}
+
+}  // namespace
+
+double Iso8608Gd0(RoadClass road_class) noexcept {
+  // 16e-6 · 4^k for class index k (A = 0 … H = 7), ISO 8608:2016 Tab. 1 geometric means
+  const int k = std::clamp(static_cast<int>(road_class), 0, 7);
+  return 16e-6 * std::ldexp(1.0, 2 * k);
+}
+
+std::vector<std::string> ValidateRoadSpec(const RoadSpec& spec) {
+  std::vector<std::string> out;
+  for (const Problem& p : CollectProblems(spec)) out.push_back(p.ToString());
+  return out;
+}
+
+Road::Road() = default;
+
+Road::Road(const RoadSpec& spec) : spec_(spec) {
+  std::vector<Problem> problems = CollectProblems(spec);
+  if (!problems.empty()) throw InputError(std::move(problems));
+  if (!spec.rough) return;
+  const RoughnessSpec& r = spec_.roughness;
+  left_ = SynthesiseTrack(r, 0);
+  const double rho = r.track_correlation;
+  if (rho == 1.0) {
+    right_ = left_;
+    return;
+  }
+  right_ = SynthesiseTrack(r, 1);
+  if (rho > 0.0) {
+    // simple coherence model: right = ρ·left + sqrt(1 − ρ²)·independent (same variance)
+    const double other = std::sqrt(1.0 - rho * rho);
+    for (std::size_t j = 0; j < right_.size(); ++j) right_[j] = rho * left_[j] + other * right_[j];
+  }
+}
+
+double Road::Height(double x, double y) const noexcept {
+  if (left_.empty()) return 0.0;
+  const RoughnessSpec& r = spec_.roughness;
+  const double s = x - r.x_start;
+  // outside the rough section (and NaN) the road is flat
+  if (!(s >= 0.0 && s <= r.length)) return 0.0;
+  const double u = s / r.sample_spacing;
+  std::size_t i = static_cast<std::size_t>(u);
+  if (i + 1 >= left_.size()) i = left_.size() - 2;
+  const double t = u - static_cast<double>(i);
+  // lateral weight of the left track: 1 at and beyond it, 0 at and beyond the right track
+  double w_left = (y - r.track_right_y) / (r.track_left_y - r.track_right_y);
+  w_left = std::clamp(w_left, 0.0, 1.0);
+  double h = 0.0;
+  if (w_left > 0.0) h += w_left * (left_[i] + t * (left_[i + 1] - left_[i]));
+  if (w_left < 1.0) h += (1.0 - w_left) * (right_[i] + t * (right_[i + 1] - right_[i]));
+  // cosine ramps over the first and last metre: C1 at both ends of the section
+  const double fade = std::min(kFadeLength, 0.5 * r.length);
+  const double d = std::min(s, r.length - s);
+  if (d < fade) h *= 0.5 * (1.0 - std::cos(kPi * d / fade));
+  return h;
+}
+
+double Road::Friction(double x, double y) const noexcept {
+  const FrictionSpec& f = spec_.friction;
+  // the last patch that holds the point wins
+  for (auto it = f.patches.rbegin(); it != f.patches.rend(); ++it) {
+    if (x >= it->x_min && x < it->x_max && y >= it->y_min && y < it->y_max) return it->mu;
+  }
+  if (f.split && x >= f.split_x_start) return y > f.split_y ? f.mu_left : f.mu_right;
+  return f.mu;
+}
+
+RoadSample Road::At(double x, double y) const noexcept {
+  return RoadSample{Height(x, y), Friction(x, y)};
+}
+
+double Road::EnvelopedHeight(double x, double y, double dx, double dy, double length,
+                             int samples) const noexcept {
+  if (samples <= 1) return Height(x, y);
+  const double step = length / static_cast<double>(samples - 1);
+  double sum = 0.0;
+  for (int i = 0; i < samples; ++i) {
+    const double s = -0.5 * length + static_cast<double>(i) * step;
+    sum += Height(x + s * dx, y + s * dy);
+  }
+  return sum / static_cast<double>(samples);
+}
+
+}  // namespace omnisteer::plant

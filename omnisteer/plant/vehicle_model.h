@@ -1,0 +1,192 @@
+#pragma once
+/// @file
+/// The full vehicle model that replaces the thesis's ADAMS/Car model (§3.1, §3.4, §4.3.6,
+/// Tab. B.4): a rigid chassis in 3-D (6 DOF) carrying N wheels at fixed hard points (no
+/// suspension, only the tyre's vertical compliance), each with a steering DOF and a spin DOF,
+/// Magic Formula tyres with relaxation, hub motors through a gear, friction brakes, on a road.
+///
+/// Ports (one `Step` per plant period, default 1 ms):
+///   input  — `VehicleInput`: per wheel steering torque [N m] (at the steering axis), motor
+///            torque demand [N m] (motor side, before the gear), brake torque demand [N m];
+///   state  — `VehicleState`: chassis pose and twist, per wheel steering angle and rate, spin
+///            rate, transient tyre slips and bore-torque state;
+///   output — `VehicleOutput`: everything the thesis plots, per step.
+///
+/// Frames: world W (z up); body B at the CoG (ISO 8855: x forward, y left, z up). A wheel's
+/// steering angle δ is measured from body x about body z (CCW positive). Tyre forces follow
+/// the ISO/TYDEX convention of omnisteer/plant/tyre/magic_formula.h and act at the contact
+/// point.
+///
+/// Modelling choices (see docs/vehicle_model.md):
+///  - the chassis mass and inertia are those of the whole vehicle, wheels included (Fig. 3.5);
+///    the steering and spin inertias enter only their own DOF equations (the gyroscopic and
+///    the J_s·ψ̈ couplings of the wheels are neglected);
+///  - the steering axis is vertical through the wheel centre (no caster, no scrub radius), so
+///    the steering joint sees the tyre's aligning moment Mz and the bore torque;
+///  - motor and brake reactions act on the chassis about the wheel's spin axis (hub motors);
+///  - integration: semi-implicit (symplectic) Euler, the tyre relaxation exactly over dt.
+///
+/// `Step` is `noexcept` and allocation-free. A non-finite state is not thrown: it is flagged
+/// in `VehicleOutput::finite` and the caller ends the run.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "omnisteer/geometry/pose.h"
+#include "omnisteer/plant/road/road.h"
+#include "omnisteer/plant/tyre/magic_formula_params.h"
+#include "omnisteer/plant/tyre/relaxation.h"
+
+namespace omnisteer::plant {
+
+/// Largest wheel count of the allocation-free model.
+inline constexpr std::size_t kMaxVehicleWheels = 8;
+
+/// Hub motor with gear: constant torque up to the base speed, then constant power up to the top
+/// speed, zero beyond; symmetric for braking (regenerative) when `regenerative`.
+struct MotorParams {
+  double peak_torque = 20.0;     ///< motor-side peak torque [N m] (Tab. B.3: ±20 N m)
+  double gear_ratio = 7.0;       ///< wheel speed = motor speed / gear_ratio (7:1 planetary)
+  double gear_efficiency = 0.95; ///< torque at the wheel = motor torque · ratio · efficiency
+  double base_wheel_speed = 40.0;///< wheel rate where constant power begins [rad/s]
+  double max_wheel_speed = 66.0; ///< wheel rate at top speed [rad/s] (50 km/h / 0.21 m)
+  bool regenerative = true;      ///< braking torque available from the motor
+  double rotor_inertia = 0.0;    ///< motor rotor inertia [kg m^2]; reflected as ratio² · it
+};
+
+/// Per-wheel friction brake.
+struct BrakeParams {
+  double max_torque = 400.0;  ///< largest brake torque at the wheel [N m]
+};
+
+/// One wheel at a fixed hard point.
+struct WheelParams {
+  std::string name;                 ///< e.g. "fl"
+  Vector2 position_B{0.0, 0.0};     ///< wheel centre x, y in B relative to the CoG [m]
+  double steer_inertia = 3.2674;    ///< about the steering axis [kg m^2] (Tab. B.4)
+  double spin_inertia = 1.3154;     ///< about the spin axis [kg m^2] (Tab. B.4)
+  double steer_damping = 2.0;       ///< viscous damping of the steering joint [N m s/rad]
+  double steer_friction = 1.0;      ///< Coulomb friction of the steering joint [N m]
+  double min_steer_angle = DegToRad(-135.0);  ///< steering stop [rad]
+  double max_steer_angle = DegToRad(135.0);   ///< steering stop [rad]
+  bool steer_locked = false;        ///< joint locked at its initial angle (pre-study rear axle)
+  bool mirror_tyre = false;         ///< use the tyre mirrored (right-hand side of the vehicle)
+};
+
+/// Immutable vehicle parameters (SI). Build with `MakeVehicleParams`/validate with
+/// `ValidateVehicleParams`.
+struct VehicleParams {
+  double mass = 296.09;           ///< total mass [kg] (Tab. B.4)
+  double cog_height = 0.2536;     ///< CoG height above flat ground at rest [m] (Fig. 3.5)
+  Eigen::Matrix3d inertia_B = Eigen::Matrix3d::Zero();  ///< about the CoG in B [kg m^2]
+  std::vector<WheelParams> wheels;
+  MagicFormulaParams tyre;        ///< the same tyre on every wheel
+  RelaxationParams relaxation;
+  MotorParams motor;
+  BrakeParams brake;
+  double gravity = 9.80665;       ///< [m/s^2]
+  double air_drag_area = 0.0;     ///< c_w·A [m^2] (0: no aerodynamic drag)
+  double air_density = 1.2;       ///< [kg/m^3]
+  int contact_samples = 5;        ///< road samples averaged over the contact length
+  /// derived at construction: wheel-centre z in B [m] so that at rest on flat ground the
+  /// CoG is at cog_height (static tyre deflection included)
+  double wheel_centre_z_B = 0.0;
+};
+
+/// The thesis robot (Tab. B.4, Fig. 3.5 in ISO axes: Ixx 134.0, Iyy 308.9, Izz 302.7,
+/// Ixz 37.6 kg m^2 — sign translated from the thesis frame and written down in docs) with the
+/// given tyre.
+[[nodiscard]] VehicleParams ThesisRobotParams(const MagicFormulaParams& tyre);
+
+/// Problems ("key: found …, expected …" with scenario-file key names such as
+/// `vehicle.mass`, `vehicle.wheels[2].x`): non-positive mass, an inertia tensor that is not
+/// symmetric positive definite or violates the triangle inequality, wheels not around the CoG
+/// (CoG outside the convex hull of the wheel centres), fewer than 2 or more than
+/// kMaxVehicleWheels wheels, coincident wheels, non-positive inertias, negative damping, …
+[[nodiscard]] std::vector<std::string> ValidateVehicleParams(const VehicleParams& params);
+
+/// Per-wheel state.
+struct WheelState {
+  double steer_angle = 0.0;   ///< δ [rad]
+  double steer_rate = 0.0;    ///< δ̇ [rad/s]
+  double spin_rate = 0.0;     ///< Ω [rad/s], positive rolls forward along the wheel heading
+  RelaxationState slip;       ///< transient κ', tan α'
+  double bore_angle = 0.0;    ///< torsional deflection of the contact patch [rad] (bore torque)
+};
+
+/// Full state. Positions in W, velocities in B.
+struct VehicleState {
+  Eigen::Vector3d position_W = Eigen::Vector3d::Zero();  ///< CoG [m]
+  Eigen::Quaterniond orientation_WB = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d velocity_B = Eigen::Vector3d::Zero();         ///< CoG velocity in B [m/s]
+  Eigen::Vector3d angular_velocity_B = Eigen::Vector3d::Zero(); ///< in B [rad/s]
+  std::array<WheelState, kMaxVehicleWheels> wheels{};
+  double time = 0.0;  ///< [s]
+};
+
+/// A state at rest on the road at (x, y) with yaw `yaw`, wheels at `steer_angles` (empty:
+/// all 0), settled vertically (static deflection), moving at `speed` [m/s] along the body x-axis
+/// with wheel spin rates matching it (free rolling).
+[[nodiscard]] VehicleState InitialState(const VehicleParams& params, const Road& road,
+                                        const Pose2& pose, double speed,
+                                        std::span<const double> steer_angles = {});
+
+/// Inputs held over one step, per wheel (entries beyond the wheel count are ignored).
+struct VehicleInput {
+  std::array<double, kMaxVehicleWheels> steer_torque{};  ///< at the steering axis [N m]
+  std::array<double, kMaxVehicleWheels> motor_torque{};  ///< motor side demand [N m], limited
+  std::array<double, kMaxVehicleWheels> brake_torque{};  ///< demand ≥ 0 [N m], limited
+};
+
+/// Per-wheel outputs of one step.
+struct WheelOutput {
+  double steer_angle = 0.0;    ///< δ [rad]
+  double steer_rate = 0.0;     ///< [rad/s]
+  double spin_rate = 0.0;      ///< Ω [rad/s]
+  double fz = 0.0;             ///< vertical load [N] (0 when lifted)
+  double fx = 0.0;             ///< longitudinal tyre force [N]
+  double fy = 0.0;             ///< lateral tyre force [N]
+  double mz = 0.0;             ///< aligning moment [N m]
+  double bore_torque = 0.0;    ///< bore (patch twist) torque on the steering joint [N m]
+  double slip_ratio = 0.0;     ///< κ' (transient) [-]
+  double slip_angle = 0.0;     ///< α' (transient) [rad]
+  double camber = 0.0;         ///< γ [rad]
+  double motor_torque = 0.0;   ///< applied motor-side torque after limits [N m]
+  double drive_torque = 0.0;   ///< applied torque at the wheel [N m]
+  double brake_torque = 0.0;   ///< applied brake torque at the wheel (signed, opposing Ω) [N m]
+  double steer_torque = 0.0;   ///< applied steering torque [N m]
+  double effective_radius = 0.0;  ///< Re [m]
+  double mu = 1.0;             ///< road friction at the patch
+  double contact_x = 0.0, contact_y = 0.0;  ///< contact point in W [m]
+  bool in_contact = true;
+  bool motor_saturated = false;
+};
+
+/// Everything one step produces.
+struct VehicleOutput {
+  Pose2 pose;                      ///< planar pose of the CoG (x, y, yaw) in W
+  double z = 0.0;                  ///< CoG height [m]
+  double roll = 0.0, pitch = 0.0;  ///< [rad] (ZYX Euler angles of orientation_WB)
+  Twist2 twist_B;                  ///< planar velocity of the CoG in B (vx, vy, yaw rate)
+  Eigen::Vector3d acceleration_B = Eigen::Vector3d::Zero();  ///< CoG acceleration in B [m/s^2]
+  double speed = 0.0;              ///< |planar CoG velocity| [m/s]
+  std::array<WheelOutput, kMaxVehicleWheels> wheels{};
+  int wheel_count = 0;
+  int wheels_lifted = 0;           ///< wheels with Fz = 0
+  double kinetic_energy = 0.0;     ///< chassis + wheel spin + wheel steer [J]
+  double dissipated_power = 0.0;   ///< tyre slip + rolling resistance + damping + brakes [W]
+  double drive_power = 0.0;        ///< Σ drive torque · Ω + Σ steer torque · δ̇ [W]
+  bool finite = true;              ///< false: the state became non-finite (the run must end)
+};
+
+/// Advances the vehicle by `dt` [s].
+VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleInput& input,
+                   double dt, VehicleState* state) noexcept;
+
+/// Largest motor-side torque the motor can give at wheel rate `wheel_rate` [rad/s] (≥ 0).
+[[nodiscard]] double MotorTorqueLimit(const MotorParams& motor, double wheel_rate) noexcept;
+
+}  // namespace omnisteer::plant

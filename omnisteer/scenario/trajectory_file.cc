@@ -1,0 +1,244 @@
+#include "omnisteer/scenario/trajectory_file.h"
+
+#include <cmath>
+#include <limits>
+
+#include "omnisteer/core/units.h"
+#include "omnisteer/trajectory/reference_builder.h"
+
+namespace omnisteer {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr NumberRule kCoordinate{.min_inclusive = -1e7, .max_inclusive = 1e7};
+constexpr NumberRule kSpeed{.min_inclusive = 0.0, .max_inclusive = 100.0};
+constexpr NumberRule kAngleDeg{.min_inclusive = -720.0, .max_inclusive = 720.0};
+constexpr NumberRule kPositive{.min_exclusive = 0.0, .max_inclusive = 1e7};
+
+SourceLocation Where(const YAML::Node& node, const std::string& path) {
+  SourceLocation s;
+  s.key_path = path;
+  if (node.IsDefined()) {
+    const YAML::Mark mark = node.Mark();
+    if (!mark.is_null()) {
+      s.line = mark.line + 1;
+      s.column = mark.column + 1;
+    }
+  }
+  return s;
+}
+
+// a failed or missing value becomes NaN, which the spec checks pass over silently
+double Or(std::optional<double> value, double fallback = kNaN) { return value.value_or(fallback); }
+
+SegmentShape ReadShape(YamlReader& r, const YAML::Node& node, const std::string& path) {
+  const std::optional<std::string> s = r.String(node, "shape", path, {"auto", "line", "arc"});
+  if (s == "line") return SegmentShape::kLine;
+  if (s == "arc") return SegmentShape::kArc;
+  return SegmentShape::kAuto;
+}
+
+Waypoint ReadWaypoint(YamlReader& r, const YAML::Node& node, const std::string& path) {
+  Waypoint w;
+  w.position_W = {kNaN, kNaN};
+  w.speed = kNaN;
+  w.source = Where(node, path);
+  if (!r.ExpectMap(node, path)) return w;
+  r.CheckKeys(node, path, {"x", "y", "v", "beta_deg", "shape"});
+  w.position_W = {Or(r.RequiredNumber(node, "x", path, kCoordinate)),
+                  Or(r.RequiredNumber(node, "y", path, kCoordinate))};
+  w.speed = Or(r.RequiredNumber(node, "v", path, kSpeed));
+  w.beta = DegToRad(Or(r.Number(node, "beta_deg", path, kAngleDeg), 0.0));
+  w.shape = ReadShape(r, node, path);
+  return w;
+}
+
+void ReadWaypoints(YamlReader& r, const YAML::Node& node, TrajectorySpec& spec) {
+  if (!r.ExpectSequence(node, "waypoints")) return;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    spec.waypoints.push_back(ReadWaypoint(r, node[i], YamlReader::Index("waypoints", i)));
+  }
+}
+
+void ReadPolar(YamlReader& r, const YAML::Node& node, TrajectorySpec& spec) {
+  if (!r.ExpectMap(node, "polar")) return;
+  r.CheckKeys(node, "polar", {"start", "points"});
+  Waypoint start;
+  start.position_W = {kNaN, kNaN};
+  start.speed = kNaN;
+  const YAML::Node s = node["start"];
+  if (!s.IsDefined()) {
+    r.Report(node, "polar.start", "required key is missing (expected {x, y, v, beta_deg})");
+  } else if (r.ExpectMap(s, "polar.start")) {
+    r.CheckKeys(s, "polar.start", {"x", "y", "v", "beta_deg"});
+    start.position_W = {Or(r.RequiredNumber(s, "x", "polar.start", kCoordinate)),
+                        Or(r.RequiredNumber(s, "y", "polar.start", kCoordinate))};
+    start.speed = Or(r.RequiredNumber(s, "v", "polar.start", kSpeed));
+    start.beta = DegToRad(Or(r.Number(s, "beta_deg", "polar.start", kAngleDeg), 0.0));
+    start.source = Where(s, "polar.start");
+  }
+  std::vector<PolarPoint> points;
+  const YAML::Node list = node["points"];
+  if (!list.IsDefined()) {
+    r.Report(node, "polar.points", "required key is missing (expected a list of points)");
+  } else if (r.ExpectSequence(list, "polar.points")) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string path = YamlReader::Index("polar.points", i);
+      const YAML::Node p = list[i];
+      PolarPoint q;
+      q.distance = kNaN;
+      q.direction = kNaN;
+      q.speed = kNaN;
+      q.source = Where(p, path);
+      if (r.ExpectMap(p, path)) {
+        r.CheckKeys(p, path, {"distance", "direction_deg", "v", "beta_deg", "shape"});
+        q.distance = Or(r.RequiredNumber(p, "distance", path, kPositive));
+        q.direction = DegToRad(Or(r.RequiredNumber(p, "direction_deg", path, kAngleDeg)));
+        q.speed = Or(r.RequiredNumber(p, "v", path, kSpeed));
+        q.beta = DegToRad(Or(r.Number(p, "beta_deg", path, kAngleDeg), 0.0));
+        q.shape = ReadShape(r, p, path);
+      }
+      points.push_back(q);
+    }
+  }
+  spec.waypoints = PolarToCartesian(start, points);
+}
+
+void ReadPieces(YamlReader& r, const YAML::Node& root, TrajectorySpec& spec) {
+  spec.form = TrajectoryForm::kPieces;
+  spec.start.position_W = {kNaN, kNaN};
+  spec.start.speed = kNaN;
+  const YAML::Node s = root["start"];
+  if (!s.IsDefined()) {
+    r.Report(root, "start",
+             "required key is missing (the piece form needs start: {x, y, heading_deg, v, "
+             "beta_deg})");
+  } else if (r.ExpectMap(s, "start")) {
+    r.CheckKeys(s, "start", {"x", "y", "heading_deg", "v", "beta_deg"});
+    spec.start.position_W = {Or(r.RequiredNumber(s, "x", "start", kCoordinate)),
+                             Or(r.RequiredNumber(s, "y", "start", kCoordinate))};
+    spec.start.heading = DegToRad(Or(r.Number(s, "heading_deg", "start", kAngleDeg), 0.0));
+    spec.start.speed = Or(r.RequiredNumber(s, "v", "start", kSpeed));
+    spec.start.beta = DegToRad(Or(r.Number(s, "beta_deg", "start", kAngleDeg), 0.0));
+    spec.start.source = Where(s, "start");
+  }
+  const YAML::Node list = root["pieces"];
+  if (!r.ExpectSequence(list, "pieces")) return;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = YamlReader::Index("pieces", i);
+    const YAML::Node p = list[i];
+    PieceSpec piece;
+    piece.length = kNaN;
+    piece.speed = kNaN;
+    piece.source = Where(p, path);
+    if (!r.ExpectMap(p, path)) {
+      spec.pieces.push_back(piece);
+      continue;
+    }
+    r.CheckKeys(p, path,
+                {"line", "clothoid", "curvature_end", "arc", "arc_deg", "radius", "v", "beta_deg"});
+    int kinds = 0;
+    for (const char* k : {"line", "clothoid", "arc", "arc_deg"}) kinds += YamlReader::Has(p, k);
+    if (kinds != 1) {
+      r.Report(p, path,
+               "found " + std::to_string(kinds) +
+                   " piece kinds, expected exactly one of: line, clothoid, arc, arc_deg");
+    }
+    if (YamlReader::Has(p, "line")) {
+      piece.kind = PieceSpecKind::kLine;
+      piece.length = Or(r.Number(p, "line", path, kPositive));
+    } else if (YamlReader::Has(p, "clothoid")) {
+      piece.kind = PieceSpecKind::kClothoid;
+      piece.length = Or(r.Number(p, "clothoid", path, kPositive));
+      piece.curvature_end = Or(r.RequiredNumber(p, "curvature_end", path,
+                                                {.min_inclusive = -100.0, .max_inclusive = 100.0}));
+    } else if (YamlReader::Has(p, "arc")) {
+      piece.kind = PieceSpecKind::kArc;
+      piece.length = Or(r.Number(p, "arc", path, kPositive));
+      if (YamlReader::Has(p, "radius")) {
+        r.Report(p["radius"], YamlReader::Join(path, "radius"),
+                 "a radius needs arc_deg (its sign gives the direction), not arc");
+      }
+    } else if (YamlReader::Has(p, "arc_deg")) {
+      piece.kind = PieceSpecKind::kArc;
+      piece.length = 0.0;
+      piece.has_angle = true;
+      const std::optional<double> angle = r.Number(p, "arc_deg", path, kAngleDeg);
+      piece.angle = DegToRad(Or(angle));
+      if (angle && *angle == 0.0) {
+        r.Report(p["arc_deg"], YamlReader::Join(path, "arc_deg"), "must not be 0");
+        piece.angle = kNaN;
+      }
+      if (YamlReader::Has(p, "radius")) {
+        const double radius = Or(r.Number(p, "radius", path, kPositive));
+        piece.has_curvature = true;
+        piece.curvature = (piece.angle < 0.0 ? -1.0 : 1.0) / radius;
+      }
+    }
+    if (YamlReader::Has(p, "curvature_end") && piece.kind != PieceSpecKind::kClothoid) {
+      r.Report(p["curvature_end"], YamlReader::Join(path, "curvature_end"),
+               "applies to a clothoid piece only");
+    }
+    piece.speed = Or(r.RequiredNumber(p, "v", path, kSpeed));
+    piece.beta = DegToRad(Or(r.Number(p, "beta_deg", path, kAngleDeg), 0.0));
+    spec.pieces.push_back(piece);
+  }
+}
+
+}  // namespace
+
+TrajectorySpec ReadTrajectory(YamlReader& r) {
+  TrajectorySpec spec;
+  spec.file = r.file();
+  const YAML::Node& root = r.root();
+  if (!r.ExpectMap(root, "")) r.diagnostics().ThrowIfAny();
+  r.CheckKeys(
+      root, "",
+      {"time_step", "lateral_acceleration_limit_g", "waypoints", "polar", "start", "pieces"});
+  spec.time_step =
+      r.Number(root, "time_step", "", {.min_exclusive = 0.0, .max_inclusive = 1.0}).value_or(0.005);
+  spec.lateral_acceleration_limit_g = r.Number(root, "lateral_acceleration_limit_g", "",
+                                               {.min_exclusive = 0.0, .max_inclusive = 5.0})
+                                          .value_or(0.5);
+  const bool has_waypoints = YamlReader::Has(root, "waypoints");
+  const bool has_polar = YamlReader::Has(root, "polar");
+  const bool has_pieces = YamlReader::Has(root, "pieces");
+  const int forms = int{has_waypoints} + int{has_polar} + int{has_pieces};
+  bool complete = false;
+  if (forms != 1) {
+    r.Report(root, "",
+             forms == 0 ? "no trajectory: expected one of 'waypoints', 'polar' or 'pieces' "
+                          "(with 'start')"
+                        : "found more than one of 'waypoints', 'polar', 'pieces'; expected "
+                          "exactly one");
+  } else if (has_waypoints) {
+    ReadWaypoints(r, root["waypoints"], spec);
+    complete = root["waypoints"].IsSequence();
+  } else if (has_polar) {
+    ReadPolar(r, root["polar"], spec);
+    complete = root["polar"].IsMap() && root["polar"]["points"].IsSequence();
+  } else {
+    ReadPieces(r, root, spec);
+    complete = root["pieces"].IsSequence();
+  }
+  if (YamlReader::Has(root, "start") && !has_pieces) {
+    r.Report(root["start"], "start", "'start' belongs to the piece form; expected 'pieces' too");
+  }
+  // geometry and timing problems, with the indices and lines of the entries
+  if (complete) CheckSpec(spec, r.diagnostics());
+  r.diagnostics().ThrowIfAny();
+  return spec;
+}
+
+TrajectorySpec ReadTrajectoryFile(const std::string& path) {
+  YamlReader r = YamlReader::FromFile(path);
+  return ReadTrajectory(r);
+}
+
+TrajectorySpec ReadTrajectoryYaml(const std::string& text, const std::string& name) {
+  YamlReader r = YamlReader::FromString(text, name);
+  return ReadTrajectory(r);
+}
+
+}  // namespace omnisteer

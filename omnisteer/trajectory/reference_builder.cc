@@ -1,0 +1,352 @@
+#include "omnisteer/trajectory/reference_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "omnisteer/core/check.h"
+
+namespace omnisteer {
+
+namespace {
+
+constexpr double kCoincident = 1e-9;      // m: consecutive points closer than this coincide
+constexpr double kParallel = 1e-9;        // |sin| of the angle between two equal directions
+constexpr double kMinPaddingStep = 0.05;  // m
+constexpr double kMaxRows = 2e7;          // rows of a table (about 2 GB)
+
+// a user point as the builder needs it
+struct UserPoint {
+  Vector2 position_W;
+  double speed = 0.0;
+  double beta = 0.0;
+  SourceLocation source;
+};
+
+void AddProblem(Diagnostics& diagnostics, const std::string& file, const SourceLocation& where,
+                std::string key_suffix, std::string message) {
+  Problem p;
+  p.file = file;
+  p.line = where.line;
+  p.column = where.column;
+  p.key_path = where.key_path + key_suffix;
+  p.message = std::move(message);
+  diagnostics.Add(std::move(p));
+}
+
+std::string Fmt(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", value);
+  return buf;
+}
+
+// the arc from p1 to p2 on the circle through p0, p1, p2, travelled p0 → p1 → p2
+PathPiece ArcThrough(const Vector2& p0, const Vector2& p1, const Vector2& p2, const Circle& c) {
+  const double sense = Cross(p1 - p0, p2 - p1) > 0.0 ? 1.0 : -1.0;  // +1 turns left
+  const Vector2 from = p1 - c.centre_W;
+  const Vector2 to = p2 - c.centre_W;
+  // angle swept in the direction of travel, in (0, 2π)
+  double alpha = std::atan2(sense * Cross(from, to), from.dot(to));
+  if (alpha <= 0.0) alpha += 2.0 * kPi;
+  const Vector2 tangent = sense * Vector2(-from.y(), from.x()) / c.radius;
+  PathPiece piece = MakeArc(p1, std::atan2(tangent.y(), tangent.x()), sense / c.radius,
+                            c.radius * alpha);  // b = r·α (eq. 4.4)
+  piece.centre_W = c.centre_W;
+  return piece;
+}
+
+std::vector<PathPiece> WaypointPieces(const TrajectorySpec& spec, Diagnostics& diagnostics) {
+  const std::vector<Waypoint>& w = spec.waypoints;
+  std::vector<PathPiece> pieces;
+  for (std::size_t j = 1; j < w.size(); ++j) {
+    const Vector2& p1 = w[j - 1].position_W;
+    const Vector2& p2 = w[j].position_W;
+    const Vector2 d = p2 - p1;
+    if (d.norm() <= kCoincident) {
+      AddProblem(diagnostics, spec.file, w[j].source, "",
+                 "coincides with waypoint " + std::to_string(j - 1) +
+                     " (consecutive waypoints must be distinct)");
+      continue;
+    }
+    SegmentShape shape = w[j].shape;
+    if (shape == SegmentShape::kAuto) {
+      shape = SegmentShape::kLine;
+      if (j >= 2) {
+        const Vector2 d0 = p1 - w[j - 2].position_W;
+        const double n = d0.norm() * d.norm();
+        if (n > 0.0 && std::abs(Cross(d0, d)) > kParallel * n) {
+          shape = SegmentShape::kArc;
+        } else if (n > 0.0 && d0.dot(d) < 0.0) {
+          AddProblem(diagnostics, spec.file, w[j].source, "",
+                     "reverses the direction of the previous segment at waypoint " +
+                         std::to_string(j - 1) +
+                         "; no circle passes through three collinear points (use shape: line "
+                         "for a turn on the spot)");
+          continue;
+        }
+      }
+    }
+    if (shape == SegmentShape::kLine) {
+      pieces.push_back(MakeLine(p1, std::atan2(d.y(), d.x()), d.norm()));
+      continue;
+    }
+    if (j < 2) {
+      AddProblem(diagnostics, spec.file, w[j].source, ".shape",
+                 "'arc' needs two waypoints before this one (the circle passes through waypoints " +
+                     std::string("j-2, j-1 and j); use 'line' or 'auto' for waypoint 1"));
+      continue;
+    }
+    const Vector2& p0 = w[j - 2].position_W;
+    const std::optional<Circle> circle = CircleThroughPoints(p0, p1, p2);
+    if (!circle) {
+      AddProblem(diagnostics, spec.file, w[j].source, ".shape",
+                 "'arc': waypoints " + std::to_string(j - 2) + ", " + std::to_string(j - 1) +
+                     " and " + std::to_string(j) +
+                     " are collinear (or coincide), so no circle passes through them");
+      continue;
+    }
+    pieces.push_back(ArcThrough(p0, p1, p2, *circle));
+  }
+  return pieces;
+}
+
+std::vector<PathPiece> PiecesOfPieceForm(const TrajectorySpec& spec, Diagnostics& diagnostics) {
+  std::vector<PathPiece> pieces;
+  Vector2 position = spec.start.position_W;
+  double heading = spec.start.heading;
+  double curvature = 0.0;
+  for (const PieceSpec& p : spec.pieces) {
+    // (NaN entries come from a reader that has reported them already: pass them silently)
+    if (p.length <= 0.0 && !(p.kind == PieceSpecKind::kArc && p.has_angle)) {
+      AddProblem(diagnostics, spec.file, p.source, "",
+                 "length must be > 0, found " + Fmt(p.length));
+      continue;
+    }
+    PathPiece piece;
+    switch (p.kind) {
+      case PieceSpecKind::kLine:
+        piece = MakeLine(position, heading, p.length);
+        break;
+      case PieceSpecKind::kClothoid:
+        piece = MakeClothoid(position, heading, curvature, p.curvature_end, p.length);
+        break;
+      case PieceSpecKind::kArc: {
+        const double kappa = p.has_curvature ? p.curvature : curvature;
+        if (kappa == 0.0) {
+          AddProblem(diagnostics, spec.file, p.source, "",
+                     "the arc has zero curvature: the path is straight here; give a radius or "
+                     "use a line");
+          continue;
+        }
+        double length = p.length;
+        if (p.has_angle) {
+          length = p.angle / kappa;
+          if (length <= 0.0) {
+            AddProblem(diagnostics, spec.file, p.source, ".arc_deg",
+                       "turning angle " + Fmt(RadToDeg(p.angle)) +
+                           " deg is against the current curvature " + Fmt(kappa) +
+                           " 1/m (positive angles turn left); give a radius or change the sign");
+            continue;
+          }
+        }
+        piece = MakeArc(position, heading, kappa, length);
+        break;
+      }
+    }
+    const PathSample end = EndOf(piece);
+    position = end.position_W;
+    heading = end.heading;
+    curvature = end.curvature;
+    pieces.push_back(piece);
+  }
+  return pieces;
+}
+
+// (NaN values, from a reader that has reported them, fail no comparison and pass silently)
+std::vector<UserPoint> UserPoints(const TrajectorySpec& spec,
+                                  const std::vector<PathPiece>& pieces) {
+  std::vector<UserPoint> points;
+  if (spec.form == TrajectoryForm::kWaypoints) {
+    for (const Waypoint& w : spec.waypoints) {
+      points.push_back({w.position_W, w.speed, w.beta, w.source});
+    }
+    return points;
+  }
+  points.push_back({spec.start.position_W, spec.start.speed, spec.start.beta, spec.start.source});
+  for (std::size_t i = 0; i < spec.pieces.size(); ++i) {
+    const PieceSpec& p = spec.pieces[i];
+    const Vector2 end = i < pieces.size() ? EndOf(pieces[i]).position_W : Vector2::Zero();
+    points.push_back({end, p.speed, p.beta, p.source});
+  }
+  return points;
+}
+
+ReferenceRow RowAt(const PathSample& sample, double s, double beta, double v, double t, double a,
+                   bool user_point, int segment) {
+  ReferenceRow r;
+  r.x = sample.position_W.x();
+  r.y = sample.position_W.y();
+  r.s = s;
+  r.beta = beta;
+  r.v = v;
+  r.t = t;
+  r.tx = std::cos(sample.heading);
+  r.ty = std::sin(sample.heading);
+  r.curvature = sample.curvature;
+  if (const std::optional<Vector2> c = CurvatureCentre(sample)) {
+    r.cx = c->x();
+    r.cy = c->y();
+  } else {
+    r.curvature = 0.0;
+  }
+  r.a = a;
+  r.user_point = user_point;
+  r.segment = segment;
+  return r;
+}
+
+}  // namespace
+
+std::vector<PathPiece> BuildPieces(const TrajectorySpec& spec, Diagnostics& diagnostics) {
+  return spec.form == TrajectoryForm::kWaypoints ? WaypointPieces(spec, diagnostics)
+                                                 : PiecesOfPieceForm(spec, diagnostics);
+}
+
+void CheckSpec(const TrajectorySpec& spec, Diagnostics& diagnostics) {
+  const std::string& file = spec.file;
+  if (!(spec.time_step > 0.0) || !std::isfinite(spec.time_step)) {
+    AddProblem(diagnostics, file, {}, "time_step",
+               "must be a finite number > 0, found " + Fmt(spec.time_step));
+  }
+  const std::size_t count =
+      spec.form == TrajectoryForm::kWaypoints ? spec.waypoints.size() : spec.pieces.size() + 1;
+  if (count < 2) {
+    AddProblem(diagnostics, file, {},
+               spec.form == TrajectoryForm::kWaypoints ? "waypoints" : "pieces",
+               "found " + std::to_string(count) + " user point(s), expected at least 2");
+    return;
+  }
+  const std::vector<PathPiece> pieces = BuildPieces(spec, diagnostics);
+  const std::vector<UserPoint> points = UserPoints(spec, pieces);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double v = points[i].speed;
+    if (v < 0.0) {
+      AddProblem(diagnostics, file, points[i].source, ".v", "must be >= 0, found " + Fmt(v));
+    } else if (v == 0.0 && i > 0 && i + 1 < points.size()) {
+      AddProblem(diagnostics, file, points[i].source, ".v",
+                 "must be > 0 at an interior point (the speed may be 0 only at the first and the "
+                 "last point), found 0");
+    } else if (i > 0 && v + points[i - 1].speed <= 0.0) {
+      AddProblem(diagnostics, file, points[i].source, ".v",
+                 "the segment from point " + std::to_string(i - 1) +
+                     " has zero speed at both ends (v_i + v_i+1 must be > 0)");
+    }
+  }
+}
+
+ReferenceTable BuildReference(const TrajectorySpec& spec) {
+  Diagnostics diagnostics;
+  CheckSpec(spec, diagnostics);
+  diagnostics.ThrowIfAny();
+  const std::vector<PathPiece> pieces = BuildPieces(spec, diagnostics);
+  const std::vector<UserPoint> points = UserPoints(spec, pieces);
+  OMNISTEER_CHECK(pieces.size() + 1 == points.size());
+  const double dt = spec.time_step;
+
+  std::vector<ReferenceSegment> segments;
+  segments.reserve(pieces.size());
+  double s = 0.0;
+  double t = 0.0;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    ReferenceSegment seg;
+    seg.piece = pieces[i];
+    seg.s_start = s;
+    seg.t_start = t;
+    seg.v_start = points[i].speed;
+    seg.v_end = points[i + 1].speed;
+    seg.duration = 2.0 * pieces[i].length / (seg.v_start + seg.v_end);  // eq. 4.6
+    seg.acceleration = (seg.v_end - seg.v_start) / seg.duration;        // eq. 4.7
+    seg.beta_start = points[i].beta;
+    seg.beta_end = points[i + 1].beta;
+    // at a corner (a kink into an explicit line) the body yaw φ = ψ − β stays continuous: β
+    // jumps with the tangent
+    const bool corner = spec.form == TrajectoryForm::kWaypoints &&
+                        spec.waypoints[i + 1].shape == SegmentShape::kLine;
+    if (i > 0 && corner) {
+      const double kink = AngleDifference(pieces[i].start_heading, EndOf(pieces[i - 1]).heading);
+      if (std::abs(kink) > 1e-9) seg.beta_start += kink;
+    }
+    segments.push_back(seg);
+    s += pieces[i].length;
+    t += seg.duration;
+  }
+
+  // rows: estimate the count to reserve once
+  double total_steps = 0.0;
+  for (const ReferenceSegment& seg : segments) total_steps += std::ceil(seg.duration / dt) + 1.0;
+  if (total_steps > kMaxRows) {
+    throw InputError(
+        {Problem{spec.file, 0, 0, "time_step",
+                 "the table would have " + Fmt(total_steps) + " rows (more than " + Fmt(kMaxRows) +
+                     "): raise time_step or the speeds, or shorten the route"}});
+  }
+  std::vector<ReferenceRow> rows;
+  rows.reserve(static_cast<std::size_t>(total_steps) + 8);
+  std::vector<std::size_t> user_rows;
+
+  // leading padding along the start tangent
+  const PathSample first = Evaluate(pieces.front(), 0.0);
+  const double pad_start = std::max(points.front().speed * dt, kMinPaddingStep);
+  for (int j = 2; j >= 1; --j) {
+    PathSample p{points.front().position_W - j * pad_start * UnitVector(first.heading),
+                 first.heading, 0.0};
+    ReferenceRow r = RowAt(p, -j * pad_start, points.front().beta, points.front().speed, -j * dt,
+                           0.0, false, -1);
+    r.padding = true;
+    rows.push_back(r);
+  }
+
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const ReferenceSegment& seg = segments[i];
+    const int index = static_cast<int>(i);
+    PathSample start = Evaluate(seg.piece, 0.0);
+    start.position_W = points[i].position_W;
+    user_rows.push_back(rows.size());
+    rows.push_back(RowAt(start, seg.s_start, seg.beta_start, seg.v_start, seg.t_start,
+                         seg.acceleration, true, index));
+    // intermediate points every Δt_step (eq. 4.8–4.14)
+    for (long k = 1;; ++k) {
+      const double tau = static_cast<double>(k) * dt;
+      if (tau > seg.duration - 1e-6 * dt) break;
+      const double ds = std::clamp(seg.v_start * tau + 0.5 * seg.acceleration * tau * tau, 0.0,
+                                   seg.piece.length);         // eq. 4.9
+      const double v = seg.v_start + seg.acceleration * tau;  // eq. 4.11
+      const double beta = seg.beta_start + (seg.beta_end - seg.beta_start) * tau / seg.duration;
+      rows.push_back(RowAt(Evaluate(seg.piece, ds), seg.s_start + ds, beta, v, seg.t_start + tau,
+                           seg.acceleration, false, index));
+    }
+  }
+
+  // the goal
+  const ReferenceSegment& last = segments.back();
+  PathSample goal = EndOf(last.piece);
+  goal.position_W = points.back().position_W;
+  user_rows.push_back(rows.size());
+  rows.push_back(RowAt(goal, s, last.beta_end, last.v_end, t, last.acceleration, true,
+                       static_cast<int>(segments.size())));
+
+  // trailing padding along the end tangent
+  const double pad_end = std::max(points.back().speed * dt, kMinPaddingStep);
+  for (int j = 1; j <= 2; ++j) {
+    PathSample p{points.back().position_W + j * pad_end * UnitVector(goal.heading), goal.heading,
+                 0.0};
+    ReferenceRow r = RowAt(p, s + j * pad_end, points.back().beta, points.back().speed, t + j * dt,
+                           0.0, false, static_cast<int>(segments.size()));
+    r.padding = true;
+    rows.push_back(r);
+  }
+  return ReferenceTable(std::move(rows), std::move(segments), std::move(user_rows), dt);
+}
+
+}  // namespace omnisteer
