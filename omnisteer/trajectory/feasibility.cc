@@ -1,10 +1,8 @@
 #include "omnisteer/trajectory/feasibility.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
-#include <optional>
 
 #include "omnisteer/kinematics/forward_kinematics.h"
 #include "omnisteer/kinematics/inverse_kinematics.h"
@@ -297,6 +295,14 @@ std::string FeasibilityReport::ToString() const {
 FeasibilityReport CheckFeasibility(const ReferenceTable& table, const FeasibilityOptions& options) {
   FeasibilityReport report;
   if (table.segments().empty()) return report;
+  if (options.check_kinematics) {
+    const std::vector<std::string> problems = ValidateLayout(options.layout);
+    if (!problems.empty()) {
+      std::vector<Problem> list;
+      for (const std::string& p : problems) list.push_back(Problem{"", 0, 0, "layout", p});
+      throw InputError(std::move(list));
+    }
+  }
   CheckLateral(table, options, report);
   CheckBodyYaw(table, report);
   if (options.check_kinematics) CheckKinematics(table, options, report);

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "omnisteer/core/diagnostics.h"
 #include "omnisteer/core/units.h"
 #include "omnisteer/kinematics/wheel_layout.h"
 #include "omnisteer/trajectory/reference_table.h"
@@ -88,7 +89,8 @@ struct FeasibilityReport {
   [[nodiscard]] std::string ToString() const;
 };
 
-/// Runs every check on `table`.
+/// Runs every check on `table`. Throws InputError when `options.layout` is invalid
+/// (ValidateLayout) and the kinematic checks are on.
 [[nodiscard]] FeasibilityReport CheckFeasibility(const ReferenceTable& table,
                                                  const FeasibilityOptions& options = {});
 

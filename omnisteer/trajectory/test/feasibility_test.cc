@@ -165,5 +165,37 @@ TEST(FeasibilityTest, IcrNearAWheelIsAWarning) {
   EXPECT_NEAR(report.min_icr_distance, 0.05, 1e-9);
 }
 
+TEST(FeasibilityTest, InvalidLayoutIsRejected) {
+  const ReferenceTable table = BuildReference(Pieces({Line(10, 1)}, 1.0));
+  FeasibilityOptions options;
+  options.layout.wheel_radius = -1.0;
+  EXPECT_THROW((void)CheckFeasibility(table, options), InputError);
+}
+
+TEST(FeasibilityTest, KinkOfAThreePointArcIsABodyYawWarning) {
+  // straight to P2 = (20, 0), then the auto arc through P1, P2, P3 (P3 at 30° from P2): its tangent
+  // at P2 deviates from the straight by the inscribed angle at P3 over the chord P1P2
+  // (tangent–chord theorem); with β = 0 the body yaw jumps by that angle
+  TrajectorySpec spec;
+  const Vector2 p3 = Vector2(20.0, 0.0) + 8.0 * UnitVector(DegToRad(30.0));
+  const Vector2 points[4] = {{0.0, 0.0}, {10.0, 0.0}, {20.0, 0.0}, p3};
+  for (const Vector2& p : points) {
+    Waypoint w;
+    w.position_W = p;
+    w.speed = 2.0;
+    spec.waypoints.push_back(w);
+  }
+  const Vector2 a = points[1] - p3;
+  const Vector2 b = points[2] - p3;
+  const double inscribed = std::atan2(std::abs(Cross(a, b)), a.dot(b));
+  const FeasibilityReport report = CheckFeasibility(BuildReference(spec));
+  const Finding* f = Find(report, FindingKind::kBodyYawJump);
+  ASSERT_NE(f, nullptr) << report.ToString();
+  EXPECT_EQ(f->severity, Severity::kWarning);
+  EXPECT_EQ(f->waypoint, 2);
+  EXPECT_NEAR(f->value, inscribed, 1e-12);
+  EXPECT_TRUE(report.feasible());
+}
+
 }  // namespace
 }  // namespace omnisteer

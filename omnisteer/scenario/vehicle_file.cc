@@ -1,0 +1,357 @@
+#include "omnisteer/scenario/vehicle_file.h"
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string_view>
+
+#include "omnisteer/core/units.h"
+#include "omnisteer/scenario/data_dir.h"
+
+namespace omnisteer {
+
+namespace {
+
+namespace fs = std::filesystem;
+using plant::RoadClass;
+using plant::RoadSpec;
+using plant::VehicleParams;
+using plant::WheelParams;
+
+constexpr NumberRule kPositive{.min_exclusive = 0.0, .max_inclusive = 1e9};
+constexpr NumberRule kNonNegative{.min_inclusive = 0.0, .max_inclusive = 1e9};
+constexpr NumberRule kLength{.min_inclusive = -1e4, .max_inclusive = 1e4};
+constexpr NumberRule kInertiaEntry{.min_inclusive = -1e6, .max_inclusive = 1e6};
+constexpr NumberRule kSteerDeg{.min_inclusive = -360.0, .max_inclusive = 360.0};
+constexpr NumberRule kFraction{.min_exclusive = 0.0, .max_inclusive = 1.0};
+constexpr NumberRule kFriction{.min_inclusive = 0.0, .max_inclusive = 10.0};
+constexpr NumberRule kCoordinate{.min_inclusive = -1e7, .max_inclusive = 1e7};
+
+// assigns when present
+void Set(std::optional<double> value, double* target) {
+  if (value) *target = *value;
+}
+
+std::optional<RoadClass> ParseRoadClass(const std::string& s) {
+  if (s.size() != 1) return std::nullopt;
+  const char c = s[0];
+  if (c < 'A' || c > 'H') return std::nullopt;
+  return static_cast<RoadClass>(c - 'A');
+}
+
+// follows a key path like `vehicle.wheels[2].x` through the file, returns the deepest node found
+YAML::Node DeepestNode(const YAML::Node& root, std::string_view path) {
+  YAML::Node node = root;
+  std::size_t i = 0;
+  while (i < path.size()) {
+    if (path[i] == '.') {
+      ++i;
+      continue;
+    }
+    if (path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      if (close == std::string_view::npos) break;
+      const std::string digits(path.substr(i + 1, close - i - 1));
+      char* end = nullptr;
+      const unsigned long index = std::strtoul(digits.c_str(), &end, 10);
+      if (!node.IsSequence() || end == digits.c_str() || index >= node.size()) break;
+      node = YAML::Node(node[index]);
+      i = close + 1;
+      continue;
+    }
+    const std::size_t stop = path.find_first_of(".[", i);
+    const std::string key(path.substr(i, stop == std::string_view::npos ? path.size() - i
+                                                                         : stop - i));
+    if (!node.IsMap()) break;
+    const YAML::Node& const_node = node;
+    const YAML::Node child = const_node[key];
+    if (!child.IsDefined()) break;
+    node = child;
+    if (stop == std::string_view::npos) break;
+    i = stop;
+  }
+  return node;
+}
+
+// the file spells some keys of the spec differently: road.roughness.* are flat under road
+std::string FileKeyPath(const std::string& key) {
+  const std::string roughness = "road.roughness.";
+  if (key.rfind(roughness, 0) == 0) {
+    std::string rest = key.substr(roughness.size());
+    if (rest == "road_class") rest = "class";
+    return "road." + rest;
+  }
+  return key;
+}
+
+WheelParams ReadWheel(YamlReader& r, const YAML::Node& node, const std::string& path) {
+  WheelParams w;
+  if (!r.ExpectMap(node, path)) return w;
+  r.CheckKeys(node, path,
+              {"name", "x", "y", "steer_inertia", "spin_inertia", "steer_damping",
+               "steer_friction", "min_steer_deg", "max_steer_deg"});
+  w.name = r.String(node, "name", path, {}, true).value_or("");
+  w.position_B = {r.RequiredNumber(node, "x", path, kLength).value_or(0.0),
+                  r.RequiredNumber(node, "y", path, kLength).value_or(0.0)};
+  Set(r.Number(node, "steer_inertia", path, kPositive), &w.steer_inertia);
+  Set(r.Number(node, "spin_inertia", path, kPositive), &w.spin_inertia);
+  Set(r.Number(node, "steer_damping", path, kNonNegative), &w.steer_damping);
+  Set(r.Number(node, "steer_friction", path, kNonNegative), &w.steer_friction);
+  if (auto v = r.Number(node, "min_steer_deg", path, kSteerDeg)) w.min_steer_angle = DegToRad(*v);
+  if (auto v = r.Number(node, "max_steer_deg", path, kSteerDeg)) w.max_steer_angle = DegToRad(*v);
+  if (w.min_steer_angle >= w.max_steer_angle) {
+    r.Report(node, path,
+             "min_steer_deg must be below max_steer_deg, found " +
+                 FormatNumber(RadToDeg(w.min_steer_angle)) + " and " +
+                 FormatNumber(RadToDeg(w.max_steer_angle)));
+  }
+  // a wheel on the right-hand side uses the mirrored tyre
+  w.mirror_tyre = w.position_B.y() < 0.0;
+  return w;
+}
+
+void ReadMotor(YamlReader& r, const YAML::Node& node, const std::string& path,
+               VehicleParams& params) {
+  if (!r.ExpectMap(node, path)) return;
+  r.CheckKeys(node, path,
+              {"peak_torque_nm", "gear_ratio", "gear_efficiency", "base_speed_kmh",
+               "base_wheel_speed", "top_speed_kmh", "regenerative", "rotor_inertia"});
+  plant::MotorParams& m = params.motor;
+  Set(r.Number(node, "peak_torque_nm", path, kPositive), &m.peak_torque);
+  Set(r.Number(node, "gear_ratio", path, kPositive), &m.gear_ratio);
+  Set(r.Number(node, "gear_efficiency", path, kFraction), &m.gear_efficiency);
+  Set(r.Number(node, "rotor_inertia", path, kNonNegative), &m.rotor_inertia);
+  if (auto b = r.Bool(node, "regenerative", path)) m.regenerative = *b;
+  const double radius = StaticLoadedRadius(params);
+  const bool has_kmh = YamlReader::Has(node, "base_speed_kmh");
+  const bool has_rate = YamlReader::Has(node, "base_wheel_speed");
+  if (has_kmh && has_rate) {
+    r.Report(node["base_wheel_speed"], YamlReader::Join(path, "base_wheel_speed"),
+             "give base_speed_kmh or base_wheel_speed, not both");
+  }
+  if (auto v = r.Number(node, "base_speed_kmh", path, kPositive); v && !has_rate) {
+    m.base_wheel_speed = KmhToMps(*v) / radius;
+  }
+  Set(r.Number(node, "base_wheel_speed", path, kPositive), &m.base_wheel_speed);
+  if (auto v = r.Number(node, "top_speed_kmh", path, kPositive)) {
+    m.max_wheel_speed = KmhToMps(*v) / radius;
+  }
+  if (m.base_wheel_speed > m.max_wheel_speed) {
+    r.Report(node, path,
+             "the base speed (" + FormatNumber(MpsToKmh(m.base_wheel_speed * radius)) +
+                 " km/h) must not exceed the top speed (" +
+                 FormatNumber(MpsToKmh(m.max_wheel_speed * radius)) + " km/h)");
+  }
+}
+
+void ReadInertia(YamlReader& r, const YAML::Node& node, const std::string& path,
+                 Eigen::Matrix3d& inertia) {
+  if (!r.ExpectMap(node, path)) return;
+  r.CheckKeys(node, path, {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
+  if (auto v = r.Number(node, "ixx", path, kPositive)) inertia(0, 0) = *v;
+  if (auto v = r.Number(node, "iyy", path, kPositive)) inertia(1, 1) = *v;
+  if (auto v = r.Number(node, "izz", path, kPositive)) inertia(2, 2) = *v;
+  // off-diagonal entries: symmetric by construction
+  if (auto v = r.Number(node, "ixy", path, kInertiaEntry)) inertia(0, 1) = inertia(1, 0) = *v;
+  if (auto v = r.Number(node, "ixz", path, kInertiaEntry)) inertia(0, 2) = inertia(2, 0) = *v;
+  if (auto v = r.Number(node, "iyz", path, kInertiaEntry)) inertia(1, 2) = inertia(2, 1) = *v;
+}
+
+void ReadFriction(YamlReader& r, const YAML::Node& node, const std::string& path,
+                  plant::FrictionSpec& f) {
+  if (!r.ExpectMap(node, path)) return;
+  r.CheckKeys(node, path, {"mu", "mu_left", "mu_right", "split_y", "split_x_start", "patches"});
+  Set(r.Number(node, "mu", path, kFriction), &f.mu);
+  if (YamlReader::Has(node, "mu_left") || YamlReader::Has(node, "mu_right")) {
+    f.split = true;
+    f.mu_left = f.mu;
+    f.mu_right = f.mu;
+  }
+  Set(r.Number(node, "mu_left", path, kFriction), &f.mu_left);
+  Set(r.Number(node, "mu_right", path, kFriction), &f.mu_right);
+  Set(r.Number(node, "split_y", path, kCoordinate), &f.split_y);
+  Set(r.Number(node, "split_x_start", path, kCoordinate), &f.split_x_start);
+  if ((YamlReader::Has(node, "split_y") || YamlReader::Has(node, "split_x_start")) && !f.split) {
+    r.Report(node, path, "split_y and split_x_start need mu_left or mu_right (the μ-split)");
+  }
+  const YAML::Node patches = node["patches"];
+  if (!patches.IsDefined() || !r.ExpectSequence(patches, YamlReader::Join(path, "patches"))) {
+    return;
+  }
+  for (std::size_t i = 0; i < patches.size(); ++i) {
+    const std::string p = YamlReader::Index(YamlReader::Join(path, "patches"), i);
+    const YAML::Node item = patches[i];
+    if (!r.ExpectMap(item, p)) continue;
+    r.CheckKeys(item, p, {"x_min", "x_max", "y_min", "y_max", "mu"});
+    plant::FrictionPatch patch;
+    patch.x_min = r.RequiredNumber(item, "x_min", p, kCoordinate).value_or(0.0);
+    patch.x_max = r.RequiredNumber(item, "x_max", p, kCoordinate).value_or(0.0);
+    patch.y_min = r.RequiredNumber(item, "y_min", p, kCoordinate).value_or(0.0);
+    patch.y_max = r.RequiredNumber(item, "y_max", p, kCoordinate).value_or(0.0);
+    patch.mu = r.RequiredNumber(item, "mu", p, kFriction).value_or(1.0);
+    f.patches.push_back(patch);
+  }
+}
+
+}  // namespace
+
+plant::MagicFormulaParams LoadScenarioTyre(const std::string& tyre_file,
+                                           const fs::path& base_dir) {
+  fs::path path;
+  if (tyre_file.empty()) {
+    const std::optional<fs::path> found = FindDataFile(kDefaultTyreFile);
+    if (!found) {
+      std::string places;
+      for (const fs::path& dir : DataSearchPaths()) {
+        places += (places.empty() ? "" : ", ") + (dir / kDefaultTyreFile).string();
+      }
+      throw InputError("vehicle.tyre_file",
+                       "the default tyre was not found (searched " + places +
+                           "); set OMNISTEER_DATA_DIR or give vehicle.tyre_file");
+    }
+    path = *found;
+  } else {
+    path = fs::path(tyre_file);
+    if (path.is_relative()) path = base_dir / path;
+  }
+  return plant::LoadMagicFormulaParams(path.string());
+}
+
+double StaticLoadedRadius(const VehicleParams& params) {
+  const double n = params.wheels.empty() ? 4.0 : static_cast<double>(params.wheels.size());
+  const double stiffness = params.tyre.vertical.vertical_stiffness;
+  const double deflection =
+      stiffness > 0.0 ? params.mass * params.gravity / n / stiffness : 0.0;
+  return params.tyre.dimension.unloaded_radius - deflection;
+}
+
+void AddValidationProblems(YamlReader& r, const std::vector<std::string>& messages) {
+  for (const std::string& m : messages) {
+    const std::size_t colon = m.find(": ");
+    std::string key = colon == std::string::npos ? std::string() : m.substr(0, colon);
+    std::string text = colon == std::string::npos ? m : m.substr(colon + 2);
+    // a key path has no spaces; otherwise the message has no key
+    if (key.find(' ') != std::string::npos) {
+      key.clear();
+      text = m;
+    }
+    const std::string file_key = FileKeyPath(key);
+    const YAML::Node node = key.empty() ? r.root() : DeepestNode(r.root(), file_key);
+    r.Report(node, file_key, text);
+  }
+}
+
+VehicleParams ReadVehicleSection(YamlReader& r, const YAML::Node& node, const std::string& path,
+                                 const fs::path& base_dir) {
+  // the tyre first: the defaults need it
+  std::string tyre_file;
+  bool tyre_ok = true;
+  plant::MagicFormulaParams tyre;
+  const bool present = node.IsDefined() && !node.IsNull();
+  if (present && !r.ExpectMap(node, path)) return plant::ThesisRobotParams(tyre);
+  if (present) {
+    r.CheckKeys(node, path,
+                {"mass", "cog_height", "inertia", "tyre_file", "wheels", "motor", "brake",
+                 "air_drag_area"});
+    tyre_file = r.String(node, "tyre_file", path).value_or("");
+  }
+  try {
+    tyre = LoadScenarioTyre(tyre_file, base_dir);
+  } catch (const InputError& e) {
+    tyre_ok = false;
+    const YAML::Node at = present && YamlReader::Has(node, "tyre_file") ? node["tyre_file"] : node;
+    for (const Problem& p : e.problems()) {
+      if (p.line > 0 || p.file.empty()) {
+        r.diagnostics().Add(p);
+      } else {
+        // the file could not be opened: say where the scenario asked for it
+        r.Report(at, YamlReader::Join(path, "tyre_file"), p.file + ": " + p.message);
+      }
+    }
+  }
+  VehicleParams params = plant::ThesisRobotParams(tyre);
+  if (!present) {
+    if (tyre_ok) AddValidationProblems(r, plant::ValidateVehicleParams(params));
+    return params;
+  }
+
+  Set(r.Number(node, "mass", path, kPositive), &params.mass);
+  Set(r.Number(node, "cog_height", path, kPositive), &params.cog_height);
+  Set(r.Number(node, "air_drag_area", path, kNonNegative), &params.air_drag_area);
+  if (const YAML::Node inertia = node["inertia"]; inertia.IsDefined()) {
+    ReadInertia(r, inertia, YamlReader::Join(path, "inertia"), params.inertia_B);
+  }
+  if (const YAML::Node wheels = node["wheels"]; wheels.IsDefined()) {
+    const std::string wp = YamlReader::Join(path, "wheels");
+    if (r.ExpectSequence(wheels, wp)) {
+      params.wheels.clear();
+      for (std::size_t i = 0; i < wheels.size(); ++i) {
+        params.wheels.push_back(ReadWheel(r, wheels[i], YamlReader::Index(wp, i)));
+      }
+    }
+  }
+  // the motor after mass and wheels: km/h keys use the static loaded radius
+  if (const YAML::Node motor = node["motor"]; motor.IsDefined()) {
+    ReadMotor(r, motor, YamlReader::Join(path, "motor"), params);
+  }
+  if (const YAML::Node brake = node["brake"]; brake.IsDefined()) {
+    const std::string bp = YamlReader::Join(path, "brake");
+    if (r.ExpectMap(brake, bp)) {
+      r.CheckKeys(brake, bp, {"max_torque_nm"});
+      Set(r.Number(brake, "max_torque_nm", bp, kNonNegative), &params.brake.max_torque);
+    }
+  }
+  // the plant's own checks, unless the tyre is missing (they would only repeat that)
+  if (tyre_ok) AddValidationProblems(r, plant::ValidateVehicleParams(params));
+  return params;
+}
+
+RoadSpec ReadRoadSection(YamlReader& r, const YAML::Node& node, const std::string& path) {
+  RoadSpec spec;
+  if (!node.IsDefined() || node.IsNull()) return spec;
+  if (!r.ExpectMap(node, path)) return spec;
+  r.CheckKeys(node, path,
+              {"type", "class", "seed", "length", "x_start", "sample_spacing", "min_wavenumber",
+               "max_wavenumber", "track_correlation", "friction"});
+  const std::string type = r.String(node, "type", path, {"flat", "iso8608"}).value_or("flat");
+  spec.rough = type == "iso8608";
+  plant::RoughnessSpec& g = spec.roughness;
+  const char* rough_keys[] = {"class",          "seed",           "length",
+                              "x_start",        "sample_spacing", "min_wavenumber",
+                              "max_wavenumber", "track_correlation"};
+  if (!spec.rough) {
+    for (const char* k : rough_keys) {
+      if (YamlReader::Has(node, k)) {
+        r.Report(node[k], YamlReader::Join(path, k), "applies to type: iso8608 only");
+      }
+    }
+  }
+  if (const auto c = r.String(node, "class", path)) {
+    if (const auto parsed = ParseRoadClass(*c)) {
+      g.road_class = *parsed;
+    } else {
+      r.Report(node["class"], YamlReader::Join(path, "class"),
+               "found '" + *c + "', expected an ISO 8608 class: A, B, C, D, E, F, G or H");
+    }
+  }
+  if (auto s = r.Integer(node, "seed", path, 0, (1LL << 53))) {
+    g.seed = static_cast<std::uint64_t>(*s);
+  }
+  Set(r.Number(node, "length", path, {.min_exclusive = 0.0, .max_inclusive = 1e6}), &g.length);
+  Set(r.Number(node, "x_start", path, kCoordinate), &g.x_start);
+  Set(r.Number(node, "sample_spacing", path, {.min_exclusive = 0.0, .max_inclusive = 10.0}),
+      &g.sample_spacing);
+  Set(r.Number(node, "min_wavenumber", path, {.min_exclusive = 0.0, .max_inclusive = 1e3}),
+      &g.min_wavenumber);
+  Set(r.Number(node, "max_wavenumber", path, {.min_exclusive = 0.0, .max_inclusive = 1e3}),
+      &g.max_wavenumber);
+  Set(r.Number(node, "track_correlation", path, {.min_inclusive = 0.0, .max_inclusive = 1.0}),
+      &g.track_correlation);
+  if (const YAML::Node friction = node["friction"]; friction.IsDefined()) {
+    ReadFriction(r, friction, YamlReader::Join(path, "friction"), spec.friction);
+  }
+  AddValidationProblems(r, plant::ValidateRoadSpec(spec));
+  return spec;
+}
+
+}  // namespace omnisteer
