@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <random>
 #include <utility>
@@ -19,8 +20,6 @@ constexpr double kReferenceWavenumber = 0.1;
 constexpr double kFadeLength = 1.0;
 /// Largest profile a spec may ask for (samples per track).
 constexpr double kMaxSamples = 1e8;
-/// Samples between exact re-evaluations of the phasors in the synthesis.
-constexpr std::size_t kBlock = 256;
 
 std::string Format(double value) {
   char buffer[32];
@@ -136,9 +135,7 @@ std::uint64_t SplitMix64(std::uint64_t z) {
 }
 
 /// A double uniform in [0, 1) from the top 53 bits (exact, the same on every platform).
-double UnitInterval(std::uint64_t bits) {
-  return static_cast<double>(bits >> 11) * 0x1.0p-53;
-}
+double UnitInterval(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
 /// ∫_a^b Gd(n0)·(n/n0)^(−w) dn.
 double PsdIntegral(double gd0, double w, double a, double b) {
@@ -147,8 +144,75 @@ double PsdIntegral(double gd0, double w, double a, double b) {
   return gd0 * std::pow(n0, w) * (std::pow(b, 1.0 - w) - std::pow(a, 1.0 - w)) / (1.0 - w);
 }
 
+/// The complex product without the C99 Annex G special-casing of infinities that makes
+/// `std::complex` multiplication a library call (all values here are finite).
+std::complex<double> Mul(std::complex<double> a, std::complex<double> b) {
+  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
+
+/// In-place radix-2 FFT, X_m = Σ_j x_j·e^{−2πi·m·j/M}, M = data.size() a power of two, with
+/// the twiddles e^{−2πi·k/M} taken from `twiddle` (M/2 entries, evaluated directly).
+void Fft(const std::vector<std::complex<double>>& twiddle,
+         std::vector<std::complex<double>>* data) {
+  std::vector<std::complex<double>>& a = *data;
+  const std::size_t m = a.size();
+  // bit-reversal permutation
+  for (std::size_t i = 1, j = 0; i < m; ++i) {
+    std::size_t bit = m >> 1;
+    for (; (j & bit) != 0; bit >>= 1) j ^= bit;
+    j ^= bit;
+    if (i < j) std::swap(a[i], a[j]);
+  }
+  // butterflies, stage by stage
+  for (std::size_t len = 2; len <= m; len <<= 1) {
+    const std::size_t half = len / 2;
+    const std::size_t stride = m / len;
+    for (std::size_t i = 0; i < m; i += len) {
+      for (std::size_t k = 0; k < half; ++k) {
+        const std::complex<double> u = a[i + k];
+        const std::complex<double> v = Mul(a[i + k + half], twiddle[k * stride]);
+        a[i + k] = u + v;
+        a[i + k + half] = u - v;
+      }
+    }
+  }
+}
+
+/// The inverse DFT of any length N, X_j = Σ_k c_k·e^{+2πi·j·k/N}, by Bluestein's chirp-z
+/// identity j·k = (j² + k² − (j − k)²)/2: X_j = w_j·Σ_k (c_k·w_k)·conj(w_{j−k}) with
+/// w_k = e^{iπ·k²/N}, a convolution done with power-of-two FFTs of size M ≥ 2N − 1.
+std::vector<std::complex<double>> InverseDft(const std::vector<std::complex<double>>& c) {
+  const std::size_t n = c.size();
+  std::size_t m = 1;
+  while (m < 2 * n - 1) m <<= 1;
+  std::vector<std::complex<double>> twiddle(m / 2);
+  for (std::size_t k = 0; k < m / 2; ++k) {
+    twiddle[k] = std::polar(1.0, -2.0 * kPi * static_cast<double>(k) / static_cast<double>(m));
+  }
+  // chirp with its argument reduced exactly: k² mod 2N
+  std::vector<std::complex<double>> chirp(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto k2 = static_cast<double>((static_cast<std::uint64_t>(k) * k) % (2 * n));
+    chirp[k] = std::polar(1.0, kPi * k2 / static_cast<double>(n));
+  }
+  std::vector<std::complex<double>> a(m), b(m);
+  for (std::size_t k = 0; k < n; ++k) a[k] = Mul(c[k], chirp[k]);
+  b[0] = std::conj(chirp[0]);
+  for (std::size_t k = 1; k < n; ++k) b[k] = b[m - k] = std::conj(chirp[k]);
+  Fft(twiddle, &a);
+  Fft(twiddle, &b);
+  // inverse FFT of the product as conj(FFT(conj(·)))/M
+  for (std::size_t i = 0; i < m; ++i) a[i] = std::conj(Mul(a[i], b[i]));
+  Fft(twiddle, &a);
+  std::vector<std::complex<double>> x(n);
+  const double scale = 1.0 / static_cast<double>(m);
+  for (std::size_t j = 0; j < n; ++j) x[j] = Mul(chirp[j], std::conj(a[j])) * scale;
+  return x;
+}
+
 /// One track of the profile on the grid j = 0 … N of the period P = N·Δx:
-///   z_j = Σ_k A_k·cos(2π·k·j/N + φ_k),  A_k = sqrt(2·∫_bin_k Gd(n) dn),
+///   z_j = Σ_k A_k·cos(2π·k·j/N + φ_k) = Re Σ_k A_k·e^{iφ_k}·e^{2πi·k·j/N},
+///   A_k = sqrt(2·∫_bin_k Gd(n) dn),
 /// with bin k = [(k − ½)/P, (k + ½)/P] ∩ [n_min, n_max] (so A_k² = 2·Gd(n_k)·Δn in the
 /// interior, Δn = 1/P) and φ_k uniform in [0, 2π) from stream `stream` of the seed. The phases
 /// are drawn for k = 1, 2, … in order, so a bin keeps its phase when the band changes.
@@ -156,67 +220,24 @@ std::vector<double> SynthesiseTrack(const RoughnessSpec& r, std::uint64_t stream
   const std::size_t n = IntervalCount(r);
   const double period = static_cast<double>(n) * r.sample_spacing;
   const double gd0 = Iso8608Gd0(r.road_class);
-  const auto k_lo = static_cast<std::size_t>(
-      std::max(1.0, std::ceil(r.min_wavenumber * period - 0.5)));
-  const auto k_hi = std::min(static_cast<std::size_t>(std::floor(r.max_wavenumber * period + 0.5)),
-                             n / 2);
+  const auto k_lo =
+      static_cast<std::size_t>(std::max(1.0, std::ceil(r.min_wavenumber * period - 0.5)));
+  const auto k_hi =
+      std::min(static_cast<std::size_t>(std::floor(r.max_wavenumber * period + 0.5)), n / 2);
 
   std::mt19937_64 generator(SplitMix64(r.seed ^ SplitMix64(stream)));
-  // per bin: phasor A·e^{iφ} and the rotation e^{i2πk/N} per grid step
-  std::vector<std::size_t> wave;
-  std::vector<double> amplitude, phase;
+  std::vector<std::complex<double>> spectrum(n, 0.0);
   for (std::size_t k = 1; k <= k_hi; ++k) {
     const double phi = 2.0 * kPi * UnitInterval(generator());
     if (k < k_lo) continue;
     const double lo = std::max(r.min_wavenumber, (static_cast<double>(k) - 0.5) / period);
     const double hi = std::min(r.max_wavenumber, (static_cast<double>(k) + 0.5) / period);
-    if (hi <= lo) continue;
-    wave.push_back(k);
-    amplitude.push_back(std::sqrt(2.0 * PsdIntegral(gd0, r.waviness, lo, hi)));
-    phase.push_back(phi);
+    if (hi - lo <= 1e-9 / period) continue;  // no slivers from rounding at the band edges
+    spectrum[k] = std::polar(std::sqrt(2.0 * PsdIntegral(gd0, r.waviness, lo, hi)), phi);
   }
-  const std::size_t count = wave.size();
-  std::vector<double> re(count), im(count), rot_re(count), rot_im(count);
-  for (std::size_t m = 0; m < count; ++m) {
-    const double step = 2.0 * kPi * static_cast<double>(wave[m]) / static_cast<double>(n);
-    rot_re[m] = std::cos(step);
-    rot_im[m] = std::sin(step);
-  }
-
-  std::vector<double> z(n + 1, 0.0);
-  for (std::size_t j0 = 0; j0 < n; j0 += kBlock) {
-    // exact phasors at the block start (integer argument reduction), then rotate sample by
-    // sample: the rounding error stays below kBlock·eps of the amplitude
-    for (std::size_t m = 0; m < count; ++m) {
-      const auto turns = static_cast<double>((wave[m] * j0) % n) / static_cast<double>(n);
-      const double angle = 2.0 * kPi * turns + phase[m];
-      re[m] = amplitude[m] * std::cos(angle);
-      im[m] = amplitude[m] * std::sin(angle);
-    }
-    const std::size_t j1 = std::min(j0 + kBlock, n);
-    for (std::size_t j = j0; j < j1; ++j) {
-      // four partial sums break the add chain; their order is fixed, so results are too
-      double acc[4] = {0.0, 0.0, 0.0, 0.0};
-      std::size_t m = 0;
-      for (; m + 4 <= count; m += 4) {
-        for (std::size_t q = 0; q < 4; ++q) {
-          const double a = re[m + q];
-          const double b = im[m + q];
-          acc[q] += a;
-          re[m + q] = a * rot_re[m + q] - b * rot_im[m + q];
-          im[m + q] = a * rot_im[m + q] + b * rot_re[m + q];
-        }
-      }
-      for (; m < count; ++m) {
-        const double a = re[m];
-        const double b = im[m];
-        acc[0] += a;
-        re[m] = a * rot_re[m] - b * rot_im[m];
-        im[m] = a * rot_im[m] + b * rot_re[m];
-      }
-      z[j] = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-    }
-  }
+  const std::vector<std::complex<double>> x = InverseDft(spectrum);
+  std::vector<double> z(n + 1);
+  for (std::size_t j = 0; j < n; ++j) z[j] = x[j].real();
   z[n] = z[0];  // periodic
   return z;
 }

@@ -32,7 +32,7 @@ enum class RoadClass { kA, kB, kC, kD, kE, kF, kG, kH };
 /// [min_wavenumber, max_wavenumber] (cycles/m) on a grid of `sample_spacing`:
 ///   z(x) = Σ_k A_k·cos(2π·n_k·(x − x_start) + φ_k),  n_k = k/P,  A_k² = 2·∫_bin_k Gd(n) dn,
 /// with the period P = N·sample_spacing the first grid point at or beyond `length` (Δn = 1/P ≤
-/// 1/length) and bin k = [n_k − Δn/2, n_k + Δn/2] clipped to the band (ISO 8608:2016 Annex;
+/// 1/length) and bin k = [n_k − Δn/2, n_k + Δn/2] clipped to the band (ISO 8608:2016;
 /// Cebon 1999 §2). Its variance is σ² = ∫_band Gd dn = Gd(n0)·n0²·(1/n_min − 1/n_max) for w = 2.
 /// The height ramps in and out with a cosine over the first and last metre (min(1 m, length/2)).
 struct RoughnessSpec {
@@ -60,11 +60,11 @@ struct FrictionPatch {
 /// Friction: a base μ, optionally different left/right of a line y = split_y (μ-split), then
 /// patches on top: the last patch that holds the point decides, else the split, else `mu`.
 struct FrictionSpec {
-  double mu = 1.0;             ///< friction where nothing else applies
-  bool split = false;          ///< μ-split: mu_left for y > split_y, mu_right for y ≤ split_y
+  double mu = 1.0;     ///< friction where nothing else applies
+  bool split = false;  ///< μ-split: mu_left for y > split_y, mu_right for y ≤ split_y
   double mu_left = 1.0;
   double mu_right = 1.0;
-  double split_y = 0.0;        ///< [m]
+  double split_y = 0.0;           ///< [m]
   double split_x_start = -1e300;  ///< the split applies for x ≥ this [m]
   std::vector<FrictionPatch> patches;
 };
@@ -76,8 +76,8 @@ struct RoadSample {
 };
 
 struct RoadSpec {
-  bool rough = false;        ///< false: flat at z = 0
-  RoughnessSpec roughness;   ///< used when rough
+  bool rough = false;       ///< false: flat at z = 0
+  RoughnessSpec roughness;  ///< used when rough
   FrictionSpec friction;
 };
 
