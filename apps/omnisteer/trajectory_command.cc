@@ -69,8 +69,16 @@ CommandRunner RegisterTrajectoryCommand(CLI::App& app) {
   auto csv = std::make_shared<std::string>();
   sub->add_option("file", *file, "waypoint file (YAML)")->required();
   sub->add_option("--csv", *csv, "write the table to this CSV file");
-  return [file, csv]() -> int {
-    const TrajectorySpec spec = ReadTrajectoryFile(*file);
+  auto mode = std::make_shared<std::string>();
+  sub->add_option("--mode", *mode,
+                  "body angle: 'waypoints' (beta per point, the file's default), 'car' (beta = 0) "
+                  "or 'robot' (body yaw constant); overrides the file's `mode`")
+      ->check(CLI::IsMember({"waypoints", "car", "robot"}));
+  return [file, csv, mode]() -> int {
+    TrajectorySpec spec = ReadTrajectoryFile(*file);
+    if (*mode == "car") spec.body_mode = BodyMode::kCar;
+    if (*mode == "robot") spec.body_mode = BodyMode::kRobot;
+    if (*mode == "waypoints") spec.body_mode = BodyMode::kWaypoints;
     const ReferenceTable table = BuildReference(spec);
     FeasibilityOptions options;
     options.lateral_acceleration_limit = spec.lateral_acceleration_limit_g * kGravity;

@@ -6,6 +6,8 @@ omnisteer_add_module(plant
     tyre/magic_formula.cc
     tyre/relaxation.cc
     road/road.cc
+    vehicle_params.cc
+    vehicle_model.cc
   DEPS omnisteer::core omnisteer::geometry)
 
 omnisteer_add_test(tyre_tir_file_test
@@ -22,4 +24,10 @@ omnisteer_add_test(tyre_relaxation_test
   DEPS omnisteer::plant)
 omnisteer_add_test(plant_road_test
   SOURCES road/test/road_test.cc
+  DEPS omnisteer::plant)
+omnisteer_add_test(plant_vehicle_model_test
+  SOURCES test/vehicle_model_test.cc
+  DEPS omnisteer::plant)
+omnisteer_add_test(plant_vehicle_allocation_test
+  SOURCES test/vehicle_allocation_test.cc
   DEPS omnisteer::plant)

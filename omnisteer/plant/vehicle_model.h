@@ -20,11 +20,14 @@
 /// Modelling choices (see docs/vehicle_model.md):
 ///  - the chassis mass and inertia are those of the whole vehicle, wheels included (Fig. 3.5);
 ///    the steering and spin inertias enter only their own DOF equations (the gyroscopic and
-///    the J_s·ψ̈ couplings of the wheels are neglected);
+///    the J_s·ψ̈ couplings of the wheels are neglected); the chassis receives the tyre force,
+///    the joint reactions (steering: Mz + bore torque − J_s·δ̈; spin: motor and brake reactions
+///    and the part Re·Fx of the tyre force's moment that the spin DOF takes);
 ///  - the steering axis is vertical through the wheel centre (no caster, no scrub radius), so
 ///    the steering joint sees the tyre's aligning moment Mz and the bore torque;
 ///  - motor and brake reactions act on the chassis about the wheel's spin axis (hub motors);
-///  - integration: semi-implicit (symplectic) Euler, the tyre relaxation exactly over dt.
+///  - integration: semi-implicit (symplectic) Euler, the tyre relaxation exactly over dt,
+///    brake and steering-joint friction as discrete-time Coulomb friction (no creep).
 ///
 /// `Step` is `noexcept` and allocation-free. A non-finite state is not thrown: it is flagged
 /// in `VehicleOutput::finite` and the caller ends the run.
@@ -35,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "omnisteer/core/units.h"
 #include "omnisteer/geometry/pose.h"
 #include "omnisteer/plant/road/road.h"
 #include "omnisteer/plant/tyre/magic_formula_params.h"
@@ -48,13 +52,13 @@ inline constexpr std::size_t kMaxVehicleWheels = 8;
 /// Hub motor with gear: constant torque up to the base speed, then constant power up to the top
 /// speed, zero beyond; symmetric for braking (regenerative) when `regenerative`.
 struct MotorParams {
-  double peak_torque = 20.0;     ///< motor-side peak torque [N m] (Tab. B.3: ±20 N m)
-  double gear_ratio = 7.0;       ///< wheel speed = motor speed / gear_ratio (7:1 planetary)
-  double gear_efficiency = 0.95; ///< torque at the wheel = motor torque · ratio · efficiency
-  double base_wheel_speed = 40.0;///< wheel rate where constant power begins [rad/s]
-  double max_wheel_speed = 66.0; ///< wheel rate at top speed [rad/s] (50 km/h / 0.21 m)
-  bool regenerative = true;      ///< braking torque available from the motor
-  double rotor_inertia = 0.0;    ///< motor rotor inertia [kg m^2]; reflected as ratio² · it
+  double peak_torque = 20.0;       ///< motor-side peak torque [N m] (Tab. B.3: ±20 N m)
+  double gear_ratio = 7.0;         ///< wheel speed = motor speed / gear_ratio (7:1 planetary)
+  double gear_efficiency = 0.95;   ///< torque at the wheel = motor torque · ratio · efficiency
+  double base_wheel_speed = 40.0;  ///< wheel rate where constant power begins [rad/s]
+  double max_wheel_speed = 66.0;   ///< wheel rate at top speed [rad/s] (50 km/h / 0.21 m)
+  bool regenerative = true;        ///< braking torque available from the motor
+  double rotor_inertia = 0.0;      ///< motor rotor inertia [kg m^2]; reflected as ratio² · it
 };
 
 /// Per-wheel friction brake.
@@ -64,37 +68,81 @@ struct BrakeParams {
 
 /// One wheel at a fixed hard point.
 struct WheelParams {
-  std::string name;                 ///< e.g. "fl"
-  Vector2 position_B{0.0, 0.0};     ///< wheel centre x, y in B relative to the CoG [m]
-  double steer_inertia = 3.2674;    ///< about the steering axis [kg m^2] (Tab. B.4)
-  double spin_inertia = 1.3154;     ///< about the spin axis [kg m^2] (Tab. B.4)
-  double steer_damping = 2.0;       ///< viscous damping of the steering joint [N m s/rad]
-  double steer_friction = 1.0;      ///< Coulomb friction of the steering joint [N m]
+  std::string name;                           ///< e.g. "fl"
+  Vector2 position_B{0.0, 0.0};               ///< wheel centre x, y in B relative to the CoG [m]
+  double steer_inertia = 3.2674;              ///< about the steering axis [kg m^2] (Tab. B.4)
+  double spin_inertia = 1.3154;               ///< about the spin axis [kg m^2] (Tab. B.4)
+  double steer_damping = 2.0;                 ///< viscous damping of the steering joint [N m s/rad]
+  double steer_friction = 1.0;                ///< Coulomb friction of the steering joint [N m]
   double min_steer_angle = DegToRad(-135.0);  ///< steering stop [rad]
   double max_steer_angle = DegToRad(135.0);   ///< steering stop [rad]
-  bool steer_locked = false;        ///< joint locked at its initial angle (pre-study rear axle)
-  bool mirror_tyre = false;         ///< use the tyre mirrored (right-hand side of the vehicle)
+  bool steer_locked = false;  ///< joint locked at its initial angle (pre-study rear axle)
+  bool mirror_tyre = false;   ///< use the tyre mirrored (right-hand side of the vehicle)
+};
+
+/// Per-step constants derived from `VehicleParams` by `MakeVehicleParams` (do not fill by
+/// hand). See docs/vehicle_model.md for each formula.
+struct VehicleDerived {
+  bool ready = false;  ///< set by MakeVehicleParams; Step refuses otherwise
+  Eigen::Matrix3d inertia_inverse_B = Eigen::Matrix3d::Zero();  ///< I⁻¹ [1/(kg m^2)]
+  std::array<double, kMaxVehicleWheels> static_load{};          ///< Fz at rest on flat ground [N]
+  std::array<double, kMaxVehicleWheels> static_deflection{};    ///< ρ at rest [m]
+  std::array<double, kMaxVehicleWheels> spin_inertia{};         ///< J_w + ratio²·J_rotor [kg m^2]
+  double static_pitch = 0.0;     ///< pitch at rest on flat ground [rad] (uneven static deflection)
+  double static_roll = 0.0;      ///< roll at rest on flat ground [rad]
+  double unloaded_radius = 0.0;  ///< R0 [m]
+  double vertical_stiffness = 0.0;   ///< kz [N/m]
+  double vertical_damping = 0.0;     ///< cz [N s/m]
+  double contact_half_length = 0.0;  ///< a = √(2·R0·ρ_static) [m] (mean static deflection)
+  double contact_half_width = 0.0;   ///< b = WIDTH/2 [m]
+  double bore_radius = 0.0;          ///< r_bore = (2/3)·√(4ab/π) [m]: M_bore ≤ μ·Fz·r_bore
+  double bore_stiffness = 0.0;       ///< k_bore [N m/rad]
+  double bore_damping = 0.0;         ///< c_bore [N m s/rad]
+  double bore_relaxation_length = 0.0;  ///< σ_bore = a [m] (brush model)
+  double patch_damping_x = 0.0;         ///< c_x: carcass damping of the longitudinal patch [N s/m]
+  double patch_damping_y = 0.0;         ///< c_y: carcass damping of the lateral patch [N s/m]
+  double peak_friction_x = 0.0;         ///< PDX1·LMUX: limit of |Fx|/(μ·Fz) with patch damping
+  double peak_friction_y = 0.0;         ///< PDY1·LMUY: limit of |Fy|/(μ·Fz) with patch damping
+  bool has_effective_radius = false;    ///< BREFF/DREFF/FREFF present (else Re = R0 − ρ/3)
+  /// R0·QSY1·LMY [m]: below VXLOW the part of the rolling resistance that the Magic Formula
+  /// fades out acts as Coulomb friction of up to this·Fz·(1 − |Vx|/VXLOW) on the spin DOF
+  double rolling_resistance_arm = 0.0;
+  double low_speed = 1.0;  ///< VXLOW [m/s]
 };
 
 /// Immutable vehicle parameters (SI). Build with `MakeVehicleParams`/validate with
 /// `ValidateVehicleParams`.
 struct VehicleParams {
-  double mass = 296.09;           ///< total mass [kg] (Tab. B.4)
-  double cog_height = 0.2536;     ///< CoG height above flat ground at rest [m] (Fig. 3.5)
+  double mass = 296.09;        ///< total mass [kg] (Tab. B.4)
+  double cog_height = 0.2536;  ///< CoG height above flat ground at rest [m] (Fig. 3.5)
   Eigen::Matrix3d inertia_B = Eigen::Matrix3d::Zero();  ///< about the CoG in B [kg m^2]
   std::vector<WheelParams> wheels;
-  MagicFormulaParams tyre;        ///< the same tyre on every wheel
+  MagicFormulaParams tyre;  ///< the same tyre on every wheel
   RelaxationParams relaxation;
   MotorParams motor;
   BrakeParams brake;
-  double gravity = 9.80665;       ///< [m/s^2]
-  double air_drag_area = 0.0;     ///< c_w·A [m^2] (0: no aerodynamic drag)
-  double air_density = 1.2;       ///< [kg/m^3]
-  int contact_samples = 5;        ///< road samples averaged over the contact length
+  double gravity = 9.80665;    ///< [m/s^2]
+  double air_drag_area = 0.0;  ///< c_w·A [m^2] (0: no aerodynamic drag)
+  double air_density = 1.2;    ///< [kg/m^3]
+  int contact_samples = 5;     ///< road samples averaged over the contact length
+  /// damping ratio of the contact-patch (carcass) springs Kx/σκ against the reflected wheel
+  /// inertia J/Re² and Kyα/σα against the static corner mass; sets c_x, c_y [-]
+  double patch_damping_ratio = 0.5;
+  /// torsional stiffness of the contact patch [N m/rad]; 0: brush model |Kyα(Fz0)|·a/3
+  double bore_stiffness = 0.0;
+  double bore_damping_ratio = 0.5;  ///< of the patch twist spring against J_s [-]
   /// derived at construction: wheel-centre z in B [m] so that at rest on flat ground the
   /// CoG is at cog_height (static tyre deflection included)
   double wheel_centre_z_B = 0.0;
+  VehicleDerived derived;  ///< filled by MakeVehicleParams
 };
+
+/// Validates `params` (throws `InputError` with every problem of ValidateVehicleParams) and
+/// returns it with `wheel_centre_z_B` and `derived` computed: the static loads from the
+/// rigid-plane statics Fz_i = kz·(a + b·x_i + c·y_i) with ΣFz = m·g, ΣFz·x = ΣFz·y = 0, the
+/// wheel-centre height so that the CoG sits at cog_height at rest, I⁻¹, patch and bore
+/// constants. Call it again after changing any field.
+[[nodiscard]] VehicleParams MakeVehicleParams(VehicleParams params);
 
 /// The thesis robot (Tab. B.4, Fig. 3.5 in ISO axes: Ixx 134.0, Iyy 308.9, Izz 302.7,
 /// Ixz 37.6 kg m^2 — sign translated from the thesis frame and written down in docs) with the
@@ -104,25 +152,28 @@ struct VehicleParams {
 /// Problems ("key: found …, expected …" with scenario-file key names such as
 /// `vehicle.mass`, `vehicle.wheels[2].x`): non-positive mass, an inertia tensor that is not
 /// symmetric positive definite or violates the triangle inequality, wheels not around the CoG
-/// (CoG outside the convex hull of the wheel centres), fewer than 2 or more than
-/// kMaxVehicleWheels wheels, coincident wheels, non-positive inertias, negative damping, …
+/// (CoG not strictly inside the convex hull of the wheel centres), fewer than 3 or more than
+/// kMaxVehicleWheels wheels (a rigid chassis without suspension needs 3 to stand), coincident
+/// wheels, non-positive inertias, negative damping, …
 [[nodiscard]] std::vector<std::string> ValidateVehicleParams(const VehicleParams& params);
 
 /// Per-wheel state.
 struct WheelState {
-  double steer_angle = 0.0;   ///< δ [rad]
-  double steer_rate = 0.0;    ///< δ̇ [rad/s]
-  double spin_rate = 0.0;     ///< Ω [rad/s], positive rolls forward along the wheel heading
-  RelaxationState slip;       ///< transient κ', tan α'
-  double bore_angle = 0.0;    ///< torsional deflection of the contact patch [rad] (bore torque)
+  double steer_angle = 0.0;  ///< δ [rad]
+  double steer_rate = 0.0;   ///< δ̇ [rad/s]
+  double spin_rate = 0.0;    ///< Ω [rad/s], positive rolls forward along the wheel heading
+  RelaxationState slip;      ///< transient κ', tan α'
+  double bore_angle = 0.0;   ///< torsional deflection of the contact patch [rad] (bore torque)
+  double road_height = 0.0;  ///< enveloped road height under the wheel at the last step [m]
+                             ///< (its change over a step gives the road's vertical rate)
 };
 
 /// Full state. Positions in W, velocities in B.
 struct VehicleState {
   Eigen::Vector3d position_W = Eigen::Vector3d::Zero();  ///< CoG [m]
   Eigen::Quaterniond orientation_WB = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d velocity_B = Eigen::Vector3d::Zero();         ///< CoG velocity in B [m/s]
-  Eigen::Vector3d angular_velocity_B = Eigen::Vector3d::Zero(); ///< in B [rad/s]
+  Eigen::Vector3d velocity_B = Eigen::Vector3d::Zero();          ///< CoG velocity in B [m/s]
+  Eigen::Vector3d angular_velocity_B = Eigen::Vector3d::Zero();  ///< in B [rad/s]
   std::array<WheelState, kMaxVehicleWheels> wheels{};
   double time = 0.0;  ///< [s]
 };
@@ -143,23 +194,23 @@ struct VehicleInput {
 
 /// Per-wheel outputs of one step.
 struct WheelOutput {
-  double steer_angle = 0.0;    ///< δ [rad]
-  double steer_rate = 0.0;     ///< [rad/s]
-  double spin_rate = 0.0;      ///< Ω [rad/s]
-  double fz = 0.0;             ///< vertical load [N] (0 when lifted)
-  double fx = 0.0;             ///< longitudinal tyre force [N]
-  double fy = 0.0;             ///< lateral tyre force [N]
-  double mz = 0.0;             ///< aligning moment [N m]
-  double bore_torque = 0.0;    ///< bore (patch twist) torque on the steering joint [N m]
-  double slip_ratio = 0.0;     ///< κ' (transient) [-]
-  double slip_angle = 0.0;     ///< α' (transient) [rad]
-  double camber = 0.0;         ///< γ [rad]
-  double motor_torque = 0.0;   ///< applied motor-side torque after limits [N m]
-  double drive_torque = 0.0;   ///< applied torque at the wheel [N m]
-  double brake_torque = 0.0;   ///< applied brake torque at the wheel (signed, opposing Ω) [N m]
-  double steer_torque = 0.0;   ///< applied steering torque [N m]
+  double steer_angle = 0.0;       ///< δ [rad]
+  double steer_rate = 0.0;        ///< [rad/s]
+  double spin_rate = 0.0;         ///< Ω [rad/s]
+  double fz = 0.0;                ///< vertical load [N] (0 when lifted)
+  double fx = 0.0;                ///< longitudinal tyre force [N]
+  double fy = 0.0;                ///< lateral tyre force [N]
+  double mz = 0.0;                ///< aligning moment [N m]
+  double bore_torque = 0.0;       ///< bore (patch twist) torque on the steering joint [N m]
+  double slip_ratio = 0.0;        ///< κ' (transient) [-]
+  double slip_angle = 0.0;        ///< α' (transient) [rad]
+  double camber = 0.0;            ///< γ [rad]
+  double motor_torque = 0.0;      ///< applied motor-side torque after limits [N m]
+  double drive_torque = 0.0;      ///< applied torque at the wheel [N m]
+  double brake_torque = 0.0;      ///< applied brake torque at the wheel (signed, opposing Ω) [N m]
+  double steer_torque = 0.0;      ///< applied steering torque [N m]
   double effective_radius = 0.0;  ///< Re [m]
-  double mu = 1.0;             ///< road friction at the patch
+  double mu = 1.0;                ///< road friction at the patch
   double contact_x = 0.0, contact_y = 0.0;  ///< contact point in W [m]
   bool in_contact = true;
   bool motor_saturated = false;
@@ -172,19 +223,26 @@ struct VehicleOutput {
   double roll = 0.0, pitch = 0.0;  ///< [rad] (ZYX Euler angles of orientation_WB)
   Twist2 twist_B;                  ///< planar velocity of the CoG in B (vx, vy, yaw rate)
   Eigen::Vector3d acceleration_B = Eigen::Vector3d::Zero();  ///< CoG acceleration in B [m/s^2]
-  double speed = 0.0;              ///< |planar CoG velocity| [m/s]
+  double speed = 0.0;                                        ///< |planar CoG velocity| [m/s]
   std::array<WheelOutput, kMaxVehicleWheels> wheels{};
   int wheel_count = 0;
-  int wheels_lifted = 0;           ///< wheels with Fz = 0
-  double kinetic_energy = 0.0;     ///< chassis + wheel spin + wheel steer [J]
-  double dissipated_power = 0.0;   ///< tyre slip + rolling resistance + damping + brakes [W]
-  double drive_power = 0.0;        ///< Σ drive torque · Ω + Σ steer torque · δ̇ [W]
-  bool finite = true;              ///< false: the state became non-finite (the run must end)
+  int wheels_lifted = 0;          ///< wheels with Fz = 0
+  double kinetic_energy = 0.0;    ///< chassis + wheel spin + wheel steer [J]
+  double potential_energy = 0.0;  ///< m·g·z + Σ ½·kz·ρ² (tyre springs) [J]
+  double dissipated_power = 0.0;  ///< tyre slip + rolling resistance + damping + brakes [W]
+  double drive_power = 0.0;       ///< Σ drive torque · Ω + Σ steer torque · δ̇ [W]
+  bool finite = true;             ///< false: the state became non-finite (the run must end)
 };
 
 /// Advances the vehicle by `dt` [s].
 VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleInput& input,
                    double dt, VehicleState* state) noexcept;
+
+/// Effective rolling radius at tyre deflection `deflection` [m] (PAC2002 with BREFF, DREFF,
+/// FREFF: Re = R0 − (Fz0/Cz)·(DREFF·atan(BREFF·ρd) + FREFF·ρd), ρd = ρ·Cz/Fz0; without them
+/// Re = R0 − ρ/3).
+[[nodiscard]] double EffectiveRollingRadius(const VehicleParams& params,
+                                            double deflection) noexcept;
 
 /// Largest motor-side torque the motor can give at wheel rate `wheel_rate` [rad/s] (≥ 0).
 [[nodiscard]] double MotorTorqueLimit(const MotorParams& motor, double wheel_rate) noexcept;

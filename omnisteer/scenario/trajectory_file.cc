@@ -195,7 +195,12 @@ TrajectorySpec ReadTrajectory(YamlReader& r) {
   if (!r.ExpectMap(root, "")) r.diagnostics().ThrowIfAny();
   r.CheckKeys(
       root, "",
-      {"time_step", "lateral_acceleration_limit_g", "waypoints", "polar", "start", "pieces"});
+      {"time_step", "lateral_acceleration_limit_g", "mode", "waypoints", "polar", "start", "pieces"});
+  if (const auto mode = r.String(root, "mode", "", {"waypoints", "car", "robot"})) {
+    spec.body_mode = *mode == "car"     ? BodyMode::kCar
+                     : *mode == "robot" ? BodyMode::kRobot
+                                        : BodyMode::kWaypoints;
+  }
   spec.time_step =
       r.Number(root, "time_step", "", {.min_exclusive = 0.0, .max_inclusive = 1.0}).value_or(0.005);
   spec.lateral_acceleration_limit_g = r.Number(root, "lateral_acceleration_limit_g", "",

@@ -245,6 +245,39 @@ void CheckSpec(const TrajectorySpec& spec, Diagnostics& diagnostics) {
   }
 }
 
+namespace {
+
+// car mode: β ≡ 0; robot mode: β = ψ − φ0 with ψ unwrapped along the rows, so the body yaw
+// φ = ψ − β stays at its start value φ0 = ψ0 − β0 (the first user point's β).
+void ApplyBodyMode(BodyMode mode, std::vector<ReferenceRow>* rows) {
+  if (mode == BodyMode::kWaypoints || rows->empty()) return;
+  if (mode == BodyMode::kCar) {
+    for (ReferenceRow& r : *rows) r.beta = 0.0;
+    return;
+  }
+  std::size_t first_user = 0;
+  while (first_user < rows->size() && !(*rows)[first_user].user_point) ++first_user;
+  if (first_user == rows->size()) first_user = 0;
+  const ReferenceRow& start = (*rows)[first_user];
+  const double psi_start = std::atan2(start.ty, start.tx);
+  const double phi0 = psi_start - start.beta;
+  // unwrap ψ forwards and backwards from the first user point
+  double psi = psi_start;
+  for (std::size_t i = first_user; i < rows->size(); ++i) {
+    ReferenceRow& r = (*rows)[i];
+    psi += AngleDifference(std::atan2(r.ty, r.tx), psi);
+    r.beta = psi - phi0;
+  }
+  psi = psi_start;
+  for (std::size_t i = first_user; i-- > 0;) {
+    ReferenceRow& r = (*rows)[i];
+    psi += AngleDifference(std::atan2(r.ty, r.tx), psi);
+    r.beta = psi - phi0;
+  }
+}
+
+}  // namespace
+
 ReferenceTable BuildReference(const TrajectorySpec& spec) {
   Diagnostics diagnostics;
   CheckSpec(spec, diagnostics);
@@ -346,6 +379,7 @@ ReferenceTable BuildReference(const TrajectorySpec& spec) {
     r.padding = true;
     rows.push_back(r);
   }
+  ApplyBodyMode(spec.body_mode, &rows);
   return ReferenceTable(std::move(rows), std::move(segments), std::move(user_rows), dt);
 }
 

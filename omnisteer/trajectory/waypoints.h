@@ -98,12 +98,21 @@ struct PieceStart {
 /// Which form a TrajectorySpec uses.
 enum class TrajectoryForm { kWaypoints, kPieces };
 
+/// How the body angle β of the table is obtained (SPEC.md "Conventions").
+enum class BodyMode {
+  kWaypoints,  ///< β per user point, linear in time between them (the default)
+  kCar,        ///< "car mode": β ≡ 0, the body turns with the path (φ = ψ)
+  kRobot,      ///< "robot mode": the body yaw stays at its start value φ0 = ψ0 − β0, so
+               ///< β = ψ − φ0 along the whole path (all wheels show the same angle: crab motion)
+};
+
 /// Everything needed to build a reference table. The polar form is stored as waypoints.
 struct TrajectorySpec {
   std::string file;          ///< input file name for messages (may be empty)
   double time_step = 0.005;  ///< Δt_step of the intermediate points [s] (eq. 4.8), > 0
   double lateral_acceleration_limit_g = 0.5;  ///< feasibility limit [g] (§3.3)
   TrajectoryForm form = TrajectoryForm::kWaypoints;
+  BodyMode body_mode = BodyMode::kWaypoints;  ///< source of β (top-level key `mode`)
   std::vector<Waypoint> waypoints;  ///< kWaypoints: at least two
   PieceStart start;                 ///< kPieces
   std::vector<PieceSpec> pieces;    ///< kPieces: at least one

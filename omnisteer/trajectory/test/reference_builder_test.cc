@@ -333,3 +333,45 @@ TEST(ReferenceBuilderTest, RefusesAnOversizedTable) {
 
 }  // namespace
 }  // namespace omnisteer
+
+namespace omnisteer {
+namespace {
+
+// a quarter circle to the left (r = 10 m) between two straights
+TrajectorySpec QuarterTurnSpec(BodyMode mode) {
+  TrajectorySpec spec;
+  spec.form = TrajectoryForm::kPieces;
+  spec.body_mode = mode;
+  spec.start.speed = 2.0;
+  spec.start.beta = DegToRad(10.0);
+  PieceSpec line;
+  line.kind = PieceSpecKind::kLine;
+  line.length = 5.0;
+  line.speed = 2.0;
+  PieceSpec arc;
+  arc.kind = PieceSpecKind::kArc;
+  arc.has_curvature = true;
+  arc.curvature = 0.1;
+  arc.has_angle = true;
+  arc.angle = kPi / 2;
+  arc.speed = 2.0;
+  spec.pieces = {line, arc, line};
+  return spec;
+}
+
+TEST(BodyModeTest, RobotModeKeepsTheBodyYawAtItsStartValue) {
+  const ReferenceTable table = BuildReference(QuarterTurnSpec(BodyMode::kRobot));
+  // φ = ψ − β stays at ψ0 − β0 = 0 − 10° on every row, padding included; β ends at 100°
+  for (const ReferenceRow& r : table.rows()) {
+    EXPECT_NEAR(AngleDifference(std::atan2(r.ty, r.tx) - r.beta, DegToRad(-10.0)), 0.0, 1e-12);
+  }
+  EXPECT_NEAR(table.rows().back().beta, DegToRad(100.0), 1e-9);
+}
+
+TEST(BodyModeTest, CarModeHasZeroBeta) {
+  const ReferenceTable table = BuildReference(QuarterTurnSpec(BodyMode::kCar));
+  for (const ReferenceRow& r : table.rows()) EXPECT_EQ(r.beta, 0.0);
+}
+
+}  // namespace
+}  // namespace omnisteer

@@ -1,0 +1,382 @@
+#include "omnisteer/plant/vehicle_model.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "omnisteer/core/diagnostics.h"
+#include "omnisteer/plant/test/vehicle_test_util.h"
+
+namespace omnisteer::plant {
+namespace {
+
+using testing::Robot;
+
+constexpr double kDt = 1e-3;
+// Tab. B.4 / SPEC.md in ISO axes
+constexpr double kFrontX = 0.5021;
+constexpr double kRearX = -0.4979;
+constexpr double kWheelbase = kFrontX - kRearX;
+
+/// Runs `steps` steps with constant input; returns the last output.
+VehicleOutput RunSteps(const VehicleParams& p, const Road& road, const VehicleInput& in, int steps,
+                       VehicleState* s) {
+  VehicleOutput out;
+  for (int k = 0; k < steps; ++k) out = Step(p, road, in, kDt, s);
+  return out;
+}
+
+double SumFz(const VehicleOutput& out) {
+  double sum = 0.0;
+  for (int i = 0; i < out.wheel_count; ++i) sum += out.wheels[i].fz;
+  return sum;
+}
+
+TEST(VehicleModelTest, ThesisRobotIsValidWithIsoInertia) {
+  const VehicleParams& p = Robot();
+  EXPECT_TRUE(ValidateVehicleParams(p).empty());
+  EXPECT_TRUE(p.derived.ready);
+  // Fig. 3.5 translated to ISO axes: the product entry keeps its sign (docs/vehicle_model.md)
+  EXPECT_NEAR(p.inertia_B(0, 2), 37.56, 0.01);
+  EXPECT_NEAR(p.inertia_B(2, 0), 37.56, 0.01);
+  EXPECT_NEAR(p.inertia_B(0, 0), 134.02, 0.01);
+  // right-hand wheels carry the mirrored (left-measured) tyre
+  EXPECT_FALSE(p.wheels[0].mirror_tyre);
+  EXPECT_TRUE(p.wheels[1].mirror_tyre);
+}
+
+TEST(VehicleModelTest, StaticEquilibriumCarriesWeightSplitByCogPosition) {
+  const VehicleParams& p = Robot();
+  const Road road;
+  VehicleState s = InitialState(p, road, Pose2{}, 0.0);
+  const VehicleOutput out = RunSteps(p, road, VehicleInput{}, 3000, &s);
+  const double weight = p.mass * p.gravity;
+  EXPECT_NEAR(SumFz(out), weight, 1e-3 * weight);
+  // lever rule: front axle carries m·g·|x_rear|/L, rear m·g·x_front/L, halves left/right
+  const double front = out.wheels[0].fz + out.wheels[1].fz;
+  const double rear = out.wheels[2].fz + out.wheels[3].fz;
+  EXPECT_NEAR(front, weight * -kRearX / kWheelbase, 1e-3 * front);
+  EXPECT_NEAR(rear, weight * kFrontX / kWheelbase, 1e-3 * rear);
+  EXPECT_NEAR(out.wheels[0].fz, out.wheels[1].fz, 1e-3 * out.wheels[0].fz);
+  // the CoG rests at the CoG height of Fig. 3.5
+  EXPECT_NEAR(out.z, p.cog_height, 1e-4);
+  EXPECT_EQ(out.wheels_lifted, 0);
+}
+
+TEST(VehicleModelTest, SteadyAccelerationTransfersLoadByMomentBalance) {
+  VehicleParams p = Robot();
+  p.tyre.rolling.present = false;  // no rolling resistance moment in the balance
+  p.tyre.rolling.qsy1 = 0.0;
+  p = MakeVehicleParams(p);
+  const Road road;
+  VehicleState s0 = InitialState(p, road, Pose2{}, 0.0);
+  const VehicleOutput rest = RunSteps(p, road, VehicleInput{}, 2000, &s0);
+  VehicleState s = InitialState(p, road, Pose2{}, 2.0);
+  VehicleInput in;
+  for (int i = 0; i < 4; ++i) in.motor_torque[i] = 5.0;  // 33 N m at each wheel
+  RunSteps(p, road, in, 3000, &s);  // the pitch transient decays (5 % damped, ≈ 5 Hz)
+  double a = 0.0;
+  double transfer = 0.0;
+  double re = 0.0;
+  const int samples = 500;
+  for (int k = 0; k < samples; ++k) {
+    const VehicleOutput out = Step(p, road, in, kDt, &s);
+    a += out.acceleration_B.x() / samples;
+    transfer +=
+        (out.wheels[2].fz + out.wheels[3].fz - rest.wheels[2].fz - rest.wheels[3].fz) / samples;
+    re += out.wheels[2].effective_radius / samples;
+  }
+  ASSERT_GT(a, 1.0);
+  // pitch balance about the CoG in steady state: the contact forces at ground level act at
+  // the CoG height h below it, and the spinning-up wheels need Σ J·Ω̇ = Σ J·a/Re more:
+  // ΔFz_rear·L = m·a·h + Σ J·a/Re
+  double spin_momentum_rate = 0.0;
+  for (int i = 0; i < 4; ++i) spin_momentum_rate += p.wheels[i].spin_inertia * a / re;
+  const double expected = (p.mass * a * p.cog_height + spin_momentum_rate) / kWheelbase;
+  EXPECT_NEAR(transfer, expected, 0.03 * expected);
+  // and the acceleration is the drive force over mass and the reflected wheel inertia
+  const double wheel_torque = 4.0 * 5.0 * p.motor.gear_ratio * p.motor.gear_efficiency;
+  const double a_expected =
+      wheel_torque / re / (p.mass + 4.0 * p.wheels[0].spin_inertia / (re * re));
+  EXPECT_NEAR(a, a_expected, 0.01 * a_expected);
+}
+
+TEST(VehicleModelTest, CoastDownLosesKineticEnergyToDissipation) {
+  const VehicleParams& p = Robot();
+  const Road road;
+  VehicleState s = InitialState(p, road, Pose2{}, 10.0);
+  VehicleOutput out = Step(p, road, VehicleInput{}, kDt, &s);
+  const double e0 = out.kinetic_energy + out.potential_energy;
+  const double ke0 = out.kinetic_energy;
+  double dissipated = out.dissipated_power * kDt;
+  for (int k = 1; k < 10000; ++k) {
+    out = Step(p, road, VehicleInput{}, kDt, &s);
+    if (k < 9999) dissipated += out.dissipated_power * kDt;
+  }
+  // the last output holds the energy of the state after 9999 steps
+  const double e1 = out.kinetic_energy + out.potential_energy;
+  const double ke_lost = ke0 - out.kinetic_energy;
+  ASSERT_GT(ke_lost, 1000.0);  // rolling resistance 4·QSY1·R0·Fz/Re ≈ 38 N over ≈ 95 m
+  EXPECT_NEAR(e0 - e1, dissipated, 0.01 * ke_lost);
+  // the potential energy hardly changes: the lost kinetic energy is the dissipated work
+  EXPECT_NEAR(ke_lost, dissipated, 0.01 * ke_lost);
+  EXPECT_LT(out.speed, 10.0);
+  EXPECT_GT(out.speed, 8.0);
+}
+
+TEST(VehicleModelTest, StandstillSixtySecondsNoDriftNoNaN) {
+  const VehicleParams& p = Robot();
+  const Road road;
+  VehicleState s = InitialState(p, road, Pose2{1.0, 2.0, 0.3}, 0.0);
+  VehicleOutput out;
+  bool finite = true;
+  double max_drift = 0.0;
+  for (int k = 0; k < 60000; ++k) {
+    out = Step(p, road, VehicleInput{}, kDt, &s);
+    finite = finite && out.finite;
+    max_drift = std::max(max_drift, std::hypot(out.pose.x - 1.0, out.pose.y - 2.0));
+  }
+  EXPECT_TRUE(finite);
+  EXPECT_LT(max_drift, 1e-3);
+  EXPECT_NEAR(out.pose.theta, 0.3, 1e-5);
+  EXPECT_LT(out.speed, 1e-6);
+  for (int i = 0; i < 4; ++i) EXPECT_LT(std::abs(out.wheels[i].spin_rate), 1e-5);
+}
+
+TEST(VehicleModelTest, SpinInPlaceStanceAtZeroTorqueStaysPut) {
+  const VehicleParams& p = Robot();
+  const Road road;
+  // wheels tangent to circles about the CoG: heading ⟂ position, folded into (−90°, 90°]
+  std::vector<double> angles;
+  for (const WheelParams& w : p.wheels) {
+    double a = std::atan2(w.position_B.x(), -w.position_B.y());
+    if (a > kPi / 2) a -= kPi;
+    if (a <= -kPi / 2) a += kPi;
+    angles.push_back(a);
+  }
+  VehicleState s = InitialState(p, road, Pose2{}, 0.0, angles);
+  const VehicleOutput mid = RunSteps(p, road, VehicleInput{}, 10000, &s);
+  const VehicleOutput out = RunSteps(p, road, VehicleInput{}, 10000, &s);
+  EXPECT_TRUE(out.finite);
+  EXPECT_LT(std::hypot(out.pose.x, out.pose.y), 1e-3);
+  EXPECT_LT(std::abs(out.pose.theta), 1e-5);
+  for (int i = 0; i < 4; ++i) {
+    // the aligning-moment offset of the tyre (SHy, SVy) twists the free joint elastically
+    // against the patch (a few mrad) and then nothing moves
+    EXPECT_NEAR(out.wheels[i].steer_angle, angles[i], 5e-3);
+    EXPECT_NEAR(out.wheels[i].steer_angle, mid.wheels[i].steer_angle, 1e-7);
+  }
+}
+
+TEST(VehicleModelTest, DroppedVehicleLiftsOffAndTouchesDown) {
+  const VehicleParams& p = Robot();
+  const Road road;
+  VehicleState s = InitialState(p, road, Pose2{}, 0.0);
+  const double lift = 0.05;
+  s.position_W.z() += lift;
+  // free fall until the lowest wheel meets the road: gap = lift − static deflection
+  const double gap = lift - p.derived.static_deflection[0];
+  const double t_contact = std::sqrt(2.0 * gap / p.gravity);
+  double first_contact = -1.0;
+  int airborne_steps = 0;
+  VehicleOutput out;
+  for (int k = 0; k < 8000; ++k) {
+    out = Step(p, road, VehicleInput{}, kDt, &s);
+    if (first_contact < 0.0) {
+      if (out.wheels_lifted == 4) {
+        ++airborne_steps;
+        EXPECT_EQ(SumFz(out), 0.0);
+        for (int i = 0; i < 4; ++i) EXPECT_FALSE(out.wheels[i].in_contact);
+      } else {
+        first_contact = k * kDt;
+      }
+    }
+  }
+  EXPECT_NEAR(first_contact, t_contact, 3e-3);
+  EXPECT_GT(airborne_steps, 80);
+  // after bouncing it rests on all four wheels
+  EXPECT_EQ(out.wheels_lifted, 0);
+  EXPECT_NEAR(SumFz(out), p.mass * p.gravity, 2e-3 * p.mass * p.gravity);
+}
+
+TEST(VehicleModelTest, SteeringStandingVehicleCostsBoreTorqueWithoutCreep) {
+  const VehicleParams& p = Robot();
+  const Road road;
+  const double fz = p.derived.static_load[0];
+  const double bore_limit = 1.0 * fz * p.derived.bore_radius;  // μ = 1
+  const double friction = p.wheels[0].steer_friction;
+  // a torque below the bore limit twists the patch elastically and stops: no creep
+  {
+    VehicleState s = InitialState(p, road, Pose2{}, 0.0);
+    VehicleInput in;
+    in.steer_torque[0] = 0.5 * bore_limit;
+    RunSteps(p, road, in, 3000, &s);
+    const double angle_3s = s.wheels[0].steer_angle;
+    RunSteps(p, road, in, 3000, &s);
+    EXPECT_GT(angle_3s, 0.0);
+    EXPECT_LT(angle_3s, (0.5 * bore_limit) / p.derived.bore_stiffness * 1.2);
+    EXPECT_LT(std::abs(s.wheels[0].steer_angle - angle_3s), 1e-6);
+  }
+  // a torque above it turns the wheel, against a sliding bore torque of μ·Fz·r_bore
+  {
+    VehicleState s = InitialState(p, road, Pose2{}, 0.0);
+    VehicleInput in;
+    in.steer_torque[0] = bore_limit + friction + 4.0;
+    VehicleOutput out = RunSteps(p, road, in, 2000, &s);
+    EXPECT_GT(s.wheels[0].steer_angle, 0.5);
+    EXPECT_GT(out.wheels[0].steer_rate, 0.3);
+    EXPECT_NEAR(out.wheels[0].bore_torque, -bore_limit, 0.05 * bore_limit);
+    EXPECT_NEAR(out.wheels[0].fz, fz, 0.05 * fz);
+  }
+}
+
+TEST(VehicleModelTest, BrakedWheelsHoldAgainstDriveTorqueAtStandstill) {
+  const VehicleParams& p = Robot();
+  const Road road;
+  VehicleState s = InitialState(p, road, Pose2{}, 0.0);
+  VehicleInput in;
+  for (int i = 0; i < 4; ++i) {
+    in.brake_torque[i] = 200.0;
+    in.motor_torque[i] = 5.0;  // 33 N m at the wheel, less than the brake
+  }
+  VehicleOutput out;
+  double max_spin = 0.0;
+  for (int k = 0; k < 10000; ++k) {
+    out = Step(p, road, in, kDt, &s);
+    for (int i = 0; i < 4; ++i) max_spin = std::max(max_spin, std::abs(out.wheels[i].spin_rate));
+  }
+  EXPECT_LT(max_spin, 1e-9);
+  EXPECT_LT(std::hypot(out.pose.x, out.pose.y), 1e-3);
+  EXPECT_LT(std::abs(out.wheels[0].brake_torque), 200.0);
+}
+
+TEST(VehicleModelTest, MotorTorqueLimitIsConstantTorqueThenConstantPower) {
+  MotorParams m;
+  m.peak_torque = 20.0;
+  m.base_wheel_speed = 40.0;
+  m.max_wheel_speed = 66.0;
+  EXPECT_EQ(MotorTorqueLimit(m, 0.0), 20.0);
+  EXPECT_EQ(MotorTorqueLimit(m, 40.0), 20.0);
+  EXPECT_EQ(MotorTorqueLimit(m, -40.0), 20.0);
+  // constant power T·ω = 20·40 between base and top speed
+  EXPECT_NEAR(MotorTorqueLimit(m, 50.0) * 50.0, 800.0, 1e-9);
+  EXPECT_NEAR(MotorTorqueLimit(m, 66.0) * 66.0, 800.0, 1e-9);
+  EXPECT_NEAR(MotorTorqueLimit(m, -60.0), 800.0 / 60.0, 1e-12);
+  EXPECT_EQ(MotorTorqueLimit(m, 66.1), 0.0);
+  EXPECT_EQ(MotorTorqueLimit(m, std::nan("")), 0.0);
+}
+
+TEST(VehicleModelTest, SteadyLowSpeedCorneringHasLateralAccelerationVSquaredOverR) {
+  VehicleParams p = Robot();
+  for (WheelParams& w : p.wheels) w.steer_locked = true;
+  p = MakeVehicleParams(p);
+  const Road road;
+  const double radius = 10.0;  // turn centre at (0, R) in B
+  std::vector<double> angles;
+  for (const WheelParams& w : p.wheels) {
+    angles.push_back(std::atan2(w.position_B.x(), radius - w.position_B.y()));
+  }
+  VehicleState s = InitialState(p, road, Pose2{}, 3.0, angles);
+  VehicleInput in;
+  for (int i = 0; i < 4; ++i) in.motor_torque[i] = 0.4;  // about the rolling resistance
+  RunSteps(p, road, in, 4000, &s);
+  const VehicleOutput out = Step(p, road, in, kDt, &s);
+  const double v = std::hypot(s.velocity_B.x(), s.velocity_B.y());
+  // path radius from the planar kinematics: R = v/ψ̇; the ICR geometry sets it at low speed
+  EXPECT_NEAR(v / out.twist_B.omega, radius, 0.02 * radius);
+  EXPECT_NEAR(out.acceleration_B.y(), v * v / radius, 0.03 * v * v / radius);
+}
+
+TEST(VehicleModelTest, ValidationReportsEveryProblemAtOnce) {
+  VehicleParams p = Robot();
+  p.mass = -1.0;
+  p.inertia_B(2, 2) = -5.0;
+  p.wheels[2].steer_inertia = 0.0;
+  p.motor.gear_efficiency = 1.5;
+  p.contact_samples = 0;
+  p.wheels[3].steer_damping = -1.0;
+  const std::vector<std::string> problems = ValidateVehicleParams(p);
+  auto has = [&](const std::string& key) {
+    for (const std::string& text : problems) {
+      if (text.rfind(key + ":", 0) == 0) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(has("vehicle.mass"));
+  EXPECT_TRUE(has("vehicle.inertia"));
+  EXPECT_TRUE(has("vehicle.wheels[2].steer_inertia"));
+  EXPECT_TRUE(has("vehicle.motor.gear_efficiency"));
+  EXPECT_TRUE(has("vehicle.contact_samples"));
+  EXPECT_TRUE(has("vehicle.wheels[3].steer_damping"));
+  EXPECT_EQ(problems.size(), 6u);
+  EXPECT_THROW((void)MakeVehicleParams(p), InputError);
+
+  // CoG outside the wheels, and a tensor that breaks the triangle inequality
+  VehicleParams q = Robot();
+  for (WheelParams& w : q.wheels) w.position_B.x() += 2.0;
+  q.inertia_B = Eigen::Vector3d(1.0, 1.0, 5.0).asDiagonal();
+  const std::vector<std::string> q_problems = ValidateVehicleParams(q);
+  ASSERT_EQ(q_problems.size(), 2u);
+  EXPECT_NE(q_problems[0].find("triangle"), std::string::npos);
+  EXPECT_NE(q_problems[1].find("convex hull"), std::string::npos);
+
+  // too few wheels, and coincident wheels
+  VehicleParams r = Robot();
+  r.wheels.resize(2);
+  EXPECT_FALSE(ValidateVehicleParams(r).empty());
+  VehicleParams c = Robot();
+  c.wheels[1].position_B = c.wheels[0].position_B;
+  bool coincident = false;
+  for (const std::string& text : ValidateVehicleParams(c)) {
+    coincident = coincident || text.find("distinct") != std::string::npos;
+  }
+  EXPECT_TRUE(coincident);
+}
+
+TEST(VehicleModelTest, SameInputsGiveBitIdenticalStates) {
+  const VehicleParams& p = Robot();
+  RoadSpec spec;
+  spec.rough = true;
+  const Road road(spec);
+  VehicleState a = InitialState(p, road, Pose2{}, 5.0);
+  VehicleState b = a;
+  for (int k = 0; k < 3000; ++k) {
+    VehicleInput in;
+    for (int i = 0; i < 4; ++i) {
+      in.motor_torque[i] = 10.0 * std::sin(0.003 * k + i);
+      in.steer_torque[i] = 20.0 * std::cos(0.002 * k);
+      in.brake_torque[i] = k > 2000 ? 50.0 : 0.0;
+    }
+    const VehicleOutput oa = Step(p, road, in, kDt, &a);
+    const VehicleOutput ob = Step(p, road, in, kDt, &b);
+    ASSERT_TRUE(oa.finite);
+    ASSERT_EQ(oa.dissipated_power, ob.dissipated_power);
+  }
+  EXPECT_EQ(a.position_W, b.position_W);
+  EXPECT_EQ(a.velocity_B, b.velocity_B);
+  EXPECT_EQ(a.angular_velocity_B, b.angular_velocity_B);
+  EXPECT_EQ(a.orientation_WB.coeffs(), b.orientation_WB.coeffs());
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(a.wheels[i].steer_angle, b.wheels[i].steer_angle);
+    EXPECT_EQ(a.wheels[i].spin_rate, b.wheels[i].spin_rate);
+    EXPECT_EQ(a.wheels[i].slip.kappa, b.wheels[i].slip.kappa);
+    EXPECT_EQ(a.wheels[i].bore_angle, b.wheels[i].bore_angle);
+  }
+}
+
+TEST(VehicleModelTest, StepRefusesParamsNotMadeAndBadStep) {
+  VehicleParams p = Robot();
+  p.derived.ready = false;
+  const Road road;
+  VehicleState s = InitialState(Robot(), road, Pose2{}, 0.0);
+  EXPECT_FALSE(Step(p, road, VehicleInput{}, kDt, &s).finite);
+  EXPECT_FALSE(Step(Robot(), road, VehicleInput{}, 0.0, &s).finite);
+  VehicleState bad = s;
+  bad.velocity_B.x() = std::nan("");
+  EXPECT_FALSE(Step(Robot(), road, VehicleInput{}, kDt, &bad).finite);
+}
+
+}  // namespace
+}  // namespace omnisteer::plant

@@ -1,0 +1,335 @@
+// The vehicle step: chassis Newton–Euler, per wheel vertical tyre, contact kinematics,
+// relaxed Magic Formula forces, bore torque, steering and spin DOF (docs/vehicle_model.md).
+
+#include "omnisteer/plant/vehicle_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "omnisteer/plant/tyre/magic_formula.h"
+
+namespace omnisteer::plant {
+
+namespace {
+
+/// Unit quaternion of the rotation vector `theta` (the exponential map).
+Eigen::Quaterniond ExpMap(const Eigen::Vector3d& theta) {
+  const double angle = theta.norm();
+  if (angle < 1e-12) {
+    return Eigen::Quaterniond(1.0, 0.5 * theta.x(), 0.5 * theta.y(), 0.5 * theta.z());
+  }
+  const double s = std::sin(0.5 * angle) / angle;
+  return Eigen::Quaterniond(std::cos(0.5 * angle), s * theta.x(), s * theta.y(), s * theta.z());
+}
+
+/// (1 − e^(−z))/z and e^(−z) − 1 for z ≥ 0 without cancellation.
+struct Decay {
+  double minus_one;  ///< e^(−z) − 1
+  double phi;        ///< (1 − e^(−z))/z, → 1 as z → 0
+};
+Decay ExpDecay(double z) {
+  const double m = std::expm1(-z);
+  return {m, z > 1e-12 ? -m / z : 1.0 - 0.5 * z};
+}
+
+bool IsFinite(const VehicleState& s, std::size_t n) {
+  bool ok = s.position_W.allFinite() && s.velocity_B.allFinite() &&
+            s.angular_velocity_B.allFinite() && s.orientation_WB.coeffs().allFinite();
+  for (std::size_t i = 0; i < n; ++i) {
+    const WheelState& w = s.wheels[i];
+    ok = ok && std::isfinite(w.steer_angle) && std::isfinite(w.steer_rate) &&
+         std::isfinite(w.spin_rate) && std::isfinite(w.slip.kappa) &&
+         std::isfinite(w.slip.tan_alpha) && std::isfinite(w.bore_angle);
+  }
+  return ok;
+}
+
+}  // namespace
+
+VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleInput& input,
+                   double dt, VehicleState* state) noexcept {
+  VehicleOutput out;
+  const VehicleDerived& d = params.derived;
+  const std::size_t n = std::min(params.wheels.size(), kMaxVehicleWheels);
+  out.wheel_count = static_cast<int>(n);
+  if (!d.ready || !(dt > 0.0) || !std::isfinite(dt)) {
+    out.finite = false;
+    return out;
+  }
+  VehicleState& s = *state;
+  const Eigen::Matrix3d rotation = s.orientation_WB.toRotationMatrix();
+  const Eigen::Vector3d v = s.velocity_B;
+  const Eigen::Vector3d w = s.angular_velocity_B;
+  const Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();
+  const double mg = params.mass * params.gravity;
+
+  Eigen::Vector3d force_B = rotation.transpose() * Eigen::Vector3d(0.0, 0.0, -mg);
+  Eigen::Vector3d moment_B = Eigen::Vector3d::Zero();
+  double dissipated = 0.0;
+  double drive_power = 0.0;
+  double spring_energy = 0.0;
+  double wheel_energy = 0.0;
+
+  // aerodynamic drag at the CoG (no wind)
+  if (params.air_drag_area > 0.0) {
+    const double speed = v.norm();
+    const double k = 0.5 * params.air_density * params.air_drag_area;
+    force_B -= k * speed * v;
+    dissipated += k * speed * speed * speed;
+  }
+  const double yaw_rate_W = (rotation * w).z();
+  const double two_a = 2.0 * d.contact_half_length;
+  const bool rough = road.spec().rough;
+
+  for (std::size_t i = 0; i < n; ++i) {
+    const WheelParams& wp = params.wheels[i];
+    WheelState& ws = s.wheels[i];
+    WheelOutput& wo = out.wheels[i];
+    const double delta = ws.steer_angle;
+    const double cos_delta = std::cos(delta);
+    const double sin_delta = std::sin(delta);
+    const Eigen::Vector3d r_centre_B(wp.position_B.x(), wp.position_B.y(), params.wheel_centre_z_B);
+    const Eigen::Vector3d spin_B(-sin_delta, cos_delta, 0.0);
+    const Eigen::Vector3d spin_W = rotation * spin_B;
+    const Eigen::Vector3d centre_W = s.position_W + rotation * r_centre_B;
+    const Eigen::Vector3d centre_velocity_W = rotation * (v + w.cross(r_centre_B));
+
+    // contact axes: e_x = spin × up normalised (the wheel heading in the road plane)
+    const double cos_gamma = std::hypot(spin_W.x(), spin_W.y());
+    Eigen::Vector3d e_x(spin_W.y(), -spin_W.x(), 0.0);
+    if (cos_gamma > 1e-9) {
+      e_x /= cos_gamma;
+    } else {
+      e_x = Eigen::Vector3d(rotation(0, 0), rotation(1, 0), 0.0).normalized();
+    }
+    const Eigen::Vector3d e_y(-e_x.y(), e_x.x(), 0.0);
+    const double gamma = std::asin(std::clamp(spin_W.z(), -1.0, 1.0));
+    const Eigen::Vector3d down_W = spin_W.cross(e_x);  // in the wheel plane, towards the road
+
+    // road under the wheel centre, enveloped over the contact length
+    const RoadSample sample = road.At(centre_W.x(), centre_W.y());
+    const double height = rough ? road.EnvelopedHeight(centre_W.x(), centre_W.y(), e_x.x(), e_x.y(),
+                                                       two_a, params.contact_samples)
+                                : sample.height;
+    const double height_rate = (height - ws.road_height) / dt;
+    ws.road_height = height;
+    const double mu = std::max(sample.mu, 0.0);
+
+    // vertical tyre: radial deflection along the wheel plane, unilateral spring-damper
+    const double safe_cos = std::max(cos_gamma, 0.1);
+    const double distance = (centre_W.z() - height) / safe_cos;
+    const double rho = d.unloaded_radius - distance;
+    const double rho_rate = -(centre_velocity_W.z() - height_rate) / safe_cos;
+    const bool in_contact = rho > 0.0;
+    const double fz =
+        in_contact ? std::max(0.0, d.vertical_stiffness * rho + d.vertical_damping * rho_rate)
+                   : 0.0;
+    if (in_contact) {
+      spring_energy += 0.5 * d.vertical_stiffness * rho * rho;
+      dissipated += (fz - d.vertical_stiffness * rho) * rho_rate;
+    }
+    const double lever = in_contact ? distance : d.unloaded_radius;
+    const Eigen::Vector3d contact_W = centre_W + lever * down_W;
+    const Eigen::Vector3d r_contact_B = r_centre_B + lever * (rotation.transpose() * down_W);
+    const Eigen::Vector3d contact_velocity_W = rotation * (v + w.cross(r_contact_B));
+
+    // slips
+    const double re = EffectiveRollingRadius(params, in_contact ? rho : 0.0);
+    const double omega = ws.spin_rate;
+    const double vx = centre_velocity_W.dot(e_x);
+    const double vsx = vx - omega * re;
+    const double vsy = contact_velocity_W.dot(e_y);
+    const double wheel_yaw_rate = yaw_rate_W + ws.steer_rate;
+
+    double fx = 0.0;
+    double fy = 0.0;
+    double mz = 0.0;
+    double my = 0.0;
+    double bore = 0.0;
+    if (fz > 0.0) {
+      const RelaxationLengths lengths = ComputeRelaxationLengths(params.tyre, fz, gamma);
+      const RelaxationState before = ws.slip;
+      RelaxationInput relax_in;
+      relax_in.vx = vx;
+      relax_in.slip_velocity_x = vsx;
+      relax_in.slip_velocity_y = vsy;
+      relax_in.lengths = lengths;
+      const RelaxationOutput slips = Step(params.relaxation, relax_in, dt, &ws.slip);
+      const double mirror = wp.mirror_tyre ? -1.0 : 1.0;
+      MagicFormulaInput mf_in;
+      mf_in.fz = fz;
+      mf_in.kappa = slips.kappa;
+      mf_in.alpha = mirror * slips.alpha;
+      mf_in.gamma = mirror * gamma;
+      mf_in.vx = vx;
+      mf_in.friction_scale = mu;
+      const MagicFormulaOutput mf = EvaluateMagicFormula(params.tyre, mf_in);
+      fx = mf.fx;
+      fy = mirror * mf.fy;
+      mz = mirror * mf.mz;
+      my = mf.my;
+
+      // carcass damping on the realised patch deflection rate (zero in steady state and
+      // while the patch slides at the slip bound), limited to the friction peak
+      const double sigma_kappa = std::max(lengths.sigma_kappa, params.relaxation.min_length);
+      const double sigma_alpha = std::max(lengths.sigma_alpha, params.relaxation.min_length);
+      const double ux_rate = sigma_kappa * (ws.slip.kappa - before.kappa) / dt;
+      const double uy_rate = sigma_alpha * (ws.slip.tan_alpha - before.tan_alpha) / dt;
+      const double limit_x = std::max(std::abs(fx), d.peak_friction_x * mu * fz);
+      const double limit_y = std::max(std::abs(fy), d.peak_friction_y * mu * fz);
+      fx = std::clamp(fx + d.patch_damping_x * ux_rate, -limit_x, limit_x);
+      fy = std::clamp(fy - d.patch_damping_y * uy_rate, -limit_y, limit_y);
+
+      // bore torque: patch twist σ_b·dφ/dt + |Vx|·φ = σ_b·(wheel yaw rate), sliding at the limit
+      const double twist_before = ws.bore_angle;
+      const Decay decay = ExpDecay(std::abs(vx) * dt / d.bore_relaxation_length);
+      double twist = twist_before * (1.0 + decay.minus_one) + wheel_yaw_rate * dt * decay.phi;
+      const double bore_limit = mu * fz * d.bore_radius;
+      const double twist_limit = bore_limit / d.bore_stiffness;
+      twist = std::clamp(twist, -twist_limit, twist_limit);
+      const double twist_rate = (twist - twist_before) / dt;
+      bore = std::clamp(-d.bore_stiffness * twist - d.bore_damping * twist_rate, -bore_limit,
+                        bore_limit);
+      ws.bore_angle = twist;
+      dissipated += -bore * wheel_yaw_rate -
+                    0.5 * d.bore_stiffness * (twist * twist - twist_before * twist_before) / dt;
+      dissipated += -mz * wheel_yaw_rate;
+    } else {
+      // an unloaded patch carries no deflection
+      ws.slip = RelaxationState{};
+      ws.bore_angle = 0.0;
+    }
+
+    // motor through the gear: losses both ways (regeneration needs ratio/η at the wheel)
+    const MotorParams& motor = params.motor;
+    const double demand = std::isfinite(input.motor_torque[i]) ? input.motor_torque[i] : 0.0;
+    const bool regenerating = demand * omega < 0.0;
+    double motor_limit = MotorTorqueLimit(motor, omega);
+    if (regenerating && !motor.regenerative) motor_limit = 0.0;
+    const double motor_torque = std::clamp(demand, -motor_limit, motor_limit);
+    const double drive_torque = regenerating
+                                    ? motor_torque * motor.gear_ratio / motor.gear_efficiency
+                                    : motor_torque * motor.gear_ratio * motor.gear_efficiency;
+
+    // spin DOF with the friction brake as discrete-time Coulomb friction
+    const double spin_inertia = d.spin_inertia[i];
+    const double free_torque = drive_torque - re * fx + my;
+    const double omega_free = omega + dt * free_torque / spin_inertia;
+    const double brake_demand = std::isfinite(input.brake_torque[i]) ? input.brake_torque[i] : 0.0;
+    const double brake_cap = std::clamp(brake_demand, 0.0, params.brake.max_torque);
+    // below VXLOW the rolling resistance the Magic Formula fades out holds the wheel as
+    // Coulomb friction, so a standing vehicle has no free rolling mode (no creep)
+    const double fade = d.low_speed > 0.0 ? std::min(std::abs(vx) / d.low_speed, 1.0) : 1.0;
+    const double rolling_cap = d.rolling_resistance_arm * fz * (1.0 - fade);
+    const double friction_cap = brake_cap + rolling_cap;
+    const double spin_friction =
+        std::clamp(spin_inertia * omega_free / dt, -friction_cap, friction_cap);
+    const double brake = friction_cap > 0.0 ? spin_friction * (brake_cap / friction_cap) : 0.0;
+    const double omega_new = omega_free - dt * spin_friction / spin_inertia;
+    const double omega_mid = 0.5 * (omega + omega_new);
+    dissipated += spin_friction * omega_mid;
+    ws.spin_rate = omega_new;
+
+    // steering DOF: joint damping, discrete-time Coulomb friction, hard stops
+    const double steer_torque = std::isfinite(input.steer_torque[i]) ? input.steer_torque[i] : 0.0;
+    const double tyre_moment = mz + bore;
+    const double rate = ws.steer_rate;
+    double rate_new = 0.0;
+    if (!wp.steer_locked) {
+      const double j = wp.steer_inertia;
+      const double joint_free = steer_torque + tyre_moment - wp.steer_damping * rate;
+      const double rate_free = rate + dt * joint_free / j;
+      const double friction = std::clamp(j * rate_free / dt, -wp.steer_friction, wp.steer_friction);
+      rate_new = rate_free - dt * friction / j;
+      double angle = ws.steer_angle + dt * rate_new;
+      if (angle > wp.max_steer_angle) {
+        angle = wp.max_steer_angle;
+        rate_new = std::min(rate_new, 0.0);
+      } else if (angle < wp.min_steer_angle) {
+        angle = wp.min_steer_angle;
+        rate_new = std::max(rate_new, 0.0);
+      }
+      ws.steer_angle = angle;
+      dissipated += wp.steer_damping * rate * rate + friction * rate_new;
+    }
+    const double steer_rate_mid = 0.5 * (rate + rate_new);
+    // the joint passes the tyre moment on, minus what accelerates the steering inertia
+    const double steer_reaction = tyre_moment - wp.steer_inertia * (rate_new - rate) / dt;
+    ws.steer_rate = rate_new;
+
+    // chassis: tyre force at the contact point, joint reactions
+    const Eigen::Vector3d force_W = fx * e_x + fy * e_y + fz * up_W;
+    const Eigen::Vector3d tyre_force_B = rotation.transpose() * force_W;
+    force_B += tyre_force_B;
+    moment_B += r_contact_B.cross(tyre_force_B);
+    moment_B += (re * fx - drive_torque + spin_friction) * spin_B;
+    moment_B.z() += steer_reaction;
+
+    // powers: slip as applied (the chassis sees Re·Fx about the spin axis, the wheel −Re·Fx)
+    const double spin_pitch = spin_B.dot(w);
+    dissipated += -fx * (contact_velocity_W.dot(e_x) + re * spin_pitch - re * omega_mid) -
+                  fy * contact_velocity_W.dot(e_y) - my * omega_mid;
+    drive_power += drive_torque * omega_mid + steer_torque * steer_rate_mid;
+    wheel_energy += 0.5 * spin_inertia * omega * omega + 0.5 * wp.steer_inertia * rate * rate;
+
+    wo.steer_angle = ws.steer_angle;
+    wo.steer_rate = ws.steer_rate;
+    wo.spin_rate = ws.spin_rate;
+    wo.fz = fz;
+    wo.fx = fx;
+    wo.fy = fy;
+    wo.mz = mz;
+    wo.bore_torque = bore;
+    wo.slip_ratio = ws.slip.kappa;
+    wo.slip_angle = std::atan(ws.slip.tan_alpha);
+    wo.camber = gamma;
+    wo.motor_torque = motor_torque;
+    wo.drive_torque = drive_torque;
+    wo.brake_torque = -brake;
+    wo.steer_torque = steer_torque;
+    wo.effective_radius = re;
+    wo.mu = mu;
+    wo.contact_x = contact_W.x();
+    wo.contact_y = contact_W.y();
+    wo.in_contact = fz > 0.0;
+    wo.motor_saturated = std::abs(demand) > motor_limit;
+    if (!(fz > 0.0)) ++out.wheels_lifted;
+  }
+
+  // energies of the state at the start of the step (the instant of the forces)
+  const Eigen::Matrix3d& inertia = params.inertia_B;
+  out.kinetic_energy =
+      0.5 * params.mass * v.squaredNorm() + 0.5 * w.dot(inertia * w) + wheel_energy;
+  out.potential_energy = mg * s.position_W.z() + spring_energy;
+  out.dissipated_power = dissipated;
+  out.drive_power = drive_power;
+
+  // chassis Newton–Euler in B, semi-implicit Euler: velocities first, then the pose
+  const Eigen::Vector3d acceleration_B = force_B / params.mass;
+  const Eigen::Vector3d v_dot = acceleration_B - w.cross(v);
+  const Eigen::Vector3d w_dot = d.inertia_inverse_B * (moment_B - w.cross(inertia * w));
+  const Eigen::Vector3d v_new = v + dt * v_dot;
+  const Eigen::Vector3d w_new = w + dt * w_dot;
+  const Eigen::Quaterniond q_half = (s.orientation_WB * ExpMap(0.5 * dt * w_new)).normalized();
+  s.orientation_WB = (s.orientation_WB * ExpMap(dt * w_new)).normalized();
+  s.position_W += dt * (q_half * v_new);
+  s.velocity_B = v_new;
+  s.angular_velocity_B = w_new;
+  s.time += dt;
+
+  const Eigen::Matrix3d r_new = s.orientation_WB.toRotationMatrix();
+  out.pose.x = s.position_W.x();
+  out.pose.y = s.position_W.y();
+  out.pose.theta = std::atan2(r_new(1, 0), r_new(0, 0));
+  out.z = s.position_W.z();
+  out.pitch = std::asin(std::clamp(-r_new(2, 0), -1.0, 1.0));
+  out.roll = std::atan2(r_new(2, 1), r_new(2, 2));
+  out.twist_B = Twist2{v_new.x(), v_new.y(), w_new.z()};
+  out.acceleration_B = acceleration_B;
+  out.speed = std::hypot(v_new.x(), v_new.y());
+  out.finite =
+      IsFinite(s, n) && std::isfinite(out.dissipated_power) && std::isfinite(out.kinetic_energy);
+  return out;
+}
+
+}  // namespace omnisteer::plant
