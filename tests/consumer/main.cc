@@ -1,9 +1,12 @@
-// Uses the installed omnisteer library: inverse kinematics of the thesis robot for a strafe.
+// Uses the installed omnisteer library: inverse kinematics of the thesis robot for a strafe, and
+// a reference trajectory read from YAML text.
 #include <array>
 #include <cmath>
 #include <cstdio>
 
 #include "omnisteer/kinematics/inverse_kinematics.h"
+#include "omnisteer/scenario/trajectory_file.h"
+#include "omnisteer/trajectory/reference_builder.h"
 
 int main() {
   const omnisteer::WheelLayout layout = omnisteer::ThesisRobotLayout();
@@ -16,6 +19,15 @@ int main() {
       return 1;
     }
   }
-  std::printf("omnisteer consumer: strafe gives 90 deg on all %zu wheels\n", commands.size());
+  // 10 m straight at 2 m/s: 5 s
+  const omnisteer::TrajectorySpec spec = omnisteer::ReadTrajectoryYaml(
+      "waypoints:\n  - {x: 0, y: 0, v: 2.0}\n  - {x: 10, y: 0, v: 2.0}\n", "inline.yaml");
+  const omnisteer::ReferenceTable table = omnisteer::BuildReference(spec);
+  if (std::abs(table.length() - 10.0) > 1e-12 || std::abs(table.duration() - 5.0) > 1e-12) {
+    std::printf("unexpected trajectory: %g m, %g s\n", table.length(), table.duration());
+    return 1;
+  }
+  std::printf("omnisteer consumer: strafe gives 90 deg on all %zu wheels; %zu-row trajectory\n",
+              commands.size(), table.size());
   return 0;
 }
