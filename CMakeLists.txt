@@ -53,3 +53,4 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/omnisteerConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/omnisteerConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/omnisteer)
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer/scenarios)
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer)

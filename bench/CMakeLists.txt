@@ -9,3 +9,15 @@ omnisteer_add_benchmark(trajectory_bench SOURCES trajectory_bench.cc DEPS omnist
 
 # road: At() and a 5-sample enveloped height on a rough road, building a 500 m class C road
 omnisteer_add_benchmark(road_bench SOURCES road_bench.cc DEPS omnisteer::plant)
+
+# vehicle: one step of the four-wheel model (combined slip, relaxation), flat and rough road
+omnisteer_add_benchmark(vehicle_bench SOURCES vehicle_bench.cc DEPS omnisteer::plant)
+
+# a whole design study (full acceleration, 20 s) through the run loop, with and without output
+omnisteer_add_benchmark(run_bench SOURCES run_bench.cc DEPS omnisteer::io)
+
+# tracking: one twist-controller step (geometric / integrated body angle) and one locator step
+omnisteer_add_benchmark(tracking_bench SOURCES tracking_bench.cc DEPS omnisteer::tracking)
+
+# actuators: steering and wheel-speed controllers with their observers, one wheel and four
+omnisteer_add_benchmark(actuators_bench SOURCES actuators_bench.cc DEPS omnisteer::actuators)

@@ -28,5 +28,7 @@ CommandRunner RegisterTrajectoryCommand(CLI::App& app);
 CommandRunner RegisterKinematicsCommand(CLI::App& app);
 /// `omnisteer tire FILE.tir --fz N --kappa K --alpha A [--gamma G] [--vx V] --csv OUT.csv`
 CommandRunner RegisterTireCommand(CLI::App& app);
+/// `omnisteer run [SCENARIO.yaml] [-o DIR] [--no-time-series] [--time-limit S]`
+CommandRunner RegisterRunCommand(CLI::App& app);
 
 }  // namespace omnisteer::cli

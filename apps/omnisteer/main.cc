@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   add(&RegisterTrajectoryCommand);
   add(&RegisterKinematicsCommand);
   add(&RegisterTireCommand);
+  add(&RegisterRunCommand);
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "omnisteer/core/fast_math.h"
 #include "omnisteer/plant/tyre/magic_formula.h"
 
 namespace omnisteer::plant {
@@ -18,8 +19,11 @@ Eigen::Quaterniond ExpMap(const Eigen::Vector3d& theta) {
   if (angle < 1e-12) {
     return Eigen::Quaterniond(1.0, 0.5 * theta.x(), 0.5 * theta.y(), 0.5 * theta.z());
   }
-  const double s = std::sin(0.5 * angle) / angle;
-  return Eigen::Quaterniond(std::cos(0.5 * angle), s * theta.x(), s * theta.y(), s * theta.z());
+  double sin_half = 0.0;
+  double cos_half = 0.0;
+  FastSinCos(0.5 * angle, &sin_half, &cos_half);
+  const double s = sin_half / angle;
+  return Eigen::Quaterniond(cos_half, s * theta.x(), s * theta.y(), s * theta.z());
 }
 
 /// (1 − e^(−z))/z and e^(−z) − 1 for z ≥ 0 without cancellation.
@@ -86,8 +90,9 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     WheelState& ws = s.wheels[i];
     WheelOutput& wo = out.wheels[i];
     const double delta = ws.steer_angle;
-    const double cos_delta = std::cos(delta);
-    const double sin_delta = std::sin(delta);
+    double sin_delta = 0.0;
+    double cos_delta = 0.0;
+    FastSinCos(delta, &sin_delta, &cos_delta);
     const Eigen::Vector3d r_centre_B(wp.position_B.x(), wp.position_B.y(), params.wheel_centre_z_B);
     const Eigen::Vector3d spin_B(-sin_delta, cos_delta, 0.0);
     const Eigen::Vector3d spin_W = rotation * spin_B;
@@ -95,7 +100,8 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     const Eigen::Vector3d centre_velocity_W = rotation * (v + w.cross(r_centre_B));
 
     // contact axes: e_x = spin × up normalised (the wheel heading in the road plane)
-    const double cos_gamma = std::hypot(spin_W.x(), spin_W.y());
+    // spin_W is a unit vector: no overflow, so no hypot
+    const double cos_gamma = std::sqrt(spin_W.x() * spin_W.x() + spin_W.y() * spin_W.y());
     Eigen::Vector3d e_x(spin_W.y(), -spin_W.x(), 0.0);
     if (cos_gamma > 1e-9) {
       e_x /= cos_gamma;
@@ -146,6 +152,7 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     double mz = 0.0;
     double my = 0.0;
     double bore = 0.0;
+    double slip_angle = 0.0;  // atan(tan α') of the state after the step
     if (fz > 0.0) {
       const RelaxationLengths lengths = ComputeRelaxationLengths(params.tyre, fz, gamma);
       const RelaxationState before = ws.slip;
@@ -154,16 +161,18 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
       relax_in.slip_velocity_x = vsx;
       relax_in.slip_velocity_y = vsy;
       relax_in.lengths = lengths;
-      const RelaxationOutput slips = Step(params.relaxation, relax_in, dt, &ws.slip);
+      const RelaxationOutput slips = Step(d.relaxation_constants, relax_in, dt, &ws.slip);
+      slip_angle = slips.alpha;
       const double mirror = wp.mirror_tyre ? -1.0 : 1.0;
-      MagicFormulaInput mf_in;
-      mf_in.fz = fz;
-      mf_in.kappa = slips.kappa;
-      mf_in.alpha = mirror * slips.alpha;
-      mf_in.gamma = mirror * gamma;
-      mf_in.vx = vx;
-      mf_in.friction_scale = mu;
-      const MagicFormulaOutput mf = EvaluateMagicFormula(params.tyre, mf_in);
+      const MagicFormulaLoad load =
+          ComputeMagicFormulaLoad(params.tyre, d.tyre_constants, fz, mirror * gamma, mu);
+      MagicFormulaSlip mf_slip;
+      mf_slip.kappa = slips.kappa;
+      mf_slip.alpha = mirror * slips.alpha;
+      mf_slip.tan_alpha = mirror * slips.tan_alpha;
+      mf_slip.vx = vx;
+      const MagicFormulaOutput mf =
+          EvaluateMagicFormula(params.tyre, d.tyre_constants, load, mf_slip);
       fx = mf.fx;
       fy = mirror * mf.fy;
       mz = mirror * mf.mz;
@@ -281,7 +290,7 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     wo.mz = mz;
     wo.bore_torque = bore;
     wo.slip_ratio = ws.slip.kappa;
-    wo.slip_angle = std::atan(ws.slip.tan_alpha);
+    wo.slip_angle = slip_angle;
     wo.camber = gamma;
     wo.motor_torque = motor_torque;
     wo.drive_torque = drive_torque;

@@ -41,6 +41,7 @@
 #include "omnisteer/core/units.h"
 #include "omnisteer/geometry/pose.h"
 #include "omnisteer/plant/road/road.h"
+#include "omnisteer/plant/tyre/magic_formula.h"
 #include "omnisteer/plant/tyre/magic_formula_params.h"
 #include "omnisteer/plant/tyre/relaxation.h"
 
@@ -108,6 +109,8 @@ struct VehicleDerived {
   /// fades out acts as Coulomb friction of up to this·Fz·(1 − |Vx|/VXLOW) on the spin DOF
   double rolling_resistance_arm = 0.0;
   double low_speed = 1.0;  ///< VXLOW [m/s]
+  MagicFormulaConstants tyre_constants;     ///< per-file constants of `tyre`
+  RelaxationConstants relaxation_constants;  ///< `relaxation` with tan(max_abs_alpha)
 };
 
 /// Immutable vehicle parameters (SI). Build with `MakeVehicleParams`/validate with

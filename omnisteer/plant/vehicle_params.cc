@@ -311,6 +311,8 @@ VehicleParams MakeVehicleParams(VehicleParams p) {
       tyre.rolling.present ? d.unloaded_radius * std::abs(tyre.rolling.qsy1) * tyre.scaling.lmy
                            : 0.0;
   d.low_speed = tyre.model.vxlow;
+  d.tyre_constants = MakeMagicFormulaConstants(tyre);
+  d.relaxation_constants = MakeRelaxationConstants(p.relaxation);
   d.ready = true;
   return p;
 }

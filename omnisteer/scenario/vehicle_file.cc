@@ -40,8 +40,10 @@ std::optional<RoadClass> ParseRoadClass(const std::string& s) {
 }
 
 // follows a key path like `vehicle.wheels[2].x` through the file, returns the deepest node found
+// (YAML::Node::operator= would overwrite the node it refers to, so the walk rebinds with reset)
 YAML::Node DeepestNode(const YAML::Node& root, std::string_view path) {
-  YAML::Node node = root;
+  YAML::Node node;
+  node.reset(root);
   std::size_t i = 0;
   while (i < path.size()) {
     if (path[i] == '.') {
@@ -55,7 +57,8 @@ YAML::Node DeepestNode(const YAML::Node& root, std::string_view path) {
       char* end = nullptr;
       const unsigned long index = std::strtoul(digits.c_str(), &end, 10);
       if (!node.IsSequence() || end == digits.c_str() || index >= node.size()) break;
-      node = YAML::Node(node[index]);
+      const YAML::Node& const_node = node;
+      node.reset(const_node[index]);
       i = close + 1;
       continue;
     }
@@ -66,7 +69,7 @@ YAML::Node DeepestNode(const YAML::Node& root, std::string_view path) {
     const YAML::Node& const_node = node;
     const YAML::Node child = const_node[key];
     if (!child.IsDefined()) break;
-    node = child;
+    node.reset(child);
     if (stop == std::string_view::npos) break;
     i = stop;
   }
@@ -84,7 +87,8 @@ std::string FileKeyPath(const std::string& key) {
   return key;
 }
 
-WheelParams ReadWheel(YamlReader& r, const YAML::Node& node, const std::string& path) {
+WheelParams ReadWheel(YamlReader& r, const YAML::Node& node, const std::string& path,
+                      bool tyre_is_left) {
   WheelParams w;
   if (!r.ExpectMap(node, path)) return w;
   r.CheckKeys(node, path,
@@ -105,8 +109,8 @@ WheelParams ReadWheel(YamlReader& r, const YAML::Node& node, const std::string& 
                  FormatNumber(RadToDeg(w.min_steer_angle)) + " and " +
                  FormatNumber(RadToDeg(w.max_steer_angle)));
   }
-  // a wheel on the right-hand side uses the mirrored tyre
-  w.mirror_tyre = w.position_B.y() < 0.0;
+  // a wheel on the other side than the tyre was measured on uses the mirrored tyre
+  w.mirror_tyre = tyre_is_left ? w.position_B.y() < 0.0 : w.position_B.y() > 0.0;
   return w;
 }
 
@@ -123,6 +127,7 @@ void ReadMotor(YamlReader& r, const YAML::Node& node, const std::string& path,
   Set(r.Number(node, "rotor_inertia", path, kNonNegative), &m.rotor_inertia);
   if (auto b = r.Bool(node, "regenerative", path)) m.regenerative = *b;
   const double radius = StaticLoadedRadius(params);
+  // (the plant's effective rolling radius is within 2 % of it for the shipped tyre)
   const bool has_kmh = YamlReader::Has(node, "base_speed_kmh");
   const bool has_rate = YamlReader::Has(node, "base_wheel_speed");
   if (has_kmh && has_rate) {
@@ -222,7 +227,9 @@ double StaticLoadedRadius(const VehicleParams& params) {
   const double stiffness = params.tyre.vertical.vertical_stiffness;
   const double deflection =
       stiffness > 0.0 ? params.mass * params.gravity / n / stiffness : 0.0;
-  return params.tyre.dimension.unloaded_radius - deflection;
+  const double radius = params.tyre.dimension.unloaded_radius - deflection;
+  // a stand-in when the tyre is missing (the run is refused anyway)
+  return radius > 0.0 ? radius : 0.2;
 }
 
 void AddValidationProblems(YamlReader& r, const std::vector<std::string>& messages) {
@@ -248,7 +255,7 @@ VehicleParams ReadVehicleSection(YamlReader& r, const YAML::Node& node, const st
   bool tyre_ok = true;
   plant::MagicFormulaParams tyre;
   const bool present = node.IsDefined() && !node.IsNull();
-  if (present && !r.ExpectMap(node, path)) return plant::ThesisRobotParams(tyre);
+  if (present && !r.ExpectMap(node, path)) return VehicleParams{};
   if (present) {
     r.CheckKeys(node, path,
                 {"mass", "cog_height", "inertia", "tyre_file", "wheels", "motor", "brake",
@@ -269,7 +276,17 @@ VehicleParams ReadVehicleSection(YamlReader& r, const YAML::Node& node, const st
       }
     }
   }
-  VehicleParams params = plant::ThesisRobotParams(tyre);
+  // without a tyre the remaining keys are still read for their problems
+  VehicleParams params;
+  if (tyre_ok) {
+    try {
+      params = plant::ThesisRobotParams(tyre);
+    } catch (const InputError& e) {
+      // a tyre the thesis robot cannot stand on (e.g. no vertical stiffness)
+      for (const Problem& p : e.problems()) r.Report(node, p.key_path, p.message);
+      tyre_ok = false;
+    }
+  }
   if (!present) {
     if (tyre_ok) AddValidationProblems(r, plant::ValidateVehicleParams(params));
     return params;
@@ -286,7 +303,9 @@ VehicleParams ReadVehicleSection(YamlReader& r, const YAML::Node& node, const st
     if (r.ExpectSequence(wheels, wp)) {
       params.wheels.clear();
       for (std::size_t i = 0; i < wheels.size(); ++i) {
-        params.wheels.push_back(ReadWheel(r, wheels[i], YamlReader::Index(wp, i)));
+        params.wheels.push_back(
+            ReadWheel(r, wheels[i], YamlReader::Index(wp, i),
+                      params.tyre.model.tyre_side == plant::TyreSide::kLeft));
       }
     }
   }
@@ -301,8 +320,12 @@ VehicleParams ReadVehicleSection(YamlReader& r, const YAML::Node& node, const st
       Set(r.Number(brake, "max_torque_nm", bp, kNonNegative), &params.brake.max_torque);
     }
   }
-  // the plant's own checks, unless the tyre is missing (they would only repeat that)
-  if (tyre_ok) AddValidationProblems(r, plant::ValidateVehicleParams(params));
+  // the plant's own checks, unless the tyre is missing (they would only repeat that); then the
+  // derived constants for the new values
+  if (!tyre_ok) return params;
+  const std::vector<std::string> problems = plant::ValidateVehicleParams(params);
+  AddValidationProblems(r, problems);
+  if (problems.empty()) params = plant::MakeVehicleParams(std::move(params));
   return params;
 }
 

@@ -6,3 +6,13 @@ add_dependencies(cli_test omnisteer)
 omnisteer_target_options(cli_test)
 gtest_discover_tests(cli_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+# the design studies of thesis §3.2 (scenarios/design/) with asserted outcomes, and `omnisteer run`
+add_executable(design_studies_test design_studies_test.cc)
+target_link_libraries(design_studies_test PRIVATE omnisteer::sim nlohmann_json::nlohmann_json
+                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(design_studies_test PRIVATE OMNISTEER_CLI="$<TARGET_FILE:omnisteer>")
+add_dependencies(design_studies_test omnisteer)
+omnisteer_target_options(design_studies_test)
+gtest_discover_tests(design_studies_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)

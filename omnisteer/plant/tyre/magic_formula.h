@@ -76,9 +76,75 @@ struct MagicFormulaOutput {
 /// Whether the combined-slip weighting functions are applied (USE_MODE 4) or not (3).
 enum class SlipCombination { kPure, kCombined };
 
-/// Evaluates the steady-state Magic Formula (equations in the file header).
+/// Evaluates the steady-state Magic Formula (equations in the file header). The simple entry
+/// point: it derives `MagicFormulaConstants` and `MagicFormulaLoad` and calls the fast path
+/// below, so the same inputs give the same bits either way.
 [[nodiscard]] MagicFormulaOutput EvaluateMagicFormula(
     const MagicFormulaParams& params, const MagicFormulaInput& input,
+    SlipCombination combination = SlipCombination::kCombined) noexcept;
+
+/// Per-file constants of the evaluation (products of coefficients and scaling factors, the
+/// input ranges), derived once by `MakeMagicFormulaConstants`; rebuild after changing the
+/// params.
+struct MagicFormulaConstants {
+  double fz0 = 0.0;             ///< Fz0' = FNOMIN·LFZO [N]
+  double inv_fz0 = 0.0;         ///< 1/Fz0' [1/N]
+  double r0 = 0.0;              ///< R0 [m]
+  double cx = 0.0;              ///< Cx = PCX1·LCX
+  double cy = 0.0;              ///< Cy = PCY1·LCY
+  double kya_load_scale = 0.0;  ///< 1/(PKY2·Fz0'): Fz scale of the Kyα–load curve [1/N]
+  double kya_peak = 0.0;        ///< PKY1·Fz0' [N/rad]
+  bool pky4_is_two = true;      ///< PKY4 = 2: sin(2·atan(x)) = 2x/(1 + x²)
+  double dt_scale = 0.0;        ///< (R0/Fz0')·LTR [m/N]
+  double dr_scale = 0.0;        ///< R0 [m] (residual torque Fz·R0·(…)·LMUY)
+  double inv_longvl = 0.0;      ///< 1/LONGVL [s/m]
+  double inv_vxlow = 0.0;       ///< 1/VXLOW [s/m]
+};
+
+/// The constants of `params`.
+[[nodiscard]] MagicFormulaConstants MakeMagicFormulaConstants(
+    const MagicFormulaParams& params) noexcept;
+
+/// Everything that depends on load, camber and road friction but not on the slips, for one
+/// wheel and step (see `ComputeMagicFormulaLoad`); symbols as in the file header.
+struct MagicFormulaLoad {
+  bool in_contact = false;  ///< Fz > 0 and all inputs finite; otherwise the forces are zero
+  double fz = 0.0;          ///< load clamped to FZMAX [N]
+  double dfz = 0.0;         ///< (Fz − Fz0')/Fz0'
+  double gamma = 0.0;       ///< camber clamped to CAMMIN..CAMMAX [rad]
+  double mu_y = 0.0;        ///< μy
+  double shx = 0.0, dx = 0.0, ex_base = 0.0, kx = 0.0, bx = 0.0, svx = 0.0;  ///< pure Fx
+  double shy = 0.0, dy = 0.0, ey_base = 0.0, ey_gamma = 0.0;                 ///< pure Fy
+  double kya = 0.0, kya_safe = 0.0, by = 0.0, svy = 0.0;                     ///< pure Fy
+  double exa = 0.0, shyk = 0.0, eyk = 0.0, dvyk = 0.0;                 ///< combined-slip weighting
+  double gamma_z = 0.0, sht = 0.0, tan_sht = 0.0, bt = 0.0, dt = 0.0;  ///< trail
+  double et_base = 0.0, et_sign = 0.0;                                 ///< trail curvature
+  double shf = 0.0, tan_shf = 0.0, br = 0.0, dr = 0.0;                 ///< residual torque
+  double s_base = 0.0;   ///< s/(R0·LS) without the Fy term
+  double my_base = 0.0;  ///< −R0·Fz·LMY [N m] (rolling resistance factor)
+};
+
+/// The load terms at `fz` [N], camber `gamma` [rad] and road friction scale
+/// `friction_scale` (inputs as in `MagicFormulaInput`; one exp and at most two tan).
+[[nodiscard]] MagicFormulaLoad ComputeMagicFormulaLoad(const MagicFormulaParams& params,
+                                                       const MagicFormulaConstants& constants,
+                                                       double fz, double gamma,
+                                                       double friction_scale) noexcept;
+
+/// The slips of one evaluation on the fast path.
+struct MagicFormulaSlip {
+  double kappa = 0.0;      ///< κ [-]
+  double alpha = 0.0;      ///< α [rad]
+  double tan_alpha = 0.0;  ///< tan α (must match alpha; the relaxation state carries it)
+  double vx = 0.0;         ///< wheel-centre speed [m/s] (rolling resistance only)
+};
+
+/// The fast path: the Magic Formula from precomputed per-file (`constants` of `params`) and
+/// per-load terms. Equals `EvaluateMagicFormula(params, input)` at the same load and slips
+/// (up to the rounding of tan α when it comes from elsewhere).
+[[nodiscard]] MagicFormulaOutput EvaluateMagicFormula(
+    const MagicFormulaParams& params, const MagicFormulaConstants& constants,
+    const MagicFormulaLoad& load, const MagicFormulaSlip& slip,
     SlipCombination combination = SlipCombination::kCombined) noexcept;
 
 }  // namespace omnisteer::plant

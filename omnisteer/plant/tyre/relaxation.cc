@@ -33,8 +33,10 @@ RelaxationLengths ComputeRelaxationLengths(const MagicFormulaParams& params, dou
       fz * (lon.ptx1 + lon.ptx2 * dfz) * std::exp(-lon.ptx3 * dfz) * (r0 / fz0) * ls.lsgkp, 0.0);
   const TyreLateralParams& lat = params.lateral;
   if (lat.pty2 > 0.0) {
+    // sin(2·atan(x)) = 2x/(1 + x²)
+    const double x = fz / (lat.pty2 * fz0);
     out.sigma_alpha =
-        std::max(lat.pty1 * std::sin(2.0 * std::atan(fz / (lat.pty2 * fz0))) *
+        std::max(lat.pty1 * (2.0 * x / (1.0 + x * x)) *
                      (1.0 - lat.pky3 * std::abs(gamma * ls.lgay)) * r0 * ls.lfzo * ls.lsgal,
                  0.0);
   }
@@ -51,8 +53,18 @@ RelaxationParams MakeRelaxationParams(const MagicFormulaParams& params) {
   return p;
 }
 
-RelaxationOutput Step(const RelaxationParams& params, const RelaxationInput& input, double dt,
-                      RelaxationState* state) noexcept {
+RelaxationConstants MakeRelaxationConstants(const RelaxationParams& params) noexcept {
+  RelaxationConstants c;
+  c.params = params;
+  c.max_tan_alpha = std::tan(params.max_abs_alpha);
+  return c;
+}
+
+namespace {
+
+RelaxationOutput StepWithBound(const RelaxationParams& params, double max_tan,
+                               const RelaxationInput& input, double dt,
+                               RelaxationState* state) noexcept {
   const double speed = Finite(std::abs(input.vx));
   const double step = std::isfinite(dt) ? std::max(dt, 0.0) : 0.0;
   const double sigma_kappa = std::max(Finite(input.lengths.sigma_kappa), params.min_length);
@@ -65,14 +77,26 @@ RelaxationOutput Step(const RelaxationParams& params, const RelaxationInput& inp
       FirstOrderStep(state->tan_alpha, Finite(input.slip_velocity_y), speed, sigma_alpha, step);
 
   // a deflection beyond the slip range means the patch slides
-  const double max_tan = std::tan(params.max_abs_alpha);
   state->kappa = std::clamp(Finite(kappa), -params.max_abs_kappa, params.max_abs_kappa);
   state->tan_alpha = std::clamp(Finite(tan_alpha), -max_tan, max_tan);
 
   RelaxationOutput out;
   out.kappa = state->kappa;
   out.alpha = std::atan(state->tan_alpha);
+  out.tan_alpha = state->tan_alpha;
   return out;
+}
+
+}  // namespace
+
+RelaxationOutput Step(const RelaxationParams& params, const RelaxationInput& input, double dt,
+                      RelaxationState* state) noexcept {
+  return StepWithBound(params, std::tan(params.max_abs_alpha), input, dt, state);
+}
+
+RelaxationOutput Step(const RelaxationConstants& constants, const RelaxationInput& input, double dt,
+                      RelaxationState* state) noexcept {
+  return StepWithBound(constants.params, constants.max_tan_alpha, input, dt, state);
 }
 
 }  // namespace omnisteer::plant

@@ -54,9 +54,20 @@ struct RelaxationState {
 
 /// What the Magic Formula is evaluated with.
 struct RelaxationOutput {
-  double kappa = 0.0;  ///< κ' [-]
-  double alpha = 0.0;  ///< α' = atan(tan α') [rad]
+  double kappa = 0.0;      ///< κ' [-]
+  double alpha = 0.0;      ///< α' = atan(tan α') [rad]
+  double tan_alpha = 0.0;  ///< tan α' [-] (the state after the step)
 };
+
+/// `RelaxationParams` with the per-step constant tan(max_abs_alpha) derived once
+/// (`MakeRelaxationConstants`); rebuild after changing the params.
+struct RelaxationConstants {
+  RelaxationParams params;     ///< the parameters they were made from
+  double max_tan_alpha = 0.0;  ///< tan(max_abs_alpha) [-]: bound of |tan α'|
+};
+
+/// The constants of `params`.
+[[nodiscard]] RelaxationConstants MakeRelaxationConstants(const RelaxationParams& params) noexcept;
 
 /// Relaxation lengths of PAC2002 at load `fz` [N] and camber `gamma` [rad]:
 /// σκ = Fz·(PTX1 + PTX2·dfz)·exp(−PTX3·dfz)·(R0/Fz0')·LSGKP,
@@ -70,6 +81,10 @@ struct RelaxationOutput {
 
 /// Advances the transient slips by `dt` [s] (≥ 0) and returns them.
 RelaxationOutput Step(const RelaxationParams& params, const RelaxationInput& input, double dt,
+                      RelaxationState* state) noexcept;
+
+/// The same step with the bound precomputed (bit-identical to the overload above).
+RelaxationOutput Step(const RelaxationConstants& constants, const RelaxationInput& input, double dt,
                       RelaxationState* state) noexcept;
 
 }  // namespace omnisteer::plant

@@ -1,0 +1,103 @@
+// `omnisteer run [SCENARIO.yaml] [-o DIR]`: one open-loop scenario (a design study of §3.2)
+// through the vehicle model; writes DIR/timeseries.csv and DIR/summary.json and prints a short
+// summary table (docs/scenario_files.md, docs/design_studies.md).
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <system_error>
+
+#include "apps/omnisteer/command.h"
+#include "omnisteer/core/diagnostics.h"
+#include "omnisteer/io/csv_writer.h"
+#include "omnisteer/io/json_summary.h"
+#include "omnisteer/scenario/data_dir.h"
+#include "omnisteer/sim/scenario_file.h"
+#include "omnisteer/sim/scenario_run.h"
+
+namespace omnisteer::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// until the closed-loop manoeuvres exist, `omnisteer run` without a file runs this study
+constexpr char kDefaultScenario[] = "scenarios/design/full_acceleration.yaml";
+
+struct RunCommandOptions {
+  std::string scenario;      // scenario file; empty: the default study
+  std::string output_dir;    // empty: out/<scenario name>
+  bool no_time_series = false;
+  double time_limit = 0.0;   // wall-clock limit [s], 0: none
+  bool quiet = false;
+};
+
+int Run(const RunCommandOptions& o) {
+  std::string file = o.scenario;
+  if (file.empty()) {
+    const std::optional<fs::path> found = FindDataFile(kDefaultScenario);
+    if (!found) {
+      throw InputError("", std::string("no scenario given and the default ") + kDefaultScenario +
+                               " was not found (set OMNISTEER_DATA_DIR)");
+    }
+    file = found->string();
+  }
+  const sim::ScenarioSpec spec = sim::ReadScenarioFile(file);
+  const sim::ScenarioSetup setup = sim::MakeScenarioSetup(spec);
+
+  const fs::path dir = o.output_dir.empty() ? fs::path("out") / spec.name : fs::path(o.output_dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw InputError("-o", "cannot create the output directory " + dir.string() +
+                               (ec ? ": " + ec.message() : std::string()));
+  }
+
+  sim::RunOptions options;
+  options.wall_time_limit = o.time_limit;
+  std::unique_ptr<io::CsvWriter> csv;
+  if (!o.no_time_series) csv = std::make_unique<io::CsvWriter>(dir / "timeseries.csv");
+  const sim::RunSummary summary = sim::RunScenario(setup, options, csv.get());
+  csv.reset();
+  io::WriteJsonAtomically(io::SummaryToJson(summary, spec), dir / "summary.json");
+
+  if (!o.quiet) {
+    std::fputs(sim::FormatSummaryTable(summary).c_str(), stdout);
+    std::printf("  %-34s %s\n", "output", dir.string().c_str());
+  }
+  if (summary.termination != sim::Termination::kCompleted) {
+    std::fprintf(stderr, "run ended early: %s (%s)\n", sim::TerminationName(summary.termination),
+                 summary.termination_detail.c_str());
+    return kExitLimitExceeded;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+CommandRunner RegisterRunCommand(CLI::App& app) {
+  auto options = std::make_shared<RunCommandOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "run",
+      "Run an open-loop scenario (a design study) through the vehicle model; writes "
+      "DIR/timeseries.csv and DIR/summary.json. Exit 0: completed, 2: bad input, 3: the run "
+      "ended on a non-finite state or the time limit.");
+  sub->add_option("scenario", options->scenario,
+                  std::string("scenario file (YAML, docs/scenario_files.md); default: ") +
+                      kDefaultScenario);
+  sub->add_option("-o,--output", options->output_dir,
+                  "output directory (created); default: out/<scenario name>");
+  sub->add_flag("--no-time-series", options->no_time_series,
+                "write only summary.json (no timeseries.csv)");
+  sub->add_option("--time-limit", options->time_limit,
+                  "wall-clock limit of the run [s] (0: none); reaching it exits with 3")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("-q,--quiet", options->quiet, "no summary table on stdout");
+  return [options] { return Run(*options); };
+}
+
+}  // namespace omnisteer::cli

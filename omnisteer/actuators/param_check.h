@@ -1,0 +1,80 @@
+#pragma once
+/// @file
+/// Message helpers shared by the `Validate` functions of the actuators module (internal).
+/// Every message reads "key: found <value>[ unit], expected <what>".
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "omnisteer/core/diagnostics.h"
+
+namespace omnisteer::actuators_internal {
+
+/// Short text of a number for messages ("0.409", "-5", "nan").
+inline std::string Num(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
+  return buffer;
+}
+
+/// `prefix.name`, or `name` alone for an empty prefix.
+inline std::string Key(std::string_view prefix, std::string_view name) {
+  std::string key(prefix);
+  if (!key.empty()) key += '.';
+  key += name;
+  return key;
+}
+
+/// Appends a problem when `value` is not finite and > 0.
+inline void RequirePositive(std::vector<std::string>* problems, std::string_view prefix,
+                            std::string_view name, double value, std::string_view unit,
+                            double scale = 1.0) {
+  if (std::isfinite(value) && value > 0.0) return;
+  problems->push_back(Key(prefix, name) + ": found " + Num(value * scale) +
+                      (unit.empty() ? "" : " ") + std::string(unit) +
+                      ", expected a finite value > 0");
+}
+
+/// Appends a problem when `value` is not finite and < 0.
+inline void RequireNegative(std::vector<std::string>* problems, std::string_view prefix,
+                            std::string_view name, double value, std::string_view unit) {
+  if (std::isfinite(value) && value < 0.0) return;
+  problems->push_back(Key(prefix, name) + ": found " + Num(value) + (unit.empty() ? "" : " ") +
+                      std::string(unit) + ", expected a finite value < 0");
+}
+
+/// Appends a problem when `value` is not finite and ≥ 0.
+inline void RequireNonNegative(std::vector<std::string>* problems, std::string_view prefix,
+                               std::string_view name, double value, std::string_view unit) {
+  if (std::isfinite(value) && value >= 0.0) return;
+  problems->push_back(Key(prefix, name) + ": found " + Num(value) + (unit.empty() ? "" : " ") +
+                      std::string(unit) + ", expected a finite value >= 0");
+}
+
+/// Appends a problem when an observer pole is not finite and strictly in the left half-plane.
+inline void RequireStablePole(std::vector<std::string>* problems, std::string_view prefix,
+                              std::string_view name, std::size_t index, double pole) {
+  if (std::isfinite(pole) && pole < 0.0) return;
+  problems->push_back(Key(prefix, name) + "[" + std::to_string(index) + "]: found " + Num(pole) +
+                      " 1/s, expected a finite pole < 0 (left half-plane, not at 0)");
+}
+
+/// Throws InputError holding every "key: message" string of a Validate function.
+inline void ThrowIfAny(const std::vector<std::string>& problems) {
+  if (problems.empty()) return;
+  Diagnostics diagnostics;
+  for (const std::string& problem : problems) {
+    const std::size_t colon = problem.find(": ");
+    if (colon == std::string::npos) {
+      diagnostics.Add("", problem);
+    } else {
+      diagnostics.Add(problem.substr(0, colon), problem.substr(colon + 2));
+    }
+  }
+  diagnostics.ThrowIfAny();
+}
+
+}  // namespace omnisteer::actuators_internal

@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// The time series of a run as CSV: one header row of channel names with units
+/// (`t[s],x[m],…,fz_fl[N],…`), then one row per recorded sample.
+///
+/// Channels (SI, radians; body channels in B = ISO 8855 at the CoG, wheel channels per wheel
+/// with the wheel's name as suffix, in the order of the vehicle's wheels):
+///   t[s], x[m], y[m], z[m], roll[rad], pitch[rad], yaw[rad], vx[m/s], vy[m/s], yaw_rate[rad/s],
+///   ax[m/s^2], ay[m/s^2], az[m/s^2], speed[m/s], wheels_lifted[-], then per wheel <w>:
+///   delta_<w>[rad], delta_target_<w>[rad], delta_rate_<w>[rad/s], omega_<w>[rad/s],
+///   omega_target_<w>[rad/s], fz_<w>[N], fx_<w>[N], fy_<w>[N], mz_<w>[Nm], bore_<w>[Nm],
+///   kappa_<w>[-], alpha_<w>[rad], motor_torque_<w>[Nm], drive_torque_<w>[Nm],
+///   brake_torque_<w>[Nm], steer_torque_<w>[Nm], steer_demand_<w>[Nm], mu_<w>[-]
+/// (`fx` etc. are the tyre forces in the wheel's ISO/TYDEX axes; `motor_torque` is motor side,
+/// `drive_torque` at the wheel; `steer_demand` the servo torque before its limit).
+///
+/// Writing is buffered (numbers formatted with std::to_chars, 9 significant digits, into a
+/// 1 MiB buffer written with fwrite) into `DIR/timeseries.csv.tmp`; `End()` (or the destructor)
+/// flushes, closes and renames it to `DIR/timeseries.csv`, so a reader never sees a half file
+/// under the final name — also when the run ended on a non-finite state (what was written so
+/// far is kept).
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "omnisteer/sim/scenario_run.h"
+
+namespace omnisteer::io {
+
+/// One column: name with unit, e.g. `fz_fl[N]`.
+[[nodiscard]] std::vector<std::string> TimeSeriesChannels(const plant::VehicleParams& vehicle);
+
+/// Writes `DIR/timeseries.csv`. Throws std::runtime_error when the file cannot be created
+/// (at `Begin`) or written.
+class CsvWriter final : public sim::Recorder {
+ public:
+  /// `path` is the final file name (e.g. DIR/timeseries.csv); the temporary is path + ".tmp".
+  explicit CsvWriter(std::filesystem::path path);
+  ~CsvWriter() override;
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+
+  void Begin(const plant::VehicleParams& vehicle) override;
+  void Record(double t, const plant::VehicleOutput& output,
+              const sim::OpenLoopOutput& rig_output) override;
+  void End() override;
+
+  /// Rows written so far (without the header).
+  [[nodiscard]] long long rows() const { return rows_; }
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  void Put(double value);
+  void Flush();
+
+  std::filesystem::path path_;
+  std::filesystem::path tmp_path_;
+  std::FILE* file_ = nullptr;
+  std::string buffer_;
+  std::size_t used_ = 0;
+  int wheel_count_ = 0;
+  long long rows_ = 0;
+};
+
+}  // namespace omnisteer::io

@@ -1,0 +1,84 @@
+#include "omnisteer/io/json_summary.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <system_error>
+
+namespace omnisteer::io {
+
+namespace {
+
+nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+}  // namespace
+
+nlohmann::json SummaryToJson(const sim::RunSummary& s, const sim::ScenarioSpec& spec) {
+  nlohmann::json j;
+  j["omnisteer"] = "0.1.0";
+  j["scenario"] = s.scenario;
+  j["description"] = spec.description;
+  j["duration_s"] = Number(spec.duration);
+  j["plant_step_s"] = Number(spec.plant_step);
+  j["termination"] = sim::TerminationName(s.termination);
+  j["termination_detail"] = s.termination_detail;
+  j["simulated_time_s"] = Number(s.simulated_time_s);
+  j["step_count"] = s.step_count;
+  j["wall_time_s"] = Number(s.wall_time_s);
+  j["real_time_factor"] = Number(s.real_time_factor);
+#define OMNISTEER_FIELD(name) j[#name] = Number(s.name)
+  OMNISTEER_FIELD(max_longitudinal_acceleration_g);
+  OMNISTEER_FIELD(min_longitudinal_acceleration_g);
+  OMNISTEER_FIELD(max_longitudinal_acceleration_filtered_g);
+  OMNISTEER_FIELD(max_lateral_acceleration_g);
+  OMNISTEER_FIELD(max_lateral_acceleration_filtered_g);
+  OMNISTEER_FIELD(max_vertical_acceleration_g);
+  OMNISTEER_FIELD(min_wheel_load_n);
+  OMNISTEER_FIELD(min_wheel_load_time_s);
+  OMNISTEER_FIELD(max_wheel_load_n);
+  OMNISTEER_FIELD(wheel_lift_time_s);
+  OMNISTEER_FIELD(first_lift_time_s);
+  OMNISTEER_FIELD(max_abs_slip_ratio);
+  OMNISTEER_FIELD(max_abs_slip_ratio_front);
+  OMNISTEER_FIELD(max_abs_slip_ratio_rear);
+  OMNISTEER_FIELD(max_abs_slip_angle_deg);
+  OMNISTEER_FIELD(max_abs_steering_torque_nm);
+  OMNISTEER_FIELD(max_abs_steering_torque_demand_nm);
+  OMNISTEER_FIELD(max_abs_tyre_steering_moment_nm);
+  OMNISTEER_FIELD(steering_saturation_time_s);
+  OMNISTEER_FIELD(max_abs_steering_error_deg);
+  OMNISTEER_FIELD(max_abs_drive_torque_nm);
+  OMNISTEER_FIELD(motor_saturation_time_s);
+  OMNISTEER_FIELD(max_speed_mps);
+  OMNISTEER_FIELD(final_speed_mps);
+  OMNISTEER_FIELD(distance_m);
+  OMNISTEER_FIELD(final_x_m);
+  OMNISTEER_FIELD(final_y_m);
+  OMNISTEER_FIELD(final_yaw_deg);
+  OMNISTEER_FIELD(max_abs_yaw_rate_deg_s);
+  OMNISTEER_FIELD(max_abs_roll_deg);
+  OMNISTEER_FIELD(max_abs_pitch_deg);
+#undef OMNISTEER_FIELD
+  j["min_wheel_load_wheel"] = s.min_wheel_load_wheel;
+  j["wheel_lift_events"] = s.wheel_lift_events;
+  j["first_lift_wheel"] = s.first_lift_wheel;
+  return j;
+}
+
+void WriteJsonAtomically(const nlohmann::json& json, const std::filesystem::path& path) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  const std::string text = json.dump(2) + "\n";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (f == nullptr) {
+    throw std::runtime_error("cannot create " + tmp.string() + ": " +
+                             std::error_code(errno, std::generic_category()).message());
+  }
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const bool closed = std::fclose(f) == 0;
+  if (!written || !closed) throw std::runtime_error("cannot write " + tmp.string());
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
+}
+
+}  // namespace omnisteer::io

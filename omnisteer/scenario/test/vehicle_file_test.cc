@@ -1,0 +1,234 @@
+#include "omnisteer/scenario/vehicle_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "omnisteer/scenario/data_dir.h"
+
+namespace omnisteer {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Read {
+  plant::VehicleParams vehicle;
+  plant::RoadSpec road;
+  std::vector<Problem> problems;
+};
+
+// reads `vehicle:` and `road:` of a YAML text, collecting the problems
+Read ReadText(const std::string& text, const fs::path& base_dir = ".") {
+  YamlReader r = YamlReader::FromString(text, "scenario.yaml");
+  Read out;
+  out.vehicle = ReadVehicleSection(r, r.root()["vehicle"], "vehicle", base_dir);
+  out.road = ReadRoadSection(r, r.root()["road"], "road");
+  out.problems = r.diagnostics().problems();
+  return out;
+}
+
+bool HasProblem(const std::vector<Problem>& problems, const std::string& key,
+                const std::string& text, int line = -1) {
+  for (const Problem& p : problems) {
+    if (p.key_path == key && p.message.find(text) != std::string::npos &&
+        (line < 0 || p.line == line)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string Dump(const std::vector<Problem>& problems) {
+  std::string s;
+  for (const Problem& p : problems) s += p.ToString() + "\n";
+  return s;
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("omnisteer_vehicle_file_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(DataDirTest, FindsTheDefaultTyre) {
+  const auto path = FindDataFile(kDefaultTyreFile);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_TRUE(fs::is_regular_file(*path));
+  EXPECT_FALSE(FindDataFile("tyres/no_such_tyre.tir").has_value());
+}
+
+TEST(VehicleFileTest, EmptySectionsGiveTheThesisRobotOnAFlatRoad) {
+  const Read r = ReadText("name: x\n");
+  ASSERT_TRUE(r.problems.empty()) << Dump(r.problems);
+  EXPECT_DOUBLE_EQ(r.vehicle.mass, 296.09);
+  EXPECT_DOUBLE_EQ(r.vehicle.cog_height, 0.2536);
+  ASSERT_EQ(r.vehicle.wheels.size(), 4u);
+  EXPECT_EQ(r.vehicle.wheels[0].name, "fl");
+  EXPECT_DOUBLE_EQ(r.vehicle.tyre.dimension.unloaded_radius, 0.215);
+  EXPECT_TRUE(r.vehicle.derived.ready);
+  EXPECT_FALSE(r.road.rough);
+  EXPECT_DOUBLE_EQ(r.road.friction.mu, 1.0);
+}
+
+TEST(VehicleFileTest, KeysOverrideTheDefaultsAndTheDerivedValuesFollow) {
+  const Read r = ReadText(
+      "vehicle:\n"
+      "  mass: 148.045\n"
+      "  inertia: {ixx: 67.0, iyy: 154.5, izz: 151.3, ixz: 18.78}\n"
+      "  motor: {peak_torque_nm: 25, gear_efficiency: 0.9, base_speed_kmh: 20, top_speed_kmh: 40}\n"
+      "  brake: {max_torque_nm: 250}\n");
+  ASSERT_TRUE(r.problems.empty()) << Dump(r.problems);
+  EXPECT_DOUBLE_EQ(r.vehicle.mass, 148.045);
+  EXPECT_DOUBLE_EQ(r.vehicle.inertia_B(0, 0), 67.0);
+  EXPECT_DOUBLE_EQ(r.vehicle.inertia_B(0, 2), 18.78);
+  EXPECT_DOUBLE_EQ(r.vehicle.inertia_B(2, 0), 18.78);
+  EXPECT_DOUBLE_EQ(r.vehicle.inertia_B(0, 1), 0.0);
+  EXPECT_DOUBLE_EQ(r.vehicle.motor.peak_torque, 25.0);
+  EXPECT_DOUBLE_EQ(r.vehicle.motor.gear_efficiency, 0.9);
+  EXPECT_DOUBLE_EQ(r.vehicle.brake.max_torque, 250.0);
+  // km/h through the loaded radius R0 − (m·g/4)/Cz
+  const double radius = 0.215 - 148.045 * 9.80665 / 4.0 / 1.0e5;
+  EXPECT_NEAR(r.vehicle.motor.base_wheel_speed, (20.0 / 3.6) / radius, 1e-9);
+  EXPECT_NEAR(r.vehicle.motor.max_wheel_speed, (40.0 / 3.6) / radius, 1e-9);
+  // the static loads are those of the new mass: Σ Fz = m·g
+  double sum = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) sum += r.vehicle.derived.static_load[i];
+  EXPECT_NEAR(sum, 148.045 * r.vehicle.gravity, 1e-6);
+}
+
+TEST(VehicleFileTest, ReadsAWheelList) {
+  const Read r = ReadText(
+      "vehicle:\n"
+      "  wheels:\n"
+      "    - {name: f, x: 0.6, y: 0.0, max_steer_deg: 90, min_steer_deg: -90}\n"
+      "    - {name: rl, x: -0.4, y: 0.5}\n"
+      "    - {name: rr, x: -0.4, y: -0.5, steer_inertia: 2.0}\n");
+  ASSERT_TRUE(r.problems.empty()) << Dump(r.problems);
+  ASSERT_EQ(r.vehicle.wheels.size(), 3u);
+  EXPECT_EQ(r.vehicle.wheels[0].name, "f");
+  EXPECT_NEAR(r.vehicle.wheels[0].max_steer_angle, kPi / 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.vehicle.wheels[2].steer_inertia, 2.0);
+  EXPECT_TRUE(r.vehicle.wheels[2].mirror_tyre);  // right-hand side, left-hand tyre file
+  EXPECT_FALSE(r.vehicle.wheels[1].mirror_tyre);
+}
+
+TEST(VehicleFileTest, ReadsARoughRoadWithFrictionZones) {
+  const Read r = ReadText(
+      "road:\n"
+      "  type: iso8608\n"
+      "  class: D\n"
+      "  seed: 7\n"
+      "  length: 200\n"
+      "  max_wavenumber: 5\n"
+      "  friction:\n"
+      "    mu_left: 1.0\n"
+      "    mu_right: 0.5\n"
+      "    split_x_start: 10\n"
+      "    patches: [{x_min: 20, x_max: 30, y_min: -2, y_max: 2, mu: 0.3}]\n");
+  ASSERT_TRUE(r.problems.empty()) << Dump(r.problems);
+  EXPECT_TRUE(r.road.rough);
+  EXPECT_EQ(r.road.roughness.road_class, plant::RoadClass::kD);
+  EXPECT_EQ(r.road.roughness.seed, 7u);
+  EXPECT_DOUBLE_EQ(r.road.roughness.length, 200.0);
+  EXPECT_DOUBLE_EQ(r.road.roughness.max_wavenumber, 5.0);
+  EXPECT_TRUE(r.road.friction.split);
+  EXPECT_DOUBLE_EQ(r.road.friction.mu_right, 0.5);
+  EXPECT_DOUBLE_EQ(r.road.friction.split_x_start, 10.0);
+  ASSERT_EQ(r.road.friction.patches.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.road.friction.patches[0].mu, 0.3);
+}
+
+TEST(VehicleFileTest, AMisspeltKeyNamesTheAllowedOnes) {
+  const Read r = ReadText("vehicle:\n  mas: 200\n");
+  ASSERT_EQ(r.problems.size(), 1u) << Dump(r.problems);
+  EXPECT_EQ(r.problems[0].key_path, "vehicle.mas");
+  EXPECT_EQ(r.problems[0].line, 2);
+  EXPECT_NE(r.problems[0].message.find("expected one of: mass, cog_height"), std::string::npos);
+}
+
+TEST(VehicleFileTest, EveryProblemAtOnce) {
+  const Read r = ReadText(
+      "vehicle:\n"
+      "  mass: -5\n"                                           // line 2
+      "  inertia: {ixx: 1, iyy: 1, izz: 1, ixy: 5}\n"          // line 3: not PD
+      "  motor: {gear_efficiency: 1.5, top_speed: 50}\n"       // line 4: range, unknown key
+      "road:\n"
+      "  type: iso8608\n"
+      "  class: K\n"                                           // line 7
+      "  track_correlation: 2\n");                             // line 8
+  EXPECT_TRUE(HasProblem(r.problems, "vehicle.mass", "must be > 0", 2)) << Dump(r.problems);
+  EXPECT_TRUE(HasProblem(r.problems, "vehicle.inertia", "positive definite", 3))
+      << Dump(r.problems);
+  EXPECT_TRUE(HasProblem(r.problems, "vehicle.motor.gear_efficiency", "must be <= 1", 4))
+      << Dump(r.problems);
+  EXPECT_TRUE(HasProblem(r.problems, "vehicle.motor.top_speed", "unknown key", 4))
+      << Dump(r.problems);
+  EXPECT_TRUE(HasProblem(r.problems, "road.class", "expected an ISO 8608 class", 7))
+      << Dump(r.problems);
+  EXPECT_TRUE(HasProblem(r.problems, "road.track_correlation", "must be <= 1", 8))
+      << Dump(r.problems);
+  EXPECT_EQ(r.problems.size(), 6u) << Dump(r.problems);
+}
+
+TEST(VehicleFileTest, WheelsNotAroundTheCogAreReportedAtTheWheels) {
+  const Read r = ReadText(
+      "vehicle:\n"
+      "  wheels:\n"
+      "    - {name: a, x: 1.0, y: 0.5}\n"
+      "    - {name: b, x: 1.0, y: -0.5}\n"
+      "    - {name: c, x: 2.0, y: 0.0}\n");
+  EXPECT_TRUE(HasProblem(r.problems, "vehicle.wheels", "convex hull", 3)) << Dump(r.problems);
+}
+
+TEST(VehicleFileTest, AMissingTyreFileIsReportedAtItsKey) {
+  const Read r = ReadText("vehicle:\n  mass: 200\n  tyre_file: nowhere.tir\n");
+  ASSERT_EQ(r.problems.size(), 1u) << Dump(r.problems);
+  EXPECT_EQ(r.problems[0].key_path, "vehicle.tyre_file");
+  EXPECT_EQ(r.problems[0].line, 3);
+  EXPECT_NE(r.problems[0].message.find("nowhere.tir"), std::string::npos);
+}
+
+TEST(VehicleFileTest, ABadTyreFileGivesItsProblemsWithTheScenarios) {
+  const fs::path dir = TempDir("bad_tir");
+  {
+    std::ofstream out(dir / "bad.tir");
+    out << "[MODEL]\nFITTYP = 99\n[DIMENSION]\nUNLOADED_RADIUS = abc\n";
+  }
+  const Read r = ReadText(
+      "vehicle:\n  tyre_file: bad.tir\n  mass: 0\nroad:\n  class: Z\n  type: iso8608\n", dir);
+  // the .tir problems name the .tir file and its lines; the scenario's its own
+  bool tir_problem = false;
+  for (const Problem& p : r.problems) tir_problem = tir_problem || p.file.find("bad.tir") != std::string::npos;
+  EXPECT_TRUE(tir_problem) << Dump(r.problems);
+  EXPECT_TRUE(HasProblem(r.problems, "vehicle.mass", "must be > 0", 3)) << Dump(r.problems);
+  EXPECT_TRUE(HasProblem(r.problems, "road.class", "ISO 8608", 5)) << Dump(r.problems);
+  EXPECT_GE(r.problems.size(), 4u) << Dump(r.problems);
+}
+
+TEST(VehicleFileTest, RoughnessKeysOnAFlatRoadAreErrors) {
+  const Read r = ReadText("road:\n  class: C\n");
+  ASSERT_EQ(r.problems.size(), 1u) << Dump(r.problems);
+  EXPECT_EQ(r.problems[0].key_path, "road.class");
+  EXPECT_NE(r.problems[0].message.find("iso8608 only"), std::string::npos);
+}
+
+TEST(VehicleFileTest, ValidationMessagesLandOnTheLineOfTheirKey) {
+  YamlReader r = YamlReader::FromString("vehicle:\n  wheels:\n    - {name: a, x: 1, y: 2}\n",
+                                        "s.yaml");
+  AddValidationProblems(r, {"vehicle.wheels[0].y: found 2, expected less",
+                            "road.roughness.length: found 0, expected > 0", "no key here"});
+  const auto& p = r.diagnostics().problems();
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0].key_path, "vehicle.wheels[0].y");
+  EXPECT_EQ(p[0].line, 3);
+  EXPECT_EQ(p[1].key_path, "road.length");  // the file's spelling
+  EXPECT_EQ(p[2].key_path, "");
+  EXPECT_EQ(p[2].message, "no key here");
+}
+
+}  // namespace
+}  // namespace omnisteer

@@ -1,0 +1,15 @@
+# sim: the open-loop rig of the design studies, the scenario file and the run loop with its summary.
+omnisteer_add_module(sim
+  SOURCES open_loop.cc scenario_file.cc scenario_run.cc summary.cc
+  DEPS omnisteer::plant omnisteer::scenario
+  PRIVATE_DEPS fmt::fmt)
+
+omnisteer_add_test(sim_open_loop_test
+  SOURCES test/open_loop_test.cc
+  DEPS omnisteer::sim)
+omnisteer_add_test(sim_scenario_file_test
+  SOURCES test/scenario_file_test.cc
+  DEPS omnisteer::sim)
+omnisteer_add_test(sim_scenario_run_test
+  SOURCES test/scenario_run_test.cc
+  DEPS omnisteer::sim)

@@ -1,0 +1,115 @@
+#pragma once
+/// @file
+/// The summary of a run (Ceres-style: how it ended and what it measured), accumulated every
+/// plant step — never from the decimated time series — without allocation.
+///
+/// Conventions: accelerations are the CoG acceleration in body axes (`VehicleOutput::
+/// acceleration_B`) over standard gravity; "filtered" peaks are those of the acceleration
+/// through a first-order lag (PT1, `acceleration_filter_time`, default 20 ms), which is what a
+/// plotted curve or an accelerometer with a 8 Hz low-pass shows; the raw peaks include the
+/// 1 ms contact transients of a stiff tyre on a rough road. Slip ratio and slip angle peaks are
+/// taken only while the vehicle moves faster than `slip_min_speed` (default 1 m/s): below it
+/// the slips of a tyre that is starting from rest are ill-conditioned and say nothing about
+/// grip. A wheel counts as lifted when its Fz is 0 (`WheelOutput::in_contact` false).
+/// Front wheels are those ahead of the CoG (x > 0 in B), rear the others.
+
+#include <array>
+#include <string>
+
+#include "omnisteer/plant/vehicle_model.h"
+#include "omnisteer/sim/open_loop.h"
+
+namespace omnisteer::sim {
+
+/// How a run ended.
+enum class Termination {
+  kCompleted,       ///< reached the scenario's duration
+  kNonFinite,       ///< the plant state became non-finite (the time series up to it is kept)
+  kWallTimeLimit,   ///< the wall-clock limit of the run was reached
+};
+
+/// Text of a termination: "completed", "non_finite_state", "wall_time_limit".
+[[nodiscard]] const char* TerminationName(Termination termination) noexcept;
+
+/// Settings of the metrics.
+struct SummaryParams {
+  double slip_min_speed = 1.0;            ///< [m/s], see the file comment
+  double acceleration_filter_time = 0.02; ///< PT1 time constant of the filtered peaks [s]
+  double plant_step = 0.001;              ///< [s]
+};
+
+/// Everything a run reports (summary.json).
+struct RunSummary {
+  std::string scenario;                   ///< scenario name
+  Termination termination = Termination::kCompleted;
+  std::string termination_detail;         ///< e.g. which value became non-finite, and when
+  double simulated_time_s = 0.0;          ///< [s]
+  long long step_count = 0;               ///< plant steps
+  double wall_time_s = 0.0;               ///< wall-clock time of the loop [s]
+  double real_time_factor = 0.0;          ///< simulated / wall-clock time
+
+  double max_longitudinal_acceleration_g = 0.0;           ///< max a_x (driving) [g]
+  double min_longitudinal_acceleration_g = 0.0;           ///< min a_x (braking) [g]
+  double max_longitudinal_acceleration_filtered_g = 0.0;  ///< max of PT1(a_x) [g]
+  double max_lateral_acceleration_g = 0.0;                ///< max |a_y| [g]
+  double max_lateral_acceleration_filtered_g = 0.0;       ///< max |PT1(a_y)| [g]
+  double max_vertical_acceleration_g = 0.0;               ///< max |a_z| [g] (ride)
+
+  double min_wheel_load_n = 0.0;          ///< min Fz over all wheels and steps [N]
+  double min_wheel_load_time_s = 0.0;     ///< when [s]
+  std::string min_wheel_load_wheel;       ///< which wheel
+  double max_wheel_load_n = 0.0;          ///< max Fz [N]
+  double wheel_lift_time_s = 0.0;         ///< time with any wheel at Fz = 0 [s]
+  int wheel_lift_events = 0;              ///< lift-offs (a wheel leaving the ground)
+  std::string first_lift_wheel;           ///< the first wheel to lift ("" if none)
+  double first_lift_time_s = -1.0;        ///< [s], −1 if none
+
+  double max_abs_slip_ratio = 0.0;        ///< all wheels [-]
+  double max_abs_slip_ratio_front = 0.0;  ///< [-]
+  double max_abs_slip_ratio_rear = 0.0;   ///< [-]
+  double max_abs_slip_angle_deg = 0.0;    ///< all wheels [deg]
+
+  double max_abs_steering_torque_nm = 0.0;         ///< applied (after the servo limit) [N m]
+  double max_abs_steering_torque_demand_nm = 0.0;  ///< the servo's demand before the limit
+  double max_abs_tyre_steering_moment_nm = 0.0;    ///< max |Mz + bore torque| at a steered
+                                                   ///< wheel: what the steering must overcome
+  double steering_saturation_time_s = 0.0;         ///< time with any steering servo at its limit
+  double max_abs_steering_error_deg = 0.0;         ///< max |δ* − δ| of the steered wheels
+  double max_abs_drive_torque_nm = 0.0;            ///< at the wheel [N m]
+  double motor_saturation_time_s = 0.0;            ///< time with any motor at its torque limit
+
+  double max_speed_mps = 0.0;             ///< [m/s]
+  double final_speed_mps = 0.0;           ///< [m/s]
+  double distance_m = 0.0;                ///< path length of the CoG [m]
+  double final_x_m = 0.0, final_y_m = 0.0, final_yaw_deg = 0.0;
+  double max_abs_yaw_rate_deg_s = 0.0;    ///< [deg/s]
+  double max_abs_roll_deg = 0.0, max_abs_pitch_deg = 0.0;
+};
+
+/// Running state of the metrics (no allocation after construction).
+struct SummaryState {
+  RunSummary summary;
+  double ax_filtered = 0.0, ay_filtered = 0.0;
+  unsigned lifted_previous = 0;  ///< bit mask of the wheels lifted in the previous step
+  int min_load_wheel = -1;       ///< index of the wheel of min_wheel_load_n
+  int first_lift_wheel = -1;     ///< index of the first wheel to lift
+  bool first = true;
+};
+
+/// Starts the metrics of a run of `vehicle`.
+[[nodiscard]] SummaryState StartSummary(const std::string& scenario,
+                                        const plant::VehicleParams& vehicle);
+
+/// Folds one plant step into the metrics (`t` the time at the end of the step).
+void AccumulateSummary(const SummaryParams& params, const plant::VehicleParams& vehicle,
+                       const OpenLoopParams& rig, const plant::VehicleOutput& output,
+                       const OpenLoopOutput& rig_output, double t, SummaryState* state) noexcept;
+
+/// Completes the summary (wheel names, end values) after the last step.
+[[nodiscard]] RunSummary FinishSummary(const plant::VehicleParams& vehicle,
+                                       const SummaryState& state);
+
+/// A short table for the terminal (one metric a line).
+[[nodiscard]] std::string FormatSummaryTable(const RunSummary& summary);
+
+}  // namespace omnisteer::sim

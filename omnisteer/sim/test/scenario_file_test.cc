@@ -1,0 +1,123 @@
+#include "omnisteer/sim/scenario_file.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "omnisteer/core/units.h"
+
+namespace omnisteer::sim {
+namespace {
+
+std::vector<Problem> Problems(const std::string& text) {
+  try {
+    (void)ReadScenarioYaml(text, "s.yaml", ".");
+  } catch (const InputError& e) {
+    return e.problems();
+  }
+  ADD_FAILURE() << "expected InputError for:\n" << text;
+  return {};
+}
+
+bool Has(const std::vector<Problem>& p, const std::string& key, const std::string& text, int line) {
+  for (const Problem& q : p) {
+    if (q.key_path == key && q.message.find(text) != std::string::npos && q.line == line) return true;
+  }
+  return false;
+}
+
+std::string Dump(const std::vector<Problem>& problems) {
+  std::string s;
+  for (const Problem& p : problems) s += p.ToString() + "\n";
+  return s;
+}
+
+TEST(ScenarioFileTest, ReadsEverySection) {
+  const ScenarioSpec s = ReadScenarioYaml(
+      "name: study\n"
+      "description: a test\n"
+      "duration: 4\n"
+      "plant_step: 0.002\n"
+      "output_step: 0.01\n"
+      "seed: 9\n"
+      "vehicle: {mass: 250}\n"
+      "road: {type: iso8608, class: B}\n"
+      "initial: {x: 1, y: 2, yaw_deg: 90, speed_kmh: 36}\n"
+      "inputs:\n"
+      "  drive:\n"
+      "    - {type: torque, motor_torque_nm: {type: ramp, value: 0, final_value: 20, duration: 2},"
+      " wheels: [rl, rr]}\n"
+      "    - {type: speed_servo, speed_kmh: 36, servo: {kp: 50}, wheels: [fl, fr]}\n"
+      "  steer: {layout: front_ackermann, angle_deg: {type: sine, amplitude: 25, period: 6}}\n"
+      "  brake: {torque_nm: {type: step, final_value: 100, start_time: 3}, wheels: [fl]}\n",
+      "s.yaml", ".");
+  EXPECT_EQ(s.name, "study");
+  EXPECT_DOUBLE_EQ(s.duration, 4.0);
+  EXPECT_DOUBLE_EQ(s.plant_step, 0.002);
+  EXPECT_DOUBLE_EQ(s.output_step, 0.01);
+  EXPECT_DOUBLE_EQ(s.vehicle.mass, 250.0);
+  EXPECT_TRUE(s.road.rough);
+  EXPECT_EQ(s.road.roughness.seed, 9u);  // the top-level seed
+  EXPECT_DOUBLE_EQ(s.initial.yaw, kPi / 2.0);
+  EXPECT_DOUBLE_EQ(s.initial.speed, 10.0);
+  ASSERT_EQ(s.inputs.drive.size(), 4u);
+  EXPECT_EQ(s.inputs.drive[0].mode, DriveMode::kSpeedServo);
+  EXPECT_DOUBLE_EQ(s.inputs.drive[0].speed.value, 10.0);
+  EXPECT_DOUBLE_EQ(s.inputs.drive[0].gains.kp, 50.0);
+  EXPECT_EQ(s.inputs.drive[3].mode, DriveMode::kTorque);
+  EXPECT_EQ(s.inputs.drive[3].motor_torque.kind, ProfileSpec::Kind::kRamp);
+  EXPECT_EQ(s.inputs.steer.layout, SteerLayout::kFrontAckermann);
+  EXPECT_NEAR(s.inputs.steer.angle.amplitude, DegToRad(25.0), 1e-15);
+  EXPECT_DOUBLE_EQ(s.inputs.brake[0].final_value, 100.0);
+  EXPECT_DOUBLE_EQ(s.inputs.brake[1].final_value, 0.0);
+}
+
+TEST(ScenarioFileTest, DefaultsAndTheNameFromTheFile) {
+  const ScenarioSpec s = ReadScenarioYaml("duration: 1\n", "dir/my_run.yaml", ".");
+  EXPECT_EQ(s.name, "my_run");
+  EXPECT_DOUBLE_EQ(s.plant_step, 0.001);
+  EXPECT_DOUBLE_EQ(s.output_step, 0.005);
+  EXPECT_EQ(s.vehicle.wheels.size(), 4u);
+}
+
+TEST(ScenarioFileTest, EveryProblemOfTheFileAtOnce) {
+  const std::vector<Problem> p = Problems(
+      "name: bad/name\n"                                       // 1
+      "duraton: 5\n"                                           // 2: misspelt (and duration missing)
+      "output_step: 0.0015\n"                                  // 3: not a multiple
+      "vehicle: {mass: -1}\n"                                  // 4
+      "road: {type: iso8608, class: Q}\n"                      // 5
+      "inputs:\n"
+      "  drive: {type: torq}\n"                                // 7
+      "  steer: {layout: front_ackermann, angle_deg: 2, servo: {max_torque_nm: 0}}\n"  // 8
+      "  brake: {torque_nm: -3, wheels: [xx]}\n"               // 9
+      "trajectory: {}\n");                                     // 10: not yet
+  EXPECT_TRUE(Has(p, "name", "expected letters", 1)) << Dump(p);
+  EXPECT_TRUE(Has(p, "duraton", "unknown key", 2)) << Dump(p);
+  EXPECT_TRUE(Has(p, "duration", "required key is missing", 1)) << Dump(p);
+  EXPECT_TRUE(Has(p, "output_step", "whole multiple", 3)) << Dump(p);
+  EXPECT_TRUE(Has(p, "vehicle.mass", "must be > 0", 4)) << Dump(p);
+  EXPECT_TRUE(Has(p, "road.class", "ISO 8608", 5)) << Dump(p);
+  EXPECT_TRUE(Has(p, "inputs.drive.type", "expected one of: torque, speed_servo, none", 7))
+      << Dump(p);
+  EXPECT_TRUE(Has(p, "inputs.steer.servo.max_torque_nm", "must be > 0", 8)) << Dump(p);
+  EXPECT_TRUE(Has(p, "inputs.brake.torque_nm", "must be >= 0", 9)) << Dump(p);
+  EXPECT_TRUE(Has(p, "inputs.brake.wheels[0]", "expected a wheel name: fl, fr, rl, rr", 9))
+      << Dump(p);
+  EXPECT_TRUE(Has(p, "trajectory", "unknown key", 10)) << Dump(p);
+  EXPECT_EQ(p.size(), 11u) << Dump(p);
+}
+
+TEST(ScenarioFileTest, ProfilesNeedTheirKeys) {
+  const std::vector<Problem> p = Problems(
+      "duration: 1\n"
+      "inputs:\n"
+      "  steer: {layout: all_wheels, angle_deg: {type: sine, amplitude: 5, period: 0}}\n"
+      "  drive: {type: speed_servo}\n");
+  EXPECT_TRUE(Has(p, "inputs.steer.angle_deg.period", "must be > 0", 3)) << Dump(p);
+  EXPECT_TRUE(Has(p, "inputs.drive.speed_kmh", "required key is missing", 4)) << Dump(p);
+  EXPECT_EQ(p.size(), 2u) << Dump(p);
+}
+
+}  // namespace
+}  // namespace omnisteer::sim

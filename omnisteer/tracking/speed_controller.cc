@@ -1,0 +1,30 @@
+#include "omnisteer/tracking/speed_controller.h"
+
+#include <cmath>
+
+namespace omnisteer {
+
+SpeedControllerOutput Step(const SpeedControllerParams& params, const SpeedControllerInput& input,
+                           double dt, SpeedControllerState* state) noexcept {
+  SpeedControllerOutput out;
+  // both speeds through their PT1 filters
+  const double v_ref =
+      Step(Pt1Params{params.t_pt1_v}, input.reference_speed, dt, &state->reference_filter);
+  const double v_cur =
+      Step(Pt1Params{params.t_pt2_v}, input.measured_speed, dt, &state->measured_filter);
+  out.reference_filtered = v_ref;
+  out.measured_filtered = v_cur;
+  out.deviation_error = std::abs(v_ref - v_cur) > params.max_velocity_deviation_error;
+
+  // eq. 4.21
+  double v = v_ref - params.p_v * (v_ref - v_cur);
+  // stop controller near the goal, capped at v(t) (eq. 4.22)
+  if (params.stop_controller && input.distance_to_goal < params.stop_distance) {
+    out.stopping = true;
+    v = std::fmin(params.k_v * std::fmax(input.distance_to_goal, 0.0), v_ref);
+  }
+  out.target_speed = std::fmax(v, 0.0);
+  return out;
+}
+
+}  // namespace omnisteer
