@@ -14,10 +14,12 @@
 /// more than `number_of_user_points_ahead` (N) user points ahead. With k the user point at
 /// which the segment of row i starts, the cap is the user point k+N (row u_{k+N}); once the
 /// goal is within N user points the cap is the end of the table (the padding after the goal).
-/// This cap jumps by a whole segment each time a user point is passed (the thesis's remark
-/// below eq. 4.22 and in §4.4.5, where it makes the steering uneven in the half circle). The
-/// thesis's remedy adds the progress along the current segment to the allowance; here
-/// (`smooth_user_point_cap`, default on) the cap is placed at the fractional user-point position
+/// This cap jumps by a whole segment each time a user point is passed (§4.3.4.2; in §4.4.5 it
+/// makes the steering uneven in the half circle). The thesis's remedy is to add the distance
+/// along the path to the next user point to the look-ahead; read literally that anchors the
+/// look-ahead point at the next user point and still jumps, so it is taken as meant: the part
+/// of the current segment the allowance loses is given back. With `smooth_user_point_cap`
+/// (default on) the cap sits at the fractional user-point position
 /// k + N + f, f = (i − u_k)/(u_{k+1} − u_k) the fraction of the current segment already
 /// travelled:  cap = u_{k+N} + ⌊f·(u_{k+N+1} − u_{k+N})⌋.
 /// It moves continuously with the robot and equals the thesis's cap at each user point.
@@ -33,8 +35,8 @@
 /// which turns the velocity towards the path on either side. p comes from Tab. B.2 over |S_e|
 /// (linear beyond 2 m, as the thesis says), ratio from Tab. B.2 over omega_ratio (clamped).
 /// The cap max_direction_correction (default π/2: never away from the path's direction of
-/// travel) is not in the thesis; p grows with |S_e|, so without it a 1.1 m offset would already
-/// turn the velocity past the normal of the path.
+/// travel) is not in the thesis; p grows with |S_e|, so without it (ratio 1) an offset of 0.89 m
+/// would already turn the velocity past the normal of the path (2·S_e² > π/2).
 ///
 /// omega_ratio (eq. B.11, App. B.3.1) = ω_b/ω_trajectory at the located row, with the targets
 /// of eq. 2.19 and 4.30–4.31: ω_trajectory = v·κ and ω_b = ω_trajectory − ω_c, ω_c = Δβ/Δt at the
