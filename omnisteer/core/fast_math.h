@@ -19,8 +19,28 @@
 ///    3e-18); the quadrant
 ///    n mod 4 picks and signs them. |x| ≥ 1e5 (and ±∞, NaN) go to std::sin / std::cos.
 ///  - tan = sin/cos from one reduction.
+///
+/// Batch variants (`LaneAtan`, `LaneSin`, `LaneCos`, `LaneExp`): branch-free (selects only,
+/// no tables, no calls), so a loop over independent arguments vectorises at -O2 (two doubles
+/// per SSE2 vector). Relative error ≤ 1e-13 is what they promise (tested; measured below
+/// 4e-16), ±0, ±∞ and NaN as in <cmath> except where noted.
+///  - atan: one division. With θ ∈ {0, π/8, π/4, 3π/8, π/2} the nearest to atan|x| (chosen by
+///    comparing |x| with tan((2j+1)·π/16)), atan|x| = θ + atan(r),
+///    r = (|x|·cos θ − sin θ)/(cos θ + |x|·sin θ), |r| ≤ tan(π/16); atan(r) is its Taylor
+///    series to r²¹ (first omitted term below 2e-17·|r|). |x| is capped at 2¹⁰⁰⁰ first
+///    (atan is π/2 there), so ±∞ gives ±π/2.
+///  - sin, cos: the reduction and kernels above; the quadrant is taken from the rounded
+///    multiple n as a double (parity by rounding n/2). |x| ≥ 1e5, ±∞ and NaN give NaN.
+///  - exp: n = round(x/ln 2), r = x − n·ln 2 (two-part ln 2), Taylor series of e^r to r¹³
+///    (|r| ≤ 0.35, omitted terms below 5e-18), times 2^n built from the exponent bits as two
+///    factors 2^(n₁)·2^(n−n₁) so that subnormal results round once; x is clamped to
+///    [−746, 710] first (e^x is 0 or +∞ beyond).
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace omnisteer {
 
@@ -89,7 +109,144 @@ inline int Reduce(double x, double* y) noexcept {
   return static_cast<int>(fn);
 }
 
+/// round(v) for |v| < 2⁵¹ (ties to even) by the shift trick; branch-free.
+inline double RoundShift(double v) noexcept { return (v + kRoundShift) - kRoundShift; }
+
+/// 2^n for an integer-valued double n in [−1022, 1023], from its exponent bits.
+inline double TwoToThe(double n) noexcept {
+  // unsigned: wraps instead of overflowing for a NaN n (whose result is discarded)
+  const std::uint64_t k =
+      std::bit_cast<std::uint64_t>(n + kRoundShift) - std::bit_cast<std::uint64_t>(kRoundShift);
+  return std::bit_cast<double>((k + 1023) << 52);
+}
+
+/// Whether the integer-valued double n (|n| < 2⁵¹) is odd.
+inline bool IsOdd(double n) noexcept {
+  const double half = 0.5 * n;
+  return RoundShift(half) != half;
+}
+
+// atan breakpoints tan((2j+1)·π/16) and the centres θ = j·π/8 with sin θ, cos θ
+inline constexpr double kTan1Pi16 = 0x1.975f5e0553158p-3;
+inline constexpr double kTan3Pi16 = 0x1.561b82ab7f990p-1;
+inline constexpr double kTan5Pi16 = 0x1.7f218e25a7461p+0;
+inline constexpr double kTan7Pi16 = 0x1.41bfee242476fp+2;
+inline constexpr double kPi8 = 0x1.921fb54442d18p-2;
+inline constexpr double kPi4 = 0x1.921fb54442d18p-1;
+inline constexpr double k3Pi8 = 0x1.2d97c7f3321d2p+0;
+inline constexpr double kSinPi8 = 0x1.87de2a6aea963p-2;
+inline constexpr double kCosPi8 = 0x1.d906bcf328d46p-1;
+inline constexpr double kSqrtHalf = 0x1.6a09e667f3bcdp-1;
+inline constexpr double kAtanCap = 0x1p1000;
+inline constexpr double kLn2High = 0x1.62e42fee00000p-1;  ///< ln 2 to 43 bits
+inline constexpr double kLn2Low = 0x1.a39ef35793c76p-33;  ///< ln 2 − kLn2High
+inline constexpr double kLog2E = 0x1.71547652b82fep+0;    ///< 1/ln 2
+
 }  // namespace fast_math_internal
+
+/// atan(x) [rad], branch-free (see the file comment); relative error ≤ 1e-13.
+[[nodiscard]] inline double LaneAtan(double x) noexcept {
+  namespace in = fast_math_internal;
+  // NaN stays NaN through the cap (std::min keeps its first argument then)
+  const double a = std::min(std::abs(x), in::kAtanCap);
+  const bool b1 = a > in::kTan1Pi16;
+  const bool b2 = a > in::kTan3Pi16;
+  const bool b3 = a > in::kTan5Pi16;
+  const bool b4 = a > in::kTan7Pi16;
+  // a chain of two-way selects (vectorises; a nested ?: does not)
+  double theta = 0.0;
+  double st = 0.0;
+  double ct = 1.0;
+  theta = b1 ? in::kPi8 : theta;
+  st = b1 ? in::kSinPi8 : st;
+  ct = b1 ? in::kCosPi8 : ct;
+  theta = b2 ? in::kPi4 : theta;
+  st = b2 ? in::kSqrtHalf : st;
+  ct = b2 ? in::kSqrtHalf : ct;
+  theta = b3 ? in::k3Pi8 : theta;
+  st = b3 ? in::kCosPi8 : st;
+  ct = b3 ? in::kSinPi8 : ct;
+  theta = b4 ? in::kHalfPiHigh : theta;
+  st = b4 ? 1.0 : st;
+  ct = b4 ? 0.0 : ct;
+  const double r = (a * ct - st) / (ct + a * st);
+  const double z = r * r;
+  const double p =
+      -1.0 / 3.0 +
+      z * (1.0 / 5.0 +
+           z * (-1.0 / 7.0 +
+                z * (1.0 / 9.0 +
+                     z * (-1.0 / 11.0 +
+                          z * (1.0 / 13.0 +
+                               z * (-1.0 / 15.0 +
+                                    z * (1.0 / 17.0 + z * (-1.0 / 19.0 + z * (1.0 / 21.0)))))))));
+  return std::copysign(theta + (r + r * z * p), x);
+}
+
+/// sin(x) and cos(x) of `LaneSin`/`LaneCos` without the range check; every value computed
+/// unconditionally so that only selects remain.
+inline void LaneSinCosUnchecked(double x, double* sin_x, double* cos_x) noexcept {
+  namespace in = fast_math_internal;
+  const double fn = in::RoundShift(x * in::kTwoOverPi);
+  const double y = ((x - fn * in::kHalfPi1) - fn * in::kHalfPi2) - fn * in::kHalfPi3;
+  const double s = in::SinKernel(y);
+  const double c = in::CosKernel(y);
+  const bool odd = in::IsOdd(fn);
+  const double odd_one = odd ? 1.0 : 0.0;
+  // floor(n/2) decides the sign of sin, floor((n + 1)/2) that of cos
+  const bool sin_negative = in::IsOdd(0.5 * (fn - odd_one));
+  const bool cos_negative = in::IsOdd(0.5 * (fn + odd_one));
+  const double sin_r = odd ? c : s;
+  const double cos_r = odd ? s : c;
+  *sin_x = sin_negative ? -sin_r : sin_r;
+  *cos_x = cos_negative ? -cos_r : cos_r;
+}
+
+/// sin(x), branch-free; relative error ≤ 1e-13 for |x| < 1e5, NaN beyond and for ±∞, NaN.
+[[nodiscard]] inline double LaneSin(double x) noexcept {
+  double s = 0.0;
+  double c = 0.0;
+  LaneSinCosUnchecked(x, &s, &c);
+  const double nan = x - x + std::numeric_limits<double>::quiet_NaN();
+  // x = ±0 keeps its sign
+  const double v = x == 0.0 ? x : s;
+  return std::abs(x) < fast_math_internal::kReductionLimit ? v : nan;
+}
+
+/// cos(x), branch-free; relative error ≤ 1e-13 for |x| < 1e5, NaN beyond and for ±∞, NaN.
+[[nodiscard]] inline double LaneCos(double x) noexcept {
+  double s = 0.0;
+  double c = 0.0;
+  LaneSinCosUnchecked(x, &s, &c);
+  const double nan = x - x + std::numeric_limits<double>::quiet_NaN();
+  return std::abs(x) < fast_math_internal::kReductionLimit ? c : nan;
+}
+
+/// e^x, branch-free (see the file comment); relative error ≤ 1e-13, subnormal results
+/// included; e^(−∞) = 0, e^(+∞) = +∞.
+[[nodiscard]] inline double LaneExp(double x) noexcept {
+  namespace in = fast_math_internal;
+  const double xc = std::clamp(x, -746.0, 710.0);
+  const double fn = in::RoundShift(xc * in::kLog2E);
+  const double r = (xc - fn * in::kLn2High) - fn * in::kLn2Low;
+  const double p =
+      1.0 +
+      r * (1.0 +
+           r * (1.0 / 2.0 +
+                r * (1.0 / 6.0 +
+                     r * (1.0 / 24.0 +
+                          r * (1.0 / 120.0 +
+                               r * (1.0 / 720.0 +
+                                    r * (1.0 / 5040.0 +
+                                         r * (1.0 / 40320.0 +
+                                              r * (1.0 / 362880.0 +
+                                                   r * (1.0 / 3628800.0 +
+                                                        r * (1.0 / 39916800.0 +
+                                                             r * (1.0 / 479001600.0 +
+                                                                  r * (1.0 / 6227020800.0)))))))))))));
+  const double n1 = in::RoundShift(0.5 * fn);
+  return (p * in::TwoToThe(n1)) * in::TwoToThe(fn - n1);
+}
 
 /// atan(x) [rad] in [−π/2, π/2]; relative error ≤ 1e-15 (odd; atan(±∞) = ±π/2).
 [[nodiscard]] inline double FastAtan(double x) noexcept {

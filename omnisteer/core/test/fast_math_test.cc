@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -138,6 +139,118 @@ TEST(FastMathTest, ResultsAreReproducible) {
     EXPECT_TRUE(SameBits(FastAtan(x), FastAtan(x)));
     EXPECT_TRUE(SameBits(FastSin(x), FastSin(x)));
     EXPECT_TRUE(SameBits(FastCos(x), FastCos(x)));
+  }
+}
+
+// --- batch (branch-free) variants: documented bound 1e-13
+
+constexpr double kLaneTol = 1e-13;
+
+TEST(FastMathLaneTest, AtanMatchesStdOverDenseGrid) {
+  double worst = 0.0;
+  for (const double x : Grid(20.0, 400000, -300.0, 300.0)) {
+    const double err = RelativeError(LaneAtan(x), std::atan(x));
+    worst = std::max(worst, err);
+    ASSERT_LE(err, kLaneTol) << x;
+  }
+  EXPECT_LE(worst, 1e-15);
+  // the breakpoints tan((2j+1)·π/16) and their neighbours
+  for (int j = 0; j < 4; ++j) {
+    const double t = std::tan((2 * j + 1) * std::numbers::pi / 16.0);
+    for (const double x : {t, std::nextafter(t, 0.0), std::nextafter(t, 10.0), 1.0}) {
+      EXPECT_LE(RelativeError(LaneAtan(x), std::atan(x)), kLaneTol) << x;
+      EXPECT_LE(RelativeError(LaneAtan(-x), std::atan(-x)), kLaneTol) << x;
+    }
+  }
+}
+
+TEST(FastMathLaneTest, AtanEdgeCases) {
+  EXPECT_TRUE(SameBits(LaneAtan(0.0), 0.0));
+  EXPECT_TRUE(SameBits(LaneAtan(-0.0), -0.0));
+  EXPECT_EQ(LaneAtan(5e-324), 5e-324);
+  EXPECT_EQ(LaneAtan(-1e-300), -1e-300);
+  EXPECT_EQ(LaneAtan(kInf), std::atan(kInf));
+  EXPECT_EQ(LaneAtan(-kInf), std::atan(-kInf));
+  EXPECT_EQ(LaneAtan(1e308), std::atan(1e308));
+  EXPECT_EQ(LaneAtan(-std::numeric_limits<double>::max()), -std::numbers::pi / 2.0);
+  EXPECT_TRUE(std::isnan(LaneAtan(kNan)));
+  EXPECT_TRUE(std::isnan(LaneAtan(-kNan)));
+}
+
+TEST(FastMathLaneTest, SinCosMatchStdOverDenseGrid) {
+  double worst = 0.0;
+  for (const double x : Grid(100.0, 400000, -300.0, 4.99)) {
+    const double es = RelativeError(LaneSin(x), std::sin(x));
+    const double ec = RelativeError(LaneCos(x), std::cos(x));
+    worst = std::max({worst, es, ec});
+    ASSERT_LE(es, kLaneTol) << x;
+    ASSERT_LE(ec, kLaneTol) << x;
+  }
+  EXPECT_LE(worst, 1e-15);
+  // near the multiples of π/2 the relative error of the reduced argument counts
+  for (int k = -40; k <= 40; ++k) {
+    const double x = k * (std::numbers::pi / 2.0);
+    for (const double y : {x, std::nextafter(x, -1e9), std::nextafter(x, 1e9)}) {
+      EXPECT_LE(RelativeError(LaneSin(y), std::sin(y)), kLaneTol) << y;
+      EXPECT_LE(RelativeError(LaneCos(y), std::cos(y)), kLaneTol) << y;
+    }
+  }
+}
+
+TEST(FastMathLaneTest, SinCosEdgeCases) {
+  EXPECT_TRUE(SameBits(LaneSin(0.0), 0.0));
+  EXPECT_TRUE(SameBits(LaneSin(-0.0), -0.0));
+  EXPECT_EQ(LaneCos(0.0), 1.0);
+  EXPECT_EQ(LaneCos(-0.0), 1.0);
+  EXPECT_EQ(LaneSin(1e-300), 1e-300);
+  EXPECT_EQ(LaneSin(-5e-324), -5e-324);
+  EXPECT_EQ(LaneCos(1e-300), 1.0);
+  EXPECT_LE(RelativeError(LaneSin(99999.0), std::sin(99999.0)), kLaneTol);
+  EXPECT_LE(RelativeError(LaneCos(-99999.0), std::cos(-99999.0)), kLaneTol);
+  // outside the reduction range (documented): NaN, as for ±∞ and NaN
+  for (const double x : {1e5, -1e300, kInf, -kInf, kNan}) {
+    EXPECT_TRUE(std::isnan(LaneSin(x))) << x;
+    EXPECT_TRUE(std::isnan(LaneCos(x))) << x;
+  }
+}
+
+TEST(FastMathLaneTest, ExpMatchesStdOverDenseGrid) {
+  double worst = 0.0;
+  std::vector<double> xs = Grid(745.0, 400000, -300.0, 2.85);
+  for (const double x : xs) {
+    const double want = std::exp(x);
+    // subnormal results carry an absolute error of at most one unit of 2^-1074
+    const double err = want < 0x1p-1022 ? std::abs(LaneExp(x) - want) / 0x1p-1022
+                                        : RelativeError(LaneExp(x), want);
+    worst = std::max(worst, err);
+    ASSERT_LE(err, kLaneTol) << x;
+  }
+  EXPECT_LE(worst, 1e-15);
+}
+
+TEST(FastMathLaneTest, ExpEdgeCases) {
+  EXPECT_EQ(LaneExp(0.0), 1.0);
+  EXPECT_EQ(LaneExp(-0.0), 1.0);
+  EXPECT_EQ(LaneExp(1e-300), 1.0);
+  EXPECT_EQ(LaneExp(5e-324), 1.0);
+  EXPECT_LE(RelativeError(LaneExp(1.0), std::exp(1.0)), kLaneTol);
+  EXPECT_EQ(LaneExp(kInf), kInf);
+  EXPECT_EQ(LaneExp(-kInf), 0.0);
+  EXPECT_EQ(LaneExp(1e300), kInf);
+  EXPECT_EQ(LaneExp(-1e300), 0.0);
+  EXPECT_EQ(LaneExp(709.8), kInf);
+  EXPECT_LE(RelativeError(LaneExp(709.7), std::exp(709.7)), kLaneTol);
+  EXPECT_LE(RelativeError(LaneExp(-708.0), std::exp(-708.0)), kLaneTol);
+  EXPECT_EQ(LaneExp(-745.2), 0.0);
+  EXPECT_GT(LaneExp(-745.0), 0.0);
+  EXPECT_TRUE(std::isnan(LaneExp(kNan)));
+}
+
+TEST(FastMathLaneTest, Deterministic) {
+  for (const double x : {0.3, -1.7, 12.5, 1e-7, 600.0}) {
+    EXPECT_TRUE(SameBits(LaneAtan(x), LaneAtan(x)));
+    EXPECT_TRUE(SameBits(LaneSin(x), LaneSin(x)));
+    EXPECT_TRUE(SameBits(LaneExp(x), LaneExp(x)));
   }
 }
 
