@@ -30,5 +30,7 @@ CommandRunner RegisterKinematicsCommand(CLI::App& app);
 CommandRunner RegisterTireCommand(CLI::App& app);
 /// `omnisteer run [SCENARIO.yaml] [-o DIR] [--no-time-series] [--time-limit S]`
 CommandRunner RegisterRunCommand(CLI::App& app);
+/// `omnisteer validate SCENARIO.yaml`
+CommandRunner RegisterValidateCommand(CLI::App& app);
 
 }  // namespace omnisteer::cli

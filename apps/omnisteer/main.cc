@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   add(&RegisterKinematicsCommand);
   add(&RegisterTireCommand);
   add(&RegisterRunCommand);
+  add(&RegisterValidateCommand);
 
   try {
     app.parse(argc, argv);

@@ -1,6 +1,7 @@
-// `omnisteer run [SCENARIO.yaml] [-o DIR]`: one open-loop scenario (a design study of §3.2)
-// through the vehicle model; writes DIR/timeseries.csv and DIR/summary.json and prints a short
-// summary table (docs/scenario_files.md, docs/design_studies.md).
+// `omnisteer run [SCENARIO.yaml] [-o DIR]`: one scenario through the vehicle model — open loop
+// (`inputs:`, a design study of §3.2) or closed loop (`trajectory:`, the control stack of §4.3);
+// writes DIR/timeseries.csv and DIR/summary.json and prints a short summary table
+// (docs/scenario_files.md, docs/design_studies.md, docs/closed_loop.md).
 
 #include <fmt/format.h>
 
@@ -13,10 +14,12 @@
 
 #include "apps/omnisteer/command.h"
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/io/closed_loop_output.h"
 #include "omnisteer/io/csv_writer.h"
 #include "omnisteer/io/json_summary.h"
 #include "omnisteer/scenario/data_dir.h"
 #include "omnisteer/sim/scenario_file.h"
+#include "omnisteer/sim/closed_loop_run.h"
 #include "omnisteer/sim/scenario_run.h"
 
 namespace omnisteer::cli {
@@ -25,8 +28,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// until the closed-loop manoeuvres exist, `omnisteer run` without a file runs this study
-constexpr char kDefaultScenario[] = "scenarios/design/full_acceleration.yaml";
+// `omnisteer run` without a file: the ISO 3888-2 double lane change, robot mode, 30 km/h
+constexpr char kDefaultScenario[] = "scenarios/thesis/iso3888_2_robot.yaml";
 
 struct RunCommandOptions {
   std::string scenario;      // scenario file; empty: the default study
@@ -35,6 +38,30 @@ struct RunCommandOptions {
   double time_limit = 0.0;   // wall-clock limit [s], 0: none
   bool quiet = false;
 };
+
+int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec, const fs::path& dir) {
+  sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
+  setup.wall_time_limit = o.time_limit;
+  std::unique_ptr<io::ClosedLoopCsvWriter> csv;
+  if (!o.no_time_series) csv = std::make_unique<io::ClosedLoopCsvWriter>(dir / "timeseries.csv");
+  const sim::ClosedLoopSummary summary = sim::RunClosedLoop(setup, csv.get());
+  csv.reset();
+  io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle),
+                          dir / "summary.json");
+  if (!o.quiet) {
+    std::fputs(io::FormatClosedLoopSummary(summary).c_str(), stdout);
+    std::printf("  %-34s %s\n", "output", dir.string().c_str());
+  }
+  switch (summary.termination) {
+    case sim::ClosedLoopTermination::kGoalReached:
+    case sim::ClosedLoopTermination::kDuration:
+      return kExitOk;
+    default:
+      std::fprintf(stderr, "run ended early: %s (%s)\n", sim::TerminationName(summary.termination),
+                   summary.termination_detail.c_str());
+      return kExitLimitExceeded;
+  }
+}
 
 int Run(const RunCommandOptions& o) {
   std::string file = o.scenario;
@@ -47,8 +74,6 @@ int Run(const RunCommandOptions& o) {
     file = found->string();
   }
   const sim::ScenarioSpec spec = sim::ReadScenarioFile(file);
-  const sim::ScenarioSetup setup = sim::MakeScenarioSetup(spec);
-
   const fs::path dir = o.output_dir.empty() ? fs::path("out") / spec.name : fs::path(o.output_dir);
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -57,6 +82,9 @@ int Run(const RunCommandOptions& o) {
                                (ec ? ": " + ec.message() : std::string()));
   }
 
+  if (spec.closed_loop) return RunClosedLoop(o, spec, dir);
+
+  const sim::ScenarioSetup setup = sim::MakeScenarioSetup(spec);
   sim::RunOptions options;
   options.wall_time_limit = o.time_limit;
   std::unique_ptr<io::CsvWriter> csv;
@@ -83,9 +111,10 @@ CommandRunner RegisterRunCommand(CLI::App& app) {
   auto options = std::make_shared<RunCommandOptions>();
   CLI::App* sub = app.add_subcommand(
       "run",
-      "Run an open-loop scenario (a design study) through the vehicle model; writes "
-      "DIR/timeseries.csv and DIR/summary.json. Exit 0: completed, 2: bad input, 3: the run "
-      "ended on a non-finite state or the time limit.");
+      "Run a scenario through the vehicle model: open loop (inputs:) or closed loop "
+      "(trajectory:); writes DIR/timeseries.csv and DIR/summary.json. Exit 0: completed (goal "
+      "reached or duration), 2: bad input, 3: the run ended on a monitor fault, a non-finite "
+      "state or the time limit.");
   sub->add_option("scenario", options->scenario,
                   std::string("scenario file (YAML, docs/scenario_files.md); default: ") +
                       kDefaultScenario);

@@ -1,5 +1,7 @@
-// `omnisteer trajectory FILE.yaml [--csv OUT.csv]`: builds the reference trajectory (matrix M,
-// §4.3.2) of a waypoint file, writes it as CSV and prints the feasibility report.
+// `omnisteer trajectory FILE.yaml [--csv OUT.csv] [--cones OUT.csv]`: builds the reference
+// trajectory (matrix M, §4.3.2) of a waypoint file or of a file with a `trajectory:` section
+// (waypoint forms or a manoeuvre generator, §4.4), writes it as CSV and prints the feasibility
+// report; `--cones` writes the ISO 3888-2 cone layout of an `iso3888_2` generator.
 
 #include <fmt/format.h>
 
@@ -12,6 +14,7 @@
 #include "apps/omnisteer/command.h"
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/scenario/trajectory_file.h"
+#include "omnisteer/scenario/trajectory_generator_file.h"
 #include "omnisteer/trajectory/feasibility.h"
 #include "omnisteer/trajectory/reference_builder.h"
 
@@ -25,28 +28,22 @@ struct FileCloser {
   }
 };
 
-// writes the table next to `path` and renames it into place, so that a failed run neither leaves
-// half a file nor destroys an existing one
-void WriteCsv(const ReferenceTable& table, const std::string& path) {
+// writes `out` next to `path` and renames it into place, so that a failed run neither leaves
+// half a file nor destroys an existing one; `option` names the command-line option in messages
+void WriteFile(const std::string& out, const std::string& path, const std::string& option) {
   const std::filesystem::path target(path);
   std::filesystem::path temp = target;
   temp += ".tmp";
   {
     std::unique_ptr<std::FILE, FileCloser> f(std::fopen(temp.string().c_str(), "wb"));
     if (!f)
-      throw InputError("--csv", "cannot write '" + temp.string() + "' (does the directory exist?)");
-    std::string out = "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point\n";
-    for (const ReferenceRow& r : table.rows()) {
-      fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.x, r.y,
-                     r.s, r.beta, r.v, r.t, r.tx, r.ty, r.curvature, r.cx, r.cy, r.a,
-                     r.user_point ? 1 : 0);
-    }
+      throw InputError(option, "cannot write '" + temp.string() + "' (does the directory exist?)");
     const bool ok =
         std::fwrite(out.data(), 1, out.size(), f.get()) == out.size() && std::fflush(f.get()) == 0;
     if (!ok || std::fclose(f.release()) != 0) {
       std::error_code ignored;
       std::filesystem::remove(temp, ignored);
-      throw InputError("--csv", "writing '" + temp.string() + "' failed");
+      throw InputError(option, "writing '" + temp.string() + "' failed");
     }
   }
   std::error_code ec;
@@ -54,8 +51,24 @@ void WriteCsv(const ReferenceTable& table, const std::string& path) {
   if (ec) {
     std::error_code ignored;
     std::filesystem::remove(temp, ignored);
-    throw InputError("--csv", "cannot replace '" + path + "': " + ec.message());
+    throw InputError(option, "cannot replace '" + path + "': " + ec.message());
   }
+}
+
+void WriteCsv(const ReferenceTable& table, const std::string& path) {
+  std::string out = "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point\n";
+  for (const ReferenceRow& r : table.rows()) {
+    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.x, r.y,
+                   r.s, r.beta, r.v, r.t, r.tx, r.ty, r.curvature, r.cx, r.cy, r.a,
+                   r.user_point ? 1 : 0);
+  }
+  WriteFile(out, path, "--csv");
+}
+
+void WriteCones(const Iso3888Track& track, const std::string& path) {
+  std::string out = "x,y\n";
+  for (const Cone& c : track.cones) fmt::format_to(std::back_inserter(out), "{},{}\n", c.x, c.y);
+  WriteFile(out, path, "--cones");
 }
 
 }  // namespace
@@ -63,19 +76,37 @@ void WriteCsv(const ReferenceTable& table, const std::string& path) {
 CommandRunner RegisterTrajectoryCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "trajectory",
-      "Build the reference trajectory (matrix M) of a waypoint file, check its feasibility and "
+      "Build the reference trajectory (matrix M) of a waypoint file or of a file with a "
+      "`trajectory:` section (waypoints or a generator: corner, clothoid_half_circle, s_curve, "
+      "iso3888_2, straight, acceleration_braking, mu_split_braking), check its feasibility and "
       "optionally write it as CSV (x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point).");
   auto file = std::make_shared<std::string>();
   auto csv = std::make_shared<std::string>();
-  sub->add_option("file", *file, "waypoint file (YAML)")->required();
+  sub->add_option("file", *file, "waypoint file or file with a trajectory: section (YAML)")
+      ->required();
   sub->add_option("--csv", *csv, "write the table to this CSV file");
+  auto cones = std::make_shared<std::string>();
+  sub->add_option("--cones", *cones,
+                  "write the cone layout (x,y) of an iso3888_2 generator to this CSV file");
   auto mode = std::make_shared<std::string>();
   sub->add_option("--mode", *mode,
                   "body angle: 'waypoints' (beta per point, the file's default), 'car' (beta = 0) "
                   "or 'robot' (body yaw constant); overrides the file's `mode`")
       ->check(CLI::IsMember({"waypoints", "car", "robot"}));
-  return [file, csv, mode]() -> int {
-    TrajectorySpec spec = ReadTrajectoryFile(*file);
+  return [file, csv, cones, mode]() -> int {
+    YamlReader reader = YamlReader::FromFile(*file);
+    TrajectorySection section;
+    if (HasTrajectorySection(reader)) {
+      section = ReadTrajectorySection(reader);
+    } else {
+      section.spec = ReadTrajectory(reader);
+    }
+    if (!cones->empty() && !section.iso3888_track) {
+      throw InputError("--cones",
+                       "the trajectory of '" + *file +
+                           "' has no cone layout (expected trajectory: {generator: iso3888_2})");
+    }
+    TrajectorySpec& spec = section.spec;
     if (*mode == "car") spec.body_mode = BodyMode::kCar;
     if (*mode == "robot") spec.body_mode = BodyMode::kRobot;
     if (*mode == "waypoints") spec.body_mode = BodyMode::kWaypoints;
@@ -84,8 +115,17 @@ CommandRunner RegisterTrajectoryCommand(CLI::App& app) {
     options.lateral_acceleration_limit = spec.lateral_acceleration_limit_g * kGravity;
     const FeasibilityReport report = CheckFeasibility(table, options);
     if (!csv->empty()) WriteCsv(table, *csv);
+    if (!cones->empty()) WriteCones(*section.iso3888_track, *cones);
     fmt::print("{}: {} user points, {} rows, length {:.3f} m, duration {:.3f} s\n", *file,
                table.user_point_count(), table.size(), table.length(), table.duration());
+    if (!section.generator.empty()) fmt::print("generator: {}\n", section.generator);
+    if (section.iso3888_track) {
+      const Iso3888Track& t = *section.iso3888_track;
+      fmt::print("ISO 3888-2 lanes: widths {:.4f} / {:.4f} / {:.4f} m, centres y = {:.4f} / {:.4f} "
+                 "/ {:.4f} m, {} cones\n",
+                 t.lane_width[0], t.lane_width[1], t.lane_width[2], t.lane_centre_y[0],
+                 t.lane_centre_y[1], t.lane_centre_y[2], t.cones.size());
+    }
     fmt::print("{}", report.ToString());
     return report.feasible() ? kExitOk : kExitLimitExceeded;
   };

@@ -24,13 +24,15 @@
 /// no tables, no calls), so a loop over independent arguments vectorises at -O2 (two doubles
 /// per SSE2 vector). Relative error ≤ 1e-13 is what they promise (tested; measured below
 /// 4e-16), ±0, ±∞ and NaN as in <cmath> except where noted.
-///  - atan: one division. With θ ∈ {0, π/8, π/4, 3π/8, π/2} the nearest to atan|x| (chosen by
-///    comparing |x| with tan((2j+1)·π/16)), atan|x| = θ + atan(r),
-///    r = (|x|·cos θ − sin θ)/(cos θ + |x|·sin θ), |r| ≤ tan(π/16); atan(r) is its Taylor
-///    series to r²¹ (first omitted term below 2e-17·|r|). |x| is capped at 2¹⁰⁰⁰ first
-///    (atan is π/2 there), so ±∞ gives ±π/2.
-///  - sin, cos: the reduction and kernels above; the quadrant is taken from the rounded
-///    multiple n as a double (parity by rounding n/2). |x| ≥ 1e5, ±∞ and NaN give NaN.
+///  - atan: one division. With θ ∈ {0, π/4, π/2} the nearest to atan|x| (|x| against
+///    tan(π/8) and tan(3π/8)), atan|x| = θ + atan(r), r = |x|, (|x| − 1)/(|x| + 1) or −1/|x|
+///    (|r| ≤ tan(π/8)); atan(r) = r + r·z·P(z), z = r², P the degree-9 Chebyshev interpolant
+///    of (atan(√z)/√z − 1)/z (error 1.5e-16·|r|). |x| is capped at 2¹⁰⁰⁰ first (atan is π/2
+///    there), so ±∞ gives ±π/2.
+///  - sin, cos: y = x − m·π/2 with the three-part π/2 above, m even (sin, nearest multiple
+///    of π) or odd (cos, nearest zero of cos), so |y| ≤ π/2 and one odd Taylor series of
+///    sin to y²³ serves both; the sign comes from the parity of n = ⌊m/2⌋, tested on the
+///    double (n/2 rounded or not). |x| ≥ 1e5, ±∞ and NaN give NaN.
 ///  - exp: n = round(x/ln 2), r = x − n·ln 2 (two-part ln 2), Taylor series of e^r to r¹³
 ///    (|r| ≤ 0.35, omitted terms below 5e-18), times 2^n built from the exponent bits as two
 ///    factors 2^(n₁)·2^(n−n₁) so that subnormal results round once; x is clamped to
@@ -72,6 +74,7 @@ inline constexpr double kHalfPi1 = 0x1.921fb54400000p+0;     ///< π/2 to 33 bit
 inline constexpr double kHalfPi2 = 0x1.0b4611a600000p-34;    ///< next 33 bits
 inline constexpr double kHalfPi3 = 0x1.3198a2e037073p-69;    ///< the rest, rounded
 inline constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;   ///< 2/π rounded
+inline constexpr double kOneOverPi = 0x1.45f306dc9c883p-2;   ///< 1/π rounded
 inline constexpr double kRoundShift = 0x1.8p52;  ///< (v + 1.5·2⁵²) − 1.5·2⁵² rounds v
 inline constexpr double kReductionLimit = 1e5;   ///< |x| beyond: <cmath>
 
@@ -126,17 +129,21 @@ inline bool IsOdd(double n) noexcept {
   return RoundShift(half) != half;
 }
 
-// atan breakpoints tan((2j+1)·π/16) and the centres θ = j·π/8 with sin θ, cos θ
-inline constexpr double kTan1Pi16 = 0x1.975f5e0553158p-3;
-inline constexpr double kTan3Pi16 = 0x1.561b82ab7f990p-1;
-inline constexpr double kTan5Pi16 = 0x1.7f218e25a7461p+0;
-inline constexpr double kTan7Pi16 = 0x1.41bfee242476fp+2;
-inline constexpr double kPi8 = 0x1.921fb54442d18p-2;
+// atan: breakpoints tan(π/8), tan(3π/8); π/4; coefficients of atan(r) = r + r·z·P(z),
+// z = r², on |r| ≤ tan(π/8): Chebyshev interpolant of degree 9 (error 1.5e-16·|r|)
+inline constexpr double kTanPi8 = 0x1.a827999fcef32p-2;
+inline constexpr double kTan3Pi8 = 0x1.3504f333f9de6p+1;
 inline constexpr double kPi4 = 0x1.921fb54442d18p-1;
-inline constexpr double k3Pi8 = 0x1.2d97c7f3321d2p+0;
-inline constexpr double kSinPi8 = 0x1.87de2a6aea963p-2;
-inline constexpr double kCosPi8 = 0x1.d906bcf328d46p-1;
-inline constexpr double kSqrtHalf = 0x1.6a09e667f3bcdp-1;
+inline constexpr double kAtanP0 = -0x1.5555555555546p-2;
+inline constexpr double kAtanP1 = 0x1.9999999990a9fp-3;
+inline constexpr double kAtanP2 = -0x1.2492491dd4b29p-3;
+inline constexpr double kAtanP3 = 0x1.c71c6dd1ca28cp-4;
+inline constexpr double kAtanP4 = -0x1.745c7f8421f5cp-4;
+inline constexpr double kAtanP5 = 0x1.3b068efc532d3p-4;
+inline constexpr double kAtanP6 = -0x1.105e40d85ead1p-4;
+inline constexpr double kAtanP7 = 0x1.d5eb9ad0804d0p-5;
+inline constexpr double kAtanP8 = -0x1.6f4657797fec4p-5;
+inline constexpr double kAtanP9 = 0x1.74bea059cee82p-6;
 inline constexpr double kAtanCap = 0x1p1000;
 inline constexpr double kLn2High = 0x1.62e42fee00000p-1;  ///< ln 2 to 43 bits
 inline constexpr double kLn2Low = 0x1.a39ef35793c76p-33;  ///< ln 2 − kLn2High
@@ -149,37 +156,24 @@ inline constexpr double kLog2E = 0x1.71547652b82fep+0;    ///< 1/ln 2
   namespace in = fast_math_internal;
   // NaN stays NaN through the cap (std::min keeps its first argument then)
   const double a = std::min(std::abs(x), in::kAtanCap);
-  const bool b1 = a > in::kTan1Pi16;
-  const bool b2 = a > in::kTan3Pi16;
-  const bool b3 = a > in::kTan5Pi16;
-  const bool b4 = a > in::kTan7Pi16;
-  // a chain of two-way selects (vectorises; a nested ?: does not)
-  double theta = 0.0;
-  double st = 0.0;
-  double ct = 1.0;
-  theta = b1 ? in::kPi8 : theta;
-  st = b1 ? in::kSinPi8 : st;
-  ct = b1 ? in::kCosPi8 : ct;
-  theta = b2 ? in::kPi4 : theta;
-  st = b2 ? in::kSqrtHalf : st;
-  ct = b2 ? in::kSqrtHalf : ct;
-  theta = b3 ? in::k3Pi8 : theta;
-  st = b3 ? in::kCosPi8 : st;
-  ct = b3 ? in::kSinPi8 : ct;
-  theta = b4 ? in::kHalfPiHigh : theta;
-  st = b4 ? 1.0 : st;
-  ct = b4 ? 0.0 : ct;
+  // (sin θ, cos θ) up to a common factor: (0, 1), (1, 1), (1, 0), from two 0/1 masks by
+  // exact arithmetic (fewer selects)
+  const double mid = a > in::kTanPi8 ? 1.0 : 0.0;
+  const double high = a > in::kTan3Pi8 ? 1.0 : 0.0;
+  const double st = mid;
+  const double ct = 1.0 - high;
+  const double theta = (mid + high) * in::kPi4;
   const double r = (a * ct - st) / (ct + a * st);
   const double z = r * r;
   const double p =
-      -1.0 / 3.0 +
-      z * (1.0 / 5.0 +
-           z * (-1.0 / 7.0 +
-                z * (1.0 / 9.0 +
-                     z * (-1.0 / 11.0 +
-                          z * (1.0 / 13.0 +
-                               z * (-1.0 / 15.0 +
-                                    z * (1.0 / 17.0 + z * (-1.0 / 19.0 + z * (1.0 / 21.0)))))))));
+      in::kAtanP0 +
+      z * (in::kAtanP1 +
+           z * (in::kAtanP2 +
+                z * (in::kAtanP3 +
+                     z * (in::kAtanP4 +
+                          z * (in::kAtanP5 +
+                               z * (in::kAtanP6 +
+                                    z * (in::kAtanP7 + z * (in::kAtanP8 + z * in::kAtanP9))))))));
   return std::copysign(theta + (r + r * z * p), x);
 }
 
@@ -202,24 +196,61 @@ inline void LaneSinCosUnchecked(double x, double* sin_x, double* cos_x) noexcept
   *cos_x = cos_negative ? -cos_r : cos_r;
 }
 
+/// sin(y) for |y| ≤ π/2 (plus rounding): y + y·z·(−1/3! + z/5! − … − z¹⁰/23!), z = y²
+/// (first omitted term below 6e-21).
+inline double WideSinKernel(double y) noexcept {
+  const double z = y * y;
+  const double p =
+      -1.0 / 6.0 +
+      z * (1.0 / 120.0 +
+           z * (-1.0 / 5040.0 +
+                z * (1.0 / 362880.0 +
+                     z * (-1.0 / 39916800.0 +
+                          z * (1.0 / 6227020800.0 +
+                               z * (-1.0 / 1307674368000.0 +
+                                    z * (1.0 / 355687428096000.0 +
+                                         z * (-1.0 / 121645100408832000.0 +
+                                              z * (1.0 / 51090942171709440000.0 +
+                                                   z * (-1.0 / 25852016738884976640000.0))))))))));
+  return y + y * (z * p);
+}
+
+/// sin(x) for |x| < 1e5 without the range check: y = x − n·π (n = round(x/π), three-part
+/// π/2 with the even multiple 2n), sin x = (−1)ⁿ·sin y on |y| ≤ π/2; ±0 keeps its sign.
+[[nodiscard]] inline double LaneSinUnchecked(double x) noexcept {
+  namespace in = fast_math_internal;
+  const double fn = in::RoundShift(x * in::kOneOverPi);
+  const double m = fn + fn;
+  const double y = ((x - m * in::kHalfPi1) - m * in::kHalfPi2) - m * in::kHalfPi3;
+  const double s = WideSinKernel(y);
+  const double v = in::IsOdd(fn) ? -s : s;
+  return x == 0.0 ? x : v;
+}
+
+/// cos(x) for |x| < 1e5 without the range check: y = x − (2n + 1)·π/2 about the nearest
+/// zero of cos (n = round(x/π − 1/2)), cos x = −(−1)ⁿ·sin y, so it stays accurate relative
+/// to the result near its zeros.
+[[nodiscard]] inline double LaneCosUnchecked(double x) noexcept {
+  namespace in = fast_math_internal;
+  const double fn = in::RoundShift(x * in::kOneOverPi - 0.5);
+  const double m = (fn + fn) + 1.0;
+  const double y = ((x - m * in::kHalfPi1) - m * in::kHalfPi2) - m * in::kHalfPi3;
+  const double s = WideSinKernel(y);
+  return in::IsOdd(fn) ? s : -s;
+}
+
 /// sin(x), branch-free; relative error ≤ 1e-13 for |x| < 1e5, NaN beyond and for ±∞, NaN.
 [[nodiscard]] inline double LaneSin(double x) noexcept {
-  double s = 0.0;
-  double c = 0.0;
-  LaneSinCosUnchecked(x, &s, &c);
   const double nan = x - x + std::numeric_limits<double>::quiet_NaN();
-  // x = ±0 keeps its sign
-  const double v = x == 0.0 ? x : s;
+  const double v = LaneSinUnchecked(x);
   return std::abs(x) < fast_math_internal::kReductionLimit ? v : nan;
 }
 
 /// cos(x), branch-free; relative error ≤ 1e-13 for |x| < 1e5, NaN beyond and for ±∞, NaN.
 [[nodiscard]] inline double LaneCos(double x) noexcept {
-  double s = 0.0;
-  double c = 0.0;
-  LaneSinCosUnchecked(x, &s, &c);
   const double nan = x - x + std::numeric_limits<double>::quiet_NaN();
-  return std::abs(x) < fast_math_internal::kReductionLimit ? c : nan;
+  const double v = LaneCosUnchecked(x);
+  return std::abs(x) < fast_math_internal::kReductionLimit ? v : nan;
 }
 
 /// e^x, branch-free (see the file comment); relative error ≤ 1e-13, subnormal results

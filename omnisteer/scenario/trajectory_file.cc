@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 #include "omnisteer/core/units.h"
 #include "omnisteer/trajectory/reference_builder.h"
@@ -54,37 +55,41 @@ Waypoint ReadWaypoint(YamlReader& r, const YAML::Node& node, const std::string& 
   return w;
 }
 
-void ReadWaypoints(YamlReader& r, const YAML::Node& node, TrajectorySpec& spec) {
-  if (!r.ExpectSequence(node, "waypoints")) return;
+void ReadWaypoints(YamlReader& r, const YAML::Node& node, const std::string& path,
+                   TrajectorySpec& spec) {
+  if (!r.ExpectSequence(node, path)) return;
   for (std::size_t i = 0; i < node.size(); ++i) {
-    spec.waypoints.push_back(ReadWaypoint(r, node[i], YamlReader::Index("waypoints", i)));
+    spec.waypoints.push_back(ReadWaypoint(r, node[i], YamlReader::Index(path, i)));
   }
 }
 
-void ReadPolar(YamlReader& r, const YAML::Node& node, TrajectorySpec& spec) {
-  if (!r.ExpectMap(node, "polar")) return;
-  r.CheckKeys(node, "polar", {"start", "points"});
+void ReadPolar(YamlReader& r, const YAML::Node& node, const std::string& polar,
+               TrajectorySpec& spec) {
+  if (!r.ExpectMap(node, polar)) return;
+  r.CheckKeys(node, polar, {"start", "points"});
+  const std::string start_path = YamlReader::Join(polar, "start");
+  const std::string points_path = YamlReader::Join(polar, "points");
   Waypoint start;
   start.position_W = {kNaN, kNaN};
   start.speed = kNaN;
   const YAML::Node s = node["start"];
   if (!s.IsDefined()) {
-    r.Report(node, "polar.start", "required key is missing (expected {x, y, v, beta_deg})");
-  } else if (r.ExpectMap(s, "polar.start")) {
-    r.CheckKeys(s, "polar.start", {"x", "y", "v", "beta_deg"});
-    start.position_W = {Or(r.RequiredNumber(s, "x", "polar.start", kCoordinate)),
-                        Or(r.RequiredNumber(s, "y", "polar.start", kCoordinate))};
-    start.speed = Or(r.RequiredNumber(s, "v", "polar.start", kSpeed));
-    start.beta = DegToRad(Or(r.Number(s, "beta_deg", "polar.start", kAngleDeg), 0.0));
-    start.source = Where(s, "polar.start");
+    r.Report(node, start_path, "required key is missing (expected {x, y, v, beta_deg})");
+  } else if (r.ExpectMap(s, start_path)) {
+    r.CheckKeys(s, start_path, {"x", "y", "v", "beta_deg"});
+    start.position_W = {Or(r.RequiredNumber(s, "x", start_path, kCoordinate)),
+                        Or(r.RequiredNumber(s, "y", start_path, kCoordinate))};
+    start.speed = Or(r.RequiredNumber(s, "v", start_path, kSpeed));
+    start.beta = DegToRad(Or(r.Number(s, "beta_deg", start_path, kAngleDeg), 0.0));
+    start.source = Where(s, start_path);
   }
   std::vector<PolarPoint> points;
   const YAML::Node list = node["points"];
   if (!list.IsDefined()) {
-    r.Report(node, "polar.points", "required key is missing (expected a list of points)");
-  } else if (r.ExpectSequence(list, "polar.points")) {
+    r.Report(node, points_path, "required key is missing (expected a list of points)");
+  } else if (r.ExpectSequence(list, points_path)) {
     for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string path = YamlReader::Index("polar.points", i);
+      const std::string path = YamlReader::Index(points_path, i);
       const YAML::Node p = list[i];
       PolarPoint q;
       q.distance = kNaN;
@@ -105,28 +110,31 @@ void ReadPolar(YamlReader& r, const YAML::Node& node, TrajectorySpec& spec) {
   spec.waypoints = PolarToCartesian(start, points);
 }
 
-void ReadPieces(YamlReader& r, const YAML::Node& root, TrajectorySpec& spec) {
+void ReadPieces(YamlReader& r, const YAML::Node& root, const std::string& prefix,
+                TrajectorySpec& spec) {
+  const std::string start_path = YamlReader::Join(prefix, "start");
+  const std::string pieces_path = YamlReader::Join(prefix, "pieces");
   spec.form = TrajectoryForm::kPieces;
   spec.start.position_W = {kNaN, kNaN};
   spec.start.speed = kNaN;
   const YAML::Node s = root["start"];
   if (!s.IsDefined()) {
-    r.Report(root, "start",
+    r.Report(root, start_path,
              "required key is missing (the piece form needs start: {x, y, heading_deg, v, "
              "beta_deg})");
-  } else if (r.ExpectMap(s, "start")) {
-    r.CheckKeys(s, "start", {"x", "y", "heading_deg", "v", "beta_deg"});
-    spec.start.position_W = {Or(r.RequiredNumber(s, "x", "start", kCoordinate)),
-                             Or(r.RequiredNumber(s, "y", "start", kCoordinate))};
-    spec.start.heading = DegToRad(Or(r.Number(s, "heading_deg", "start", kAngleDeg), 0.0));
-    spec.start.speed = Or(r.RequiredNumber(s, "v", "start", kSpeed));
-    spec.start.beta = DegToRad(Or(r.Number(s, "beta_deg", "start", kAngleDeg), 0.0));
-    spec.start.source = Where(s, "start");
+  } else if (r.ExpectMap(s, start_path)) {
+    r.CheckKeys(s, start_path, {"x", "y", "heading_deg", "v", "beta_deg"});
+    spec.start.position_W = {Or(r.RequiredNumber(s, "x", start_path, kCoordinate)),
+                             Or(r.RequiredNumber(s, "y", start_path, kCoordinate))};
+    spec.start.heading = DegToRad(Or(r.Number(s, "heading_deg", start_path, kAngleDeg), 0.0));
+    spec.start.speed = Or(r.RequiredNumber(s, "v", start_path, kSpeed));
+    spec.start.beta = DegToRad(Or(r.Number(s, "beta_deg", start_path, kAngleDeg), 0.0));
+    spec.start.source = Where(s, start_path);
   }
   const YAML::Node list = root["pieces"];
-  if (!r.ExpectSequence(list, "pieces")) return;
+  if (!r.ExpectSequence(list, pieces_path)) return;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string path = YamlReader::Index("pieces", i);
+    const std::string path = YamlReader::Index(pieces_path, i);
     const YAML::Node p = list[i];
     PieceSpec piece;
     piece.length = kNaN;
@@ -188,22 +196,30 @@ void ReadPieces(YamlReader& r, const YAML::Node& root, TrajectorySpec& spec) {
 
 }  // namespace
 
-TrajectorySpec ReadTrajectory(YamlReader& r) {
+TrajectorySpec ReadTrajectoryNode(YamlReader& r, const YAML::Node& root, const std::string& prefix,
+                                  bool generator_allowed) {
   TrajectorySpec spec;
   spec.file = r.file();
-  const YAML::Node& root = r.root();
-  if (!r.ExpectMap(root, "")) r.diagnostics().ThrowIfAny();
-  r.CheckKeys(
-      root, "",
-      {"time_step", "lateral_acceleration_limit_g", "mode", "waypoints", "polar", "start", "pieces"});
-  if (const auto mode = r.String(root, "mode", "", {"waypoints", "car", "robot"})) {
+  const auto key = [&prefix](std::string_view k) { return YamlReader::Join(prefix, k); };
+  if (!r.ExpectMap(root, prefix)) return spec;
+  if (generator_allowed) {
+    r.CheckKeys(root, prefix,
+                {"generator", "time_step", "lateral_acceleration_limit_g", "mode", "waypoints",
+                 "polar", "start", "pieces"});
+  } else {
+    r.CheckKeys(root, prefix,
+                {"time_step", "lateral_acceleration_limit_g", "mode", "waypoints", "polar", "start",
+                 "pieces"});
+  }
+  if (const auto mode = r.String(root, "mode", prefix, {"waypoints", "car", "robot"})) {
     spec.body_mode = *mode == "car"     ? BodyMode::kCar
                      : *mode == "robot" ? BodyMode::kRobot
                                         : BodyMode::kWaypoints;
   }
   spec.time_step =
-      r.Number(root, "time_step", "", {.min_exclusive = 0.0, .max_inclusive = 1.0}).value_or(0.005);
-  spec.lateral_acceleration_limit_g = r.Number(root, "lateral_acceleration_limit_g", "",
+      r.Number(root, "time_step", prefix, {.min_exclusive = 0.0, .max_inclusive = 1.0})
+          .value_or(0.005);
+  spec.lateral_acceleration_limit_g = r.Number(root, "lateral_acceleration_limit_g", prefix,
                                                {.min_exclusive = 0.0, .max_inclusive = 5.0})
                                           .value_or(0.5);
   const bool has_waypoints = YamlReader::Has(root, "waypoints");
@@ -212,26 +228,35 @@ TrajectorySpec ReadTrajectory(YamlReader& r) {
   const int forms = int{has_waypoints} + int{has_polar} + int{has_pieces};
   bool complete = false;
   if (forms != 1) {
-    r.Report(root, "",
-             forms == 0 ? "no trajectory: expected one of 'waypoints', 'polar' or 'pieces' "
-                          "(with 'start')"
+    const std::string expected =
+        generator_allowed ? "expected 'generator' or one of 'waypoints', 'polar' or 'pieces' "
+                            "(with 'start')"
+                          : "expected one of 'waypoints', 'polar' or 'pieces' (with 'start')";
+    r.Report(root, prefix,
+             forms == 0 ? "no trajectory: " + expected
                         : "found more than one of 'waypoints', 'polar', 'pieces'; expected "
                           "exactly one");
   } else if (has_waypoints) {
-    ReadWaypoints(r, root["waypoints"], spec);
+    ReadWaypoints(r, root["waypoints"], key("waypoints"), spec);
     complete = root["waypoints"].IsSequence();
   } else if (has_polar) {
-    ReadPolar(r, root["polar"], spec);
+    ReadPolar(r, root["polar"], key("polar"), spec);
     complete = root["polar"].IsMap() && root["polar"]["points"].IsSequence();
   } else {
-    ReadPieces(r, root, spec);
+    ReadPieces(r, root, prefix, spec);
     complete = root["pieces"].IsSequence();
   }
   if (YamlReader::Has(root, "start") && !has_pieces) {
-    r.Report(root["start"], "start", "'start' belongs to the piece form; expected 'pieces' too");
+    r.Report(root["start"], key("start"),
+             "'start' belongs to the piece form; expected 'pieces' too");
   }
   // geometry and timing problems, with the indices and lines of the entries
   if (complete) CheckSpec(spec, r.diagnostics());
+  return spec;
+}
+
+TrajectorySpec ReadTrajectory(YamlReader& r) {
+  TrajectorySpec spec = ReadTrajectoryNode(r, r.root(), "", false);
   r.diagnostics().ThrowIfAny();
   return spec;
 }

@@ -45,6 +45,16 @@ namespace omnisteer {
 /// Reads trajectory YAML text; `name` stands for the file name in messages.
 [[nodiscard]] TrajectorySpec ReadTrajectoryYaml(const std::string& text, const std::string& name);
 
+/// Reads the forms above from the map `node` whose key path is `prefix` ("" for a whole file,
+/// `trajectory` for a scenario's section: key paths become `trajectory.waypoints[2].v`). Records
+/// every problem in `reader` (CheckSpec included when the form is complete) and does not throw;
+/// the caller calls `reader.diagnostics().ThrowIfAny()`. With `generator_allowed`, `generator`
+/// is listed among the allowed keys (the caller reads generator sections itself, see
+/// trajectory_generator_file.h).
+[[nodiscard]] TrajectorySpec ReadTrajectoryNode(YamlReader& reader, const YAML::Node& node,
+                                                const std::string& prefix,
+                                                bool generator_allowed = false);
+
 /// Reads from a parsed file; throws InputError with the reader's problems and those of the spec's
 /// geometry and timing (CheckSpec).
 [[nodiscard]] TrajectorySpec ReadTrajectory(YamlReader& reader);

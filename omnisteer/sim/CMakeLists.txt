@@ -1,7 +1,8 @@
 # sim: the open-loop rig of the design studies, the scenario file and the run loop with its summary.
 omnisteer_add_module(sim
-  SOURCES open_loop.cc scenario_file.cc scenario_run.cc summary.cc
-  DEPS omnisteer::plant omnisteer::scenario
+  SOURCES open_loop.cc scenario_file.cc scenario_run.cc summary.cc sensors.cc closed_loop.cc
+          closed_loop_file.cc closed_loop_run.cc
+  DEPS omnisteer::plant omnisteer::scenario omnisteer::control
   PRIVATE_DEPS fmt::fmt)
 
 omnisteer_add_test(sim_open_loop_test

@@ -255,7 +255,7 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
   if (!r.ExpectMap(root, "")) r.diagnostics().ThrowIfAny();
   r.CheckKeys(root, "",
               {"name", "description", "duration", "plant_step", "output_step", "seed", "vehicle",
-               "road", "initial", "inputs"});
+               "road", "initial", "inputs", "trajectory", "controller", "sensors", "goal_tolerance"});
   const std::string stem = fs::path(r.file()).stem().string();
   spec.name = r.String(root, "name", "").value_or(stem.empty() ? "scenario" : stem);
   if (!ValidName(spec.name)) {
@@ -286,6 +286,7 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
   }
 
   if (const YAML::Node init = root["initial"]; init.IsDefined()) {
+    spec.has_initial = true;
     if (r.ExpectMap(init, "initial")) {
       r.CheckKeys(init, "initial", {"x", "y", "yaw_deg", "speed_kmh"});
       constexpr NumberRule kCoord{.min_inclusive = -1e6, .max_inclusive = 1e6};
@@ -308,7 +309,21 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
       if (in["brake"].IsDefined()) ReadBrake(r, in["brake"], "inputs.brake", spec.vehicle, spec.inputs);
     }
   }
-  if (r.diagnostics().empty()) {
+  if (YamlReader::Has(root, "trajectory")) {
+    if (YamlReader::Has(root, "inputs")) {
+      r.Report(root["inputs"], "inputs",
+               "a scenario has either `trajectory:` (closed loop) or `inputs:` (open loop), "
+               "found both");
+    }
+    spec.closed_loop = ReadClosedLoopSections(r, root, spec.vehicle);
+  } else {
+    for (const char* key : {"controller", "sensors", "goal_tolerance"}) {
+      if (YamlReader::Has(root, key)) {
+        r.Report(root[key], key, "applies to a closed-loop scenario only (add `trajectory:`)");
+      }
+    }
+  }
+  if (r.diagnostics().empty() && !spec.closed_loop) {
     AddValidationProblems(r, ValidateOpenLoopSpec(spec.inputs, spec.vehicle));
   }
   r.diagnostics().ThrowIfAny();

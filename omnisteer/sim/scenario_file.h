@@ -33,14 +33,20 @@
 /// A profile is `{type: constant, value}`, `{type: step, value, final_value, start_time}`,
 /// `{type: ramp, value, final_value, start_time, duration}` or
 /// `{type: sine, value, amplitude, period, start_time}` (values in the unit of the key).
-/// Unknown keys are errors at every level (a closed-loop `trajectory:` / `controller:` section
-/// will come with the controller; today they are unknown too).
+/// Unknown keys are errors at every level.
+///
+/// A closed-loop scenario has `trajectory:` instead of `inputs:` (both is an error), and may have
+/// `controller:` (every parameter of Tab. B.1–B.3 by its key), `sensors:` and `goal_tolerance`;
+/// see closed_loop_file.h and docs/closed_loop.md. Without `initial:` it starts on the first
+/// point of the trajectory.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "omnisteer/plant/road/road.h"
 #include "omnisteer/plant/vehicle_model.h"
+#include "omnisteer/sim/closed_loop_file.h"
 #include "omnisteer/sim/open_loop.h"
 
 namespace omnisteer::sim {
@@ -65,6 +71,9 @@ struct ScenarioSpec {
   plant::RoadSpec road;
   InitialSpec initial;
   OpenLoopSpec inputs;
+  bool has_initial = false;  ///< `initial:` was given
+  /// Set for a closed-loop scenario (a `trajectory:` section).
+  std::optional<ClosedLoopScenarioSpec> closed_loop;
 };
 
 /// Reads a scenario file; throws InputError listing every problem of it (and of the tyre file

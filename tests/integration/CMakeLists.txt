@@ -16,3 +16,10 @@ add_dependencies(design_studies_test omnisteer)
 omnisteer_target_options(design_studies_test)
 gtest_discover_tests(design_studies_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+# the closed loop (vehicle model + motion controller) on the thesis manoeuvres of §4.4
+add_executable(closed_loop_test closed_loop_test.cc)
+target_link_libraries(closed_loop_test PRIVATE omnisteer::sim GTest::gtest GTest::gtest_main)
+omnisteer_target_options(closed_loop_test)
+gtest_discover_tests(closed_loop_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)

@@ -106,5 +106,40 @@ TEST_F(TrajectoryCommandTest, UnwritableCsvIsBadInput) {
   EXPECT_EQ(Run({in, "--csv", (dir_ / "no_such_dir" / "out.csv").string()}), kExitBadInput);
 }
 
+TEST_F(TrajectoryCommandTest, GeneratorSectionWritesPathAndCones) {
+  const std::string in =
+      Write("iso.yaml", "trajectory: {generator: iso3888_2, vehicle_width: 1.1}\n");
+  const std::string csv = (dir_ / "iso.csv").string();
+  const std::string cones = (dir_ / "cones.csv").string();
+  EXPECT_EQ(Run({in, "--csv", csv, "--cones", cones}), kExitOk);
+  std::istringstream text(Read(cones));
+  std::string line;
+  std::getline(text, line);
+  EXPECT_EQ(line, "x,y");
+  std::getline(text, line);
+  // lane 1 right line: −(1.1·1.1 + 0.25)/2
+  EXPECT_EQ(line.substr(0, 2), "0,");
+  EXPECT_NEAR(std::stod(line.substr(2)), -0.73, 1e-12);
+  int rows = 1;
+  while (std::getline(text, line)) ++rows;
+  EXPECT_EQ(rows, 30);
+  EXPECT_EQ(Read(csv).substr(0, 5), "x,y,s");
+}
+
+TEST_F(TrajectoryCommandTest, ConesNeedTheIsoGenerator) {
+  const std::string in = Write("corner.yaml", "trajectory: {generator: corner}\n");
+  EXPECT_EQ(Run({in}), kExitOk);
+  const std::string cones = (dir_ / "cones.csv").string();
+  EXPECT_EQ(Run({in, "--cones", cones}), kExitBadInput);
+  EXPECT_FALSE(fs::exists(cones));
+  const std::string plain = Write("ok.yaml", kFeasible);
+  EXPECT_EQ(Run({plain, "--cones", cones}), kExitBadInput);
+}
+
+TEST_F(TrajectoryCommandTest, BadGeneratorIsBadInput) {
+  const std::string in = Write("bad.yaml", "trajectory: {generator: corner, radius: -5}\n");
+  EXPECT_EQ(Run({in}), kExitBadInput);
+}
+
 }  // namespace
 }  // namespace omnisteer::cli

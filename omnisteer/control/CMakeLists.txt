@@ -1,0 +1,13 @@
+# control: the composed motion controller of Fig. 4.1 (twist → IK → steering and wheel loops,
+# monitors). It runs on a robot: it depends on tracking, actuators, kinematics and trajectory,
+# never on plant or sim.
+omnisteer_add_module(control
+  SOURCES motion_controller.cc
+  DEPS omnisteer::tracking omnisteer::actuators omnisteer::kinematics omnisteer::trajectory
+       omnisteer::core)
+omnisteer_add_test(control_test
+  SOURCES test/motion_controller_test.cc
+  DEPS omnisteer::control)
+omnisteer_add_test(control_allocation_test
+  SOURCES test/allocation_test.cc
+  DEPS omnisteer::control)

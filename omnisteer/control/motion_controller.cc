@@ -1,0 +1,314 @@
+#include "omnisteer/control/motion_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <span>
+
+#include "omnisteer/core/diagnostics.h"
+
+namespace omnisteer::control {
+
+namespace {
+
+std::string Num(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
+  return buffer;
+}
+
+void RequirePositive(std::vector<std::string>* problems, const char* key, double value,
+                     const char* unit) {
+  if (std::isfinite(value) && value > 0.0) return;
+  problems->push_back(std::string(key) + ": found " + Num(value) + " " + unit +
+                      ", expected a finite value > 0");
+}
+
+void Append(std::vector<std::string>* problems, const std::vector<std::string>& more) {
+  problems->insert(problems->end(), more.begin(), more.end());
+}
+
+// records a rising edge of (monitor, wheel) in the log; clears the bit when inactive
+void Monitor1(MotionControllerState* state, double time, Monitor monitor, int wheel, bool active,
+              double value, bool fault, MotionControllerOutput* out) {
+  unsigned& bits = state->active[static_cast<int>(monitor)];
+  const unsigned bit = 1u << static_cast<unsigned>(wheel + 1);
+  if (!active) {
+    bits &= ~bit;
+    return;
+  }
+  if (fault) {
+    out->fault = true;
+  } else {
+    out->warning = true;
+  }
+  if ((bits & bit) != 0u) return;
+  bits |= bit;
+  MonitorLog& log = state->log;
+  if (log.count < MonitorLog::kCapacity) {
+    log.events[log.count++] = {time, monitor, wheel, value, fault};
+  } else {
+    ++log.dropped;
+  }
+}
+
+bool Finite(const RobotMeasurement& m, std::size_t n) {
+  bool ok = std::isfinite(m.time) && std::isfinite(m.pose_W.x) && std::isfinite(m.pose_W.y) &&
+            std::isfinite(m.pose_W.theta) && std::isfinite(m.velocity_W.x()) &&
+            std::isfinite(m.velocity_W.y());
+  for (std::size_t i = 0; i < n; ++i) {
+    ok = ok && std::isfinite(m.steer_angle[i]) && std::isfinite(m.wheel_speed[i]);
+  }
+  return ok;
+}
+
+// moves `value` towards 0 by at most `step` (≥ 0)
+double TowardsZero(double value, double step) {
+  if (value > step) return value - step;
+  if (value < -step) return value + step;
+  return 0.0;
+}
+
+}  // namespace
+
+const char* MonitorName(Monitor monitor) noexcept {
+  switch (monitor) {
+    case Monitor::kSpeedDeviation:
+      return "speed_deviation";
+    case Monitor::kBodyAngleError:
+      return "body_angle_error";
+    case Monitor::kSteeringAngleError:
+      return "steering_angle_error";
+    case Monitor::kSteeringTorqueSaturation:
+      return "steering_torque_saturation";
+    case Monitor::kSteeringRange:
+      return "steering_range";
+    case Monitor::kNonFinite:
+      return "non_finite";
+    case Monitor::kDriveTorqueSaturation:
+      return "drive_torque_saturation";
+    case Monitor::kWheelSpeedError:
+      return "wheel_speed_error";
+  }
+  return "unknown";
+}
+
+std::vector<std::string> Validate(const MotionControllerParams& params) {
+  std::vector<std::string> problems;
+  RequirePositive(&problems, "controller.period_s", params.period, "s");
+  Append(&problems, omnisteer::Validate(params.twist));
+  for (const std::string& p : ValidateLayout(params.layout)) {
+    problems.push_back("vehicle: " + p);
+  }
+  if (params.layout.positions_B.size() > kMaxControlWheels) {
+    problems.push_back("vehicle.wheels: found " + std::to_string(params.layout.positions_B.size()) +
+                       " wheels, expected at most " + std::to_string(kMaxControlWheels));
+  }
+  RequirePositive(&problems, "controller.t_steering_angle_s",
+                  params.steering_target_filter.time_constant, "s");
+  RequirePositive(&problems, "controller.t_current_angle_s",
+                  params.current_angle_filter.time_constant, "s");
+  RequirePositive(&problems, "controller.t_current_rotation_s",
+                  params.current_rotation_filter.time_constant, "s");
+  Append(&problems, omnisteer::Validate(params.steering));
+  SteeringObserverParams so = params.steering_observer;
+  so.period = params.period > 0.0 ? params.period : so.period;
+  Append(&problems, omnisteer::Validate(so));
+  Append(&problems, omnisteer::Validate(params.wheel));
+  WheelObserverParams wo = params.wheel_observer;
+  wo.period = params.period > 0.0 ? params.period : wo.period;
+  Append(&problems, omnisteer::Validate(wo));
+  const MonitorParams& m = params.monitors;
+  if (!(std::isfinite(m.steering_saturation_time) && m.steering_saturation_time >= 0.0)) {
+    problems.push_back("controller.monitors.steering_saturation_time_s: found " +
+                       Num(m.steering_saturation_time) + " s, expected a finite value >= 0");
+  }
+  RequirePositive(&problems, "controller.monitors.stop_deceleration_mps2", m.stop_deceleration,
+                  "m/s^2");
+  RequirePositive(&problems, "controller.monitors.standstill_speed_mps", m.standstill_speed, "m/s");
+  if (!(std::isfinite(m.stop_brake_torque) && m.stop_brake_torque >= 0.0)) {
+    problems.push_back("controller.monitors.stop_brake_torque_nm: found " +
+                       Num(m.stop_brake_torque) + " N m, expected a finite value >= 0");
+  }
+  return problems;
+}
+
+MotionControllerModel MakeMotionController(const MotionControllerParams& params) {
+  const std::vector<std::string> problems = Validate(params);
+  if (!problems.empty()) {
+    Diagnostics diagnostics;
+    for (const std::string& problem : problems) {
+      const std::size_t colon = problem.find(": ");
+      if (colon == std::string::npos) {
+        diagnostics.Add("", problem);
+      } else {
+        diagnostics.Add(problem.substr(0, colon), problem.substr(colon + 2));
+      }
+    }
+    diagnostics.ThrowIfAny();
+  }
+  MotionControllerModel model;
+  model.params = params;
+  model.params.steering_observer.period = params.period;
+  model.params.wheel_observer.period = params.period;
+  model.steering_observer = MakeSteeringObserverModel(model.params.steering_observer);
+  model.wheel_observer = MakeWheelObserverModel(model.params.wheel_observer);
+  model.wheel_count = params.layout.positions_B.size();
+  return model;
+}
+
+void RequestStop(MotionControllerState* state, double time) noexcept {
+  if (state->mode != ControlMode::kTracking) return;
+  state->mode = ControlMode::kStopping;
+  if (state->fault_time < 0.0) state->fault_time = time;
+}
+
+MotionControllerOutput Step(const MotionControllerModel& model, const ReferenceTable& table,
+                            const RobotMeasurement& measurement,
+                            MotionControllerState* state) noexcept {
+  const MotionControllerParams& p = model.params;
+  const std::size_t n = model.wheel_count;
+  const double dt = p.period;
+  const double t = measurement.time;
+  MotionControllerOutput out;
+
+  // a robot without a valid measurement cannot be controlled: zero torques, brakes, fault
+  if (!Finite(measurement, n)) {
+    Monitor1(state, t, Monitor::kNonFinite, -1, true, 0.0, true, &out);
+    for (std::size_t i = 0; i < n; ++i) {
+      out.commands.brake_torque[i] = p.monitors.stop_brake_torque;
+      state->wheels[i].steer_torque = 0.0;
+      state->wheels[i].drive_torque = 0.0;
+    }
+    if (p.monitors.stop_on_fault) RequestStop(state, t);
+    out.mode = state->mode;
+    return out;
+  }
+
+  if (!state->initialised) {
+    // start from where the wheels are: no start-up jump of the steering targets
+    for (std::size_t i = 0; i < n; ++i) {
+      const double delta = std::clamp(measurement.steer_angle[i], p.layout.min_steer_angle,
+                                      p.layout.max_steer_angle);
+      state->wheels[i].ik_angle = delta;
+      state->wheels[i].steer_target = delta;
+      state->wheels[i].speed_target = measurement.wheel_speed[i];
+    }
+    state->initialised = true;
+  }
+
+  const double speed = measurement.velocity_W.norm();
+  std::array<WheelCommand, kMaxControlWheels> ik{};
+  std::array<double, kMaxControlWheels> previous{};
+
+  if (state->mode == ControlMode::kTracking) {
+    // twist of the robot (§4.3.4), then the wheel targets (§4.3.5.1)
+    const TwistControllerInput twist_input{measurement.pose_W, measurement.velocity_W, t};
+    out.twist = Step(p.twist, table, twist_input, dt, &state->twist);
+    out.twist_B = out.twist.twist_B;
+    for (std::size_t i = 0; i < n; ++i) previous[i] = state->wheels[i].ik_angle;
+    (void)InverseKinematics(p.layout, out.twist_B, std::span<const double>(previous.data(), n),
+                            std::span<WheelCommand>(ik.data(), n));
+    Monitor1(state, t, Monitor::kSpeedDeviation, -1, out.twist.speed.deviation_error,
+             out.twist.speed.reference_filtered - out.twist.speed.measured_filtered, true, &out);
+    Monitor1(state, t, Monitor::kBodyAngleError, -1, out.twist.body_angle.error_flag,
+             out.twist.body_angle.error, true, &out);
+  } else if (state->mode == ControlMode::kStopping && speed < p.monitors.standstill_speed) {
+    state->mode = ControlMode::kStopped;
+  }
+
+  for (std::size_t i = 0; i < n; ++i) {
+    WheelControlState& w = state->wheels[i];
+    WheelDiagnostics& d = out.wheels[i];
+    const double delta = measurement.steer_angle[i];
+    const double omega = measurement.wheel_speed[i];
+
+    // targets: PT1 on the IK angle while tracking; frozen angle and a speed ramp while stopping
+    double target_rate = 0.0;
+    if (state->mode == ControlMode::kTracking) {
+      w.ik_angle = ik[i].steer_angle;
+      w.steer_target = Step(p.steering_target_filter, ik[i].steer_angle, dt, &w.target_filter);
+      target_rate = Derivative(p.steering_target_filter, ik[i].steer_angle, w.target_filter);
+      w.speed_target = ik[i].wheel_rate;
+      const bool out_of_range = ik[i].unreachable ||
+                                ik[i].steer_angle < p.layout.min_steer_angle ||
+                                ik[i].steer_angle > p.layout.max_steer_angle;
+      Monitor1(state, t, Monitor::kSteeringRange, static_cast<int>(i), out_of_range,
+               ik[i].steer_angle, true, &out);
+    } else if (state->mode == ControlMode::kStopping) {
+      w.speed_target = TowardsZero(
+          w.speed_target, p.monitors.stop_deceleration / p.layout.wheel_radius * dt);
+    } else {
+      w.speed_target = 0.0;
+    }
+    d.steer_target = w.steer_target;
+    d.steer_target_rate = target_rate;
+    d.speed_target = w.speed_target;
+
+    // steering: observer on the torque held over the last period, then the sliding mode
+    const SteeringObserverOutput so =
+        Step(model.steering_observer, {delta, w.steer_torque}, dt, &w.steering_observer);
+    double feed_forward = so.restoring_torque;
+    if (p.steering_law == SteeringLaw::kEquivalentControl) {
+      feed_forward += p.steering.inertia * p.steering.p * (target_rate - so.rate);
+    }
+    const SteeringControllerOutput sc =
+        Step(p.steering, {w.steer_target, target_rate, delta, so.rate, feed_forward}, dt,
+             &w.steering);
+    d.steer_restoring_torque = so.restoring_torque;
+    d.sigma = sc.sigma;
+    d.steer_saturated = sc.saturated;
+
+    // wheel speed: observer, then the PI
+    const WheelObserverOutput wo =
+        Step(model.wheel_observer, {omega, w.drive_torque}, dt, &w.wheel_observer);
+    const WheelSpeedControllerOutput wc =
+        Step(p.wheel, {w.speed_target, omega, wo.restoring_torque}, dt, &w.wheel);
+    d.drive_restoring_torque = wo.restoring_torque;
+    d.drive_saturated = wc.saturated;
+
+    double steer_torque = sc.torque;
+    double drive_torque = wc.torque;
+    double brake_torque = 0.0;
+    if (state->mode == ControlMode::kStopped) {
+      drive_torque = 0.0;
+      brake_torque = p.monitors.stop_brake_torque;
+    }
+    const bool finite = std::isfinite(steer_torque) && std::isfinite(drive_torque);
+    Monitor1(state, t, Monitor::kNonFinite, static_cast<int>(i), !finite, 0.0, true, &out);
+    if (!finite) {
+      steer_torque = 0.0;
+      drive_torque = 0.0;
+      brake_torque = p.monitors.stop_brake_torque;
+    }
+
+    // monitors of the wheel (§4.3.5.2–4.3.5.3)
+    const double angle_error = Step(p.current_angle_filter, sc.angle_error, dt,
+                                    &w.angle_monitor_filter);
+    Monitor1(state, t, Monitor::kSteeringAngleError, static_cast<int>(i),
+             std::abs(angle_error) > p.steering.max_angle_error, angle_error, true, &out);
+    w.saturation_time = sc.saturated ? w.saturation_time + dt : 0.0;
+    Monitor1(state, t, Monitor::kSteeringTorqueSaturation, static_cast<int>(i),
+             sc.saturated && w.saturation_time >= p.monitors.steering_saturation_time - 1e-12,
+             sc.unsaturated_torque, true, &out);
+    Monitor1(state, t, Monitor::kDriveTorqueSaturation, static_cast<int>(i),
+             wc.saturation_warning, wc.unsaturated_torque, false, &out);
+    const double speed_error =
+        Step(p.current_rotation_filter, wc.speed_error, dt, &w.rotation_monitor_filter);
+    Monitor1(state, t, Monitor::kWheelSpeedError, static_cast<int>(i),
+             std::abs(speed_error) > p.wheel.max_speed_error, speed_error, false, &out);
+
+    w.steer_torque = steer_torque;
+    w.drive_torque = drive_torque;
+    out.commands.steer_torque[i] = steer_torque;
+    out.commands.drive_torque[i] = drive_torque;
+    out.commands.motor_torque[i] = drive_torque / p.wheel.gear_ratio;
+    out.commands.brake_torque[i] = brake_torque;
+  }
+
+  if (out.fault && p.monitors.stop_on_fault) RequestStop(state, t);
+  out.mode = state->mode;
+  return out;
+}
+
+}  // namespace omnisteer::control

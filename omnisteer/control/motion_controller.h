@@ -1,0 +1,233 @@
+#pragma once
+/// @file
+/// The complete controller of Fig. 4.1: reference trajectory → twist (§4.3.3–4.3.4) → inverse
+/// kinematics with PT1 steering targets (§4.3.5.1) → per wheel steering observer + super-twisting
+/// steering controller (§4.3.5.2) and wheel observer + PI speed controller (§4.3.5.3) → four
+/// steering torques and four drive torques, with the thesis's error outputs as monitors.
+///
+/// Ports (ROS-shaped, so that the same code runs on a robot; nothing here includes plant/):
+///   input   RobotMeasurement: time, pose (x, y, yaw) and planar CoG velocity in W, per wheel the
+///           steering angle and the wheel speed — only what a robot measures
+///   output  MotionControllerOutput: WheelCommands {steer_torque[], drive_torque[], motor_torque[],
+///           brake_torque[]} and the diagnostics the thesis plots
+///   state   MotionControllerState: every block's state, the previous commands, the monitor log
+///   params  MotionControllerParams (Tab. B.1–B.3 defaults); the reference table by reference
+///   period  params.period (T_csim = 5 ms, Tab. B.3); the caller holds the commands (ZOH)
+///
+/// Per step, per wheel i:
+///   twist_B = TwistStep(measurement)                               (§4.3.4)
+///   δ_ik,i, ω_ik,i = InverseKinematics(twist_B, δ_ik,prev)          (eq. 4.36–4.37, hold, short way)
+///   δ_t,i = PT1(δ_ik,i; T_steering_angle),  δ̇_t,i = (δ_ik,i − δ_t,i)/T   (§4.3.5.1)
+///   [δ̂, δ̂̇, M̂_r] = SteeringObserver(δ_i, M_prev,i)                (eq. B.21–B.33)
+///   M_δ,i = SuperTwisting(δ_t, δ̇_t, δ, δ̂̇, M̂_r [+ J·p·ė])           (eq. 4.39–4.41, see below)
+///   [ω̂, M̂_rω] = WheelObserver(ω_i, M_ω,prev,i)                    (eq. B.34–B.45)
+///   M_ω,i = PI(ω_ik,i, ω_i, M̂_rω)                                  (eq. 4.43–4.45)
+///
+/// Steering law (controller.steering_law): `thesis` is eq. 4.41 as printed,
+///   M = sat(J·(λ·s(σ)·√|σ| + z) + M̂_r);
+/// `equivalent_control` (default) adds the equivalent-control term of σ̇ = p·ė + ë,
+///   M = sat(J·(p·ė + λ·s(σ)·√|σ| + z) + M̂_r),
+/// so that the super-twisting terms only have to reject the observer's error. The term enters
+/// through the feed-forward input of the steering controller, so its anti-windup sees it.
+/// docs/closed_loop.md gives the evidence for the default.
+///
+/// Monitors (§4.3.5.3, the thesis's error outputs). Faults: speed deviation (eq. 4.21 bound),
+/// body-angle error (max_phi_error), steering-angle error (30°), steering-torque saturation
+/// (held for monitors.steering_saturation_time), steering range (a target outside the stops or
+/// unreachable), a non-finite measurement or command. Warnings: drive-torque saturation and
+/// wheel-speed error (held for controller.wheel.warning_delay_s). Each rising edge of a monitor
+/// (per wheel) is written to a fixed-capacity log with time, monitor, wheel and value.
+///
+/// Controlled stop (after a fault, or on request): the twist block is no longer used; the steering
+/// targets are frozen where they are; each wheel's speed target ramps to 0 from its last value
+/// with the wheel-rate slope monitors.stop_deceleration/r_wheel; the steering and speed loops keep
+/// running. Once the measured CoG speed is below monitors.standstill_speed the robot is
+/// `stopped`: speed targets 0 and the holding brake monitors.stop_brake_torque_nm on every wheel.
+///
+/// The step is `noexcept`, allocation-free and deterministic (no clocks, no statics).
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "omnisteer/actuators/steering_controller.h"
+#include "omnisteer/actuators/steering_observer.h"
+#include "omnisteer/actuators/wheel_observer.h"
+#include "omnisteer/actuators/wheel_speed_controller.h"
+#include "omnisteer/core/pt1.h"
+#include "omnisteer/geometry/pose.h"
+#include "omnisteer/kinematics/inverse_kinematics.h"
+#include "omnisteer/kinematics/wheel_layout.h"
+#include "omnisteer/tracking/twist_controller.h"
+#include "omnisteer/trajectory/reference_table.h"
+
+namespace omnisteer::control {
+
+/// Largest wheel count of the allocation-free controller.
+inline constexpr std::size_t kMaxControlWheels = 8;
+
+/// Which steering law (see the file comment).
+enum class SteeringLaw {
+  kThesis,             ///< eq. 4.41 as printed
+  kEquivalentControl,  ///< eq. 4.41 plus J·p·ė
+};
+
+/// What a robot measures (sensor_msgs/JointState + nav_msgs/Odometry in the planar case).
+struct RobotMeasurement {
+  double time = 0.0;                                     ///< controller clock [s]
+  Pose2 pose_W;                                          ///< CoG x, y [m] and yaw φ [rad] in W
+  Vector2 velocity_W = Vector2::Zero();                  ///< CoG velocity in W [m/s]
+  std::array<double, kMaxControlWheels> steer_angle{};   ///< δ_i from body x, CCW [rad]
+  std::array<double, kMaxControlWheels> wheel_speed{};   ///< Ω_i, positive rolls forward [rad/s]
+};
+
+/// Per-wheel commands, held by the caller over the period.
+struct WheelCommands {
+  std::array<double, kMaxControlWheels> steer_torque{};  ///< at the steering axis [N m]
+  std::array<double, kMaxControlWheels> drive_torque{};  ///< at the wheel [N m]
+  std::array<double, kMaxControlWheels> motor_torque{};  ///< motor side = drive/gear_ratio [N m]
+  std::array<double, kMaxControlWheels> brake_torque{};  ///< holding brake, ≥ 0 [N m]
+};
+
+/// The monitors of §4.3.5.3.
+enum class Monitor {
+  kSpeedDeviation,           ///< |v_f − v_current,f| > max_velocity_deviation_error (fault)
+  kBodyAngleError,           ///< |e_φ| > max_phi_error (fault)
+  kSteeringAngleError,       ///< |δ_t − δ| > max_steering_angle_error (fault)
+  kSteeringTorqueSaturation, ///< steering torque at its limit for a while (fault)
+  kSteeringRange,            ///< target outside the steering stops (fault)
+  kNonFinite,                ///< non-finite measurement or command (fault)
+  kDriveTorqueSaturation,    ///< drive torque at its limit (warning)
+  kWheelSpeedError,          ///< wheel speed error above its bound (warning)
+};
+inline constexpr int kMonitorCount = 8;
+
+/// Snake-case name of a monitor, e.g. "steering_angle_error".
+[[nodiscard]] const char* MonitorName(Monitor monitor) noexcept;
+
+/// One logged monitor event.
+struct MonitorEvent {
+  double time = 0.0;  ///< controller clock [s]
+  Monitor monitor = Monitor::kSpeedDeviation;
+  int wheel = -1;      ///< wheel index, −1 for a vehicle-level monitor
+  double value = 0.0;  ///< the monitored value (SI: m/s, rad, N m)
+  bool fault = false;  ///< true: fault (controlled stop), false: warning
+};
+
+/// Fixed-capacity event log (no allocation in the step).
+struct MonitorLog {
+  static constexpr std::size_t kCapacity = 64;
+  std::array<MonitorEvent, kCapacity> events{};
+  std::size_t count = 0;    ///< events stored
+  long long dropped = 0;    ///< events that did not fit
+};
+
+/// Settings of the monitors and of the controlled stop (not in the thesis; documented defaults).
+struct MonitorParams {
+  bool stop_on_fault = true;                ///< a fault starts the controlled stop
+  double steering_saturation_time = 0.05;   ///< saturation must persist this long [s]
+  double stop_deceleration = 3.0;           ///< ramp of the speed targets [m/s²] (≈ 0.3 g)
+  double standstill_speed = 0.05;           ///< below it the robot counts as standing [m/s]
+  double stop_brake_torque = 100.0;         ///< holding brake per wheel when stopped [N m]
+};
+
+/// All parameters of the motion controller.
+struct MotionControllerParams {
+  double period = 0.005;  ///< T_csim, controller period [s] (Tab. B.3)
+  TwistControllerParams twist;
+  WheelLayout layout = ThesisRobotLayout();  ///< wheel positions, radius, stops, hold speed
+  Pt1Params steering_target_filter{0.05};    ///< T_steering_angle (Tab. B.3)
+  Pt1Params current_angle_filter{0.1};       ///< T_current_angle on δ for the monitors (Tab. B.3)
+  Pt1Params current_rotation_filter{0.1};    ///< T_current_rotation on Ω for the monitors
+  SteeringLaw steering_law = SteeringLaw::kEquivalentControl;
+  SteeringControllerParams steering;
+  SteeringObserverParams steering_observer;
+  WheelSpeedControllerParams wheel;
+  WheelObserverParams wheel_observer;
+  MonitorParams monitors;
+};
+
+/// The compiled controller: parameters and observer gains (MakeMotionController).
+struct MotionControllerModel {
+  MotionControllerParams params;
+  SteeringObserverModel steering_observer;
+  WheelObserverModel wheel_observer;
+  std::size_t wheel_count = 0;
+};
+
+/// Operating mode.
+enum class ControlMode {
+  kTracking,  ///< following the reference
+  kStopping,  ///< controlled stop after a fault
+  kStopped,   ///< standing after a controlled stop, brakes held
+};
+
+/// Per-wheel state.
+struct WheelControlState {
+  double ik_angle = 0.0;  ///< last IK target before the PT1 (the IK's previous angle) [rad]
+  Pt1State target_filter;
+  Pt1State angle_monitor_filter;
+  Pt1State rotation_monitor_filter;
+  SteeringObserverState steering_observer;
+  SteeringControllerState steering;
+  WheelObserverState wheel_observer;
+  WheelSpeedControllerState wheel;
+  double steer_torque = 0.0;       ///< command of the last step [N m]
+  double drive_torque = 0.0;       ///< command of the last step [N m]
+  double speed_target = 0.0;       ///< last wheel-rate target [rad/s]
+  double steer_target = 0.0;       ///< last filtered steering target [rad]
+  double saturation_time = 0.0;    ///< steering torque saturated for this long [s]
+};
+
+/// Full state of the controller (one per run).
+struct MotionControllerState {
+  TwistControllerState twist;
+  std::array<WheelControlState, kMaxControlWheels> wheels{};
+  ControlMode mode = ControlMode::kTracking;
+  bool initialised = false;
+  double fault_time = -1.0;  ///< first fault [s], −1 if none
+  /// active monitors, one bit per (monitor, wheel + 1) for edge detection
+  std::array<unsigned, kMonitorCount> active{};
+  MonitorLog log;
+};
+
+/// Per-wheel diagnostics.
+struct WheelDiagnostics {
+  double steer_target = 0.0;            ///< δ_t after the PT1 [rad]
+  double steer_target_rate = 0.0;       ///< δ̇_t [rad/s]
+  double speed_target = 0.0;            ///< wheel-rate target [rad/s]
+  double steer_restoring_torque = 0.0;  ///< M̂_r,δ [N m]
+  double drive_restoring_torque = 0.0;  ///< M̂_r,ω [N m]
+  double sigma = 0.0;                   ///< σ of the steering law [rad/s]
+  bool steer_saturated = false;
+  bool drive_saturated = false;
+};
+
+/// Result of one step.
+struct MotionControllerOutput {
+  WheelCommands commands;
+  std::array<WheelDiagnostics, kMaxControlWheels> wheels{};
+  TwistControllerOutput twist;  ///< S_e, look-ahead, v_target, φ_target, … (tracking mode)
+  Twist2 twist_B;               ///< the body twist given to the IK [m/s, rad/s, B]
+  ControlMode mode = ControlMode::kTracking;
+  bool fault = false;           ///< a fault monitor fired this step
+  bool warning = false;         ///< a warning monitor fired this step
+};
+
+/// Validates `params` (throws InputError listing every problem of Validate) and compiles it.
+[[nodiscard]] MotionControllerModel MakeMotionController(const MotionControllerParams& params);
+
+/// Every problem of `params`, each "controller.key: found …, expected …"; empty when valid.
+[[nodiscard]] std::vector<std::string> Validate(const MotionControllerParams& params);
+
+/// One controller step; dt is the model's period. `noexcept`, allocation-free, deterministic.
+[[nodiscard]] MotionControllerOutput Step(const MotionControllerModel& model,
+                                          const ReferenceTable& table,
+                                          const RobotMeasurement& measurement,
+                                          MotionControllerState* state) noexcept;
+
+/// Starts the controlled stop (as a fault does); a no-op when already stopping or stopped.
+void RequestStop(MotionControllerState* state, double time) noexcept;
+
+}  // namespace omnisteer::control

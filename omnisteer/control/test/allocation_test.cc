@@ -1,0 +1,65 @@
+// Contract: the motion controller's Step never touches the heap. The global operator new of
+// this test program counts calls while `counting` is set.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "omnisteer/control/motion_controller.h"
+#include "omnisteer/trajectory/generators.h"
+#include "omnisteer/trajectory/reference_builder.h"
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+}  // namespace
+
+// new and delete forward to malloc and free; gcc flags that pairing once they are inlined
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t size) {
+  if (counting.load()) allocations.fetch_add(1);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return ::operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
+
+namespace omnisteer::control {
+namespace {
+
+TEST(ControlAllocationTest, StepDoesNotAllocate) {
+  Iso3888Spec spec;
+  const ReferenceTable table = BuildReference(GenerateIso3888(spec));
+  const MotionControllerModel model = MakeMotionController({});
+  MotionControllerState state;
+  double sink = 0.0;
+  allocations = 0;
+  counting = true;
+  for (int k = 0; k < 3000; ++k) {
+    RobotMeasurement m;
+    m.time = 0.005 * k;
+    m.pose_W = Pose2{0.04 * k - 30.0, 0.3 * std::sin(0.01 * k), 0.02 * std::sin(0.03 * k)};
+    m.velocity_W = Vector2(8.0, 0.5 * std::cos(0.01 * k));
+    for (std::size_t i = 0; i < 4; ++i) {
+      m.steer_angle[i] = 0.1 * std::sin(0.02 * k);
+      m.wheel_speed[i] = 38.0;
+    }
+    if (k == 2000) RequestStop(&state, m.time);  // the stop path too
+    const MotionControllerOutput out = Step(model, table, m, &state);
+    sink += out.commands.steer_torque[0] + out.commands.drive_torque[3];
+  }
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+}  // namespace
+}  // namespace omnisteer::control

@@ -1,0 +1,202 @@
+// Tests of the composed motion controller: the steering-law decision on the wheel model of
+// eq. 4.38, the monitors and the controlled stop, parameter validation, determinism.
+
+#include "omnisteer/control/motion_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "omnisteer/core/diagnostics.h"
+#include "omnisteer/trajectory/generators.h"
+#include "omnisteer/trajectory/reference_builder.h"
+
+namespace omnisteer::control {
+namespace {
+
+ReferenceTable StraightTable() {
+  StraightSpec spec;
+  spec.length = 20.0;
+  spec.speed = 2.0;
+  spec.accelerate_distance = 2.0;
+  spec.brake_distance = 2.0;
+  return BuildReference(GenerateStraight(spec));
+}
+
+// J·δ̈ = M − M_r (eq. 4.38) with a constant restoring torque the observer does not know at
+// the start; the steering loop of the motion controller (observer + super-twisting) at 5 ms,
+// the wheel integrated exactly at 1 ms with the torque held. Returns |e| at t_end and the
+// largest |e| after t_settle.
+struct WheelRun {
+  double final_error = 0.0;
+  double max_error_after = 0.0;
+};
+WheelRun RunSteeringWheel(SteeringLaw law, double p, double U_s, double restoring_torque,
+                          double target, double t_end, double t_settle) {
+  MotionControllerParams params;
+  params.steering.p = p;
+  params.steering.U_s = U_s;
+  const SteeringObserverModel observer = MakeSteeringObserverModel(params.steering_observer);
+  const double J = params.steering.inertia;
+  SteeringObserverState so;
+  SteeringControllerState sc;
+  double delta = 0.0, rate = 0.0, torque = 0.0;
+  WheelRun run;
+  const int ticks = static_cast<int>(std::lround(t_end / 0.001));
+  for (int k = 0; k < ticks; ++k) {
+    if (k % 5 == 0) {
+      const SteeringObserverOutput o = Step(observer, {delta, torque}, 0.005, &so);
+      double feed_forward = o.restoring_torque;
+      if (law == SteeringLaw::kEquivalentControl) feed_forward += J * p * (0.0 - o.rate);
+      torque = Step(params.steering, {target, 0.0, delta, o.rate, feed_forward}, 0.005, &sc).torque;
+    }
+    const double acceleration = (torque - restoring_torque) / J;
+    delta += rate * 0.001 + 0.5 * acceleration * 0.001 * 0.001;
+    rate += acceleration * 0.001;
+    if (k * 0.001 >= t_settle) {
+      run.max_error_after = std::max(run.max_error_after, std::abs(target - delta));
+    }
+  }
+  run.final_error = std::abs(target - delta);
+  return run;
+}
+
+// The decision of docs/closed_loop.md: with the thesis gains (p = 1, U_s = 0.409) and an
+// unknown restoring torque of 15 N m, a 1 rad step converges with the equivalent-control
+// term; the printed law (eq. 4.41) is recorded next to it.
+TEST(MotionControllerTest, SteeringLawFromLargeErrorWithUnknownRestoringTorque) {
+  for (double restoring : {0.0, 15.0}) {
+    const WheelRun thesis = RunSteeringWheel(SteeringLaw::kThesis, 1.0, 0.409, restoring, 1.0,
+                                             20.0, 15.0);
+    const WheelRun equivalent = RunSteeringWheel(SteeringLaw::kEquivalentControl, 1.0, 0.409,
+                                                 restoring, 1.0, 20.0, 15.0);
+    std::printf("M_r = %4.1f N m: thesis law |e(20 s)| = %.4g rad (max after 15 s %.4g), "
+                "equivalent control |e(20 s)| = %.4g rad (max after 15 s %.4g)\n",
+                restoring, thesis.final_error, thesis.max_error_after, equivalent.final_error,
+                equivalent.max_error_after);
+    EXPECT_LT(equivalent.max_error_after, 0.01) << "M_r = " << restoring;
+  }
+  // the tuned gains of the shipped scenarios (p = 20, U_s = 100): both laws converge fast
+  for (SteeringLaw law : {SteeringLaw::kThesis, SteeringLaw::kEquivalentControl}) {
+    const WheelRun tuned = RunSteeringWheel(law, 20.0, 100.0, 15.0, 1.0, 5.0, 2.5);
+    std::printf("tuned, %s: max |e| after 2.5 s %.4g rad\n",
+                law == SteeringLaw::kThesis ? "thesis law" : "equivalent control",
+                tuned.max_error_after);
+    EXPECT_LT(tuned.max_error_after, 0.01);
+  }
+}
+
+MotionControllerModel DefaultModel() { return MakeMotionController({}); }
+
+RobotMeasurement AtStart(double yaw_offset) {
+  RobotMeasurement m;
+  m.pose_W = Pose2{0.0, 0.0, yaw_offset};
+  return m;
+}
+
+TEST(MotionControllerTest, BodyAngleFaultStartsControlledStopAndIsLogged) {
+  const ReferenceTable table = StraightTable();
+  const MotionControllerModel model = DefaultModel();
+  MotionControllerState state;
+  // a yaw 1 rad off the reference: |e| > max_phi_error = 0.5 rad (Tab. B.1)
+  RobotMeasurement m = AtStart(1.0);
+  MotionControllerOutput out;
+  for (int k = 0; k < 5; ++k) {
+    m.time = 0.005 * k;
+    out = Step(model, table, m, &state);
+  }
+  EXPECT_TRUE(out.fault);
+  EXPECT_EQ(state.mode, ControlMode::kStopped);  // standing already: stopped at once
+  ASSERT_GE(state.log.count, 1u);
+  EXPECT_EQ(state.log.events[0].monitor, Monitor::kBodyAngleError);
+  EXPECT_TRUE(state.log.events[0].fault);
+  EXPECT_NEAR(std::abs(state.log.events[0].value), 1.0, 0.05);
+  // one event per rising edge, not one per step
+  std::size_t body_events = 0;
+  for (std::size_t i = 0; i < state.log.count; ++i) {
+    body_events += state.log.events[i].monitor == Monitor::kBodyAngleError ? 1u : 0u;
+  }
+  EXPECT_EQ(body_events, 1u);
+  // stopped: holding brake on every wheel, no drive torque
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(out.commands.brake_torque[i], model.params.monitors.stop_brake_torque);
+    EXPECT_EQ(out.commands.drive_torque[i], 0.0);
+  }
+}
+
+TEST(MotionControllerTest, StoppingRampsWheelSpeedTargetsAndFreezesSteering) {
+  const ReferenceTable table = StraightTable();
+  const MotionControllerModel model = DefaultModel();
+  MotionControllerState state;
+  RobotMeasurement m = AtStart(0.0);
+  m.pose_W.x = 10.0;  // mid-way, where the reference drives at 2 m/s
+  m.velocity_W = Vector2(2.0, 0.0);
+  for (std::size_t i = 0; i < 4; ++i) m.wheel_speed[i] = 2.0 / model.params.layout.wheel_radius;
+  (void)Step(model, table, m, &state);
+  ASSERT_GT(state.wheels[0].speed_target, 1.0);
+  RequestStop(&state, 0.005);
+  const double before = state.wheels[0].speed_target;
+  m.time = 0.005;
+  const MotionControllerOutput out = Step(model, table, m, &state);
+  EXPECT_EQ(out.mode, ControlMode::kStopping);
+  const double slope = model.params.monitors.stop_deceleration / model.params.layout.wheel_radius;
+  EXPECT_NEAR(before - out.wheels[0].speed_target, slope * 0.005, 1e-12);
+  EXPECT_EQ(out.wheels[0].steer_target_rate, 0.0);
+}
+
+TEST(MotionControllerTest, NonFiniteMeasurementIsAFaultWithZeroTorques) {
+  const ReferenceTable table = StraightTable();
+  const MotionControllerModel model = DefaultModel();
+  MotionControllerState state;
+  RobotMeasurement m = AtStart(0.0);
+  m.steer_angle[2] = std::nan("");
+  const MotionControllerOutput out = Step(model, table, m, &state);
+  EXPECT_TRUE(out.fault);
+  EXPECT_EQ(state.log.events[0].monitor, Monitor::kNonFinite);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(out.commands.steer_torque[i], 0.0);
+}
+
+TEST(MotionControllerTest, InvalidParametersAreReportedTogether) {
+  MotionControllerParams params;
+  params.steering_target_filter.time_constant = 0.0;  // non-positive time constant
+  params.steering_observer.poles[1] = 2.0;             // right half-plane
+  params.twist.direction.look_ahead_points = 0;        // look-ahead of zero points
+  const std::vector<std::string> problems = Validate(params);
+  auto has = [&](const std::string& text) {
+    for (const std::string& p : problems) {
+      if (p.find(text) != std::string::npos) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(has("controller.t_steering_angle_s")) << ::testing::PrintToString(problems);
+  EXPECT_TRUE(has("controller.steering.observer_poles[1]")) << ::testing::PrintToString(problems);
+  EXPECT_TRUE(has("look_ahead_points")) << ::testing::PrintToString(problems);
+  EXPECT_THROW((void)MakeMotionController(params), InputError);
+}
+
+TEST(MotionControllerTest, SameInputsGiveIdenticalOutputs) {
+  const ReferenceTable table = StraightTable();
+  const MotionControllerModel model = DefaultModel();
+  MotionControllerState a, b;
+  for (int k = 0; k < 400; ++k) {
+    RobotMeasurement m = AtStart(0.01 * std::sin(0.1 * k));
+    m.time = 0.005 * k;
+    m.pose_W.x = 0.01 * k;
+    m.pose_W.y = 0.05 * std::sin(0.05 * k);
+    m.velocity_W = Vector2(2.0, 0.1);
+    for (std::size_t i = 0; i < 4; ++i) {
+      m.steer_angle[i] = 0.02 * std::cos(0.07 * k + static_cast<double>(i));
+      m.wheel_speed[i] = 9.0;
+    }
+    const MotionControllerOutput x = Step(model, table, m, &a);
+    const MotionControllerOutput y = Step(model, table, m, &b);
+    for (std::size_t i = 0; i < 4; ++i) {
+      ASSERT_EQ(x.commands.steer_torque[i], y.commands.steer_torque[i]);
+      ASSERT_EQ(x.commands.drive_torque[i], y.commands.drive_torque[i]);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace omnisteer::control

@@ -1,0 +1,224 @@
+#include "omnisteer/io/closed_loop_output.h"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <system_error>
+
+#include "omnisteer/io/json_summary.h"
+
+namespace omnisteer::io {
+
+namespace {
+
+constexpr std::size_t kBufferSize = 1 << 20;
+constexpr std::size_t kRowReserve = 64 * 1024;  // flush before a row could overflow
+
+nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+}  // namespace
+
+std::vector<std::string> ClosedLoopChannels(const plant::VehicleParams& vehicle) {
+  std::vector<std::string> c = {
+      "t[s]",          "x_ref[m]",        "y_ref[m]",        "yaw_ref[rad]",    "v_ref[m/s]",
+      "x[m]",          "y[m]",            "yaw[rad]",        "vx[m/s]",         "vy[m/s]",
+      "yaw_rate[rad/s]", "speed[m/s]",    "ax[m/s^2]",       "ay[m/s^2]",       "az[m/s^2]",
+      "roll[rad]",     "pitch[rad]",      "cross_track[m]",  "cross_track_ctrl[m]",
+      "look_ahead[m]", "v_target[m/s]",   "phi_target[rad]", "phi[rad]",        "phi_error[rad]",
+      "omega_b[rad/s]", "twist_vx[m/s]",  "twist_vy[m/s]",   "twist_omega[rad/s]", "mode[-]",
+      "wheels_lifted[-]"};
+  for (const plant::WheelParams& w : vehicle.wheels) {
+    for (const char* f : {"delta_target_{}[rad]", "delta_{}[rad]", "omega_target_{}[rad/s]",
+                          "omega_{}[rad/s]", "steer_torque_{}[Nm]", "drive_torque_{}[Nm]",
+                          "steer_restoring_{}[Nm]", "drive_restoring_{}[Nm]", "fz_{}[N]",
+                          "kappa_{}[-]", "alpha_{}[rad]"}) {
+      c.push_back(fmt::format(fmt::runtime(f), w.name));
+    }
+  }
+  return c;
+}
+
+ClosedLoopCsvWriter::ClosedLoopCsvWriter(std::filesystem::path path)
+    : path_(std::move(path)), tmp_path_(path_.string() + ".tmp") {}
+
+ClosedLoopCsvWriter::~ClosedLoopCsvWriter() {
+  if (file_ != nullptr) {
+    try {
+      End();
+    } catch (...) {
+      // a destructor must not throw; the .tmp file stays
+    }
+  }
+}
+
+void ClosedLoopCsvWriter::Begin(const plant::VehicleParams& vehicle) {
+  file_ = std::fopen(tmp_path_.string().c_str(), "wb");
+  if (file_ == nullptr) throw std::runtime_error("cannot create " + tmp_path_.string());
+  buffer_.assign(kBufferSize, '\0');
+  used_ = 0;
+  wheel_count_ = static_cast<int>(vehicle.wheels.size());
+  std::string header;
+  for (const std::string& name : ClosedLoopChannels(vehicle)) {
+    header += (header.empty() ? "" : ",") + name;
+  }
+  header += '\n';
+  if (std::fwrite(header.data(), 1, header.size(), file_) != header.size()) {
+    throw std::runtime_error("cannot write " + tmp_path_.string());
+  }
+}
+
+void ClosedLoopCsvWriter::Put(double value) {
+  char* begin = buffer_.data() + used_;
+  char* end = buffer_.data() + buffer_.size();
+  if (std::isfinite(value)) {
+    const auto r = std::to_chars(begin, end, value, std::chars_format::general, 9);
+    used_ = static_cast<std::size_t>(r.ptr - buffer_.data());
+  } else {
+    const char* text = std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
+    for (const char* p = text; *p != '\0'; ++p) buffer_[used_++] = *p;
+  }
+  buffer_[used_++] = ',';
+}
+
+void ClosedLoopCsvWriter::Flush() {
+  if (file_ == nullptr || used_ == 0) return;
+  if (std::fwrite(buffer_.data(), 1, used_, file_) != used_) {
+    throw std::runtime_error("cannot write " + tmp_path_.string());
+  }
+  used_ = 0;
+}
+
+void ClosedLoopCsvWriter::Record(const sim::ClosedLoopSample& s) {
+  if (file_ == nullptr) return;
+  if (buffer_.size() - used_ < kRowReserve) Flush();
+  const plant::VehicleOutput& o = *s.plant;
+  const control::MotionControllerOutput& c = *s.controller;
+  const ReferenceSample& r = s.reference;
+  Put(s.t);
+  Put(r.x);
+  Put(r.y);
+  Put(std::atan2(r.ty, r.tx) - r.beta);
+  Put(r.v);
+  Put(o.pose.x);
+  Put(o.pose.y);
+  Put(o.pose.theta);
+  Put(o.twist_B.vx);
+  Put(o.twist_B.vy);
+  Put(o.twist_B.omega);
+  Put(o.speed);
+  Put(o.acceleration_B.x());
+  Put(o.acceleration_B.y());
+  Put(o.acceleration_B.z());
+  Put(o.roll);
+  Put(o.pitch);
+  Put(s.cross_track_error);
+  Put(c.twist.location.cross_track_error);
+  Put(c.twist.direction.look_ahead_distance);
+  Put(c.twist.speed.target_speed);
+  Put(c.twist.body_angle.phi_target_filtered);
+  Put(c.twist.body_angle.phi_current_filtered);
+  Put(c.twist.body_angle.error);
+  Put(c.twist.body_angle.omega_b);
+  Put(c.twist_B.vx);
+  Put(c.twist_B.vy);
+  Put(c.twist_B.omega);
+  Put(static_cast<double>(static_cast<int>(c.mode)));
+  Put(o.wheels_lifted);
+  for (int i = 0; i < wheel_count_; ++i) {
+    const plant::WheelOutput& w = o.wheels[i];
+    const control::WheelDiagnostics& d = c.wheels[i];
+    Put(d.steer_target);
+    Put(w.steer_angle);
+    Put(d.speed_target);
+    Put(w.spin_rate);
+    Put(w.steer_torque);
+    Put(w.drive_torque);
+    Put(d.steer_restoring_torque);
+    Put(d.drive_restoring_torque);
+    Put(w.fz);
+    Put(w.slip_ratio);
+    Put(w.slip_angle);
+  }
+  buffer_[used_ - 1] = '\n';
+  ++rows_;
+}
+
+void ClosedLoopCsvWriter::End() {
+  if (file_ == nullptr) return;
+  Flush();
+  std::fclose(file_);
+  file_ = nullptr;
+  std::error_code ec;
+  std::filesystem::rename(tmp_path_, path_, ec);
+  if (ec) throw std::runtime_error("cannot rename " + tmp_path_.string() + ": " + ec.message());
+}
+
+nlohmann::json ClosedLoopSummaryToJson(const sim::ClosedLoopSummary& s,
+                                       const sim::ScenarioSpec& spec,
+                                       const plant::VehicleParams& vehicle) {
+  nlohmann::json j = SummaryToJson(s.run, spec);
+  j["mode"] = "closed_loop";
+  j["termination"] = sim::TerminationName(s.termination);
+  j["termination_detail"] = s.termination_detail;
+  j["max_abs_cross_track_error_m"] = Number(s.max_abs_cross_track_error_m);
+  j["rms_cross_track_error_m"] = Number(s.rms_cross_track_error_m);
+  j["final_position_error_m"] = Number(s.final_position_error_m);
+  j["max_abs_body_angle_error_rad"] = Number(s.max_abs_body_angle_error_rad);
+  j["max_abs_drive_torque_command_nm"] = Number(s.max_abs_drive_torque_command_nm);
+  j["time_to_goal_s"] = Number(s.time_to_goal_s);
+  j["cones_hit"] = s.cones_hit >= 0 ? nlohmann::json(s.cones_hit) : nlohmann::json();
+  nlohmann::json events = nlohmann::json::array();
+  for (const control::MonitorEvent& e : s.monitor_events) {
+    nlohmann::json ev;
+    ev["time_s"] = Number(e.time);
+    ev["monitor"] = control::MonitorName(e.monitor);
+    ev["wheel"] = e.wheel >= 0 && static_cast<std::size_t>(e.wheel) < vehicle.wheels.size()
+                      ? nlohmann::json(vehicle.wheels[e.wheel].name)
+                      : nlohmann::json();
+    ev["value"] = Number(e.value);
+    ev["severity"] = e.fault ? "fault" : "warning";
+    events.push_back(ev);
+  }
+  j["monitor_events"] = events;
+  j["monitor_events_dropped"] = s.monitor_events_dropped;
+  return j;
+}
+
+std::string FormatClosedLoopSummary(const sim::ClosedLoopSummary& s) {
+  std::string out;
+  auto row = [&](const char* name, const std::string& value) {
+    out += fmt::format("  {:<34} {}\n", name, value);
+  };
+  row("scenario", s.run.scenario);
+  row("termination", fmt::format("{} ({})", sim::TerminationName(s.termination),
+                                 s.termination_detail));
+  row("simulated time [s]", fmt::format("{:.3f} ({} steps)", s.run.simulated_time_s,
+                                        s.run.step_count));
+  row("wall-clock time [ms]", fmt::format("{:.1f} (real-time factor {:.0f})",
+                                          s.run.wall_time_s * 1e3, s.run.real_time_factor));
+  row("max |cross-track error| [m]", fmt::format("{:.4f}", s.max_abs_cross_track_error_m));
+  row("rms cross-track error [m]", fmt::format("{:.4f}", s.rms_cross_track_error_m));
+  row("final position error [m]", fmt::format("{:.4f}", s.final_position_error_m));
+  row("max |body angle error| [deg]",
+      fmt::format("{:.3f}", s.max_abs_body_angle_error_rad * 180.0 / 3.141592653589793));
+  if (s.cones_hit >= 0) row("cones hit", fmt::format("{}", s.cones_hit));
+  row("max lateral acceleration [g]", fmt::format("{:.3f}", s.run.max_lateral_acceleration_g));
+  row("max longitudinal acceleration [g]",
+      fmt::format("{:.3f} / min {:.3f}", s.run.max_longitudinal_acceleration_g,
+                  s.run.min_longitudinal_acceleration_g));
+  row("max |steering torque| [N m]", fmt::format("{:.2f}", s.run.max_abs_steering_torque_nm));
+  row("max |drive torque| [N m]", fmt::format("{:.2f}", s.run.max_abs_drive_torque_nm));
+  row("min wheel load [N]", fmt::format("{:.1f}", s.run.min_wheel_load_n));
+  row("wheel lift time [s]", fmt::format("{:.3f}", s.run.wheel_lift_time_s));
+  row("monitor events", fmt::format("{}", s.monitor_events.size()));
+  for (const control::MonitorEvent& e : s.monitor_events) {
+    out += fmt::format("    t = {:.3f} s  {:<28} wheel {:>2}  value {:.4g}  {}\n", e.time,
+                       control::MonitorName(e.monitor), e.wheel, e.value,
+                       e.fault ? "fault" : "warning");
+  }
+  return out;
+}
+
+}  // namespace omnisteer::io

@@ -1,0 +1,66 @@
+#pragma once
+/// @file
+/// Result files of a closed-loop run: `DIR/timeseries.csv` and `DIR/summary.json`.
+///
+/// Time-series channels (SI, radians; same number format and atomic write as csv_writer.h):
+///   t[s], x_ref[m], y_ref[m], yaw_ref[rad] (φ_ref = ψ − β of the table at t), v_ref[m/s],
+///   x[m], y[m], yaw[rad], vx[m/s], vy[m/s], yaw_rate[rad/s], speed[m/s], ax[m/s^2], ay[m/s^2],
+///   az[m/s^2], roll[rad], pitch[rad], cross_track[m] (S_e of the true position),
+///   cross_track_ctrl[m] (S_e the controller saw), look_ahead[m], v_target[m/s],
+///   phi_target[rad], phi[rad] (filtered, unwrapped), phi_error[rad], omega_b[rad/s],
+///   twist_vx[m/s], twist_vy[m/s], twist_omega[rad/s], mode[-] (0 tracking, 1 stopping,
+///   2 stopped), wheels_lifted[-], then per wheel <w>:
+///   delta_target_<w>[rad], delta_<w>[rad], omega_target_<w>[rad/s], omega_<w>[rad/s],
+///   steer_torque_<w>[Nm], drive_torque_<w>[Nm], steer_restoring_<w>[Nm],
+///   drive_restoring_<w>[Nm], fz_<w>[N], kappa_<w>[-], alpha_<w>[rad].
+
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "omnisteer/sim/closed_loop.h"
+#include "omnisteer/sim/scenario_file.h"
+
+namespace omnisteer::io {
+
+/// Channel names with units, in column order.
+[[nodiscard]] std::vector<std::string> ClosedLoopChannels(const plant::VehicleParams& vehicle);
+
+/// Writes `DIR/timeseries.csv` of a closed-loop run (via a .tmp file and a rename at End).
+class ClosedLoopCsvWriter final : public sim::ClosedLoopRecorder {
+ public:
+  explicit ClosedLoopCsvWriter(std::filesystem::path path);
+  ~ClosedLoopCsvWriter() override;
+  ClosedLoopCsvWriter(const ClosedLoopCsvWriter&) = delete;
+  ClosedLoopCsvWriter& operator=(const ClosedLoopCsvWriter&) = delete;
+
+  void Begin(const plant::VehicleParams& vehicle) override;
+  void Record(const sim::ClosedLoopSample& sample) override;
+  void End() override;
+  [[nodiscard]] long long rows() const { return rows_; }
+
+ private:
+  void Put(double value);
+  void Flush();
+
+  std::filesystem::path path_;
+  std::filesystem::path tmp_path_;
+  std::FILE* file_ = nullptr;
+  std::string buffer_;
+  std::size_t used_ = 0;
+  int wheel_count_ = 0;
+  long long rows_ = 0;
+};
+
+/// The summary as JSON: the open-loop fields of json_summary.h plus `termination` (closed-loop
+/// names), the tracking metrics, `cones_hit` (null without a cone track) and `monitor_events`
+/// (a list of {time_s, monitor, wheel, value, severity}).
+[[nodiscard]] nlohmann::json ClosedLoopSummaryToJson(const sim::ClosedLoopSummary& summary,
+                                                     const sim::ScenarioSpec& spec,
+                                                     const plant::VehicleParams& vehicle);
+
+/// A short table for the terminal.
+[[nodiscard]] std::string FormatClosedLoopSummary(const sim::ClosedLoopSummary& summary);
+
+}  // namespace omnisteer::io

@@ -1,0 +1,354 @@
+#include "omnisteer/sim/closed_loop.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "omnisteer/core/diagnostics.h"
+#include "omnisteer/scenario/yaml_reader.h"
+#include "omnisteer/tracking/locator.h"
+
+namespace omnisteer::sim {
+
+namespace {
+
+// the plant output a sensor would read from a state (before the first step)
+plant::VehicleOutput OutputOfState(const plant::VehicleParams& vehicle,
+                                   const plant::VehicleState& s) {
+  plant::VehicleOutput out;
+  const Eigen::Vector3d x_W = s.orientation_WB * Eigen::Vector3d::UnitX();
+  out.pose = Pose2{s.position_W.x(), s.position_W.y(), std::atan2(x_W.y(), x_W.x())};
+  out.twist_B = Twist2{s.velocity_B.x(), s.velocity_B.y(), s.angular_velocity_B.z()};
+  out.speed = std::hypot(s.velocity_B.x(), s.velocity_B.y());
+  out.wheel_count = static_cast<int>(vehicle.wheels.size());
+  for (int i = 0; i < out.wheel_count; ++i) {
+    out.wheels[i].steer_angle = s.wheels[i].steer_angle;
+    out.wheels[i].steer_rate = s.wheels[i].steer_rate;
+    out.wheels[i].spin_rate = s.wheels[i].spin_rate;
+  }
+  return out;
+}
+
+// largest (or smallest) y of the footprint polygon within the slab x ∈ [a, b]
+bool SlabExtent(const std::array<Vector2, 4>& corners, double a, double b, double* y_max,
+                double* y_min) {
+  bool any = false;
+  auto take = [&](double y) {
+    *y_max = any ? std::max(*y_max, y) : y;
+    *y_min = any ? std::min(*y_min, y) : y;
+    any = true;
+  };
+  for (int k = 0; k < 4; ++k) {
+    const Vector2& p = corners[k];
+    const Vector2& q = corners[(k + 1) % 4];
+    if (p.x() >= a && p.x() <= b) take(p.y());
+    for (double x : {a, b}) {
+      if ((p.x() - x) * (q.x() - x) < 0.0) take(p.y() + (q.y() - p.y()) * (x - p.x()) / (q.x() - p.x()));
+    }
+  }
+  return any;
+}
+
+}  // namespace
+
+const char* TerminationName(ClosedLoopTermination termination) noexcept {
+  switch (termination) {
+    case ClosedLoopTermination::kGoalReached:
+      return "goal_reached";
+    case ClosedLoopTermination::kMonitorFault:
+      return "monitor_fault";
+    case ClosedLoopTermination::kDuration:
+      return "duration";
+    case ClosedLoopTermination::kNonFinite:
+      return "non_finite_state";
+    case ClosedLoopTermination::kWallTimeLimit:
+      return "wall_time_limit";
+  }
+  return "unknown";
+}
+
+Footprint VehicleFootprint(const plant::VehicleParams& vehicle) {
+  Footprint f{-1e9, 1e9, -1e9, 1e9};
+  const double r = vehicle.tyre.dimension.unloaded_radius;
+  const double half_width = 0.5 * vehicle.tyre.dimension.width;
+  for (const plant::WheelParams& w : vehicle.wheels) {
+    f.front = std::max(f.front, w.position_B.x() + r);
+    f.rear = std::min(f.rear, w.position_B.x() - r);
+    f.left = std::max(f.left, w.position_B.y() + half_width);
+    f.right = std::min(f.right, w.position_B.y() - half_width);
+  }
+  return f;
+}
+
+int CountConesHit(const Iso3888Track& track, const Footprint& footprint, const Pose2& pose,
+                  std::vector<char>* hit) noexcept {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  auto world = [&](double x, double y) {
+    return Vector2(pose.x + c * x - s * y, pose.y + s * x + c * y);
+  };
+  const std::array<Vector2, 4> corners = {
+      world(footprint.front, footprint.left), world(footprint.rear, footprint.left),
+      world(footprint.rear, footprint.right), world(footprint.front, footprint.right)};
+  double fx_min = corners[0].x(), fx_max = corners[0].x();
+  for (const Vector2& p : corners) {
+    fx_min = std::min(fx_min, p.x());
+    fx_max = std::max(fx_max, p.x());
+  }
+  int newly = 0;
+  const std::size_t n = std::min(track.cones.size(), hit->size());
+  for (std::size_t i = 0; i < n; ++i) {
+    if ((*hit)[i]) continue;
+    const Cone& cone = track.cones[i];
+    // the lane and the line the cone stands on
+    const LaneBoundary* lane = nullptr;
+    bool left = false;
+    for (const LaneBoundary& l : track.lanes) {
+      if (cone.x < l.x_start - 1e-9 || cone.x > l.x_end + 1e-9) continue;
+      if (std::abs(cone.y - l.y_left) < 1e-9) {
+        lane = &l;
+        left = true;
+      } else if (std::abs(cone.y - l.y_right) < 1e-9) {
+        lane = &l;
+      }
+    }
+    if (lane == nullptr) continue;
+    // spacing: the nearest neighbour on the same line
+    double spacing = lane->x_end - lane->x_start;
+    for (std::size_t j = 0; j < track.cones.size(); ++j) {
+      if (j == i || std::abs(track.cones[j].y - cone.y) > 1e-9) continue;
+      const double d = std::abs(track.cones[j].x - cone.x);
+      if (track.cones[j].x >= lane->x_start - 1e-9 && track.cones[j].x <= lane->x_end + 1e-9 &&
+          d > 1e-9) {
+        spacing = std::min(spacing, d);
+      }
+    }
+    const double a = std::max(lane->x_start, cone.x - 0.5 * spacing);
+    const double b = std::min(lane->x_end, cone.x + 0.5 * spacing);
+    if (fx_max < a || fx_min > b) continue;
+    double y_max = 0.0, y_min = 0.0;
+    if (!SlabExtent(corners, a, b, &y_max, &y_min)) continue;
+    if ((left && y_max > cone.y) || (!left && y_min < cone.y)) {
+      (*hit)[i] = 1;
+      ++newly;
+    }
+  }
+  return newly;
+}
+
+plant::VehicleState InitialStateOnTable(const plant::VehicleParams& vehicle,
+                                        const plant::Road& road, const ReferenceTable& table) {
+  if (table.user_point_count() == 0) throw InputError("trajectory", "the reference is empty");
+  const ReferenceRow& r = table.rows()[table.user_rows().front()];
+  const double psi = std::atan2(r.ty, r.tx);
+  const double yaw = psi - r.beta;
+  // the velocity points along ψ, i.e. at β in the body frame: wheels at β, speed along body x
+  // only in car mode (InitialState moves along body x)
+  std::vector<double> angles(vehicle.wheels.size(), r.beta);
+  const double speed = std::abs(r.beta) < 1e-12 ? r.v : 0.0;
+  return plant::InitialState(vehicle, road, Pose2{r.x, r.y, yaw}, speed, angles);
+}
+
+ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams& vehicle,
+                                    std::shared_ptr<const plant::Road> road,
+                                    const plant::VehicleState& initial_state, ClosedLoopSpec spec,
+                                    double duration, double plant_step, double controller_period,
+                                    double output_step) {
+  ClosedLoopSetup setup;
+  setup.name = std::move(name);
+  setup.vehicle = vehicle.derived.ready ? vehicle : plant::MakeVehicleParams(vehicle);
+  setup.road = std::move(road);
+  setup.initial_state = initial_state;
+  setup.duration = duration;
+  setup.plant_step = plant_step;
+  {
+    Diagnostics problems;
+    const double ratio = controller_period / plant_step;
+    if (!(plant_step > 0.0) || !(controller_period > 0.0) ||
+        std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || std::round(ratio) < 1.0) {
+      problems.Add("controller.period_s", "found " + FormatNumber(controller_period) +
+                                              " s, expected a whole multiple of plant_step (" +
+                                              FormatNumber(plant_step) + " s)");
+    }
+    for (const std::string& m : Validate(spec.sensors)) {
+      const std::size_t colon = m.find(": ");
+      problems.Add(m.substr(0, colon), colon == std::string::npos ? m : m.substr(colon + 2));
+    }
+    if (spec.table.size() < 4) problems.Add("trajectory", "the reference has fewer than 4 rows");
+    problems.ThrowIfAny();
+  }
+  setup.controller_every = std::max<long long>(1, std::llround(controller_period / plant_step));
+  setup.output_every = std::max<long long>(1, std::llround(output_step / plant_step));
+  setup.tick_count = std::llround(duration / plant_step);
+
+  // the controller's kinematics are the vehicle's: wheel positions, stops, rolling radius
+  control::MotionControllerParams& c = spec.controller;
+  c.period = controller_period;
+  c.layout.positions_B.clear();
+  c.layout.names.clear();
+  for (const plant::WheelParams& w : setup.vehicle.wheels) {
+    c.layout.positions_B.push_back(w.position_B);
+    c.layout.names.push_back(w.name);
+  }
+  if (!setup.vehicle.wheels.empty()) {
+    c.layout.min_steer_angle = setup.vehicle.wheels.front().min_steer_angle;
+    c.layout.max_steer_angle = setup.vehicle.wheels.front().max_steer_angle;
+  }
+  double deflection = 0.0;
+  for (std::size_t i = 0; i < setup.vehicle.wheels.size(); ++i) {
+    deflection += setup.vehicle.derived.static_deflection[i];
+  }
+  deflection /= static_cast<double>(std::max<std::size_t>(1, setup.vehicle.wheels.size()));
+  c.layout.wheel_radius = plant::EffectiveRollingRadius(setup.vehicle, deflection);
+  c.wheel.gear_ratio = setup.vehicle.motor.gear_ratio;
+  setup.controller = control::MakeMotionController(c);
+  setup.spec = std::move(spec);
+  return setup;
+}
+
+ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder* recorder) {
+  using Clock = std::chrono::steady_clock;
+  const auto wall_start = Clock::now();
+  const plant::VehicleParams& vehicle = setup.vehicle;
+  const ReferenceTable& table = setup.spec.table;
+  const std::size_t n = vehicle.wheels.size();
+  const double dt = setup.plant_step;
+
+  // the summary of summary.h through a rig that mirrors the controller's targets
+  OpenLoopParams rig;
+  rig.wheel_count = static_cast<int>(n);
+  for (std::size_t i = 0; i < n; ++i) rig.wheels[i].steered = true;
+  OpenLoopOutput rig_out;
+  SummaryState summary_state = StartSummary(setup.name, vehicle);
+  SummaryParams summary_params;
+  summary_params.plant_step = dt;
+
+  ClosedLoopSummary result;
+  result.monitor_events.reserve(control::MonitorLog::kCapacity);
+  plant::VehicleState state = setup.initial_state;
+  plant::VehicleOutput output = OutputOfState(vehicle, state);
+  control::MotionControllerState controller_state;
+  control::MotionControllerOutput command;
+  SensorState sensor_state;
+  plant::VehicleInput input;
+  LocatorParams locator_params = setup.spec.controller.twist.locator;
+  LocatorState locator_state;
+  const Footprint footprint = VehicleFootprint(vehicle);
+  std::vector<char> cone_hit(setup.spec.track ? setup.spec.track->cones.size() : 0, 0);
+  const ReferenceRow& goal = table.rows()[table.user_rows().back()];
+
+  double cross_track = 0.0, sum_sq = 0.0;
+  long long samples = 0;
+  long long k = 0;
+  bool ended = false;
+  ClosedLoopTermination termination = ClosedLoopTermination::kDuration;
+  std::string detail;
+  if (recorder != nullptr) recorder->Begin(vehicle);
+
+  for (; k < setup.tick_count && !ended; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    if (k % setup.controller_every == 0) {
+      const control::RobotMeasurement m =
+          Measure(setup.spec.sensors, output, t, &sensor_state);
+      command = control::Step(setup.controller, table, m, &controller_state);
+      for (std::size_t i = 0; i < n; ++i) {
+        input.steer_torque[i] = command.commands.steer_torque[i];
+        input.motor_torque[i] = command.commands.motor_torque[i];
+        input.brake_torque[i] = command.commands.brake_torque[i];
+        rig_out.wheels[i].steer_target = command.wheels[i].steer_target;
+        rig_out.wheels[i].steer_torque_demand = command.commands.steer_torque[i];
+        rig_out.wheels[i].steer_saturated = command.wheels[i].steer_saturated;
+        rig_out.wheels[i].wheel_rate_target = command.wheels[i].speed_target;
+        rig_out.wheels[i].drive_saturated = command.wheels[i].drive_saturated;
+        result.max_abs_drive_torque_command_nm =
+            std::max(result.max_abs_drive_torque_command_nm,
+                     std::abs(command.commands.drive_torque[i]));
+      }
+      // metrics of the tracking on the true position
+      const LocatorOutput where =
+          Step(locator_params, table, Vector2(output.pose.x, output.pose.y), &locator_state);
+      cross_track = where.cross_track_error;
+      if (controller_state.mode == control::ControlMode::kTracking) {
+        result.max_abs_cross_track_error_m =
+            std::max(result.max_abs_cross_track_error_m, std::abs(cross_track));
+        sum_sq += cross_track * cross_track;
+        ++samples;
+        result.max_abs_body_angle_error_rad = std::max(result.max_abs_body_angle_error_rad,
+                                                       std::abs(command.twist.body_angle.error));
+      }
+    }
+    output = plant::Step(vehicle, *setup.road, input, dt, &state);
+    const double t_end = t + dt;
+    AccumulateSummary(summary_params, vehicle, rig, output, rig_out, t_end, &summary_state);
+    if (setup.spec.track) {
+      CountConesHit(*setup.spec.track, footprint, output.pose, &cone_hit);
+    }
+
+    const bool record = recorder != nullptr && ((k + 1) % setup.output_every == 0);
+    if (!output.finite) {
+      termination = ClosedLoopTermination::kNonFinite;
+      detail = fmt::format("plant state non-finite at t = {:.4f} s", t_end);
+      ended = true;
+    } else if (controller_state.mode == control::ControlMode::kStopped) {
+      termination = ClosedLoopTermination::kMonitorFault;
+      detail = fmt::format("fault at t = {:.3f} s, stopped at t = {:.3f} s",
+                           controller_state.fault_time, t_end);
+      ended = true;
+    } else if (controller_state.mode == control::ControlMode::kTracking &&
+               std::hypot(output.pose.x - goal.x, output.pose.y - goal.y) <=
+                   setup.spec.goal_tolerance &&
+               output.speed < setup.spec.controller.monitors.standstill_speed) {
+      termination = ClosedLoopTermination::kGoalReached;
+      detail = fmt::format("goal reached at t = {:.3f} s", t_end);
+      result.time_to_goal_s = t_end;
+      ended = true;
+    } else if (setup.wall_time_limit > 0.0 && (k + 1) % 1000 == 0 &&
+               std::chrono::duration<double>(Clock::now() - wall_start).count() >
+                   setup.wall_time_limit) {
+      termination = ClosedLoopTermination::kWallTimeLimit;
+      detail = fmt::format("wall-clock limit of {} s reached at t = {:.3f} s",
+                           setup.wall_time_limit, t_end);
+      ended = true;
+    }
+    if (recorder != nullptr && (record || ended || k + 1 == setup.tick_count)) {
+      ClosedLoopSample sample;
+      sample.t = t_end;
+      sample.plant = &output;
+      sample.controller = &command;
+      sample.reference = table.AtTime(t_end);
+      sample.cross_track_error = cross_track;
+      recorder->Record(sample);
+    }
+  }
+  if (!ended && controller_state.fault_time >= 0.0) {
+    termination = ClosedLoopTermination::kMonitorFault;
+    detail = fmt::format("fault at t = {:.3f} s, duration ended during the controlled stop",
+                         controller_state.fault_time);
+  } else if (!ended) {
+    detail = fmt::format("duration of {} s reached", setup.duration);
+  }
+  if (recorder != nullptr) recorder->End();
+
+  result.run = FinishSummary(vehicle, summary_state);
+  result.run.scenario = setup.name;
+  result.run.simulated_time_s = static_cast<double>(k) * dt;
+  result.run.step_count = k;
+  result.run.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  result.run.real_time_factor =
+      result.run.wall_time_s > 0.0 ? result.run.simulated_time_s / result.run.wall_time_s : 0.0;
+  result.termination = termination;
+  result.termination_detail = detail;
+  result.rms_cross_track_error_m =
+      samples > 0 ? std::sqrt(sum_sq / static_cast<double>(samples)) : 0.0;
+  result.final_position_error_m = std::hypot(output.pose.x - goal.x, output.pose.y - goal.y);
+  if (setup.spec.track) {
+    result.cones_hit = static_cast<int>(std::count(cone_hit.begin(), cone_hit.end(), 1));
+  }
+  const control::MonitorLog& log = controller_state.log;
+  result.monitor_events.assign(log.events.begin(), log.events.begin() + log.count);
+  result.monitor_events_dropped = log.dropped;
+  return result;
+}
+
+}  // namespace omnisteer::sim

@@ -1,0 +1,153 @@
+#pragma once
+/// @file
+/// The co-simulation loop of the closed loop (Fig. 4.1, §4.3.6): the vehicle model at the plant
+/// period (default 1 ms) and the motion controller at the controller period (T_csim = 5 ms,
+/// Tab. B.3) with a zero-order hold on its commands.
+///
+/// Per tick k (t = k·plant_step), with m = controller_period/plant_step (an integer):
+///   if k mod m = 0:  meas = Measure(sensors, output(t))            // sensors.h
+///                    cmd  = control::Step(controller, table, meas)  // motion_controller.h
+///                    input ← cmd (held for the next m plant steps)
+///   output = plant::Step(vehicle, road, input, plant_step)
+///   metrics(output, cmd) every plant step; recorder every output_step
+///
+/// A run ends with one of (ClosedLoopTermination):
+///   goal_reached     the CoG is within goal_tolerance of the goal and slower than the
+///                    standstill speed of the monitors;
+///   monitor_fault    a fault monitor fired; the run goes on through the controlled stop until
+///                    the robot stands (or the duration ends);
+///   duration         the scenario's duration was reached first;
+///   non_finite_state the plant state became non-finite;
+///   wall_time_limit  the wall-clock limit was exceeded.
+///
+/// Metrics (ClosedLoopSummary, on top of the open-loop RunSummary of summary.h):
+///   cross-track error: the locator (eq. 4.15–4.20) on the TRUE CoG position, at every controller
+///   sample (not what a noisy sensor shows); body-angle error: the controller's e (eq. 4.33);
+///   final position error: |CoG − goal| at the end; cones_hit (ISO 3888-2 only): see
+///   CountConesHit.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "omnisteer/control/motion_controller.h"
+#include "omnisteer/plant/road/road.h"
+#include "omnisteer/plant/vehicle_model.h"
+#include "omnisteer/sim/sensors.h"
+#include "omnisteer/sim/summary.h"
+#include "omnisteer/trajectory/generators.h"
+#include "omnisteer/trajectory/reference_table.h"
+
+namespace omnisteer::sim {
+
+/// How a closed-loop run ended.
+enum class ClosedLoopTermination {
+  kGoalReached,
+  kMonitorFault,
+  kDuration,
+  kNonFinite,
+  kWallTimeLimit,
+};
+
+/// "goal_reached", "monitor_fault", "duration", "non_finite_state", "wall_time_limit".
+[[nodiscard]] const char* TerminationName(ClosedLoopTermination termination) noexcept;
+
+/// The vehicle's footprint for the cone check: a rectangle in B around the CoG.
+struct Footprint {
+  double front = 0.0;  ///< x of the front edge [m]
+  double rear = 0.0;   ///< x of the rear edge [m] (negative)
+  double left = 0.0;   ///< y of the left edge [m]
+  double right = 0.0;  ///< y of the right edge [m] (negative)
+};
+
+/// The footprint from the wheel positions: max/min wheel x ± tyre radius, max/min wheel y ±
+/// half the tyre width (the wheels are the outermost parts of the thesis robot, Fig. 3.5).
+[[nodiscard]] Footprint VehicleFootprint(const plant::VehicleParams& vehicle);
+
+/// Everything a closed-loop run needs besides the plant (allocates; the loop does not).
+struct ClosedLoopSpec {
+  ReferenceTable table;                      ///< the reference (matrix M)
+  control::MotionControllerParams controller;
+  SensorParams sensors;
+  double goal_tolerance = 0.1;   ///< [m], see the file comment
+  std::optional<Iso3888Track> track;  ///< ISO 3888-2 cone track (cones_hit)
+};
+
+/// Summary of a closed-loop run.
+struct ClosedLoopSummary {
+  RunSummary run;  ///< the open-loop metrics (accelerations, wheel loads, torques, …)
+  ClosedLoopTermination termination = ClosedLoopTermination::kDuration;
+  std::string termination_detail;
+  double max_abs_cross_track_error_m = 0.0;
+  double rms_cross_track_error_m = 0.0;
+  double final_position_error_m = 0.0;
+  double max_abs_body_angle_error_rad = 0.0;
+  double max_abs_drive_torque_command_nm = 0.0;  ///< at the wheel [N m]
+  int cones_hit = -1;                            ///< −1 when the scenario has no cone track
+  double time_to_goal_s = -1.0;                  ///< −1 when the goal was not reached
+  std::vector<control::MonitorEvent> monitor_events;
+  long long monitor_events_dropped = 0;
+};
+
+/// One recorded sample of a closed-loop run.
+struct ClosedLoopSample {
+  double t = 0.0;
+  const plant::VehicleOutput* plant = nullptr;
+  const control::MotionControllerOutput* controller = nullptr;
+  ReferenceSample reference;     ///< the table at time t
+  double cross_track_error = 0.0;  ///< S_e of the true position [m]
+};
+
+/// Receives the decimated samples of a closed-loop run.
+class ClosedLoopRecorder {
+ public:
+  virtual ~ClosedLoopRecorder() = default;
+  virtual void Begin(const plant::VehicleParams& vehicle) = 0;
+  virtual void Record(const ClosedLoopSample& sample) = 0;
+  virtual void End() = 0;
+};
+
+/// The setup of one run.
+struct ClosedLoopSetup {
+  std::string name = "closed_loop";
+  plant::VehicleParams vehicle;
+  std::shared_ptr<const plant::Road> road;
+  plant::VehicleState initial_state;
+  ClosedLoopSpec spec;
+  control::MotionControllerModel controller;
+  double duration = 10.0;
+  double plant_step = 0.001;
+  long long tick_count = 0;
+  long long controller_every = 5;  ///< plant ticks per controller period
+  long long output_every = 5;      ///< plant ticks per recorded sample
+  double wall_time_limit = 0.0;    ///< [s], 0: none
+};
+
+/// Builds the setup; the controller's layout is taken from the vehicle (wheel positions, stops,
+/// the rolling radius at the static load). Throws InputError on bad input.
+[[nodiscard]] ClosedLoopSetup MakeClosedLoopSetup(std::string name,
+                                                  const plant::VehicleParams& vehicle,
+                                                  std::shared_ptr<const plant::Road> road,
+                                                  const plant::VehicleState& initial_state,
+                                                  ClosedLoopSpec spec, double duration,
+                                                  double plant_step, double controller_period,
+                                                  double output_step);
+
+/// The initial state at the table's first user point: yaw ψ₀ − β₀, speed v₀ along the path.
+[[nodiscard]] plant::VehicleState InitialStateOnTable(const plant::VehicleParams& vehicle,
+                                                      const plant::Road& road,
+                                                      const ReferenceTable& table);
+
+/// Runs the loop; `recorder` may be null.
+[[nodiscard]] ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup,
+                                              ClosedLoopRecorder* recorder);
+
+/// Cones the footprint at `pose` touches: cone c on a boundary line at y_c, with neighbours
+/// spaced s along x, counts when the footprint reaches across that line (beyond y_c, to the
+/// outside of the lane) anywhere within x ∈ [x_c − s/2, x_c + s/2] clipped to its lane.
+/// `hit` (one flag per cone of the track) is or-ed; returns the number of flags newly set.
+int CountConesHit(const Iso3888Track& track, const Footprint& footprint, const Pose2& pose,
+                  std::vector<char>* hit) noexcept;
+
+}  // namespace omnisteer::sim

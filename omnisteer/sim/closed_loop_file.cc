@@ -1,0 +1,330 @@
+#include "omnisteer/sim/closed_loop_file.h"
+
+#include <cmath>
+
+#include "omnisteer/core/units.h"
+#include "omnisteer/scenario/trajectory_file.h"
+#include "omnisteer/scenario/vehicle_file.h"
+
+namespace omnisteer::sim {
+
+namespace {
+
+constexpr NumberRule kAny{};
+
+// the vehicle's width over the tyres (the ISO 3888-2 W)
+double VehicleWidth(const plant::VehicleParams& vehicle) {
+  double y_max = -1e9, y_min = 1e9;
+  for (const plant::WheelParams& w : vehicle.wheels) {
+    y_max = std::max(y_max, w.position_B.y());
+    y_min = std::min(y_min, w.position_B.y());
+  }
+  if (vehicle.wheels.empty()) return 1.105;
+  return y_max - y_min + vehicle.tyre.dimension.width;
+}
+
+void Set(YamlReader& r, const YAML::Node& node, const char* key, const std::string& path,
+         double* value, double scale = 1.0) {
+  if (auto v = r.Number(node, key, path, kAny)) *value = *v * scale;
+}
+
+BodyMode ReadMode(YamlReader& r, const YAML::Node& node, const std::string& path, BodyMode mode) {
+  const auto s = r.String(node, "mode", path, {"car", "robot", "waypoints"});
+  if (!s) return mode;
+  if (*s == "car") return BodyMode::kCar;
+  if (*s == "robot") return BodyMode::kRobot;
+  return BodyMode::kWaypoints;
+}
+
+// adds "trajectory.key: …" messages of a generator's Validate
+void AddProblems(YamlReader& r, const std::vector<std::string>& messages) {
+  AddValidationProblems(r, messages);
+}
+
+void ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
+                           const plant::VehicleParams& vehicle, ClosedLoopScenarioSpec* spec) {
+  const std::string path = "trajectory";
+  if (!r.ExpectMap(node, path)) return;
+  if (!YamlReader::Has(node, "generator")) {
+    // waypoint, polar or piece form: the trajectory file reader on the sub-document
+    YAML::Emitter emitter;
+    emitter << node;
+    try {
+      spec->trajectory = ReadTrajectoryYaml(emitter.c_str(), r.file() + " (trajectory)");
+    } catch (const InputError& e) {
+      r.Report(node, path, e.what());
+    }
+    return;
+  }
+  const std::string generator =
+      r.String(node, "generator", path, {"iso3888_2", "straight", "corner"}, true)
+          .value_or("straight");
+  const double kmh = 1.0 / 3.6;
+  if (generator == "iso3888_2") {
+    r.CheckKeys(node, path,
+                {"generator", "vehicle_width", "speed_kmh", "start_speed_kmh", "end_speed_kmh",
+                 "entry_length", "exit_length", "lateral_gap", "transition_fraction",
+                 "cone_spacing", "mode"});
+    Iso3888Spec s;
+    s.vehicle_width = VehicleWidth(vehicle);
+    Set(r, node, "vehicle_width", path, &s.vehicle_width);
+    Set(r, node, "speed_kmh", path, &s.speed, kmh);
+    Set(r, node, "start_speed_kmh", path, &s.start_speed, kmh);
+    Set(r, node, "end_speed_kmh", path, &s.end_speed, kmh);
+    Set(r, node, "entry_length", path, &s.entry_length);
+    Set(r, node, "exit_length", path, &s.exit_length);
+    Set(r, node, "lateral_gap", path, &s.lateral_gap);
+    Set(r, node, "transition_fraction", path, &s.transition_fraction);
+    Set(r, node, "cone_spacing", path, &s.cone_spacing);
+    s.mode = ReadMode(r, node, path, s.mode);
+    const std::vector<std::string> problems = Validate(s);
+    if (!problems.empty()) return AddProblems(r, problems);
+    spec->trajectory = GenerateIso3888(s);
+    spec->track = Iso3888Layout(s);
+  } else if (generator == "straight") {
+    r.CheckKeys(node, path,
+                {"generator", "length", "speed_kmh", "start_speed_kmh", "end_speed_kmh",
+                 "accelerate_distance", "brake_distance", "heading_deg", "mode"});
+    StraightSpec s;
+    Set(r, node, "length", path, &s.length);
+    Set(r, node, "speed_kmh", path, &s.speed, kmh);
+    Set(r, node, "start_speed_kmh", path, &s.start_speed, kmh);
+    Set(r, node, "end_speed_kmh", path, &s.end_speed, kmh);
+    Set(r, node, "accelerate_distance", path, &s.accelerate_distance);
+    Set(r, node, "brake_distance", path, &s.brake_distance);
+    Set(r, node, "heading_deg", path, &s.heading, kPi / 180.0);
+    s.mode = ReadMode(r, node, path, s.mode);
+    const std::vector<std::string> problems = Validate(s);
+    if (!problems.empty()) return AddProblems(r, problems);
+    spec->trajectory = GenerateStraight(s);
+  } else {
+    r.CheckKeys(node, path,
+                {"generator", "leg_length", "second_leg_length", "speed_kmh",
+                 "accelerate_distance", "brake_distance", "replacement", "radius",
+                 "chamfer_segments", "turn", "mode"});
+    CornerSpec s;
+    Set(r, node, "leg_length", path, &s.leg_length);
+    Set(r, node, "second_leg_length", path, &s.second_leg_length);
+    Set(r, node, "speed_kmh", path, &s.speed, kmh);
+    Set(r, node, "accelerate_distance", path, &s.accelerate_distance);
+    Set(r, node, "brake_distance", path, &s.brake_distance);
+    Set(r, node, "radius", path, &s.radius);
+    if (auto v = r.Integer(node, "chamfer_segments", path, -1000, 1000)) {
+      s.chamfer_segments = static_cast<int>(*v);
+    }
+    if (auto v = r.String(node, "replacement", path, {"none", "chamfer", "quarter_circle"})) {
+      s.replacement = *v == "none"      ? CornerReplacement::kNone
+                      : *v == "chamfer" ? CornerReplacement::kChamfer
+                                        : CornerReplacement::kQuarterCircle;
+    }
+    if (auto v = r.String(node, "turn", path, {"left", "right"})) {
+      s.turn = *v == "left" ? TurnDirection::kLeft : TurnDirection::kRight;
+    }
+    s.mode = ReadMode(r, node, path, s.mode);
+    const std::vector<std::string> problems = Validate(s);
+    if (!problems.empty()) return AddProblems(r, problems);
+    spec->trajectory = GenerateCorner(s);
+  }
+}
+
+void ReadPoles(YamlReader& r, const YAML::Node& node, const std::string& path, double* poles,
+               std::size_t count) {
+  if (!YamlReader::Has(node, "observer_poles")) return;
+  const std::string p = YamlReader::Join(path, "observer_poles");
+  const YAML::Node list = node["observer_poles"];
+  if (!r.ExpectSequence(list, p)) return;
+  if (list.size() != count) {
+    r.Report(list, p,
+             "found " + std::to_string(list.size()) + " poles, expected " + std::to_string(count));
+    return;
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    if (auto v = r.NumberValue(list[i], YamlReader::Index(p, i), kAny)) poles[i] = *v;
+  }
+}
+
+void ReadTable(YamlReader& r, const YAML::Node& node, const char* key, const std::string& path,
+               InterpolationTable* table) {
+  if (!YamlReader::Has(node, key)) return;
+  const std::string p = YamlReader::Join(path, key);
+  const YAML::Node t = node[key];
+  if (!r.ExpectMap(t, p)) return;
+  r.CheckKeys(t, p, {"breakpoints", "values"});
+  for (const char* part : {"breakpoints", "values"}) {
+    const std::string pp = YamlReader::Join(p, part);
+    const YAML::Node list = t[part];
+    if (!list.IsDefined()) {
+      r.Report(t, pp, "required key is missing");
+      continue;
+    }
+    if (!r.ExpectSequence(list, pp)) continue;
+    std::vector<double>& out =
+        std::string(part) == "breakpoints" ? table->breakpoints : table->values;
+    out.clear();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      out.push_back(r.NumberValue(list[i], YamlReader::Index(pp, i), kAny).value_or(0.0));
+    }
+  }
+}
+
+void ReadController(YamlReader& r, const YAML::Node& node, control::MotionControllerParams* c,
+                    double* goal_tolerance) {
+  (void)goal_tolerance;
+  const std::string path = "controller";
+  if (!r.ExpectMap(node, path)) return;
+  r.CheckKeys(node, path,
+              {"period_s", "steering_law", "max_velocity_deviation_error", "p_v", "k_v",
+               "t_pt1_v", "t_pt2_v", "stop_controller", "stop_distance", "speed_reference",
+               "look_ahead_points", "number_of_user_points_ahead", "smooth_user_point_cap",
+               "p_table", "ratio_table", "max_direction_correction", "body_angle_target",
+               "max_phi_error", "epsilon", "u", "t_csim", "backward_window_rows",
+               "t_steering_angle_s", "hold_speed_mps", "t_current_angle_s", "t_current_rotation_s", "steering",
+               "wheel", "monitors"});
+  Set(r, node, "period_s", path, &c->period);
+  if (auto v = r.String(node, "steering_law", path, {"thesis", "equivalent_control"})) {
+    c->steering_law =
+        *v == "thesis" ? control::SteeringLaw::kThesis : control::SteeringLaw::kEquivalentControl;
+  }
+  TwistControllerParams& t = c->twist;
+  Set(r, node, "max_velocity_deviation_error", path, &t.speed.max_velocity_deviation_error);
+  Set(r, node, "p_v", path, &t.speed.p_v);
+  Set(r, node, "k_v", path, &t.speed.k_v);
+  Set(r, node, "t_pt1_v", path, &t.speed.t_pt1_v);
+  Set(r, node, "t_pt2_v", path, &t.speed.t_pt2_v);
+  if (auto v = r.Bool(node, "stop_controller", path)) t.speed.stop_controller = *v;
+  Set(r, node, "stop_distance", path, &t.speed.stop_distance);
+  if (auto v = r.String(node, "speed_reference", path, {"located_row", "time"})) {
+    t.speed.reference = *v == "time" ? SpeedReference::kTime : SpeedReference::kLocatedRow;
+  }
+  constexpr long long kBig = 1000000000LL;
+  if (auto v = r.Integer(node, "look_ahead_points", path, -kBig, kBig)) {
+    t.direction.look_ahead_points = static_cast<int>(*v);
+  }
+  if (auto v = r.Integer(node, "number_of_user_points_ahead", path, -kBig, kBig)) {
+    t.direction.number_of_user_points_ahead = static_cast<int>(*v);
+  }
+  if (auto v = r.Bool(node, "smooth_user_point_cap", path)) t.direction.smooth_user_point_cap = *v;
+  ReadTable(r, node, "p_table", path, &t.direction.p_table);
+  ReadTable(r, node, "ratio_table", path, &t.direction.ratio_table);
+  Set(r, node, "max_direction_correction", path, &t.direction.max_direction_correction);
+  if (auto v = r.String(node, "body_angle_target", path, {"geometric", "integrated"})) {
+    t.body_angle.target =
+        *v == "geometric" ? BodyAngleTarget::kGeometric : BodyAngleTarget::kIntegrated;
+  }
+  Set(r, node, "max_phi_error", path, &t.body_angle.max_phi_error);
+  Set(r, node, "epsilon", path, &t.body_angle.epsilon);
+  Set(r, node, "u", path, &t.body_angle.u);
+  Set(r, node, "t_csim", path, &t.body_angle.t_csim);
+  if (auto v = r.Integer(node, "backward_window_rows", path, -kBig, kBig)) {
+    t.locator.backward_window_rows = static_cast<int>(*v);
+  }
+  Set(r, node, "t_steering_angle_s", path, &c->steering_target_filter.time_constant);
+  Set(r, node, "hold_speed_mps", path, &c->layout.hold_speed);
+  Set(r, node, "t_current_angle_s", path, &c->current_angle_filter.time_constant);
+  Set(r, node, "t_current_rotation_s", path, &c->current_rotation_filter.time_constant);
+
+  if (const YAML::Node s = node["steering"]; s.IsDefined()) {
+    const std::string p = "controller.steering";
+    if (r.ExpectMap(s, p)) {
+      r.CheckKeys(s, p,
+                  {"inertia_kgm2", "U_s", "p", "epsilon", "max_torque_nm", "min_torque_nm",
+                   "max_angle_error_deg", "observer_poles"});
+      Set(r, s, "inertia_kgm2", p, &c->steering.inertia);
+      c->steering_observer.inertia = c->steering.inertia;
+      Set(r, s, "U_s", p, &c->steering.U_s);
+      Set(r, s, "p", p, &c->steering.p);
+      Set(r, s, "epsilon", p, &c->steering.epsilon);
+      Set(r, s, "max_torque_nm", p, &c->steering.max_torque);
+      Set(r, s, "min_torque_nm", p, &c->steering.min_torque);
+      Set(r, s, "max_angle_error_deg", p, &c->steering.max_angle_error, kPi / 180.0);
+      ReadPoles(r, s, p, c->steering_observer.poles.data(), 3);
+    }
+  }
+  if (const YAML::Node w = node["wheel"]; w.IsDefined()) {
+    const std::string p = "controller.wheel";
+    if (r.ExpectMap(w, p)) {
+      r.CheckKeys(w, p,
+                  {"inertia_kgm2", "P_motion", "I_motion", "a_w_motion", "motor_max_torque_nm",
+                   "motor_min_torque_nm", "max_speed_error_rad_s", "warning_delay_s",
+                   "observer_poles"});
+      Set(r, w, "inertia_kgm2", p, &c->wheel.inertia);
+      c->wheel_observer.inertia = c->wheel.inertia;
+      Set(r, w, "P_motion", p, &c->wheel.P_motion);
+      Set(r, w, "I_motion", p, &c->wheel.I_motion);
+      Set(r, w, "a_w_motion", p, &c->wheel.a_w_motion);
+      Set(r, w, "motor_max_torque_nm", p, &c->wheel.motor_max_torque);
+      Set(r, w, "motor_min_torque_nm", p, &c->wheel.motor_min_torque);
+      Set(r, w, "max_speed_error_rad_s", p, &c->wheel.max_speed_error);
+      Set(r, w, "warning_delay_s", p, &c->wheel.warning_delay);
+      ReadPoles(r, w, p, c->wheel_observer.poles.data(), 2);
+    }
+  }
+  if (const YAML::Node m = node["monitors"]; m.IsDefined()) {
+    const std::string p = "controller.monitors";
+    if (r.ExpectMap(m, p)) {
+      r.CheckKeys(m, p,
+                  {"stop_on_fault", "steering_saturation_time_s", "stop_deceleration_mps2",
+                   "standstill_speed_mps", "stop_brake_torque_nm"});
+      if (auto v = r.Bool(m, "stop_on_fault", p)) c->monitors.stop_on_fault = *v;
+      Set(r, m, "steering_saturation_time_s", p, &c->monitors.steering_saturation_time);
+      Set(r, m, "stop_deceleration_mps2", p, &c->monitors.stop_deceleration);
+      Set(r, m, "standstill_speed_mps", p, &c->monitors.standstill_speed);
+      Set(r, m, "stop_brake_torque_nm", p, &c->monitors.stop_brake_torque);
+    }
+  }
+}
+
+void ReadChannel(YamlReader& r, const YAML::Node& node, const char* key, const char* unit,
+                 double scale, SensorChannel* channel) {
+  if (!YamlReader::Has(node, key)) return;
+  const std::string p = YamlReader::Join("sensors", key);
+  const YAML::Node c = node[key];
+  if (!r.ExpectMap(c, p)) return;
+  const std::string noise = std::string("noise_") + unit;
+  const std::string quantum = std::string("quantum_") + unit;
+  r.CheckKeys(c, p, {noise, quantum});
+  Set(r, c, noise.c_str(), p, &channel->noise, scale);
+  Set(r, c, quantum.c_str(), p, &channel->quantum, scale);
+}
+
+void ReadSensors(YamlReader& r, const YAML::Node& node, SensorParams* s) {
+  if (!r.ExpectMap(node, "sensors")) return;
+  r.CheckKeys(node, "sensors",
+              {"position", "yaw", "velocity", "steer_angle", "wheel_speed", "delay_periods",
+               "seed"});
+  const double deg = kPi / 180.0;
+  ReadChannel(r, node, "position", "m", 1.0, &s->position);
+  ReadChannel(r, node, "yaw", "deg", deg, &s->yaw);
+  ReadChannel(r, node, "velocity", "mps", 1.0, &s->velocity);
+  ReadChannel(r, node, "steer_angle", "deg", deg, &s->steer_angle);
+  ReadChannel(r, node, "wheel_speed", "rad_s", 1.0, &s->wheel_speed);
+  if (auto v = r.Integer(node, "delay_periods", "sensors", -1000, 1000)) {
+    s->delay_periods = static_cast<int>(*v);
+  }
+  if (auto v = r.Integer(node, "seed", "sensors", 0, (1LL << 53))) {
+    s->seed = static_cast<std::uint64_t>(*v);
+  }
+}
+
+}  // namespace
+
+ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& r, const YAML::Node& root,
+                                              const plant::VehicleParams& vehicle) {
+  ClosedLoopScenarioSpec spec;
+  ReadTrajectorySection(r, root["trajectory"], vehicle, &spec);
+  if (const YAML::Node c = root["controller"]; c.IsDefined()) {
+    ReadController(r, c, &spec.controller, &spec.goal_tolerance);
+  }
+  if (const YAML::Node s = root["sensors"]; s.IsDefined()) ReadSensors(r, s, &spec.sensors);
+  if (auto v = r.Number(root, "goal_tolerance", "", {.min_exclusive = 0.0, .max_inclusive = 100.0})) {
+    spec.goal_tolerance = *v;
+  }
+  // every parameter through the blocks' Validate functions (layout: checked with the vehicle)
+  control::MotionControllerParams check = spec.controller;
+  check.layout = ThesisRobotLayout();
+  AddValidationProblems(r, control::Validate(check));
+  AddValidationProblems(r, Validate(spec.sensors));
+  return spec;
+}
+
+}  // namespace omnisteer::sim

@@ -1,0 +1,61 @@
+#pragma once
+/// @file
+/// The closed-loop sections of a scenario file (see docs/closed_loop.md for the full list):
+/// @code
+///   trajectory:                 # the reference (scenario/trajectory_generator_file.h forms:
+///     generator: iso3888_2      # waypoints / polar / pieces, or a generator with its keys)
+///     speed_kmh: 30
+///     mode: robot
+///   controller:                 # every key optional; defaults Tab. B.1–B.3
+///     period_s: 0.005           # T_csim, controller period (a multiple of plant_step)
+///     steering_law: equivalent_control   # thesis | equivalent_control
+///     look_ahead_points: 250    # … all keys of twist_controller.h
+///     t_steering_angle_s: 0.05  # T_steering_angle; t_current_angle_s, t_current_rotation_s
+///     steering: {U_s: 0.409, p: 1, epsilon: 0.01, max_torque_nm: 60, min_torque_nm: -60,
+///                max_angle_error_deg: 30, inertia_kgm2: 3.2674, observer_poles: [-5, -5, -5]}
+///     wheel: {P_motion: 2, I_motion: 0.5, a_w_motion: 0.05, motor_max_torque_nm: 20,
+///             motor_min_torque_nm: -20, inertia_kgm2: 1.3154, observer_poles: [-25, -25],
+///             max_speed_error_rad_s: 23.26, warning_delay_s: 0.2}
+///     monitors: {stop_on_fault: true, steering_saturation_time_s: 0.05,
+///                stop_deceleration_mps2: 3, standstill_speed_mps: 0.05, stop_brake_torque_nm: 100}
+///   sensors:                    # all off by default
+///     position: {noise_m: 0.01, quantum_m: 0.001}
+///     yaw: {noise_deg: 0.1, quantum_deg: 0}
+///     velocity: {noise_mps: 0.02}
+///     steer_angle: {noise_deg: 0.1, quantum_deg: 0.05}
+///     wheel_speed: {noise_rad_s: 0.1, quantum_rad_s: 0}
+///     delay_periods: 1
+///     seed: 7
+///   goal_tolerance: 0.1         # [m] goal reached within this distance, standing
+/// @endcode
+/// Controller values are read as given and checked by the blocks' own Validate functions, so a
+/// non-positive time constant, a right-half-plane observer pole or a look-ahead of zero points is
+/// reported with its key and what was expected, together with every other problem of the file.
+
+#include <optional>
+
+#include "omnisteer/control/motion_controller.h"
+#include "omnisteer/plant/vehicle_model.h"
+#include "omnisteer/scenario/yaml_reader.h"
+#include "omnisteer/sim/sensors.h"
+#include "omnisteer/trajectory/generators.h"
+#include "omnisteer/trajectory/waypoints.h"
+
+namespace omnisteer::sim {
+
+/// The closed-loop part of a scenario.
+struct ClosedLoopScenarioSpec {
+  TrajectorySpec trajectory;
+  std::optional<Iso3888Track> track;  ///< the cone track of an `iso3888_2` trajectory
+  control::MotionControllerParams controller;
+  SensorParams sensors;
+  double goal_tolerance = 0.1;  ///< [m]
+};
+
+/// Reads `trajectory`, `controller`, `sensors` and `goal_tolerance` of the scenario map `root`;
+/// problems go to the reader's diagnostics.
+[[nodiscard]] ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& reader,
+                                                            const YAML::Node& root,
+                                                            const plant::VehicleParams& vehicle);
+
+}  // namespace omnisteer::sim

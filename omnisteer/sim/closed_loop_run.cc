@@ -1,0 +1,57 @@
+#include "omnisteer/sim/closed_loop_run.h"
+
+#include "omnisteer/core/diagnostics.h"
+#include "omnisteer/trajectory/reference_builder.h"
+
+namespace omnisteer::sim {
+
+ReferenceTable BuildScenarioReference(const ScenarioSpec& spec) {
+  if (!spec.closed_loop) throw InputError("trajectory", "the scenario has no trajectory section");
+  TrajectorySpec trajectory = spec.closed_loop->trajectory;
+  trajectory.time_step = spec.closed_loop->controller.period;
+  if (trajectory.file.empty()) trajectory.file = spec.file;
+  return BuildReference(trajectory);
+}
+
+FeasibilityReport CheckScenarioFeasibility(const ScenarioSpec& spec, const ReferenceTable& table) {
+  FeasibilityOptions options;
+  if (spec.closed_loop) {
+    options.lateral_acceleration_limit =
+        spec.closed_loop->trajectory.lateral_acceleration_limit_g * kGravity;
+  }
+  options.layout.positions_B.clear();
+  options.layout.names.clear();
+  for (const plant::WheelParams& w : spec.vehicle.wheels) {
+    options.layout.positions_B.push_back(w.position_B);
+    options.layout.names.push_back(w.name);
+  }
+  if (!spec.vehicle.wheels.empty()) {
+    options.layout.min_steer_angle = spec.vehicle.wheels.front().min_steer_angle;
+    options.layout.max_steer_angle = spec.vehicle.wheels.front().max_steer_angle;
+  }
+  return CheckFeasibility(table, options);
+}
+
+ClosedLoopSetup MakeClosedLoopScenario(const ScenarioSpec& spec) {
+  if (!spec.closed_loop) throw InputError("trajectory", "the scenario has no trajectory section");
+  const ClosedLoopScenarioSpec& cl = *spec.closed_loop;
+  const plant::VehicleParams vehicle = plant::MakeVehicleParams(spec.vehicle);
+  auto road = std::make_shared<const plant::Road>(spec.road);
+  ClosedLoopSpec loop;
+  loop.table = BuildScenarioReference(spec);
+  loop.controller = cl.controller;
+  loop.sensors = cl.sensors;
+  loop.goal_tolerance = cl.goal_tolerance;
+  loop.track = cl.track;
+  const plant::VehicleState initial =
+      spec.has_initial
+          ? plant::InitialState(vehicle, *road,
+                                Pose2{spec.initial.x, spec.initial.y, spec.initial.yaw},
+                                spec.initial.speed)
+          : InitialStateOnTable(vehicle, *road, loop.table);
+  const double period = cl.controller.period;
+  return MakeClosedLoopSetup(spec.name, vehicle, road, initial, std::move(loop), spec.duration,
+                             spec.plant_step, period, spec.output_step);
+}
+
+}  // namespace omnisteer::sim

@@ -1,0 +1,26 @@
+#pragma once
+/// @file
+/// From a closed-loop scenario (scenario_file.h with `trajectory:`) to a ready ClosedLoopSetup:
+/// the vehicle with its derived constants, the road, the reference table (BuildReference with
+/// the intermediate-point step Δt_step = the controller period, eq. 4.8), the initial state (the
+/// scenario's `initial:` or the first point of the trajectory) and the compiled controller.
+
+#include "omnisteer/sim/closed_loop.h"
+#include "omnisteer/sim/scenario_file.h"
+#include "omnisteer/trajectory/feasibility.h"
+
+namespace omnisteer::sim {
+
+/// Builds the setup of a closed-loop scenario; throws InputError on bad input (also when
+/// `spec.closed_loop` is empty).
+[[nodiscard]] ClosedLoopSetup MakeClosedLoopScenario(const ScenarioSpec& spec);
+
+/// The feasibility report of a closed-loop scenario's reference for its vehicle (wheel positions,
+/// stops, the trajectory's lateral-acceleration limit).
+[[nodiscard]] FeasibilityReport CheckScenarioFeasibility(const ScenarioSpec& spec,
+                                                         const ReferenceTable& table);
+
+/// The reference table of a closed-loop scenario (throws InputError).
+[[nodiscard]] ReferenceTable BuildScenarioReference(const ScenarioSpec& spec);
+
+}  // namespace omnisteer::sim

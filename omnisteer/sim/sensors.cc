@@ -1,0 +1,102 @@
+#include "omnisteer/sim/sensors.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace omnisteer::sim {
+
+namespace {
+
+std::uint64_t SplitMix64(std::uint64_t* x) {
+  std::uint64_t z = (*x += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// uniform in (0, 1)
+double Uniform(SensorState* s) {
+  return (static_cast<double>(SplitMix64(&s->rng) >> 11) + 0.5) * 0x1.0p-53;
+}
+
+double Gaussian(SensorState* s) {
+  if (s->have_spare) {
+    s->have_spare = false;
+    return s->spare;
+  }
+  const double u1 = Uniform(s), u2 = Uniform(s);
+  const double r = std::sqrt(-2.0 * std::log(u1));
+  constexpr double kTwoPi = 6.283185307179586;
+  s->spare = r * std::sin(kTwoPi * u2);
+  s->have_spare = true;
+  return r * std::cos(kTwoPi * u2);
+}
+
+double Apply(const SensorChannel& c, double x, SensorState* s) {
+  if (c.noise > 0.0) x += c.noise * Gaussian(s);
+  if (c.quantum > 0.0) x = c.quantum * std::round(x / c.quantum);
+  return x;
+}
+
+void CheckChannel(std::vector<std::string>* problems, const char* name, const SensorChannel& c) {
+  for (auto [key, v] : {std::pair{"noise", c.noise}, std::pair{"quantum", c.quantum}}) {
+    if (std::isfinite(v) && v >= 0.0) continue;
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.6g", v);
+    problems->push_back(std::string("sensors.") + name + "." + key + ": found " + buffer +
+                        ", expected a finite value >= 0");
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> Validate(const SensorParams& params) {
+  std::vector<std::string> problems;
+  CheckChannel(&problems, "position", params.position);
+  CheckChannel(&problems, "yaw", params.yaw);
+  CheckChannel(&problems, "velocity", params.velocity);
+  CheckChannel(&problems, "steer_angle", params.steer_angle);
+  CheckChannel(&problems, "wheel_speed", params.wheel_speed);
+  if (params.delay_periods < 0 || params.delay_periods > kMaxSensorDelay) {
+    problems.push_back("sensors.delay_periods: found " + std::to_string(params.delay_periods) +
+                       ", expected an integer in [0, " + std::to_string(kMaxSensorDelay) + "]");
+  }
+  return problems;
+}
+
+control::RobotMeasurement Measure(const SensorParams& params, const plant::VehicleOutput& output,
+                                  double time, SensorState* state) noexcept {
+  if (!state->seeded) {
+    state->rng = params.seed;
+    state->seeded = true;
+  }
+  control::RobotMeasurement m;
+  m.time = time;
+  m.pose_W.x = Apply(params.position, output.pose.x, state);
+  m.pose_W.y = Apply(params.position, output.pose.y, state);
+  m.pose_W.theta = Apply(params.yaw, output.pose.theta, state);
+  // body velocity rotated into W
+  const double c = std::cos(output.pose.theta), s = std::sin(output.pose.theta);
+  const double vx = c * output.twist_B.vx - s * output.twist_B.vy;
+  const double vy = s * output.twist_B.vx + c * output.twist_B.vy;
+  m.velocity_W = Vector2(Apply(params.velocity, vx, state), Apply(params.velocity, vy, state));
+  const int n = std::min<int>(output.wheel_count, static_cast<int>(control::kMaxControlWheels));
+  for (int i = 0; i < n; ++i) {
+    m.steer_angle[i] = Apply(params.steer_angle, output.wheels[i].steer_angle, state);
+    m.wheel_speed[i] = Apply(params.wheel_speed, output.wheels[i].spin_rate, state);
+  }
+  if (params.delay_periods <= 0) return m;
+
+  // delay line: write the new sample, return the one delay_periods back (or the oldest)
+  const int size = kMaxSensorDelay + 1;
+  state->line[state->head] = m;
+  state->head = (state->head + 1) % size;
+  if (state->filled < size) ++state->filled;
+  const int back = std::min(params.delay_periods, state->filled - 1);
+  const int index = ((state->head - 1 - back) % size + size) % size;
+  control::RobotMeasurement delayed = state->line[index];
+  delayed.time = time;  // the controller's clock runs on
+  return delayed;
+}
+
+}  // namespace omnisteer::sim

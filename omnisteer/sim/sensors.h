@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// The sensor stage between the plant and the controller: turns a plant output into the
+/// RobotMeasurement a robot would see, with optional noise, delay and quantisation (all off by
+/// default, so the controller then sees the plant's values exactly).
+///
+/// Ports: input  — plant::VehicleOutput at a controller sample and the controller clock;
+///        output — control::RobotMeasurement;
+///        state  — SensorState: the random generator and the delay line;
+///        params — SensorParams (scenario section `sensors:`).
+///
+/// Per channel c with noise σ_c and quantum q_c:
+///   m = q_c·round((x + σ_c·n)/q_c)   (q_c = 0: no rounding),   n ~ N(0, 1)
+/// n from a splitmix64 generator and Box–Muller (deterministic and identical on every platform
+/// for the same seed). The delay returns the measurement taken `delay_periods` controller
+/// periods earlier (the first one is repeated until the line is full).
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "omnisteer/control/motion_controller.h"
+#include "omnisteer/plant/vehicle_model.h"
+
+namespace omnisteer::sim {
+
+/// Largest delay of the allocation-free delay line [controller periods].
+inline constexpr int kMaxSensorDelay = 32;
+
+/// Noise (1-σ) and quantisation per channel; 0 switches it off.
+struct SensorChannel {
+  double noise = 0.0;    ///< standard deviation, unit of the channel
+  double quantum = 0.0;  ///< resolution, unit of the channel
+};
+
+/// Parameters of the sensor stage (keys under `sensors:`).
+struct SensorParams {
+  SensorChannel position;     ///< x, y [m]                      (sensors.position)
+  SensorChannel yaw;          ///< φ [rad]                       (sensors.yaw, file in deg)
+  SensorChannel velocity;     ///< each velocity component [m/s] (sensors.velocity)
+  SensorChannel steer_angle;  ///< δ [rad]                       (sensors.steer_angle, deg)
+  SensorChannel wheel_speed;  ///< Ω [rad/s]                     (sensors.wheel_speed)
+  int delay_periods = 0;      ///< delay [controller periods], 0 … kMaxSensorDelay
+  std::uint64_t seed = 1;     ///< seed of the noise
+};
+
+/// State of the sensor stage.
+struct SensorState {
+  std::uint64_t rng = 0;
+  bool seeded = false;
+  bool have_spare = false;
+  double spare = 0.0;
+  std::array<control::RobotMeasurement, kMaxSensorDelay + 1> line{};
+  int head = 0;    ///< next slot to write
+  int filled = 0;  ///< valid entries in the line
+};
+
+/// Problems of `params` ("sensors.key: found …, expected …").
+[[nodiscard]] std::vector<std::string> Validate(const SensorParams& params);
+
+/// The measurement at controller time `time` from the plant output. noexcept, allocation-free.
+[[nodiscard]] control::RobotMeasurement Measure(const SensorParams& params,
+                                                const plant::VehicleOutput& output, double time,
+                                                SensorState* state) noexcept;
+
+}  // namespace omnisteer::sim

@@ -1,0 +1,9 @@
+# Clothoid half circle at 50 km/h (thesis §4.4.5) with a full turn of the body on the curve
+# (§4.4.5.2): β per user point so that the body yaw grows linearly in time by 360°.
+# Run: omnisteer trajectory scenarios/examples/generator_clothoid_full_turn.yaml --csv turn.csv
+trajectory:
+  generator: clothoid_half_circle
+  speed_kmh: 50
+  radius: 40
+  clothoid_length: 20
+  body_turn: full

@@ -1,0 +1,116 @@
+// Closed-loop manoeuvres end to end (vehicle model + motion controller) with asserted
+// engineering outcomes; docs/closed_loop.md explains each band. Run from the project root.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "omnisteer/core/diagnostics.h"
+#include "omnisteer/sim/closed_loop_run.h"
+#include "omnisteer/sim/scenario_file.h"
+
+namespace omnisteer {
+namespace {
+
+// the tuned controller of the shipped scenarios (docs/closed_loop.md, "Tuning")
+constexpr char kTunedController[] = R"(
+controller:
+  look_ahead_points: 80
+  epsilon: 0.1
+  steering: {p: 20, U_s: 100}
+  wheel: {P_motion: 10, I_motion: 25}
+)";
+
+sim::ClosedLoopSummary Run(const sim::ScenarioSpec& spec) {
+  const sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
+  return sim::RunClosedLoop(setup, nullptr);
+}
+
+bool AnyFault(const sim::ClosedLoopSummary& s) {
+  for (const control::MonitorEvent& e : s.monitor_events) {
+    if (e.fault) return true;
+  }
+  return false;
+}
+
+TEST(ClosedLoopTest, Iso3888DoubleLaneChangeRobotModeAt30KmhHitsNoCone) {
+  const sim::ScenarioSpec spec = sim::ReadScenarioFile("scenarios/thesis/iso3888_2_robot.yaml");
+  ASSERT_TRUE(spec.closed_loop.has_value());
+  ASSERT_TRUE(spec.closed_loop->track.has_value());
+  const sim::ClosedLoopSummary s = Run(spec);
+  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
+  EXPECT_EQ(s.cones_hit, 0);
+  EXPECT_FALSE(AnyFault(s));
+  // bands: docs/closed_loop.md
+  EXPECT_LT(s.max_abs_cross_track_error_m, 0.20);
+  EXPECT_LT(s.rms_cross_track_error_m, 0.06);
+  EXPECT_LE(s.final_position_error_m, spec.closed_loop->goal_tolerance + 1e-9);
+  EXPECT_LT(s.max_abs_body_angle_error_rad, 0.05);
+  EXPECT_LE(s.run.max_abs_steering_torque_nm, 60.0 + 1e-9);
+  EXPECT_GT(s.run.min_wheel_load_n, 0.0);
+  EXPECT_EQ(s.run.wheel_lift_time_s, 0.0);
+  EXPECT_GT(s.run.max_lateral_acceleration_g, 0.25);  // it did change lanes
+  EXPECT_LT(s.run.max_lateral_acceleration_g, 0.6);
+}
+
+TEST(ClosedLoopTest, StraightCarModeReachesGoal) {
+  const std::string yaml = std::string(R"(
+name: straight_10kmh
+duration: 30
+trajectory: {generator: straight, length: 20, speed_kmh: 10, accelerate_distance: 4,
+             brake_distance: 4, mode: car}
+)") + kTunedController;
+  const sim::ScenarioSpec spec = sim::ReadScenarioYaml(yaml, "straight.yaml", ".");
+  const sim::ClosedLoopSummary s = Run(spec);
+  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
+  EXPECT_LE(s.final_position_error_m, 0.1 + 1e-9);
+  EXPECT_LT(s.max_abs_cross_track_error_m, 0.02);
+  EXPECT_FALSE(AnyFault(s));
+}
+
+TEST(ClosedLoopTest, CornerRobotModeReachesGoal) {
+  const std::string yaml = std::string(R"(
+name: corner_robot
+duration: 60
+trajectory: {generator: corner, replacement: quarter_circle, mode: robot}
+)") + kTunedController;
+  const sim::ScenarioSpec spec = sim::ReadScenarioYaml(yaml, "corner.yaml", ".");
+  const sim::ClosedLoopSummary s = Run(spec);
+  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
+  EXPECT_LE(s.final_position_error_m, 0.1 + 1e-9);
+  EXPECT_LT(s.max_abs_cross_track_error_m, 0.15);
+  EXPECT_FALSE(AnyFault(s));
+}
+
+TEST(ClosedLoopTest, BadControllerParametersAreInputErrorsListingEveryProblem) {
+  const std::string yaml = R"(
+duration: 10
+trajectory: {generator: straight, length: 20}
+controller:
+  look_ahead_points: 0
+  t_steering_angle_s: -0.05
+  steering: {observer_poles: [-5, 3, -5]}
+)";
+  try {
+    (void)sim::ReadScenarioYaml(yaml, "bad.yaml", ".");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("look_ahead_points"), std::string::npos) << what;
+    EXPECT_NE(what.find("t_steering_angle_s"), std::string::npos) << what;
+    EXPECT_NE(what.find("observer_poles[1]"), std::string::npos) << what;
+  }
+}
+
+TEST(ClosedLoopTest, TrajectoryAndInputsTogetherAreAnError) {
+  const std::string yaml = R"(
+duration: 10
+trajectory: {generator: straight, length: 20}
+inputs: {drive: {type: torque, motor_torque_nm: 5}}
+)";
+  EXPECT_THROW((void)sim::ReadScenarioYaml(yaml, "both.yaml", "."), InputError);
+}
+
+}  // namespace
+}  // namespace omnisteer
