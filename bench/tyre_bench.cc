@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "omnisteer/plant/tyre/magic_formula.h"
-#include "omnisteer/plant/tyre/magic_formula_batch.h"
 #include "omnisteer/plant/tyre/relaxation.h"
 
 namespace {
@@ -50,7 +49,8 @@ void BM_MagicFormulaFourScalar(benchmark::State& state) {
   for (auto _ : state) {
     kappa += 1e-9;
     for (int i = 0; i < 4; ++i) {
-      const auto load = omnisteer::plant::ComputeMagicFormulaLoad(p, c, 600.0 + 50.0 * i, 0.01, 1.0);
+      const auto load =
+          omnisteer::plant::ComputeMagicFormulaLoad(p, c, 600.0 + 50.0 * i, 0.01, 1.0);
       omnisteer::plant::MagicFormulaSlip slip{kappa, 0.04, std::tan(0.04), 5.0};
       const auto out = omnisteer::plant::EvaluateMagicFormula(p, c, load, slip);
       benchmark::DoNotOptimize(out);
@@ -59,27 +59,6 @@ void BM_MagicFormulaFourScalar(benchmark::State& state) {
 }
 BENCHMARK(BM_MagicFormulaFourScalar);
 
-// the same four tyres in one batched call
-void BM_MagicFormulaFourBatch(benchmark::State& state) {
-  const MagicFormulaParams& p = Params();
-  const auto c = omnisteer::plant::MakeMagicFormulaConstants(p);
-  omnisteer::plant::MagicFormulaBatchInput in;
-  for (int i = 0; i < 4; ++i) {
-    in.fz[i] = 600.0 + 50.0 * i;
-    in.kappa[i] = 0.05;
-    in.tan_alpha[i] = std::tan(0.04);
-    in.gamma[i] = 0.01;
-    in.vx[i] = 5.0;
-    in.mu[i] = 1.0;
-  }
-  omnisteer::plant::MagicFormulaBatchOutput out;
-  for (auto _ : state) {
-    in.kappa[0] += 1e-9;
-    omnisteer::plant::EvaluateMagicFormulaBatch(p, c, 4, in, &out);
-    benchmark::DoNotOptimize(out);
-  }
-}
-BENCHMARK(BM_MagicFormulaFourBatch);
 
 void BM_RelaxationStep(benchmark::State& state) {
   const omnisteer::plant::RelaxationParams params =

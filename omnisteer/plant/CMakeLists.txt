@@ -4,19 +4,11 @@ omnisteer_add_module(plant
     tyre/tir_file.cc
     tyre/magic_formula_params.cc
     tyre/magic_formula.cc
-    tyre/magic_formula_batch.cc
     tyre/relaxation.cc
     road/road.cc
     vehicle_params.cc
     vehicle_model.cc
   DEPS omnisteer::core omnisteer::geometry)
-# the batched tyre loops vectorise only without errno on sqrt and with selects between
-# computed values allowed; neither option changes a result (see magic_formula_batch.cc)
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(tyre/magic_formula_batch.cc
-    PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
-endif()
-
 omnisteer_add_test(tyre_tir_file_test
   SOURCES tyre/test/tir_file_test.cc
   DEPS omnisteer::plant)
@@ -25,9 +17,6 @@ omnisteer_add_test(tyre_magic_formula_params_test
   DEPS omnisteer::plant)
 omnisteer_add_test(tyre_magic_formula_test
   SOURCES tyre/test/magic_formula_test.cc
-  DEPS omnisteer::plant)
-omnisteer_add_test(tyre_magic_formula_batch_test
-  SOURCES tyre/test/magic_formula_batch_test.cc
   DEPS omnisteer::plant)
 omnisteer_add_test(tyre_relaxation_test
   SOURCES tyre/test/relaxation_test.cc
