@@ -121,10 +121,11 @@ CommandRunner RegisterTrajectoryCommand(CLI::App& app) {
     if (!section.generator.empty()) fmt::print("generator: {}\n", section.generator);
     if (section.iso3888_track) {
       const Iso3888Track& t = *section.iso3888_track;
-      fmt::print("ISO 3888-2 lanes: widths {:.4f} / {:.4f} / {:.4f} m, centres y = {:.4f} / {:.4f} "
-                 "/ {:.4f} m, {} cones\n",
-                 t.lane_width[0], t.lane_width[1], t.lane_width[2], t.lane_centre_y[0],
-                 t.lane_centre_y[1], t.lane_centre_y[2], t.cones.size());
+      fmt::print(
+          "ISO 3888-2 lanes: widths {:.4f} / {:.4f} / {:.4f} m, centres y = {:.4f} / {:.4f} "
+          "/ {:.4f} m, {} cones\n",
+          t.lane_width[0], t.lane_width[1], t.lane_width[2], t.lane_centre_y[0], t.lane_centre_y[1],
+          t.lane_centre_y[2], t.cones.size());
     }
     fmt::print("{}", report.ToString());
     return report.feasible() ? kExitOk : kExitLimitExceeded;

@@ -216,9 +216,8 @@ TrajectorySpec ReadTrajectoryNode(YamlReader& r, const YAML::Node& root, const s
                      : *mode == "robot" ? BodyMode::kRobot
                                         : BodyMode::kWaypoints;
   }
-  spec.time_step =
-      r.Number(root, "time_step", prefix, {.min_exclusive = 0.0, .max_inclusive = 1.0})
-          .value_or(0.005);
+  spec.time_step = r.Number(root, "time_step", prefix, {.min_exclusive = 0.0, .max_inclusive = 1.0})
+                       .value_or(0.005);
   spec.lateral_acceleration_limit_g = r.Number(root, "lateral_acceleration_limit_g", prefix,
                                                {.min_exclusive = 0.0, .max_inclusive = 5.0})
                                           .value_or(0.5);

@@ -113,9 +113,9 @@ void CheckGeneratorKeys(YamlReader& r, const YAML::Node& node, const std::string
 
 // reads, validates and generates; returns nullopt when the section has problems
 template <typename Spec, typename Generate>
-std::optional<TrajectorySpec> Finish(YamlReader& r, const YAML::Node& node,
-                                     const std::string& path, std::size_t problems_before,
-                                     const Spec& spec, Generate generate) {
+std::optional<TrajectorySpec> Finish(YamlReader& r, const YAML::Node& node, const std::string& path,
+                                     std::size_t problems_before, const Spec& spec,
+                                     Generate generate) {
   ReportValidation(r, node, path, Validate(spec));
   if (r.diagnostics().size() != problems_before) return std::nullopt;
   return generate(spec);
@@ -131,10 +131,10 @@ TrajectorySection ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
     return section;
   }
   const std::size_t before = r.diagnostics().size();
-  const std::optional<std::string> name = r.String(
-      node, "generator", path,
-      {"corner", "clothoid_half_circle", "s_curve", "iso3888_2", "straight",
-       "acceleration_braking", "mu_split_braking"});
+  const std::optional<std::string> name =
+      r.String(node, "generator", path,
+               {"corner", "clothoid_half_circle", "s_curve", "iso3888_2", "straight",
+                "acceleration_braking", "mu_split_braking"});
   if (!name) return section;
   section.generator = *name;
   std::optional<BodyMode> mode;
@@ -151,8 +151,8 @@ TrajectorySection ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
   std::optional<TrajectorySpec> spec;
   if (*name == "straight") {
     CheckGeneratorKeys(r, node, path,
-                   {"length", "speed_kmh", "start_speed_kmh", "end_speed_kmh",
-                 "accelerate_distance", "brake_distance", "heading_deg"});
+                       {"length", "speed_kmh", "start_speed_kmh", "end_speed_kmh",
+                        "accelerate_distance", "brake_distance", "heading_deg"});
     StraightSpec s;
     k.Number("length", s.length);
     k.Speed("speed_kmh", s.speed);
@@ -165,8 +165,7 @@ TrajectorySection ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
     spec = Finish(r, node, path, before, s, GenerateStraight);
   } else if (*name == "acceleration_braking") {
     CheckGeneratorKeys(r, node, path,
-                   {"speed_kmh", "acceleration_g", "deceleration_g",
-                 "cruise_length"});
+                       {"speed_kmh", "acceleration_g", "deceleration_g", "cruise_length"});
     AccelerationBrakingSpec s;
     k.Speed("speed_kmh", s.speed);
     k.Gravity("acceleration_g", s.acceleration);
@@ -176,8 +175,7 @@ TrajectorySection ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
     spec = Finish(r, node, path, before, s, GenerateAccelerationBraking);
   } else if (*name == "mu_split_braking") {
     CheckGeneratorKeys(r, node, path,
-                   {"speed_kmh", "acceleration_g", "deceleration_g",
-                 "cruise_length"});
+                       {"speed_kmh", "acceleration_g", "deceleration_g", "cruise_length"});
     MuSplitBrakingSpec s;
     k.Speed("speed_kmh", s.speed);
     k.Gravity("acceleration_g", s.acceleration);
@@ -187,9 +185,8 @@ TrajectorySection ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
     spec = Finish(r, node, path, before, s, GenerateMuSplitBraking);
   } else if (*name == "corner") {
     CheckGeneratorKeys(r, node, path,
-                   {"leg_length", "second_leg_length", "speed_kmh",
-                 "accelerate_distance", "brake_distance", "replacement", "radius",
-                 "chamfer_segments", "turn"});
+                       {"leg_length", "second_leg_length", "speed_kmh", "accelerate_distance",
+                        "brake_distance", "replacement", "radius", "chamfer_segments", "turn"});
     CornerSpec s;
     k.Number("leg_length", s.leg_length);
     k.Number("second_leg_length", s.second_leg_length);
@@ -208,10 +205,10 @@ TrajectorySection ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
     if (mode) s.mode = *mode;
     spec = Finish(r, node, path, before, s, GenerateCorner);
   } else if (*name == "clothoid_half_circle") {
-    CheckGeneratorKeys(r, node, path,
-                   {"speed_kmh", "radius", "clothoid_length", "entry_length",
-                 "exit_length", "start_speed_kmh", "end_speed_kmh", "speed_change",
-                 "speed_change_kmh", "body_turn", "turn"});
+    CheckGeneratorKeys(
+        r, node, path,
+        {"speed_kmh", "radius", "clothoid_length", "entry_length", "exit_length", "start_speed_kmh",
+         "end_speed_kmh", "speed_change", "speed_change_kmh", "body_turn", "turn"});
     ClothoidHalfCircleSpec s;
     k.Speed("speed_kmh", s.speed);
     k.Number("radius", s.radius);
@@ -236,8 +233,8 @@ TrajectorySection ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
     spec = Finish(r, node, path, before, s, GenerateClothoidHalfCircle);
   } else if (*name == "s_curve") {
     CheckGeneratorKeys(r, node, path,
-                   {"speed_kmh", "start_speed_kmh", "end_speed_kmh",
-                 "entry_length", "between_length", "exit_length", "arcs"});
+                       {"speed_kmh", "start_speed_kmh", "end_speed_kmh", "entry_length",
+                        "between_length", "exit_length", "arcs"});
     SCurveSpec s;
     k.Speed("speed_kmh", s.speed);
     k.Speed("start_speed_kmh", s.start_speed);
@@ -265,10 +262,10 @@ TrajectorySection ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
     if (mode) s.mode = *mode;
     spec = Finish(r, node, path, before, s, GenerateSCurve);
   } else if (*name == "iso3888_2") {
-    CheckGeneratorKeys(r, node, path,
-                   {"vehicle_width", "speed_kmh", "start_speed_kmh",
-                 "end_speed_kmh", "entry_length", "exit_length", "section_lengths", "lateral_gap",
-                 "transition_fraction", "cone_spacing"});
+    CheckGeneratorKeys(
+        r, node, path,
+        {"vehicle_width", "speed_kmh", "start_speed_kmh", "end_speed_kmh", "entry_length",
+         "exit_length", "section_lengths", "lateral_gap", "transition_fraction", "cone_spacing"});
     Iso3888Spec s;
     k.Number("vehicle_width", s.vehicle_width);
     k.Speed("speed_kmh", s.speed);

@@ -24,8 +24,8 @@ std::string Fmt(double value) {
 class Checker {
  public:
   void Require(bool ok, const std::string& key, double found, const std::string& expected) {
-    if (!ok) problems_.push_back("trajectory." + key + ": found " + Fmt(found) + ", expected " +
-                                 expected);
+    if (!ok)
+      problems_.push_back("trajectory." + key + ": found " + Fmt(found) + ", expected " + expected);
   }
   void Positive(const std::string& key, double value, double scale = 1.0) {
     Require(std::isfinite(value) && value > 0.0, key, value * scale, "> 0");
@@ -254,15 +254,15 @@ std::vector<std::string> Validate(const CornerSpec& spec) {
   // the speed phases must fit on the straight parts of the legs
   const double cut_length = cut ? spec.radius : 0.0;
   if (std::isfinite(spec.leg_length) && spec.accelerate_distance + cut_length >= spec.leg_length) {
-    c.Require(false, cut ? "radius" : "accelerate_distance", cut ? spec.radius
-                                                                 : spec.accelerate_distance,
+    c.Require(false, cut ? "radius" : "accelerate_distance",
+              cut ? spec.radius : spec.accelerate_distance,
               "accelerate_distance + radius < leg_length (" + Fmt(spec.leg_length) + " m)");
   }
   if (std::isfinite(spec.second_leg_length) &&
       spec.brake_distance + cut_length >= spec.second_leg_length) {
-    c.Require(false, cut ? "radius" : "brake_distance", cut ? spec.radius : spec.brake_distance,
-              "brake_distance + radius < second_leg_length (" + Fmt(spec.second_leg_length) +
-                  " m)");
+    c.Require(
+        false, cut ? "radius" : "brake_distance", cut ? spec.radius : spec.brake_distance,
+        "brake_distance + radius < second_leg_length (" + Fmt(spec.second_leg_length) + " m)");
   }
   return c.Take();
 }
@@ -322,8 +322,9 @@ std::vector<std::string> Validate(const ClothoidHalfCircleSpec& spec) {
   if (std::isfinite(spec.radius) && spec.radius > 0.0 &&
       !(spec.clothoid_length < kPi * spec.radius)) {
     c.Require(false, "clothoid_length", spec.clothoid_length,
-              "< π·radius (" + Fmt(kPi * spec.radius) + " m) so that the arc keeps a positive "
-                                                        "angle");
+              "< π·radius (" + Fmt(kPi * spec.radius) +
+                  " m) so that the arc keeps a positive "
+                  "angle");
   }
   c.NonNegative("entry_length", spec.entry_length);
   c.NonNegative("exit_length", spec.exit_length);
@@ -526,11 +527,11 @@ TrajectorySpec GenerateIso3888(const Iso3888Spec& spec) {
   p.spec().start.position_W = {-spec.entry_length, 0.0};
   p.Line(spec.entry_length, v);
   p.Line(l[0], v);
-  p.Append(LaneChangePieces(l[1], t.lane_centre_y[1] - t.lane_centre_y[0],
-                            spec.transition_fraction, v));
+  p.Append(
+      LaneChangePieces(l[1], t.lane_centre_y[1] - t.lane_centre_y[0], spec.transition_fraction, v));
   p.Line(l[2], v);
-  p.Append(LaneChangePieces(l[3], t.lane_centre_y[2] - t.lane_centre_y[1],
-                            spec.transition_fraction, v));
+  p.Append(
+      LaneChangePieces(l[3], t.lane_centre_y[2] - t.lane_centre_y[1], spec.transition_fraction, v));
   if (spec.exit_length > 0.0) {
     p.Line(l[4], v);
     p.Line(spec.exit_length, spec.end_speed);

@@ -52,10 +52,10 @@ struct StraightSpec {
 /// to a stop at `deceleration`. Distances d = v²/(2a). Defaults: 30 km/h, 1 g both ways (the
 /// thesis exceeds 1 g in both phases with the full motor torque), 5 m cruise.
 struct AccelerationBrakingSpec {
-  double speed = 30.0 / 3.6;         ///< target speed [m/s], > 0 (`speed_kmh`)
-  double acceleration = 9.80665;     ///< [m/s²], > 0 (`acceleration_g`, default 1)
-  double deceleration = 9.80665;     ///< [m/s²], > 0 (`deceleration_g`, default 1)
-  double cruise_length = 5.0;        ///< [m], ≥ 0 (`cruise_length`)
+  double speed = 30.0 / 3.6;      ///< target speed [m/s], > 0 (`speed_kmh`)
+  double acceleration = 9.80665;  ///< [m/s²], > 0 (`acceleration_g`, default 1)
+  double deceleration = 9.80665;  ///< [m/s²], > 0 (`deceleration_g`, default 1)
+  double cruise_length = 5.0;     ///< [m], ≥ 0 (`cruise_length`)
   BodyMode mode = BodyMode::kCar;
 };
 
@@ -68,10 +68,10 @@ struct AccelerationBrakingSpec {
 /// the speed for `cruise_length` (where the μ-split zone should begin), then brake to a stop at
 /// ≈ 0.7 g. The friction zones themselves belong to the road, not to the trajectory.
 struct MuSplitBrakingSpec {
-  double speed = 29.0 / 3.6;                ///< [m/s], > 0 (`speed_kmh`)
-  double acceleration = 1.5;                ///< [m/s²], > 0 (`acceleration_g`, ≈ 0.153 g)
-  double cruise_length = 10.0;              ///< [m], ≥ 0 (`cruise_length`)
-  double deceleration = 0.7 * 9.80665;      ///< [m/s²], > 0 (`deceleration_g`, default 0.7)
+  double speed = 29.0 / 3.6;            ///< [m/s], > 0 (`speed_kmh`)
+  double acceleration = 1.5;            ///< [m/s²], > 0 (`acceleration_g`, ≈ 0.153 g)
+  double cruise_length = 10.0;          ///< [m], ≥ 0 (`cruise_length`)
+  double deceleration = 0.7 * 9.80665;  ///< [m/s²], > 0 (`deceleration_g`, default 0.7)
   BodyMode mode = BodyMode::kCar;
 };
 
@@ -100,9 +100,9 @@ enum class CornerReplacement {
 /// quarter circle at equal angles. Speed: accelerate from rest over `accelerate_distance`, then
 /// constant (the thesis drives the corner "at constant low speed"), brake over `brake_distance`.
 struct CornerSpec {
-  double leg_length = 15.0;         ///< start → corner [m], > 0 (`leg_length`)
-  double second_leg_length = 15.0;  ///< corner → goal [m], > 0 (`second_leg_length`)
-  double speed = 1.5;               ///< [m/s], > 0 (`speed_kmh`, default 5.4)
+  double leg_length = 15.0;          ///< start → corner [m], > 0 (`leg_length`)
+  double second_leg_length = 15.0;   ///< corner → goal [m], > 0 (`second_leg_length`)
+  double speed = 1.5;                ///< [m/s], > 0 (`speed_kmh`, default 5.4)
   double accelerate_distance = 3.0;  ///< [m], > 0 (`accelerate_distance`)
   double brake_distance = 3.0;       ///< [m], > 0 (`brake_distance`)
   CornerReplacement replacement = CornerReplacement::kChamfer;  ///< (`replacement`)
@@ -142,16 +142,16 @@ enum class BodyTurn {
 /// Defaults: 50 km/h on R = 40 m → a_y = 13.89²/40 = 4.82 m/s² = 0.49 g (the thesis calls it
 /// "grenzwertig"), 20 m clothoids, 60 m entry (accelerating from rest) and 40 m exit (braking).
 struct ClothoidHalfCircleSpec {
-  double speed = 50.0 / 3.6;          ///< curve speed [m/s], > 0 (`speed_kmh`)
-  double radius = 40.0;               ///< arc radius [m], > 0 (`radius`)
-  double clothoid_length = 20.0;      ///< each clothoid [m], ≥ 0, < π·radius (`clothoid_length`)
-  double entry_length = 60.0;         ///< straight before [m], ≥ 0 (`entry_length`)
-  double exit_length = 40.0;          ///< straight after [m], ≥ 0 (`exit_length`)
-  double start_speed = 0.0;           ///< [m/s] at the start, ≥ 0 (`start_speed_kmh`)
-  double end_speed = 0.0;             ///< [m/s] at the goal, ≥ 0 (`end_speed_kmh`)
+  double speed = 50.0 / 3.6;      ///< curve speed [m/s], > 0 (`speed_kmh`)
+  double radius = 40.0;           ///< arc radius [m], > 0 (`radius`)
+  double clothoid_length = 20.0;  ///< each clothoid [m], ≥ 0, < π·radius (`clothoid_length`)
+  double entry_length = 60.0;     ///< straight before [m], ≥ 0 (`entry_length`)
+  double exit_length = 40.0;      ///< straight after [m], ≥ 0 (`exit_length`)
+  double start_speed = 0.0;       ///< [m/s] at the start, ≥ 0 (`start_speed_kmh`)
+  double end_speed = 0.0;         ///< [m/s] at the goal, ≥ 0 (`end_speed_kmh`)
   CurveSpeedChange speed_change = CurveSpeedChange::kConstant;  ///< (`speed_change`)
-  double speed_change_amount = 20.0 / 3.6;  ///< [m/s], in (0, speed) (`speed_change_kmh`)
-  BodyTurn body_turn = BodyTurn::kNone;     ///< (`body_turn`)
+  double speed_change_amount = 20.0 / 3.6;    ///< [m/s], in (0, speed) (`speed_change_kmh`)
+  BodyTurn body_turn = BodyTurn::kNone;       ///< (`body_turn`)
   TurnDirection turn = TurnDirection::kLeft;  ///< (`turn`)
   BodyMode mode = BodyMode::kCar;             ///< (`mode`)
 };
@@ -225,9 +225,11 @@ struct LaneBoundary {
 /// lane change that fills the section: an S of two mirrored halves, each a clothoid
 /// (κ 0 → κ_max), an arc and a clothoid back to 0, the clothoids taking `transition_fraction` of
 /// each half's arc length (0: plain arcs with curvature jumps, 1: clothoids only); then an exit
-/// straight braking to `end_speed`. Small-angle estimate of the peak lateral acceleration of a
-/// lane change of length L and offset h: a_y ≈ v²·4h/(L²·(1 − q/2)) with q the fraction; for
-/// W = 1.1 m, 30 km/h and q = 0.2: 0.46 g in section 2.
+/// straight braking to `end_speed`. Peak lateral acceleration of a lane change of length L and
+/// offset h: exactly v²·4h/(L² + h²) for plain arcs (q = 0, radius (L² + h²)/(4h)), and about
+/// that divided by (1 − q/2) with clothoids (same middle heading, turned over a shorter arc);
+/// for W = 1.1 m (h = 2.78 m, L = 13.5 m), 30 km/h and q = 0.2: 4.51 m/s² = 0.46 g in section 2,
+/// below the 0.5 g limit; q = 0.2 keeps a short curvature ramp with margin to it.
 struct Iso3888Spec {
   /// Vehicle width [m], > 0: the thesis robot's track (wheel centres at ±0.5 m, Tab. B.4) plus one
   /// tyre width (0.105 m, data/tyres/robot_10in.tir): 1.0 + 0.105 = 1.105 m (`vehicle_width`).
@@ -238,19 +240,19 @@ struct Iso3888Spec {
   double entry_length = 30.0;  ///< straight before section 1 [m], ≥ 0 (`entry_length`)
   double exit_length = 20.0;   ///< straight after section 5 [m], ≥ 0 (`exit_length`)
   std::array<double, 5> section_lengths = {12.0, 13.5, 11.0, 12.5, 12.0};  ///< [m], > 0
-  double lateral_gap = 1.0;           ///< lane 1 left line → lane 2 right line [m], ≥ 0
-  double transition_fraction = 0.2;   ///< q ∈ [0, 1] (`transition_fraction`)
-  double cone_spacing = 3.0;          ///< largest cone spacing [m], > 0 (`cone_spacing`)
-  BodyMode mode = BodyMode::kRobot;   ///< (`mode`)
+  double lateral_gap = 1.0;          ///< lane 1 left line → lane 2 right line [m], ≥ 0
+  double transition_fraction = 0.2;  ///< q ∈ [0, 1] (`transition_fraction`)
+  double cone_spacing = 3.0;         ///< largest cone spacing [m], > 0 (`cone_spacing`)
+  BodyMode mode = BodyMode::kRobot;  ///< (`mode`)
 };
 
 /// The track of an Iso3888Spec.
 struct Iso3888Track {
-  std::array<double, 6> section_x = {};  ///< section boundaries [m]: 0, 12, 25.5, 36.5, 49, 61
-  std::array<double, 3> lane_width = {};    ///< w1, w2, w3 [m]
+  std::array<double, 6> section_x = {};      ///< section boundaries [m]: 0, 12, 25.5, 36.5, 49, 61
+  std::array<double, 3> lane_width = {};     ///< w1, w2, w3 [m]
   std::array<double, 3> lane_centre_y = {};  ///< 0, y2, y3 [m]
-  std::vector<LaneBoundary> lanes;          ///< sections 1, 3, 5 in order
-  std::vector<Cone> cones;                  ///< line by line: lane 1 right, left, lane 2 …
+  std::vector<LaneBoundary> lanes;           ///< sections 1, 3, 5 in order
+  std::vector<Cone> cones;                   ///< line by line: lane 1 right, left, lane 2 …
 };
 
 [[nodiscard]] std::vector<std::string> Validate(const Iso3888Spec& spec);

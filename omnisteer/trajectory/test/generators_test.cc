@@ -319,8 +319,8 @@ std::vector<double> BodyYaw(const std::vector<ReferenceRow>& rows) {
 }
 
 TEST(ClothoidHalfCircleTest, FullAndThreeQuarterBodyTurn) {
-  for (const auto& [turn, angle] : {std::pair{BodyTurn::kFull, 2.0 * kPi},
-                                    std::pair{BodyTurn::kThreeQuarter, 1.5 * kPi}}) {
+  for (const auto& [turn, angle] :
+       {std::pair{BodyTurn::kFull, 2.0 * kPi}, std::pair{BodyTurn::kThreeQuarter, 1.5 * kPi}}) {
     ClothoidHalfCircleSpec spec;
     spec.body_turn = turn;
     spec.mode = BodyMode::kWaypoints;
@@ -341,7 +341,7 @@ TEST(ClothoidHalfCircleTest, FullAndThreeQuarterBodyTurn) {
 TEST(ClothoidHalfCircleTest, ValidateNamesTheKeys) {
   ClothoidHalfCircleSpec spec;
   spec.radius = 5.0;
-  spec.clothoid_length = 20.0;  // ≥ π·5
+  spec.clothoid_length = 20.0;       // ≥ π·5
   spec.body_turn = BodyTurn::kFull;  // with car mode
   spec.speed_change = CurveSpeedChange::kBrake;
   spec.speed_change_amount = 60.0 / 3.6;
@@ -366,10 +366,8 @@ TEST(SCurveTest, CurvatureJumpsWhereExpected) {
   // user points: (20, 0), (35, 15), (50, 30), goal (70, 30)
   const std::vector<std::size_t>& u = table.user_rows();
   ASSERT_EQ(u.size(), 5u);
-  const double expected[4][3] = {{20.0, 0.0, 1.0 / 15.0},
-                                 {35.0, 15.0, -1.0 / 15.0},
-                                 {50.0, 30.0, 0.0},
-                                 {70.0, 30.0, 0.0}};
+  const double expected[4][3] = {
+      {20.0, 0.0, 1.0 / 15.0}, {35.0, 15.0, -1.0 / 15.0}, {50.0, 30.0, 0.0}, {70.0, 30.0, 0.0}};
   for (int i = 0; i < 4; ++i) {
     const ReferenceRow& r = table.rows()[u[i + 1]];
     EXPECT_NEAR(r.x, expected[i][0], 1e-9) << i;
