@@ -1,5 +1,5 @@
 // Contract: the step functions of the actuators module (and the PT1 filter) never touch the
-// heap. The global operator new of this test program counts calls while `counting` is set.
+// heap; the global operator new of this test program is counted (allocation_counter.h).
 
 #include <gtest/gtest.h>
 
@@ -13,26 +13,7 @@
 #include "omnisteer/actuators/wheel_observer.h"
 #include "omnisteer/actuators/wheel_speed_controller.h"
 #include "omnisteer/core/pt1.h"
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-// new and delete forward to malloc and free; gcc flags that pairing once they are inlined
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  if (counting.load()) allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "omnisteer/core/test/allocation_counter.h"
 
 namespace omnisteer {
 namespace {
@@ -50,8 +31,7 @@ TEST(ActuatorsAllocationTest, StepFunctionsDoNotAllocate) {
   Pt1State fs;
   double sink = 0.0, steer_torque = 0.0, drive_torque = 0.0;
 
-  allocations = 0;
-  counting = true;
+  const omnisteer::test_support::AllocationCounter counter;
   for (int k = 0; k < 200; ++k) {
     const double t = 0.005 * k;
     // the off-nominal period on every fourth step exercises the on-the-fly gains
@@ -71,18 +51,15 @@ TEST(ActuatorsAllocationTest, StepFunctionsDoNotAllocate) {
     drive_torque = w.torque;
     sink += s.torque + w.torque;
   }
-  counting = false;
-  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_EQ(counter.count(), 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
 
 TEST(ActuatorsAllocationTest, CounterSeesAnAllocation) {
-  allocations = 0;
-  counting = true;
+  const omnisteer::test_support::AllocationCounter counter;
   void* p = ::operator new(256);
-  counting = false;
   ::operator delete(p);
-  EXPECT_EQ(allocations.load(), 1);
+  EXPECT_EQ(counter.count(), 1);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // Contract: the step functions of the kinematics module never touch the heap.
-// The global operator new of this test program counts calls while `counting` is set.
+// The global operator new of this test program is counted (allocation_counter.h).
 
 #include <gtest/gtest.h>
 
@@ -11,26 +11,7 @@
 
 #include "omnisteer/kinematics/forward_kinematics.h"
 #include "omnisteer/kinematics/inverse_kinematics.h"
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-// new and delete forward to malloc and free; gcc flags that pairing once they are inlined
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  if (counting.load()) allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "omnisteer/core/test/allocation_counter.h"
 
 namespace omnisteer {
 namespace {
@@ -43,8 +24,7 @@ TEST(KinematicsAllocationTest, StepFunctionsDoNotAllocate) {
   std::array<double, 12> c1{};
   double sink = 0.0;
 
-  allocations = 0;
-  counting = true;
+  const omnisteer::test_support::AllocationCounter counter;
   for (int k = 0; k < 50; ++k) {
     const Twist2 twist{0.5 + 0.01 * k, 0.2 * std::sin(0.3 * k), 0.8 * std::cos(0.2 * k)};
     InverseKinematics(layout, twist, previous, commands);
@@ -58,21 +38,18 @@ TEST(KinematicsAllocationTest, StepFunctionsDoNotAllocate) {
     ConstraintMatrix(layout, angles, c1);
     sink += SteeringRates(layout, twist, {0.1, 0.0, 0.2}, rates);
   }
-  counting = false;
-  const long counted = allocations.load();
+  const long counted = counter.count();
 
   EXPECT_EQ(counted, 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
 
 TEST(KinematicsAllocationTest, CounterSeesAnAllocation) {
-  allocations = 0;
-  counting = true;
+  const omnisteer::test_support::AllocationCounter counter;
   // a direct call: a new-expression could be elided by the compiler
   void* p = ::operator new(512);
-  counting = false;
   ::operator delete(p);
-  EXPECT_EQ(allocations.load(), 1);
+  EXPECT_EQ(counter.count(), 1);
 }
 
 }  // namespace

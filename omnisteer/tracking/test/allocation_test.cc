@@ -9,21 +9,7 @@
 #include "omnisteer/core/units.h"
 #include "omnisteer/tracking/test/tables.h"
 #include "omnisteer/tracking/twist_controller.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "omnisteer/core/test/allocation_counter.h"
 
 namespace omnisteer {
 namespace {
@@ -37,14 +23,14 @@ TEST(TrackingAllocationTest, TwistStepsAllocateNothing) {
         target == BodyAngleTarget::kGeometric ? SpeedReference::kLocatedRow : SpeedReference::kTime;
     TwistControllerState state;
     Pose2 pose{0.0, 0.2, 0.1};
-    const long before = g_allocations.load();
+    const long before = omnisteer::test_support::g_allocation_calls.load();
     for (int k = 0; k < 3000; ++k) {
       const TwistControllerOutput out =
           Step(params, table, {pose, {2.0, 0.0}, k * 0.005}, 0.005, &state);
       const Twist2 t_W = BodyToWorld(out.twist_B, pose.theta);
       pose = {pose.x + 0.005 * t_W.vx, pose.y + 0.005 * t_W.vy, pose.theta + 0.005 * t_W.omega};
     }
-    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_EQ(omnisteer::test_support::g_allocation_calls.load() - before, 0);
   }
 }
 

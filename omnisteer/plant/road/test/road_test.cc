@@ -13,26 +13,9 @@
 #include <vector>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/test/allocation_counter.h"
 
 // every heap allocation of this program is counted, to prove that queries allocate nothing
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// new and delete forward to malloc and free; gcc flags that pairing once they are inlined
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 namespace omnisteer::plant {
 namespace {
@@ -511,13 +494,13 @@ TEST(RoadQueryTest, QueriesAllocateNothing) {
   spec.friction.patches.push_back({20.0, 30.0, -2.0, 2.0, 0.3});
   const Road road(spec);
   double sink = 0.0;
-  const long before = g_allocations.load();
+  const long before = omnisteer::test_support::g_allocation_calls.load();
   for (int i = 0; i < 1000; ++i) {
     const double x = -5.0 + 0.11 * i;
     const RoadSample s = road.At(x, 0.3);
     sink += s.height + s.mu + road.EnvelopedHeight(x, -0.2, 0.8, 0.6, 0.12, 5);
   }
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(omnisteer::test_support::g_allocation_calls.load(), before);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

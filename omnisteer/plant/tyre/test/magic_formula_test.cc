@@ -10,26 +10,9 @@
 #include <new>
 
 #include "omnisteer/plant/tyre/relaxation.h"
+#include "omnisteer/core/test/allocation_counter.h"
 
 // count every heap allocation of the test program (the evaluation must not make any)
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// new and delete forward to malloc and free; gcc flags that pairing once they are inlined
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 namespace omnisteer::plant {
 namespace {
@@ -327,7 +310,7 @@ TEST(MagicFormulaTest, EvaluationAndRelaxationStepAllocateNothing) {
   const RelaxationParams relaxation = MakeRelaxationParams(p);
   RelaxationState state;
   double sum = 0.0;
-  const long before = g_allocations.load();
+  const long before = omnisteer::test_support::g_allocation_calls.load();
   for (int i = 0; i < 1000; ++i) {
     const double fz = 3000.0 + i;
     RelaxationInput slip{5.0, -0.1, 0.2, ComputeRelaxationLengths(p, fz, 0.01)};
@@ -336,7 +319,7 @@ TEST(MagicFormulaTest, EvaluationAndRelaxationStepAllocateNothing) {
     const MagicFormulaOutput out = EvaluateMagicFormula(p, in);
     sum += out.fx + out.fy + out.mz + out.my;
   }
-  const long after = g_allocations.load();
+  const long after = omnisteer::test_support::g_allocation_calls.load();
   EXPECT_EQ(after - before, 0);
   EXPECT_TRUE(std::isfinite(sum));
 }
