@@ -18,8 +18,8 @@
 #include "omnisteer/io/csv_writer.h"
 #include "omnisteer/io/json_summary.h"
 #include "omnisteer/scenario/data_dir.h"
-#include "omnisteer/sim/scenario_file.h"
 #include "omnisteer/sim/closed_loop_run.h"
+#include "omnisteer/sim/scenario_file.h"
 #include "omnisteer/sim/scenario_run.h"
 
 namespace omnisteer::cli {
@@ -32,10 +32,10 @@ namespace fs = std::filesystem;
 constexpr char kDefaultScenario[] = "scenarios/thesis/iso3888_2_robot.yaml";
 
 struct RunCommandOptions {
-  std::string scenario;      // scenario file; empty: the default study
-  std::string output_dir;    // empty: out/<scenario name>
+  std::string scenario;    // scenario file; empty: the default study
+  std::string output_dir;  // empty: out/<scenario name>
   bool no_time_series = false;
-  double time_limit = 0.0;   // wall-clock limit [s], 0: none
+  double time_limit = 0.0;  // wall-clock limit [s], 0: none
   bool quiet = false;
 };
 
@@ -115,9 +115,9 @@ CommandRunner RegisterRunCommand(CLI::App& app) {
       "(trajectory:); writes DIR/timeseries.csv and DIR/summary.json. Exit 0: completed (goal "
       "reached or duration), 2: bad input, 3: the run ended on a monitor fault, a non-finite "
       "state or the time limit.");
-  sub->add_option("scenario", options->scenario,
-                  std::string("scenario file (YAML, docs/scenario_files.md); default: ") +
-                      kDefaultScenario);
+  sub->add_option(
+      "scenario", options->scenario,
+      std::string("scenario file (YAML, docs/scenario_files.md); default: ") + kDefaultScenario);
   sub->add_option("-o,--output", options->output_dir,
                   "output directory (created); default: out/<scenario name>");
   sub->add_flag("--no-time-series", options->no_time_series,

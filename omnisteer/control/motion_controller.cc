@@ -230,14 +230,13 @@ MotionControllerOutput Step(const MotionControllerModel& model, const ReferenceT
       w.steer_target = Step(p.steering_target_filter, ik[i].steer_angle, dt, &w.target_filter);
       target_rate = Derivative(p.steering_target_filter, ik[i].steer_angle, w.target_filter);
       w.speed_target = ik[i].wheel_rate;
-      const bool out_of_range = ik[i].unreachable ||
-                                ik[i].steer_angle < p.layout.min_steer_angle ||
+      const bool out_of_range = ik[i].unreachable || ik[i].steer_angle < p.layout.min_steer_angle ||
                                 ik[i].steer_angle > p.layout.max_steer_angle;
       Monitor1(state, t, Monitor::kSteeringRange, static_cast<int>(i), out_of_range,
                ik[i].steer_angle, true, &out);
     } else if (state->mode == ControlMode::kStopping) {
-      w.speed_target = TowardsZero(
-          w.speed_target, p.monitors.stop_deceleration / p.layout.wheel_radius * dt);
+      w.speed_target =
+          TowardsZero(w.speed_target, p.monitors.stop_deceleration / p.layout.wheel_radius * dt);
     } else {
       w.speed_target = 0.0;
     }
@@ -252,9 +251,8 @@ MotionControllerOutput Step(const MotionControllerModel& model, const ReferenceT
     if (p.steering_law == SteeringLaw::kEquivalentControl) {
       feed_forward += p.steering.inertia * p.steering.p * (target_rate - so.rate);
     }
-    const SteeringControllerOutput sc =
-        Step(p.steering, {w.steer_target, target_rate, delta, so.rate, feed_forward}, dt,
-             &w.steering);
+    const SteeringControllerOutput sc = Step(
+        p.steering, {w.steer_target, target_rate, delta, so.rate, feed_forward}, dt, &w.steering);
     d.steer_restoring_torque = so.restoring_torque;
     d.sigma = sc.sigma;
     d.steer_saturated = sc.saturated;
@@ -283,16 +281,16 @@ MotionControllerOutput Step(const MotionControllerModel& model, const ReferenceT
     }
 
     // monitors of the wheel (§4.3.5.2–4.3.5.3)
-    const double angle_error = Step(p.current_angle_filter, sc.angle_error, dt,
-                                    &w.angle_monitor_filter);
+    const double angle_error =
+        Step(p.current_angle_filter, sc.angle_error, dt, &w.angle_monitor_filter);
     Monitor1(state, t, Monitor::kSteeringAngleError, static_cast<int>(i),
              std::abs(angle_error) > p.steering.max_angle_error, angle_error, true, &out);
     w.saturation_time = sc.saturated ? w.saturation_time + dt : 0.0;
     Monitor1(state, t, Monitor::kSteeringTorqueSaturation, static_cast<int>(i),
              sc.saturated && w.saturation_time >= p.monitors.steering_saturation_time - 1e-12,
              sc.unsaturated_torque, true, &out);
-    Monitor1(state, t, Monitor::kDriveTorqueSaturation, static_cast<int>(i),
-             wc.saturation_warning, wc.unsaturated_torque, false, &out);
+    Monitor1(state, t, Monitor::kDriveTorqueSaturation, static_cast<int>(i), wc.saturation_warning,
+             wc.unsaturated_torque, false, &out);
     const double speed_error =
         Step(p.current_rotation_filter, wc.speed_error, dt, &w.rotation_monitor_filter);
     Monitor1(state, t, Monitor::kWheelSpeedError, static_cast<int>(i),

@@ -16,12 +16,12 @@
 ///
 /// Per step, per wheel i:
 ///   twist_B = TwistStep(measurement)                               (§4.3.4)
-///   δ_ik,i, ω_ik,i = InverseKinematics(twist_B, δ_ik,prev)          (eq. 4.36–4.37, hold, short way)
-///   δ_t,i = PT1(δ_ik,i; T_steering_angle),  δ̇_t,i = (δ_ik,i − δ_t,i)/T   (§4.3.5.1)
-///   [δ̂, δ̂̇, M̂_r] = SteeringObserver(δ_i, M_prev,i)                (eq. B.21–B.33)
-///   M_δ,i = SuperTwisting(δ_t, δ̇_t, δ, δ̂̇, M̂_r [+ J·p·ė])           (eq. 4.39–4.41, see below)
-///   [ω̂, M̂_rω] = WheelObserver(ω_i, M_ω,prev,i)                    (eq. B.34–B.45)
-///   M_ω,i = PI(ω_ik,i, ω_i, M̂_rω)                                  (eq. 4.43–4.45)
+///   δ_ik,i, ω_ik,i = InverseKinematics(twist_B, δ_ik,prev)          (eq. 4.36–4.37, hold, short
+///   way) δ_t,i = PT1(δ_ik,i; T_steering_angle),  δ̇_t,i = (δ_ik,i − δ_t,i)/T   (§4.3.5.1) [δ̂, δ̂̇,
+///   M̂_r] = SteeringObserver(δ_i, M_prev,i)                (eq. B.21–B.33) M_δ,i =
+///   SuperTwisting(δ_t, δ̇_t, δ, δ̂̇, M̂_r [+ J·p·ė])           (eq. 4.39–4.41, see below) [ω̂, M̂_rω] =
+///   WheelObserver(ω_i, M_ω,prev,i)                    (eq. B.34–B.45) M_ω,i = PI(ω_ik,i, ω_i,
+///   M̂_rω)                                  (eq. 4.43–4.45)
 ///
 /// Steering law (controller.steering_law): `thesis` is eq. 4.41 as printed,
 ///   M = sat(J·(λ·s(σ)·√|σ| + z) + M̂_r);
@@ -75,11 +75,11 @@ enum class SteeringLaw {
 
 /// What a robot measures (sensor_msgs/JointState + nav_msgs/Odometry in the planar case).
 struct RobotMeasurement {
-  double time = 0.0;                                     ///< controller clock [s]
-  Pose2 pose_W;                                          ///< CoG x, y [m] and yaw φ [rad] in W
-  Vector2 velocity_W = Vector2::Zero();                  ///< CoG velocity in W [m/s]
-  std::array<double, kMaxControlWheels> steer_angle{};   ///< δ_i from body x, CCW [rad]
-  std::array<double, kMaxControlWheels> wheel_speed{};   ///< Ω_i, positive rolls forward [rad/s]
+  double time = 0.0;                                    ///< controller clock [s]
+  Pose2 pose_W;                                         ///< CoG x, y [m] and yaw φ [rad] in W
+  Vector2 velocity_W = Vector2::Zero();                 ///< CoG velocity in W [m/s]
+  std::array<double, kMaxControlWheels> steer_angle{};  ///< δ_i from body x, CCW [rad]
+  std::array<double, kMaxControlWheels> wheel_speed{};  ///< Ω_i, positive rolls forward [rad/s]
 };
 
 /// Per-wheel commands, held by the caller over the period.
@@ -92,14 +92,14 @@ struct WheelCommands {
 
 /// The monitors of §4.3.5.3.
 enum class Monitor {
-  kSpeedDeviation,           ///< |v_f − v_current,f| > max_velocity_deviation_error (fault)
-  kBodyAngleError,           ///< |e_φ| > max_phi_error (fault)
-  kSteeringAngleError,       ///< |δ_t − δ| > max_steering_angle_error (fault)
-  kSteeringTorqueSaturation, ///< steering torque at its limit for a while (fault)
-  kSteeringRange,            ///< target outside the steering stops (fault)
-  kNonFinite,                ///< non-finite measurement or command (fault)
-  kDriveTorqueSaturation,    ///< drive torque at its limit (warning)
-  kWheelSpeedError,          ///< wheel speed error above its bound (warning)
+  kSpeedDeviation,            ///< |v_f − v_current,f| > max_velocity_deviation_error (fault)
+  kBodyAngleError,            ///< |e_φ| > max_phi_error (fault)
+  kSteeringAngleError,        ///< |δ_t − δ| > max_steering_angle_error (fault)
+  kSteeringTorqueSaturation,  ///< steering torque at its limit for a while (fault)
+  kSteeringRange,             ///< target outside the steering stops (fault)
+  kNonFinite,                 ///< non-finite measurement or command (fault)
+  kDriveTorqueSaturation,     ///< drive torque at its limit (warning)
+  kWheelSpeedError,           ///< wheel speed error above its bound (warning)
 };
 inline constexpr int kMonitorCount = 8;
 
@@ -119,17 +119,17 @@ struct MonitorEvent {
 struct MonitorLog {
   static constexpr std::size_t kCapacity = 64;
   std::array<MonitorEvent, kCapacity> events{};
-  std::size_t count = 0;    ///< events stored
-  long long dropped = 0;    ///< events that did not fit
+  std::size_t count = 0;  ///< events stored
+  long long dropped = 0;  ///< events that did not fit
 };
 
 /// Settings of the monitors and of the controlled stop (not in the thesis; documented defaults).
 struct MonitorParams {
-  bool stop_on_fault = true;                ///< a fault starts the controlled stop
-  double steering_saturation_time = 0.05;   ///< saturation must persist this long [s]
-  double stop_deceleration = 3.0;           ///< ramp of the speed targets [m/s²] (≈ 0.3 g)
-  double standstill_speed = 0.05;           ///< below it the robot counts as standing [m/s]
-  double stop_brake_torque = 100.0;         ///< holding brake per wheel when stopped [N m]
+  bool stop_on_fault = true;              ///< a fault starts the controlled stop
+  double steering_saturation_time = 0.3;  ///< saturation must persist this long [s]
+  double stop_deceleration = 3.0;         ///< ramp of the speed targets [m/s²] (≈ 0.3 g)
+  double standstill_speed = 0.05;         ///< below it the robot counts as standing [m/s]
+  double stop_brake_torque = 100.0;       ///< holding brake per wheel when stopped [N m]
 };
 
 /// All parameters of the motion controller.
@@ -173,11 +173,11 @@ struct WheelControlState {
   SteeringControllerState steering;
   WheelObserverState wheel_observer;
   WheelSpeedControllerState wheel;
-  double steer_torque = 0.0;       ///< command of the last step [N m]
-  double drive_torque = 0.0;       ///< command of the last step [N m]
-  double speed_target = 0.0;       ///< last wheel-rate target [rad/s]
-  double steer_target = 0.0;       ///< last filtered steering target [rad]
-  double saturation_time = 0.0;    ///< steering torque saturated for this long [s]
+  double steer_torque = 0.0;     ///< command of the last step [N m]
+  double drive_torque = 0.0;     ///< command of the last step [N m]
+  double speed_target = 0.0;     ///< last wheel-rate target [rad/s]
+  double steer_target = 0.0;     ///< last filtered steering target [rad]
+  double saturation_time = 0.0;  ///< steering torque saturated for this long [s]
 };
 
 /// Full state of the controller (one per run).
@@ -211,8 +211,8 @@ struct MotionControllerOutput {
   TwistControllerOutput twist;  ///< S_e, look-ahead, v_target, φ_target, … (tracking mode)
   Twist2 twist_B;               ///< the body twist given to the IK [m/s, rad/s, B]
   ControlMode mode = ControlMode::kTracking;
-  bool fault = false;           ///< a fault monitor fired this step
-  bool warning = false;         ///< a warning monitor fired this step
+  bool fault = false;    ///< a fault monitor fired this step
+  bool warning = false;  ///< a warning monitor fired this step
 };
 
 /// Validates `params` (throws InputError listing every problem of Validate) and compiles it.

@@ -21,19 +21,41 @@ nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 }  // namespace
 
 std::vector<std::string> ClosedLoopChannels(const plant::VehicleParams& vehicle) {
-  std::vector<std::string> c = {
-      "t[s]",          "x_ref[m]",        "y_ref[m]",        "yaw_ref[rad]",    "v_ref[m/s]",
-      "x[m]",          "y[m]",            "yaw[rad]",        "vx[m/s]",         "vy[m/s]",
-      "yaw_rate[rad/s]", "speed[m/s]",    "ax[m/s^2]",       "ay[m/s^2]",       "az[m/s^2]",
-      "roll[rad]",     "pitch[rad]",      "cross_track[m]",  "cross_track_ctrl[m]",
-      "look_ahead[m]", "v_target[m/s]",   "phi_target[rad]", "phi[rad]",        "phi_error[rad]",
-      "omega_b[rad/s]", "twist_vx[m/s]",  "twist_vy[m/s]",   "twist_omega[rad/s]", "mode[-]",
-      "wheels_lifted[-]"};
+  std::vector<std::string> c = {"t[s]",
+                                "x_ref[m]",
+                                "y_ref[m]",
+                                "yaw_ref[rad]",
+                                "v_ref[m/s]",
+                                "x[m]",
+                                "y[m]",
+                                "yaw[rad]",
+                                "vx[m/s]",
+                                "vy[m/s]",
+                                "yaw_rate[rad/s]",
+                                "speed[m/s]",
+                                "ax[m/s^2]",
+                                "ay[m/s^2]",
+                                "az[m/s^2]",
+                                "roll[rad]",
+                                "pitch[rad]",
+                                "cross_track[m]",
+                                "cross_track_ctrl[m]",
+                                "look_ahead[m]",
+                                "v_target[m/s]",
+                                "phi_target[rad]",
+                                "phi[rad]",
+                                "phi_error[rad]",
+                                "omega_b[rad/s]",
+                                "twist_vx[m/s]",
+                                "twist_vy[m/s]",
+                                "twist_omega[rad/s]",
+                                "mode[-]",
+                                "wheels_lifted[-]"};
   for (const plant::WheelParams& w : vehicle.wheels) {
-    for (const char* f : {"delta_target_{}[rad]", "delta_{}[rad]", "omega_target_{}[rad/s]",
-                          "omega_{}[rad/s]", "steer_torque_{}[Nm]", "drive_torque_{}[Nm]",
-                          "steer_restoring_{}[Nm]", "drive_restoring_{}[Nm]", "fz_{}[N]",
-                          "kappa_{}[-]", "alpha_{}[rad]"}) {
+    for (const char* f :
+         {"delta_target_{}[rad]", "delta_{}[rad]", "omega_target_{}[rad/s]", "omega_{}[rad/s]",
+          "steer_torque_{}[Nm]", "drive_torque_{}[Nm]", "steer_restoring_{}[Nm]",
+          "drive_restoring_{}[Nm]", "fz_{}[N]", "kappa_{}[-]", "alpha_{}[rad]"}) {
       c.push_back(fmt::format(fmt::runtime(f), w.name));
     }
   }
@@ -192,10 +214,10 @@ std::string FormatClosedLoopSummary(const sim::ClosedLoopSummary& s) {
     out += fmt::format("  {:<34} {}\n", name, value);
   };
   row("scenario", s.run.scenario);
-  row("termination", fmt::format("{} ({})", sim::TerminationName(s.termination),
-                                 s.termination_detail));
-  row("simulated time [s]", fmt::format("{:.3f} ({} steps)", s.run.simulated_time_s,
-                                        s.run.step_count));
+  row("termination",
+      fmt::format("{} ({})", sim::TerminationName(s.termination), s.termination_detail));
+  row("simulated time [s]",
+      fmt::format("{:.3f} ({} steps)", s.run.simulated_time_s, s.run.step_count));
   row("wall-clock time [ms]", fmt::format("{:.1f} (real-time factor {:.0f})",
                                           s.run.wall_time_s * 1e3, s.run.real_time_factor));
   row("max |cross-track error| [m]", fmt::format("{:.4f}", s.max_abs_cross_track_error_m));

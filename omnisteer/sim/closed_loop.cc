@@ -45,7 +45,8 @@ bool SlabExtent(const std::array<Vector2, 4>& corners, double a, double b, doubl
     const Vector2& q = corners[(k + 1) % 4];
     if (p.x() >= a && p.x() <= b) take(p.y());
     for (double x : {a, b}) {
-      if ((p.x() - x) * (q.x() - x) < 0.0) take(p.y() + (q.y() - p.y()) * (x - p.x()) / (q.x() - p.x()));
+      if ((p.x() - x) * (q.x() - x) < 0.0)
+        take(p.y() + (q.y() - p.y()) * (x - p.x()) / (q.x() - p.x()));
     }
   }
   return any;
@@ -249,8 +250,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   for (; k < setup.tick_count && !ended; ++k) {
     const double t = static_cast<double>(k) * dt;
     if (k % setup.controller_every == 0) {
-      const control::RobotMeasurement m =
-          Measure(setup.spec.sensors, output, t, &sensor_state);
+      const control::RobotMeasurement m = Measure(setup.spec.sensors, output, t, &sensor_state);
       command = control::Step(setup.controller, table, m, &controller_state);
       for (std::size_t i = 0; i < n; ++i) {
         input.steer_torque[i] = command.commands.steer_torque[i];
@@ -261,9 +261,8 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
         rig_out.wheels[i].steer_saturated = command.wheels[i].steer_saturated;
         rig_out.wheels[i].wheel_rate_target = command.wheels[i].speed_target;
         rig_out.wheels[i].drive_saturated = command.wheels[i].drive_saturated;
-        result.max_abs_drive_torque_command_nm =
-            std::max(result.max_abs_drive_torque_command_nm,
-                     std::abs(command.commands.drive_torque[i]));
+        result.max_abs_drive_torque_command_nm = std::max(
+            result.max_abs_drive_torque_command_nm, std::abs(command.commands.drive_torque[i]));
       }
       // metrics of the tracking on the true position
       const LocatorOutput where =
@@ -274,8 +273,8 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
             std::max(result.max_abs_cross_track_error_m, std::abs(cross_track));
         sum_sq += cross_track * cross_track;
         ++samples;
-        result.max_abs_body_angle_error_rad = std::max(result.max_abs_body_angle_error_rad,
-                                                       std::abs(command.twist.body_angle.error));
+        result.max_abs_body_angle_error_rad =
+            std::max(result.max_abs_body_angle_error_rad, std::abs(command.twist.body_angle.error));
       }
     }
     output = plant::Step(vehicle, *setup.road, input, dt, &state);

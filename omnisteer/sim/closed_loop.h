@@ -67,10 +67,10 @@ struct Footprint {
 
 /// Everything a closed-loop run needs besides the plant (allocates; the loop does not).
 struct ClosedLoopSpec {
-  ReferenceTable table;                      ///< the reference (matrix M)
+  ReferenceTable table;  ///< the reference (matrix M)
   control::MotionControllerParams controller;
   SensorParams sensors;
-  double goal_tolerance = 0.1;   ///< [m], see the file comment
+  double goal_tolerance = 0.1;        ///< [m], see the file comment
   std::optional<Iso3888Track> track;  ///< ISO 3888-2 cone track (cones_hit)
 };
 
@@ -95,7 +95,7 @@ struct ClosedLoopSample {
   double t = 0.0;
   const plant::VehicleOutput* plant = nullptr;
   const control::MotionControllerOutput* controller = nullptr;
-  ReferenceSample reference;     ///< the table at time t
+  ReferenceSample reference;       ///< the table at time t
   double cross_track_error = 0.0;  ///< S_e of the true position [m]
 };
 
@@ -126,13 +126,10 @@ struct ClosedLoopSetup {
 
 /// Builds the setup; the controller's layout is taken from the vehicle (wheel positions, stops,
 /// the rolling radius at the static load). Throws InputError on bad input.
-[[nodiscard]] ClosedLoopSetup MakeClosedLoopSetup(std::string name,
-                                                  const plant::VehicleParams& vehicle,
-                                                  std::shared_ptr<const plant::Road> road,
-                                                  const plant::VehicleState& initial_state,
-                                                  ClosedLoopSpec spec, double duration,
-                                                  double plant_step, double controller_period,
-                                                  double output_step);
+[[nodiscard]] ClosedLoopSetup MakeClosedLoopSetup(
+    std::string name, const plant::VehicleParams& vehicle, std::shared_ptr<const plant::Road> road,
+    const plant::VehicleState& initial_state, ClosedLoopSpec spec, double duration,
+    double plant_step, double controller_period, double output_step);
 
 /// The initial state at the table's first user point: yaw ψ₀ − β₀, speed v₀ along the path.
 [[nodiscard]] plant::VehicleState InitialStateOnTable(const plant::VehicleParams& vehicle,

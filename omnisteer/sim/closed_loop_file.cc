@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "omnisteer/core/units.h"
-#include "omnisteer/scenario/trajectory_file.h"
+#include "omnisteer/scenario/trajectory_generator_file.h"
 #include "omnisteer/scenario/vehicle_file.h"
 
 namespace omnisteer::sim {
@@ -12,119 +12,9 @@ namespace {
 
 constexpr NumberRule kAny{};
 
-// the vehicle's width over the tyres (the ISO 3888-2 W)
-double VehicleWidth(const plant::VehicleParams& vehicle) {
-  double y_max = -1e9, y_min = 1e9;
-  for (const plant::WheelParams& w : vehicle.wheels) {
-    y_max = std::max(y_max, w.position_B.y());
-    y_min = std::min(y_min, w.position_B.y());
-  }
-  if (vehicle.wheels.empty()) return 1.105;
-  return y_max - y_min + vehicle.tyre.dimension.width;
-}
-
 void Set(YamlReader& r, const YAML::Node& node, const char* key, const std::string& path,
          double* value, double scale = 1.0) {
   if (auto v = r.Number(node, key, path, kAny)) *value = *v * scale;
-}
-
-BodyMode ReadMode(YamlReader& r, const YAML::Node& node, const std::string& path, BodyMode mode) {
-  const auto s = r.String(node, "mode", path, {"car", "robot", "waypoints"});
-  if (!s) return mode;
-  if (*s == "car") return BodyMode::kCar;
-  if (*s == "robot") return BodyMode::kRobot;
-  return BodyMode::kWaypoints;
-}
-
-// adds "trajectory.key: …" messages of a generator's Validate
-void AddProblems(YamlReader& r, const std::vector<std::string>& messages) {
-  AddValidationProblems(r, messages);
-}
-
-void ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
-                           const plant::VehicleParams& vehicle, ClosedLoopScenarioSpec* spec) {
-  const std::string path = "trajectory";
-  if (!r.ExpectMap(node, path)) return;
-  if (!YamlReader::Has(node, "generator")) {
-    // waypoint, polar or piece form: the trajectory file reader on the sub-document
-    YAML::Emitter emitter;
-    emitter << node;
-    try {
-      spec->trajectory = ReadTrajectoryYaml(emitter.c_str(), r.file() + " (trajectory)");
-    } catch (const InputError& e) {
-      r.Report(node, path, e.what());
-    }
-    return;
-  }
-  const std::string generator =
-      r.String(node, "generator", path, {"iso3888_2", "straight", "corner"}, true)
-          .value_or("straight");
-  const double kmh = 1.0 / 3.6;
-  if (generator == "iso3888_2") {
-    r.CheckKeys(node, path,
-                {"generator", "vehicle_width", "speed_kmh", "start_speed_kmh", "end_speed_kmh",
-                 "entry_length", "exit_length", "lateral_gap", "transition_fraction",
-                 "cone_spacing", "mode"});
-    Iso3888Spec s;
-    s.vehicle_width = VehicleWidth(vehicle);
-    Set(r, node, "vehicle_width", path, &s.vehicle_width);
-    Set(r, node, "speed_kmh", path, &s.speed, kmh);
-    Set(r, node, "start_speed_kmh", path, &s.start_speed, kmh);
-    Set(r, node, "end_speed_kmh", path, &s.end_speed, kmh);
-    Set(r, node, "entry_length", path, &s.entry_length);
-    Set(r, node, "exit_length", path, &s.exit_length);
-    Set(r, node, "lateral_gap", path, &s.lateral_gap);
-    Set(r, node, "transition_fraction", path, &s.transition_fraction);
-    Set(r, node, "cone_spacing", path, &s.cone_spacing);
-    s.mode = ReadMode(r, node, path, s.mode);
-    const std::vector<std::string> problems = Validate(s);
-    if (!problems.empty()) return AddProblems(r, problems);
-    spec->trajectory = GenerateIso3888(s);
-    spec->track = Iso3888Layout(s);
-  } else if (generator == "straight") {
-    r.CheckKeys(node, path,
-                {"generator", "length", "speed_kmh", "start_speed_kmh", "end_speed_kmh",
-                 "accelerate_distance", "brake_distance", "heading_deg", "mode"});
-    StraightSpec s;
-    Set(r, node, "length", path, &s.length);
-    Set(r, node, "speed_kmh", path, &s.speed, kmh);
-    Set(r, node, "start_speed_kmh", path, &s.start_speed, kmh);
-    Set(r, node, "end_speed_kmh", path, &s.end_speed, kmh);
-    Set(r, node, "accelerate_distance", path, &s.accelerate_distance);
-    Set(r, node, "brake_distance", path, &s.brake_distance);
-    Set(r, node, "heading_deg", path, &s.heading, kPi / 180.0);
-    s.mode = ReadMode(r, node, path, s.mode);
-    const std::vector<std::string> problems = Validate(s);
-    if (!problems.empty()) return AddProblems(r, problems);
-    spec->trajectory = GenerateStraight(s);
-  } else {
-    r.CheckKeys(node, path,
-                {"generator", "leg_length", "second_leg_length", "speed_kmh",
-                 "accelerate_distance", "brake_distance", "replacement", "radius",
-                 "chamfer_segments", "turn", "mode"});
-    CornerSpec s;
-    Set(r, node, "leg_length", path, &s.leg_length);
-    Set(r, node, "second_leg_length", path, &s.second_leg_length);
-    Set(r, node, "speed_kmh", path, &s.speed, kmh);
-    Set(r, node, "accelerate_distance", path, &s.accelerate_distance);
-    Set(r, node, "brake_distance", path, &s.brake_distance);
-    Set(r, node, "radius", path, &s.radius);
-    if (auto v = r.Integer(node, "chamfer_segments", path, -1000, 1000)) {
-      s.chamfer_segments = static_cast<int>(*v);
-    }
-    if (auto v = r.String(node, "replacement", path, {"none", "chamfer", "quarter_circle"})) {
-      s.replacement = *v == "none"      ? CornerReplacement::kNone
-                      : *v == "chamfer" ? CornerReplacement::kChamfer
-                                        : CornerReplacement::kQuarterCircle;
-    }
-    if (auto v = r.String(node, "turn", path, {"left", "right"})) {
-      s.turn = *v == "left" ? TurnDirection::kLeft : TurnDirection::kRight;
-    }
-    s.mode = ReadMode(r, node, path, s.mode);
-    const std::vector<std::string> problems = Validate(s);
-    if (!problems.empty()) return AddProblems(r, problems);
-    spec->trajectory = GenerateCorner(s);
-  }
 }
 
 void ReadPoles(YamlReader& r, const YAML::Node& node, const std::string& path, double* poles,
@@ -173,13 +63,35 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
   const std::string path = "controller";
   if (!r.ExpectMap(node, path)) return;
   r.CheckKeys(node, path,
-              {"period_s", "steering_law", "max_velocity_deviation_error", "p_v", "k_v",
-               "t_pt1_v", "t_pt2_v", "stop_controller", "stop_distance", "speed_reference",
-               "look_ahead_points", "number_of_user_points_ahead", "smooth_user_point_cap",
-               "p_table", "ratio_table", "max_direction_correction", "body_angle_target",
-               "max_phi_error", "epsilon", "u", "t_csim", "backward_window_rows",
-               "t_steering_angle_s", "hold_speed_mps", "t_current_angle_s", "t_current_rotation_s", "steering",
-               "wheel", "monitors"});
+              {"period_s",
+               "steering_law",
+               "max_velocity_deviation_error",
+               "p_v",
+               "k_v",
+               "t_pt1_v",
+               "t_pt2_v",
+               "stop_controller",
+               "stop_distance",
+               "speed_reference",
+               "look_ahead_points",
+               "number_of_user_points_ahead",
+               "smooth_user_point_cap",
+               "p_table",
+               "ratio_table",
+               "max_direction_correction",
+               "body_angle_target",
+               "max_phi_error",
+               "epsilon",
+               "u",
+               "t_csim",
+               "backward_window_rows",
+               "t_steering_angle_s",
+               "hold_speed_mps",
+               "t_current_angle_s",
+               "t_current_rotation_s",
+               "steering",
+               "wheel",
+               "monitors"});
   Set(r, node, "period_s", path, &c->period);
   if (auto v = r.String(node, "steering_law", path, {"thesis", "equivalent_control"})) {
     c->steering_law =
@@ -243,10 +155,10 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
   if (const YAML::Node w = node["wheel"]; w.IsDefined()) {
     const std::string p = "controller.wheel";
     if (r.ExpectMap(w, p)) {
-      r.CheckKeys(w, p,
-                  {"inertia_kgm2", "P_motion", "I_motion", "a_w_motion", "motor_max_torque_nm",
-                   "motor_min_torque_nm", "max_speed_error_rad_s", "warning_delay_s",
-                   "observer_poles"});
+      r.CheckKeys(
+          w, p,
+          {"inertia_kgm2", "P_motion", "I_motion", "a_w_motion", "motor_max_torque_nm",
+           "motor_min_torque_nm", "max_speed_error_rad_s", "warning_delay_s", "observer_poles"});
       Set(r, w, "inertia_kgm2", p, &c->wheel.inertia);
       c->wheel_observer.inertia = c->wheel.inertia;
       Set(r, w, "P_motion", p, &c->wheel.P_motion);
@@ -289,9 +201,9 @@ void ReadChannel(YamlReader& r, const YAML::Node& node, const char* key, const c
 
 void ReadSensors(YamlReader& r, const YAML::Node& node, SensorParams* s) {
   if (!r.ExpectMap(node, "sensors")) return;
-  r.CheckKeys(node, "sensors",
-              {"position", "yaw", "velocity", "steer_angle", "wheel_speed", "delay_periods",
-               "seed"});
+  r.CheckKeys(
+      node, "sensors",
+      {"position", "yaw", "velocity", "steer_angle", "wheel_speed", "delay_periods", "seed"});
   const double deg = kPi / 180.0;
   ReadChannel(r, node, "position", "m", 1.0, &s->position);
   ReadChannel(r, node, "yaw", "deg", deg, &s->yaw);
@@ -311,12 +223,16 @@ void ReadSensors(YamlReader& r, const YAML::Node& node, SensorParams* s) {
 ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& r, const YAML::Node& root,
                                               const plant::VehicleParams& vehicle) {
   ClosedLoopScenarioSpec spec;
-  ReadTrajectorySection(r, root["trajectory"], vehicle, &spec);
+  (void)vehicle;
+  TrajectorySection section = ReadTrajectorySection(r, root["trajectory"], "trajectory");
+  spec.trajectory = std::move(section.spec);
+  spec.track = std::move(section.iso3888_track);
   if (const YAML::Node c = root["controller"]; c.IsDefined()) {
     ReadController(r, c, &spec.controller, &spec.goal_tolerance);
   }
   if (const YAML::Node s = root["sensors"]; s.IsDefined()) ReadSensors(r, s, &spec.sensors);
-  if (auto v = r.Number(root, "goal_tolerance", "", {.min_exclusive = 0.0, .max_inclusive = 100.0})) {
+  if (auto v =
+          r.Number(root, "goal_tolerance", "", {.min_exclusive = 0.0, .max_inclusive = 100.0})) {
     spec.goal_tolerance = *v;
   }
   // every parameter through the blocks' Validate functions (layout: checked with the vehicle)

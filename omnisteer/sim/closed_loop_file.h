@@ -16,7 +16,7 @@
 ///     wheel: {P_motion: 2, I_motion: 0.5, a_w_motion: 0.05, motor_max_torque_nm: 20,
 ///             motor_min_torque_nm: -20, inertia_kgm2: 1.3154, observer_poles: [-25, -25],
 ///             max_speed_error_rad_s: 23.26, warning_delay_s: 0.2}
-///     monitors: {stop_on_fault: true, steering_saturation_time_s: 0.05,
+///     monitors: {stop_on_fault: true, steering_saturation_time_s: 0.3,
 ///                stop_deceleration_mps2: 3, standstill_speed_mps: 0.05, stop_brake_torque_nm: 100}
 ///   sensors:                    # all off by default
 ///     position: {noise_m: 0.01, quantum_m: 0.001}

@@ -1,7 +1,9 @@
 #include "omnisteer/sim/sensors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace omnisteer::sim {
 

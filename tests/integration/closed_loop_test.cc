@@ -22,7 +22,7 @@ controller:
   wheel: {P_motion: 10, I_motion: 25}
 )";
 
-sim::ClosedLoopSummary Run(const sim::ScenarioSpec& spec) {
+sim::ClosedLoopSummary RunScenario(const sim::ScenarioSpec& spec) {
   const sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
   return sim::RunClosedLoop(setup, nullptr);
 }
@@ -38,7 +38,7 @@ TEST(ClosedLoopTest, Iso3888DoubleLaneChangeRobotModeAt30KmhHitsNoCone) {
   const sim::ScenarioSpec spec = sim::ReadScenarioFile("scenarios/thesis/iso3888_2_robot.yaml");
   ASSERT_TRUE(spec.closed_loop.has_value());
   ASSERT_TRUE(spec.closed_loop->track.has_value());
-  const sim::ClosedLoopSummary s = Run(spec);
+  const sim::ClosedLoopSummary s = RunScenario(spec);
   EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
   EXPECT_EQ(s.cones_hit, 0);
   EXPECT_FALSE(AnyFault(s));
@@ -58,28 +58,37 @@ TEST(ClosedLoopTest, StraightCarModeReachesGoal) {
   const std::string yaml = std::string(R"(
 name: straight_10kmh
 duration: 30
-trajectory: {generator: straight, length: 20, speed_kmh: 10, accelerate_distance: 4,
-             brake_distance: 4, mode: car}
+trajectory: {generator: straight, length: 20, speed_kmh: 10, start_speed_kmh: 2,
+             accelerate_distance: 4, brake_distance: 4, mode: car}
 )") + kTunedController;
   const sim::ScenarioSpec spec = sim::ReadScenarioYaml(yaml, "straight.yaml", ".");
-  const sim::ClosedLoopSummary s = Run(spec);
+  const sim::ClosedLoopSummary s = RunScenario(spec);
   EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
   EXPECT_LE(s.final_position_error_m, 0.1 + 1e-9);
   EXPECT_LT(s.max_abs_cross_track_error_m, 0.02);
   EXPECT_FALSE(AnyFault(s));
 }
 
+// the thesis's corner at (15, 0) (§4.4.3.2, robot mode: the body keeps its yaw, the wheels turn
+// by 90° at the kink), starting at 0.5 m/s as the thesis's waypoint lists do
 TEST(ClosedLoopTest, CornerRobotModeReachesGoal) {
   const std::string yaml = std::string(R"(
 name: corner_robot
 duration: 60
-trajectory: {generator: corner, replacement: quarter_circle, mode: robot}
+trajectory:
+  mode: robot
+  waypoints:
+    - {x: 0, y: 0, v: 0.5}
+    - {x: 3, y: 0, v: 1.5, shape: line}
+    - {x: 15, y: 0, v: 1.5, shape: line}
+    - {x: 15, y: -12, v: 1.5, shape: line}
+    - {x: 15, y: -15, v: 0, shape: line}
 )") + kTunedController;
   const sim::ScenarioSpec spec = sim::ReadScenarioYaml(yaml, "corner.yaml", ".");
-  const sim::ClosedLoopSummary s = Run(spec);
+  const sim::ClosedLoopSummary s = RunScenario(spec);
   EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
   EXPECT_LE(s.final_position_error_m, 0.1 + 1e-9);
-  EXPECT_LT(s.max_abs_cross_track_error_m, 0.15);
+  EXPECT_LT(s.max_abs_cross_track_error_m, 0.25);
   EXPECT_FALSE(AnyFault(s));
 }
 

@@ -190,24 +190,44 @@ fs::path TempDir(const std::string& name) {
   return dir;
 }
 
-TEST(RunCliTest, WithoutAScenarioRunsTheFullAccelerationStudy) {
+// the README's main job: `omnisteer run` without a file is the ISO 3888-2 double lane change
+TEST(RunCliTest, WithoutAScenarioRunsTheIso3888DoubleLaneChange) {
   const fs::path dir = TempDir("default");
   const Result r = RunCli("run -o " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("full_acceleration"), std::string::npos);
+  EXPECT_NE(r.output.find("iso3888_2_robot"), std::string::npos);
   std::ifstream in(dir / "out" / "summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);
-  EXPECT_EQ(j["termination"], "completed");
-  for (const char* key : {"max_longitudinal_acceleration_g", "max_lateral_acceleration_g",
-                          "min_wheel_load_n", "wheel_lift_time_s", "max_abs_slip_ratio",
-                          "max_abs_steering_torque_nm", "final_speed_mps"}) {
+  EXPECT_EQ(j["termination"], "goal_reached");
+  EXPECT_EQ(j["cones_hit"], 0);
+  for (const char* key :
+       {"termination", "max_abs_cross_track_error_m", "rms_cross_track_error_m",
+        "final_position_error_m", "max_abs_body_angle_error_rad", "max_lateral_acceleration_g",
+        "max_longitudinal_acceleration_g", "max_abs_steering_torque_nm", "min_wheel_load_n",
+        "wheel_lift_time_s", "monitor_events", "cones_hit"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   std::ifstream csv(dir / "out" / "timeseries.csv");
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("t[s],x[m],y[m]", 0), 0u);
+  EXPECT_EQ(header.rfind("t[s],x_ref[m],y_ref[m]", 0), 0u);
   EXPECT_NE(header.find("fz_fl[N]"), std::string::npos);
+  EXPECT_NE(header.find("steer_restoring_fl[Nm]"), std::string::npos);
+}
+
+TEST(RunCliTest, ValidatePrintsTheFeasibilityReportWithoutRunning) {
+  const Result ok = RunCli("validate scenarios/thesis/iso3888_2_robot.yaml");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("feasible"), std::string::npos) << ok.output;
+  EXPECT_NE(ok.output.find("30 cones"), std::string::npos) << ok.output;
+  const fs::path dir = TempDir("validate");
+  {
+    std::ofstream bad(dir / "bad.yaml");
+    bad << "duration: 5\ntrajectory: {generator: straight}\ncontroller: {look_ahead_points: 0}\n";
+  }
+  const Result bad = RunCli("validate " + (dir / "bad.yaml").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("look_ahead_points"), std::string::npos) << bad.output;
 }
 
 TEST(RunCliTest, BadScenarioGivesEveryProblemAndExitTwo) {

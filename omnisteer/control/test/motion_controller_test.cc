@@ -67,14 +67,15 @@ WheelRun RunSteeringWheel(SteeringLaw law, double p, double U_s, double restorin
 // term; the printed law (eq. 4.41) is recorded next to it.
 TEST(MotionControllerTest, SteeringLawFromLargeErrorWithUnknownRestoringTorque) {
   for (double restoring : {0.0, 15.0}) {
-    const WheelRun thesis = RunSteeringWheel(SteeringLaw::kThesis, 1.0, 0.409, restoring, 1.0,
-                                             20.0, 15.0);
-    const WheelRun equivalent = RunSteeringWheel(SteeringLaw::kEquivalentControl, 1.0, 0.409,
-                                                 restoring, 1.0, 20.0, 15.0);
-    std::printf("M_r = %4.1f N m: thesis law |e(20 s)| = %.4g rad (max after 15 s %.4g), "
-                "equivalent control |e(20 s)| = %.4g rad (max after 15 s %.4g)\n",
-                restoring, thesis.final_error, thesis.max_error_after, equivalent.final_error,
-                equivalent.max_error_after);
+    const WheelRun thesis =
+        RunSteeringWheel(SteeringLaw::kThesis, 1.0, 0.409, restoring, 1.0, 20.0, 15.0);
+    const WheelRun equivalent =
+        RunSteeringWheel(SteeringLaw::kEquivalentControl, 1.0, 0.409, restoring, 1.0, 20.0, 15.0);
+    std::printf(
+        "M_r = %4.1f N m: thesis law |e(20 s)| = %.4g rad (max after 15 s %.4g), "
+        "equivalent control |e(20 s)| = %.4g rad (max after 15 s %.4g)\n",
+        restoring, thesis.final_error, thesis.max_error_after, equivalent.final_error,
+        equivalent.max_error_after);
     EXPECT_LT(equivalent.max_error_after, 0.01) << "M_r = " << restoring;
   }
   // the tuned gains of the shipped scenarios (p = 20, U_s = 100): both laws converge fast
@@ -160,8 +161,8 @@ TEST(MotionControllerTest, NonFiniteMeasurementIsAFaultWithZeroTorques) {
 TEST(MotionControllerTest, InvalidParametersAreReportedTogether) {
   MotionControllerParams params;
   params.steering_target_filter.time_constant = 0.0;  // non-positive time constant
-  params.steering_observer.poles[1] = 2.0;             // right half-plane
-  params.twist.direction.look_ahead_points = 0;        // look-ahead of zero points
+  params.steering_observer.poles[1] = 2.0;            // right half-plane
+  params.twist.direction.look_ahead_points = 0;       // look-ahead of zero points
   const std::vector<std::string> problems = Validate(params);
   auto has = [&](const std::string& text) {
     for (const std::string& p : problems) {

@@ -91,7 +91,7 @@ TEST(ScenarioFileTest, EveryProblemOfTheFileAtOnce) {
       "  drive: {type: torq}\n"                                // 7
       "  steer: {layout: front_ackermann, angle_deg: 2, servo: {max_torque_nm: 0}}\n"  // 8
       "  brake: {torque_nm: -3, wheels: [xx]}\n"               // 9
-      "trajectory: {}\n");                                     // 10: not yet
+      "trajectory: {}\n");                                     // 10: empty, and with inputs
   EXPECT_TRUE(Has(p, "name", "expected letters", 1)) << Dump(p);
   EXPECT_TRUE(Has(p, "duraton", "unknown key", 2)) << Dump(p);
   EXPECT_TRUE(Has(p, "duration", "required key is missing", 1)) << Dump(p);
@@ -104,8 +104,9 @@ TEST(ScenarioFileTest, EveryProblemOfTheFileAtOnce) {
   EXPECT_TRUE(Has(p, "inputs.brake.torque_nm", "must be >= 0", 9)) << Dump(p);
   EXPECT_TRUE(Has(p, "inputs.brake.wheels[0]", "expected a wheel name: fl, fr, rl, rr", 9))
       << Dump(p);
-  EXPECT_TRUE(Has(p, "trajectory", "unknown key", 10)) << Dump(p);
-  EXPECT_EQ(p.size(), 11u) << Dump(p);
+  EXPECT_TRUE(Has(p, "trajectory", "no trajectory", 10)) << Dump(p);
+  EXPECT_TRUE(Has(p, "inputs", "either `trajectory:` (closed loop) or `inputs:`", 7)) << Dump(p);
+  EXPECT_EQ(p.size(), 12u) << Dump(p);
 }
 
 TEST(ScenarioFileTest, ProfilesNeedTheirKeys) {
