@@ -35,12 +35,7 @@ int Validate(const std::string& file) {
                 setup.spec.track->lane_width[1], setup.spec.track->lane_width[2]);
   }
   std::fputs(report.ToString().c_str(), stdout);
-  if (!report.feasible()) {
-    std::printf("infeasible\n");
-    return kExitLimitExceeded;
-  }
-  std::printf("feasible\n");
-  return kExitOk;
+  return report.feasible() ? kExitOk : kExitLimitExceeded;
 }
 
 }  // namespace
