@@ -21,3 +21,6 @@ omnisteer_add_benchmark(tracking_bench SOURCES tracking_bench.cc DEPS omnisteer:
 
 # actuators: steering and wheel-speed controllers with their observers, one wheel and four
 omnisteer_add_benchmark(actuators_bench SOURCES actuators_bench.cc DEPS omnisteer::actuators)
+
+# control: one step of the composed motion controller (twist, IK, 4 × steering and wheel control)
+omnisteer_add_benchmark(control_bench SOURCES control_bench.cc DEPS omnisteer::control)
