@@ -2,7 +2,8 @@
 // Run from the project root (CTest sets the working directory).
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+
+#include "tests/integration/cli_runner.h"
 
 #include <array>
 #include <cmath>
@@ -18,30 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using omnisteer::cli_test::Result;
+using omnisteer::cli_test::RunCli;
 
-Result RunCli(const std::string& args) {
-  const std::string cmd = std::string(OMNISTEER_CLI) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path TempDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("omnisteer_cli_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return omnisteer::cli_test::TempDir("cli_test", name); }
 
 std::vector<std::string> ReadLines(const fs::path& p) {
   std::ifstream in(p);

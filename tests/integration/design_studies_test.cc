@@ -3,7 +3,8 @@
 // Run from the project root (CTest sets the working directory).
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+
+#include "tests/integration/cli_runner.h"
 
 #include <array>
 #include <cmath>
@@ -165,30 +166,10 @@ TEST(DesignStudiesTest, SlalomAtWalkingPaceCostsTheBoreTorqueOfThePatch) {
 
 // ---- the command line: exit codes and files ----
 
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
+using omnisteer::cli_test::Result;
+using omnisteer::cli_test::RunCli;
 
-Result RunCli(const std::string& args) {
-  const std::string cmd = std::string(OMNISTEER_CLI) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path TempDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("omnisteer_design_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return omnisteer::cli_test::TempDir("design_test", name); }
 
 // the README's main job: `omnisteer run` without a file is the ISO 3888-2 double lane change
 TEST(RunCliTest, WithoutAScenarioRunsTheIso3888DoubleLaneChange) {

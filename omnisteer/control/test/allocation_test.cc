@@ -1,5 +1,5 @@
 // Contract: the motion controller's Step never touches the heap. The global operator new of
-// this test program counts calls while `counting` is set.
+// this test program is counted (allocation_counter.h).
 
 #include <gtest/gtest.h>
 
@@ -11,26 +11,7 @@
 #include "omnisteer/control/motion_controller.h"
 #include "omnisteer/trajectory/generators.h"
 #include "omnisteer/trajectory/reference_builder.h"
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-// new and delete forward to malloc and free; gcc flags that pairing once they are inlined
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  if (counting.load()) allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "omnisteer/core/test/allocation_counter.h"
 
 namespace omnisteer::control {
 namespace {
@@ -41,8 +22,7 @@ TEST(ControlAllocationTest, StepDoesNotAllocate) {
   const MotionControllerModel model = MakeMotionController({});
   MotionControllerState state;
   double sink = 0.0;
-  allocations = 0;
-  counting = true;
+  const omnisteer::test_support::AllocationCounter counter;
   for (int k = 0; k < 3000; ++k) {
     RobotMeasurement m;
     m.time = 0.005 * k;
@@ -56,8 +36,7 @@ TEST(ControlAllocationTest, StepDoesNotAllocate) {
     const MotionControllerOutput out = Step(model, table, m, &state);
     sink += out.commands.steer_torque[0] + out.commands.drive_torque[3];
   }
-  counting = false;
-  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_EQ(counter.count(), 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
 
