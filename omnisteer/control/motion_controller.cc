@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <span>
 
 #include "omnisteer/core/diagnostics.h"
@@ -163,9 +164,12 @@ void RequestStop(MotionControllerState* state, double time) noexcept {
   if (state->fault_time < 0.0) state->fault_time = time;
 }
 
-MotionControllerOutput Step(const MotionControllerModel& model, const ReferenceTable& table,
-                            const RobotMeasurement& measurement,
-                            MotionControllerState* state) noexcept {
+namespace {
+
+// Step and StepTwist: the twist comes from the twist block (table) or is given (commanded).
+MotionControllerOutput StepImpl(const MotionControllerModel& model, const ReferenceTable* table,
+                                const Twist2* commanded, const RobotMeasurement& measurement,
+                                MotionControllerState* state) noexcept {
   const MotionControllerParams& p = model.params;
   const std::size_t n = model.wheel_count;
   const double dt = p.period;
@@ -192,6 +196,7 @@ MotionControllerOutput Step(const MotionControllerModel& model, const ReferenceT
                                       p.layout.max_steer_angle);
       state->wheels[i].ik_angle = delta;
       state->wheels[i].steer_target = delta;
+      state->wheels[i].target_filter = Pt1State{delta, true};
       state->wheels[i].speed_target = measurement.wheel_speed[i];
     }
     state->initialised = true;
@@ -202,17 +207,23 @@ MotionControllerOutput Step(const MotionControllerModel& model, const ReferenceT
   std::array<double, kMaxControlWheels> previous{};
 
   if (state->mode == ControlMode::kTracking) {
-    // twist of the robot (§4.3.4), then the wheel targets (§4.3.5.1)
-    const TwistControllerInput twist_input{measurement.pose_W, measurement.velocity_W, t};
-    out.twist = Step(p.twist, table, twist_input, dt, &state->twist);
-    out.twist_B = out.twist.twist_B;
+    // twist of the robot (§4.3.4) or the commanded one, then the wheel targets (§4.3.5.1)
+    if (commanded != nullptr) {
+      out.twist_B = *commanded;
+    } else {
+      const TwistControllerInput twist_input{measurement.pose_W, measurement.velocity_W, t};
+      out.twist = Step(p.twist, *table, twist_input, dt, &state->twist);
+      out.twist_B = out.twist.twist_B;
+    }
     for (std::size_t i = 0; i < n; ++i) previous[i] = state->wheels[i].ik_angle;
     (void)InverseKinematics(p.layout, out.twist_B, std::span<const double>(previous.data(), n),
                             std::span<WheelCommand>(ik.data(), n));
-    Monitor1(state, t, Monitor::kSpeedDeviation, -1, out.twist.speed.deviation_error,
-             out.twist.speed.reference_filtered - out.twist.speed.measured_filtered, true, &out);
-    Monitor1(state, t, Monitor::kBodyAngleError, -1, out.twist.body_angle.error_flag,
-             out.twist.body_angle.error, true, &out);
+    if (commanded == nullptr) {
+      Monitor1(state, t, Monitor::kSpeedDeviation, -1, out.twist.speed.deviation_error,
+               out.twist.speed.reference_filtered - out.twist.speed.measured_filtered, true, &out);
+      Monitor1(state, t, Monitor::kBodyAngleError, -1, out.twist.body_angle.error_flag,
+               out.twist.body_angle.error, true, &out);
+    }
   } else if (state->mode == ControlMode::kStopping && speed < p.monitors.standstill_speed) {
     state->mode = ControlMode::kStopped;
   }
@@ -307,6 +318,26 @@ MotionControllerOutput Step(const MotionControllerModel& model, const ReferenceT
   if (out.fault && p.monitors.stop_on_fault) RequestStop(state, t);
   out.mode = state->mode;
   return out;
+}
+
+}  // namespace
+
+MotionControllerOutput Step(const MotionControllerModel& model, const ReferenceTable& table,
+                            const RobotMeasurement& measurement,
+                            MotionControllerState* state) noexcept {
+  return StepImpl(model, &table, nullptr, measurement, state);
+}
+
+MotionControllerOutput StepTwist(const MotionControllerModel& model, const Twist2& twist_B,
+                                 const RobotMeasurement& measurement,
+                                 MotionControllerState* state) noexcept {
+  // a non-finite command is a fault like a non-finite measurement: stop, do not steer to NaN
+  if (!(std::isfinite(twist_B.vx) && std::isfinite(twist_B.vy) && std::isfinite(twist_B.omega))) {
+    RobotMeasurement invalid = measurement;
+    invalid.pose_W.x = std::numeric_limits<double>::quiet_NaN();
+    return StepImpl(model, nullptr, &twist_B, invalid, state);
+  }
+  return StepImpl(model, nullptr, &twist_B, measurement, state);
 }
 
 }  // namespace omnisteer::control

@@ -227,6 +227,16 @@ struct MotionControllerOutput {
                                           const RobotMeasurement& measurement,
                                           MotionControllerState* state) noexcept;
 
+/// One step following a commanded body twist `twist_B` (vx, vy about the CoG in B [m/s], ω
+/// [rad/s]) instead of the reference: the motion controller of §4.3.5 alone, as in the thesis's
+/// steering-angle and wheel-speed tests (§4.4.1–4.4.2) or behind a robot's velocity command.
+/// The speed-deviation and body-angle monitors need a reference and stay silent; a non-finite
+/// twist is handled like a non-finite measurement. `noexcept`, allocation-free, deterministic.
+[[nodiscard]] MotionControllerOutput StepTwist(const MotionControllerModel& model,
+                                               const Twist2& twist_B,
+                                               const RobotMeasurement& measurement,
+                                               MotionControllerState* state) noexcept;
+
 /// Starts the controlled stop (as a fault does); a no-op when already stopping or stopped.
 void RequestStop(MotionControllerState* state, double time) noexcept;
 

@@ -73,6 +73,8 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                "stop_controller",
                "stop_distance",
                "speed_reference",
+               "speed_reference_lead_s",
+               "stop_deceleration_mps2",
                "look_ahead_points",
                "number_of_user_points_ahead",
                "smooth_user_point_cap",
@@ -108,6 +110,8 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
   if (auto v = r.String(node, "speed_reference", path, {"located_row", "time"})) {
     t.speed.reference = *v == "time" ? SpeedReference::kTime : SpeedReference::kLocatedRow;
   }
+  Set(r, node, "speed_reference_lead_s", path, &t.speed.reference_lead);
+  Set(r, node, "stop_deceleration_mps2", path, &t.speed.stop_deceleration);
   constexpr long long kBig = 1000000000LL;
   if (auto v = r.Integer(node, "look_ahead_points", path, -kBig, kBig)) {
     t.direction.look_ahead_points = static_cast<int>(*v);

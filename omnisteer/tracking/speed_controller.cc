@@ -22,8 +22,12 @@ SpeedControllerOutput Step(const SpeedControllerParams& params, const SpeedContr
   if (params.stop_controller && input.distance_to_goal < params.stop_distance) {
     out.stopping = true;
     v = std::fmin(params.k_v * std::fmax(input.distance_to_goal, 0.0), v_ref);
+    // continuous hand-over: the target falls at most at stop_deceleration
+    v = std::fmax(v, state->previous_target - params.stop_deceleration * dt);
   }
   out.target_speed = std::fmax(v, 0.0);
+  state->previous_target = out.target_speed;
+  state->stopping = out.stopping;
   return out;
 }
 

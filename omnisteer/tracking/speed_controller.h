@@ -15,13 +15,19 @@
 /// wheel speeds suggest because the wheel speed is computed with the unloaded tyre radius.
 /// Within `stop_distance` of the goal the stop controller takes over (eq. 4.22, after Corke):
 ///   v_target = min(k_v·max(distance, 0), v_f).
-/// The target is never negative (the robot does not reverse to slow down). The deviation flag is
-/// raised when |v_f − v_current,f| > max_velocity_deviation_error.
+/// The target is never negative (the robot does not reverse to slow down). While the stop
+/// controller acts, the target falls no faster than `stop_deceleration` (a continuous hand-over:
+/// eq. 4.22 alone steps from v_f to k_v·stop_distance when it takes over, a braking spike). The
+/// deviation flag is raised when |v_f − v_current,f| > max_velocity_deviation_error.
 ///
 /// Which v(t): the thesis builds v(t) from the time-parametrised table but expressly does not
 /// demand that the path be finished in its scheduled time, only that the speeds be kept
 /// (§4.3.4.1). So the twist controller by default takes v at the located row
-/// (SpeedReference::kLocatedRow); kTime samples the table at the clock time instead.
+/// (SpeedReference::kLocatedRow); kTime samples the table at the clock time instead. With
+/// kLocatedRow, v is read `reference_lead` seconds of the table's time ahead of the located row:
+/// this compensates the lag of the PT1 on v(t) (a PT1 delays a ramp by exactly T_pt1_v, the
+/// default lead) and lets a trajectory start at v = 0 (at the located row itself the robot would
+/// wait for a speed it only gets by moving).
 
 #include "omnisteer/core/pt1.h"
 
@@ -44,12 +50,16 @@ struct SpeedControllerParams {
   double stop_distance = 1.0;  ///< distance to the goal below which eq. 4.22 acts [m] (the thesis
                                ///< gives no value)
   SpeedReference reference = SpeedReference::kLocatedRow;  ///< where v(t) is sampled
+  double reference_lead = 0.1;     ///< kLocatedRow: v is read this far ahead in table time [s]
+  double stop_deceleration = 3.0;  ///< fastest fall of the target while stopping [m/s²]
 };
 
 /// State of the speed controller.
 struct SpeedControllerState {
   Pt1State reference_filter;  ///< PT1 on v(t)
   Pt1State measured_filter;   ///< PT1 on v_current
+  double previous_target = 0.0;  ///< v_target of the last step [m/s]
+  bool stopping = false;         ///< the stop controller acted in the last step
 };
 
 /// Inputs of one step.

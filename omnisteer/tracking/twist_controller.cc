@@ -27,7 +27,12 @@ TwistControllerOutput Step(const TwistControllerParams& params, const ReferenceT
   if (params.speed.reference == SpeedReference::kLocatedRow) {
     const ReferenceRow& a = table.rows()[out.location.index];
     const ReferenceRow& b = table.rows()[out.location.index + 1];
-    v_reference = a.v + out.location.fraction * (b.v - a.v);
+    if (params.speed.reference_lead > 0.0) {
+      const double t_row = a.t + out.location.fraction * (b.t - a.t);
+      v_reference = table.AtTime(t_row + params.speed.reference_lead).v;
+    } else {
+      v_reference = a.v + out.location.fraction * (b.v - a.v);
+    }
   } else {
     v_reference = table.AtTime(input.time).v;
   }
@@ -97,6 +102,8 @@ std::vector<std::string> Validate(const TwistControllerParams& params) {
   c.Positive("controller.t_pt1_v", s.t_pt1_v, "s");
   c.Positive("controller.t_pt2_v", s.t_pt2_v, "s");
   c.NonNegative("controller.stop_distance", s.stop_distance, "m");
+  c.NonNegative("controller.speed_reference_lead_s", s.reference_lead, "s");
+  c.Positive("controller.stop_deceleration_mps2", s.stop_deceleration, "m/s²");
 
   const DirectionControllerParams& d = params.direction;
   c.AtLeastOne("controller.look_ahead_points", d.look_ahead_points);

@@ -22,6 +22,7 @@ TEST(ControlAllocationTest, StepDoesNotAllocate) {
   const MotionControllerModel model = MakeMotionController({});
   MotionControllerState state;
   double sink = 0.0;
+  MotionControllerState twist_state;
   const omnisteer::test_support::AllocationCounter counter;
   for (int k = 0; k < 3000; ++k) {
     RobotMeasurement m;
@@ -35,6 +36,9 @@ TEST(ControlAllocationTest, StepDoesNotAllocate) {
     if (k == 2000) RequestStop(&state, m.time);  // the stop path too
     const MotionControllerOutput out = Step(model, table, m, &state);
     sink += out.commands.steer_torque[0] + out.commands.drive_torque[3];
+    const MotionControllerOutput commanded =
+        StepTwist(model, Twist2{2.0, 0.1 * std::sin(0.01 * k), 0.05}, m, &twist_state);
+    sink += commanded.commands.steer_torque[1];
   }
   EXPECT_EQ(counter.count(), 0);
   EXPECT_TRUE(std::isfinite(sink));

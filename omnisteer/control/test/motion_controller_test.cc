@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/units.h"
 #include "omnisteer/trajectory/generators.h"
 #include "omnisteer/trajectory/reference_builder.h"
 
@@ -103,11 +104,13 @@ TEST(MotionControllerTest, BodyAngleFaultStartsControlledStopAndIsLogged) {
   // a yaw 1 rad off the reference: |e| > max_phi_error = 0.5 rad (Tab. B.1)
   RobotMeasurement m = AtStart(1.0);
   MotionControllerOutput out;
+  bool first_fault = false;
   for (int k = 0; k < 5; ++k) {
     m.time = 0.005 * k;
     out = Step(model, table, m, &state);
+    if (k == 0) first_fault = out.fault;  // at once, on the first step
   }
-  EXPECT_TRUE(out.fault);
+  EXPECT_TRUE(first_fault);
   EXPECT_EQ(state.mode, ControlMode::kStopped);  // standing already: stopped at once
   ASSERT_GE(state.log.count, 1u);
   EXPECT_EQ(state.log.events[0].monitor, Monitor::kBodyAngleError);
@@ -119,6 +122,8 @@ TEST(MotionControllerTest, BodyAngleFaultStartsControlledStopAndIsLogged) {
     body_events += state.log.events[i].monitor == Monitor::kBodyAngleError ? 1u : 0u;
   }
   EXPECT_EQ(body_events, 1u);
+  // nothing else: the steering targets start where the wheels are, no angle-error fault
+  EXPECT_EQ(state.log.count, 1u);
   // stopped: holding brake on every wheel, no drive torque
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(out.commands.brake_torque[i], model.params.monitors.stop_brake_torque);
@@ -156,6 +161,43 @@ TEST(MotionControllerTest, NonFiniteMeasurementIsAFaultWithZeroTorques) {
   EXPECT_TRUE(out.fault);
   EXPECT_EQ(state.log.events[0].monitor, Monitor::kNonFinite);
   for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(out.commands.steer_torque[i], 0.0);
+}
+
+TEST(MotionControllerTest, CommandedTwistGivesTheInverseKinematicsTargets) {
+  const MotionControllerModel model = DefaultModel();
+  const double r = model.params.layout.wheel_radius;
+  MotionControllerState state;
+  RobotMeasurement m = AtStart(0.0);
+  // crab at 20° with 2 m/s: every wheel at 20°, wheel rate 2/r (robot mode, Fig. 2.9)
+  const double angle = 20.0 * kPi / 180.0;
+  const Twist2 twist{2.0 * std::cos(angle), 2.0 * std::sin(angle), 0.0};
+  MotionControllerOutput out;
+  for (int k = 0; k < 200; ++k) {  // 1 s = 20 T_steering_angle: the PT1 has settled
+    m.time = 0.005 * k;
+    out = StepTwist(model, twist, m, &state);
+  }
+  EXPECT_FALSE(out.fault);
+  EXPECT_EQ(out.twist_B.vx, twist.vx);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(out.wheels[i].steer_target, angle, 1e-8) << i;
+    EXPECT_NEAR(out.wheels[i].speed_target, 2.0 / r, 1e-12) << i;
+    EXPECT_GT(out.commands.drive_torque[i], 0.0) << i;  // the wheels stand: the PI accelerates
+  }
+  // the first step of a PT1 from 0: δ_t = angle·(1 − e^(−dt/T))
+  MotionControllerState fresh;
+  m.time = 0.0;
+  const MotionControllerOutput first = StepTwist(model, twist, m, &fresh);
+  EXPECT_NEAR(first.wheels[0].steer_target, angle * (1.0 - std::exp(-0.005 / 0.05)), 1e-12);
+}
+
+TEST(MotionControllerTest, NonFiniteCommandedTwistIsAFault) {
+  const MotionControllerModel model = DefaultModel();
+  MotionControllerState state;
+  const MotionControllerOutput out =
+      StepTwist(model, Twist2{std::nan(""), 0.0, 0.0}, AtStart(0.0), &state);
+  EXPECT_TRUE(out.fault);
+  EXPECT_EQ(state.log.events[0].monitor, Monitor::kNonFinite);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(out.commands.drive_torque[i], 0.0);
 }
 
 TEST(MotionControllerTest, InvalidParametersAreReportedTogether) {

@@ -69,6 +69,27 @@ TEST(SpeedControllerTest, StopControllerIsKvTimesDistanceCappedAtReference) {
   EXPECT_NEAR(Step(params, {2.0, 2.0, 0.1}, kDt, &state).target_speed, 2.0, 1e-15);
 }
 
+TEST(SpeedControllerTest, StopHandOverFallsAtMostAtTheStopDeceleration) {
+  SpeedControllerParams params;  // k_v = 0.5, stop_distance = 1 m, 3 m/s²
+  SpeedControllerState state;
+  // cruising at v(t) = 2 m/s (filters settled), then within 1 m of the goal
+  for (int i = 0; i < 400; ++i) (void)Step(params, {2.0, 2.0, 5.0}, kDt, &state);
+  ASSERT_NEAR(state.previous_target, 2.0, 1e-9);
+  double previous = state.previous_target;
+  double d = 0.99;
+  for (int i = 0; i < 200; ++i) {
+    const SpeedControllerOutput out = Step(params, {2.0, 2.0, d}, kDt, &state);
+    EXPECT_TRUE(out.stopping);
+    // never faster than 3 m/s² and never above eq. 4.22's value once that is reached
+    EXPECT_GE(out.target_speed, previous - 3.0 * kDt - 1e-12);
+    EXPECT_LE(out.target_speed, previous + 1e-12);
+    previous = out.target_speed;
+    d -= out.target_speed * kDt;
+  }
+  // 1 s later the ramp (2 − 3·t) has met k_v·d: the law of eq. 4.22 holds again
+  EXPECT_NEAR(previous, 0.5 * (d + previous * kDt), 0.02);
+}
+
 TEST(SpeedControllerTest, DeviationFlagAndNoReverse) {
   SpeedControllerParams params;  // bound 5 m/s
   SpeedControllerState state;

@@ -72,15 +72,59 @@ TEST(TwistControllerTest, SpeedFromLocatedRowOrFromTime) {
   const ReferenceTable table = BuildReference(spec);
   TwistControllerParams params;
   params.speed.p_v = 0.0;
+  params.speed.reference_lead = 0.0;  // v at the located row itself
   TwistControllerState by_row;
   const TwistControllerOutput a =
       Step(params, table, {{5.0, 0.0, 0.0}, {1.0, 0.0}, 0.0}, kDt, &by_row);
   EXPECT_NEAR(a.speed.target_speed, std::sqrt(3.0), 1e-4);
+  params.speed.reference_lead = 0.1;  // default: 0.1 s of table time ahead, v + a·0.1
+  TwistControllerState led;
+  const TwistControllerOutput a2 =
+      Step(params, table, {{5.0, 0.0, 0.0}, {1.0, 0.0}, 0.0}, kDt, &led);
+  EXPECT_NEAR(a2.speed.target_speed, std::sqrt(3.0) + 0.2 * 0.1, 1e-4);
   params.speed.reference = SpeedReference::kTime;
   TwistControllerState by_time;
   const TwistControllerOutput b =
       Step(params, table, {{5.0, 0.0, 0.0}, {1.0, 0.0}, 4.0}, kDt, &by_time);
   EXPECT_NEAR(b.speed.target_speed, 1.0 + 0.2 * 4.0, 1e-9);
+}
+
+// A point-mass robot that follows its twist exactly, from rest: 0 → 2 m/s over 10 m (10 s,
+// a = 0.2 m/s²) then 10 m at 2 m/s to a stop. Returns the time the goal is reached (-1: never).
+double DriveFromRest(const TwistControllerParams& params) {
+  TrajectorySpec spec;
+  spec.waypoints.resize(3);
+  spec.waypoints[0].speed = 0.0;
+  spec.waypoints[1].position_W = {10.0, 0.0};
+  spec.waypoints[1].speed = 2.0;
+  spec.waypoints[2].position_W = {20.0, 0.0};
+  spec.waypoints[2].speed = 2.0;
+  const ReferenceTable table = BuildReference(spec);
+  TwistControllerState state;
+  Pose2 pose{0.0, 0.0, 0.0};
+  Vector2 v_W = Vector2::Zero();
+  for (int k = 0; k < 8000; ++k) {
+    const TwistControllerOutput out = Step(params, table, {pose, v_W, k * kDt}, kDt, &state);
+    const Twist2 t_W = BodyToWorld(out.twist_B, pose.theta);
+    v_W = {t_W.vx, t_W.vy};
+    pose = {pose.x + kDt * t_W.vx, pose.y + kDt * t_W.vy, pose.theta + kDt * t_W.omega};
+    if (out.location.distance_to_goal < 0.05 && v_W.norm() < 0.05) return k * kDt;
+  }
+  return -1.0;
+}
+
+TEST(TwistControllerTest, StartsFromRestWithTheReferenceLead) {
+  TwistControllerParams params;
+  params.speed.p_v = 0.0;
+  params.speed.reference_lead = 0.0;
+  // at the located row of a v = 0 start the robot waits for a speed it only gets by moving
+  EXPECT_LT(DriveFromRest(params), 0.0);
+  params.speed.reference_lead = 0.1;
+  const double t_goal = DriveFromRest(params);
+  // scheduled 10 s + 5 s; the stop controller's approach k_v·d from 1 m to 0.05 m adds
+  // ln(20)/k_v ≈ 6 s at most, the PT1 lags a few tenths
+  EXPECT_GT(t_goal, 15.0);
+  EXPECT_LT(t_goal, 22.0);
 }
 
 TEST(TwistControllerTest, KinematicLoopConvergesToThePath) {
