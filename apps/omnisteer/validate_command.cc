@@ -25,6 +25,12 @@ int Validate(const std::string& file) {
   }
   // the setup compiles the controller and checks the periods and the sensors
   const sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
+  if (setup.spec.command) {
+    std::printf("%s: valid closed-loop scenario '%s' (%g s) with a commanded twist (no "
+                "reference, no feasibility report)\n",
+                file.c_str(), spec.name.c_str(), spec.duration);
+    return kExitOk;
+  }
   const FeasibilityReport report = sim::CheckScenarioFeasibility(spec, setup.spec.table);
   std::printf("%s: closed-loop scenario '%s' (%g s), reference of %zu rows, %.2f m, %.2f s\n",
               file.c_str(), spec.name.c_str(), spec.duration, setup.spec.table.size(),

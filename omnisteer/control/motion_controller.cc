@@ -7,6 +7,7 @@
 #include <span>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/units.h"
 
 namespace omnisteer::control {
 
@@ -127,6 +128,10 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
   RequirePositive(&problems, "controller.monitors.stop_deceleration_mps2", m.stop_deceleration,
                   "m/s^2");
   RequirePositive(&problems, "controller.monitors.standstill_speed_mps", m.standstill_speed, "m/s");
+  if (!(std::isfinite(m.max_reorientation_time) && m.max_reorientation_time >= 0.0)) {
+    problems.push_back("controller.monitors.max_reorientation_time_s: found " +
+                       Num(m.max_reorientation_time) + " s, expected a finite value >= 0");
+  }
   if (!(std::isfinite(m.stop_brake_torque) && m.stop_brake_torque >= 0.0)) {
     problems.push_back("controller.monitors.stop_brake_torque_nm: found " +
                        Num(m.stop_brake_torque) + " N m, expected a finite value >= 0");
@@ -237,10 +242,17 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     // targets: PT1 on the IK angle while tracking; frozen angle and a speed ramp while stopping
     double target_rate = 0.0;
     if (state->mode == ControlMode::kTracking) {
+      // an IK flip (a jump of the target by more than 90°) starts a re-orientation
+      if (std::abs(WrapToPi(ik[i].steer_angle - w.ik_angle)) > 0.5 * kPi) {
+        w.reorientation_time = 0.0;
+      }
       w.ik_angle = ik[i].steer_angle;
       w.steer_target = Step(p.steering_target_filter, ik[i].steer_angle, dt, &w.target_filter);
       target_rate = Derivative(p.steering_target_filter, ik[i].steer_angle, w.target_filter);
       w.speed_target = ik[i].wheel_rate;
+      if (w.reorientation_time >= 0.0) {
+        w.speed_target *= std::max(std::cos(w.steer_target - delta), 0.0);
+      }
       const bool out_of_range = ik[i].unreachable || ik[i].steer_angle < p.layout.min_steer_angle ||
                                 ik[i].steer_angle > p.layout.max_steer_angle;
       Monitor1(state, t, Monitor::kSteeringRange, static_cast<int>(i), out_of_range,
@@ -294,9 +306,25 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     // monitors of the wheel (§4.3.5.2–4.3.5.3)
     const double angle_error =
         Step(p.current_angle_filter, sc.angle_error, dt, &w.angle_monitor_filter);
+    bool reorienting = false;
+    if (w.reorientation_time >= 0.0) {
+      w.reorientation_time += dt;
+      // there when the wheel is near the flipped IK angle itself (not only its filtered target)
+      // and the monitor's filtered error has come down too
+      const double half_bound = 0.5 * p.steering.max_angle_error;
+      if ((std::abs(WrapToPi(w.ik_angle - delta)) < half_bound &&
+           std::abs(angle_error) < half_bound) ||
+          w.reorientation_time > p.monitors.max_reorientation_time) {
+        w.reorientation_time = -1.0;  // there, or out of time: the monitors judge again
+      } else {
+        reorienting = true;
+      }
+    }
+    d.reorienting = reorienting;
     Monitor1(state, t, Monitor::kSteeringAngleError, static_cast<int>(i),
-             std::abs(angle_error) > p.steering.max_angle_error, angle_error, true, &out);
-    w.saturation_time = sc.saturated ? w.saturation_time + dt : 0.0;
+             !reorienting && std::abs(angle_error) > p.steering.max_angle_error, angle_error, true,
+             &out);
+    w.saturation_time = sc.saturated && !reorienting ? w.saturation_time + dt : 0.0;
     Monitor1(state, t, Monitor::kSteeringTorqueSaturation, static_cast<int>(i),
              sc.saturated && w.saturation_time >= p.monitors.steering_saturation_time - 1e-12,
              sc.unsaturated_torque, true, &out);

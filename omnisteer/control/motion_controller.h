@@ -38,6 +38,16 @@
 /// wheel-speed error (held for controller.wheel.warning_delay_s). Each rising edge of a monitor
 /// (per wheel) is written to a fixed-capacity log with time, monitor, wheel and value.
 ///
+/// Re-orientation after an IK flip: where the short-way rule or a steering stop makes the IK
+/// target jump by more than 90° in one step (a wheel reverses its drive direction, e.g. at the
+/// stops of a body that turns all the way round, §4.4.5.2), the wheel has to slew through up to
+/// 180° — at the 60 N m limit that takes about 0.8 s for the thesis's wheel. That is a
+/// commanded manoeuvre, not a fault: while it lasts (until the filtered angle error is back
+/// under half its bound, at most monitors.max_reorientation_time), the steering-angle-error and
+/// steering-saturation monitors of that wheel are held, and its speed target is scaled by
+/// max(cos e, 0) so a wheel that points the wrong way does not drive. A wheel that does not get
+/// there in time faults as before.
+///
 /// Controlled stop (after a fault, or on request): the twist block is no longer used; the steering
 /// targets are frozen where they are; each wheel's speed target ramps to 0 from its last value
 /// with the wheel-rate slope monitors.stop_deceleration/r_wheel; the steering and speed loops keep
@@ -130,6 +140,8 @@ struct MonitorParams {
   double stop_deceleration = 3.0;         ///< ramp of the speed targets [m/s²] (≈ 0.3 g)
   double standstill_speed = 0.05;         ///< below it the robot counts as standing [m/s]
   double stop_brake_torque = 100.0;       ///< holding brake per wheel when stopped [N m]
+  /// longest re-orientation of a wheel after an IK flip (see the file comment) [s]
+  double max_reorientation_time = 2.0;
 };
 
 /// All parameters of the motion controller.
@@ -178,6 +190,7 @@ struct WheelControlState {
   double speed_target = 0.0;     ///< last wheel-rate target [rad/s]
   double steer_target = 0.0;     ///< last filtered steering target [rad]
   double saturation_time = 0.0;  ///< steering torque saturated for this long [s]
+  double reorientation_time = -1.0;  ///< time since an IK flip while re-orienting [s]; −1: not
 };
 
 /// Full state of the controller (one per run).
@@ -202,6 +215,7 @@ struct WheelDiagnostics {
   double sigma = 0.0;                   ///< σ of the steering law [rad/s]
   bool steer_saturated = false;
   bool drive_saturated = false;
+  bool reorienting = false;  ///< re-orienting after an IK flip (see the file comment)
 };
 
 /// Result of one step.

@@ -184,12 +184,15 @@ nlohmann::json ClosedLoopSummaryToJson(const sim::ClosedLoopSummary& s,
   j["mode"] = "closed_loop";
   j["termination"] = sim::TerminationName(s.termination);
   j["termination_detail"] = s.termination_detail;
-  j["max_abs_cross_track_error_m"] = Number(s.max_abs_cross_track_error_m);
-  j["rms_cross_track_error_m"] = Number(s.rms_cross_track_error_m);
-  j["final_position_error_m"] = Number(s.final_position_error_m);
-  j["max_abs_body_angle_error_rad"] = Number(s.max_abs_body_angle_error_rad);
+  // a commanded twist has no reference: the tracking metrics do not apply (null)
+  auto tracking = [&](double v) { return s.tracking ? Number(v) : nlohmann::json(); };
+  j["control"] = s.tracking ? "trajectory" : "commanded_twist";
+  j["max_abs_cross_track_error_m"] = tracking(s.max_abs_cross_track_error_m);
+  j["rms_cross_track_error_m"] = tracking(s.rms_cross_track_error_m);
+  j["final_position_error_m"] = tracking(s.final_position_error_m);
+  j["max_abs_body_angle_error_rad"] = tracking(s.max_abs_body_angle_error_rad);
   j["max_abs_drive_torque_command_nm"] = Number(s.max_abs_drive_torque_command_nm);
-  j["time_to_goal_s"] = Number(s.time_to_goal_s);
+  j["time_to_goal_s"] = tracking(s.time_to_goal_s);
   j["cones_hit"] = s.cones_hit >= 0 ? nlohmann::json(s.cones_hit) : nlohmann::json();
   nlohmann::json events = nlohmann::json::array();
   for (const control::MonitorEvent& e : s.monitor_events) {
@@ -220,11 +223,16 @@ std::string FormatClosedLoopSummary(const sim::ClosedLoopSummary& s) {
       fmt::format("{:.3f} ({} steps)", s.run.simulated_time_s, s.run.step_count));
   row("wall-clock time [ms]", fmt::format("{:.1f} (real-time factor {:.0f})",
                                           s.run.wall_time_s * 1e3, s.run.real_time_factor));
-  row("max |cross-track error| [m]", fmt::format("{:.4f}", s.max_abs_cross_track_error_m));
-  row("rms cross-track error [m]", fmt::format("{:.4f}", s.rms_cross_track_error_m));
-  row("final position error [m]", fmt::format("{:.4f}", s.final_position_error_m));
-  row("max |body angle error| [deg]",
-      fmt::format("{:.3f}", s.max_abs_body_angle_error_rad * 180.0 / 3.141592653589793));
+  if (s.tracking) {
+    row("max |cross-track error| [m]", fmt::format("{:.4f}", s.max_abs_cross_track_error_m));
+    row("rms cross-track error [m]", fmt::format("{:.4f}", s.rms_cross_track_error_m));
+    row("final position error [m]", fmt::format("{:.4f}", s.final_position_error_m));
+    row("max |body angle error| [deg]",
+        fmt::format("{:.3f}", s.max_abs_body_angle_error_rad * 180.0 / 3.141592653589793));
+  } else {
+    row("control", "commanded twist (no reference)");
+    row("final speed [m/s]", fmt::format("{:.3f}", s.run.final_speed_mps));
+  }
   if (s.cones_hit >= 0) row("cones hit", fmt::format("{}", s.cones_hit));
   row("max lateral acceleration [g]", fmt::format("{:.3f}", s.run.max_lateral_acceleration_g));
   row("max longitudinal acceleration [g]",

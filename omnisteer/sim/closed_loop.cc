@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/pt1.h"
 #include "omnisteer/scenario/yaml_reader.h"
 #include "omnisteer/tracking/locator.h"
 
@@ -176,7 +177,16 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
       const std::size_t colon = m.find(": ");
       problems.Add(m.substr(0, colon), colon == std::string::npos ? m : m.substr(colon + 2));
     }
-    if (spec.table.size() < 4) problems.Add("trajectory", "the reference has fewer than 4 rows");
+    if (!spec.command && spec.table.size() < 4) {
+      problems.Add("trajectory", "the reference has fewer than 4 rows");
+    }
+    if (spec.command) {
+      if (!(spec.command->speed_filter >= 0.0 && std::isfinite(spec.command->speed_filter))) {
+        problems.Add("command.speed_filter_s", "found " +
+                                                   FormatNumber(spec.command->speed_filter) +
+                                                   ", expected a time constant ≥ 0 s");
+      }
+    }
     problems.ThrowIfAny();
   }
   setup.controller_every = std::max<long long>(1, std::llround(controller_period / plant_step));
@@ -237,7 +247,15 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   LocatorState locator_state;
   const Footprint footprint = VehicleFootprint(vehicle);
   std::vector<char> cone_hit(setup.spec.track ? setup.spec.track->cones.size() : 0, 0);
-  const ReferenceRow& goal = table.rows()[table.user_rows().back()];
+  const bool tracking = !setup.spec.command.has_value();
+  const ReferenceRow goal = tracking ? table.rows()[table.user_rows().back()] : ReferenceRow{};
+  // commanded twist: the speed's PT1 and the ideal pose the command leads to
+  Pt1State speed_filter_state;
+  const Pt1Params speed_filter{tracking ? 0.0 : setup.spec.command->speed_filter};
+  Pose2 ideal = output.pose;
+  ReferenceSample commanded_reference;
+  const double controller_dt =
+      static_cast<double>(setup.controller_every) * setup.plant_step;
 
   double cross_track = 0.0, sum_sq = 0.0;
   long long samples = 0;
@@ -251,7 +269,29 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
     const double t = static_cast<double>(k) * dt;
     if (k % setup.controller_every == 0) {
       const control::RobotMeasurement m = Measure(setup.spec.sensors, output, t, &sensor_state);
-      command = control::Step(setup.controller, table, m, &controller_state);
+      if (tracking) {
+        command = control::Step(setup.controller, table, m, &controller_state);
+      } else {
+        const TwistCommandSpec& c = *setup.spec.command;
+        const double v =
+            Step(speed_filter, EvaluateProfile(c.speed, t).value, controller_dt, &speed_filter_state);
+        const double direction = EvaluateProfile(c.direction, t).value;
+        const double omega = EvaluateProfile(c.yaw_rate, t).value;
+        const Twist2 twist{v * std::cos(direction), v * std::sin(direction), omega};
+        command = control::StepTwist(setup.controller, twist, m, &controller_state);
+        // the pose the command leads to, followed exactly (reference of the time series)
+        const double heading = ideal.theta + direction;
+        commanded_reference.x = ideal.x;
+        commanded_reference.y = ideal.y;
+        commanded_reference.tx = std::cos(heading);
+        commanded_reference.ty = std::sin(heading);
+        commanded_reference.beta = direction;
+        commanded_reference.v = v;
+        commanded_reference.t = t;
+        ideal.x += controller_dt * v * std::cos(heading);
+        ideal.y += controller_dt * v * std::sin(heading);
+        ideal.theta += controller_dt * omega;
+      }
       for (std::size_t i = 0; i < n; ++i) {
         input.steer_torque[i] = command.commands.steer_torque[i];
         input.motor_torque[i] = command.commands.motor_torque[i];
@@ -265,10 +305,12 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
             result.max_abs_drive_torque_command_nm, std::abs(command.commands.drive_torque[i]));
       }
       // metrics of the tracking on the true position
-      const LocatorOutput where =
-          Step(locator_params, table, Vector2(output.pose.x, output.pose.y), &locator_state);
-      cross_track = where.cross_track_error;
-      if (controller_state.mode == control::ControlMode::kTracking) {
+      if (tracking) {
+        const LocatorOutput where =
+            Step(locator_params, table, Vector2(output.pose.x, output.pose.y), &locator_state);
+        cross_track = where.cross_track_error;
+      }
+      if (tracking && controller_state.mode == control::ControlMode::kTracking) {
         result.max_abs_cross_track_error_m =
             std::max(result.max_abs_cross_track_error_m, std::abs(cross_track));
         sum_sq += cross_track * cross_track;
@@ -294,7 +336,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
       detail = fmt::format("fault at t = {:.3f} s, stopped at t = {:.3f} s",
                            controller_state.fault_time, t_end);
       ended = true;
-    } else if (controller_state.mode == control::ControlMode::kTracking &&
+    } else if (tracking && controller_state.mode == control::ControlMode::kTracking &&
                std::hypot(output.pose.x - goal.x, output.pose.y - goal.y) <=
                    setup.spec.goal_tolerance &&
                output.speed < setup.spec.controller.monitors.standstill_speed) {
@@ -315,7 +357,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
       sample.t = t_end;
       sample.plant = &output;
       sample.controller = &command;
-      sample.reference = table.AtTime(t_end);
+      sample.reference = tracking ? table.AtTime(t_end) : commanded_reference;
       sample.cross_track_error = cross_track;
       recorder->Record(sample);
     }
@@ -340,7 +382,9 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   result.termination_detail = detail;
   result.rms_cross_track_error_m =
       samples > 0 ? std::sqrt(sum_sq / static_cast<double>(samples)) : 0.0;
-  result.final_position_error_m = std::hypot(output.pose.x - goal.x, output.pose.y - goal.y);
+  result.tracking = tracking;
+  result.final_position_error_m =
+      tracking ? std::hypot(output.pose.x - goal.x, output.pose.y - goal.y) : 0.0;
   if (setup.spec.track) {
     result.cones_hit = static_cast<int>(std::count(cone_hit.begin(), cone_hit.end(), 1));
   }

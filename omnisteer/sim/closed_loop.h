@@ -34,6 +34,7 @@
 #include "omnisteer/control/motion_controller.h"
 #include "omnisteer/plant/road/road.h"
 #include "omnisteer/plant/vehicle_model.h"
+#include "omnisteer/sim/open_loop.h"
 #include "omnisteer/sim/sensors.h"
 #include "omnisteer/sim/summary.h"
 #include "omnisteer/trajectory/generators.h"
@@ -65,9 +66,22 @@ struct Footprint {
 /// half the tyre width (the wheels are the outermost parts of the thesis robot, Fig. 3.5).
 [[nodiscard]] Footprint VehicleFootprint(const plant::VehicleParams& vehicle);
 
+/// A commanded body twist instead of a reference (the thesis's steering-angle and wheel-speed
+/// tests, §4.4.1–4.4.2): the motion controller alone (control::StepTwist). The CoG velocity has
+/// magnitude `speed` and direction `direction` in B (0 = along body x), the body turns at
+/// `yaw_rate`; `speed` passes a PT1 of `speed_filter` [s] first (0: none, a step stays a step —
+/// the thesis's "unverzögerter Drehzahlsprung").
+struct TwistCommandSpec {
+  ProfileSpec speed;      ///< [m/s]
+  ProfileSpec direction;  ///< [rad]
+  ProfileSpec yaw_rate;   ///< [rad/s]
+  double speed_filter = 0.0;  ///< [s]
+};
+
 /// Everything a closed-loop run needs besides the plant (allocates; the loop does not).
 struct ClosedLoopSpec {
-  ReferenceTable table;  ///< the reference (matrix M)
+  ReferenceTable table;  ///< the reference (matrix M); empty with `command`
+  std::optional<TwistCommandSpec> command;  ///< set: follow this twist, no path tracking
   control::MotionControllerParams controller;
   SensorParams sensors;
   double goal_tolerance = 0.1;        ///< [m], see the file comment
@@ -77,6 +91,9 @@ struct ClosedLoopSpec {
 /// Summary of a closed-loop run.
 struct ClosedLoopSummary {
   RunSummary run;  ///< the open-loop metrics (accelerations, wheel loads, torques, …)
+  /// false for a commanded twist: no reference, so the cross-track, body-angle and goal metrics
+  /// do not apply (written as null)
+  bool tracking = true;
   ClosedLoopTermination termination = ClosedLoopTermination::kDuration;
   std::string termination_detail;
   double max_abs_cross_track_error_m = 0.0;
@@ -90,7 +107,9 @@ struct ClosedLoopSummary {
   long long monitor_events_dropped = 0;
 };
 
-/// One recorded sample of a closed-loop run.
+/// One recorded sample of a closed-loop run. With a commanded twist, `reference` is the pose the
+/// command leads to when followed exactly from the initial pose (integrated at the controller
+/// period), with v the commanded speed and β its direction in B.
 struct ClosedLoopSample {
   double t = 0.0;
   const plant::VehicleOutput* plant = nullptr;

@@ -180,12 +180,13 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
     if (r.ExpectMap(m, p)) {
       r.CheckKeys(m, p,
                   {"stop_on_fault", "steering_saturation_time_s", "stop_deceleration_mps2",
-                   "standstill_speed_mps", "stop_brake_torque_nm"});
+                   "standstill_speed_mps", "stop_brake_torque_nm", "max_reorientation_time_s"});
       if (auto v = r.Bool(m, "stop_on_fault", p)) c->monitors.stop_on_fault = *v;
       Set(r, m, "steering_saturation_time_s", p, &c->monitors.steering_saturation_time);
       Set(r, m, "stop_deceleration_mps2", p, &c->monitors.stop_deceleration);
       Set(r, m, "standstill_speed_mps", p, &c->monitors.standstill_speed);
       Set(r, m, "stop_brake_torque_nm", p, &c->monitors.stop_brake_torque);
+      Set(r, m, "max_reorientation_time_s", p, &c->monitors.max_reorientation_time);
     }
   }
 }
@@ -228,9 +229,11 @@ ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& r, const YAML::Node& r
                                               const plant::VehicleParams& vehicle) {
   ClosedLoopScenarioSpec spec;
   (void)vehicle;
-  TrajectorySection section = ReadTrajectorySection(r, root["trajectory"], "trajectory");
-  spec.trajectory = std::move(section.spec);
-  spec.track = std::move(section.iso3888_track);
+  if (YamlReader::Has(root, "trajectory")) {
+    TrajectorySection section = ReadTrajectorySection(r, root["trajectory"], "trajectory");
+    spec.trajectory = std::move(section.spec);
+    spec.track = std::move(section.iso3888_track);
+  }
   if (const YAML::Node c = root["controller"]; c.IsDefined()) {
     ReadController(r, c, &spec.controller, &spec.goal_tolerance);
   }

@@ -36,6 +36,7 @@
 
 #include "omnisteer/control/motion_controller.h"
 #include "omnisteer/plant/vehicle_model.h"
+#include "omnisteer/sim/closed_loop.h"
 #include "omnisteer/scenario/yaml_reader.h"
 #include "omnisteer/sim/sensors.h"
 #include "omnisteer/trajectory/generators.h"
@@ -45,7 +46,16 @@ namespace omnisteer::sim {
 
 /// The closed-loop part of a scenario.
 struct ClosedLoopScenarioSpec {
-  TrajectorySpec trajectory;
+  TrajectorySpec trajectory;  ///< unused with `command`
+  /// `command:` instead of `trajectory:` — a commanded twist (closed_loop.h, TwistCommandSpec):
+  /// @code
+  ///   command:
+  ///     speed_kmh: {type: step, value: 0, final_value: 10, start_time: 0.5}   # a profile
+  ///     direction_deg: {type: step, value: 0, final_value: 10, start_time: 5}  # in B
+  ///     yaw_rate_deg_s: 0
+  ///     speed_filter_s: 0.5      # PT1 on the speed (0: none)
+  /// @endcode
+  std::optional<TwistCommandSpec> command;
   std::optional<Iso3888Track> track;  ///< the cone track of an `iso3888_2` trajectory
   control::MotionControllerParams controller;
   SensorParams sensors;

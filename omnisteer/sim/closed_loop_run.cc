@@ -38,7 +38,8 @@ ClosedLoopSetup MakeClosedLoopScenario(const ScenarioSpec& spec) {
   const plant::VehicleParams vehicle = plant::MakeVehicleParams(spec.vehicle);
   auto road = std::make_shared<const plant::Road>(spec.road);
   ClosedLoopSpec loop;
-  loop.table = BuildScenarioReference(spec);
+  loop.command = cl.command;
+  if (!cl.command) loop.table = BuildScenarioReference(spec);
   loop.controller = cl.controller;
   loop.sensors = cl.sensors;
   loop.goal_tolerance = cl.goal_tolerance;
@@ -48,7 +49,8 @@ ClosedLoopSetup MakeClosedLoopScenario(const ScenarioSpec& spec) {
           ? plant::InitialState(vehicle, *road,
                                 Pose2{spec.initial.x, spec.initial.y, spec.initial.yaw},
                                 spec.initial.speed)
-          : InitialStateOnTable(vehicle, *road, loop.table);
+          : cl.command ? plant::InitialState(vehicle, *road, Pose2{0.0, 0.0, 0.0}, 0.0)
+                       : InitialStateOnTable(vehicle, *road, loop.table);
   const double period = cl.controller.period;
   return MakeClosedLoopSetup(spec.name, vehicle, road, initial, std::move(loop), spec.duration,
                              spec.plant_step, period, spec.output_step);

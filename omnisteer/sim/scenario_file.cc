@@ -248,6 +248,28 @@ bool ValidName(const std::string& s) {
   return s != "." && s != "..";
 }
 
+// `command:` of a closed-loop scenario (closed_loop_file.h)
+TwistCommandSpec ReadCommand(YamlReader& r, const YAML::Node& node) {
+  TwistCommandSpec c;
+  const std::string path = "command";
+  if (!r.ExpectMap(node, path)) return c;
+  r.CheckKeys(node, path, {"speed_kmh", "direction_deg", "yaw_rate_deg_s", "speed_filter_s"});
+  constexpr NumberRule kSpeed{.min_inclusive = 0.0, .max_inclusive = 200.0};
+  constexpr NumberRule kAngle{.min_inclusive = -720.0, .max_inclusive = 720.0};
+  constexpr NumberRule kRate{.min_inclusive = -3600.0, .max_inclusive = 3600.0};
+  if (auto v = ReadProfile(r, node, "speed_kmh", path, 1.0 / 3.6, kSpeed)) {
+    c.speed = *v;
+  } else {
+    r.Report(node, "command.speed_kmh", "required key is missing (the commanded speed)");
+  }
+  if (auto v = ReadProfile(r, node, "direction_deg", path, kPi / 180.0, kAngle)) c.direction = *v;
+  if (auto v = ReadProfile(r, node, "yaw_rate_deg_s", path, kPi / 180.0, kRate)) c.yaw_rate = *v;
+  c.speed_filter =
+      r.Number(node, "speed_filter_s", path, {.min_inclusive = 0.0, .max_inclusive = 100.0})
+          .value_or(0.0);
+  return c;
+}
+
 ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
   ScenarioSpec spec;
   spec.file = r.file();
@@ -255,7 +277,8 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
   if (!r.ExpectMap(root, "")) r.diagnostics().ThrowIfAny();
   r.CheckKeys(root, "",
               {"name", "description", "duration", "plant_step", "output_step", "seed", "vehicle",
-               "road", "initial", "inputs", "trajectory", "controller", "sensors", "goal_tolerance"});
+               "road", "initial", "inputs", "trajectory", "command", "controller", "sensors",
+               "goal_tolerance"});
   const std::string stem = fs::path(r.file()).stem().string();
   spec.name = r.String(root, "name", "").value_or(stem.empty() ? "scenario" : stem);
   if (!ValidName(spec.name)) {
@@ -309,17 +332,26 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
       if (in["brake"].IsDefined()) ReadBrake(r, in["brake"], "inputs.brake", spec.vehicle, spec.inputs);
     }
   }
-  if (YamlReader::Has(root, "trajectory")) {
+  const bool has_trajectory = YamlReader::Has(root, "trajectory");
+  const bool has_command = YamlReader::Has(root, "command");
+  if (has_trajectory || has_command) {
     if (YamlReader::Has(root, "inputs")) {
       r.Report(root["inputs"], "inputs",
-               "a scenario has either `trajectory:` (closed loop) or `inputs:` (open loop), "
-               "found both");
+               "a scenario has either `trajectory:` or `command:` (closed loop) or `inputs:` "
+               "(open loop), found both");
+    }
+    if (has_trajectory && has_command) {
+      r.Report(root["command"], "command",
+               "a closed-loop scenario follows either a `trajectory:` or a `command:` (a "
+               "commanded twist), found both");
     }
     spec.closed_loop = ReadClosedLoopSections(r, root, spec.vehicle);
+    if (has_command) spec.closed_loop->command = ReadCommand(r, root["command"]);
   } else {
     for (const char* key : {"controller", "sensors", "goal_tolerance"}) {
       if (YamlReader::Has(root, key)) {
-        r.Report(root[key], key, "applies to a closed-loop scenario only (add `trajectory:`)");
+        r.Report(root[key], key,
+                 "applies to a closed-loop scenario only (add `trajectory:` or `command:`)");
       }
     }
   }

@@ -80,7 +80,11 @@ DirectionControllerOutput Step(const DirectionControllerParams& params, const Re
   const Vector2 p_W{input.pose_W.x, input.pose_W.y};
   Vector2 v_res_W = out.look_ahead_point_W - p_W;
   out.look_ahead_distance = v_res_W.norm();
-  if (out.look_ahead_distance < 1e-9) v_res_W = {look.tx, look.ty};  // on the point: its tangent
+  // on the point, or past it (only at the goal, where the look-ahead row stops): its tangent —
+  // the robot never aims backwards along the path, which would reverse the wheels at the goal
+  if (out.look_ahead_distance < 1e-9 || v_res_W.dot(Vector2(look.tx, look.ty)) <= 0.0) {
+    v_res_W = {look.tx, look.ty};
+  }
   const Vector2 v_res_B = Rotate(v_res_W, -input.pose_W.theta);
   out.target_direction = std::atan2(v_res_B.y(), v_res_B.x());
 

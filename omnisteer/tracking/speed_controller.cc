@@ -23,7 +23,8 @@ SpeedControllerOutput Step(const SpeedControllerParams& params, const SpeedContr
     out.stopping = true;
     v = std::fmin(params.k_v * std::fmax(input.distance_to_goal, 0.0), v_ref);
     // continuous hand-over: the target falls at most at stop_deceleration
-    v = std::fmax(v, state->previous_target - params.stop_deceleration * dt);
+    // (but it may follow v_f down as fast as the reference brakes)
+    v = std::fmax(v, std::fmin(state->previous_target - params.stop_deceleration * dt, v_ref));
   }
   out.target_speed = std::fmax(v, 0.0);
   state->previous_target = out.target_speed;

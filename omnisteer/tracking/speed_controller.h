@@ -16,7 +16,8 @@
 /// Within `stop_distance` of the goal the stop controller takes over (eq. 4.22, after Corke):
 ///   v_target = min(k_v·max(distance, 0), v_f).
 /// The target is never negative (the robot does not reverse to slow down). While the stop
-/// controller acts, the target falls no faster than `stop_deceleration` (a continuous hand-over:
+/// controller acts, the target falls no faster than `stop_deceleration` or v_f (a continuous
+/// hand-over:
 /// eq. 4.22 alone steps from v_f to k_v·stop_distance when it takes over, a braking spike). The
 /// deviation flag is raised when |v_f − v_current,f| > max_velocity_deviation_error.
 ///
