@@ -13,8 +13,8 @@ trajectory:
   mode: car
   speed_kmh: 30
   acceleration_g: 1.0
-  deceleration_g: 0.45
-  cruise_length: 5
+  deceleration_g: 0.6
+  cruise_length: 20
 controller:
   period_s: 0.005
   look_ahead_points: 80      # thesis 250 (docs/closed_loop.md, "Tuning")
