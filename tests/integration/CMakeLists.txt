@@ -24,3 +24,10 @@ target_link_libraries(closed_loop_test PRIVATE omnisteer::sim GTest::gtest GTest
 omnisteer_target_options(closed_loop_test)
 gtest_discover_tests(closed_loop_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+# every closed-loop manoeuvre of thesis §4.4 shipped in scenarios/thesis/
+add_executable(thesis_manoeuvres_test thesis_manoeuvres_test.cc)
+target_link_libraries(thesis_manoeuvres_test PRIVATE omnisteer::sim GTest::gtest GTest::gtest_main)
+omnisteer_target_options(thesis_manoeuvres_test)
+gtest_discover_tests(thesis_manoeuvres_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
