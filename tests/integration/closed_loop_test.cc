@@ -83,12 +83,21 @@ trajectory:
     - {x: 15, y: 0, v: 1.5, shape: line}
     - {x: 15, y: -12, v: 1.5, shape: line}
     - {x: 15, y: -15, v: 0, shape: line}
-)") + kTunedController;
+controller:
+  look_ahead_points: 120
+  epsilon: 0.1
+  steering: {p: 20, U_s: 100}
+  wheel: {P_motion: 10, I_motion: 25}
+)");
+  // a longer look-ahead than the lane change's 80 rows, as the thesis does in robot mode (Fig.
+  // 4.49): with 80 rows (0.6 m at 1.5 m/s) the 90° re-steer of all wheels at the kink saturates
+  // the steering for the whole 0.3 s of the saturation monitor
   const sim::ScenarioSpec spec = sim::ReadScenarioYaml(yaml, "corner.yaml", ".");
   const sim::ClosedLoopSummary s = RunScenario(spec);
   EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
   EXPECT_LE(s.final_position_error_m, 0.1 + 1e-9);
-  EXPECT_LT(s.max_abs_cross_track_error_m, 0.25);
+  // the wheels need ~0.6 s to turn by 90° at the 60 N m limit, 0.9 m of travel at 1.5 m/s
+  EXPECT_LT(s.max_abs_cross_track_error_m, 0.8);
   EXPECT_FALSE(AnyFault(s));
 }
 

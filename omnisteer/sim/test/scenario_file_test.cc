@@ -105,7 +105,7 @@ TEST(ScenarioFileTest, EveryProblemOfTheFileAtOnce) {
   EXPECT_TRUE(Has(p, "inputs.brake.wheels[0]", "expected a wheel name: fl, fr, rl, rr", 9))
       << Dump(p);
   EXPECT_TRUE(Has(p, "trajectory", "no trajectory", 10)) << Dump(p);
-  EXPECT_TRUE(Has(p, "inputs", "either `trajectory:` (closed loop) or `inputs:`", 7)) << Dump(p);
+  EXPECT_TRUE(Has(p, "inputs", "either `trajectory:` or `command:` (closed loop) or `inputs:`", 7)) << Dump(p);
   EXPECT_EQ(p.size(), 12u) << Dump(p);
 }
 
