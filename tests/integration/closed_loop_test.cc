@@ -121,6 +121,35 @@ controller:
   }
 }
 
+TEST(ClosedLoopTest, BadCommandSectionListsEveryProblem) {
+  const std::string yaml = R"(
+duration: 10
+trajectory: {generator: straight, length: 20}
+command:
+  direction_deg: {type: step, value: 0, final_value: 1000, start_time: 1}
+  speed_filter_s: -1
+  yaw_rate: 3
+controller:
+  speed_reference_lead_s: -0.1
+  stop_deceleration_mps2: 0
+  monitors: {max_reorientation_time_s: -2}
+)";
+  try {
+    (void)sim::ReadScenarioYaml(yaml, "command.yaml", ".");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    for (const char* key :
+         {"command.speed_kmh", "command.direction_deg.final_value", "command.speed_filter_s",
+          "command.yaw_rate", "either a `trajectory:` or a `command:`",
+          "controller.speed_reference_lead_s", "controller.stop_deceleration_mps2",
+          "controller.monitors.max_reorientation_time_s"}) {
+      EXPECT_NE(what.find(key), std::string::npos) << key << "\n" << what;
+    }
+    EXPECT_NE(what.find("command.yaml:"), std::string::npos) << what;
+  }
+}
+
 TEST(ClosedLoopTest, TrajectoryAndInputsTogetherAreAnError) {
   const std::string yaml = R"(
 duration: 10

@@ -190,6 +190,42 @@ TEST(MotionControllerTest, CommandedTwistGivesTheInverseKinematicsTargets) {
   EXPECT_NEAR(first.wheels[0].steer_target, angle * (1.0 - std::exp(-0.005 / 0.05)), 1e-12);
 }
 
+// A wheel at −130° asked to point at −140° (outside the ±135° stops) flips to +40° and drives
+// backwards: a 170° re-orientation. The steering-angle monitor holds while it lasts and judges
+// again after max_reorientation_time (the wheel here never moves: the measurement is fixed).
+TEST(MotionControllerTest, IkFlipIsAReorientationNotAFaultUntilItTakesTooLong) {
+  MotionControllerParams params;
+  params.monitors.max_reorientation_time = 1.0;
+  const MotionControllerModel model = MakeMotionController(params);
+  RobotMeasurement m = AtStart(0.0);
+  for (std::size_t i = 0; i < 4; ++i) m.steer_angle[i] = DegToRad(-130.0);
+  const double heading = DegToRad(-140.0);
+  const Twist2 twist{std::cos(heading), std::sin(heading), 0.0};
+  MotionControllerState state;
+  double first_fault = -1.0;
+  bool reorienting_seen = false;
+  for (int k = 0; k < 400 && first_fault < 0.0; ++k) {
+    m.time = 0.005 * k;
+    const MotionControllerOutput out = StepTwist(model, twist, m, &state);
+    if (k == 0) {
+      // the flipped target drives backwards, scaled by cos of the wheel's error (≈ 0 here)
+      EXPECT_NEAR(state.wheels[0].ik_angle, DegToRad(40.0), 1e-9);
+    }
+    reorienting_seen = reorienting_seen || out.wheels[0].reorienting;
+    if (out.wheels[0].reorienting) {
+      EXPECT_LT(std::abs(out.wheels[0].speed_target), 1.0 / model.params.layout.wheel_radius);
+    }
+    for (std::size_t e = 0; e < state.log.count; ++e) {
+      if (state.log.events[e].fault && first_fault < 0.0) first_fault = state.log.events[e].time;
+    }
+  }
+  EXPECT_TRUE(reorienting_seen);
+  // no fault during the allowed second, the angle-error fault right after it
+  EXPECT_GT(first_fault, 1.0 - 0.005 - 1e-9);  // within one controller period
+  EXPECT_LT(first_fault, 1.1);
+  EXPECT_EQ(state.log.events[0].monitor, Monitor::kSteeringAngleError);
+}
+
 TEST(MotionControllerTest, NonFiniteCommandedTwistIsAFault) {
   const MotionControllerModel model = DefaultModel();
   MotionControllerState state;
