@@ -124,7 +124,8 @@ std::optional<TrajectorySpec> Finish(YamlReader& r, const YAML::Node& node, cons
 }  // namespace
 
 TrajectorySection ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
-                                        const std::string& path) {
+                                        const std::string& path,
+                                        std::optional<double> vehicle_width) {
   TrajectorySection section;
   if (!node.IsMap() || !YamlReader::Has(node, "generator")) {
     section.spec = ReadTrajectoryNode(r, node, path, true);
@@ -267,6 +268,7 @@ TrajectorySection ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
         {"vehicle_width", "speed_kmh", "start_speed_kmh", "end_speed_kmh", "entry_length",
          "exit_length", "section_lengths", "lateral_gap", "transition_fraction", "cone_spacing"});
     Iso3888Spec s;
+    if (vehicle_width) s.vehicle_width = *vehicle_width;
     k.Number("vehicle_width", s.vehicle_width);
     k.Speed("speed_kmh", s.speed);
     k.Speed("start_speed_kmh", s.start_speed);

@@ -49,8 +49,12 @@ struct TrajectorySection {
 
 /// Reads the section `node` whose key path is `path`. Records every problem in `reader` and does
 /// not throw; the caller calls `reader.diagnostics().ThrowIfAny()`.
-[[nodiscard]] TrajectorySection ReadTrajectorySection(YamlReader& reader, const YAML::Node& node,
-                                                      const std::string& path = "trajectory");
+/// `vehicle_width` is the default of an `iso3888_2` track's `vehicle_width` (the scenario's
+/// vehicle: wheel track plus one tyre width); without it the generator's default (the thesis
+/// robot, 1.105 m) applies.
+[[nodiscard]] TrajectorySection ReadTrajectorySection(
+    YamlReader& reader, const YAML::Node& node, const std::string& path = "trajectory",
+    std::optional<double> vehicle_width = std::nullopt);
 
 /// True when the top level of the parsed file is a map with a `trajectory` key.
 [[nodiscard]] bool HasTrajectorySection(const YamlReader& reader);

@@ -1,5 +1,6 @@
 #include "omnisteer/sim/closed_loop_file.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "omnisteer/core/units.h"
@@ -228,9 +229,19 @@ void ReadSensors(YamlReader& r, const YAML::Node& node, SensorParams* s) {
 ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& r, const YAML::Node& root,
                                               const plant::VehicleParams& vehicle) {
   ClosedLoopScenarioSpec spec;
-  (void)vehicle;
   if (YamlReader::Has(root, "trajectory")) {
-    TrajectorySection section = ReadTrajectorySection(r, root["trajectory"], "trajectory");
+    // the ISO 3888-2 track is laid out for the scenario's vehicle: track + one tyre width
+    std::optional<double> width;
+    if (!vehicle.wheels.empty()) {
+      double left = -1e9, right = 1e9;
+      for (const plant::WheelParams& w : vehicle.wheels) {
+        left = std::max(left, w.position_B.y());
+        right = std::min(right, w.position_B.y());
+      }
+      if (vehicle.tyre.dimension.width > 0.0) width = left - right + vehicle.tyre.dimension.width;
+    }
+    TrajectorySection section =
+        ReadTrajectorySection(r, root["trajectory"], "trajectory", width);
     spec.trajectory = std::move(section.spec);
     spec.track = std::move(section.iso3888_track);
   }

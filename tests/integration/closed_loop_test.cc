@@ -121,6 +121,31 @@ controller:
   }
 }
 
+TEST(ClosedLoopTest, Iso3888TrackIsLaidOutForTheScenariosVehicle) {
+  // track 1.4 m + the 0.105 m tyre: W = 1.505 m, lanes 1.1·W + 0.25, W + 1, 1.3·W + 0.25 ≥ 3 m
+  const std::string yaml = R"(
+duration: 30
+vehicle:
+  wheels:
+    - {name: fl, x: 0.5021, y: 0.7}
+    - {name: fr, x: 0.5021, y: -0.7}
+    - {name: rl, x: -0.4979, y: 0.7}
+    - {name: rr, x: -0.4979, y: -0.7}
+trajectory: {generator: iso3888_2, speed_kmh: 20, mode: robot}
+)";
+  const sim::ScenarioSpec spec = sim::ReadScenarioYaml(yaml, "wide.yaml", ".");
+  ASSERT_TRUE(spec.closed_loop->track.has_value());
+  const double w = 1.4 + 0.105;
+  EXPECT_NEAR(spec.closed_loop->track->lane_width[0], 1.1 * w + 0.25, 1e-9);
+  EXPECT_NEAR(spec.closed_loop->track->lane_width[1], w + 1.0, 1e-9);
+  EXPECT_NEAR(spec.closed_loop->track->lane_width[2], 3.0, 1e-9);  // 1.3·W + 0.25 < 3 m
+  // an explicit vehicle_width wins
+  const sim::ScenarioSpec given = sim::ReadScenarioYaml(
+      std::string(yaml).replace(yaml.find("mode: robot"), 11, "mode: robot, vehicle_width: 2"),
+      "given.yaml", ".");
+  EXPECT_NEAR(given.closed_loop->track->lane_width[0], 1.1 * 2.0 + 0.25, 1e-9);
+}
+
 TEST(ClosedLoopTest, BadCommandSectionListsEveryProblem) {
   const std::string yaml = R"(
 duration: 10
