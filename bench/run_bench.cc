@@ -1,12 +1,18 @@
-// A whole design study (full acceleration, 20 s at a 1 ms step) through the run loop, without
-// output and with the time series and summary written (run from the project root).
+// Whole runs (run from the project root): a design study (full acceleration, 20 s at a 1 ms step)
+// through the open-loop run loop, and the default closed-loop manoeuvre (ISO 3888-2, robot mode,
+// 30 km/h) — the co-simulation loop alone, and everything `omnisteer run` does in the process:
+// read the scenario, build the reference and the setup, run, write timeseries.csv and
+// summary.json.
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <filesystem>
 
+#include "omnisteer/io/closed_loop_output.h"
 #include "omnisteer/io/csv_writer.h"
 #include "omnisteer/io/json_summary.h"
+#include "omnisteer/sim/closed_loop_run.h"
 #include "omnisteer/sim/scenario_file.h"
 #include "omnisteer/sim/scenario_run.h"
 
@@ -51,5 +57,54 @@ void BM_FullAccelerationWithOutput(benchmark::State& state) {
   Report(state, s);
 }
 BENCHMARK(BM_FullAccelerationWithOutput)->Unit(benchmark::kMillisecond);
+
+constexpr char kDefaultManoeuvre[] = "scenarios/thesis/iso3888_2_robot.yaml";
+
+void ReportClosedLoop(benchmark::State& state, const sim::ClosedLoopSummary& s,
+                      double wall_per_run_s) {
+  state.counters["simulated_s"] = s.run.simulated_time_s;
+  // real-time factor of what the benchmark times (loop only, or the whole run)
+  state.counters["real_time_factor"] = s.run.simulated_time_s / wall_per_run_s;
+  state.counters["us_per_plant_step"] =
+      wall_per_run_s * 1e6 / static_cast<double>(s.run.step_count);
+}
+
+// the co-simulation loop of the default manoeuvre: plant 1 ms, controller 5 ms, no recorder
+void BM_Iso3888ClosedLoopNoOutput(benchmark::State& state) {
+  static const sim::ClosedLoopSetup setup =
+      sim::MakeClosedLoopScenario(sim::ReadScenarioFile(kDefaultManoeuvre));
+  sim::ClosedLoopSummary s;
+  for (auto _ : state) {
+    s = sim::RunClosedLoop(setup, nullptr);
+    benchmark::DoNotOptimize(s.max_abs_cross_track_error_m);
+  }
+  ReportClosedLoop(state, s, s.run.wall_time_s);
+}
+BENCHMARK(BM_Iso3888ClosedLoopNoOutput)->Unit(benchmark::kMillisecond);
+
+// `omnisteer run` of the default manoeuvre inside the process: scenario file, reference,
+// setup, loop, timeseries.csv at the scenario's output step and summary.json
+void BM_Iso3888WholeRun(benchmark::State& state) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "omnisteer_run_bench";
+  std::filesystem::create_directories(dir);
+  sim::ClosedLoopSummary s;
+  double total = 0.0;
+  long long runs = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const sim::ScenarioSpec spec = sim::ReadScenarioFile(kDefaultManoeuvre);
+    const sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
+    {
+      io::ClosedLoopCsvWriter csv(dir / "timeseries.csv");
+      s = sim::RunClosedLoop(setup, &csv);
+    }
+    io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(s, spec, setup.vehicle),
+                            dir / "summary.json");
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++runs;
+  }
+  ReportClosedLoop(state, s, total / static_cast<double>(runs));
+}
+BENCHMARK(BM_Iso3888WholeRun)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -17,3 +17,6 @@ omnisteer_add_test(sim_scenario_run_test
 omnisteer_add_test(sim_sensors_test
   SOURCES test/sensors_test.cc
   DEPS omnisteer::sim)
+omnisteer_add_test(sim_closed_loop_test
+  SOURCES test/closed_loop_test.cc
+  DEPS omnisteer::sim)

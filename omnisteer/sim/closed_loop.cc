@@ -84,35 +84,22 @@ Footprint VehicleFootprint(const plant::VehicleParams& vehicle) {
   return f;
 }
 
-int CountConesHit(const Iso3888Track& track, const Footprint& footprint, const Pose2& pose,
-                  std::vector<char>* hit) noexcept {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  auto world = [&](double x, double y) {
-    return Vector2(pose.x + c * x - s * y, pose.y + s * x + c * y);
-  };
-  const std::array<Vector2, 4> corners = {
-      world(footprint.front, footprint.left), world(footprint.rear, footprint.left),
-      world(footprint.rear, footprint.right), world(footprint.front, footprint.right)};
-  double fx_min = corners[0].x(), fx_max = corners[0].x();
-  for (const Vector2& p : corners) {
-    fx_min = std::min(fx_min, p.x());
-    fx_max = std::max(fx_max, p.x());
-  }
-  int newly = 0;
-  const std::size_t n = std::min(track.cones.size(), hit->size());
-  for (std::size_t i = 0; i < n; ++i) {
-    if ((*hit)[i]) continue;
+std::vector<ConeWindow> MakeConeWindows(const Iso3888Track& track) {
+  std::vector<ConeWindow> windows(track.cones.size());
+  for (std::size_t i = 0; i < track.cones.size(); ++i) {
     const Cone& cone = track.cones[i];
+    ConeWindow& w = windows[i];
+    w.y = cone.y;
     // the lane and the line the cone stands on
     const LaneBoundary* lane = nullptr;
-    bool left = false;
     for (const LaneBoundary& l : track.lanes) {
       if (cone.x < l.x_start - 1e-9 || cone.x > l.x_end + 1e-9) continue;
       if (std::abs(cone.y - l.y_left) < 1e-9) {
         lane = &l;
-        left = true;
+        w.left = true;
       } else if (std::abs(cone.y - l.y_right) < 1e-9) {
         lane = &l;
+        w.left = false;
       }
     }
     if (lane == nullptr) continue;
@@ -126,12 +113,35 @@ int CountConesHit(const Iso3888Track& track, const Footprint& footprint, const P
         spacing = std::min(spacing, d);
       }
     }
-    const double a = std::max(lane->x_start, cone.x - 0.5 * spacing);
-    const double b = std::min(lane->x_end, cone.x + 0.5 * spacing);
-    if (fx_max < a || fx_min > b) continue;
+    w.on_lane = true;
+    w.x_min = std::max(lane->x_start, cone.x - 0.5 * spacing);
+    w.x_max = std::min(lane->x_end, cone.x + 0.5 * spacing);
+  }
+  return windows;
+}
+
+int CountConesHit(const std::vector<ConeWindow>& windows, const Footprint& footprint,
+                  const Pose2& pose, std::vector<char>* hit) noexcept {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  auto world = [&](double x, double y) {
+    return Vector2(pose.x + c * x - s * y, pose.y + s * x + c * y);
+  };
+  const std::array<Vector2, 4> corners = {
+      world(footprint.front, footprint.left), world(footprint.rear, footprint.left),
+      world(footprint.rear, footprint.right), world(footprint.front, footprint.right)};
+  double fx_min = corners[0].x(), fx_max = corners[0].x();
+  for (const Vector2& p : corners) {
+    fx_min = std::min(fx_min, p.x());
+    fx_max = std::max(fx_max, p.x());
+  }
+  int newly = 0;
+  const std::size_t n = std::min(windows.size(), hit->size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const ConeWindow& w = windows[i];
+    if ((*hit)[i] || !w.on_lane || fx_max < w.x_min || fx_min > w.x_max) continue;
     double y_max = 0.0, y_min = 0.0;
-    if (!SlabExtent(corners, a, b, &y_max, &y_min)) continue;
-    if ((left && y_max > cone.y) || (!left && y_min < cone.y)) {
+    if (!SlabExtent(corners, w.x_min, w.x_max, &y_max, &y_min)) continue;
+    if ((w.left && y_max > w.y) || (!w.left && y_min < w.y)) {
       (*hit)[i] = 1;
       ++newly;
     }
@@ -247,6 +257,8 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   LocatorState locator_state;
   const Footprint footprint = VehicleFootprint(vehicle);
   std::vector<char> cone_hit(setup.spec.track ? setup.spec.track->cones.size() : 0, 0);
+  const std::vector<ConeWindow> cone_windows =
+      setup.spec.track ? MakeConeWindows(*setup.spec.track) : std::vector<ConeWindow>{};
   const bool tracking = !setup.spec.command.has_value();
   const ReferenceRow goal = tracking ? table.rows()[table.user_rows().back()] : ReferenceRow{};
   // commanded twist: the speed's PT1 and the ideal pose the command leads to
@@ -323,7 +335,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
     const double t_end = t + dt;
     AccumulateSummary(summary_params, vehicle, rig, output, rig_out, t_end, &summary_state);
     if (setup.spec.track) {
-      CountConesHit(*setup.spec.track, footprint, output.pose, &cone_hit);
+      CountConesHit(cone_windows, footprint, output.pose, &cone_hit);
     }
 
     const bool record = recorder != nullptr && ((k + 1) % setup.output_every == 0);

@@ -159,11 +159,23 @@ struct ClosedLoopSetup {
 [[nodiscard]] ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup,
                                               ClosedLoopRecorder* recorder);
 
-/// Cones the footprint at `pose` touches: cone c on a boundary line at y_c, with neighbours
-/// spaced s along x, counts when the footprint reaches across that line (beyond y_c, to the
-/// outside of the lane) anywhere within x ∈ [x_c − s/2, x_c + s/2] clipped to its lane.
-/// `hit` (one flag per cone of the track) is or-ed; returns the number of flags newly set.
-int CountConesHit(const Iso3888Track& track, const Footprint& footprint, const Pose2& pose,
-                  std::vector<char>* hit) noexcept;
+/// Where a cone of an ISO 3888-2 track counts as hit: on its boundary line at y, within
+/// x ∈ [x_min, x_max] (the cone ± half the spacing to its nearest neighbour on the same line,
+/// clipped to its lane), when the footprint reaches beyond y to the outside of the lane.
+struct ConeWindow {
+  double x_min = 0.0, x_max = 0.0;  ///< [m]
+  double y = 0.0;                   ///< the line through the cone [m]
+  bool left = false;                ///< on the lane's left line (outside = larger y)
+  bool on_lane = false;             ///< false: the cone stands on no lane line (never counted)
+};
+
+/// The windows of every cone of `track`, in the order of track.cones (built once per run).
+[[nodiscard]] std::vector<ConeWindow> MakeConeWindows(const Iso3888Track& track);
+
+/// Cones the footprint at `pose` touches: cone i counts when the footprint reaches across its
+/// line within its window. `hit` (one flag per cone) is or-ed; returns the number of flags
+/// newly set. Allocation-free.
+int CountConesHit(const std::vector<ConeWindow>& windows, const Footprint& footprint,
+                  const Pose2& pose, std::vector<char>* hit) noexcept;
 
 }  // namespace omnisteer::sim

@@ -1,0 +1,74 @@
+// The cone check of the ISO 3888-2 track (closed_loop.h) on hand-built tracks and poses.
+
+#include "omnisteer/sim/closed_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "omnisteer/core/units.h"
+
+namespace omnisteer::sim {
+namespace {
+
+// one lane from x = 0 to 10 between y = −1 and y = +1, cones every 2.5 m on both lines
+Iso3888Track OneLane() {
+  Iso3888Track t;
+  t.lanes.push_back(LaneBoundary{0.0, 10.0, 1.0, -1.0});
+  for (double y : {-1.0, 1.0}) {
+    for (double x = 0.0; x <= 10.0 + 1e-9; x += 2.5) t.cones.push_back(Cone{x, y});
+  }
+  return t;
+}
+
+// a 1.4 m × 1.0 m footprint centred on the CoG
+constexpr Footprint kBox{0.7, -0.7, 0.5, -0.5};
+
+TEST(ConeCheckTest, WindowsAreHalfTheSpacingClippedToTheLane) {
+  const std::vector<ConeWindow> w = MakeConeWindows(OneLane());
+  ASSERT_EQ(w.size(), 10u);
+  EXPECT_TRUE(w[0].on_lane);
+  EXPECT_FALSE(w[0].left);  // y = −1 is the right line
+  EXPECT_DOUBLE_EQ(w[0].x_min, 0.0);  // clipped at the lane's start
+  EXPECT_DOUBLE_EQ(w[0].x_max, 1.25);
+  EXPECT_DOUBLE_EQ(w[2].x_min, 3.75);
+  EXPECT_DOUBLE_EQ(w[2].x_max, 6.25);
+  EXPECT_TRUE(w[7].left);
+}
+
+TEST(ConeCheckTest, CentredInTheLaneHitsNothing) {
+  const std::vector<ConeWindow> w = MakeConeWindows(OneLane());
+  std::vector<char> hit(w.size(), 0);
+  for (double x = 0.0; x <= 10.0; x += 0.1) {
+    EXPECT_EQ(CountConesHit(w, kBox, Pose2{x, 0.0, 0.0}, &hit), 0) << x;
+  }
+}
+
+TEST(ConeCheckTest, ReachingAcrossALineHitsTheConesOfItsWindowOnly) {
+  const std::vector<ConeWindow> w = MakeConeWindows(OneLane());
+  std::vector<char> hit(w.size(), 0);
+  // at y = 0.6 the left edge is at 1.1 > 1: across the left line, x from 4.3 to 5.7, which
+  // overlaps the window of the cone at x = 5 ([3.75, 6.25]) only
+  EXPECT_EQ(CountConesHit(w, kBox, Pose2{5.0, 0.6, 0.0}, &hit), 1);
+  EXPECT_EQ(hit[5 + 2], 1);  // the left line's cones are 5..9; x = 5 is index 7
+  // the same pose again: nothing newly hit
+  EXPECT_EQ(CountConesHit(w, kBox, Pose2{5.0, 0.6, 0.0}, &hit), 0);
+  // touching exactly (edge at y = 1) does not count; 1 mm more does
+  std::vector<char> fresh(w.size(), 0);
+  EXPECT_EQ(CountConesHit(w, kBox, Pose2{1.0, 0.5, 0.0}, &fresh), 0);
+  // x from 0.3 to 1.7 overlaps the windows of the cones at 0 ([0, 1.25]) and 2.5 ([1.25, 3.75])
+  EXPECT_EQ(CountConesHit(w, kBox, Pose2{1.0, 0.501, 0.0}, &fresh), 2);
+}
+
+TEST(ConeCheckTest, AYawedBodyReachesFartherWithItsCorner) {
+  const std::vector<ConeWindow> w = MakeConeWindows(OneLane());
+  std::vector<char> hit(w.size(), 0);
+  // centred at y = 0: straight the edge is at 0.5; yawed by 45° the corner reaches
+  // (0.7 + 0.5)/√2 = 0.849 < 1 (no hit); at y = 0.2 it reaches 1.049 > 1
+  EXPECT_EQ(CountConesHit(w, kBox, Pose2{5.0, 0.0, kPi / 4.0}, &hit), 0);
+  EXPECT_GE(CountConesHit(w, kBox, Pose2{5.0, 0.2, kPi / 4.0}, &hit), 1);
+  EXPECT_EQ(hit[7], 1);
+}
+
+}  // namespace
+}  // namespace omnisteer::sim
