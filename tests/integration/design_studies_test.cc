@@ -196,6 +196,24 @@ TEST(RunCliTest, WithoutAScenarioRunsTheIso3888DoubleLaneChange) {
   EXPECT_NE(header.find("steer_restoring_fl[Nm]"), std::string::npos);
 }
 
+// a commanded twist (the steering step of §4.4.1): no reference, so the tracking metrics are null
+TEST(RunCliTest, CommandedTwistScenarioWritesNullTrackingMetrics) {
+  const fs::path dir = TempDir("command");
+  const Result r = RunCli("run scenarios/thesis/steering_step.yaml -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("commanded twist"), std::string::npos) << r.output;
+  std::ifstream in(dir / "out" / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["control"], "commanded_twist");
+  EXPECT_EQ(j["termination"], "duration");
+  EXPECT_TRUE(j["max_abs_cross_track_error_m"].is_null());
+  EXPECT_TRUE(j["final_position_error_m"].is_null());
+  EXPECT_GT(j["max_abs_steering_torque_nm"].get<double>(), 0.0);
+  const Result v = RunCli("validate scenarios/thesis/steering_step.yaml");
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("commanded twist"), std::string::npos) << v.output;
+}
+
 TEST(RunCliTest, ValidatePrintsTheFeasibilityReportWithoutRunning) {
   const Result ok = RunCli("validate scenarios/thesis/iso3888_2_robot.yaml");
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
