@@ -32,5 +32,9 @@ CommandRunner RegisterTireCommand(CLI::App& app);
 CommandRunner RegisterRunCommand(CLI::App& app);
 /// `omnisteer validate SCENARIO.yaml`
 CommandRunner RegisterValidateCommand(CLI::App& app);
+/// `omnisteer sweep SWEEP.yaml [-o DIR] [--jobs N] [--run-time-limit S] [--progress MODE]`
+CommandRunner RegisterSweepCommand(CLI::App& app);
+/// `omnisteer limit SCENARIO.yaml --key K --range A:B --until "EXPR" [--tolerance T] [-o DIR]`
+CommandRunner RegisterLimitCommand(CLI::App& app);
 
 }  // namespace omnisteer::cli

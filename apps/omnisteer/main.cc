@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   add(&RegisterTireCommand);
   add(&RegisterRunCommand);
   add(&RegisterValidateCommand);
+  add(&RegisterSweepCommand);
+  add(&RegisterLimitCommand);
 
   try {
     app.parse(argc, argv);

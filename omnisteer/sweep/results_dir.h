@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// The output directory of a sweep, safe to kill at any moment and to resume:
+///   DIR/sweep.json               what the directory holds: the sweep's fingerprint, run count,
+///                                table header (written once, atomically)
+///   DIR/runs/<k>/<id>.json       one record per finished run (variant_run.h), written to a
+///                                .tmp file and renamed, so a file either is complete or does
+///                                not exist; <k> = id / 1000 keeps a folder at 1000 files
+///   DIR/results.csv              the table, rebuilt (via .tmp and a rename) from the finished
+///                                runs, sorted by run id
+/// A rerun of the same sweep into DIR skips the run ids whose record exists (resume); a DIR
+/// holding another sweep (a different fingerprint) is refused with InputError.
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace omnisteer::sweep {
+
+/// Writes `text` to `path` via `path`.tmp and a rename; throws std::runtime_error.
+void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);
+
+/// The path of run `run_id`'s record under `dir`.
+[[nodiscard]] std::filesystem::path RunRecordPath(const std::filesystem::path& dir,
+                                                  long long run_id);
+
+/// Creates DIR and its manifest, or checks that an existing DIR holds the same sweep
+/// (fingerprint and header); throws InputError naming `option` (e.g. "-o") otherwise.
+void OpenResultsDir(const std::filesystem::path& dir, const std::string& fingerprint,
+                    long long run_count, const std::vector<std::string>& header,
+                    const std::string& option);
+
+/// Writes a run's record atomically (creating its folder).
+void WriteRunRecord(const std::filesystem::path& dir, const nlohmann::json& record);
+
+/// Every complete record under DIR/runs with a run id below `run_count`, by run id (leftover
+/// .tmp files are removed). A record that does not parse is skipped (its run is redone).
+[[nodiscard]] std::map<long long, nlohmann::json> LoadRunRecords(const std::filesystem::path& dir,
+                                                                 long long run_count);
+
+/// Writes DIR/results.csv atomically: the header line, then `rows` (one CSV line each, no
+/// newline) in run-id order.
+void WriteResultsTable(const std::filesystem::path& dir, const std::vector<std::string>& header,
+                       const std::map<long long, std::string>& rows);
+
+}  // namespace omnisteer::sweep

@@ -1,0 +1,401 @@
+#include "omnisteer/sweep/variant_run.h"
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+
+#include "omnisteer/io/closed_loop_output.h"
+#include "omnisteer/io/json_summary.h"
+#include "omnisteer/sim/closed_loop_run.h"
+#include "omnisteer/sim/scenario_run.h"
+#include "omnisteer/sweep/variants.h"
+
+namespace omnisteer::sweep {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+YAML::Node ParseBase(const SweepSpec& spec) {
+  try {
+    YAML::Node root = YAML::Load(spec.base_text);
+    if (!root.IsMap()) {
+      throw InputError({Problem{spec.base_file.string(), 0, 0, "",
+                                "the base scenario is not a map of keys"}});
+    }
+    return root;
+  } catch (const YAML::Exception& e) {
+    throw InputError({Problem{spec.base_file.string(), e.mark.line + 1, e.mark.column + 1, "",
+                              "the base scenario is not valid YAML: " + e.msg}});
+  }
+}
+
+// the problems of a failed variant as one line: "key.path: message; …" (their file positions
+// refer to the generated text, so they are left out)
+std::string ReasonOf(const InputError& e) {
+  std::string out;
+  for (const Problem& p : e.problems()) {
+    if (!out.empty()) out += "; ";
+    out += p.key_path.empty() ? p.message : p.key_path + ": " + p.message;
+  }
+  return out.empty() ? std::string(e.what()) : out;
+}
+
+bool IsBelowOrAt(const std::string& key, const std::string& problem_path) {
+  if (problem_path.empty()) return false;
+  if (key == problem_path) return true;
+  return key.size() > problem_path.size() && key.compare(0, problem_path.size(), problem_path) == 0 &&
+         (key[problem_path.size()] == '.' || key[problem_path.size()] == '[');
+}
+
+const char* StatusOfClosedLoop(sim::ClosedLoopTermination t) {
+  switch (t) {
+    case sim::ClosedLoopTermination::kGoalReached:
+    case sim::ClosedLoopTermination::kDuration:
+      return "passed";
+    case sim::ClosedLoopTermination::kMonitorFault:
+      return "monitor_fault";
+    case sim::ClosedLoopTermination::kNonFinite:
+      return "non_finite";
+    case sim::ClosedLoopTermination::kWallTimeLimit:
+      return "time_limit";
+  }
+  return "error";
+}
+
+const char* StatusOfOpenLoop(sim::Termination t) {
+  switch (t) {
+    case sim::Termination::kCompleted:
+      return "passed";
+    case sim::Termination::kNonFinite:
+      return "non_finite";
+    case sim::Termination::kWallTimeLimit:
+      return "time_limit";
+  }
+  return "error";
+}
+
+bool Excluded(const std::string& key) {
+  for (const char* k : {"omnisteer", "scenario", "description", "mode", "wall_time_s",
+                        "real_time_factor", "termination_detail"}) {
+    if (key == k) return true;
+  }
+  return false;
+}
+
+void Flatten(const nlohmann::json& j, const std::string& prefix, nlohmann::json& out,
+             std::vector<std::string>* order) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (prefix.empty() && Excluded(key)) continue;
+    if (it->is_object()) {
+      Flatten(*it, key, out, order);
+      continue;
+    }
+    out[key] = it->is_array() ? nlohmann::json(it->size()) : *it;
+    if (order != nullptr) order->push_back(key);
+  }
+}
+
+std::string CellOf(const nlohmann::json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_number_unsigned()) return std::to_string(v.get<unsigned long long>());
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  if (v.is_number_float()) return FormatCell(v.get<double>());
+  return v.dump();
+}
+
+}  // namespace
+
+VariantBuilder::VariantBuilder(const SweepSpec& spec) : spec_(spec), base_(ParseBase(spec)) {
+  for (const Variation& v : spec.variations) {
+    std::string error;
+    auto path = ParseKeyPath(v.key, &error);
+    if (!path) throw InputError({Problem{v.where, 0, 0, v.key, error}});
+    paths_.push_back(*path);
+    std::vector<YAML::Node> parsed;
+    for (const SweepValue& value : v.values) parsed.push_back(YAML::Load(value.yaml));
+    values_.push_back(std::move(parsed));
+    if (v.key == "seed") seed_varied_ = true;
+  }
+  if (!base_["name"].IsDefined()) base_["name"] = spec.base_file.stem().string();
+  std::string ignored;
+  const YAML::Node first = YAML::Load(ScenarioText(0, &ignored));
+  closed_loop_ = first.IsMap() && first["trajectory"].IsDefined();
+}
+
+std::string VariantBuilder::ScenarioText(long long run_id, std::string* error) {
+  YAML::Node root = YAML::Clone(base_);
+  const std::vector<std::size_t> indices = ValueIndices(spec_, run_id);
+  if (spec_.seeds == SeedMode::kPerRun && !seed_varied_) {
+    root["seed"] = RunSeed(spec_.seed, run_id);
+  }
+  for (std::size_t i = 0; i < paths_.size(); ++i) {
+    const std::string problem = SetByPath(root, paths_[i], YAML::Clone(values_[i][indices[i]]));
+    if (!problem.empty() && error != nullptr && error->empty()) *error = problem;
+  }
+  YAML::Emitter e;
+  e << root;
+  return e.c_str();
+}
+
+std::vector<std::string> VariantBuilder::Cells(long long run_id) const {
+  std::vector<std::string> cells;
+  const std::vector<std::size_t> indices = ValueIndices(spec_, run_id);
+  for (std::size_t i = 0; i < spec_.variations.size(); ++i) {
+    cells.push_back(spec_.variations[i].values[indices[i]].cell);
+  }
+  return cells;
+}
+
+sim::ScenarioSpec VariantBuilder::Scenario(long long run_id) {
+  std::string error;
+  const std::string text = ScenarioText(run_id, &error);
+  if (!error.empty()) throw InputError("", error);
+  return sim::ReadScenarioYaml(text, spec_.base_file.string(), spec_.base_file.parent_path());
+}
+
+std::vector<Problem> CheckVariationKeys(const SweepSpec& spec) {
+  std::vector<Problem> problems;
+  VariantBuilder builder(spec);
+  auto report = [&](const Variation& v, const std::string& message) {
+    // v.where is file:line:column
+    Problem p;
+    const std::size_t c2 = v.where.rfind(':');
+    const std::size_t c1 = c2 == std::string::npos ? c2 : v.where.rfind(':', c2 - 1);
+    if (c1 != std::string::npos) {
+      p.file = v.where.substr(0, c1);
+      p.line = std::atoi(v.where.c_str() + c1 + 1);
+      p.column = std::atoi(v.where.c_str() + c2 + 1);
+    } else {
+      p.file = v.where;
+    }
+    p.key_path = v.key;
+    p.message = message;
+    problems.push_back(std::move(p));
+  };
+  std::string error;
+  const std::string text = builder.ScenarioText(0, &error);
+  if (!error.empty()) {
+    for (const Variation& v : spec.variations) {
+      if (error.rfind(v.key, 0) == 0 || IsBelowOrAt(v.key, error.substr(0, error.find(':')))) {
+        report(v, "cannot be set in the base scenario " + spec.base_file.string() + ": " + error);
+        return problems;
+      }
+    }
+    report(spec.variations.front(), error);
+    return problems;
+  }
+  try {
+    (void)sim::ReadScenarioYaml(text, spec.base_file.string(), spec.base_file.parent_path());
+  } catch (const InputError& e) {
+    for (const Problem& p : e.problems()) {
+      if (p.message.rfind("unknown key", 0) != 0) continue;
+      for (const Variation& v : spec.variations) {
+        if (IsBelowOrAt(v.key, p.key_path)) {
+          report(v, "is not a key of the scenario (" + p.key_path + ": " + p.message + ")");
+        }
+      }
+    }
+  }
+  return problems;
+}
+
+std::string SweepFingerprint(const SweepSpec& spec) {
+  std::string canon;
+  try {
+    YAML::Emitter e;
+    e << YAML::Load(spec.base_text);
+    canon = e.c_str();
+  } catch (const YAML::Exception&) {
+    canon = spec.base_text;
+  }
+  canon += "\nseed " + std::to_string(spec.seed) +
+           (spec.seeds == SeedMode::kPerRun ? " per_run\n" : " base\n");
+  for (const Variation& v : spec.variations) {
+    canon += v.key + " group " + v.group + ":";
+    for (const SweepValue& value : v.values) canon += " " + value.yaml;
+    canon += "\n";
+  }
+  std::uint64_t h = 1469598103934665603ULL;
+  for (char c : canon) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+nlohmann::json RunVariant(VariantBuilder& builder, long long run_id,
+                          const VariantRunOptions& options) {
+  nlohmann::json record;
+  record["run_id"] = run_id;
+  nlohmann::json variant = nlohmann::json::object();
+  const std::vector<std::string> cells = builder.Cells(run_id);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    variant[builder.spec().variations[i].key] = cells[i];
+  }
+  record["variant"] = variant;
+  record["seed"] = nullptr;
+  record["summary"] = nullptr;
+  record["status"] = "error";
+  record["reason"] = "";
+  const Clock::time_point t0 = Clock::now();
+  Clock::time_point t1 = t0;
+  Clock::time_point t2 = t0;
+  try {
+    sim::ScenarioSpec spec;
+    try {
+      spec = builder.Scenario(run_id);
+    } catch (const InputError& e) {
+      record["status"] = "bad_variant";
+      record["reason"] = ReasonOf(e);
+      return record;
+    }
+    record["seed"] = spec.seed;
+    if (spec.closed_loop) {
+      sim::ClosedLoopSetup setup;
+      try {
+        setup = sim::MakeClosedLoopScenario(spec);
+      } catch (const InputError& e) {
+        record["status"] = "bad_variant";
+        record["reason"] = ReasonOf(e);
+        return record;
+      }
+      setup.wall_time_limit = options.wall_time_limit;
+      t1 = Clock::now();
+      const sim::ClosedLoopSummary summary = sim::RunClosedLoop(setup, nullptr);
+      t2 = Clock::now();
+      record["summary"] = io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle);
+      record["status"] = StatusOfClosedLoop(summary.termination);
+      if (record["status"] != "passed") record["reason"] = summary.termination_detail;
+    } else {
+      sim::ScenarioSetup setup;
+      try {
+        setup = sim::MakeScenarioSetup(spec);
+      } catch (const InputError& e) {
+        record["status"] = "bad_variant";
+        record["reason"] = ReasonOf(e);
+        return record;
+      }
+      sim::RunOptions run_options;
+      run_options.wall_time_limit = options.wall_time_limit;
+      t1 = Clock::now();
+      const sim::RunSummary summary = sim::RunScenario(setup, run_options, nullptr);
+      t2 = Clock::now();
+      record["summary"] = io::SummaryToJson(summary, spec);
+      record["status"] = StatusOfOpenLoop(summary.termination);
+      if (record["status"] != "passed") record["reason"] = summary.termination_detail;
+    }
+  } catch (const std::exception& e) {
+    record["status"] = "error";
+    record["reason"] = e.what();
+  }
+  const Clock::time_point t3 = Clock::now();
+  record["times"] = {{"setup_s", Seconds(t0, t1)},
+                     {"simulation_s", Seconds(t1, t2)},
+                     {"output_s", Seconds(t2, t3)}};
+  return record;
+}
+
+namespace {
+
+// the summary of a default run, flattened: the column set of a kind of run
+nlohmann::json TemplateFields(bool closed_loop, std::vector<std::string>* order) {
+  const sim::ScenarioSpec spec;
+  nlohmann::json j;
+  if (closed_loop) {
+    j = io::ClosedLoopSummaryToJson(sim::ClosedLoopSummary{}, spec, plant::VehicleParams{});
+  } else {
+    j = io::SummaryToJson(sim::RunSummary{}, spec);
+  }
+  nlohmann::json flat = nlohmann::json::object();
+  Flatten(j, "", flat, order);
+  return flat;
+}
+
+}  // namespace
+
+std::vector<std::string> SummaryColumns(bool closed_loop) {
+  std::vector<std::string> order;
+  (void)TemplateFields(closed_loop, &order);
+  return order;
+}
+
+std::vector<std::string> StringSummaryColumns(bool closed_loop) {
+  std::vector<std::string> out;
+  const nlohmann::json flat = TemplateFields(closed_loop, nullptr);
+  for (const auto& [key, value] : flat.items()) {
+    if (value.is_string()) out.push_back(key);
+  }
+  return out;
+}
+
+std::vector<std::string> TableHeader(const SweepSpec& spec,
+                                     const std::vector<std::string>& summary_columns) {
+  std::vector<std::string> header{"run_id"};
+  for (const Variation& v : spec.variations) header.push_back(v.key);
+  for (const char* k : {"status", "reason", "seed"}) header.emplace_back(k);
+  header.insert(header.end(), summary_columns.begin(), summary_columns.end());
+  return header;
+}
+
+std::vector<std::string> RecordCells(const nlohmann::json& record, const SweepSpec& spec,
+                                     const std::vector<std::string>& summary_columns) {
+  std::vector<std::string> cells{CellOf(record.at("run_id"))};
+  const nlohmann::json& variant = record.at("variant");
+  for (const Variation& v : spec.variations) {
+    cells.push_back(variant.contains(v.key) ? CellOf(variant[v.key]) : std::string());
+  }
+  cells.push_back(CellOf(record.at("status")));
+  cells.push_back(CellOf(record.at("reason")));
+  cells.push_back(CellOf(record.at("seed")));
+  nlohmann::json flat = nlohmann::json::object();
+  if (record.at("summary").is_object()) Flatten(record.at("summary"), "", flat, nullptr);
+  for (const std::string& c : summary_columns) {
+    cells.push_back(flat.contains(c) ? CellOf(flat[c]) : std::string());
+  }
+  return cells;
+}
+
+nlohmann::json RecordFields(const nlohmann::json& record) {
+  nlohmann::json flat = nlohmann::json::object();
+  if (record.at("summary").is_object()) Flatten(record.at("summary"), "", flat, nullptr);
+  flat["status"] = record.at("status");
+  flat["reason"] = record.at("reason");
+  flat["seed"] = record.at("seed");
+  flat["run_id"] = record.at("run_id");
+  for (const auto& [key, value] : record.at("variant").items()) flat[key] = value;
+  return flat;
+}
+
+std::string CsvLine(const std::vector<std::string>& cells) {
+  std::string line;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i > 0) line += ',';
+    const std::string& c = cells[i];
+    if (c.find_first_of(",\"\n\r") == std::string::npos) {
+      line += c;
+      continue;
+    }
+    line += '"';
+    for (char ch : c) {
+      if (ch == '"') line += '"';
+      // a row is one line: line breaks inside a reason become spaces
+      line += (ch == '\n' || ch == '\r') ? ' ' : ch;
+    }
+    line += '"';
+  }
+  return line;
+}
+
+}  // namespace omnisteer::sweep
