@@ -25,11 +25,12 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # MPI (OpenMPI from Debian: libopenmpi-dev) is optional: without it `omnisteer sweep` uses the
-# threads of one machine
+# threads of one machine. Only MPI's C API is used, from C++ (no C++ bindings, no C compiler).
 set(OMNISTEER_WITH_MPI OFF)
 if(OMNISTEER_MPI)
-  find_package(MPI COMPONENTS C)
-  if(MPI_C_FOUND)
+  set(MPI_CXX_SKIP_MPICXX TRUE)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
     set(OMNISTEER_WITH_MPI ON)
   endif()
 endif()

@@ -24,3 +24,7 @@ omnisteer_add_benchmark(actuators_bench SOURCES actuators_bench.cc DEPS omnistee
 
 # control: one step of the composed motion controller (twist, IK, 4 × steering and wheel control)
 omnisteer_add_benchmark(control_bench SOURCES control_bench.cc DEPS omnisteer::control)
+
+# sweep: runs/s of the default manoeuvre with 1 and 2 threads, and a run's cost outside the
+# simulation (bench/sweep_throughput.sh measures 1 and 2 MPI ranks)
+omnisteer_add_benchmark(sweep_bench SOURCES sweep_bench.cc DEPS omnisteer::sweep)

@@ -8,7 +8,7 @@ omnisteer_add_module(sweep
 # the MPI distribution, for the tool only (not installed: a user's project need not have MPI)
 if(OMNISTEER_WITH_MPI)
   add_library(omnisteer_sweep_mpi STATIC mpi_sweep.cc)
-  target_link_libraries(omnisteer_sweep_mpi PUBLIC omnisteer::sweep PRIVATE MPI::MPI_C)
+  target_link_libraries(omnisteer_sweep_mpi PUBLIC omnisteer::sweep PRIVATE MPI::MPI_CXX)
   target_compile_definitions(omnisteer_sweep_mpi PUBLIC OMNISTEER_HAVE_MPI=1)
   omnisteer_target_options(omnisteer_sweep_mpi)
 endif()

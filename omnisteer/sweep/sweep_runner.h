@@ -56,7 +56,7 @@ struct SweepStats {
   double simulation_s = 0.0;    ///< summed over the runs done now
   double run_s = 0.0;           ///< summed over the runs done now
   int workers = 0;              ///< worker threads over all processes
-  [[nodiscard]] double RunsPerSecond() const { return wall_s > 0 ? ran / wall_s : 0.0; }
+  [[nodiscard]] double RunsPerSecond() const { return wall_s > 0 ? static_cast<double>(ran) / wall_s : 0.0; }
   /// 1 − simulation time / (workers × wall time): everything outside the simulation loops.
   [[nodiscard]] double Overhead() const;
 };

@@ -1,5 +1,6 @@
 #include "omnisteer/sweep/variant_run.h"
 
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -374,7 +375,16 @@ nlohmann::json RecordFields(const nlohmann::json& record) {
   flat["reason"] = record.at("reason");
   flat["seed"] = record.at("seed");
   flat["run_id"] = record.at("run_id");
-  for (const auto& [key, value] : record.at("variant").items()) flat[key] = value;
+  // a varied value that is a number compares as one
+  for (const auto& [key, value] : record.at("variant").items()) {
+    flat[key] = value;
+    if (!value.is_string()) continue;
+    const std::string& text = value.get_ref<const std::string&>();
+    double v = 0.0;
+    const char* end = text.data() + text.size();
+    auto [ptr, ec] = std::from_chars(text.data(), end, v);
+    if (ec == std::errc() && ptr == end && !text.empty()) flat[key] = v;
+  }
   return flat;
 }
 

@@ -24,3 +24,26 @@ target_link_libraries(closed_loop_test PRIVATE omnisteer::sim GTest::gtest GTest
 omnisteer_target_options(closed_loop_test)
 gtest_discover_tests(closed_loop_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+# `omnisteer sweep` and `omnisteer limit`: tables, failing variants, resume after a kill, bisection
+add_executable(sweep_cli_test sweep_cli_test.cc)
+target_link_libraries(sweep_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(sweep_cli_test PRIVATE OMNISTEER_CLI="$<TARGET_FILE:omnisteer>")
+target_include_directories(sweep_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(sweep_cli_test omnisteer)
+omnisteer_target_options(sweep_cli_test)
+gtest_discover_tests(sweep_cli_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+# two MPI ranks against one process (when MPI was found; label integration, so not under ASan)
+if(OMNISTEER_WITH_MPI AND MPIEXEC_EXECUTABLE)
+  add_executable(sweep_mpi_test sweep_mpi_test.cc)
+  target_link_libraries(sweep_mpi_test PRIVATE GTest::gtest GTest::gtest_main)
+  target_compile_definitions(sweep_mpi_test PRIVATE OMNISTEER_CLI="$<TARGET_FILE:omnisteer>"
+                             OMNISTEER_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  target_include_directories(sweep_mpi_test PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(sweep_mpi_test omnisteer)
+  omnisteer_target_options(sweep_mpi_test)
+  gtest_discover_tests(sweep_mpi_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES LABELS "integration;mpi" DISCOVERY_TIMEOUT 60)
+endif()

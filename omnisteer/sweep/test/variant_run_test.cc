@@ -91,7 +91,7 @@ TEST(VariantRunTest, ARunGivesItsSummaryRowAndIsDeterministicAcrossThreads) {
   EXPECT_EQ(RecordCells(a, s, columns), RecordCells(b, s, columns));
   EXPECT_EQ(a["seed"], 1);
   const nlohmann::json f = RecordFields(a);
-  EXPECT_EQ(f["vehicle.mass"], "350");
+  EXPECT_EQ(f["vehicle.mass"], 350.0);
   EXPECT_NEAR(f["simulated_time_s"].get<double>(), 0.2, 1e-9);
   // the timing fields are not columns: identical runs give identical rows
   for (const std::string& c : columns) {

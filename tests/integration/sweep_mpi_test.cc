@@ -1,0 +1,81 @@
+// `mpirun -np 2 omnisteer sweep …` gives the table of one process, cell for cell (the runs spread
+// over two ranks, per-run seeds from the run id). Built when CMake finds MPI; run as root in CI,
+// hence --allow-run-as-root, and --oversubscribe for machines with fewer cores than ranks.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "tests/integration/cli_runner.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t CountLines(const std::string& text) {
+  std::size_t n = 0;
+  for (char c : text) n += c == '\n' ? 1 : 0;
+  return n;
+}
+
+omnisteer::cli_test::Result RunMpi(int ranks, const std::string& args) {
+  // shared memory between the ranks without the cross-memory-attach syscall, which containers
+  // often forbid
+  const std::string cmd = std::string("OMPI_MCA_btl_vader_single_copy_mechanism=none ") +
+                          OMNISTEER_MPIEXEC + " --allow-run-as-root --oversubscribe -np " +
+                          std::to_string(ranks) + " " + OMNISTEER_CLI + " " + args + " 2>&1";
+  omnisteer::cli_test::Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(SweepMpiTest, TwoRanksGiveTheTableOfOneProcessCellForCell) {
+  const fs::path one = omnisteer::cli_test::TempDir("sweep_mpi", "one_process");
+  const fs::path two = omnisteer::cli_test::TempDir("sweep_mpi", "two_ranks");
+  const std::string sweep = "tests/integration/sweeps/resume.yaml";
+  const auto r1 = omnisteer::cli_test::RunCli("sweep " + sweep + " -o " + one.string() + " -q --jobs 1");
+  ASSERT_EQ(r1.exit_code, 0) << r1.output;
+  const auto r2 = RunMpi(2, "sweep " + sweep + " -o " + two.string() + " --progress lines");
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  EXPECT_NE(r2.output.find("(2 processes)"), std::string::npos) << r2.output;
+  const std::string a = ReadFile(one / "results.csv");
+  const std::string b = ReadFile(two / "results.csv");
+  EXPECT_EQ(CountLines(b), 41u);
+  EXPECT_EQ(a, b);
+  // the first rows of the failing-variant sweep too (bad_variant rows from either rank)
+  const fs::path small1 = omnisteer::cli_test::TempDir("sweep_mpi", "small_one");
+  const fs::path small2 = omnisteer::cli_test::TempDir("sweep_mpi", "small_two");
+  ASSERT_EQ(omnisteer::cli_test::RunCli("sweep tests/integration/sweeps/small.yaml -q -o " +
+                                        small1.string())
+                .exit_code,
+            0);
+  const auto r3 = RunMpi(2, "sweep tests/integration/sweeps/small.yaml -q -o " + small2.string());
+  ASSERT_EQ(r3.exit_code, 0) << r3.output;
+  EXPECT_EQ(ReadFile(small1 / "results.csv"), ReadFile(small2 / "results.csv"));
+}
+
+TEST(SweepMpiTest, ABadSweepFileIsExitTwoOnEveryRank) {
+  const fs::path dir = omnisteer::cli_test::TempDir("sweep_mpi", "bad");
+  const auto r = RunMpi(2, "sweep tests/integration/sweeps/unknown_key.yaml -o " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("trajectory.sped_kmh: is not a key of the scenario"), std::string::npos)
+      << r.output;
+}
+
+}  // namespace
