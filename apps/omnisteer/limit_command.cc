@@ -69,8 +69,17 @@ sweep::SweepSpec OneRun(const sweep::SweepSpec& base, double value) {
   return s;
 }
 
+// a value for the terminal (limit.json keeps every digit)
+std::string Short(double v) { return fmt::format("{:.6g}", v); }
+
 std::string Detail(const nlohmann::json& fields, const std::vector<std::string>& names) {
-  std::string out = "status " + fields.value("status", std::string("?"));
+  const std::string status = fields.value("status", std::string("?"));
+  std::string out = "status " + status;
+  if (status != "passed") {
+    std::string reason = fields.value("reason", std::string());
+    if (reason.size() > 90) reason = reason.substr(0, 87) + "...";
+    out += " (" + reason + ")";
+  }
   for (const std::string& n : names) {
     if (n == "status") continue;
     const nlohmann::json v = fields.contains(n) ? fields[n] : nlohmann::json();
@@ -163,9 +172,8 @@ int Run(const LimitCommandOptions& o) {
       p.value = values[i];
       p.passes = !condition.Evaluate(f);
       p.detail = Detail(f, condition.fields());
-      std::printf("  %s = %-10s %-6s %s\n", o.keys.front().c_str(),
-                  sweep::FormatCell(values[i]).c_str(), p.passes ? "passes" : "fails",
-                  p.detail.c_str());
+      std::printf("  %s = %-10s %-6s %s\n", o.keys.front().c_str(), Short(values[i]).c_str(),
+                  p.passes ? "passes" : "fails", p.detail.c_str());
       std::fflush(stdout);
       nlohmann::json pj = {{"value", values[i]}, {"passes", p.passes}, {"record", records[i]}};
       probes_json.push_back(pj);
@@ -183,8 +191,7 @@ int Run(const LimitCommandOptions& o) {
     case sweep::LimitOutcome::kFound:
       outcome = "found";
       std::printf("limit: %s = %s passes, %s fails (%zu runs)\n", key.c_str(),
-                  sweep::FormatCell(r.limit).c_str(), sweep::FormatCell(r.first_failure).c_str(),
-                  runs);
+                  Short(r.limit).c_str(), Short(r.first_failure).c_str(), runs);
       break;
     case sweep::LimitOutcome::kUpperPasses:
       outcome = "upper_passes";

@@ -278,7 +278,20 @@ nlohmann::json RunVariant(VariantBuilder& builder, long long run_id,
       t2 = Clock::now();
       record["summary"] = io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle);
       record["status"] = StatusOfClosedLoop(summary.termination);
-      if (record["status"] != "passed") record["reason"] = summary.termination_detail;
+      if (record["status"] != "passed") {
+        // name the monitor that stopped the run
+        std::string reason = summary.termination_detail;
+        for (const control::MonitorEvent& e : summary.monitor_events) {
+          if (!e.fault) continue;
+          const bool named = e.wheel >= 0 && static_cast<std::size_t>(e.wheel) < setup.vehicle.wheels.size();
+          reason = std::string(control::MonitorName(e.monitor)) +
+                   (named ? " (" + setup.vehicle.wheels[static_cast<std::size_t>(e.wheel)].name + ")"
+                          : std::string()) +
+                   ": " + reason;
+          break;
+        }
+        record["reason"] = reason;
+      }
     } else {
       sim::ScenarioSetup setup;
       try {

@@ -1,7 +1,7 @@
 # A short closed-loop straight (car mode, 5 m at up to 6 km/h): a few seconds simulated, so a sweep
 # of it runs in well under a second per run. The base of the sweep tests.
 name: short_straight
-duration: 8
+duration: 15
 plant_step: 0.001
 output_step: 0.01
 trajectory:
