@@ -138,7 +138,7 @@ std::string Progress::Line(long long done_now, long long failed) const {
     const int filled = static_cast<int>(kWidth * pct / 100.0);
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.resize(kWidth, '.');
-    std::snprintf(text, sizeof text, "\r[%s] %lld/%lld %5.1f%%  %.2f runs/s  %s left  %lld failed ",
+    std::snprintf(text, sizeof text, "\r[%s] %lld/%lld %5.1f%%  %.2f runs/s  %s left  %lld failed\x1b[K",
                   bar.c_str(), done, total_, pct, rate, eta.c_str(), failed);
   } else {
     std::snprintf(text, sizeof text,
