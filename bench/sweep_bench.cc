@@ -26,7 +26,7 @@ const sweep::SweepSpec& Spec() {
   return spec;
 }
 
-// runs/s of a 16-run sweep of the default manoeuvre with `threads` workers
+// runs/s of a 48-run sweep of the default manoeuvre with `threads` workers
 void BM_SweepThroughput(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   const fs::path dir = fs::temp_directory_path() / "omnisteer_sweep_bench";
@@ -60,13 +60,13 @@ void BM_RunOverheadOutsideSimulation(benchmark::State& state) {
   long long id = 0;
   for (auto _ : state) {
     const auto t0 = Clock::now();
-    const sim::ScenarioSpec spec = builder.Scenario(id % 16);
+    const sim::ScenarioSpec spec = builder.Scenario(id % 48);
     const sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
     const auto t1 = Clock::now();
     const sim::ClosedLoopSummary summary = sim::RunClosedLoop(setup, nullptr);
     const auto t2 = Clock::now();
-    nlohmann::json record = {{"run_id", id % 16}, {"status", "passed"}, {"reason", ""},
-                             {"seed", spec.seed}, {"variant", {{"seed", std::to_string(id % 16 + 1)}}}};
+    nlohmann::json record = {{"run_id", id % 48}, {"status", "passed"}, {"reason", ""},
+                             {"seed", spec.seed}, {"variant", {{"seed", std::to_string(id % 48 + 1)}}}};
     record["summary"] = io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle);
     const std::string row = sweep::CsvLine(sweep::RecordCells(record, Spec(), columns));
     sweep::WriteRunRecord(dir, record);

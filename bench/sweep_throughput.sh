@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sweep throughput of the default manoeuvre (bench/sweeps/iso3888_2_repeat.yaml, 16 runs) with
+# Sweep throughput of the default manoeuvre (bench/sweeps/iso3888_2_repeat.yaml, 48 runs) with
 # 1 and 2 processes (MPI ranks, one thread each) and with 1 and 2 threads in one process.
 # Usage: bench/sweep_throughput.sh [BUILD_DIR]   (default build/default; run from the project root)
 # Prints the load average before each measurement: the figures only mean something on an idle

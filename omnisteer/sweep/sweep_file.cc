@@ -27,8 +27,9 @@ std::vector<double> GridValues(double start, double stop, int count, bool log) {
   if (count == 1) return {start};
   for (int i = 0; i < count; ++i) {
     const double f = static_cast<double>(i) / static_cast<double>(count - 1);
+    // linear: multiply before dividing, so a grid of whole numbers is whole numbers
     double v = log ? std::exp(std::log(start) + f * (std::log(stop) - std::log(start)))
-                   : start + f * (stop - start);
+                   : start + (stop - start) * static_cast<double>(i) / static_cast<double>(count - 1);
     // exact ends, whatever the rounding inside
     if (i == 0) v = start;
     if (i == count - 1) v = stop;

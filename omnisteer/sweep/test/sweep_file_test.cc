@@ -106,6 +106,9 @@ TEST(SweepFileTest, GridIsLinearOrLogarithmicWithExactEnds) {
   EXPECT_NEAR(log[1], 1.0, 1e-12);
   EXPECT_NEAR(log[2], 10.0, 1e-11);
   EXPECT_EQ(GridValues(3.0, 5.0, 1, false), std::vector<double>{3.0});
+  // whole numbers stay whole (a grid of seeds or look-ahead points)
+  const std::vector<double> seeds = GridValues(1.0, 48.0, 48, false);
+  for (int i = 0; i < 48; ++i) EXPECT_EQ(seeds[i], 1.0 + i);
 }
 
 TEST(SweepFileTest, RandomSamplesAreReproducibleAndDependOnTheSeed) {
