@@ -16,5 +16,5 @@ endif()
 omnisteer_add_test(sweep_test
   SOURCES test/sweep_file_test.cc test/key_path_test.cc test/variants_test.cc
           test/variant_run_test.cc test/results_dir_test.cc test/condition_test.cc
-          test/limit_search_test.cc
+          test/limit_search_test.cc test/sweep_runner_test.cc
   DEPS omnisteer::sweep)

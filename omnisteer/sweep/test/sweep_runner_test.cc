@@ -1,0 +1,92 @@
+#include "omnisteer/sweep/sweep_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "omnisteer/sweep/results_dir.h"
+#include "omnisteer/sweep/test/test_support.h"
+
+namespace omnisteer::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+SweepSpec Spec(const fs::path& dir) {
+  return ReadSweepYaml(R"(base: base.yaml
+variations:
+  - {key: vehicle.mass, values: [250, -1, 350]}
+  - {key: initial.speed_kmh, values: [5, 10]}
+)",
+                       "sweep.yaml", dir);
+}
+
+TEST(SweepRunnerTest, ThreadsGiveTheTableOfOneThreadAndResumeSkipsFinishedRuns) {
+  const fs::path dir = test::TempDirWithBase("runner");
+  const SweepSpec spec = Spec(dir);
+  SweepOptions options;
+  options.progress = false;
+  options.jobs = 1;
+  const SweepStats one = RunSweep(spec, dir / "one", options);
+  EXPECT_EQ(one.total, 6);
+  EXPECT_EQ(one.ran, 6);
+  EXPECT_EQ(one.by_status.at("passed"), 4);
+  EXPECT_EQ(one.by_status.at("bad_variant"), 2);
+  options.jobs = 3;
+  const SweepStats three = RunSweep(spec, dir / "three", options);
+  EXPECT_EQ(three.workers, 3);
+  const std::string table = Read(dir / "one" / "results.csv");
+  EXPECT_EQ(table, Read(dir / "three" / "results.csv"));
+  // header and six rows, sorted by run id
+  std::istringstream lines(table);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line.rfind("run_id,vehicle.mass,initial.speed_kmh,status,reason,seed,", 0), 0u) << line;
+  for (int id = 0; id < 6; ++id) {
+    ASSERT_TRUE(std::getline(lines, line));
+    EXPECT_EQ(line.rfind(std::to_string(id) + ",", 0), 0u) << line;
+  }
+  // remove two records: the rerun does exactly those
+  fs::remove(RunRecordPath(dir / "three", 1));
+  fs::remove(RunRecordPath(dir / "three", 4));
+  const SweepStats resumed = RunSweep(spec, dir / "three", options);
+  EXPECT_EQ(resumed.skipped, 4);
+  EXPECT_EQ(resumed.ran, 2);
+  EXPECT_EQ(Read(dir / "three" / "results.csv"), table);
+}
+
+TEST(SweepRunnerTest, PlainProgressLinesSayDoneRateAndTimeLeft) {
+  const fs::path dir = test::TempDirWithBase("progress");
+  const fs::path log = dir / "progress.txt";
+  std::FILE* f = std::fopen(log.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  {
+    Progress p(f, false, 1e9, 10, 4);
+    p.Update(0, 0, true);
+    p.End(6, 1);
+  }
+  std::fclose(f);
+  const std::string text = Read(log);
+  EXPECT_NE(text.find("sweep: 4/10 runs (40.0%), 0.00 runs/s, -- left, 0 failed\n"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("sweep: 10/10 runs (100.0%), "), std::string::npos) << text;
+  EXPECT_NE(text.find("0:00:00 left, 1 failed\n"), std::string::npos) << text;
+}
+
+TEST(SweepRunnerTest, DefaultJobsShareTheCoresBetweenLocalRanks) {
+  EXPECT_EQ(DefaultJobs(3, 1), 3);
+  EXPECT_GE(DefaultJobs(0, 1), 1);
+  EXPECT_EQ(DefaultJobs(0, 100000), 1);
+}
+
+}  // namespace
+}  // namespace omnisteer::sweep
