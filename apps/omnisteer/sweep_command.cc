@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "apps/omnisteer/command.h"
 #include "omnisteer/core/diagnostics.h"
@@ -31,6 +32,7 @@ struct SweepCommandOptions {
   double run_time_limit = 0.0;
   std::string progress = "auto";
   bool quiet = false;
+  std::vector<std::string> retry;
 };
 
 // the final report of rank 0 / the only process
@@ -73,6 +75,7 @@ int Run(const SweepCommandOptions& o) {
   const bool tty = isatty(fileno(stderr)) != 0;
   options.progress = o.progress != "none" && !o.quiet;
   options.progress_bar = o.progress == "bar" || (o.progress == "auto" && tty);
+  options.retry.insert(o.retry.begin(), o.retry.end());
 
   const char* size_text = std::getenv("OMPI_COMM_WORLD_SIZE");
   const int mpi_size = size_text != nullptr ? std::atoi(size_text) : 1;
@@ -126,6 +129,11 @@ CommandRunner RegisterSweepCommand(CLI::App& app) {
   sub->add_option("--progress", options->progress,
                   "auto (a bar on a terminal, else lines), bar, lines or none")
       ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
+  sub->add_option("--retry", options->retry,
+                  "on resume, run again the recorded runs with these statuses (e.g. time_limit "
+                  "error)")
+      ->check(CLI::IsMember({"passed", "monitor_fault", "non_finite", "time_limit", "bad_variant",
+                             "error"}));
   sub->add_flag("-q,--quiet", options->quiet, "no progress and no report");
   return [options] { return Run(*options); };
 }

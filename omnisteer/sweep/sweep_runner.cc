@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <initializer_list>
+#include <iterator>
 
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/sweep/results_dir.h"
@@ -175,7 +176,11 @@ SweepSession::SweepSession(const SweepSpec& spec, fs::path dir, const SweepOptio
   header_ = TableHeader(spec, columns_);
   total_ = RunCount(spec);
   OpenResultsDir(dir_, SweepFingerprint(spec), total_, header_, "-o");
-  const std::map<long long, nlohmann::json> done = LoadRunRecords(dir_, total_);
+  std::map<long long, nlohmann::json> done = LoadRunRecords(dir_, total_);
+  for (auto it = done.begin(); it != done.end();) {
+    const bool again = options.retry.count(it->second.value("status", std::string())) > 0;
+    it = again ? done.erase(it) : std::next(it);
+  }
   for (const auto& [id, record] : done) {
     rows_[id] = CsvLine(RecordCells(record, spec, columns_));
     ++by_status_[record.value("status", std::string("error"))];

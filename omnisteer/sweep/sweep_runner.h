@@ -19,6 +19,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -35,6 +36,9 @@ struct SweepOptions {
   bool progress_bar = false;     ///< a redrawn bar (a terminal) instead of plain lines
   double progress_interval_s = 5.0;  ///< between plain progress lines
   std::FILE* progress_stream = stderr;
+  /// Statuses whose recorded runs are run again on resume (e.g. time_limit, error); the others
+  /// are kept.
+  std::set<std::string> retry;
 };
 
 /// What a worker reports for one finished run.

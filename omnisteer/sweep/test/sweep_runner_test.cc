@@ -62,6 +62,13 @@ TEST(SweepRunnerTest, ThreadsGiveTheTableOfOneThreadAndResumeSkipsFinishedRuns) 
   EXPECT_EQ(resumed.skipped, 4);
   EXPECT_EQ(resumed.ran, 2);
   EXPECT_EQ(Read(dir / "three" / "results.csv"), table);
+  // --retry bad_variant: the two bad rows are done again, the rest kept
+  options.retry = {"bad_variant"};
+  const SweepStats retried = RunSweep(spec, dir / "three", options);
+  EXPECT_EQ(retried.skipped, 4);
+  EXPECT_EQ(retried.ran, 2);
+  EXPECT_EQ(retried.by_status.at("bad_variant"), 2);
+  EXPECT_EQ(Read(dir / "three" / "results.csv"), table);
 }
 
 TEST(SweepRunnerTest, PlainProgressLinesSayDoneRateAndTimeLeft) {
