@@ -14,7 +14,7 @@ report() {  # label, then the command
   local label=$1; shift
   rm -rf "$out/dir"
   echo "== $label (load average: $(cut -d' ' -f1-3 /proc/loadavg))"
-  "$@" "$sweep" -o "$out/dir" --progress none | grep -E "throughput|outside the simulation"
+  "$@" "$sweep" -o "$out/dir" --progress none | grep -E "throughput|outside the simulation|CPU time per run"
 }
 report "1 process, 1 thread" "$tool" sweep --jobs 1
 report "1 process, 2 threads" "$tool" sweep --jobs 2

@@ -53,7 +53,7 @@ bool TryReceive(int source, int tag, std::string* text, int* from) {
 
 nlohmann::json ToJson(const FinishedRun& r) {
   return {{"id", r.run_id}, {"status", r.status}, {"row", r.row}, {"sim", r.simulation_s},
-          {"run", r.run_s}};
+          {"run", r.run_s},    {"cpu", r.cpu_s}};
 }
 
 FinishedRun FromJson(const nlohmann::json& j) {
@@ -63,6 +63,7 @@ FinishedRun FromJson(const nlohmann::json& j) {
   r.row = j.at("row").get<std::string>();
   r.simulation_s = j.at("sim").get<double>();
   r.run_s = j.at("run").get<double>();
+  r.cpu_s = j.at("cpu").get<double>();
   return r;
 }
 

@@ -54,6 +54,11 @@ double SweepStats::Overhead() const {
   return 1.0 - simulation_s / (workers * wall_s);
 }
 
+double SweepStats::CpuShare() const {
+  if (wall_s <= 0.0 || workers <= 0 || ran == 0) return 0.0;
+  return cpu_s / (workers * wall_s);
+}
+
 // --- RunWorker ---
 
 RunWorker::RunWorker(const SweepSpec& spec, fs::path dir, std::vector<std::string> summary_columns,
@@ -71,7 +76,10 @@ FinishedRun RunWorker::Run(long long run_id) {
   out.run_id = run_id;
   out.status = record.at("status").get<std::string>();
   out.row = CsvLine(RecordCells(record, builder_.spec(), summary_columns_));
-  if (record.contains("times")) out.simulation_s = record["times"].value("simulation_s", 0.0);
+  if (record.contains("times")) {
+    out.simulation_s = record["times"].value("simulation_s", 0.0);
+    out.cpu_s = record["times"].value("cpu_s", 0.0);
+  }
   out.run_s = NowSeconds() - t0;
   return out;
 }
@@ -212,6 +220,7 @@ void SweepSession::Finish(FinishedRun run) {
   ++ran_;
   simulation_s_ += run.simulation_s;
   run_s_ += run.run_s;
+  cpu_s_ += run.cpu_s;
   rows_[run.run_id] = std::move(run.row);
 }
 
@@ -247,6 +256,7 @@ SweepStats SweepSession::Close(int workers) {
   s.wall_s = NowSeconds() - start_;
   s.simulation_s = simulation_s_;
   s.run_s = run_s_;
+  s.cpu_s = cpu_s_;
   s.workers = workers;
   return s;
 }

@@ -48,6 +48,7 @@ struct FinishedRun {
   std::string row;            ///< the CSV line of results.csv
   double simulation_s = 0.0;  ///< wall time inside the simulation loop
   double run_s = 0.0;         ///< wall time of the whole run in the worker (build, run, record)
+  double cpu_s = 0.0;         ///< CPU time of the run (build and simulation)
 };
 
 /// How a sweep went.
@@ -59,10 +60,14 @@ struct SweepStats {
   double wall_s = 0.0;          ///< of this invocation
   double simulation_s = 0.0;    ///< summed over the runs done now
   double run_s = 0.0;           ///< summed over the runs done now
+  double cpu_s = 0.0;           ///< CPU time, summed over the runs done now
   int workers = 0;              ///< worker threads over all processes
   [[nodiscard]] double RunsPerSecond() const { return wall_s > 0 ? static_cast<double>(ran) / wall_s : 0.0; }
   /// 1 − simulation time / (workers × wall time): everything outside the simulation loops.
   [[nodiscard]] double Overhead() const;
+  /// CPU time of the runs / (workers × wall time): well below 1 when other programs took the
+  /// cores, and then the wall-clock figures say little about the sweep.
+  [[nodiscard]] double CpuShare() const;
 };
 
 /// Builds, runs and records runs; one per worker thread.
@@ -162,6 +167,7 @@ class SweepSession {
   long long failed_now_ = 0;
   double simulation_s_ = 0.0;
   double run_s_ = 0.0;
+  double cpu_s_ = 0.0;
   double start_ = 0.0;
   double last_table_ = 0.0;
   double table_cost_ = 0.0;

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <exception>
 
 #include "omnisteer/io/closed_loop_output.h"
@@ -21,6 +22,13 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
+}
+
+// CPU time of the calling thread [s]
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 YAML::Node ParseBase(const SweepSpec& spec) {
@@ -251,6 +259,7 @@ nlohmann::json RunVariant(VariantBuilder& builder, long long run_id,
   record["status"] = "error";
   record["reason"] = "";
   const Clock::time_point t0 = Clock::now();
+  const double cpu0 = ThreadCpuSeconds();
   Clock::time_point t1 = t0;
   Clock::time_point t2 = t0;
   try {
@@ -317,7 +326,8 @@ nlohmann::json RunVariant(VariantBuilder& builder, long long run_id,
   const Clock::time_point t3 = Clock::now();
   record["times"] = {{"setup_s", Seconds(t0, t1)},
                      {"simulation_s", Seconds(t1, t2)},
-                     {"output_s", Seconds(t2, t3)}};
+                     {"output_s", Seconds(t2, t3)},
+                     {"cpu_s", ThreadCpuSeconds() - cpu0}};
   return record;
 }
 

@@ -14,7 +14,8 @@
 ///   {"run_id": 12, "status": "passed", "reason": "", "seed": 1,
 ///    "variant": {"trajectory.speed_kmh": "30", …},   // the cells of the varied keys
 ///    "summary": {…},                                  // io summary JSON (null for bad_variant)
-///    "times": {"setup_s": …, "simulation_s": …, "output_s": …}}
+///    "times": {"setup_s": …, "simulation_s": …, "output_s": …,   // wall clock
+///              "cpu_s": …}}                                        // CPU time of the run
 /// @endcode
 /// Status: `passed` (the run ended as `omnisteer run` exits 0: goal_reached or duration, or an
 /// open-loop run completed), `monitor_fault`, `non_finite`, `time_limit`, `bad_variant`, `error`
