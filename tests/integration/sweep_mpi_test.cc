@@ -3,13 +3,21 @@
 // hence --allow-run-as-root, and --oversubscribe for machines with fewer cores than ranks.
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "tests/integration/cli_runner.h"
+
+extern char** environ;
 
 namespace {
 
@@ -68,6 +76,70 @@ TEST(SweepMpiTest, TwoRanksGiveTheTableOfOneProcessCellForCell) {
   const auto r3 = RunMpi(2, "sweep tests/integration/sweeps/small.yaml -q -o " + small2.string());
   ASSERT_EQ(r3.exit_code, 0) << r3.output;
   EXPECT_EQ(ReadFile(small1 / "results.csv"), ReadFile(small2 / "results.csv"));
+}
+
+std::size_t RecordCount(const fs::path& dir) {
+  std::size_t n = 0;
+  if (!fs::exists(dir / "runs")) return 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "runs")) {
+    n += e.is_regular_file() && e.path().extension() == ".json" ? 1 : 0;
+  }
+  return n;
+}
+
+// the pid of the process whose command line names `marker` and whose environment holds `env`
+pid_t FindProcess(const std::string& marker, const std::string& env) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string cmdline = ReadFile(e.path() / "cmdline");
+    if (cmdline.find("omnisteer") == std::string::npos || cmdline.find(marker) == std::string::npos ||
+        cmdline.find("mpirun") != std::string::npos) {
+      continue;
+    }
+    const std::string environ_text = ReadFile(e.path() / "environ");
+    if (environ_text.find(env) != std::string::npos) return static_cast<pid_t>(std::stol(name));
+  }
+  return -1;
+}
+
+TEST(SweepMpiTest, ARankThatDiesLosesOnlyItsRunsInFlight) {
+  const fs::path one = omnisteer::cli_test::TempDir("sweep_mpi", "kill_one");
+  const fs::path dir = omnisteer::cli_test::TempDir("sweep_mpi", "kill_two");
+  const std::string sweep = "tests/integration/sweeps/resume.yaml";
+  std::vector<std::string> args{OMNISTEER_MPIEXEC, "--allow-run-as-root", "--oversubscribe",
+                                "-np", "2", OMNISTEER_CLI, "sweep", sweep, "-o", dir.string(), "-q"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 1);
+  pid_t mpirun = 0;
+  ASSERT_EQ(posix_spawn(&mpirun, OMNISTEER_MPIEXEC, nullptr, nullptr, argv.data(), environ), 0);
+  // once a few runs are on disk, kill rank 1
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  pid_t rank1 = -1;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (RecordCount(dir) >= 6) {
+      rank1 = FindProcess(dir.string(), "OMPI_COMM_WORLD_RANK=1");
+      if (rank1 > 0) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_GT(rank1, 0) << "rank 1 not found (did the sweep end before?)";
+  ASSERT_EQ(kill(rank1, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(mpirun, &status, 0), mpirun);
+  EXPECT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "mpirun reported success";
+  const std::size_t kept = RecordCount(dir);
+  EXPECT_GE(kept, 6u);
+  EXPECT_LT(kept, 40u) << "the sweep had finished before the kill";
+
+  // the rerun completes the table: that of one process, cell for cell
+  const auto r = RunMpi(2, "sweep " + sweep + " -o " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(std::to_string(kept) + " resumed"), std::string::npos) << r.output;
+  ASSERT_EQ(omnisteer::cli_test::RunCli("sweep " + sweep + " -q --jobs 1 -o " + one.string()).exit_code, 0);
+  EXPECT_EQ(ReadFile(one / "results.csv"), ReadFile(dir / "results.csv"));
 }
 
 TEST(SweepMpiTest, ABadSweepFileIsExitTwoOnEveryRank) {
