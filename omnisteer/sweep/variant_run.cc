@@ -214,6 +214,18 @@ std::vector<Problem> CheckVariationKeys(const SweepSpec& spec) {
         }
       }
     }
+    if (!problems.empty()) return problems;
+    // run 0 is bad: when the base scenario on its own is bad too, that is bad input (with the
+    // base file's own lines), not a row per run
+    try {
+      (void)sim::ReadScenarioYaml(spec.base_text, spec.base_file.string(),
+                                  spec.base_file.parent_path());
+    } catch (const InputError& base_error) {
+      for (Problem p : base_error.problems()) {
+        p.message = "in the base scenario: " + p.message;
+        problems.push_back(std::move(p));
+      }
+    }
   }
   return problems;
 }

@@ -66,7 +66,9 @@ class VariantBuilder {
 };
 
 /// Problems of the sweep file found by building run 0: a varied key that the scenario schema
-/// does not know, or that cannot be set in the base tree. Empty when the keys are fine.
+/// does not know, or that cannot be set in the base tree; and, when run 0 is rejected and the base
+/// scenario on its own is rejected too, the base scenario's problems (at its own lines). Empty
+/// when the keys and the base are fine.
 [[nodiscard]] std::vector<Problem> CheckVariationKeys(const SweepSpec& spec);
 
 /// A hash of everything that defines the runs (the parsed base scenario, keys, values, groups,

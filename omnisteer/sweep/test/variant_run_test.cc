@@ -45,6 +45,18 @@ TEST(VariantRunTest, ValidKeysPassTheCheckEvenWithABadFirstValue) {
   EXPECT_TRUE(CheckVariationKeys(s).empty()) << Dump(CheckVariationKeys(s));
 }
 
+TEST(VariantRunTest, ABadBaseScenarioIsBadInputAtItsOwnLines) {
+  const auto dir = TempDirWithBase("run_bad_base", "duration: -1\nvehicle: {mass: 300}\n");
+  const SweepSpec s = ReadSweepYaml("base: base.yaml\nvariations:\n  - {key: vehicle.mass, values: [250]}\n",
+                                    "sweep.yaml", dir);
+  const std::vector<Problem> p = CheckVariationKeys(s);
+  ASSERT_EQ(p.size(), 1u) << Dump(p);
+  EXPECT_EQ(p[0].key_path, "duration");
+  EXPECT_EQ(p[0].line, 1);
+  EXPECT_NE(p[0].file.find("base.yaml"), std::string::npos);
+  EXPECT_NE(p[0].message.find("in the base scenario"), std::string::npos);
+}
+
 TEST(VariantRunTest, OverridesReachTheScenario) {
   const SweepSpec s = Sweep("run_overrides",
                             "  - {key: vehicle.mass, values: [250, 350]}\n"
