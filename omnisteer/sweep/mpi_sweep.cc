@@ -140,6 +140,7 @@ SweepStats RunWorkerRank(const SweepSpec& spec, const fs::path& dir,
 
   const int hold = jobs + 1;  // one queued ahead per rank hides the request latency
   bool outstanding = false;
+  int asked = 0;  // ids wanted by the outstanding request
   bool first = true;
   std::string text;
   const double start = NowSeconds();
@@ -150,7 +151,7 @@ SweepStats RunWorkerRank(const SweepSpec& spec, const fs::path& dir,
       outstanding = false;
       const nlohmann::json m = nlohmann::json::parse(text);
       const std::lock_guard<std::mutex> lock(mutex);
-      if (m.at("ids").empty()) no_more = true;
+      if (m.at("ids").empty() && asked > 0) no_more = true;  // rank 0 has nothing left
       for (const nlohmann::json& id : m.at("ids")) queue.push_back(id.get<long long>());
       ready.notify_all();
     }
@@ -195,6 +196,7 @@ SweepStats RunWorkerRank(const SweepSpec& spec, const fs::path& dir,
         busy = true;
         if (done) break;
         outstanding = true;
+        asked = want;
       }
     }
     if (!busy) Idle();
