@@ -28,9 +28,11 @@ CommandRunner RegisterTrajectoryCommand(CLI::App& app);
 CommandRunner RegisterKinematicsCommand(CLI::App& app);
 /// `omnisteer tire FILE.tir --fz N --kappa K --alpha A [--gamma G] [--vx V] --csv OUT.csv`
 CommandRunner RegisterTireCommand(CLI::App& app);
-/// `omnisteer run [SCENARIO.yaml] [-o DIR] [--no-time-series] [--time-limit S]`
+/// `omnisteer run [SCENARIO.yaml] [-o DIR] [--no-time-series] [--time-limit S] [--report]`
 CommandRunner RegisterRunCommand(CLI::App& app);
 /// `omnisteer validate SCENARIO.yaml`
 CommandRunner RegisterValidateCommand(CLI::App& app);
+/// `omnisteer report DIR [DIR2 ...] [-o report.html] [--png OUTDIR]`
+CommandRunner RegisterReportCommand(CLI::App& app);
 
 }  // namespace omnisteer::cli

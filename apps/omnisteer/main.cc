@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   add(&RegisterTireCommand);
   add(&RegisterRunCommand);
   add(&RegisterValidateCommand);
+  add(&RegisterReportCommand);
 
   try {
     app.parse(argc, argv);

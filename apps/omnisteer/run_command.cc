@@ -1,6 +1,7 @@
 // `omnisteer run [SCENARIO.yaml] [-o DIR]`: one scenario through the vehicle model — open loop
 // (`inputs:`, a design study of §3.2) or closed loop (`trajectory:`, the control stack of §4.3);
-// writes DIR/timeseries.csv and DIR/summary.json and prints a short summary table
+// writes DIR/timeseries.csv, DIR/summary.json, DIR/run.json (and DIR/reference.csv in closed
+// loop; io/run_description.h), with --report DIR/report.html, and prints a short summary table
 // (docs/scenario_files.md, docs/design_studies.md, docs/closed_loop.md).
 
 #include <fmt/format.h>
@@ -17,6 +18,8 @@
 #include "omnisteer/io/closed_loop_output.h"
 #include "omnisteer/io/csv_writer.h"
 #include "omnisteer/io/json_summary.h"
+#include "omnisteer/io/run_description.h"
+#include "omnisteer/report/report_page.h"
 #include "omnisteer/scenario/data_dir.h"
 #include "omnisteer/sim/closed_loop_run.h"
 #include "omnisteer/sim/scenario_file.h"
@@ -37,7 +40,17 @@ struct RunCommandOptions {
   bool no_time_series = false;
   double time_limit = 0.0;  // wall-clock limit [s], 0: none
   bool quiet = false;
+  bool report = false;  // also write DIR/report.html
 };
+
+// `--report`: DIR/report.html of the run just written (also after a run that ended early)
+void WriteRunReport(const RunCommandOptions& o, const fs::path& dir) {
+  if (!o.report) return;
+  const fs::path out = dir / "report.html";
+  const report::ReportResult r = report::WriteReport({dir}, out);
+  std::printf("  %-34s %s (%.1f MB)\n", "report", out.string().c_str(),
+              static_cast<double>(r.bytes) / 1e6);
+}
 
 int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec, const fs::path& dir) {
   sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
@@ -48,10 +61,18 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec, con
   csv.reset();
   io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle),
                           dir / "summary.json");
+  io::RunDescription description;
+  description.kind = "closed_loop";
+  description.scenario = spec.name;
+  description.vehicle = &setup.vehicle;
+  description.reference = &setup.spec.table;
+  description.track = setup.spec.track ? &*setup.spec.track : nullptr;
+  io::WriteRunDescription(description, dir);
   if (!o.quiet) {
     std::fputs(io::FormatClosedLoopSummary(summary).c_str(), stdout);
     std::printf("  %-34s %s\n", "output", dir.string().c_str());
   }
+  if (!o.no_time_series) WriteRunReport(o, dir);
   switch (summary.termination) {
     case sim::ClosedLoopTermination::kGoalReached:
     case sim::ClosedLoopTermination::kDuration:
@@ -64,6 +85,9 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec, con
 }
 
 int Run(const RunCommandOptions& o) {
+  if (o.report && o.no_time_series) {
+    throw InputError("--report", "the report draws the time series: drop --no-time-series");
+  }
   std::string file = o.scenario;
   if (file.empty()) {
     const std::optional<fs::path> found = FindDataFile(kDefaultScenario);
@@ -92,11 +116,17 @@ int Run(const RunCommandOptions& o) {
   const sim::RunSummary summary = sim::RunScenario(setup, options, csv.get());
   csv.reset();
   io::WriteJsonAtomically(io::SummaryToJson(summary, spec), dir / "summary.json");
+  io::RunDescription description;
+  description.kind = "open_loop";
+  description.scenario = spec.name;
+  description.vehicle = &setup.vehicle;
+  io::WriteRunDescription(description, dir);
 
   if (!o.quiet) {
     std::fputs(sim::FormatSummaryTable(summary).c_str(), stdout);
     std::printf("  %-34s %s\n", "output", dir.string().c_str());
   }
+  if (!o.no_time_series) WriteRunReport(o, dir);
   if (summary.termination != sim::Termination::kCompleted) {
     std::fprintf(stderr, "run ended early: %s (%s)\n", sim::TerminationName(summary.termination),
                  summary.termination_detail.c_str());
@@ -112,7 +142,8 @@ CommandRunner RegisterRunCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "run",
       "Run a scenario through the vehicle model: open loop (inputs:) or closed loop "
-      "(trajectory:); writes DIR/timeseries.csv and DIR/summary.json. Exit 0: completed (goal "
+      "(trajectory:); writes DIR/timeseries.csv, DIR/summary.json and DIR/run.json (with "
+      "--report also DIR/report.html). Exit 0: completed (goal "
       "reached or duration), 2: bad input, 3: the run ended on a monitor fault, a non-finite "
       "state or the time limit.");
   sub->add_option(
@@ -126,6 +157,8 @@ CommandRunner RegisterRunCommand(CLI::App& app) {
                   "wall-clock limit of the run [s] (0: none); reaching it exits with 3")
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("-q,--quiet", options->quiet, "no summary table on stdout");
+  sub->add_flag("--report", options->report,
+                "also write DIR/report.html (omnisteer report DIR); needs the time series");
   return [options] { return Run(*options); };
 }
 

@@ -1,0 +1,102 @@
+// `omnisteer report DIR [DIR2 …] [-o report.html] [--png OUTDIR]`: one self-contained HTML
+// report of one or more run folders written by `omnisteer run` (several are overlaid), and
+// optionally its main figures as PNG through headless Chromium (docs/report.md).
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "apps/omnisteer/command.h"
+#include "omnisteer/core/diagnostics.h"
+#include "omnisteer/report/png_export.h"
+#include "omnisteer/report/report_page.h"
+
+namespace omnisteer::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReportCommandOptions {
+  std::vector<std::string> dirs;
+  std::string output;   // empty: DIR/report.html (one folder only)
+  std::string png_dir;  // empty: no PNG
+  std::size_t max_points = 4000;
+  std::string title;
+};
+
+int Report(const ReportCommandOptions& o) {
+  if (o.dirs.size() > 1 && o.output.empty()) {
+    throw InputError("-o", "several run folders are overlaid into one page: give its file with "
+                           "-o FILE.html");
+  }
+  const fs::path out = o.output.empty() ? fs::path(o.dirs.front()) / "report.html"
+                                        : fs::path(o.output);
+  std::vector<fs::path> dirs(o.dirs.begin(), o.dirs.end());
+  report::ReportOptions options;
+  options.max_points = o.max_points;
+  options.title = o.title;
+  const auto start = std::chrono::steady_clock::now();
+  const report::ReportResult result = report::WriteReport(dirs, out, options);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::printf("report: %s (%.1f MB, %.0f ms)\n", out.string().c_str(),
+              static_cast<double>(result.bytes) / 1e6, ms);
+  for (const report::RunFolder& r : result.runs) {
+    for (const std::string& n : r.notes) std::printf("  note (%s): %s\n", r.name.c_str(), n.c_str());
+  }
+  if (o.png_dir.empty()) return kExitOk;
+
+  const std::optional<fs::path> chromium = report::FindChromium();
+  if (!chromium) {
+    std::fprintf(stderr,
+                 "error: --png needs Chromium, which was not found (looked for $OMNISTEER_CHROMIUM, "
+                 "then chromium, chromium-browser, google-chrome on PATH); on Debian: "
+                 "apt-get install chromium. The HTML report was written.\n");
+    return kExitFailure;
+  }
+  bool closed = false;
+  for (const report::RunFolder& r : result.runs) closed = closed || r.kind == "closed_loop";
+  report::PngOptions png;
+  png.chromium = *chromium;
+  const auto png_start = std::chrono::steady_clock::now();
+  const std::vector<fs::path> files = report::RenderPngs(
+      out, report::MainFigures(closed ? "closed_loop" : "open_loop"), o.png_dir, png);
+  const double png_ms = std::chrono::duration<double, std::milli>(
+                            std::chrono::steady_clock::now() - png_start)
+                            .count();
+  std::printf("png: %zu figures in %s (%.1f s)\n", files.size(), o.png_dir.c_str(), png_ms / 1e3);
+  for (const fs::path& f : files) std::printf("  %s\n", f.string().c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+CommandRunner RegisterReportCommand(CLI::App& app) {
+  auto options = std::make_shared<ReportCommandOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "report",
+      "Write one self-contained HTML report (opens offline) of run folders written by "
+      "`omnisteer run`: verdict, monitor events, the path seen from above with an animation, "
+      "the time plots of the thesis; several folders are overlaid. Exit 0: written, 2: a bad "
+      "or missing file in a run folder, 1: assets or Chromium missing.");
+  sub->add_option("dirs", options->dirs, "run folders (timeseries.csv + summary.json)")
+      ->required()
+      ->expected(1, -1);
+  sub->add_option("-o,--output", options->output,
+                  "the HTML file; default DIR/report.html (required with several folders)");
+  sub->add_option("--png", options->png_dir,
+                  "also render the main figures to OUTDIR/<figure>.png with headless Chromium");
+  sub->add_option("--max-points", options->max_points,
+                  "points per time-plot trace before min/max thinning for display (default 4000)")
+      ->check(CLI::Range(std::size_t{4}, std::size_t{1000000}));
+  sub->add_option("--title", options->title, "page title (default: the run names)");
+  return [options] { return Report(*options); };
+}
+
+}  // namespace omnisteer::cli

@@ -1,0 +1,52 @@
+#pragma once
+/// @file
+/// What a run folder needs besides the time series to be drawn: `DIR/run.json` (the vehicle's
+/// geometry and, for an ISO 3888-2 run, the cones and lanes) and, for a closed-loop run,
+/// `DIR/reference.csv` (the reference table, matrix M). Both are written by `omnisteer run` next
+/// to timeseries.csv and summary.json and read by `omnisteer report` (omnisteer/report/).
+///
+/// `run.json` (SI, radians, body axes B = ISO 8855 at the CoG):
+///   {"format": "omnisteer-run", "format_version": 1,
+///    "kind": "closed_loop" | "open_loop", "scenario": <name>,
+///    "vehicle": {"wheels": [{"name", "x_m", "y_m", "min_steer_rad", "max_steer_rad"}, …],
+///                "tyre_radius_m" (R0), "tyre_width_m" (WIDTH),
+///                "footprint": {"front_m", "rear_m", "left_m", "right_m"}  (sim::VehicleFootprint)},
+///    "reference_file": "reference.csv" | null,
+///    "track": null | {"cones": [{"x_m", "y_m"}, …],
+///                     "lanes": [{"x_start_m", "x_end_m", "y_left_m", "y_right_m"}, …]}}
+///
+/// `reference.csv` has the header of `omnisteer trajectory --csv`:
+///   x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point
+/// (user_point 1 for the user's points, 0 for intermediate and padding rows).
+/// Both files are written via a temporary file and a rename.
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "omnisteer/plant/vehicle_model.h"
+#include "omnisteer/trajectory/generators.h"
+#include "omnisteer/trajectory/reference_table.h"
+
+namespace omnisteer::io {
+
+/// What run.json describes; pointers may be null (open loop: no table, no track).
+struct RunDescription {
+  std::string kind = "open_loop";  ///< "closed_loop" or "open_loop"
+  std::string scenario;            ///< the scenario's name
+  const plant::VehicleParams* vehicle = nullptr;
+  const ReferenceTable* reference = nullptr;
+  const Iso3888Track* track = nullptr;
+};
+
+/// The run.json object of `description` (`vehicle` must not be null).
+[[nodiscard]] nlohmann::json RunDescriptionToJson(const RunDescription& description);
+
+/// The reference table as CSV text (header and one line per row, full double precision).
+[[nodiscard]] std::string ReferenceTableCsv(const ReferenceTable& table);
+
+/// Writes `dir/run.json` and, when `description.reference` is set, `dir/reference.csv`;
+/// throws std::runtime_error when a file cannot be written.
+void WriteRunDescription(const RunDescription& description, const std::filesystem::path& dir);
+
+}  // namespace omnisteer::io

@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// Rendering a report's figures to PNG through headless Chromium (Debian's `chromium` package),
+/// for documents. For each figure the page is opened as `file://…/report.html#png=<figure>`,
+/// where it draws only that figure at the window's size (web/report.js), and Chromium's own
+/// `--screenshot` writes the image:
+///   chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run
+///            --disable-background-networking --disable-component-update --disable-sync
+///            --hide-scrollbars --user-data-dir=<fresh temporary folder>
+///            --window-size=W,H --virtual-time-budget=… --screenshot=OUT.png URL
+/// `--no-sandbox` because the tool is often run as root (CI) where Chromium's sandbox refuses
+/// to start; the page is the tool's own local file and the network flags keep Chromium off the
+/// network. No Node.js is needed at run time.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace omnisteer::report {
+
+/// The figures `--png` renders: the path and the time figures of the run's kind
+/// ("closed_loop" or "open_loop"), ids as in web/report.js.
+[[nodiscard]] std::vector<std::string> MainFigures(const std::string& kind);
+
+/// The Chromium binary: `$OMNISTEER_CHROMIUM` when set, else the first of chromium,
+/// chromium-browser, google-chrome on PATH; nullopt when none is found.
+[[nodiscard]] std::optional<std::filesystem::path> FindChromium();
+
+struct PngOptions {
+  std::filesystem::path chromium;  ///< the binary (FindChromium)
+  int width = 1400;                ///< window and image size [px]
+  int height = 800;
+  double timeout_s = 90.0;         ///< per figure; Chromium is killed after it
+};
+
+/// Renders `figures` of the report `html` into `out_dir/<figure>.png` (the folder is created);
+/// returns the files written. Throws std::runtime_error when Chromium fails, times out or
+/// writes no image (with what Chromium printed).
+std::vector<std::filesystem::path> RenderPngs(const std::filesystem::path& html,
+                                              const std::vector<std::string>& figures,
+                                              const std::filesystem::path& out_dir,
+                                              const PngOptions& options);
+
+}  // namespace omnisteer::report

@@ -1,0 +1,157 @@
+#include "omnisteer/report/run_folder.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "omnisteer/core/diagnostics.h"
+
+namespace omnisteer::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Folder(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("omnisteer_run_folder_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void Write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+constexpr char kSummary[] = R"({"scenario": "study", "termination": "completed"})";
+constexpr char kCsv[] = "t[s],x[m],fz_fl[N]\n0,0,700\n0.005,0.01,701.5\n0.01,0.02,702\n";
+
+// the message of the InputError `f` throws (empty when it does not throw)
+template <typename F>
+std::string ErrorOf(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunFolderTest, ReadsChannelsUnitsAndSummary) {
+  const fs::path dir = Folder("good");
+  Write(dir / "summary.json", kSummary);
+  Write(dir / "timeseries.csv", kCsv);
+  const RunFolder run = ReadRunFolder(dir);
+  EXPECT_EQ(run.name, "study");
+  EXPECT_EQ(run.kind, "open_loop");
+  ASSERT_EQ(run.series.channels.size(), 3u);
+  EXPECT_EQ(run.series.rows, 3u);
+  EXPECT_EQ(run.series.channels[2].name, "fz_fl");
+  EXPECT_EQ(run.series.channels[2].unit, "N");
+  EXPECT_EQ(run.series.Find("fz_fl")->values[1], 701.5);
+  EXPECT_EQ(run.series.Find("nothing"), nullptr);
+  EXPECT_TRUE(run.description.is_null());
+  EXPECT_FALSE(run.notes.empty());  // no run.json
+}
+
+TEST(RunFolderTest, MissingFilesAreNamed) {
+  const fs::path dir = Folder("missing");
+  EXPECT_NE(ErrorOf([&] { (void)ReadRunFolder(dir); }).find("summary.json: missing"),
+            std::string::npos);
+  Write(dir / "summary.json", kSummary);
+  const std::string e = ErrorOf([&] { (void)ReadRunFolder(dir); });
+  EXPECT_NE(e.find("timeseries.csv: missing"), std::string::npos) << e;
+  EXPECT_NE(ErrorOf([&] { (void)ReadRunFolder(dir / "nope"); }).find("run folder not found"),
+            std::string::npos);
+}
+
+TEST(RunFolderTest, BadSummaryIsNamed) {
+  const fs::path dir = Folder("bad_summary");
+  Write(dir / "summary.json", "{\"termination\": ");
+  Write(dir / "timeseries.csv", kCsv);
+  const std::string e = ErrorOf([&] { (void)ReadRunFolder(dir); });
+  EXPECT_NE(e.find("summary.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("not valid JSON"), std::string::npos) << e;
+  Write(dir / "summary.json", "{\"scenario\": \"x\"}");
+  EXPECT_NE(ErrorOf([&] { (void)ReadRunFolder(dir); }).find("termination"), std::string::npos);
+}
+
+TEST(RunFolderTest, BadNumberNamesLineColumnAndChannel) {
+  const std::string e = ErrorOf([] {
+    (void)ParseTimeSeriesCsv("t[s],x[m],y[m]\n0,1,2\n0.1,1.5,abc\n", "ts.csv");
+  });
+  EXPECT_NE(e.find("ts.csv:3:9"), std::string::npos) << e;
+  EXPECT_NE(e.find("'y'"), std::string::npos) << e;
+  EXPECT_NE(e.find("'abc' is not a number"), std::string::npos) << e;
+}
+
+TEST(RunFolderTest, MismatchedCellCountIsAnError) {
+  const std::string e =
+      ErrorOf([] { (void)ParseTimeSeriesCsv("t[s],x[m]\n0,1\n0.1,1,2\n", "ts.csv"); });
+  EXPECT_NE(e.find("ts.csv:3:1"), std::string::npos) << e;
+  EXPECT_NE(e.find("row has 3 cells, expected 2"), std::string::npos) << e;
+}
+
+TEST(RunFolderTest, NonFiniteIsAnErrorUnlessTheRunEndedOnIt) {
+  const std::string text = "t[s],x[m]\n0,1\n0.1,nan\n0.2,3\n";
+  const std::string e = ErrorOf([&] { (void)ParseTimeSeriesCsv(text, "ts.csv"); });
+  EXPECT_NE(e.find("ts.csv:3:5"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a finite number"), std::string::npos) << e;
+  std::size_t cut = 0;
+  const TimeSeries ts = ParseTimeSeriesCsv(text, "ts.csv", true, &cut);
+  EXPECT_EQ(ts.rows, 1u);
+  EXPECT_EQ(cut, 3u);
+
+  const fs::path dir = Folder("non_finite");
+  Write(dir / "summary.json", R"({"termination": "non_finite_state"})");
+  Write(dir / "timeseries.csv", text);
+  const RunFolder run = ReadRunFolder(dir);
+  EXPECT_EQ(run.series.rows, 1u);
+  ASSERT_FALSE(run.notes.empty());
+  EXPECT_NE(run.notes.front().find("line 3"), std::string::npos);
+}
+
+TEST(RunFolderTest, HeaderAndTimeAreChecked) {
+  EXPECT_NE(ErrorOf([] { (void)ParseTimeSeriesCsv("", "ts.csv"); }).find("empty file"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { (void)ParseTimeSeriesCsv("x[m],t[s]\n1,0\n", "ts.csv"); })
+                .find("expected the time `t[s]`"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { (void)ParseTimeSeriesCsv("t[s],x[m]\n", "ts.csv"); }).find("no data rows"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { (void)ParseTimeSeriesCsv("t[s],x[m]\n0,1\n0,2\n", "ts.csv"); })
+                .find("does not increase"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { (void)ParseTimeSeriesCsv("t[s],x[m\n0,1\n", "ts.csv"); }).find("ts.csv:1:6"),
+            std::string::npos);
+  // CRLF line ends and a trailing empty line are fine
+  EXPECT_EQ(ParseTimeSeriesCsv("t[s],x[m]\r\n0,1\r\n0.1,2\r\n\r\n", "ts.csv").rows, 2u);
+}
+
+TEST(RunFolderTest, ReferenceAndDescriptionAreRead) {
+  const fs::path dir = Folder("closed");
+  Write(dir / "summary.json",
+        R"({"scenario": "iso", "mode": "closed_loop", "termination": "goal_reached"})");
+  Write(dir / "timeseries.csv", kCsv);
+  Write(dir / "reference.csv",
+        "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point\n"
+        "0,0,0,0,1,0,1,0,0,0,0,0,1\n0.5,0,0.5,0,1,0.5,1,0,0,0,0,0,0\n1,0,1,0,1,1,1,0,0,0,0,0,1\n");
+  Write(dir / "run.json", R"({"kind": "closed_loop", "vehicle": {"wheels": [{"name": "fl"}]}})");
+  const RunFolder run = ReadRunFolder(dir);
+  EXPECT_EQ(run.kind, "closed_loop");
+  ASSERT_TRUE(run.reference.has_value());
+  EXPECT_EQ(run.reference->x.size(), 3u);
+  EXPECT_EQ(run.reference->user_point, (std::vector<char>{1, 0, 1}));
+  EXPECT_EQ(run.reference->t[1], 0.5);
+  EXPECT_EQ(run.description["vehicle"]["wheels"][0]["name"], "fl");
+  EXPECT_TRUE(run.notes.empty());
+
+  Write(dir / "reference.csv", "x,y,t,user_point\n0,0,0,1\n0.5,zz,0.5,0\n");
+  const std::string e = ErrorOf([&] { (void)ReadRunFolder(dir); });
+  EXPECT_NE(e.find("reference.csv:3:5"), std::string::npos) << e;
+  Write(dir / "reference.csv", "x,y,t,user_point\n0,0,0,1\n");
+  Write(dir / "run.json", R"({"vehicle": 3})");
+  EXPECT_NE(ErrorOf([&] { (void)ReadRunFolder(dir); }).find("run.json"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace omnisteer::report

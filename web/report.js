@@ -1,0 +1,744 @@
+// omnisteer run report: draws the runs embedded in #omnisteer-data (see
+// omnisteer/report/report_page.h for the data layout and docs/report.md for the figures).
+//
+// window.omnisteerReport = {data, figures, setTime(t), time()} is what the browser test reads:
+// `figures` lists every figure drawn with, per trace, the run and channel it shows and its length.
+(function () {
+  'use strict';
+
+  const DEG = 180 / Math.PI;
+  const data = JSON.parse(document.getElementById('omnisteer-data').textContent);
+  const runs = data.runs;
+  const multi = runs.length > 1;
+  const pngFigure = (/[#&]png=([A-Za-z0-9_-]+)/.exec(window.location.hash) || [])[1] || null;
+
+  // ---------------------------------------------------------------- channels of a run
+  for (const run of runs) {
+    run.channelMap = new Map();
+    for (const c of run.series.channels) run.channelMap.set(c.name, c);
+    const wheels = run.description && run.description.vehicle ? run.description.vehicle.wheels : null;
+    run.wheelNames = wheels ? wheels.map((w) => w.name)
+      : run.series.channels.map((c) => c.name).filter((n) => /^delta_/.test(n) &&
+          !/^delta_(target|rate)_/.test(n)).map((n) => n.slice(6));
+    run.geometry = vehicleGeometry(run);
+  }
+
+  // the rectangle and wheels of a run: run.json, else the thesis robot (Tab. B.4, .tir R0/WIDTH)
+  function vehicleGeometry(run) {
+    const v = run.description && run.description.vehicle;
+    if (v) {
+      return {
+        wheels: v.wheels.map((w) => ({name: w.name, x: w.x_m, y: w.y_m})),
+        radius: v.tyre_radius_m,
+        width: v.tyre_width_m,
+        front: v.footprint.front_m, rear: v.footprint.rear_m,
+        left: v.footprint.left_m, right: v.footprint.right_m,
+      };
+    }
+    const wheels = [{name: 'fl', x: 0.5021, y: 0.5}, {name: 'fr', x: 0.5021, y: -0.5},
+      {name: 'rl', x: -0.4979, y: 0.5}, {name: 'rr', x: -0.4979, y: -0.5}];
+    return {wheels, radius: 0.215, width: 0.105, front: 0.7171, rear: -0.7129, left: 0.5525,
+      right: -0.5525};
+  }
+
+  // ---------------------------------------------------------------- figure definitions
+  // A figure is a column of panels sharing the time axis; a panel lists traces by channel name,
+  // `{w}` stands for each wheel. scale converts the file's SI unit to the unit on the axis.
+  const wheelColours = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#8c564b', '#e377c2'];
+  const closedLoopFigures = [
+    {id: 'deviation', title: 'Deviation from the path and look-ahead distance',
+      thesis: 'Fig. 4.43, 4.47–4.49, 4.51, 4.59, 4.66, 4.68, 4.74, 4.81, 4.86, 4.88',
+      panels: [
+        {unit: 'cross-track error S_e [m]', traces: [
+          {ch: 'cross_track', name: 'S_e (true position)'},
+          {ch: 'cross_track_ctrl', name: 'S_e (controller)', dash: 'dot'}]},
+        {unit: 'look-ahead [m]', traces: [{ch: 'look_ahead', name: 'look-ahead distance'}]}]},
+    {id: 'speed', title: 'Target and actual speed',
+      thesis: 'Fig. 4.31, 4.44, 4.52, 4.67, 4.69, 4.79, 4.87, 4.95',
+      panels: [{unit: 'speed [m/s]', traces: [
+        {ch: 'v_ref', name: 'v of the reference', dash: 'dot', colour: '#000000'},
+        {ch: 'v_target', name: 'v target (controller)', dash: 'dash'},
+        {ch: 'speed', name: 'v actual'}]}]},
+    {id: 'body_angle', title: 'Body angle and body rate with their targets',
+      thesis: 'Fig. 4.45, 4.46, 4.55, 4.60, 4.76, 4.77',
+      panels: [
+        {unit: 'body angle φ [deg]', scale: DEG, traces: [
+          {ch: 'phi_target', name: 'φ target', dash: 'dash'},
+          {ch: 'phi', name: 'φ actual'}]},
+        {unit: 'body rate [deg/s]', scale: DEG, traces: [
+          {ch: 'omega_b', name: 'ω target', dash: 'dash'},
+          {ch: 'yaw_rate', name: 'ψ̇ actual'}]}]},
+    {id: 'steering', title: 'Steering angle per wheel: target and actual',
+      thesis: 'Fig. 4.30, 4.61, 4.83', perWheel: true,
+      panels: [{unit: 'δ_{w} [deg]', scale: DEG, traces: [
+        {ch: 'delta_target_{w}', name: 'δ target {w}', dash: 'dash', colour: '#000000'},
+        {ch: 'delta_{w}', name: 'δ actual {w}'}]}]},
+    {id: 'wheel_speed', title: 'Wheel speed per wheel: target and actual',
+      thesis: 'Fig. 4.35, 4.38, 4.62, 4.75', perWheel: true,
+      panels: [{unit: 'ω_{w} [rad/s]', traces: [
+        {ch: 'omega_target_{w}', name: 'ω target {w}', dash: 'dash', colour: '#000000'},
+        {ch: 'omega_{w}', name: 'ω actual {w}'}]}]},
+    {id: 'torques', title: 'Steering and drive torques with the observed restoring torques',
+      thesis: 'Fig. 4.32–4.34, 4.36, 4.37, 4.39, 4.91, 4.92',
+      panels: [
+        {unit: 'steering torque [N m]', traces: [
+          {ch: 'steer_torque_{w}', name: 'steering torque {w}'},
+          {ch: 'steer_restoring_{w}', name: 'restoring (observer) {w}', dash: 'dot'}]},
+        {unit: 'drive torque at the wheel [N m]', traces: [
+          {ch: 'drive_torque_{w}', name: 'drive torque {w}'},
+          {ch: 'drive_restoring_{w}', name: 'restoring (observer) {w}', dash: 'dot'}]}]},
+    {id: 'wheel_loads', title: 'Wheel loads (zero: the wheel lifts off)',
+      thesis: 'Fig. 4.41, 4.93, 4.94', liftOff: true,
+      panels: [{unit: 'wheel load F_z [N]', traces: [{ch: 'fz_{w}', name: 'F_z {w}'}]}]},
+    {id: 'slip', title: 'Slip ratios and slip angles',
+      thesis: 'Fig. 4.64',
+      panels: [
+        {unit: 'slip ratio κ [-]', traces: [{ch: 'kappa_{w}', name: 'κ {w}'}]},
+        {unit: 'slip angle α [deg]', scale: DEG, traces: [{ch: 'alpha_{w}', name: 'α {w}'}]}]},
+    {id: 'accelerations', title: 'Accelerations of the body',
+      thesis: 'Fig. 4.40, 4.50, 4.53, 4.63, 4.65, 4.78, 4.89, 4.90',
+      panels: [
+        {unit: 'longitudinal a_x [m/s²]', traces: [{ch: 'ax', name: 'a_x'}]},
+        {unit: 'lateral a_y [m/s²]', traces: [{ch: 'ay', name: 'a_y'}]}]},
+  ];
+  const openLoopFigures = [
+    {id: 'speed', title: 'Speed', thesis: 'Fig. 3.8, 3.16, 3.24',
+      panels: [{unit: 'speed [m/s]', traces: [{ch: 'speed', name: 'v'}]}]},
+    {id: 'wheel_loads', title: 'Wheel loads (zero: the wheel lifts off)',
+      thesis: 'Fig. 3.13, 3.14, 3.18', liftOff: true,
+      panels: [{unit: 'wheel load F_z [N]', traces: [{ch: 'fz_{w}', name: 'F_z {w}'}]}]},
+    {id: 'slip', title: 'Slip ratios and slip angles', thesis: 'Fig. 3.11, 3.12',
+      panels: [
+        {unit: 'slip ratio κ [-]', traces: [{ch: 'kappa_{w}', name: 'κ {w}'}]},
+        {unit: 'slip angle α [deg]', scale: DEG, traces: [{ch: 'alpha_{w}', name: 'α {w}'}]}]},
+    {id: 'accelerations', title: 'Longitudinal and lateral acceleration',
+      thesis: 'Fig. 3.10, 3.15',
+      panels: [
+        {unit: 'longitudinal a_x [m/s²]', traces: [{ch: 'ax', name: 'a_x'}]},
+        {unit: 'lateral a_y [m/s²]', traces: [{ch: 'ay', name: 'a_y'}]}]},
+    {id: 'steering_torque', title: 'Steering angle and steering torque',
+      thesis: 'Fig. 3.17, 3.21, 3.23',
+      panels: [
+        {unit: 'steering angle δ [deg]', scale: DEG, traces: [
+          {ch: 'delta_target_{w}', name: 'δ target {w}', dash: 'dash'},
+          {ch: 'delta_{w}', name: 'δ {w}'}]},
+        {unit: 'steering torque [N m]', traces: [
+          {ch: 'steer_torque_{w}', name: 'applied {w}'},
+          {ch: 'steer_demand_{w}', name: 'demand {w}', dash: 'dot'}]},
+        {unit: 'tyre moment about the steering axis [N m]', traces: [
+          {ch: 'mz_{w}', name: 'M_z {w}'},
+          {ch: 'bore_{w}', name: 'bore torque {w}', dash: 'dot'}]}]},
+    {id: 'drive_torque', title: 'Drive torque and wheel speed', thesis: 'Fig. 3.9',
+      panels: [
+        {unit: 'drive torque at the wheel [N m]', traces: [
+          {ch: 'drive_torque_{w}', name: 'drive torque {w}'},
+          {ch: 'brake_torque_{w}', name: 'brake torque {w}', dash: 'dot'}]},
+        {unit: 'wheel speed ω [rad/s]', traces: [
+          {ch: 'omega_target_{w}', name: 'ω target {w}', dash: 'dash'},
+          {ch: 'omega_{w}', name: 'ω {w}'}]}]},
+  ];
+
+  // ---------------------------------------------------------------- helpers
+  const runDashes = ['solid', 'longdash', 'dashdot', 'dot'];
+  const pathColours = ['#d62728', '#6a3d9a', '#ff7f0e', '#8c564b'];
+
+  function el(tag, attrs, text) {
+    const e = document.createElement(tag);
+    for (const [k, v] of Object.entries(attrs || {})) e.setAttribute(k, v);
+    if (text !== undefined) e.textContent = text;
+    return e;
+  }
+  function fmt(v, digits) {
+    if (v === null || v === undefined) return '–';
+    if (typeof v !== 'number') return String(v);
+    if (Number.isInteger(v)) return String(v);
+    return v.toPrecision(digits || 4).replace(/\.?0+(e|$)/, '$1');
+  }
+  function scaled(values, scale) {
+    if (!scale || scale === 1) return values;
+    const out = new Array(values.length);
+    for (let i = 0; i < values.length; ++i) out[i] = values[i] === null ? null : values[i] * scale;
+    return out;
+  }
+  function lowerBound(a, v) {  // last index i with a[i] <= v (0 when v < a[0])
+    let lo = 0, hi = a.length - 1;
+    if (v <= a[0]) return 0;
+    if (v >= a[hi]) return hi;
+    while (hi - lo > 1) {
+      const mid = (lo + hi) >> 1;
+      if (a[mid] <= v) lo = mid; else hi = mid;
+    }
+    return lo;
+  }
+
+  // ---------------------------------------------------------------- header, verdict, events
+  function verdictRows() {
+    const rows = [
+      ['termination', 'how the run ended', (s) => s.termination + (s.termination_detail ?
+        ' (' + s.termination_detail + ')' : ''),
+      (s) => ['goal_reached', 'completed', 'duration'].includes(s.termination) ? 'good' : 'bad'],
+      ['time_to_goal_s', 'time to the goal [s]'],
+      ['cones_hit', 'cones hit (ISO 3888-2)', null, (s) => (s.cones_hit === 0 ? 'good' : 'bad')],
+      ['max_abs_cross_track_error_m', 'max |cross-track error| [m]'],
+      ['rms_cross_track_error_m', 'rms cross-track error [m]'],
+      ['final_position_error_m', 'final position error [m]'],
+      ['max_abs_body_angle_error_rad', 'max |body angle error| [deg]', (s) => fmt(
+        s.max_abs_body_angle_error_rad * DEG)],
+      ['max_lateral_acceleration_g', 'max lateral acceleration [g]'],
+      ['max_longitudinal_acceleration_g', 'max longitudinal acceleration [g]'],
+      ['min_longitudinal_acceleration_g', 'min longitudinal acceleration [g]'],
+      ['max_abs_steering_torque_nm', 'max |steering torque| [N m]'],
+      ['max_abs_drive_torque_nm', 'max |drive torque| [N m]'],
+      ['min_wheel_load_n', 'min wheel load [N]', (s) => fmt(s.min_wheel_load_n) +
+        (s.min_wheel_load_wheel ? ' (' + s.min_wheel_load_wheel + ')' : ''),
+      (s) => (s.min_wheel_load_n > 0 ? 'good' : 'bad')],
+      ['wheel_lift_time_s', 'wheel lift time [s]', null,
+        (s) => (s.wheel_lift_time_s > 0 ? 'warn' : 'good')],
+      ['final_speed_mps', 'final speed [m/s]'],
+      ['distance_m', 'distance driven [m]'],
+      ['simulated_time_s', 'simulated time [s]'],
+      ['real_time_factor', 'real-time factor'],
+    ];
+    return rows.filter((r) => runs.some((run) => r[0] in run.summary));
+  }
+
+  function buildHeader() {
+    document.getElementById('report-title').textContent = 'omnisteer report: ' + data.title;
+    const parts = runs.map((r) => r.name + ' (' + r.kind.replace('_', ' ') + ', ' +
+      fmt(r.duration_s, 5) + ' s, ' + r.rows + ' rows' +
+      (r.series.thinned ? ', plots show ' + r.series.points + ' points per trace (min/max)' : '') +
+      ', folder ' + r.folder + ')');
+    document.getElementById('report-meta').textContent = parts.join(' · ');
+    document.getElementById('report-footer').textContent =
+      'Written by ' + data.generator + '. Angles are shown in degrees; the files hold SI units ' +
+      'and radians. Thinned for display only: the run folders keep every row.';
+  }
+
+  function buildVerdict() {
+    const table = el('table', {id: 'verdict-table'});
+    const head = el('tr');
+    head.appendChild(el('th', {}, 'metric'));
+    for (const r of runs) head.appendChild(el('th', {}, r.name));
+    table.appendChild(head);
+    for (const [key, label, show, judge] of verdictRows()) {
+      const tr = el('tr', {'data-key': key});
+      tr.appendChild(el('td', {}, label));
+      for (const r of runs) {
+        const s = r.summary;
+        const present = key in s;
+        const td = el('td', {class: typeof s[key] === 'number' ? 'num' : ''},
+          present ? (show ? show(s) : fmt(s[key])) : '–');
+        if (present && judge && s[key] !== null) td.classList.add(judge(s));
+        tr.appendChild(td);
+      }
+      table.appendChild(tr);
+    }
+    const box = document.getElementById('verdict');
+    box.appendChild(table);
+    // every field of summary.json
+    const details = el('details');
+    details.appendChild(el('summary', {}, 'every field of summary.json'));
+    const all = el('table');
+    const keys = [...new Set(runs.flatMap((r) => Object.keys(r.summary)))]
+      .filter((k) => k !== 'monitor_events');
+    for (const k of keys) {
+      const tr = el('tr');
+      tr.appendChild(el('td', {}, k));
+      for (const r of runs) {
+        const v = r.summary[k];
+        tr.appendChild(el('td', {class: typeof v === 'number' ? 'num' : ''},
+          typeof v === 'object' && v !== null ? JSON.stringify(v) : fmt(v, 6)));
+      }
+      all.appendChild(tr);
+    }
+    details.appendChild(all);
+    box.appendChild(details);
+
+    const events = document.getElementById('events');
+    const list = runs.flatMap((r) => (r.summary.monitor_events || []).map((e) => [r, e]));
+    if (list.length === 0) {
+      events.appendChild(el('p', {id: 'no-events'}, runs.some((r) => 'monitor_events' in r.summary)
+        ? 'No monitor event: no fault, no warning.' : 'Open-loop run: no monitors.'));
+    } else {
+      const t = el('table', {id: 'events-table'});
+      const h = el('tr');
+      for (const c of (multi ? ['run'] : []).concat(['t [s]', 'monitor', 'wheel', 'value',
+        'severity'])) h.appendChild(el('th', {}, c));
+      t.appendChild(h);
+      for (const [r, e] of list) {
+        const tr = el('tr');
+        if (multi) tr.appendChild(el('td', {}, r.name));
+        tr.appendChild(el('td', {class: 'num'}, fmt(e.time_s, 5)));
+        tr.appendChild(el('td', {}, e.monitor));
+        tr.appendChild(el('td', {}, e.wheel === null ? '–' : e.wheel));
+        tr.appendChild(el('td', {class: 'num'}, fmt(e.value)));
+        tr.appendChild(el('td', {class: e.severity === 'fault' ? 'bad' : 'warn'}, e.severity));
+        t.appendChild(tr);
+      }
+      events.appendChild(t);
+    }
+    const notes = runs.flatMap((r) => r.notes.map((n) => r.name + ': ' + n));
+    if (notes.length > 0) {
+      const ul = el('ul', {class: 'notes'});
+      for (const n of notes) ul.appendChild(el('li', {}, n));
+      document.getElementById('notes').appendChild(ul);
+    }
+  }
+
+  // ---------------------------------------------------------------- time figures
+  const figures = [];          // what window.omnisteerReport.figures lists
+  const timeDivs = [];         // divs of the time figures (linked axes, cursor)
+  let currentTime = 0;
+
+  function expandTraces(fig, run, wheel) {
+    const out = [];
+    fig.panels.forEach((panel, p) => {
+      panel.traces.forEach((spec, si) => {
+        const wheels = spec.ch.includes('{w}') ? (wheel ? [wheel] : run.wheelNames) : [null];
+        wheels.forEach((w, wi) => {
+          const ch = w ? spec.ch.replace('{w}', w) : spec.ch;
+          const channel = run.channelMap.get(ch);
+          if (!channel) return;
+          out.push({panel: p, spec, wheel: w, wheelIndex: w ? run.wheelNames.indexOf(w) : si + wi,
+            channel, unit: w ? panel.unit.replace('{w}', w) : panel.unit, scale: panel.scale});
+        });
+      });
+    });
+    return out;
+  }
+
+  function figurePanels(fig) {
+    // a per-wheel figure has one panel per wheel of the first run
+    if (!fig.perWheel) return fig.panels.map((p, i) => ({index: i, unit: p.unit, wheel: null}));
+    return runs[0].wheelNames.map((w, i) => ({index: i, unit: fig.panels[0].unit.replace('{w}', w),
+      wheel: w}));
+  }
+
+  function makeTimeFigure(fig, container) {
+    const panels = figurePanels(fig);
+    const traces = [];
+    const listed = [];
+    runs.forEach((run, r) => {
+      panels.forEach((panel, p) => {
+        const specs = fig.perWheel ? expandTraces(fig, run, panel.wheel)
+          : expandTraces(fig, run, null).filter((x) => x.panel === p);
+        for (const x of specs) {
+          const colour = multi ? (fig.perWheel ? pathColours[r % pathColours.length]
+            : wheelColours[x.wheelIndex % wheelColours.length])
+            : (x.spec.colour || (fig.perWheel ? '#d62728'
+              : wheelColours[x.wheelIndex % wheelColours.length]));
+          const name = (multi ? run.name + ' · ' : '') +
+            x.spec.name.replace('{w}', x.wheel || '');
+          traces.push({
+            type: 'scatter', mode: 'lines', name,
+            x: run.series.t, y: scaled(x.channel.y, x.scale),
+            xaxis: 'x', yaxis: p === 0 ? 'y' : 'y' + (p + 1),
+            line: {width: 1.4, color: colour,
+              dash: x.spec.dash || (multi ? runDashes[r % runDashes.length] : 'solid')},
+            legendgroup: multi ? run.name : undefined,
+            meta: {run: r, channel: x.channel.name},
+            hovertemplate: '%{y:.4g}',
+          });
+          listed.push({run: r, channel: x.channel.name, length: run.series.t.length});
+        }
+      });
+    });
+    if (traces.length === 0) return null;
+
+    const n = panels.length;
+    const gap = 0.045;
+    const h = (1 - gap * (n - 1)) / n;
+    const layout = {
+      margin: {l: 70, r: 20, t: pngFigure ? 48 : 10, b: 48},
+      height: pngFigure ? window.innerHeight : Math.max(260, 190 * n + 60),
+      width: pngFigure ? window.innerWidth : undefined,
+      title: pngFigure ? {text: fig.title + ' — ' + data.title, x: 0.01, font: {size: 16}} : undefined,
+      showlegend: true, legend: {orientation: 'v', x: 1.0, xanchor: 'left', y: 1, font: {size: 11}},
+      hovermode: 'x unified',
+      xaxis: {title: {text: 't [s]'}, anchor: 'y' + (n > 1 ? n : ''), showgrid: true,
+        zeroline: false, showspikes: false},
+      shapes: [],
+      font: {family: 'system-ui, DejaVu Sans, sans-serif', size: 12},
+      plot_bgcolor: '#ffffff', paper_bgcolor: '#ffffff',
+    };
+    panels.forEach((panel, p) => {
+      const key = p === 0 ? 'yaxis' : 'yaxis' + (p + 1);
+      const top = 1 - p * (h + gap);
+      layout[key] = {title: {text: panel.unit, font: {size: 11.5}}, domain: [top - h, top],
+        anchor: 'x', zeroline: true, zerolinecolor: '#bbbbbb', showgrid: true};
+      if (fig.liftOff) layout[key].rangemode = 'tozero';
+    });
+    // shade where a wheel is off the ground
+    if (fig.liftOff) {
+      runs.forEach((run) => {
+        const lifted = run.channelMap.get('wheels_lifted');
+        if (!lifted) return;
+        const t = run.series.t;
+        let start = null;
+        for (let i = 0; i <= t.length; ++i) {
+          const on = i < t.length && lifted.y[i] > 0;
+          if (on && start === null) start = t[i];
+          if (!on && start !== null) {
+            layout.shapes.push({type: 'rect', xref: 'x', yref: 'paper', x0: start, x1: t[i - 1],
+              y0: 0, y1: 1, fillcolor: 'rgba(214,39,40,0.12)', line: {width: 0}, layer: 'below',
+              name: 'lift'});
+            start = null;
+          }
+        }
+      });
+    }
+    layout.xaxis.domain = [0, 1];
+    const div = el('div', {id: 'fig-' + fig.id, class: 'figure', 'data-kind': 'time'});
+    if (!pngFigure) {
+      container.appendChild(el('div', {class: 'figure-title'}, fig.title));
+    }
+    container.appendChild(div);
+    if (!pngFigure) {
+      container.appendChild(el('div', {class: 'caption'}, 'Thesis: ' + fig.thesis +
+        '. Dashed: targets; dotted: estimates or references.'));
+    }
+    layout.shapes.push(cursorShape(currentTime));
+    Plotly.newPlot(div, traces, layout, plotConfig());
+    figures.push({id: fig.id, title: fig.title, kind: 'time', traces: listed});
+    timeDivs.push(div);
+    return div;
+  }
+
+  function cursorShape(t) {
+    return {type: 'line', xref: 'x', yref: 'paper', x0: t, x1: t, y0: 0, y1: 1,
+      line: {color: '#444444', width: 1, dash: 'dash'}, name: 'cursor'};
+  }
+
+  function plotConfig() {
+    return {responsive: !pngFigure, displaylogo: false, staticPlot: !!pngFigure,
+      toImageButtonOptions: {format: 'png', scale: 2}};
+  }
+
+  // linked time axes: a zoom on one time figure zooms every other
+  let syncing = false;
+  function linkTimeAxes() {
+    for (const div of timeDivs) {
+      div.on('plotly_relayout', (ev) => {
+        if (syncing) return;
+        let update = null;
+        if ('xaxis.range[0]' in ev) {
+          update = {'xaxis.range': [ev['xaxis.range[0]'], ev['xaxis.range[1]']]};
+        } else if (ev['xaxis.range']) {
+          update = {'xaxis.range': ev['xaxis.range']};
+        } else if (ev['xaxis.autorange']) {
+          update = {'xaxis.autorange': true};
+        }
+        if (!update) return;
+        syncing = true;
+        Promise.all(timeDivs.filter((d) => d !== div).map((d) => Plotly.relayout(d, update)))
+          .finally(() => { syncing = false; });
+      });
+    }
+  }
+
+  // ---------------------------------------------------------------- the path seen from above
+  function rectangleAt(g, x, y, yaw) {
+    const c = Math.cos(yaw), s = Math.sin(yaw);
+    const w = (bx, by) => [x + c * bx - s * by, y + s * bx + c * by];
+    const fl = w(g.front, g.left), fr = w(g.front, g.right);
+    const rl = w(g.rear, g.left), rr = w(g.rear, g.right);
+    return {outline: [fl, rl, rr, fr], front: [fl, fr]};
+  }
+  function wheelSegments(g, x, y, yaw, deltas) {
+    const c = Math.cos(yaw), s = Math.sin(yaw);
+    return g.wheels.map((wh, i) => {
+      const cx = x + c * wh.x - s * wh.y, cy = y + s * wh.x + c * wh.y;
+      const d = yaw + (deltas[i] || 0);
+      const dx = Math.cos(d) * g.radius, dy = Math.sin(d) * g.radius;
+      return [[cx - dx, cy - dy], [cx + dx, cy + dy]];
+    });
+  }
+  function deltasAt(run, i) {
+    return run.geometry.wheels.map((w) => {
+      const d = run.frames.delta[w.name];
+      return d ? d[i] : 0;
+    });
+  }
+  function pushPolyline(xs, ys, points, close) {
+    for (const p of points) { xs.push(p[0]); ys.push(p[1]); }
+    if (close) { xs.push(points[0][0]); ys.push(points[0][1]); }
+    xs.push(null); ys.push(null);
+  }
+
+  // snapshots at regular intervals of distance (about 18 along the path, at least a body length)
+  function snapshotIndices(run) {
+    const f = run.frames;
+    const g = run.geometry;
+    let length = 0;
+    for (let i = 1; i < f.x.length; ++i) length += Math.hypot(f.x[i] - f.x[i - 1], f.y[i] - f.y[i - 1]);
+    const spacing = Math.max(length / 18, 1.6 * (g.front - g.rear));
+    const out = [0];
+    let since = 0;
+    for (let i = 1; i < f.x.length; ++i) {
+      since += Math.hypot(f.x[i] - f.x[i - 1], f.y[i] - f.y[i - 1]);
+      if (since >= spacing) { out.push(i); since = 0; }
+    }
+    if (out[out.length - 1] !== f.x.length - 1) out.push(f.x.length - 1);
+    if (length < 1e-3) {  // standing still: snapshots in time instead
+      out.length = 0;
+      for (let k = 0; k <= 8; ++k) out.push(Math.round(k * (f.x.length - 1) / 8));
+    }
+    return out;
+  }
+
+  const robotTraceIndex = [];  // per run: index of the first animated trace in the path figure
+  let pathDiv = null;
+
+  function makePathFigure(container) {
+    const traces = [];
+    const listed = [];
+    // the track: lane lines and cones
+    const track = runs.map((r) => r.description && r.description.track).find((t) => t);
+    if (track) {
+      const lx = [], ly = [];
+      for (const l of track.lanes) {
+        pushPolyline(lx, ly, [[l.x_start_m, l.y_left_m], [l.x_end_m, l.y_left_m]], false);
+        pushPolyline(lx, ly, [[l.x_start_m, l.y_right_m], [l.x_end_m, l.y_right_m]], false);
+      }
+      traces.push({type: 'scatter', mode: 'lines', name: 'lane boundaries', x: lx, y: ly,
+        line: {color: '#ff7f0e', width: 1.5}, hoverinfo: 'skip'});
+      traces.push({type: 'scatter', mode: 'markers', name: 'cones',
+        x: track.cones.map((c) => c.x_m), y: track.cones.map((c) => c.y_m),
+        marker: {symbol: 'triangle-up', size: 9, color: '#ff7f0e', line: {color: '#7f3f00', width: 1}}});
+    }
+    runs.forEach((run, r) => {
+      const tag = multi ? run.name + ' · ' : '';
+      if (run.reference) {
+        const ix = [], iy = [], ux = [], uy = [];
+        run.reference.x.forEach((x, i) => {
+          if (run.reference.user_point[i]) { ux.push(x); uy.push(run.reference.y[i]); }
+          else { ix.push(x); iy.push(run.reference.y[i]); }
+        });
+        traces.push({type: 'scatter', mode: 'markers', name: tag + 'intermediate points', x: ix, y: iy,
+          marker: {color: '#000000', size: 2.5}, meta: {run: r, channel: 'reference'}});
+        traces.push({type: 'scatter', mode: 'markers', name: tag + 'user points', x: ux, y: uy,
+          marker: {color: '#1f4fd6', size: 9, symbol: 'circle', line: {color: '#0b2a80', width: 1}}});
+      }
+      if (!run.frames) return;
+      const f = run.frames;
+      traces.push({type: 'scatter', mode: 'lines', name: tag + 'driven path (CoG)', x: f.x, y: f.y,
+        line: {color: pathColours[r % pathColours.length], width: 2}, meta: {run: r, channel: 'path'}});
+      listed.push({run: r, channel: 'path', length: f.x.length});
+      // robot snapshots: outline, green front edge, wheels at their steering angles
+      const ox = [], oy = [], gx = [], gy = [], wx = [], wy = [];
+      for (const i of snapshotIndices(run)) {
+        const rect = rectangleAt(run.geometry, f.x[i], f.y[i], f.yaw[i]);
+        pushPolyline(ox, oy, rect.outline, true);
+        pushPolyline(gx, gy, rect.front, false);
+        for (const seg of wheelSegments(run.geometry, f.x[i], f.y[i], f.yaw[i], deltasAt(run, i))) {
+          pushPolyline(wx, wy, seg, false);
+        }
+      }
+      traces.push({type: 'scatter', mode: 'lines', name: tag + 'robot (every ' + 'few m)', x: ox, y: oy,
+        line: {color: '#555555', width: 1}, hoverinfo: 'skip', legendgroup: 'snap' + r});
+      traces.push({type: 'scatter', mode: 'lines', name: tag + 'front edge', x: gx, y: gy,
+        line: {color: '#00a000', width: 3}, hoverinfo: 'skip', legendgroup: 'snap' + r});
+      traces.push({type: 'scatter', mode: 'lines', name: tag + 'wheels (steering angle)', x: wx, y: wy,
+        line: {color: '#111111', width: 3}, hoverinfo: 'skip', legendgroup: 'snap' + r});
+    });
+    // the animated robot of each run (not in the PNG: the snapshots tell the story there)
+    if (!pngFigure) {
+      runs.forEach((run, r) => {
+        if (!run.frames) return;
+        const tag = multi ? run.name + ' · ' : '';
+        robotTraceIndex[r] = traces.length;
+        traces.push({type: 'scatter', mode: 'lines', name: tag + 'robot at t', x: [], y: [],
+          fill: 'toself', fillcolor: 'rgba(31,119,180,0.25)', line: {color: '#1f77b4', width: 2},
+          hoverinfo: 'skip', meta: {run: r, channel: 'robot'}});
+        traces.push({type: 'scatter', mode: 'lines', name: tag + 'front edge at t', x: [], y: [],
+          line: {color: '#00c000', width: 4}, hoverinfo: 'skip', showlegend: false,
+          meta: {run: r, channel: 'robot_front'}});
+        traces.push({type: 'scatter', mode: 'lines', name: tag + 'wheels at t', x: [], y: [],
+          line: {color: '#000000', width: 4}, hoverinfo: 'skip', showlegend: false,
+          meta: {run: r, channel: 'robot_wheels'}});
+        traces.push({type: 'scatter', mode: 'markers', name: tag + 'CoG at t', x: [], y: [],
+          marker: {color: '#1f77b4', size: 8, symbol: 'x'}, showlegend: false,
+          meta: {run: r, channel: 'robot_cog'}});
+      });
+    }
+    const layout = {
+      margin: {l: 64, r: 20, t: pngFigure ? 48 : 10, b: 50},
+      height: pngFigure ? window.innerHeight : 560,
+      width: pngFigure ? window.innerWidth : undefined,
+      title: pngFigure ? {text: 'Position seen from above — ' + data.title, x: 0.01,
+        font: {size: 16}} : undefined,
+      xaxis: {title: {text: 'x [m]'}, zeroline: false, showgrid: true},
+      yaxis: {title: {text: 'y [m]'}, zeroline: false, showgrid: true, scaleanchor: 'x',
+        scaleratio: 1},
+      legend: {orientation: 'h', y: -0.12, font: {size: 11}},
+      hovermode: 'closest',
+      font: {family: 'system-ui, DejaVu Sans, sans-serif', size: 12},
+      plot_bgcolor: '#ffffff', paper_bgcolor: '#ffffff',
+    };
+    const div = el('div', {id: 'fig-path', class: 'figure', 'data-kind': 'path'});
+    container.appendChild(div);
+    if (!pngFigure) {
+      container.appendChild(el('div', {class: 'caption'}, 'Thesis: Fig. 3.19, 3.22, 4.42, 4.48, ' +
+        '4.58, 4.70, 4.71, 4.73, 4.80, 4.85. Driven path red, user points blue, intermediate ' +
+        'points black, the robot with its front edge green and the wheels at their steering ' +
+        'angles; cones orange.'));
+    }
+    Plotly.newPlot(div, traces, layout, plotConfig());
+    figures.push({id: 'path', title: 'Position seen from above', kind: 'path', traces: listed});
+    pathDiv = div;
+  }
+
+  // ---------------------------------------------------------------- animation
+  const tMin = Math.min(...runs.map((r) => r.series.t[0]));
+  const tMax = Math.max(...runs.map((r) => r.series.t[r.series.t.length - 1]));
+  const slider = document.getElementById('time-slider');
+  const readout = document.getElementById('time-readout');
+  let pending = null;
+
+  function robotAt(run, t) {
+    const f = run.frames;
+    const i = lowerBound(f.t, t);
+    return {i, row: f.row[i], t: f.t[i], x: f.x[i], y: f.y[i], yaw: f.yaw[i]};
+  }
+
+  function drawTime(t) {
+    currentTime = t;
+    readout.textContent = 't = ' + t.toFixed(3) + ' s';
+    if (pathDiv) {
+      const xs = [], ys = [], idx = [];
+      runs.forEach((run, r) => {
+        if (robotTraceIndex[r] === undefined) return;
+        const p = robotAt(run, t);
+        const rect = rectangleAt(run.geometry, p.x, p.y, p.yaw);
+        const ox = [], oy = [], gx = [], gy = [], wx = [], wy = [];
+        pushPolyline(ox, oy, rect.outline, true);
+        pushPolyline(gx, gy, rect.front, false);
+        for (const seg of wheelSegments(run.geometry, p.x, p.y, p.yaw, deltasAt(run, p.i))) {
+          pushPolyline(wx, wy, seg, false);
+        }
+        xs.push(ox, gx, wx, [p.x]);
+        ys.push(oy, gy, wy, [p.y]);
+        const k = robotTraceIndex[r];
+        idx.push(k, k + 1, k + 2, k + 3);
+      });
+      if (idx.length > 0) Plotly.restyle(pathDiv, {x: xs, y: ys}, idx);
+    }
+    for (const div of timeDivs) {
+      const shapes = (div.layout.shapes || []).map((s) => (s.name === 'cursor' ? cursorShape(t) : s));
+      Plotly.relayout(div, {shapes});
+    }
+  }
+
+  function setTime(t) {
+    t = Math.min(tMax, Math.max(tMin, t));
+    slider.value = String(t);
+    drawTime(t);
+  }
+
+  let playing = false, lastStamp = null;
+  function frame(stamp) {
+    if (!playing) return;
+    if (lastStamp !== null) {
+      const speed = Number(document.getElementById('play-speed').value);
+      let t = currentTime + (stamp - lastStamp) / 1000 * speed;
+      if (t >= tMax) { t = tMax; stop(); }
+      setTime(t);
+    }
+    lastStamp = stamp;
+    if (playing) requestAnimationFrame(frame);
+  }
+  function stop() {
+    playing = false;
+    document.getElementById('play-button').textContent = 'Play';
+  }
+
+  function buildPlayer() {
+    slider.min = String(tMin);
+    slider.max = String(tMax);
+    slider.step = 'any';
+    slider.value = String(tMin);
+    slider.addEventListener('input', () => {
+      if (pending !== null) return;
+      pending = requestAnimationFrame(() => {
+        pending = null;
+        drawTime(Number(slider.value));
+      });
+    });
+    document.getElementById('play-button').addEventListener('click', () => {
+      if (playing) { stop(); return; }
+      if (currentTime >= tMax) setTime(tMin);
+      playing = true;
+      lastStamp = null;
+      document.getElementById('play-button').textContent = 'Pause';
+      requestAnimationFrame(frame);
+    });
+  }
+
+  // ---------------------------------------------------------------- any channel
+  function buildChannelExplorer() {
+    const select = document.getElementById('channel-select');
+    const names = [...new Set(runs.flatMap((r) => r.series.channels.map((c) => c.name)))];
+    for (const n of names) {
+      const unit = runs.map((r) => r.channelMap.get(n)).find((c) => c).unit;
+      select.appendChild(el('option', {value: n}, n + (unit ? ' [' + unit + ']' : '')));
+    }
+    const div = document.getElementById('fig-channel');
+    const draw = () => {
+      const n = select.value;
+      const traces = [];
+      runs.forEach((run, r) => {
+        const c = run.channelMap.get(n);
+        if (!c) return;
+        traces.push({type: 'scatter', mode: 'lines', name: run.name + ' · ' + n, x: run.series.t,
+          y: c.y, line: {width: 1.4, color: pathColours[r % pathColours.length]}});
+      });
+      const unit = runs.map((r) => r.channelMap.get(n)).find((c) => c).unit;
+      Plotly.react(div, traces, {margin: {l: 70, r: 20, t: 10, b: 48}, height: 300,
+        xaxis: {title: {text: 't [s]'}}, yaxis: {title: {text: n + ' [' + (unit || '-') + ']'}},
+        showlegend: true, plot_bgcolor: '#ffffff', paper_bgcolor: '#ffffff'}, plotConfig());
+    };
+    select.addEventListener('change', draw);
+    if (names.length > 0) draw();
+  }
+
+  // ---------------------------------------------------------------- assemble
+  function figureSet() {
+    const closed = runs.some((r) => r.kind === 'closed_loop');
+    return closed ? closedLoopFigures : openLoopFigures;
+  }
+
+  function main() {
+    const started = performance.now();
+    if (pngFigure) {
+      document.body.classList.add('png-mode');
+      const target = el('div', {id: 'png-target'});
+      document.querySelector('main').appendChild(target);
+      if (pngFigure === 'path') {
+        makePathFigure(target);
+      } else {
+        const fig = figureSet().find((f) => f.id === pngFigure);
+        if (!fig || !makeTimeFigure(fig, target)) {
+          target.appendChild(el('p', {id: 'png-error'}, 'no figure "' + pngFigure + '" in this report'));
+          console.error('omnisteer report: no figure ' + pngFigure);
+        }
+      }
+    } else {
+      buildHeader();
+      buildVerdict();
+      makePathFigure(document.getElementById('path-figures'));
+      const box = document.getElementById('time-figures');
+      for (const fig of figureSet()) makeTimeFigure(fig, box);
+      linkTimeAxes();
+      buildPlayer();
+      buildChannelExplorer();
+      setTime(tMin);
+    }
+    window.omnisteerReport.renderMs = performance.now() - started;
+    window.omnisteerReport.ready = true;
+    document.body.setAttribute('data-ready', '1');
+  }
+
+  window.omnisteerReport = {data, figures, setTime, time: () => currentTime, ready: false,
+    figureIds: () => figures.map((f) => f.id)};
+  main();
+})();
