@@ -14,6 +14,7 @@ option(OMNISTEER_WERROR "Treat compiler warnings as errors" OFF)
 option(OMNISTEER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OMNISTEER_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(BUILD_TESTING "Build the tests" ON)
+option(OMNISTEER_BROWSER_TESTS "Register the report's browser test (needs node, web/node_modules, chromium)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/OmnisteerHelpers.cmake)
@@ -34,6 +35,9 @@ add_subdirectory(omnisteer)
 add_subdirectory(apps/omnisteer)
 if(BUILD_TESTING)
   add_subdirectory(tests/integration)
+  if(OMNISTEER_BROWSER_TESTS)
+    add_subdirectory(tests/browser)
+  endif()
 endif()
 if(OMNISTEER_BUILD_BENCH)
   find_package(benchmark REQUIRED)
@@ -54,3 +58,15 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/omnisteerConfig.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/omnisteer)
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer/scenarios)
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer)
+# the report's page assets (omnisteer/report/report_page.h), found through data_dir.h like the
+# scenarios; the plotly.js bundle comes from `npm ci` in web/ (scripts/install-deps)
+install(FILES web/report.html web/report.css web/report.js
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer/web)
+set(OMNISTEER_PLOTLY_DIR ${PROJECT_SOURCE_DIR}/web/node_modules/plotly.js-basic-dist-min)
+if(EXISTS ${OMNISTEER_PLOTLY_DIR}/plotly-basic.min.js)
+  install(FILES ${OMNISTEER_PLOTLY_DIR}/plotly-basic.min.js ${OMNISTEER_PLOTLY_DIR}/LICENSE
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer/web/node_modules/plotly.js-basic-dist-min)
+else()
+  message(WARNING "web/node_modules/plotly.js-basic-dist-min is missing: `omnisteer report` needs it "
+                  "(run `npm ci` in web/, as scripts/install-deps does, then configure again)")
+endif()

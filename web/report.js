@@ -10,7 +10,12 @@
   const data = JSON.parse(document.getElementById('omnisteer-data').textContent);
   const runs = data.runs;
   const multi = runs.length > 1;
-  const pngFigure = (/[#&]png=([A-Za-z0-9_-]+)/.exec(window.location.hash) || [])[1] || null;
+  // `#png=<figure>&w=<px>&h=<px>`: draw that figure alone at that size (the PNG export)
+  const hashValue = (key) => (new RegExp('[#&]' + key + '=([A-Za-z0-9_.-]+)')
+    .exec(window.location.hash) || [])[1] || null;
+  const pngFigure = hashValue('png');
+  const pngWidth = Number(hashValue('w')) || window.innerWidth;
+  const pngHeight = Number(hashValue('h')) || window.innerHeight;
 
   // ---------------------------------------------------------------- channels of a run
   for (const run of runs) {
@@ -83,10 +88,10 @@
       panels: [
         {unit: 'steering torque [N m]', traces: [
           {ch: 'steer_torque_{w}', name: 'steering torque {w}'},
-          {ch: 'steer_restoring_{w}', name: 'restoring (observer) {w}', dash: 'dot'}]},
+          {ch: 'steer_restoring_{w}', name: 'steering restoring (observer) {w}', dash: 'dot'}]},
         {unit: 'drive torque at the wheel [N m]', traces: [
           {ch: 'drive_torque_{w}', name: 'drive torque {w}'},
-          {ch: 'drive_restoring_{w}', name: 'restoring (observer) {w}', dash: 'dot'}]}]},
+          {ch: 'drive_restoring_{w}', name: 'drive restoring (observer) {w}', dash: 'dot'}]}]},
     {id: 'wheel_loads', title: 'Wheel loads (zero: the wheel lifts off)',
       thesis: 'Fig. 4.41, 4.93, 4.94', liftOff: true,
       panels: [{unit: 'wheel load F_z [N]', traces: [{ch: 'fz_{w}', name: 'F_z {w}'}]}]},
@@ -327,9 +332,11 @@
             : wheelColours[x.wheelIndex % wheelColours.length])
             : (x.spec.colour || (fig.perWheel ? '#d62728'
               : wheelColours[x.wheelIndex % wheelColours.length]));
+          // per-wheel panels carry the wheel in their axis title: one legend entry per kind
           const name = (multi ? run.name + ' · ' : '') +
-            x.spec.name.replace('{w}', x.wheel || '');
+            (fig.perWheel ? x.spec.name.replace(' {w}', '') : x.spec.name.replace('{w}', x.wheel || ''));
           traces.push({
+            showlegend: !fig.perWheel || p === 0,
             type: 'scatter', mode: 'lines', name,
             x: run.series.t, y: scaled(x.channel.y, x.scale),
             xaxis: 'x', yaxis: p === 0 ? 'y' : 'y' + (p + 1),
@@ -349,11 +356,13 @@
     const gap = 0.045;
     const h = (1 - gap * (n - 1)) / n;
     const layout = {
-      margin: {l: 70, r: 20, t: pngFigure ? 48 : 10, b: 48},
-      height: pngFigure ? window.innerHeight : Math.max(260, 190 * n + 60),
-      width: pngFigure ? window.innerWidth : undefined,
+      margin: {l: 72, r: 20, t: pngFigure ? 48 : 10, b: 96},
+      height: pngFigure ? pngHeight : Math.max(280, 190 * n + 90),
+      width: pngFigure ? pngWidth : undefined,
       title: pngFigure ? {text: fig.title + ' — ' + data.title, x: 0.01, font: {size: 16}} : undefined,
-      showlegend: true, legend: {orientation: 'v', x: 1.0, xanchor: 'left', y: 1, font: {size: 11}},
+      showlegend: true,
+      legend: {orientation: 'h', x: 0, xanchor: 'left', y: -0.07 - 0.25 / n, yanchor: 'top',
+        font: {size: 11}},
       hovermode: 'x unified',
       xaxis: {title: {text: 't [s]'}, anchor: 'y' + (n > 1 ? n : ''), showgrid: true,
         zeroline: false, showspikes: false},
@@ -397,7 +406,7 @@
       container.appendChild(el('div', {class: 'caption'}, 'Thesis: ' + fig.thesis +
         '. Dashed: targets; dotted: estimates or references.'));
     }
-    layout.shapes.push(cursorShape(currentTime));
+    if (!pngFigure) layout.shapes.push(cursorShape(currentTime));
     Plotly.newPlot(div, traces, layout, plotConfig());
     figures.push({id: fig.id, title: fig.title, kind: 'time', traces: listed});
     timeDivs.push(div);
@@ -466,12 +475,16 @@
   }
 
   // snapshots at regular intervals of distance (about 18 along the path, at least a body length)
-  function snapshotIndices(run) {
-    const f = run.frames;
-    const g = run.geometry;
+  function pathLength(f) {
     let length = 0;
     for (let i = 1; i < f.x.length; ++i) length += Math.hypot(f.x[i] - f.x[i - 1], f.y[i] - f.y[i - 1]);
-    const spacing = Math.max(length / 18, 1.6 * (g.front - g.rear));
+    return length;
+  }
+  function snapshotIndices(run, spacingWanted) {
+    const f = run.frames;
+    const g = run.geometry;
+    const length = pathLength(f);
+    const spacing = Math.max(spacingWanted || length / 18, 1.6 * (g.front - g.rear));
     const out = [0];
     let since = 0;
     for (let i = 1; i < f.x.length; ++i) {
@@ -489,7 +502,27 @@
   const robotTraceIndex = [];  // per run: index of the first animated trace in the path figure
   let pathDiv = null;
 
-  function makePathFigure(container) {
+  // the detail view: a window around where the lateral acceleration peaks (else the middle)
+  function detailWindow() {
+    const run = runs.find((r) => r.frames);
+    if (!run) return null;
+    const f = run.frames;
+    let t = f.t[Math.floor(f.t.length / 2)];
+    const ay = run.channelMap.get('ay');
+    if (ay) {
+      let best = -1;
+      ay.y.forEach((v, i) => { if (v !== null && Math.abs(v) > best) { best = Math.abs(v); t = run.series.t[i]; } });
+    }
+    const i = lowerBound(f.t, t);
+    const xs = f.x.filter((v) => v !== null), ys = f.y.filter((v) => v !== null);
+    const span = Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys));
+    const body = run.geometry.front - run.geometry.rear;
+    const half = Math.max(0.2 * span, 5 * body);
+    return {x: [f.x[i] - half, f.x[i] + half], y: f.y[i], spacing: 2 * half / 14};
+  }
+
+  function makePathFigure(container, detail) {
+    const win = detail ? detailWindow() : null;
     const traces = [];
     const listed = [];
     // the track: lane lines and cones
@@ -526,7 +559,7 @@
       listed.push({run: r, channel: 'path', length: f.x.length});
       // robot snapshots: outline, green front edge, wheels at their steering angles
       const ox = [], oy = [], gx = [], gy = [], wx = [], wy = [];
-      for (const i of snapshotIndices(run)) {
+      for (const i of snapshotIndices(run, win ? win.spacing : null)) {
         const rect = rectangleAt(run.geometry, f.x[i], f.y[i], f.yaw[i]);
         pushPolyline(ox, oy, rect.outline, true);
         pushPolyline(gx, gy, rect.front, false);
@@ -563,11 +596,12 @@
     }
     const layout = {
       margin: {l: 64, r: 20, t: pngFigure ? 48 : 10, b: 50},
-      height: pngFigure ? window.innerHeight : 560,
-      width: pngFigure ? window.innerWidth : undefined,
-      title: pngFigure ? {text: 'Position seen from above — ' + data.title, x: 0.01,
-        font: {size: 16}} : undefined,
-      xaxis: {title: {text: 'x [m]'}, zeroline: false, showgrid: true},
+      height: pngFigure ? pngHeight : 560,
+      width: pngFigure ? pngWidth : undefined,
+      title: pngFigure ? {text: 'Position seen from above' + (detail ? ' (detail)' : '') + ' — ' +
+        data.title, x: 0.01, font: {size: 16}} : undefined,
+      xaxis: {title: {text: 'x [m]'}, zeroline: false, showgrid: true,
+        range: win ? win.x : undefined, autorange: win ? false : true},
       yaxis: {title: {text: 'y [m]'}, zeroline: false, showgrid: true, scaleanchor: 'x',
         scaleratio: 1},
       legend: {orientation: 'h', y: -0.12, font: {size: 11}},
@@ -575,7 +609,8 @@
       font: {family: 'system-ui, DejaVu Sans, sans-serif', size: 12},
       plot_bgcolor: '#ffffff', paper_bgcolor: '#ffffff',
     };
-    const div = el('div', {id: 'fig-path', class: 'figure', 'data-kind': 'path'});
+    const div = el('div', {id: detail ? 'fig-path_detail' : 'fig-path', class: 'figure',
+      'data-kind': 'path'});
     container.appendChild(div);
     if (!pngFigure) {
       container.appendChild(el('div', {class: 'caption'}, 'Thesis: Fig. 3.19, 3.22, 4.42, 4.48, ' +
@@ -584,6 +619,7 @@
         'angles; cones orange.'));
     }
     Plotly.newPlot(div, traces, layout, plotConfig());
+    if (detail) return;
     figures.push({id: 'path', title: 'Position seen from above', kind: 'path', traces: listed});
     pathDiv = div;
   }
@@ -713,8 +749,8 @@
       document.body.classList.add('png-mode');
       const target = el('div', {id: 'png-target'});
       document.querySelector('main').appendChild(target);
-      if (pngFigure === 'path') {
-        makePathFigure(target);
+      if (pngFigure === 'path' || pngFigure === 'path_detail') {
+        makePathFigure(target, pngFigure === 'path_detail');
       } else {
         const fig = figureSet().find((f) => f.id === pngFigure);
         if (!fig || !makeTimeFigure(fig, target)) {

@@ -6,7 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -49,9 +51,8 @@ std::string ReadText(const fs::path& p) {
   return ss.str();
 }
 
-// runs `args` (no shell) with stdout and stderr into `log`; returns the exit status, or throws
-// after killing it when it runs longer than `timeout_s`
-int RunProcess(const std::vector<std::string>& args, const fs::path& log, double timeout_s) {
+// starts `args` (no shell) with stdout and stderr into `log`, in its own process group
+pid_t StartProcess(const std::vector<std::string>& args, const fs::path& log) {
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -70,22 +71,18 @@ int RunProcess(const std::vector<std::string>& args, const fs::path& log, double
     execv(argv[0], argv.data());
     _exit(127);
   }
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (true) {
-    int status = 0;
-    const pid_t r = waitpid(pid, &status, WNOHANG);
-    if (r == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    if (r < 0) throw std::runtime_error("lost the Chromium process");
-    if (std::chrono::steady_clock::now() > deadline) {
-      kill(-pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      throw std::runtime_error("Chromium did not finish within " +
-                               std::to_string(static_cast<int>(timeout_s)) + " s");
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  return pid;
 }
+
+// one figure being rendered
+struct Job {
+  std::string figure;
+  std::unique_ptr<TempFolder> profile;
+  fs::path tmp;  // Chromium writes here; renamed to out when complete
+  fs::path out;
+  pid_t pid = -1;
+  std::chrono::steady_clock::time_point deadline;
+};
 
 bool IsExecutable(const fs::path& p) {
   std::error_code ec;
@@ -113,11 +110,11 @@ std::string FileUrl(const fs::path& p) {
 
 std::vector<std::string> MainFigures(const std::string& kind) {
   if (kind == "closed_loop") {
-    return {"path",   "deviation", "speed",       "body_angle", "steering",
-            "wheel_speed", "torques", "wheel_loads", "slip",       "accelerations"};
+    return {"path",     "path_detail", "deviation",   "speed", "body_angle",   "steering",
+            "wheel_speed", "torques",  "wheel_loads", "slip",  "accelerations"};
   }
-  return {"path", "speed", "wheel_loads", "slip", "accelerations", "steering_torque",
-          "drive_torque"};
+  return {"path",          "path_detail",     "speed",       "wheel_loads", "slip",
+          "accelerations", "steering_torque", "drive_torque"};
 }
 
 std::optional<fs::path> FindChromium() {
@@ -147,13 +144,25 @@ std::vector<fs::path> RenderPngs(const fs::path& html, const std::vector<std::st
     throw std::runtime_error("cannot create the PNG folder " + out_dir.string() +
                              (ec ? ": " + ec.message() : std::string()));
   }
-  std::vector<fs::path> written;
-  for (const std::string& figure : figures) {
-    TempFolder profile("omnisteer_chromium_");
-    const fs::path out = fs::absolute(out_dir / (figure + ".png"));
-    const fs::path tmp = fs::absolute(out_dir / (figure + ".png.tmp.png"));
-    fs::remove(tmp, ec);
-    const fs::path log = profile.path() / "chromium.log";
+  const std::size_t parallel = std::max(1, o.parallel);
+  std::vector<Job> running;
+  // ends every Chromium still running (on an error)
+  auto kill_all = [&] {
+    for (Job& j : running) {
+      int status = 0;
+      kill(-j.pid, SIGKILL);
+      waitpid(j.pid, &status, 0);
+      fs::remove(j.tmp, ec);
+    }
+    running.clear();
+  };
+  auto start = [&](const std::string& figure) {
+    Job j;
+    j.figure = figure;
+    j.profile = std::make_unique<TempFolder>("omnisteer_chromium_");
+    j.out = fs::absolute(out_dir / (figure + ".png"));
+    j.tmp = fs::absolute(out_dir / (figure + ".tmp.png"));
+    fs::remove(j.tmp, ec);
     const std::vector<std::string> args = {
         o.chromium.string(),
         "--headless",
@@ -167,25 +176,61 @@ std::vector<fs::path> RenderPngs(const fs::path& html, const std::vector<std::st
         "--disable-extensions",
         "--hide-scrollbars",
         "--mute-audio",
-        "--user-data-dir=" + (profile.path() / "profile").string(),
+        "--user-data-dir=" + (j.profile->path() / "profile").string(),
         "--window-size=" + std::to_string(o.width) + "," + std::to_string(o.height),
         "--virtual-time-budget=15000",
-        "--screenshot=" + tmp.string(),
-        FileUrl(html) + "#png=" + figure};
-    const int status = RunProcess(args, log, o.timeout_s);
-    if (status != 0 || !fs::exists(tmp) || fs::file_size(tmp, ec) == 0) {
-      fs::remove(tmp, ec);
-      std::string printed = ReadText(log);
+        "--screenshot=" + j.tmp.string(),
+        FileUrl(html) + "#png=" + figure + "&w=" + std::to_string(o.width) +
+            "&h=" + std::to_string(o.height)};
+    j.pid = StartProcess(args, j.profile->path() / "chromium.log");
+    j.deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<
+        std::chrono::steady_clock::duration>(std::chrono::duration<double>(o.timeout_s));
+    running.push_back(std::move(j));
+  };
+  auto finish = [&](Job& j, int status) {
+    if (status != 0 || !fs::exists(j.tmp) || fs::file_size(j.tmp, ec) == 0) {
+      fs::remove(j.tmp, ec);
+      std::string printed = ReadText(j.profile->path() / "chromium.log");
       if (printed.size() > 2000) printed = "…" + printed.substr(printed.size() - 2000);
       throw std::runtime_error("Chromium (" + o.chromium.string() + ") wrote no image for figure '" +
-                               figure + "' (exit status " + std::to_string(status) +
+                               j.figure + "' (exit status " + std::to_string(status) +
                                "); it printed:\n" + printed);
     }
-    fs::rename(tmp, out, ec);
-    if (ec) throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
-    written.push_back(out);
+    fs::rename(j.tmp, j.out, ec);
+    if (ec) throw std::runtime_error("cannot rename " + j.tmp.string() + ": " + ec.message());
+  };
+
+  try {
+    std::size_t next = 0;
+    while (next < figures.size() || !running.empty()) {
+      while (next < figures.size() && running.size() < parallel) start(figures[next++]);
+      for (std::size_t i = 0; i < running.size();) {
+        int status = 0;
+        const pid_t r = waitpid(running[i].pid, &status, WNOHANG);
+        if (r == running[i].pid) {
+          Job done = std::move(running[i]);
+          running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
+          finish(done, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+          continue;
+        }
+        if (r < 0) throw std::runtime_error("lost the Chromium process");
+        if (std::chrono::steady_clock::now() > running[i].deadline) {
+          throw std::runtime_error("Chromium did not finish figure '" + running[i].figure +
+                                   "' within " + std::to_string(static_cast<int>(o.timeout_s)) +
+                                   " s");
+        }
+        ++i;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  } catch (...) {
+    kill_all();
+    throw;
   }
-  return written;
+  // in the order asked for
+  std::vector<fs::path> ordered;
+  for (const std::string& f : figures) ordered.push_back(fs::absolute(out_dir / (f + ".png")));
+  return ordered;
 }
 
 }  // namespace omnisteer::report

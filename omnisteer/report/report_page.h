@@ -3,7 +3,7 @@
 /// The HTML report of one or more run folders (docs/report.md): one self-contained file that
 /// opens offline — the page template, its style sheet and script (`web/report.html`,
 /// `web/report.css`, `web/report.js` in the source tree) and the plotly.js bundle (npm package
-/// `plotly.js-dist-min`, pinned in `web/package.json`) are inlined, followed by the data.
+/// `plotly.js-basic-dist-min`, pinned in `web/package.json`) are inlined, followed by the data.
 ///
 /// The data is one JSON object in `<script type="application/json" id="omnisteer-data">`, which
 /// the page exposes as `window.omnisteerReport.data`:
@@ -40,7 +40,8 @@ struct ReportAssets {
 inline constexpr const char* kTemplateFile = "web/report.html";
 inline constexpr const char* kStyleFile = "web/report.css";
 inline constexpr const char* kScriptFile = "web/report.js";
-inline constexpr const char* kPlotlyFile = "web/node_modules/plotly.js-dist-min/plotly.min.js";
+inline constexpr const char* kPlotlyFile =
+    "web/node_modules/plotly.js-basic-dist-min/plotly-basic.min.js";
 
 /// Reads the four assets through FindDataFile; throws std::runtime_error naming the file that
 /// is missing and how to get it (`npm ci` in web/, which scripts/install-deps runs).

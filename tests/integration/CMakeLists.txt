@@ -24,3 +24,14 @@ target_link_libraries(closed_loop_test PRIVATE omnisteer::sim GTest::gtest GTest
 omnisteer_target_options(closed_loop_test)
 gtest_discover_tests(closed_loop_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+# `omnisteer report` and `omnisteer run --report` (the report's browser test is tests/browser/)
+add_executable(report_cli_test report_cli_test.cc)
+target_link_libraries(report_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest
+                      GTest::gtest_main)
+target_compile_definitions(report_cli_test PRIVATE OMNISTEER_CLI="$<TARGET_FILE:omnisteer>")
+add_dependencies(report_cli_test omnisteer)
+target_include_directories(report_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+omnisteer_target_options(report_cli_test)
+gtest_discover_tests(report_cli_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)

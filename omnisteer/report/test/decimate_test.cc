@@ -93,7 +93,9 @@ TEST(DecimateTest, StrideKeepsFirstAndLastRowWithinTheLimit) {
       EXPECT_EQ(rows.back(), n - 1);
       EXPECT_LE(rows.size(), std::max<std::size_t>(m, 1)) << n << " " << m;
       EXPECT_TRUE(std::is_sorted(rows.begin(), rows.end()));
-      if (n <= m) EXPECT_EQ(rows.size(), n);
+      if (n <= m) {
+        EXPECT_EQ(rows.size(), n);
+      }
     }
   }
   const std::vector<std::size_t> rows = StrideRows(10, 4);  // k = 3

@@ -1,0 +1,338 @@
+// Browser test of `omnisteer report` (CTest label `browser`): real runs of the tool, their
+// reports opened in Debian's Chromium driven by playwright-core (from web/node_modules, see
+// web/package.json), and the PNG export.
+//
+//   node tests/browser/report_test.mjs --cli build/ci/apps/omnisteer/omnisteer --work DIR
+//
+// Asserts: the page loads with no console error, no page error and no network request; every
+// expected figure exists and each trace holds exactly the embedded data (lengths equal to the
+// data's, values finite); moving the time slider puts the robot marker at the pose of that time
+// read back from timeseries.csv; zooming one time axis zooms the others; an overlay of two runs
+// has both; a design-study run gets its own figure set; a 60 s run at 1 kHz is thinned for
+// display to the announced lengths; --png writes valid PNG images; bad or missing files fail with
+// exit 2 and a message naming the file. Load times are printed, not asserted.
+
+import {execFileSync, spawnSync} from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import {createRequire} from 'node:module';
+import {fileURLToPath, pathToFileURL} from 'node:url';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const root = path.resolve(here, '..', '..');
+
+function option(name, fallback) {
+  const i = process.argv.indexOf(name);
+  return i >= 0 && i + 1 < process.argv.length ? process.argv[i + 1] : fallback;
+}
+const cli = path.resolve(option('--cli', path.join(root, 'build/default/apps/omnisteer/omnisteer')));
+const work = path.resolve(option('--work', path.join(root, 'build/report_browser_test')));
+const chromiumPath = option('--chromium', process.env.OMNISTEER_CHROMIUM || '/usr/bin/chromium');
+
+let failures = 0;
+function check(condition, what) {
+  if (!condition) {
+    failures += 1;
+    console.error('FAIL: ' + what);
+  }
+}
+function near(a, b, tol, what) {
+  check(Number.isFinite(a) && Number.isFinite(b) && Math.abs(a - b) <= tol,
+    what + ': ' + a + ' vs ' + b + ' (tolerance ' + tol + ')');
+}
+function fatal(message) {
+  console.error('FAIL: ' + message);
+  process.exit(1);
+}
+
+if (!fs.existsSync(cli)) fatal('the omnisteer tool ' + cli + ' does not exist (build it first)');
+if (!fs.existsSync(chromiumPath)) {
+  fatal('Chromium not found at ' + chromiumPath + ' (Debian: apt-get install chromium; ' +
+    'scripts/install-deps does)');
+}
+let playwright;
+try {
+  playwright = createRequire(path.join(root, 'web', 'package.json'))('playwright-core');
+} catch (e) {
+  fatal('playwright-core not found in web/node_modules (run `npm ci` in web/; ' +
+    'scripts/install-deps does): ' + e.message);
+}
+
+fs.rmSync(work, {recursive: true, force: true});
+fs.mkdirSync(work, {recursive: true});
+
+function omnisteer(args, expectCode = 0) {
+  const started = Date.now();
+  const r = spawnSync(cli, args, {cwd: root, encoding: 'utf8'});
+  const ms = Date.now() - started;
+  const output = (r.stdout || '') + (r.stderr || '');
+  if (r.status !== expectCode) {
+    fatal('omnisteer ' + args.join(' ') + ' exited ' + r.status + ', expected ' + expectCode +
+      '\n' + output);
+  }
+  return {output, ms};
+}
+
+// timeseries.csv as rows of numbers (header separately)
+function readCsv(file) {
+  const lines = fs.readFileSync(file, 'utf8').trim().split('\n');
+  const header = lines[0].split(',').map((h) => h.replace(/\[.*\]$/, ''));
+  return {header, rows: lines.slice(1).map((l) => l.split(',').map(Number))};
+}
+
+// ------------------------------------------------------------------ runs and reports
+const iso = path.join(work, 'iso3888_2_robot');
+omnisteer(['run', '-q', '-o', iso, '--report']);
+check(fs.existsSync(path.join(iso, 'report.html')), 'run --report writes DIR/report.html');
+for (const f of ['run.json', 'reference.csv']) check(fs.existsSync(path.join(iso, f)), 'run writes ' + f);
+const pngDir = path.join(work, 'png');
+const isoReport = omnisteer(['report', iso, '--png', pngDir]);
+console.log('report of the default run: ' + isoReport.output.split('\n')[0]);
+
+const design = path.join(work, 'full_acceleration');
+omnisteer(['run', '-q', 'scenarios/design/full_acceleration.yaml', '-o', design, '--report']);
+
+const overlay = path.join(work, 'overlay.html');
+omnisteer(['report', iso, design, '-o', overlay]);
+
+// a 60 s run at 1 kHz: the design study's vehicle on a constant steer, every plant step written
+const largeYaml = path.join(work, 'large_60s_1khz.yaml');
+fs.writeFileSync(largeYaml, [
+  'name: large_60s_1khz', 'duration: 60', 'plant_step: 0.001', 'output_step: 0.001',
+  'initial: {x: 0, y: 0, yaw_deg: 0, speed_kmh: 20}',
+  'inputs:', '  drive: {type: speed_servo, speed_kmh: 20}',
+  '  steer: {layout: front_ackermann, angle_deg: {type: sine, amplitude: 5, period: 8}}', ''].join('\n'));
+const large = path.join(work, 'large');
+omnisteer(['run', '-q', largeYaml, '-o', large]);
+const largeReport = omnisteer(['report', large]);
+console.log('report of a 60 s run at 1 kHz: ' + largeReport.output.split('\n')[0]);
+
+// ------------------------------------------------------------------ bad folders: exit 2
+{
+  const empty = path.join(work, 'empty');
+  fs.mkdirSync(empty);
+  const r = omnisteer(['report', empty], 2);
+  check(/summary\.json: missing/.test(r.output), 'a folder without summary.json is named: ' + r.output);
+  const bad = path.join(work, 'bad');
+  fs.cpSync(iso, bad, {recursive: true});
+  fs.rmSync(path.join(bad, 'report.html'));
+  const lines = fs.readFileSync(path.join(bad, 'timeseries.csv'), 'utf8').split('\n');
+  lines[5] = lines[5].replace(/^([^,]*),([^,]*)/, '$1,12..5');
+  fs.writeFileSync(path.join(bad, 'timeseries.csv'), lines.join('\n'));
+  const b = omnisteer(['report', bad], 2);
+  check(/timeseries\.csv:6:\d+: .*'12\.\.5' is not a number/.test(b.output),
+    'a bad number names file, line and column: ' + b.output);
+  check(!fs.existsSync(path.join(bad, 'report.html')), 'a failed report writes no file');
+  fs.rmSync(path.join(bad, 'timeseries.csv'));
+  const m = omnisteer(['report', bad], 2);
+  check(/timeseries\.csv: missing/.test(m.output), 'a missing timeseries.csv is named: ' + m.output);
+}
+
+// ------------------------------------------------------------------ the browser
+const browser = await playwright.chromium.launch({
+  executablePath: chromiumPath,
+  headless: true,
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+});
+
+async function openReport(file) {
+  const page = await browser.newPage({viewport: {width: 1400, height: 900}});
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push('console: ' + m.text()); });
+  page.on('pageerror', (e) => problems.push('page error: ' + e.message));
+  page.on('request', (r) => {
+    if (!r.url().startsWith('file://') && !r.url().startsWith('data:')) {
+      problems.push('network request: ' + r.url());
+    }
+  });
+  const started = Date.now();
+  await page.goto(pathToFileURL(file).href + '', {waitUntil: 'load'});
+  await page.waitForFunction(() => window.omnisteerReport && window.omnisteerReport.ready,
+    null, {timeout: 60000});
+  const loadMs = Date.now() - started;
+  const renderMs = await page.evaluate(() => window.omnisteerReport.renderMs);
+  return {page, problems, loadMs, renderMs};
+}
+
+// every figure: its div, non-empty traces of exactly the embedded length
+async function checkFigures(page, expected, label) {
+  const info = await page.evaluate(() => {
+    const r = window.omnisteerReport;
+    return {
+      ids: r.figureIds(),
+      points: r.data.runs.map((run) => run.series.points),
+      tLengths: r.data.runs.map((run) => run.series.t.length),
+      frames: r.data.runs.map((run) => (run.frames ? run.frames.row.length : 0)),
+      channelLengths: r.data.runs.map((run) => run.series.channels.map((c) => c.y.length)),
+      figures: r.figures.map((f) => {
+        const div = document.getElementById('fig-' + f.id);
+        return {
+          id: f.id, kind: f.kind, listed: f.traces.length, exists: !!div,
+          traces: div && div.data ? div.data.filter((t) => t.meta && t.meta.channel &&
+            !String(t.meta.channel).startsWith('robot')).map((t) => ({
+            run: t.meta.run, channel: t.meta.channel, x: t.x.length, y: t.y.length,
+            finite: t.y.filter((v) => Number.isFinite(v)).length,
+          })) : [],
+        };
+      }),
+    };
+  });
+  check(JSON.stringify(info.ids) === JSON.stringify(expected),
+    label + ': figures ' + JSON.stringify(info.ids) + ', expected ' + JSON.stringify(expected));
+  info.channelLengths.forEach((lengths, r) => {
+    check(info.tLengths[r] === info.points[r], label + ': time base has the announced length');
+    check(lengths.every((n) => n === info.points[r]), label + ': every channel has ' +
+      info.points[r] + ' points');
+  });
+  for (const f of info.figures) {
+    check(f.exists, label + ': figure ' + f.id + ' has its div');
+    check(f.traces.length > 0, label + ': figure ' + f.id + ' has traces');
+    if (f.kind === 'time') check(f.traces.length === f.listed, label + ': ' + f.id + ' lists its traces');
+    for (const t of f.traces) {
+      const want = t.channel === 'path' ? info.frames[t.run]
+        : t.channel === 'reference' ? t.x : info.points[t.run];
+      check(t.x === want && t.y === want && t.x > 0, label + ': ' + f.id + '/' + t.channel +
+        ' has ' + t.x + '/' + t.y + ' points, expected ' + want);
+      check(t.finite > 0, label + ': ' + f.id + '/' + t.channel + ' is not empty');
+    }
+  }
+  return info;
+}
+
+const closedFigures = ['path', 'deviation', 'speed', 'body_angle', 'steering', 'wheel_speed',
+  'torques', 'wheel_loads', 'slip', 'accelerations'];
+const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 'steering_torque',
+  'drive_torque'];
+
+// ---- the default closed-loop run
+{
+  const {page, problems, loadMs, renderMs} = await openReport(path.join(iso, 'report.html'));
+  console.log('default run: page ready in ' + loadMs + ' ms (figures drawn in ' +
+    Math.round(renderMs) + ' ms)');
+  const info = await checkFigures(page, closedFigures, 'default run');
+  const csv = readCsv(path.join(iso, 'timeseries.csv'));
+  check(info.points[0] === csv.rows.length, 'a short run is shown unthinned (' + info.points[0] +
+    ' points, ' + csv.rows.length + ' rows)');
+  check(await page.locator('#verdict-table tr[data-key="cones_hit"]').count() === 1,
+    'the verdict table shows cones_hit');
+  check(await page.locator('#verdict-table tr[data-key="termination"] td.good').count() === 1,
+    'the verdict marks the goal as reached');
+  check(await page.locator('#no-events, #events-table').count() === 1, 'monitor events are listed');
+
+  // the slider moves the robot to the pose of the chosen time
+  const description = JSON.parse(fs.readFileSync(path.join(iso, 'run.json'), 'utf8'));
+  const front = description.vehicle.footprint.front_m;
+  const col = (n) => csv.header.indexOf(n);
+  const duration = csv.rows[csv.rows.length - 1][0];
+  for (const fraction of [0.37, 0.81]) {
+    const t = fraction * duration;
+    await page.evaluate((v) => {
+      const s = document.getElementById('time-slider');
+      s.value = String(v);
+      s.dispatchEvent(new Event('input'));
+    }, t);
+    await page.evaluate(() => new Promise((done) => requestAnimationFrame(() =>
+      requestAnimationFrame(done))));
+    const got = await page.evaluate(() => {
+      const div = document.getElementById('fig-path');
+      const find = (c) => div.data.find((tr) => tr.meta && tr.meta.channel === c);
+      const cog = find('robot_cog'), edge = find('robot_front');
+      const cursors = [...document.querySelectorAll('[data-kind="time"]')].map((d) =>
+        (d.layout.shapes || []).filter((s) => s.name === 'cursor').map((s) => s.x0)[0]);
+      return {x: cog.x[0], y: cog.y[0], fx: [edge.x[0], edge.x[1]], fy: [edge.y[0], edge.y[1]],
+        cursors, readout: document.getElementById('time-readout').textContent};
+    });
+    // the row shown: the last sample at or before t
+    let row = 0;
+    while (row + 1 < csv.rows.length && csv.rows[row + 1][0] <= t) ++row;
+    const r = csv.rows[row];
+    const yaw = r[col('yaw')];
+    near(got.x, r[col('x')], 1e-5, 'robot x at t = ' + t.toFixed(3));
+    near(got.y, r[col('y')], 1e-5, 'robot y at t = ' + t.toFixed(3));
+    const mx = 0.5 * (got.fx[0] + got.fx[1]), my = 0.5 * (got.fy[0] + got.fy[1]);
+    near(Math.atan2(my - got.y, mx - got.x), Math.atan2(Math.sin(yaw), Math.cos(yaw)), 1e-4,
+      'robot heading (front edge) at t = ' + t.toFixed(3));
+    near(Math.hypot(mx - got.x, my - got.y), front, 1e-4, 'front edge ahead of the CoG');
+    check(got.cursors.length === closedFigures.length - 1 && got.cursors.every((c) =>
+      Math.abs(c - t) < 1e-9), 'every time plot has its cursor at t: ' + JSON.stringify(got.cursors));
+    check(got.readout === 't = ' + t.toFixed(3) + ' s', 'time readout: ' + got.readout);
+  }
+  // play moves time forward, pause stops it
+  await page.evaluate(() => window.omnisteerReport.setTime(2));
+  await page.click('#play-button');
+  await page.waitForTimeout(300);
+  await page.click('#play-button');
+  const paused = await page.evaluate(() => window.omnisteerReport.time());
+  await page.waitForTimeout(300);
+  const later = await page.evaluate(() => window.omnisteerReport.time());
+  check(paused > 2 && paused < duration, 'play advances the time (2 s → ' + paused + ' s)');
+  check(later === paused, 'pause holds the time');
+  check(await page.textContent('#play-button') === 'Play', 'the button offers Play again');
+
+  // linked time axes
+  await page.evaluate(() => Plotly.relayout(document.getElementById('fig-speed'),
+    {'xaxis.range': [2, 5]}));
+  await page.waitForTimeout(300);
+  const ranges = await page.evaluate(() => ['deviation', 'slip', 'torques'].map((id) =>
+    document.getElementById('fig-' + id).layout.xaxis.range));
+  check(ranges.every((r) => Math.abs(r[0] - 2) < 1e-9 && Math.abs(r[1] - 5) < 1e-9),
+    'zooming one time axis zooms the others: ' + JSON.stringify(ranges));
+  check(problems.length === 0, 'default run: no console errors or requests: ' + problems.join('; '));
+  await page.close();
+}
+
+// ---- overlay of a closed-loop and an open-loop run
+{
+  const {page, problems} = await openReport(overlay);
+  const info = await checkFigures(page, closedFigures, 'overlay');
+  check(info.points.length === 2, 'the overlay holds both runs');
+  const runsInSpeed = await page.evaluate(() => [...new Set(document.getElementById('fig-speed')
+    .data.map((t) => t.meta.run))]);
+  check(runsInSpeed.length === 2, 'the overlay draws both runs on a time plot');
+  check(problems.length === 0, 'overlay: no console errors: ' + problems.join('; '));
+  await page.close();
+}
+
+// ---- a design study (open loop)
+{
+  const {page, problems} = await openReport(path.join(design, 'report.html'));
+  await checkFigures(page, openFigures, 'design study');
+  check(problems.length === 0, 'design study: no console errors: ' + problems.join('; '));
+  await page.close();
+}
+
+// ---- 60 s at 1 kHz
+{
+  const {page, problems, loadMs, renderMs} = await openReport(path.join(large, 'report.html'));
+  const size = fs.statSync(path.join(large, 'report.html')).size;
+  console.log('60 s at 1 kHz: page ready in ' + loadMs + ' ms (figures drawn in ' +
+    Math.round(renderMs) + ' ms), ' + (size / 1e6).toFixed(1) + ' MB');
+  const info = await checkFigures(page, openFigures, '60 s at 1 kHz');
+  const thinned = await page.evaluate(() => window.omnisteerReport.data.runs[0].series);
+  const maxPoints = await page.evaluate(() => window.omnisteerReport.data.max_points);
+  check(thinned.thinned && info.points[0] <= maxPoints && info.points[0] > maxPoints - 4,
+    '60 s at 1 kHz is thinned to ' + info.points[0] + ' points (max ' + maxPoints + ')');
+  check(problems.length === 0, '60 s at 1 kHz: no console errors: ' + problems.join('; '));
+  await page.close();
+}
+await browser.close();
+
+// ------------------------------------------------------------------ PNG files
+for (const id of closedFigures.concat(['path_detail'])) {
+  const file = path.join(pngDir, id + '.png');
+  if (!fs.existsSync(file)) { check(false, 'PNG ' + file + ' exists'); continue; }
+  const b = fs.readFileSync(file);
+  const signature = Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+  check(b.subarray(0, 8).equals(signature), id + '.png has the PNG signature');
+  check(b.subarray(12, 16).toString('latin1') === 'IHDR', id + '.png starts with IHDR');
+  const width = b.readUInt32BE(16), height = b.readUInt32BE(20);
+  check(width === 1400 && height === 800, id + '.png is 1400×800, is ' + width + '×' + height);
+  check(b.length > 20000, id + '.png is more than 20 kB (' + b.length + ' bytes): not blank');
+}
+
+if (failures > 0) {
+  console.error(failures + ' check(s) failed');
+  process.exit(1);
+}
+console.log('report browser test: all checks passed');

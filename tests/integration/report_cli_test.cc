@@ -1,0 +1,170 @@
+// End-to-end tests of `omnisteer report` and `omnisteer run --report`: exit codes, the files
+// written and the messages for bad run folders. Run from the project root (CTest sets it).
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "tests/integration/cli_runner.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using omnisteer::cli_test::Result;
+using omnisteer::cli_test::RunCli;
+
+fs::path TempDir(const std::string& name) {
+  return omnisteer::cli_test::TempDir("report_cli_test", name);
+}
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// the data object embedded in a report
+nlohmann::json EmbeddedData(const std::string& html) {
+  const std::string marker = "id=\"omnisteer-data\">";
+  const std::size_t begin = html.find(marker);
+  if (begin == std::string::npos) return nullptr;
+  const std::size_t end = html.find("</script>", begin);
+  return nlohmann::json::parse(html.substr(begin + marker.size(), end - begin - marker.size()));
+}
+
+// one closed-loop run of the default manoeuvre, shared by the tests
+const fs::path& DefaultRun() {
+  static const fs::path dir = [] {
+    const fs::path d = TempDir("iso");
+    const Result r = RunCli("run -q -o " + d.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return d;
+  }();
+  return dir;
+}
+
+TEST(ReportCliTest, RunWritesWhatTheReportDraws) {
+  const fs::path& dir = DefaultRun();
+  const nlohmann::json run = nlohmann::json::parse(ReadText(dir / "run.json"));
+  EXPECT_EQ(run["kind"], "closed_loop");
+  EXPECT_EQ(run["vehicle"]["wheels"].size(), 4u);
+  EXPECT_EQ(run["track"]["cones"].size(), 30u);  // ISO 3888-2 with the defaults
+  const std::string reference = ReadText(dir / "reference.csv");
+  EXPECT_EQ(reference.rfind("x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point\n", 0), 0u);
+}
+
+TEST(ReportCliTest, ReportOfARealRunEmbedsEveryRowAndChannel) {
+  const fs::path& dir = DefaultRun();
+  const fs::path out = TempDir("out") / "iso.html";
+  const Result r = RunCli("report " + dir.string() + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("report: " + out.string()), std::string::npos) << r.output;
+  const std::string html = ReadText(out);
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(html.find("plotly.js (basic - minified) v"), std::string::npos);  // the bundle is inlined
+  EXPECT_EQ(html.find("<script src"), std::string::npos);  // nothing is loaded from elsewhere
+  const nlohmann::json data = EmbeddedData(html);
+  ASSERT_TRUE(data.is_object());
+  ASSERT_EQ(data["runs"].size(), 1u);
+  const nlohmann::json& run = data["runs"][0];
+  // every data row of timeseries.csv, every channel but t
+  std::ifstream csv(dir / "timeseries.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) rows += line.empty() ? 0 : 1;
+  const std::size_t columns = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
+  EXPECT_EQ(run["rows"], rows);
+  EXPECT_EQ(run["series"]["channels"].size(), columns - 1);
+  EXPECT_EQ(run["series"]["points"], rows);  // a 20 s run at 5 ms is not thinned
+  EXPECT_EQ(run["summary"]["termination"], "goal_reached");
+  EXPECT_EQ(run["description"]["track"]["cones"].size(), 30u);
+}
+
+TEST(ReportCliTest, RunWithReportWritesItNextToTheResults) {
+  const fs::path dir = TempDir("with_report");
+  const Result r = RunCli("run scenarios/design/full_acceleration.yaml -q --report -o " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "report.html"));
+  EXPECT_NE(r.output.find("report.html"), std::string::npos) << r.output;
+  const nlohmann::json data = EmbeddedData(ReadText(dir / "report.html"));
+  EXPECT_EQ(data["runs"][0]["kind"], "open_loop");
+  EXPECT_TRUE(data["runs"][0]["reference"].is_null());
+}
+
+TEST(ReportCliTest, SeveralFoldersAreOverlaidAndNeedAnOutputFile) {
+  const fs::path& dir = DefaultRun();
+  const Result missing = RunCli("report " + dir.string() + " " + dir.string());
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("-o"), std::string::npos) << missing.output;
+  const fs::path out = TempDir("overlay") / "both.html";
+  const Result r = RunCli("report " + dir.string() + " " + dir.string() + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(EmbeddedData(ReadText(out))["runs"].size(), 2u);
+}
+
+TEST(ReportCliTest, BadOrMissingFilesAreExitTwoWithTheFileNamed) {
+  const fs::path empty = TempDir("empty");
+  Result r = RunCli("report " + empty.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((empty / "summary.json").string() + ": missing"), std::string::npos)
+      << r.output;
+
+  r = RunCli("report " + (empty / "does_not_exist").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("run folder not found"), std::string::npos) << r.output;
+
+  // a broken number in a copy of a real run: file, line and column
+  const fs::path bad = TempDir("bad");
+  for (const char* f : {"summary.json", "run.json", "reference.csv"}) {
+    fs::copy_file(DefaultRun() / f, bad / f);
+  }
+  std::ifstream in(DefaultRun() / "timeseries.csv");
+  std::ofstream outcsv(bad / "timeseries.csv");
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (n == 4) {
+      // the second cell of the third data row becomes "1e+"
+      const std::size_t first = line.find(',');
+      line = line.substr(0, first) + ",1e+" + line.substr(line.find(',', first + 1));
+    }
+    outcsv << line << '\n';
+  }
+  outcsv.close();
+  std::ofstream(bad / "report.html") << "previous report";
+  r = RunCli("report " + bad.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("timeseries.csv:4:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'1e+' is not a number"), std::string::npos) << r.output;
+  EXPECT_EQ(ReadText(bad / "report.html"), "previous report");  // a failed report destroys nothing
+  EXPECT_FALSE(fs::exists(bad / "report.html.tmp"));
+}
+
+TEST(ReportCliTest, PngWithoutChromiumIsAClearFailure) {
+  const fs::path& dir = DefaultRun();
+  const fs::path out = TempDir("no_chromium");
+  const std::string env_cmd = "env OMNISTEER_CHROMIUM=/nonexistent/chromium ";
+  const std::string cmd = env_cmd + OMNISTEER_CLI + std::string(" report ") + dir.string() +
+                          " -o " + (out / "r3.html").string() + " --png " +
+                          (out / "png3").string() + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buf[4096];
+  for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) output.append(buf, n);
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
+  EXPECT_NE(output.find("--png needs Chromium"), std::string::npos) << output;
+  EXPECT_TRUE(fs::exists(out / "r3.html"));  // the HTML is written all the same
+}
+
+}  // namespace
