@@ -361,8 +361,9 @@
       width: pngFigure ? pngWidth : undefined,
       title: pngFigure ? {text: fig.title + ' — ' + data.title, x: 0.01, font: {size: 16}} : undefined,
       showlegend: true,
-      legend: {orientation: 'h', x: 0, xanchor: 'left', y: -0.07 - 0.25 / n, yanchor: 'top',
-        font: {size: 11}},
+      // below the time axis and its title, whatever the figure's height
+      legend: {orientation: 'h', x: 0, xanchor: 'left', yanchor: 'top', font: {size: 11},
+        y: -60 / ((pngFigure ? pngHeight : Math.max(280, 190 * n + 90)) - (pngFigure ? 48 : 10) - 96)},
       hovermode: 'x unified',
       xaxis: {title: {text: 't [s]'}, anchor: 'y' + (n > 1 ? n : ''), showgrid: true,
         zeroline: false, showspikes: false},
@@ -770,6 +771,7 @@
       setTime(tMin);
     }
     window.omnisteerReport.renderMs = performance.now() - started;
+    window.omnisteerReport.readyMs = performance.now();  // since the navigation started
     window.omnisteerReport.ready = true;
     document.body.setAttribute('data-ready', '1');
   }

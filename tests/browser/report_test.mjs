@@ -151,8 +151,10 @@ async function openReport(file) {
   await page.waitForFunction(() => window.omnisteerReport && window.omnisteerReport.ready,
     null, {timeout: 60000});
   const loadMs = Date.now() - started;
-  const renderMs = await page.evaluate(() => window.omnisteerReport.renderMs);
-  return {page, problems, loadMs, renderMs};
+  const times = await page.evaluate(() => ({render: window.omnisteerReport.renderMs,
+    ready: window.omnisteerReport.readyMs,
+    script: performance.getEntriesByType('navigation')[0].domInteractive}));
+  return {page, problems, loadMs, renderMs: times.render, readyMs: times.ready};
 }
 
 // every figure: its div, non-empty traces of exactly the embedded length
@@ -207,9 +209,9 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
 
 // ---- the default closed-loop run
 {
-  const {page, problems, loadMs, renderMs} = await openReport(path.join(iso, 'report.html'));
-  console.log('default run: page ready in ' + loadMs + ' ms (figures drawn in ' +
-    Math.round(renderMs) + ' ms)');
+  const {page, problems, loadMs, renderMs, readyMs} = await openReport(path.join(iso, 'report.html'));
+  console.log('default run: every figure drawn ' + Math.round(readyMs) + ' ms after the ' +
+    'navigation started (drawing ' + Math.round(renderMs) + ' ms; ' + loadMs + ' ms as seen by the test)');
   const info = await checkFigures(page, closedFigures, 'default run');
   const csv = readCsv(path.join(iso, 'timeseries.csv'));
   check(info.points[0] === csv.rows.length, 'a short run is shown unthinned (' + info.points[0] +
@@ -304,10 +306,11 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
 
 // ---- 60 s at 1 kHz
 {
-  const {page, problems, loadMs, renderMs} = await openReport(path.join(large, 'report.html'));
+  const {page, problems, loadMs, renderMs, readyMs} = await openReport(path.join(large, 'report.html'));
   const size = fs.statSync(path.join(large, 'report.html')).size;
-  console.log('60 s at 1 kHz: page ready in ' + loadMs + ' ms (figures drawn in ' +
-    Math.round(renderMs) + ' ms), ' + (size / 1e6).toFixed(1) + ' MB');
+  console.log('60 s at 1 kHz (' + (size / 1e6).toFixed(1) + ' MB): every figure drawn ' +
+    Math.round(readyMs) + ' ms after the navigation started (drawing ' + Math.round(renderMs) +
+    ' ms; ' + loadMs + ' ms as seen by the test)');
   const info = await checkFigures(page, openFigures, '60 s at 1 kHz');
   const thinned = await page.evaluate(() => window.omnisteerReport.data.runs[0].series);
   const maxPoints = await page.evaluate(() => window.omnisteerReport.data.max_points);
