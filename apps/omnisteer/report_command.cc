@@ -32,11 +32,12 @@ struct ReportCommandOptions {
 
 int Report(const ReportCommandOptions& o) {
   if (o.dirs.size() > 1 && o.output.empty()) {
-    throw InputError("-o", "several run folders are overlaid into one page: give its file with "
-                           "-o FILE.html");
+    throw InputError("-o",
+                     "several run folders are overlaid into one page: give its file with "
+                     "-o FILE.html");
   }
-  const fs::path out = o.output.empty() ? fs::path(o.dirs.front()) / "report.html"
-                                        : fs::path(o.output);
+  const fs::path out =
+      o.output.empty() ? fs::path(o.dirs.front()) / "report.html" : fs::path(o.output);
   std::vector<fs::path> dirs(o.dirs.begin(), o.dirs.end());
   report::ReportOptions options;
   options.max_points = o.max_points;
@@ -48,16 +49,18 @@ int Report(const ReportCommandOptions& o) {
   std::printf("report: %s (%.1f MB, %.0f ms)\n", out.string().c_str(),
               static_cast<double>(result.bytes) / 1e6, ms);
   for (const report::RunFolder& r : result.runs) {
-    for (const std::string& n : r.notes) std::printf("  note (%s): %s\n", r.name.c_str(), n.c_str());
+    for (const std::string& n : r.notes)
+      std::printf("  note (%s): %s\n", r.name.c_str(), n.c_str());
   }
   if (o.png_dir.empty()) return kExitOk;
 
   const std::optional<fs::path> chromium = report::FindChromium();
   if (!chromium) {
-    std::fprintf(stderr,
-                 "error: --png needs Chromium, which was not found (looked for $OMNISTEER_CHROMIUM, "
-                 "then chromium, chromium-browser, google-chrome on PATH); on Debian: "
-                 "apt-get install chromium. The HTML report was written.\n");
+    std::fprintf(
+        stderr,
+        "error: --png needs Chromium, which was not found (looked for $OMNISTEER_CHROMIUM, "
+        "then chromium, chromium-browser, google-chrome on PATH); on Debian: "
+        "apt-get install chromium. The HTML report was written.\n");
     return kExitFailure;
   }
   bool closed = false;
@@ -67,9 +70,9 @@ int Report(const ReportCommandOptions& o) {
   const auto png_start = std::chrono::steady_clock::now();
   const std::vector<fs::path> files = report::RenderPngs(
       out, report::MainFigures(closed ? "closed_loop" : "open_loop"), o.png_dir, png);
-  const double png_ms = std::chrono::duration<double, std::milli>(
-                            std::chrono::steady_clock::now() - png_start)
-                            .count();
+  const double png_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - png_start)
+          .count();
   std::printf("png: %zu figures in %s (%.1f s)\n", files.size(), o.png_dir.c_str(), png_ms / 1e3);
   for (const fs::path& f : files) std::printf("  %s\n", f.string().c_str());
   return kExitOk;

@@ -59,12 +59,12 @@ nlohmann::json RunDescriptionToJson(const RunDescription& d) {
                       {"max_steer_rad", w.max_steer_angle}});
   }
   const sim::Footprint f = sim::VehicleFootprint(v);
-  j["vehicle"] = {{"wheels", wheels},
-                  {"tyre_radius_m", v.tyre.dimension.unloaded_radius},
-                  {"tyre_width_m", v.tyre.dimension.width},
-                  {"footprint",
-                   {{"front_m", f.front}, {"rear_m", f.rear}, {"left_m", f.left},
-                    {"right_m", f.right}}}};
+  j["vehicle"] = {
+      {"wheels", wheels},
+      {"tyre_radius_m", v.tyre.dimension.unloaded_radius},
+      {"tyre_width_m", v.tyre.dimension.width},
+      {"footprint",
+       {{"front_m", f.front}, {"rear_m", f.rear}, {"left_m", f.left}, {"right_m", f.right}}}};
   j["reference_file"] = d.reference != nullptr ? nlohmann::json("reference.csv") : nlohmann::json();
   if (d.track != nullptr) {
     nlohmann::json cones = nlohmann::json::array();
@@ -94,7 +94,8 @@ std::string ReferenceTableCsv(const ReferenceTable& table) {
 }
 
 void WriteRunDescription(const RunDescription& d, const std::filesystem::path& dir) {
-  if (d.reference != nullptr) WriteTextAtomically(ReferenceTableCsv(*d.reference), dir / "reference.csv");
+  if (d.reference != nullptr)
+    WriteTextAtomically(ReferenceTableCsv(*d.reference), dir / "reference.csv");
   WriteJsonAtomically(RunDescriptionToJson(d), dir / "run.json");
 }
 

@@ -10,7 +10,7 @@
 ///    "kind": "closed_loop" | "open_loop", "scenario": <name>,
 ///    "vehicle": {"wheels": [{"name", "x_m", "y_m", "min_steer_rad", "max_steer_rad"}, …],
 ///                "tyre_radius_m" (R0), "tyre_width_m" (WIDTH),
-///                "footprint": {"front_m", "rear_m", "left_m", "right_m"}  (sim::VehicleFootprint)},
+///                "footprint": {"front_m", "rear_m", "left_m", "right_m"} (sim::VehicleFootprint)},
 ///    "reference_file": "reference.csv" | null,
 ///    "track": null | {"cones": [{"x_m", "y_m"}, …],
 ///                     "lanes": [{"x_start_m", "x_end_m", "y_left_m", "y_right_m"}, …]}}

@@ -24,9 +24,9 @@ namespace omnisteer::report {
 /// The buckets of a min/max decimation of `rows` rows.
 struct MinMaxPlan {
   std::size_t rows = 0;
-  bool thinned = false;                     ///< false: every row is kept
-  std::vector<std::size_t> bucket_begin;    ///< first row of each bucket; a bucket ends where
-                                            ///< the next begins (the last at rows − 1)
+  bool thinned = false;                   ///< false: every row is kept
+  std::vector<std::size_t> bucket_begin;  ///< first row of each bucket; a bucket ends where
+                                          ///< the next begins (the last at rows − 1)
   /// Points per trace: `rows` when not thinned, else 2 + 2·buckets.
   [[nodiscard]] std::size_t size() const;
 };

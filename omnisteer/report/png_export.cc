@@ -8,9 +8,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <memory>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -92,8 +92,8 @@ bool IsExecutable(const fs::path& p) {
 std::string FileUrl(const fs::path& p) {
   std::string out = "file://";
   for (unsigned char c : fs::absolute(p).lexically_normal().string()) {
-    const bool plain = std::isalnum(c) != 0 || c == '/' || c == '-' || c == '_' || c == '.' ||
-                       c == '~';
+    const bool plain =
+        std::isalnum(c) != 0 || c == '/' || c == '-' || c == '_' || c == '.' || c == '~';
     if (plain) {
       out += static_cast<char>(c);
     } else {
@@ -110,11 +110,11 @@ std::string FileUrl(const fs::path& p) {
 
 std::vector<std::string> MainFigures(const std::string& kind) {
   if (kind == "closed_loop") {
-    return {"path",     "path_detail", "deviation",   "speed", "body_angle",   "steering",
-            "wheel_speed", "torques",  "wheel_loads", "slip",  "accelerations"};
+    return {"path",        "path_detail", "deviation",   "speed", "body_angle",   "steering",
+            "wheel_speed", "torques",     "wheel_loads", "slip",  "accelerations"};
   }
-  return {"path",          "path_detail",     "speed",       "wheel_loads", "slip",
-          "accelerations", "steering_torque", "drive_torque"};
+  return {"path", "path_detail",   "speed",           "wheel_loads",
+          "slip", "accelerations", "steering_torque", "drive_torque"};
 }
 
 std::optional<fs::path> FindChromium() {
@@ -183,8 +183,9 @@ std::vector<fs::path> RenderPngs(const fs::path& html, const std::vector<std::st
         FileUrl(html) + "#png=" + figure + "&w=" + std::to_string(o.width) +
             "&h=" + std::to_string(o.height)};
     j.pid = StartProcess(args, j.profile->path() / "chromium.log");
-    j.deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<
-        std::chrono::steady_clock::duration>(std::chrono::duration<double>(o.timeout_s));
+    j.deadline = std::chrono::steady_clock::now() +
+                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(o.timeout_s));
     running.push_back(std::move(j));
   };
   auto finish = [&](Job& j, int status) {
@@ -192,9 +193,9 @@ std::vector<fs::path> RenderPngs(const fs::path& html, const std::vector<std::st
       fs::remove(j.tmp, ec);
       std::string printed = ReadText(j.profile->path() / "chromium.log");
       if (printed.size() > 2000) printed = "…" + printed.substr(printed.size() - 2000);
-      throw std::runtime_error("Chromium (" + o.chromium.string() + ") wrote no image for figure '" +
-                               j.figure + "' (exit status " + std::to_string(status) +
-                               "); it printed:\n" + printed);
+      throw std::runtime_error("Chromium (" + o.chromium.string() +
+                               ") wrote no image for figure '" + j.figure + "' (exit status " +
+                               std::to_string(status) + "); it printed:\n" + printed);
     }
     fs::rename(j.tmp, j.out, ec);
     if (ec) throw std::runtime_error("cannot rename " + j.tmp.string() + ": " + ec.message());

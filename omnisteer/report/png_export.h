@@ -31,13 +31,13 @@ struct PngOptions {
   std::filesystem::path chromium;  ///< the binary (FindChromium)
   int width = 1400;                ///< window and image size [px]
   int height = 800;
-  double timeout_s = 90.0;         ///< per figure; Chromium is killed after it
-  int parallel = 2;                ///< Chromium processes at a time
+  double timeout_s = 90.0;  ///< per figure; Chromium is killed after it
+  int parallel = 2;         ///< Chromium processes at a time
 };
 
 /// Renders `figures` of the report `html` into `out_dir/<figure>.png` (the folder is created);
-/// returns the files written, in the order of `figures`. Throws std::runtime_error when Chromium fails, times out or
-/// writes no image (with what Chromium printed).
+/// returns the files written, in the order of `figures`. Throws std::runtime_error when Chromium
+/// fails, times out or writes no image (with what Chromium printed).
 std::vector<std::filesystem::path> RenderPngs(const std::filesystem::path& html,
                                               const std::vector<std::string>& figures,
                                               const std::filesystem::path& out_dir,

@@ -95,8 +95,8 @@ void PutRun(std::string* out, const RunFolder& run, const ReportOptions& o) {
   *out += ",\"folder\":" + Quoted(run.dir.string());
   *out += ",\"kind\":" + Quoted(run.kind);
   *out += ",\"summary\":" + run.summary.dump();
-  *out += ",\"description\":" + (run.description.is_null() ? std::string("null")
-                                                            : run.description.dump());
+  *out += ",\"description\":" +
+          (run.description.is_null() ? std::string("null") : run.description.dump());
   *out += ",\"notes\":" + nlohmann::json(run.notes).dump();
   *out += ",\"rows\":" + std::to_string(ts.rows);
   *out += ",\"duration_s\":";
@@ -131,13 +131,17 @@ void PutRun(std::string* out, const RunFolder& run, const ReportOptions& o) {
       *out += std::to_string(rows[i]);
     }
     *out += "],\"t\":";
-    PutPicked(out, rows, [&](std::size_t r) { return t[r]; }, 9);
+    PutPicked(
+        out, rows, [&](std::size_t r) { return t[r]; }, 9);
     *out += ",\"x\":";
-    PutPicked(out, rows, [&](std::size_t r) { return x->values[r]; }, 8);
+    PutPicked(
+        out, rows, [&](std::size_t r) { return x->values[r]; }, 8);
     *out += ",\"y\":";
-    PutPicked(out, rows, [&](std::size_t r) { return y->values[r]; }, 8);
+    PutPicked(
+        out, rows, [&](std::size_t r) { return y->values[r]; }, 8);
     *out += ",\"yaw\":";
-    PutPicked(out, rows, [&](std::size_t r) { return yaw->values[r]; }, 8);
+    PutPicked(
+        out, rows, [&](std::size_t r) { return yaw->values[r]; }, 8);
     *out += ",\"delta\":{";
     bool first = true;
     for (const std::string& w : WheelNames(run)) {
@@ -146,7 +150,8 @@ void PutRun(std::string* out, const RunFolder& run, const ReportOptions& o) {
       if (!first) *out += ',';
       first = false;
       *out += Quoted(w) + ":";
-      PutPicked(out, rows, [&](std::size_t r) { return d->values[r]; }, 7);
+      PutPicked(
+          out, rows, [&](std::size_t r) { return d->values[r]; }, 7);
     }
     *out += "}}";
   } else {
@@ -168,11 +173,14 @@ void PutRun(std::string* out, const RunFolder& run, const ReportOptions& o) {
       if (mark[i]) keep.push_back(i);
     }
     *out += "{\"x\":";
-    PutPicked(out, keep, [&](std::size_t r) { return ref.x[r]; }, 8);
+    PutPicked(
+        out, keep, [&](std::size_t r) { return ref.x[r]; }, 8);
     *out += ",\"y\":";
-    PutPicked(out, keep, [&](std::size_t r) { return ref.y[r]; }, 8);
+    PutPicked(
+        out, keep, [&](std::size_t r) { return ref.y[r]; }, 8);
     *out += ",\"t\":";
-    PutPicked(out, keep, [&](std::size_t r) { return ref.t[r]; }, 9);
+    PutPicked(
+        out, keep, [&](std::size_t r) { return ref.t[r]; }, 9);
     *out += ",\"user_point\":[";
     for (std::size_t i = 0; i < keep.size(); ++i) {
       if (i > 0) *out += ',';
@@ -189,11 +197,20 @@ std::string HtmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -234,9 +251,10 @@ std::string ReportDataJson(const std::vector<RunFolder>& runs, const ReportOptio
   if (title.empty()) {
     for (const RunFolder& r : runs) title += (title.empty() ? "" : " vs ") + r.name;
   }
-  std::string out = "{\"format_version\":1,\"generator\":\"omnisteer 0.1.0\",\"title\":" +
-                    Quoted(title) + ",\"max_points\":" + std::to_string(o.max_points) +
-                    ",\"max_frames\":" + std::to_string(o.max_frames) + ",\"runs\":[";
+  std::string out =
+      "{\"format_version\":1,\"generator\":\"omnisteer 0.1.0\",\"title\":" + Quoted(title) +
+      ",\"max_points\":" + std::to_string(o.max_points) +
+      ",\"max_frames\":" + std::to_string(o.max_frames) + ",\"runs\":[";
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (i > 0) out += ',';
     PutRun(&out, runs[i], o);
@@ -293,8 +311,8 @@ void WriteFileAtomically(const std::string& text, const fs::path& path) {
     if (!f) {
       throw std::runtime_error("cannot create " + tmp.string() + " (does the folder exist?)");
     }
-    const bool ok =
-        std::fwrite(text.data(), 1, text.size(), f.get()) == text.size() && std::fflush(f.get()) == 0;
+    const bool ok = std::fwrite(text.data(), 1, text.size(), f.get()) == text.size() &&
+                    std::fflush(f.get()) == 0;
     if (!ok || std::fclose(f.release()) != 0) {
       std::error_code ignored;
       fs::remove(tmp, ignored);

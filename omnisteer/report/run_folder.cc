@@ -140,8 +140,7 @@ TimeSeries ParseTable(std::string_view text, const std::string& file, bool time_
     ts.channels.push_back(std::move(ch));
   }
   if (time_first && ts.channels.front().name != "t") {
-    Fail(file, 1, 1,
-         "first header cell is " + Shown(cells.front()) + ", expected the time `t[s]`");
+    Fail(file, 1, 1, "first header cell is " + Shown(cells.front()) + ", expected the time `t[s]`");
   }
   const std::size_t n = ts.channels.size();
   const std::size_t estimate = text.size() / (n * 8 + 1) + 1;
@@ -186,8 +185,8 @@ TimeSeries ParseTable(std::string_view text, const std::string& file, bool time_
     }
     if (time_first && !(row[0] > last_t)) {
       Fail(file, reader.number(), 1,
-           "time " + std::string(cells[0]) + " s does not increase (previous row: " +
-               std::to_string(last_t) + " s)");
+           "time " + std::string(cells[0]) +
+               " s does not increase (previous row: " + std::to_string(last_t) + " s)");
     }
     last_t = row[0];
     for (std::size_t i = 0; i < n; ++i) ts.channels[i].values.push_back(row[i]);
@@ -250,7 +249,8 @@ RunFolder ReadRunFolder(const fs::path& dir) {
   run.name = run.summary.value("scenario", std::string());
   if (run.name.empty()) run.name = fs::absolute(dir).lexically_normal().filename().string();
   if (run.name.empty()) run.name = "run";
-  run.kind = run.summary.value("mode", std::string()) == "closed_loop" ? "closed_loop" : "open_loop";
+  run.kind =
+      run.summary.value("mode", std::string()) == "closed_loop" ? "closed_loop" : "open_loop";
 
   const fs::path csv_path = dir / "timeseries.csv";
   const std::string csv_text = ReadFile(csv_path, "timeseries.csv");
@@ -284,8 +284,8 @@ RunFolder ReadRunFolder(const fs::path& dir) {
 
   const fs::path reference_path = dir / "reference.csv";
   if (fs::exists(reference_path, ec)) {
-    run.reference = ParseReferenceCsv(ReadFile(reference_path, "reference.csv"),
-                                      reference_path.string());
+    run.reference =
+        ParseReferenceCsv(ReadFile(reference_path, "reference.csv"), reference_path.string());
   } else if (run.kind == "closed_loop") {
     run.notes.push_back("no reference.csv: the user and intermediate points are not shown");
   }

@@ -42,19 +42,19 @@ struct TimeSeries {
 
 /// The reference trajectory's points (reference.csv): every row, with the user-point flag.
 struct ReferencePoints {
-  std::vector<double> x;           ///< [m], world frame
-  std::vector<double> y;           ///< [m]
-  std::vector<double> t;           ///< [s]
-  std::vector<char> user_point;    ///< 1 for a user point, 0 for intermediate and padding rows
+  std::vector<double> x;         ///< [m], world frame
+  std::vector<double> y;         ///< [m]
+  std::vector<double> t;         ///< [s]
+  std::vector<char> user_point;  ///< 1 for a user point, 0 for intermediate and padding rows
 };
 
 /// Everything a report shows of one run.
 struct RunFolder {
   std::filesystem::path dir;
-  std::string name;               ///< the scenario's name (summary.json), else the folder name
-  std::string kind;               ///< "closed_loop" or "open_loop"
-  nlohmann::json summary;         ///< summary.json as read
-  nlohmann::json description;     ///< run.json, null when absent
+  std::string name;            ///< the scenario's name (summary.json), else the folder name
+  std::string kind;            ///< "closed_loop" or "open_loop"
+  nlohmann::json summary;      ///< summary.json as read
+  nlohmann::json description;  ///< run.json, null when absent
   TimeSeries series;
   std::optional<ReferencePoints> reference;
   std::vector<std::string> notes;  ///< what the reader had to leave out or could not find

@@ -70,7 +70,8 @@ TEST(ReportCliTest, ReportOfARealRunEmbedsEveryRowAndChannel) {
   EXPECT_NE(r.output.find("report: " + out.string()), std::string::npos) << r.output;
   const std::string html = ReadText(out);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
-  EXPECT_NE(html.find("plotly.js (basic - minified) v"), std::string::npos);  // the bundle is inlined
+  EXPECT_NE(html.find("plotly.js (basic - minified) v"),
+            std::string::npos);                            // the bundle is inlined
   EXPECT_EQ(html.find("<script src"), std::string::npos);  // nothing is loaded from elsewhere
   const nlohmann::json data = EmbeddedData(html);
   ASSERT_TRUE(data.is_object());
@@ -82,7 +83,8 @@ TEST(ReportCliTest, ReportOfARealRunEmbedsEveryRowAndChannel) {
   std::getline(csv, header);
   std::size_t rows = 0;
   while (std::getline(csv, line)) rows += line.empty() ? 0 : 1;
-  const std::size_t columns = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
+  const std::size_t columns =
+      static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
   EXPECT_EQ(run["rows"], rows);
   EXPECT_EQ(run["series"]["channels"].size(), columns - 1);
   EXPECT_EQ(run["series"]["points"], rows);  // a 20 s run at 5 ms is not thinned
@@ -92,7 +94,8 @@ TEST(ReportCliTest, ReportOfARealRunEmbedsEveryRowAndChannel) {
 
 TEST(ReportCliTest, RunWithReportWritesItNextToTheResults) {
   const fs::path dir = TempDir("with_report");
-  const Result r = RunCli("run scenarios/design/full_acceleration.yaml -q --report -o " + dir.string());
+  const Result r =
+      RunCli("run scenarios/design/full_acceleration.yaml -q --report -o " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "report.html"));
   EXPECT_NE(r.output.find("report.html"), std::string::npos) << r.output;

@@ -21,8 +21,8 @@ RunFolder SmallRun(std::size_t rows) {
   run.kind = "closed_loop";
   run.summary = {{"termination", "goal_reached"}, {"cones_hit", 0}};
   TimeSeries& ts = run.series;
-  ts.channels = {{"t", "s", {}}, {"x", "m", {}}, {"y", "m", {}}, {"yaw", "rad", {}},
-                 {"delta_fl", "rad", {}}, {"fz_fl", "N", {}}};
+  ts.channels = {{"t", "s", {}},     {"x", "m", {}},          {"y", "m", {}},
+                 {"yaw", "rad", {}}, {"delta_fl", "rad", {}}, {"fz_fl", "N", {}}};
   for (std::size_t i = 0; i < rows; ++i) {
     const double t = 0.001 * static_cast<double>(i);
     ts.channels[0].values.push_back(t);

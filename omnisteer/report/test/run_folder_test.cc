@@ -20,7 +20,9 @@ fs::path Folder(const std::string& name) {
   return dir;
 }
 
-void Write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+void Write(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
 
 constexpr char kSummary[] = R"({"scenario": "study", "termination": "completed"})";
 constexpr char kCsv[] = "t[s],x[m],fz_fl[N]\n0,0,700\n0.005,0.01,701.5\n0.01,0.02,702\n";
@@ -76,9 +78,8 @@ TEST(RunFolderTest, BadSummaryIsNamed) {
 }
 
 TEST(RunFolderTest, BadNumberNamesLineColumnAndChannel) {
-  const std::string e = ErrorOf([] {
-    (void)ParseTimeSeriesCsv("t[s],x[m],y[m]\n0,1,2\n0.1,1.5,abc\n", "ts.csv");
-  });
+  const std::string e =
+      ErrorOf([] { (void)ParseTimeSeriesCsv("t[s],x[m],y[m]\n0,1,2\n0.1,1.5,abc\n", "ts.csv"); });
   EXPECT_NE(e.find("ts.csv:3:9"), std::string::npos) << e;
   EXPECT_NE(e.find("'y'"), std::string::npos) << e;
   EXPECT_NE(e.find("'abc' is not a number"), std::string::npos) << e;
@@ -113,16 +114,19 @@ TEST(RunFolderTest, NonFiniteIsAnErrorUnlessTheRunEndedOnIt) {
 TEST(RunFolderTest, HeaderAndTimeAreChecked) {
   EXPECT_NE(ErrorOf([] { (void)ParseTimeSeriesCsv("", "ts.csv"); }).find("empty file"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { (void)ParseTimeSeriesCsv("x[m],t[s]\n1,0\n", "ts.csv"); })
-                .find("expected the time `t[s]`"),
+  EXPECT_NE(ErrorOf([] {
+              (void)ParseTimeSeriesCsv("x[m],t[s]\n1,0\n", "ts.csv");
+            }).find("expected the time `t[s]`"),
             std::string::npos);
   EXPECT_NE(ErrorOf([] { (void)ParseTimeSeriesCsv("t[s],x[m]\n", "ts.csv"); }).find("no data rows"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { (void)ParseTimeSeriesCsv("t[s],x[m]\n0,1\n0,2\n", "ts.csv"); })
-                .find("does not increase"),
+  EXPECT_NE(ErrorOf([] {
+              (void)ParseTimeSeriesCsv("t[s],x[m]\n0,1\n0,2\n", "ts.csv");
+            }).find("does not increase"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { (void)ParseTimeSeriesCsv("t[s],x[m\n0,1\n", "ts.csv"); }).find("ts.csv:1:6"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([] { (void)ParseTimeSeriesCsv("t[s],x[m\n0,1\n", "ts.csv"); }).find("ts.csv:1:6"),
+      std::string::npos);
   // CRLF line ends and a trailing empty line are fine
   EXPECT_EQ(ParseTimeSeriesCsv("t[s],x[m]\r\n0,1\r\n0.1,2\r\n\r\n", "ts.csv").rows, 2u);
 }
