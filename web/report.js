@@ -760,16 +760,38 @@
         }
       }
     } else {
+      // first what a reader sees on opening; then the time plots one at a time, so the page
+      // shows and answers while the rest is drawn
       buildHeader();
       buildVerdict();
       makePathFigure(document.getElementById('path-figures'));
-      const box = document.getElementById('time-figures');
-      for (const fig of figureSet()) makeTimeFigure(fig, box);
-      linkTimeAxes();
       buildPlayer();
-      buildChannelExplorer();
       setTime(tMin);
+      window.omnisteerReport.firstViewMs = performance.now();
+      const box = document.getElementById('time-figures');
+      const queue = figureSet().map((fig) => {
+        const slot = el('div', {class: 'figure-slot', 'data-figure': fig.id});
+        box.appendChild(slot);
+        return [fig, slot];
+      });
+      const next = () => {
+        if (queue.length > 0) {
+          const [fig, slot] = queue.shift();
+          makeTimeFigure(fig, slot);
+          setTimeout(next, 0);
+          return;
+        }
+        linkTimeAxes();
+        buildChannelExplorer();
+        finish(started);
+      };
+      setTimeout(next, 0);
+      return;
     }
+    finish(started);
+  }
+
+  function finish(started) {
     window.omnisteerReport.renderMs = performance.now() - started;
     window.omnisteerReport.readyMs = performance.now();  // since the navigation started
     window.omnisteerReport.ready = true;

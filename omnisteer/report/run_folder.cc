@@ -2,8 +2,8 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <cstdio>
+#include <memory>
 #include <system_error>
 
 #include "omnisteer/core/diagnostics.h"
@@ -30,11 +30,15 @@ std::string ReadFile(const fs::path& path, const std::string& what) {
          "missing: " + what + " (expected the folder to be written by `omnisteer run`)");
   }
   if (fs::is_directory(path, ec)) Fail(path.string(), 0, 0, "is a directory, expected a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) Fail(path.string(), 0, 0, "cannot be opened for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  // one read of the whole file (timeseries.csv of a long run is ~100 MB)
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.string().c_str(), "rb"),
+                                                     &std::fclose);
+  if (!f) Fail(path.string(), 0, 0, "cannot be opened for reading");
+  std::string text(static_cast<std::size_t>(fs::file_size(path, ec)), '\0');
+  if (ec) Fail(path.string(), 0, 0, "cannot be read: " + ec.message());
+  const std::size_t got = std::fread(text.data(), 1, text.size(), f.get());
+  if (got != text.size()) Fail(path.string(), 0, 0, "cannot be read (short read)");
+  return text;
 }
 
 std::string Shown(std::string_view cell) {

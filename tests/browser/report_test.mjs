@@ -152,9 +152,11 @@ async function openReport(file) {
     null, {timeout: 60000});
   const loadMs = Date.now() - started;
   const times = await page.evaluate(() => ({render: window.omnisteerReport.renderMs,
+    first: window.omnisteerReport.firstViewMs,
     ready: window.omnisteerReport.readyMs,
     script: performance.getEntriesByType('navigation')[0].domInteractive}));
-  return {page, problems, loadMs, renderMs: times.render, readyMs: times.ready};
+  return {page, problems, loadMs, renderMs: times.render, readyMs: times.ready,
+    firstMs: times.first};
 }
 
 // every figure: its div, non-empty traces of exactly the embedded length
@@ -209,8 +211,10 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
 
 // ---- the default closed-loop run
 {
-  const {page, problems, loadMs, renderMs, readyMs} = await openReport(path.join(iso, 'report.html'));
-  console.log('default run: every figure drawn ' + Math.round(readyMs) + ' ms after the ' +
+  const {page, problems, loadMs, renderMs, readyMs, firstMs} =
+    await openReport(path.join(iso, 'report.html'));
+  console.log('default run: first view ' + Math.round(firstMs) + ' ms, every figure drawn ' +
+    Math.round(readyMs) + ' ms after the ' +
     'navigation started (drawing ' + Math.round(renderMs) + ' ms; ' + loadMs + ' ms as seen by the test)');
   const info = await checkFigures(page, closedFigures, 'default run');
   const csv = readCsv(path.join(iso, 'timeseries.csv'));
@@ -306,9 +310,11 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
 
 // ---- 60 s at 1 kHz
 {
-  const {page, problems, loadMs, renderMs, readyMs} = await openReport(path.join(large, 'report.html'));
+  const {page, problems, loadMs, renderMs, readyMs, firstMs} =
+    await openReport(path.join(large, 'report.html'));
   const size = fs.statSync(path.join(large, 'report.html')).size;
-  console.log('60 s at 1 kHz (' + (size / 1e6).toFixed(1) + ' MB): every figure drawn ' +
+  console.log('60 s at 1 kHz (' + (size / 1e6).toFixed(1) + ' MB): first view ' +
+    Math.round(firstMs) + ' ms, every figure drawn ' +
     Math.round(readyMs) + ' ms after the navigation started (drawing ' + Math.round(renderMs) +
     ' ms; ' + loadMs + ' ms as seen by the test)');
   const info = await checkFigures(page, openFigures, '60 s at 1 kHz');
