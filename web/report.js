@@ -638,7 +638,7 @@
     return {i, row: f.row[i], t: f.t[i], x: f.x[i], y: f.y[i], yaw: f.yaw[i]};
   }
 
-  function drawTime(t) {
+  function drawTime(t, skipCursors) {
     currentTime = t;
     readout.textContent = 't = ' + t.toFixed(3) + ' s';
     if (pathDiv) {
@@ -660,32 +660,41 @@
       });
       if (idx.length > 0) Plotly.restyle(pathDiv, {x: xs, y: ys}, idx);
     }
+    if (!skipCursors) moveCursors(t);
+  }
+
+  // the cursor on every time plot (a relayout each: while playing only a few times a second)
+  function moveCursors(t) {
     for (const div of timeDivs) {
       const shapes = (div.layout.shapes || []).map((s) => (s.name === 'cursor' ? cursorShape(t) : s));
       Plotly.relayout(div, {shapes});
     }
   }
 
-  function setTime(t) {
+  function setTime(t, skipCursors) {
     t = Math.min(tMax, Math.max(tMin, t));
     slider.value = String(t);
-    drawTime(t);
+    drawTime(t, skipCursors);
   }
 
-  let playing = false, lastStamp = null;
-  function frame(stamp) {
-    if (!playing) return;
+  // one chain of animation frames at a time (a new Play ends the previous chain)
+  let playing = false, lastStamp = null, playToken = 0, lastCursorStamp = 0;
+  function frame(stamp, token) {
+    if (!playing || token !== playToken) return;
     if (lastStamp !== null) {
       const speed = Number(document.getElementById('play-speed').value);
       let t = currentTime + (stamp - lastStamp) / 1000 * speed;
       if (t >= tMax) { t = tMax; stop(); }
-      setTime(t);
+      const cursors = !playing || stamp - lastCursorStamp > 250;
+      if (cursors) lastCursorStamp = stamp;
+      setTime(t, !cursors);
     }
     lastStamp = stamp;
-    if (playing) requestAnimationFrame(frame);
+    if (playing) requestAnimationFrame((s) => frame(s, token));
   }
   function stop() {
     playing = false;
+    moveCursors(currentTime);
     document.getElementById('play-button').textContent = 'Play';
   }
 
@@ -706,8 +715,9 @@
       if (currentTime >= tMax) setTime(tMin);
       playing = true;
       lastStamp = null;
+      const token = ++playToken;
       document.getElementById('play-button').textContent = 'Pause';
-      requestAnimationFrame(frame);
+      requestAnimationFrame((s) => frame(s, token));
     });
   }
 

@@ -265,6 +265,7 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
     check(got.readout === 't = ' + t.toFixed(3) + ' s', 'time readout: ' + got.readout);
   }
   // play moves time forward, pause stops it
+  await page.selectOption('#play-speed', '0.25');
   await page.evaluate(() => window.omnisteerReport.setTime(2));
   await page.click('#play-button');
   await page.waitForTimeout(300);
