@@ -282,8 +282,8 @@ RunFolder ReadRunFolder(const fs::path& dir) {
     if (run.description.value("kind", std::string()) == "closed_loop") run.kind = "closed_loop";
   } else {
     run.notes.push_back(
-        "no run.json (written by omnisteer run since the report was added): the robot is drawn "
-        "with the default thesis robot's dimensions, no cones");
+        "no run.json: the robot is drawn with the thesis robot's dimensions and no cones are "
+        "shown");
   }
 
   const fs::path reference_path = dir / "reference.csv";
