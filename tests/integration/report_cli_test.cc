@@ -41,10 +41,12 @@ nlohmann::json EmbeddedData(const std::string& html) {
   return nlohmann::json::parse(html.substr(begin + marker.size(), end - begin - marker.size()));
 }
 
-// one closed-loop run of the default manoeuvre, shared by the tests
+// one closed-loop run of the default manoeuvre per test process (CTest runs each test in its own
+// process, in parallel: the folder is named after the test)
 const fs::path& DefaultRun() {
   static const fs::path dir = [] {
-    const fs::path d = TempDir("iso");
+    const fs::path d =
+        TempDir(std::string("iso_") + testing::UnitTest::GetInstance()->current_test_info()->name());
     const Result r = RunCli("run -q -o " + d.string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return d;
