@@ -522,6 +522,20 @@
     return {x: [f.x[i] - half, f.x[i] + half], y: f.y[i], spacing: 2 * half / 14};
   }
 
+  // on the page: as tall as the path's extent needs at equal scales, within 340–640 px
+  function pathHeight(container) {
+    const xs = [], ys = [];
+    for (const run of runs) {
+      if (!run.frames) continue;
+      xs.push(...run.frames.x.filter((v) => v !== null));
+      ys.push(...run.frames.y.filter((v) => v !== null));
+    }
+    if (xs.length === 0) return 480;
+    const dx = Math.max(...xs) - Math.min(...xs) + 4, dy = Math.max(...ys) - Math.min(...ys) + 4;
+    const width = Math.max(600, (container.clientWidth || 1200) - 90);
+    return Math.round(Math.min(640, Math.max(340, width * dy / dx + 150)));
+  }
+
   function makePathFigure(container, detail) {
     const win = detail ? detailWindow() : null;
     const traces = [];
@@ -595,9 +609,10 @@
           meta: {run: r, channel: 'robot_cog'}});
       });
     }
+    const layoutHeight = pngFigure ? pngHeight : pathHeight(container);
     const layout = {
-      margin: {l: 64, r: 20, t: pngFigure ? 48 : 10, b: 50},
-      height: pngFigure ? pngHeight : 560,
+      margin: {l: 64, r: 20, t: 48, b: 110},
+      height: layoutHeight,
       width: pngFigure ? pngWidth : undefined,
       title: pngFigure ? {text: 'Position seen from above' + (detail ? ' (detail)' : '') + ' — ' +
         data.title, x: 0.01, font: {size: 16}} : undefined,
@@ -605,7 +620,7 @@
         range: win ? win.x : undefined, autorange: win ? false : true},
       yaxis: {title: {text: 'y [m]'}, zeroline: false, showgrid: true, scaleanchor: 'x',
         scaleratio: 1},
-      legend: {orientation: 'h', y: -0.12, font: {size: 11}},
+      legend: {orientation: 'h', yanchor: 'top', font: {size: 11}, y: -62 / (layoutHeight - 48 - 110)},
       hovermode: 'closest',
       font: {family: 'system-ui, DejaVu Sans, sans-serif', size: 12},
       plot_bgcolor: '#ffffff', paper_bgcolor: '#ffffff',
