@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   add(&RegisterValidateCommand);
   add(&RegisterSweepCommand);
   add(&RegisterLimitCommand);
+  add(&RegisterReportCommand);
 
   try {
     app.parse(argc, argv);
