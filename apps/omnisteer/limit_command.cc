@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "apps/omnisteer/command.h"
+#include "omnisteer/core/atomic_file.h"
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/sweep/condition.h"
 #include "omnisteer/sweep/limit_search.h"
@@ -230,7 +231,7 @@ int Run(const LimitCommandOptions& o) {
         r.outcome == sweep::LimitOutcome::kUpperPasses ? nlohmann::json() : nlohmann::json(r.first_failure);
     j["monotone"] = r.monotone;
     j["runs"] = probes_json;
-    sweep::WriteFileAtomically(dir / "limit.json", j.dump(1) + "\n");
+    WriteTextAtomically(j.dump(1) + "\n", dir / "limit.json");
     std::printf("  output                             %s\n", (dir / "limit.json").string().c_str());
   }
   return code;

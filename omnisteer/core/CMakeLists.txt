@@ -1,8 +1,9 @@
 omnisteer_add_module(core
-  SOURCES diagnostics.cc fresnel.cc interpolation_table.cc
+  SOURCES atomic_file.cc diagnostics.cc fresnel.cc interpolation_table.cc
   DEPS Eigen3::Eigen)
 omnisteer_add_test(core_test
-  SOURCES test/diagnostics_test.cc test/fast_math_test.cc test/fresnel_test.cc
+  SOURCES test/atomic_file_test.cc test/diagnostics_test.cc test/fast_math_test.cc
+          test/fresnel_test.cc
           test/interpolation_table_test.cc
           test/pt1_test.cc
   DEPS omnisteer::core)

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "omnisteer/core/atomic_file.h"
+
 namespace omnisteer::io {
 
 namespace {
@@ -66,19 +68,7 @@ nlohmann::json SummaryToJson(const sim::RunSummary& s, const sim::ScenarioSpec& 
 }
 
 void WriteJsonAtomically(const nlohmann::json& json, const std::filesystem::path& path) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  const std::string text = json.dump(2) + "\n";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) {
-    throw std::runtime_error("cannot create " + tmp.string() + ": " +
-                             std::error_code(errno, std::generic_category()).message());
-  }
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  const bool closed = std::fclose(f) == 0;
-  if (!written || !closed) throw std::runtime_error("cannot write " + tmp.string());
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
+  WriteTextAtomically(json.dump(2) + "\n", path);
 }
 
 }  // namespace omnisteer::io

@@ -8,39 +8,11 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "omnisteer/core/atomic_file.h"
 #include "omnisteer/io/json_summary.h"
 #include "omnisteer/sim/closed_loop.h"
 
 namespace omnisteer::io {
-
-namespace {
-
-struct FileCloser {
-  void operator()(std::FILE* f) const {
-    if (f != nullptr) std::fclose(f);
-  }
-};
-
-// text to `path` via `path`.tmp and a rename
-void WriteTextAtomically(const std::string& text, const std::filesystem::path& path) {
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp.string().c_str(), "wb"));
-    if (!f) throw std::runtime_error("cannot create " + tmp.string());
-    const bool ok = std::fwrite(text.data(), 1, text.size(), f.get()) == text.size();
-    if (!ok || std::fclose(f.release()) != 0) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
-}
-
-}  // namespace
 
 nlohmann::json RunDescriptionToJson(const RunDescription& d) {
   if (d.vehicle == nullptr) throw std::invalid_argument("RunDescriptionToJson: no vehicle");

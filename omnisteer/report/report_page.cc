@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "omnisteer/core/atomic_file.h"
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/report/decimate.h"
 #include "omnisteer/scenario/data_dir.h"
@@ -229,12 +230,6 @@ std::string ScriptSafe(std::string s) {
   return s;
 }
 
-struct FileCloser {
-  void operator()(std::FILE* f) const {
-    if (f != nullptr) std::fclose(f);
-  }
-};
-
 }  // namespace
 
 ReportAssets LoadReportAssets() {
@@ -303,31 +298,6 @@ std::string RenderReportHtml(const std::vector<RunFolder>& runs, const ReportAss
   return out;
 }
 
-void WriteFileAtomically(const std::string& text, const fs::path& path) {
-  fs::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp.string().c_str(), "wb"));
-    if (!f) {
-      throw std::runtime_error("cannot create " + tmp.string() + " (does the folder exist?)");
-    }
-    const bool ok = std::fwrite(text.data(), 1, text.size(), f.get()) == text.size() &&
-                    std::fflush(f.get()) == 0;
-    if (!ok || std::fclose(f.release()) != 0) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw std::runtime_error("writing " + tmp.string() + " failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw std::runtime_error("cannot replace " + path.string() + ": " + ec.message());
-  }
-}
-
 ReportResult WriteReport(const std::vector<fs::path>& dirs, const fs::path& out,
                          const ReportOptions& options) {
   if (dirs.empty()) throw InputError("DIR", "no run folder given");
@@ -335,7 +305,7 @@ ReportResult WriteReport(const std::vector<fs::path>& dirs, const fs::path& out,
   for (const fs::path& d : dirs) result.runs.push_back(ReadRunFolder(d));
   const ReportAssets assets = LoadReportAssets();
   const std::string html = RenderReportHtml(result.runs, assets, options);
-  WriteFileAtomically(html, out);
+  WriteTextAtomically(html, out);
   result.bytes = html.size();
   for (RunFolder& r : result.runs) r.series = TimeSeries{};
   return result;

@@ -63,11 +63,6 @@ struct ReportOptions {
                                            const ReportAssets& assets,
                                            const ReportOptions& options);
 
-/// Writes `text` to `path` through `path`.tmp in the same folder and a rename, so an existing
-/// file is replaced only by a complete new one; throws std::runtime_error (the temporary is
-/// removed).
-void WriteFileAtomically(const std::string& text, const std::filesystem::path& path);
-
 /// What WriteReport did.
 struct ReportResult {
   std::vector<RunFolder> runs;  ///< as read (without their data: `series` is emptied)
@@ -75,7 +70,7 @@ struct ReportResult {
 };
 
 /// Reads the run folders `dirs` (ReadRunFolder; InputError on bad input), loads the assets
-/// (LoadReportAssets) and writes the page to `out` atomically (WriteFileAtomically): on any
+/// (LoadReportAssets) and writes the page to `out` atomically (WriteTextAtomically, core/atomic_file.h): on any
 /// error an existing `out` is left as it was.
 ReportResult WriteReport(const std::vector<std::filesystem::path>& dirs,
                          const std::filesystem::path& out, const ReportOptions& options = {});

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "omnisteer/core/atomic_file.h"
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/sweep/variant_run.h"
 
@@ -14,20 +15,6 @@ namespace omnisteer::sweep {
 
 namespace fs = std::filesystem;
 
-void WriteFileAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) {
-    throw std::runtime_error("cannot create " + tmp.string() + ": " +
-                             std::error_code(errno, std::generic_category()).message());
-  }
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  const bool closed = std::fclose(f) == 0;
-  if (!written || !closed) throw std::runtime_error("cannot write " + tmp.string());
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
-}
 
 fs::path RunRecordPath(const fs::path& dir, long long run_id) {
   char shard[32];
@@ -70,14 +57,14 @@ void OpenResultsDir(const fs::path& dir, const std::string& fingerprint, long lo
   m["fingerprint"] = fingerprint;
   m["run_count"] = run_count;
   m["header"] = header;
-  WriteFileAtomically(manifest, m.dump(2) + "\n");
+  WriteTextAtomically(m.dump(2) + "\n", manifest);
 }
 
 void WriteRunRecord(const fs::path& dir, const nlohmann::json& record) {
   const fs::path path = RunRecordPath(dir, record.at("run_id").get<long long>());
   std::error_code ec;
   fs::create_directories(path.parent_path(), ec);
-  WriteFileAtomically(path, record.dump(1) + "\n");
+  WriteTextAtomically(record.dump(1) + "\n", path);
 }
 
 std::map<long long, nlohmann::json> LoadRunRecords(const fs::path& dir, long long run_count) {
@@ -118,7 +105,7 @@ void WriteResultsTable(const fs::path& dir, const std::vector<std::string>& head
     text += line;
     text += '\n';
   }
-  WriteFileAtomically(dir / "results.csv", text);
+  WriteTextAtomically(text, dir / "results.csv");
 }
 
 }  // namespace omnisteer::sweep

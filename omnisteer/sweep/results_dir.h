@@ -19,9 +19,6 @@
 
 namespace omnisteer::sweep {
 
-/// Writes `text` to `path` via `path`.tmp and a rename; throws std::runtime_error.
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);
-
 /// The path of run `run_id`'s record under `dir`.
 [[nodiscard]] std::filesystem::path RunRecordPath(const std::filesystem::path& dir,
                                                   long long run_id);

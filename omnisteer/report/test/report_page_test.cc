@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "omnisteer/core/atomic_file.h"
 #include "omnisteer/core/diagnostics.h"
 
 namespace omnisteer::report {
@@ -124,7 +125,7 @@ TEST(ReportPageTest, WritingIsAtomicAndAFailedReportKeepsTheOldOne) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path out = dir / "report.html";
-  WriteFileAtomically("old report", out);
+  WriteTextAtomically("old report", out);
   EXPECT_FALSE(fs::exists(dir / "report.html.tmp"));
   // a bad run folder: InputError, the old file stays, no temporary is left
   fs::create_directories(dir / "empty_run");
@@ -135,7 +136,7 @@ TEST(ReportPageTest, WritingIsAtomicAndAFailedReportKeepsTheOldOne) {
   EXPECT_EQ(text.str(), "old report");
   EXPECT_FALSE(fs::exists(dir / "report.html.tmp"));
   // a folder that does not exist: a clear error, nothing written
-  EXPECT_THROW(WriteFileAtomically("x", dir / "no" / "such" / "report.html"), std::runtime_error);
+  EXPECT_THROW(WriteTextAtomically("x", dir / "no" / "such" / "report.html"), std::runtime_error);
   EXPECT_FALSE(fs::exists(dir / "no"));
 }
 
