@@ -158,10 +158,8 @@ SweepStats RunWorkerRank(const SweepSpec& spec, const fs::path& dir,
     if (!outstanding) {
       nlohmann::json m;
       m["results"] = nlohmann::json::array();
-      bool done = false;
-      int want = 0;
-      {
-        const std::lock_guard<std::mutex> lock(mutex);
+      // moves the runs finished so far into the message and the statistics (mutex held)
+      auto collect = [&] {
         for (const FinishedRun& r : finished) {
           m["results"].push_back(ToJson(r));
           ++stats.ran;
@@ -170,6 +168,12 @@ SweepStats RunWorkerRank(const SweepSpec& spec, const fs::path& dir,
           ++stats.by_status[r.status];
         }
         finished.clear();
+      };
+      bool done = false;
+      int want = 0;
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        collect();
         const int held = static_cast<int>(queue.size()) + in_flight;
         want = no_more ? 0 : hold - held;
         // (a pool whose threads stopped on an error is done too: Join rethrows it)
@@ -178,14 +182,7 @@ SweepStats RunWorkerRank(const SweepSpec& spec, const fs::path& dir,
       if (done) {
         pool.Join();  // the threads have ended; collect what they finished last
         const std::lock_guard<std::mutex> lock(mutex);
-        for (const FinishedRun& r : finished) {
-          m["results"].push_back(ToJson(r));
-          ++stats.ran;
-          stats.simulation_s += r.simulation_s;
-          stats.run_s += r.run_s;
-          ++stats.by_status[r.status];
-        }
-        finished.clear();
+        collect();
       }
       if (done || want > 0 || !m["results"].empty()) {
         m["want"] = want;
