@@ -5,35 +5,14 @@
 
 #include "omnisteer/core/units.h"
 #include "omnisteer/tracking/twist_controller.h"
-#include "omnisteer/trajectory/reference_builder.h"
+#include "omnisteer/tracking/test/tables.h"
 
 namespace omnisteer {
 namespace {
 
-ReferenceTable SBend() {
-  TrajectorySpec spec;
-  spec.form = TrajectoryForm::kPieces;
-  spec.start.speed = 2.0;
-  auto add = [&](PieceSpecKind kind, double length, double kappa, double angle) {
-    PieceSpec p;
-    p.kind = kind;
-    p.length = length;
-    p.has_curvature = kind == PieceSpecKind::kArc;
-    p.curvature = kappa;
-    p.has_angle = kind == PieceSpecKind::kArc;
-    p.angle = angle;
-    p.speed = 2.0;
-    spec.pieces.push_back(p);
-  };
-  add(PieceSpecKind::kLine, 10.0, 0.0, 0.0);
-  add(PieceSpecKind::kArc, 0.0, 0.1, 1.0);
-  add(PieceSpecKind::kArc, 0.0, -0.1, -1.0);
-  add(PieceSpecKind::kLine, 10.0, 0.0, 0.0);
-  return BuildReference(spec);
-}
 
 void BM_TwistControllerStep(benchmark::State& bench) {
-  const ReferenceTable table = SBend();
+  const ReferenceTable table = testing::SBend(2.0, 2.0);
   TwistControllerParams params;
   if (bench.range(0) == 1) params.body_angle.target = BodyAngleTarget::kIntegrated;
   TwistControllerState state;
@@ -56,7 +35,7 @@ void BM_TwistControllerStep(benchmark::State& bench) {
 BENCHMARK(BM_TwistControllerStep)->Arg(0)->Arg(1);
 
 void BM_LocatorStep(benchmark::State& bench) {
-  const ReferenceTable table = SBend();
+  const ReferenceTable table = testing::SBend(2.0, 2.0);
   LocatorState state;
   const std::size_t n = table.size() - 6;
   std::size_t k = 0;

@@ -1,6 +1,6 @@
 # io: result files of a run (time-series CSV, summary JSON).
 omnisteer_add_module(io
-  SOURCES csv_writer.cc json_summary.cc closed_loop_output.cc run_description.cc
+  SOURCES csv_file.cc csv_writer.cc json_summary.cc closed_loop_output.cc run_description.cc
   DEPS omnisteer::sim nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)
 

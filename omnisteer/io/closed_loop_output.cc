@@ -2,19 +2,14 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
-#include <system_error>
 
 #include "omnisteer/io/json_summary.h"
 
 namespace omnisteer::io {
 
 namespace {
-
-constexpr std::size_t kBufferSize = 1 << 20;
-constexpr std::size_t kRowReserve = 64 * 1024;  // flush before a row could overflow
 
 nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
@@ -62,59 +57,18 @@ std::vector<std::string> ClosedLoopChannels(const plant::VehicleParams& vehicle)
   return c;
 }
 
-ClosedLoopCsvWriter::ClosedLoopCsvWriter(std::filesystem::path path)
-    : path_(std::move(path)), tmp_path_(path_.string() + ".tmp") {}
+ClosedLoopCsvWriter::ClosedLoopCsvWriter(std::filesystem::path path) : file_(std::move(path)) {}
 
-ClosedLoopCsvWriter::~ClosedLoopCsvWriter() {
-  if (file_ != nullptr) {
-    try {
-      End();
-    } catch (...) {
-      // a destructor must not throw; the .tmp file stays
-    }
-  }
-}
+ClosedLoopCsvWriter::~ClosedLoopCsvWriter() = default;
 
 void ClosedLoopCsvWriter::Begin(const plant::VehicleParams& vehicle) {
-  file_ = std::fopen(tmp_path_.string().c_str(), "wb");
-  if (file_ == nullptr) throw std::runtime_error("cannot create " + tmp_path_.string());
-  buffer_.assign(kBufferSize, '\0');
-  used_ = 0;
   wheel_count_ = static_cast<int>(vehicle.wheels.size());
-  std::string header;
-  for (const std::string& name : ClosedLoopChannels(vehicle)) {
-    header += (header.empty() ? "" : ",") + name;
-  }
-  header += '\n';
-  if (std::fwrite(header.data(), 1, header.size(), file_) != header.size()) {
-    throw std::runtime_error("cannot write " + tmp_path_.string());
-  }
-}
-
-void ClosedLoopCsvWriter::Put(double value) {
-  char* begin = buffer_.data() + used_;
-  char* end = buffer_.data() + buffer_.size();
-  if (std::isfinite(value)) {
-    const auto r = std::to_chars(begin, end, value, std::chars_format::general, 9);
-    used_ = static_cast<std::size_t>(r.ptr - buffer_.data());
-  } else {
-    const char* text = std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
-    for (const char* p = text; *p != '\0'; ++p) buffer_[used_++] = *p;
-  }
-  buffer_[used_++] = ',';
-}
-
-void ClosedLoopCsvWriter::Flush() {
-  if (file_ == nullptr || used_ == 0) return;
-  if (std::fwrite(buffer_.data(), 1, used_, file_) != used_) {
-    throw std::runtime_error("cannot write " + tmp_path_.string());
-  }
-  used_ = 0;
+  file_.Open(ClosedLoopChannels(vehicle));
 }
 
 void ClosedLoopCsvWriter::Record(const sim::ClosedLoopSample& s) {
-  if (file_ == nullptr) return;
-  if (buffer_.size() - used_ < kRowReserve) Flush();
+  if (!file_.is_open()) return;
+  auto Put = [this](double v) { file_.Put(v); };
   const plant::VehicleOutput& o = *s.plant;
   const control::MotionControllerOutput& c = *s.controller;
   const ReferenceSample& r = s.reference;
@@ -163,19 +117,10 @@ void ClosedLoopCsvWriter::Record(const sim::ClosedLoopSample& s) {
     Put(w.slip_ratio);
     Put(w.slip_angle);
   }
-  buffer_[used_ - 1] = '\n';
-  ++rows_;
+  file_.EndRow();
 }
 
-void ClosedLoopCsvWriter::End() {
-  if (file_ == nullptr) return;
-  Flush();
-  std::fclose(file_);
-  file_ = nullptr;
-  std::error_code ec;
-  std::filesystem::rename(tmp_path_, path_, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp_path_.string() + ": " + ec.message());
-}
+void ClosedLoopCsvWriter::End() { file_.Close(); }
 
 nlohmann::json ClosedLoopSummaryToJson(const sim::ClosedLoopSummary& s,
                                        const sim::ScenarioSpec& spec,

@@ -14,11 +14,11 @@
 ///   steer_torque_<w>[Nm], drive_torque_<w>[Nm], steer_restoring_<w>[Nm],
 ///   drive_restoring_<w>[Nm], fz_<w>[N], kappa_<w>[-], alpha_<w>[rad].
 
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "omnisteer/io/csv_file.h"
 #include "omnisteer/sim/closed_loop.h"
 #include "omnisteer/sim/scenario_file.h"
 
@@ -38,19 +38,11 @@ class ClosedLoopCsvWriter final : public sim::ClosedLoopRecorder {
   void Begin(const plant::VehicleParams& vehicle) override;
   void Record(const sim::ClosedLoopSample& sample) override;
   void End() override;
-  [[nodiscard]] long long rows() const { return rows_; }
+  [[nodiscard]] long long rows() const { return file_.rows(); }
 
  private:
-  void Put(double value);
-  void Flush();
-
-  std::filesystem::path path_;
-  std::filesystem::path tmp_path_;
-  std::FILE* file_ = nullptr;
-  std::string buffer_;
-  std::size_t used_ = 0;
+  CsvFile file_;
   int wheel_count_ = 0;
-  long long rows_ = 0;
 };
 
 /// The summary as JSON: the open-loop fields of json_summary.h plus `termination` (closed-loop

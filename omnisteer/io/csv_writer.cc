@@ -1,19 +1,8 @@
 #include "omnisteer/io/csv_writer.h"
 
-#include <charconv>
-#include <cmath>
 #include <stdexcept>
-#include <system_error>
 
 namespace omnisteer::io {
-
-namespace {
-
-constexpr std::size_t kBufferSize = 1 << 20;
-// room for one row: at most ~170 channels of ≤ 24 characters
-constexpr std::size_t kRowReserve = 8192;
-
-}  // namespace
 
 std::vector<std::string> TimeSeriesChannels(const plant::VehicleParams& vehicle) {
   std::vector<std::string> c = {"t[s]",        "x[m]",         "y[m]",     "z[m]",
@@ -35,59 +24,18 @@ std::vector<std::string> TimeSeriesChannels(const plant::VehicleParams& vehicle)
   return c;
 }
 
-CsvWriter::CsvWriter(std::filesystem::path path)
-    : path_(std::move(path)), tmp_path_(path_.string() + ".tmp") {}
+CsvWriter::CsvWriter(std::filesystem::path path) : file_(std::move(path)) {}
 
-CsvWriter::~CsvWriter() {
-  try {
-    End();
-  } catch (...) {
-    // a destructor must not throw; the temporary file stays behind
-  }
-}
+CsvWriter::~CsvWriter() = default;
 
 void CsvWriter::Begin(const plant::VehicleParams& vehicle) {
-  file_ = std::fopen(tmp_path_.c_str(), "wb");
-  if (file_ == nullptr) {
-    throw std::runtime_error("cannot create " + tmp_path_.string() + ": " +
-                             std::error_code(errno, std::generic_category()).message());
-  }
-  buffer_.assign(kBufferSize + kRowReserve, '\0');
-  used_ = 0;
   wheel_count_ = static_cast<int>(vehicle.wheels.size());
-  std::string header;
-  for (const std::string& c : TimeSeriesChannels(vehicle)) {
-    header += header.empty() ? "" : ",";
-    header += c;
-  }
-  header += '\n';
-  std::fwrite(header.data(), 1, header.size(), file_);
-}
-
-void CsvWriter::Put(double value) {
-  char* begin = buffer_.data() + used_;
-  char* end = buffer_.data() + buffer_.size();
-  if (std::isfinite(value)) {
-    const auto r = std::to_chars(begin, end, value, std::chars_format::general, 9);
-    used_ = static_cast<std::size_t>(r.ptr - buffer_.data());
-  } else {
-    // spelled as NumPy and pandas read them
-    const char* text = std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
-    for (const char* p = text; *p != '\0'; ++p) buffer_[used_++] = *p;
-  }
-  buffer_[used_++] = ',';
-}
-
-void CsvWriter::Flush() {
-  if (file_ == nullptr || used_ == 0) return;
-  if (std::fwrite(buffer_.data(), 1, used_, file_) != used_) {
-    throw std::runtime_error("cannot write " + tmp_path_.string());
-  }
-  used_ = 0;
+  file_.Open(TimeSeriesChannels(vehicle));
 }
 
 void CsvWriter::Record(double t, const plant::VehicleOutput& o, const sim::OpenLoopOutput& rig) {
-  if (file_ == nullptr) return;
+  if (!file_.is_open()) return;
+  auto Put = [this](double v) { file_.Put(v); };
   Put(t);
   Put(o.pose.x);
   Put(o.pose.y);
@@ -125,23 +73,9 @@ void CsvWriter::Record(double t, const plant::VehicleOutput& o, const sim::OpenL
     Put(r.steer_torque_demand);
     Put(w.mu);
   }
-  buffer_[used_ - 1] = '\n';
-  ++rows_;
-  if (used_ >= kBufferSize) Flush();
+  file_.EndRow();
 }
 
-void CsvWriter::End() {
-  if (file_ == nullptr) return;
-  Flush();
-  const bool ok = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (!ok) throw std::runtime_error("cannot write " + tmp_path_.string());
-  std::error_code ec;
-  std::filesystem::rename(tmp_path_, path_, ec);
-  if (ec) {
-    throw std::runtime_error("cannot rename " + tmp_path_.string() + " to " + path_.string() +
-                             ": " + ec.message());
-  }
-}
+void CsvWriter::End() { file_.Close(); }
 
 }  // namespace omnisteer::io

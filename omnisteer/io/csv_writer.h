@@ -14,17 +14,15 @@
 /// (`fx` etc. are the tyre forces in the wheel's ISO/TYDEX axes; `motor_torque` is motor side,
 /// `drive_torque` at the wheel; `steer_demand` the servo torque before its limit).
 ///
-/// Writing is buffered (numbers formatted with std::to_chars, 9 significant digits, into a
-/// 1 MiB buffer written with fwrite) into `DIR/timeseries.csv.tmp`; `End()` (or the destructor)
-/// flushes, closes and renames it to `DIR/timeseries.csv`, so a reader never sees a half file
-/// under the final name — also when the run ended on a non-finite state (what was written so
-/// far is kept).
+/// Writing goes through csv_file.h (buffered, into `DIR/timeseries.csv.tmp`); `End()` (or the
+/// destructor) renames it to `DIR/timeseries.csv`, so a reader never sees a half file under the
+/// final name — also when the run ended on a non-finite state (what was written so far is kept).
 
-#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "omnisteer/io/csv_file.h"
 #include "omnisteer/sim/scenario_run.h"
 
 namespace omnisteer::io {
@@ -48,20 +46,12 @@ class CsvWriter final : public sim::Recorder {
   void End() override;
 
   /// Rows written so far (without the header).
-  [[nodiscard]] long long rows() const { return rows_; }
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+  [[nodiscard]] long long rows() const { return file_.rows(); }
+  [[nodiscard]] const std::filesystem::path& path() const { return file_.path(); }
 
  private:
-  void Put(double value);
-  void Flush();
-
-  std::filesystem::path path_;
-  std::filesystem::path tmp_path_;
-  std::FILE* file_ = nullptr;
-  std::string buffer_;
-  std::size_t used_ = 0;
+  CsvFile file_;
   int wheel_count_ = 0;
-  long long rows_ = 0;
 };
 
 }  // namespace omnisteer::io

@@ -1,6 +1,5 @@
 #include "omnisteer/sim/closed_loop_file.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "omnisteer/core/units.h"
@@ -230,15 +229,12 @@ ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& r, const YAML::Node& r
                                               const plant::VehicleParams& vehicle) {
   ClosedLoopScenarioSpec spec;
   if (YamlReader::Has(root, "trajectory")) {
-    // the ISO 3888-2 track is laid out for the scenario's vehicle: track + one tyre width
+    // the ISO 3888-2 track is laid out for the scenario's vehicle: the footprint's width, i.e.
+    // the wheel track plus one tyre width
     std::optional<double> width;
-    if (!vehicle.wheels.empty()) {
-      double left = -1e9, right = 1e9;
-      for (const plant::WheelParams& w : vehicle.wheels) {
-        left = std::max(left, w.position_B.y());
-        right = std::min(right, w.position_B.y());
-      }
-      if (vehicle.tyre.dimension.width > 0.0) width = left - right + vehicle.tyre.dimension.width;
+    if (!vehicle.wheels.empty() && vehicle.tyre.dimension.width > 0.0) {
+      const Footprint footprint = VehicleFootprint(vehicle);
+      width = footprint.left - footprint.right;
     }
     TrajectorySection section =
         ReadTrajectorySection(r, root["trajectory"], "trajectory", width);

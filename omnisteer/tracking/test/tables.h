@@ -61,4 +61,29 @@ inline Vector2 RowPoint(const ReferenceTable& t, std::size_t i) {
   return {t.rows()[i].x, t.rows()[i].y};
 }
 
+// the S-bend of the twist-controller test and benchmark: 10 m straight, a left arc of curvature
+// 0.1 turning 1 rad, the mirrored right arc, 10 m straight; speed v, `end_speed` at the goal
+inline ReferenceTable SBend(double v, double end_speed) {
+  TrajectorySpec spec;
+  spec.form = TrajectoryForm::kPieces;
+  spec.start.speed = v;
+  auto add = [&](PieceSpecKind kind, double length, double kappa, double angle) {
+    PieceSpec p;
+    p.kind = kind;
+    p.length = length;
+    p.has_curvature = kind == PieceSpecKind::kArc;
+    p.curvature = kappa;
+    p.has_angle = kind == PieceSpecKind::kArc;
+    p.angle = angle;
+    p.speed = v;
+    spec.pieces.push_back(p);
+  };
+  add(PieceSpecKind::kLine, 10.0, 0.0, 0.0);
+  add(PieceSpecKind::kArc, 0.0, 0.1, 1.0);
+  add(PieceSpecKind::kArc, 0.0, -0.1, -1.0);
+  add(PieceSpecKind::kLine, 10.0, 0.0, 0.0);
+  spec.pieces.back().speed = end_speed;
+  return BuildReference(spec);
+}
+
 }  // namespace omnisteer::testing

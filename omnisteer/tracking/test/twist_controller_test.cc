@@ -129,26 +129,7 @@ TEST(TwistControllerTest, StartsFromRestWithTheReferenceLead) {
 
 TEST(TwistControllerTest, KinematicLoopConvergesToThePath) {
   // a point-mass robot that follows its twist exactly, started 0.3 m right of an S-bend
-  TrajectorySpec spec;
-  spec.form = TrajectoryForm::kPieces;
-  spec.start.speed = 2.0;
-  auto add = [&](PieceSpecKind kind, double length, double kappa, double angle) {
-    PieceSpec p;
-    p.kind = kind;
-    p.length = length;
-    p.has_curvature = kind == PieceSpecKind::kArc;
-    p.curvature = kappa;
-    p.has_angle = kind == PieceSpecKind::kArc;
-    p.angle = angle;
-    p.speed = 2.0;
-    spec.pieces.push_back(p);
-  };
-  add(PieceSpecKind::kLine, 10.0, 0.0, 0.0);
-  add(PieceSpecKind::kArc, 0.0, 0.1, 1.0);
-  add(PieceSpecKind::kArc, 0.0, -0.1, -1.0);
-  add(PieceSpecKind::kLine, 10.0, 0.0, 0.0);
-  spec.pieces.back().speed = 0.0;
-  const ReferenceTable table = BuildReference(spec);
+  const ReferenceTable table = testing::SBend(2.0, 0.0);
   TwistControllerParams params;
   params.direction.look_ahead_points = 100;
   TwistControllerState state;
