@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <string>
 
+#include "omnisteer/core/test/temp_dir.h"
+
 namespace omnisteer::cli_test {
 
 struct Result {
@@ -32,11 +34,7 @@ inline Result RunCli(const std::string& args) {
 
 // An empty folder `omnisteer_<prefix>_<name>` in the system's temporary directory.
 inline std::filesystem::path TempDir(const std::string& prefix, const std::string& name) {
-  std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("omnisteer_" + prefix + "_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return test_support::FreshTempDir(prefix + "_" + name);
 }
 
 }  // namespace omnisteer::cli_test

@@ -1,4 +1,5 @@
 #include "omnisteer/core/atomic_file.h"
+#include "omnisteer/core/test/temp_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -20,15 +21,8 @@ std::string Read(const fs::path& p) {
   return s.str();
 }
 
-fs::path FreshDir() {
-  const fs::path dir = fs::temp_directory_path() / "omnisteer_atomic_file_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 TEST(AtomicFileTest, WritesTheTextAndLeavesNoTemporary) {
-  const fs::path dir = FreshDir();
+  const fs::path dir = test_support::FreshTempDir("atomic_file_write");
   WriteTextAtomically("first\n", dir / "a.txt");
   WriteTextAtomically(std::string("second\0binary", 13), dir / "a.txt");  // replaces it
   EXPECT_EQ(Read(dir / "a.txt"), std::string("second\0binary", 13));
@@ -36,7 +30,7 @@ TEST(AtomicFileTest, WritesTheTextAndLeavesNoTemporary) {
 }
 
 TEST(AtomicFileTest, AFailedWriteKeepsTheExistingFileAndNamesThePath) {
-  const fs::path dir = FreshDir();
+  const fs::path dir = test_support::FreshTempDir("atomic_file_failed");
   WriteTextAtomically("kept", dir / "b.txt");
   // a folder where the file should be: the rename fails, the folder and b.txt stay
   fs::create_directories(dir / "c.txt" / "inside");

@@ -1,4 +1,5 @@
 #include "omnisteer/io/csv_writer.h"
+#include "omnisteer/core/test/temp_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -17,10 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("omnisteer_io_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test_support::FreshTempDir("io_test_" + name);
 }
 
 std::vector<std::string> Lines(const fs::path& p) {

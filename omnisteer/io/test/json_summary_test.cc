@@ -1,4 +1,5 @@
 #include "omnisteer/io/json_summary.h"
+#include "omnisteer/core/test/temp_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -33,9 +34,7 @@ TEST(JsonSummaryTest, HoldsTheRequiredKeysAndWritesAtomically) {
   EXPECT_EQ(j["min_wheel_load_wheel"], "fl");
   EXPECT_TRUE(j["final_speed_mps"].is_null());
 
-  const fs::path dir = fs::temp_directory_path() / "omnisteer_json_summary_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test_support::FreshTempDir("json_summary");
   WriteJsonAtomically(j, dir / "summary.json");
   EXPECT_FALSE(fs::exists(dir / "summary.json.tmp"));
   std::ifstream in(dir / "summary.json");

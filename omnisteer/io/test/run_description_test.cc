@@ -1,4 +1,5 @@
 #include "omnisteer/io/run_description.h"
+#include "omnisteer/core/test/temp_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -73,9 +74,7 @@ TEST(RunDescriptionTest, ReferenceCsvHasTheTrajectoryHeaderAndEveryRow) {
 TEST(RunDescriptionTest, WritesBothFilesWithoutTemporaries) {
   const plant::VehicleParams vehicle = plant::ThesisRobotParams(LoadScenarioTyre("", "."));
   const ReferenceTable table = Straight();
-  const fs::path dir = fs::temp_directory_path() / "omnisteer_run_description_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test_support::FreshTempDir("run_description");
   RunDescription d;
   d.vehicle = &vehicle;
   d.reference = &table;

@@ -1,4 +1,5 @@
 #include "omnisteer/report/report_page.h"
+#include "omnisteer/core/test/temp_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -121,9 +122,7 @@ TEST(ReportPageTest, PageInlinesEveryAssetAndTheDataSafely) {
 }
 
 TEST(ReportPageTest, WritingIsAtomicAndAFailedReportKeepsTheOldOne) {
-  const fs::path dir = fs::temp_directory_path() / "omnisteer_report_page_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test_support::FreshTempDir("report_page");
   const fs::path out = dir / "report.html";
   WriteTextAtomically("old report", out);
   EXPECT_FALSE(fs::exists(dir / "report.html.tmp"));

@@ -1,4 +1,5 @@
 #include "omnisteer/report/run_folder.h"
+#include "omnisteer/core/test/temp_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Folder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("omnisteer_run_folder_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test_support::FreshTempDir("run_folder_test_" + name);
 }
 
 void Write(const fs::path& p, const std::string& text) {

@@ -1,4 +1,5 @@
 #include "omnisteer/scenario/vehicle_file.h"
+#include "omnisteer/core/test/temp_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -48,10 +49,7 @@ std::string Dump(const std::vector<Problem>& problems) {
 }
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("omnisteer_vehicle_file_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test_support::FreshTempDir("vehicle_file_test_" + name);
 }
 
 TEST(DataDirTest, FindsTheDefaultTyre) {

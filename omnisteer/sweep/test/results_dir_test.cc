@@ -1,4 +1,5 @@
 #include "omnisteer/sweep/results_dir.h"
+#include "omnisteer/core/test/temp_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -13,9 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("omnisteer_sweep_results_" + name);
-  fs::remove_all(dir);
-  return dir;
+  return test_support::FreshTempDir("sweep_results_" + name, /*create=*/false);
 }
 
 std::string Read(const fs::path& p) {

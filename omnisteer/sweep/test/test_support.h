@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/test/temp_dir.h"
 
 namespace omnisteer::sweep::test {
 
@@ -25,10 +26,7 @@ inputs:
 // `omnisteer_sweep_<name>` under the temporary directory, emptied, holding `base.yaml`
 inline std::filesystem::path TempDirWithBase(const std::string& name,
                                              const std::string& base = kShortBase) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("omnisteer_sweep_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test_support::FreshTempDir("sweep_" + name);
   std::ofstream(dir / "base.yaml") << base;
   return dir;
 }
