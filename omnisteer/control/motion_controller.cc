@@ -71,6 +71,38 @@ double TowardsZero(double value, double step) {
   return 0.0;
 }
 
+// Staggered early flips (see the header): at most one wheel starts a flip per period, and
+// none while another wheel re-orients; wheel i flips once |δ_IK| passes its own threshold.
+template <std::size_t N>
+void StaggerFlips(const MotionControllerParams& p, const MotionControllerState& state,
+                  std::size_t n, std::array<WheelCommand, N>& ik) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (state.wheels[i].reorientation_time >= 0.0) return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    WheelCommand& c = ik[i];
+    if (c.held || c.unreachable) continue;
+    const double fraction = n > 1 ? static_cast<double>(i) / static_cast<double>(n - 1) : 0.0;
+    const double threshold =
+        p.flips.first_angle + fraction * (p.flips.last_angle - p.flips.first_angle);
+    double flipped = c.steer_angle;
+    if (c.steer_angle >= threshold) {
+      flipped = c.steer_angle - kPi;
+    } else if (c.steer_angle <= -threshold) {
+      flipped = c.steer_angle + kPi;
+    } else {
+      continue;
+    }
+    if (flipped < p.layout.min_steer_angle || flipped > p.layout.max_steer_angle) continue;
+    c.travel += flipped - c.steer_angle;
+    c.steer_angle = flipped;
+    c.speed = -c.speed;
+    c.wheel_rate = -c.wheel_rate;
+    c.reversed = !c.reversed;
+    return;  // one flip at a time
+  }
+}
+
 }  // namespace
 
 const char* MonitorName(Monitor monitor) noexcept {
@@ -128,6 +160,20 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
   RequirePositive(&problems, "controller.monitors.stop_deceleration_mps2", m.stop_deceleration,
                   "m/s^2");
   RequirePositive(&problems, "controller.monitors.standstill_speed_mps", m.standstill_speed, "m/s");
+  const FlipParams& f = params.flips;
+  if (f.staggered) {
+    const double stop = std::min(params.layout.max_steer_angle, -params.layout.min_steer_angle);
+    if (!(std::isfinite(f.first_angle) && f.first_angle > 0.5 * kPi && f.first_angle <= stop)) {
+      problems.push_back("controller.flips.first_angle_deg: found " +
+                         Num(f.first_angle * 180.0 / kPi) + "°, expected a value in (90°, " +
+                         Num(stop * 180.0 / kPi) + "°] (the nearer steering stop)");
+    }
+    if (!(std::isfinite(f.last_angle) && f.last_angle >= f.first_angle && f.last_angle <= stop)) {
+      problems.push_back("controller.flips.last_angle_deg: found " +
+                         Num(f.last_angle * 180.0 / kPi) + "°, expected a value in [first_angle_deg = " +
+                         Num(f.first_angle * 180.0 / kPi) + "°, " + Num(stop * 180.0 / kPi) + "°]");
+    }
+  }
   if (!(std::isfinite(m.max_reorientation_time) && m.max_reorientation_time >= 0.0)) {
     problems.push_back("controller.monitors.max_reorientation_time_s: found " +
                        Num(m.max_reorientation_time) + " s, expected a finite value >= 0");
@@ -223,6 +269,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     for (std::size_t i = 0; i < n; ++i) previous[i] = state->wheels[i].ik_angle;
     (void)InverseKinematics(p.layout, out.twist_B, std::span<const double>(previous.data(), n),
                             std::span<WheelCommand>(ik.data(), n));
+    if (p.flips.staggered) StaggerFlips(p, *state, n, ik);
     if (commanded == nullptr) {
       Monitor1(state, t, Monitor::kSpeedDeviation, -1, out.twist.speed.deviation_error,
                out.twist.speed.reference_filtered - out.twist.speed.measured_filtered, true, &out);
@@ -274,8 +321,12 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     if (p.steering_law == SteeringLaw::kEquivalentControl) {
       feed_forward += p.steering.inertia * p.steering.p * (target_rate - so.rate);
     }
+    const double integral_before = w.steering.integral;
     const SteeringControllerOutput sc = Step(
         p.steering, {w.steer_target, target_rate, delta, so.rate, feed_forward}, dt, &w.steering);
+    // a re-orientation is a slew far from the sliding surface: the super-twisting integral
+    // would wind up over it and overshoot the new angle, so it holds its value meanwhile
+    if (w.reorientation_time >= 0.0) w.steering.integral = integral_before;
     d.steer_restoring_torque = so.restoring_torque;
     d.sigma = sc.sigma;
     d.steer_saturated = sc.saturated;

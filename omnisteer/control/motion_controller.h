@@ -48,6 +48,16 @@
 /// max(cos e, 0) so a wheel that points the wrong way does not drive. A wheel that does not get
 /// there in time faults as before.
 ///
+/// Staggered early flips (flips.staggered, off by default): a body that keeps turning against its
+/// path (§4.4.5.2) drives every wheel towards the same steering stop at nearly the same time, and
+/// four wheels slewing through 180° at once leave nothing to hold the path or the body angle. So
+/// a wheel whose IK angle has passed its own threshold |δ| ≥ θ_i on the way to a stop flips early
+/// (δ ∓ π, drive reversed) — if the flipped angle lies within the stops and no other wheel is
+/// re-orienting. The thresholds are spread evenly from flips.first_angle (wheel 0) to
+/// flips.last_angle (the last wheel); both lie above 90°, so a flipped wheel sits 2θ_i − 180°
+/// inside the other threshold and does not flip back (hysteresis). A wheel that reaches its stop
+/// while another re-orients still flips at the stop, as without the option.
+///
 /// Controlled stop (after a fault, or on request): the twist block is no longer used; the steering
 /// targets are frozen where they are; each wheel's speed target ramps to 0 from its last value
 /// with the wheel-rate slope monitors.stop_deceleration/r_wheel; the steering and speed loops keep
@@ -144,6 +154,13 @@ struct MonitorParams {
   double max_reorientation_time = 2.0;
 };
 
+/// Staggered early flips of wheels turning towards a steering stop (see the file comment).
+struct FlipParams {
+  bool staggered = false;
+  double first_angle = 100.0 * 3.14159265358979323846 / 180.0;  ///< θ of wheel 0 [rad], > 90°
+  double last_angle = 125.0 * 3.14159265358979323846 / 180.0;   ///< θ of the last wheel [rad]
+};
+
 /// All parameters of the motion controller.
 struct MotionControllerParams {
   double period = 0.005;  ///< T_csim, controller period [s] (Tab. B.3)
@@ -158,6 +175,7 @@ struct MotionControllerParams {
   WheelSpeedControllerParams wheel;
   WheelObserverParams wheel_observer;
   MonitorParams monitors;
+  FlipParams flips;
 };
 
 /// The compiled controller: parameters and observer gains (MakeMotionController).

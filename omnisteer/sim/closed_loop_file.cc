@@ -82,6 +82,7 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                "ratio_table",
                "max_direction_correction",
                "body_angle_target",
+               "body_angle_feed_forward",
                "max_phi_error",
                "epsilon",
                "u",
@@ -93,7 +94,8 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                "t_current_rotation_s",
                "steering",
                "wheel",
-               "monitors"});
+               "monitors",
+               "flips"});
   Set(r, node, "period_s", path, &c->period);
   if (auto v = r.String(node, "steering_law", path, {"thesis", "equivalent_control"})) {
     c->steering_law =
@@ -128,6 +130,7 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
         *v == "geometric" ? BodyAngleTarget::kGeometric : BodyAngleTarget::kIntegrated;
   }
   Set(r, node, "max_phi_error", path, &t.body_angle.max_phi_error);
+  if (auto v = r.Bool(node, "body_angle_feed_forward", path)) t.body_angle.feed_forward = *v;
   Set(r, node, "epsilon", path, &t.body_angle.epsilon);
   Set(r, node, "u", path, &t.body_angle.u);
   Set(r, node, "t_csim", path, &t.body_angle.t_csim);
@@ -187,6 +190,15 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
       Set(r, m, "standstill_speed_mps", p, &c->monitors.standstill_speed);
       Set(r, m, "stop_brake_torque_nm", p, &c->monitors.stop_brake_torque);
       Set(r, m, "max_reorientation_time_s", p, &c->monitors.max_reorientation_time);
+    }
+  }
+  if (const YAML::Node f = node["flips"]; f.IsDefined()) {
+    const std::string p = "controller.flips";
+    if (r.ExpectMap(f, p)) {
+      r.CheckKeys(f, p, {"staggered", "first_angle_deg", "last_angle_deg"});
+      if (auto v = r.Bool(f, "staggered", p)) c->flips.staggered = *v;
+      Set(r, f, "first_angle_deg", p, &c->flips.first_angle, kPi / 180.0);
+      Set(r, f, "last_angle_deg", p, &c->flips.last_angle, kPi / 180.0);
     }
   }
 }

@@ -52,6 +52,7 @@ BodyAngleControllerOutput Step(const BodyAngleControllerParams& params, const Re
       Step(Pt1Params{params.t_csim}, phi_current, dt, &state->current_filter);
   out.error = out.phi_target_filtered - out.phi_current_filtered;
   out.omega_b = SlidingModeRate(params.u, params.epsilon, out.error);
+  if (params.feed_forward) out.omega_b += out.omega_trajectory - out.omega_c;
   out.error_flag = std::abs(out.error) > params.max_phi_error;
   return out;
 }

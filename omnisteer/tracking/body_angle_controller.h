@@ -24,6 +24,11 @@
 ///   ω_b = U·e/(|e| + ε).
 /// Tracking a target that turns at a constant rate ω (|ω| < U), the loop φ' = ω_b settles where
 /// U·e/(|e| + ε) = ω, i.e. |e| = ε·|ω|/(U − |ω|) (≈ ε·|ω|/U for |ω| ≪ U).
+/// With `feed_forward` (not in the thesis; off by default) the target's own rate along the
+/// table, ω_traj − ω_c (eq. 4.30–4.31, the rate of φ = ψ − β for both variants), is added:
+///   ω_b = (ω_traj − ω_c) + U·e/(|e| + ε),
+/// so a target turning at a constant rate is followed with e → 0 instead of the lag above, and
+/// the whole of U is left for disturbances.
 /// The error flag is raised when |e| > max_phi_error.
 
 #include <cmath>
@@ -47,6 +52,7 @@ struct BodyAngleControllerParams {
   double epsilon = 0.01;       ///< ε, boundary layer [rad], > 0
   double max_phi_error = 0.5;  ///< bound on |e| [rad]
   double t_csim = 0.005;       ///< PT1 time constant on both angles [s] (= Δt_step, Tab. B.3)
+  bool feed_forward = false;   ///< add the target's rate ω_traj − ω_c (see the file comment)
 };
 
 /// State of the body angle controller.

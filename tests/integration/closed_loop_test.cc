@@ -158,6 +158,8 @@ controller:
   speed_reference_lead_s: -0.1
   stop_deceleration_mps2: 0
   monitors: {max_reorientation_time_s: -2}
+  flips: {staggered: true, first_angle_deg: 45, last_angle_deg: 125, early: 1}
+  body_angle_feed_forward: maybe
 )";
   try {
     (void)sim::ReadScenarioYaml(yaml, "command.yaml", ".");
@@ -168,7 +170,8 @@ controller:
          {"command.speed_kmh", "command.direction_deg.final_value", "command.speed_filter_s",
           "command.yaw_rate", "either a `trajectory:` or a `command:`",
           "controller.speed_reference_lead_s", "controller.stop_deceleration_mps2",
-          "controller.monitors.max_reorientation_time_s"}) {
+          "controller.monitors.max_reorientation_time_s", "controller.flips.first_angle_deg",
+          "controller.flips.early", "controller.body_angle_feed_forward"}) {
       EXPECT_NE(what.find(key), std::string::npos) << key << "\n" << what;
     }
     EXPECT_NE(what.find("command.yaml:"), std::string::npos) << what;

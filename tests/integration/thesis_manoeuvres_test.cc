@@ -234,24 +234,18 @@ TEST(ThesisManoeuvresTest, ClothoidWithAThreeQuarterBodyTurnEndsTurnedBy270Degre
   EXPECT_NEAR(WrapToPi(r.samples.back().yaw), -kPi / 2.0, DegToRad(2.0));
 }
 
-// A full body turn with ±135° steering stops makes every wheel flip through 180° while the
-// robot drives (docs/closed_loop.md, "Left open"): the flips are re-orientations, not faults,
-// but with all four wheels flipping within half a second the body cannot hold its angle and the
-// monitors stop the robot. The test pins that behaviour down: it tracks well up to the flips.
-TEST(ThesisManoeuvresTest, ClothoidWithAFullBodyTurnTracksUntilTheWheelsFlip) {
+// A full body turn with ±135° stops makes every wheel flip through 180° while the robot drives
+// (docs/closed_loop.md, "Body turns"): all four within half a second, as re-orientations with the
+// steering integrals held. At 30 km/h the robot gets through them and reaches the goal turned by
+// 360° (the target turns by 2π and the error stays under 0.4 rad, so the yaw turned with it); the
+// body-angle error of the flips is the largest of all manoeuvres. At 25, 28 and 35 km/h the drag
+// of four sliding wheels trips the speed-deviation monitor (docs/closed_loop.md).
+TEST(ThesisManoeuvresTest, ClothoidWithAFullBodyTurnGetsThroughTheWheelFlips) {
   const ManoeuvreRun r = RunThesis("clothoid_full_turn");
-  EXPECT_EQ(r.summary.termination, sim::ClosedLoopTermination::kMonitorFault)
-      << r.summary.termination_detail;
-  ASSERT_FALSE(r.summary.monitor_events.empty());
-  double first_fault = -1.0;
-  for (const control::MonitorEvent& e : r.summary.monitor_events) {
-    if (e.fault) {
-      first_fault = e.time;
-      break;
-    }
-  }
-  EXPECT_GT(first_fault, 25.0);  // well into the turn
+  ExpectGoalWithoutFault(r);
   EXPECT_LT(r.summary.max_abs_cross_track_error_m, 0.3);
+  EXPECT_LT(r.summary.max_abs_body_angle_error_rad, 0.4);  // the monitor's bound is 0.5
+  EXPECT_NEAR(WrapToPi(r.samples.back().yaw), 0.0, DegToRad(2.0));  // 2π ≡ 0
 }
 
 // --- §4.4.6 S-curve --------------------------------------------------------------------------

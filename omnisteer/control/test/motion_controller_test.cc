@@ -226,6 +226,83 @@ TEST(MotionControllerTest, IkFlipIsAReorientationNotAFaultUntilItTakesTooLong) {
   EXPECT_EQ(state.log.events[0].monitor, Monitor::kSteeringAngleError);
 }
 
+// The super-twisting integral holds its value over a re-orientation: the slew is far from the
+// sliding surface (|σ| ≫ ε for most of it), and integrating W·sign(σ) over it would wind the
+// integral up by W·T ≈ 110 rad/s² per second of slew and overshoot the new angle. Without the
+// flip (the same wheel, a target 10° away) the integral moves at once.
+TEST(MotionControllerTest, SteeringIntegralHoldsDuringAReorientation) {
+  const MotionControllerModel model = DefaultModel();
+  RobotMeasurement m = AtStart(0.0);
+  for (std::size_t i = 0; i < 4; ++i) m.steer_angle[i] = DegToRad(-130.0);
+  const double flip_heading = DegToRad(-140.0);  // beyond the stop: flips to +40°
+  MotionControllerState state;
+  for (int k = 0; k < 40; ++k) {
+    m.time = 0.005 * k;
+    const MotionControllerOutput out =
+        StepTwist(model, Twist2{std::cos(flip_heading), std::sin(flip_heading), 0.0}, m, &state);
+    ASSERT_TRUE(out.wheels[0].reorienting) << k;
+    EXPECT_EQ(state.wheels[0].steering.integral, 0.0) << k;
+  }
+  const double near_heading = DegToRad(-120.0);  // 10° away, within the stops: no flip
+  MotionControllerState plain;
+  m.time = 0.0;
+  const MotionControllerOutput out =
+      StepTwist(model, Twist2{std::cos(near_heading), std::sin(near_heading), 0.0}, m, &plain);
+  EXPECT_FALSE(out.wheels[0].reorienting);
+  EXPECT_GT(plain.wheels[0].steering.integral, 0.0);  // W·dt·sign(σ), σ > 0
+}
+
+// Staggered flips (off by default): wheel i flips once |δ_IK| passes
+// first + i/(n−1)·(last − first), one wheel at a time. All four wheels asked to point at 112°
+// (every flipped angle, −68°, lies within the ±135° stops): with thresholds 100°…130° wheels 0
+// (100°) and 1 (110°) are past theirs, wheels 2 (120°) and 3 (130°) are not; wheel 0 flips first,
+// wheel 1 waits until wheel 0 has re-oriented.
+TEST(MotionControllerTest, StaggeredFlipsFlipOneWheelAtATimePastItsThreshold) {
+  MotionControllerParams params;
+  params.flips.staggered = true;
+  params.flips.first_angle = DegToRad(100.0);
+  params.flips.last_angle = DegToRad(130.0);
+  const MotionControllerModel model = MakeMotionController(params);
+  RobotMeasurement m = AtStart(0.0);
+  const double heading = DegToRad(112.0);
+  for (std::size_t i = 0; i < 4; ++i) m.steer_angle[i] = heading;
+  const Twist2 twist{std::cos(heading), std::sin(heading), 0.0};
+  MotionControllerState state;
+  MotionControllerOutput out = StepTwist(model, twist, m, &state);
+  EXPECT_NEAR(state.wheels[0].ik_angle, heading - kPi, 1e-9);
+  EXPECT_TRUE(out.wheels[0].reorienting);
+  for (std::size_t i = 1; i < 4; ++i) EXPECT_NEAR(state.wheels[i].ik_angle, heading, 1e-9) << i;
+  // wheel 0 "arrives" (the measurement jumps to its new angle): wheel 1 flips, 2 and 3 stay
+  m.steer_angle[0] = heading - kPi;
+  for (int k = 1; k < 100 && state.wheels[1].ik_angle > 0.0; ++k) {
+    m.time = 0.005 * k;
+    out = StepTwist(model, twist, m, &state);
+  }
+  EXPECT_NEAR(state.wheels[0].ik_angle, heading - kPi, 1e-9);
+  EXPECT_NEAR(state.wheels[1].ik_angle, heading - kPi, 1e-9);
+  EXPECT_NEAR(state.wheels[2].ik_angle, heading, 1e-9);
+  EXPECT_NEAR(state.wheels[3].ik_angle, heading, 1e-9);
+  // the default: no early flip at all
+  MotionControllerState plain;
+  m = AtStart(0.0);
+  for (std::size_t i = 0; i < 4; ++i) m.steer_angle[i] = heading;
+  (void)StepTwist(DefaultModel(), twist, m, &plain);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(plain.wheels[i].ik_angle, heading, 1e-9) << i;
+}
+
+TEST(MotionControllerTest, StaggeredFlipAnglesAreChecked) {
+  MotionControllerParams params;
+  params.flips.staggered = true;
+  params.flips.first_angle = DegToRad(80.0);  // not above 90°: a flipped wheel would flip back
+  params.flips.last_angle = DegToRad(140.0);  // beyond the 135° stop
+  const std::vector<std::string> problems = Validate(params);
+  ASSERT_EQ(problems.size(), 2u) << ::testing::PrintToString(problems);
+  EXPECT_NE(problems[0].find("controller.flips.first_angle_deg: found 80"), std::string::npos)
+      << problems[0];
+  EXPECT_NE(problems[1].find("controller.flips.last_angle_deg: found 140"), std::string::npos)
+      << problems[1];
+}
+
 TEST(MotionControllerTest, NonFiniteCommandedTwistIsAFault) {
   const MotionControllerModel model = DefaultModel();
   MotionControllerState state;

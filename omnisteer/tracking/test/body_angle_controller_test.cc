@@ -121,5 +121,35 @@ TEST(BodyAngleControllerTest, ClosedLoopSettlesInTheBoundaryLayer) {
   EXPECT_FALSE(flagged);  // 0.3 rad < max_phi_error
 }
 
+TEST(BodyAngleControllerTest, FeedForwardRemovesTheLagOfATurningTarget) {
+  // the same loop with ω_b = (ω_traj − ω_c) + U·e/(|e| + ε): the target's 0.2 rad/s come from
+  // the feed-forward, so the error settles at 0, with ε = 0.1 where the plain law lags by
+  // ε·ω/(U − ω) = 0.044 rad
+  const ReferenceTable table = testing::ArcThenLine(0.1, 3.0 * kPi / 2.0, 5.0, 2.0);
+  for (const bool feed_forward : {false, true}) {
+    BodyAngleControllerParams params;
+    params.target = BodyAngleTarget::kIntegrated;
+    params.epsilon = 0.1;
+    params.feed_forward = feed_forward;
+    LocatorState locator;
+    BodyAngleControllerState state;
+    double yaw = -0.3;
+    BodyAngleControllerOutput out;
+    for (int k = 0; k < 2000; ++k) {
+      const double t = (k + 0.5) * kDt;
+      out =
+          Step(params, table, {yaw, Step(LocatorParams{}, table, OnArc(t), &locator)}, kDt, &state);
+      if (k == 0) {
+        state.phi_target = 0.2 * t;
+        state.target_filter = {};
+      }
+      yaw = WrapToPi(yaw + kDt * out.omega_b);
+    }
+    EXPECT_NEAR(out.omega_trajectory - out.omega_c, 0.2, 1e-9);
+    EXPECT_NEAR(out.error, feed_forward ? 0.0 : 0.1 * 0.2 / (0.65 - 0.2), 1e-6) << feed_forward;
+    EXPECT_NEAR(out.omega_b, 0.2, 1e-6) << feed_forward;
+  }
+}
+
 }  // namespace
 }  // namespace omnisteer
