@@ -174,6 +174,10 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
                          Num(f.first_angle * 180.0 / kPi) + "°, " + Num(stop * 180.0 / kPi) + "°]");
     }
   }
+  if (!(std::isfinite(m.arrival_distance) && m.arrival_distance >= 0.0)) {
+    problems.push_back("controller.monitors.arrival_distance_m: found " + Num(m.arrival_distance) +
+                       " m, expected a finite value >= 0 (0: no hold at the goal)");
+  }
   if (!(std::isfinite(m.max_reorientation_time) && m.max_reorientation_time >= 0.0)) {
     problems.push_back("controller.monitors.max_reorientation_time_s: found " +
                        Num(m.max_reorientation_time) + " s, expected a finite value >= 0");
@@ -275,6 +279,18 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
                out.twist.speed.reference_filtered - out.twist.speed.measured_filtered, true, &out);
       Monitor1(state, t, Monitor::kBodyAngleError, -1, out.twist.body_angle.error_flag,
                out.twist.body_angle.error, true, &out);
+      // the goal is the last user point; distance in the plane (a robot that overran the goal
+      // stands beyond the last row, where the along-path distance is clamped to 0)
+      const std::vector<ReferenceRow>& rows = table->rows();
+      const ReferenceRow& goal =
+          table->user_rows().empty() ? rows.back() : rows[table->user_rows().back()];
+      const double to_goal =
+          std::hypot(measurement.pose_W.x - goal.x, measurement.pose_W.y - goal.y);
+      if (p.monitors.arrival_distance > 0.0 && to_goal <= p.monitors.arrival_distance &&
+          speed < p.monitors.standstill_speed && state->mode == ControlMode::kTracking) {
+        state->mode = ControlMode::kArrived;
+        for (std::size_t i = 0; i < n; ++i) state->wheels[i].wheel = WheelSpeedControllerState{};
+      }
     }
   } else if (state->mode == ControlMode::kStopping && speed < p.monitors.standstill_speed) {
     state->mode = ControlMode::kStopped;
@@ -342,7 +358,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     double steer_torque = sc.torque;
     double drive_torque = wc.torque;
     double brake_torque = 0.0;
-    if (state->mode == ControlMode::kStopped) {
+    if (state->mode == ControlMode::kStopped || state->mode == ControlMode::kArrived) {
       drive_torque = 0.0;
       brake_torque = p.monitors.stop_brake_torque;
     }

@@ -64,6 +64,13 @@
 /// running. Once the measured CoG speed is below monitors.standstill_speed the robot is
 /// `stopped`: speed targets 0 and the holding brake monitors.stop_brake_torque_nm on every wheel.
 ///
+/// Arrival (following a reference, not a commanded twist): once the measured CoG is within
+/// monitors.arrival_distance of the goal (the last user point) and the measured CoG speed below
+/// monitors.standstill_speed, the robot has `arrived`: no fault; the steering targets freeze, the
+/// speed targets and the drive torques are 0, the wheel-speed integrators are cleared and the
+/// holding brake monitors.stop_brake_torque_nm acts on every wheel, so four speed loops do not
+/// hold opposing torques against each other while the robot stands at its goal.
+///
 /// The step is `noexcept`, allocation-free and deterministic (no clocks, no statics).
 
 #include <array>
@@ -152,6 +159,9 @@ struct MonitorParams {
   double stop_brake_torque = 100.0;       ///< holding brake per wheel when stopped [N m]
   /// longest re-orientation of a wheel after an IK flip (see the file comment) [s]
   double max_reorientation_time = 2.0;
+  /// arrival: within this distance of the goal along the path and standing, the robot holds
+  /// (see the file comment) [m]; 0 switches the hold off
+  double arrival_distance = 0.1;
 };
 
 /// Staggered early flips of wheels turning towards a steering stop (see the file comment).
@@ -191,6 +201,7 @@ enum class ControlMode {
   kTracking,  ///< following the reference
   kStopping,  ///< controlled stop after a fault
   kStopped,   ///< standing after a controlled stop, brakes held
+  kArrived,   ///< standing at the goal, brakes held (no fault)
 };
 
 /// Per-wheel state.

@@ -348,7 +348,9 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
       detail = fmt::format("fault at t = {:.3f} s, stopped at t = {:.3f} s",
                            controller_state.fault_time, t_end);
       ended = true;
-    } else if (tracking && controller_state.mode == control::ControlMode::kTracking &&
+    } else if (tracking &&
+               (controller_state.mode == control::ControlMode::kTracking ||
+                controller_state.mode == control::ControlMode::kArrived) &&
                std::hypot(output.pose.x - goal.x, output.pose.y - goal.y) <=
                    setup.spec.goal_tolerance &&
                output.speed < setup.spec.controller.monitors.standstill_speed) {

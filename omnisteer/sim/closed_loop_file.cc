@@ -183,13 +183,15 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
     if (r.ExpectMap(m, p)) {
       r.CheckKeys(m, p,
                   {"stop_on_fault", "steering_saturation_time_s", "stop_deceleration_mps2",
-                   "standstill_speed_mps", "stop_brake_torque_nm", "max_reorientation_time_s"});
+                   "standstill_speed_mps", "stop_brake_torque_nm", "max_reorientation_time_s",
+                   "arrival_distance_m"});
       if (auto v = r.Bool(m, "stop_on_fault", p)) c->monitors.stop_on_fault = *v;
       Set(r, m, "steering_saturation_time_s", p, &c->monitors.steering_saturation_time);
       Set(r, m, "stop_deceleration_mps2", p, &c->monitors.stop_deceleration);
       Set(r, m, "standstill_speed_mps", p, &c->monitors.standstill_speed);
       Set(r, m, "stop_brake_torque_nm", p, &c->monitors.stop_brake_torque);
       Set(r, m, "max_reorientation_time_s", p, &c->monitors.max_reorientation_time);
+      Set(r, m, "arrival_distance_m", p, &c->monitors.arrival_distance);
     }
   }
   if (const YAML::Node f = node["flips"]; f.IsDefined()) {

@@ -151,6 +151,43 @@ TEST(MotionControllerTest, StoppingRampsWheelSpeedTargetsAndFreezesSteering) {
   EXPECT_EQ(out.wheels[0].steer_target_rate, 0.0);
 }
 
+// A robot standing 5 cm from the goal (the end of the 20 m straight, within the default 0.1 m)
+// has arrived: no fault, drive torques 0, the holding brake on, the wheel integrators cleared —
+// and it stays so. 15 cm away it is still tracking; with arrival_distance 0 there is no hold.
+TEST(MotionControllerTest, StandingAtTheGoalHoldsWithTheBrakesAndNoFault) {
+  const ReferenceTable table = StraightTable();
+  const MotionControllerModel model = DefaultModel();
+  RobotMeasurement m = AtStart(0.0);
+  m.pose_W = Pose2{19.95, 0.0, 0.0};
+  MotionControllerState state;
+  MotionControllerOutput out;
+  for (int k = 0; k < 20; ++k) {
+    m.time = 0.005 * k;
+    out = Step(model, table, m, &state);
+    ASSERT_EQ(state.mode, ControlMode::kArrived) << k;
+    EXPECT_FALSE(out.fault);
+    for (std::size_t i = 0; i < 4; ++i) {
+      EXPECT_EQ(out.commands.drive_torque[i], 0.0);
+      EXPECT_EQ(out.commands.brake_torque[i], model.params.monitors.stop_brake_torque);
+      EXPECT_EQ(out.wheels[i].speed_target, 0.0);
+      EXPECT_EQ(state.wheels[i].wheel.integral, 0.0);
+    }
+  }
+  EXPECT_EQ(state.log.count, 0u);
+
+  m.pose_W = Pose2{19.85, 0.0, 0.0};
+  MotionControllerState short_of_it;
+  (void)Step(model, table, m, &short_of_it);
+  EXPECT_EQ(short_of_it.mode, ControlMode::kTracking);
+
+  MotionControllerParams params;
+  params.monitors.arrival_distance = 0.0;
+  m.pose_W = Pose2{19.95, 0.0, 0.0};
+  MotionControllerState no_hold;
+  (void)Step(MakeMotionController(params), table, m, &no_hold);
+  EXPECT_EQ(no_hold.mode, ControlMode::kTracking);
+}
+
 TEST(MotionControllerTest, NonFiniteMeasurementIsAFaultWithZeroTorques) {
   const ReferenceTable table = StraightTable();
   const MotionControllerModel model = DefaultModel();
