@@ -72,7 +72,7 @@ install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer/scen
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer)
 # the report's page assets (omnisteer/report/report_page.h), found through data_dir.h like the
 # scenarios; the plotly.js bundle comes from `npm ci` in web/ (scripts/install-deps)
-install(FILES web/report.html web/report.css web/report.js
+install(FILES web/report.html web/report.css web/report.js web/sweep_report.html web/sweep_report.js
         DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer/web)
 set(OMNISTEER_PLOTLY_DIR ${PROJECT_SOURCE_DIR}/web/node_modules/plotly.js-basic-dist-min)
 if(EXISTS ${OMNISTEER_PLOTLY_DIR}/plotly-basic.min.js)

@@ -108,6 +108,8 @@ std::string FileUrl(const fs::path& p) {
 
 }  // namespace
 
+std::vector<std::string> SweepFigures() { return {"scatter"}; }
+
 std::vector<std::string> MainFigures(const std::string& kind) {
   if (kind == "closed_loop") {
     return {"path",        "path_detail", "deviation",   "speed", "body_angle",   "steering",

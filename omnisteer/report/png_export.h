@@ -23,6 +23,9 @@ namespace omnisteer::report {
 /// ("closed_loop" or "open_loop"), ids as in web/report.js.
 [[nodiscard]] std::vector<std::string> MainFigures(const std::string& kind);
 
+/// The figures `--png` renders of a sweep report: the scatter plot ("scatter", web/sweep_report.js).
+[[nodiscard]] std::vector<std::string> SweepFigures();
+
 /// The Chromium binary: `$OMNISTEER_CHROMIUM` when set, else the first of chromium,
 /// chromium-browser, google-chrome on PATH; nullopt when none is found.
 [[nodiscard]] std::optional<std::filesystem::path> FindChromium();

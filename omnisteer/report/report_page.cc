@@ -232,11 +232,11 @@ std::string ScriptSafe(std::string s) {
 
 }  // namespace
 
-ReportAssets LoadReportAssets() {
+ReportAssets LoadReportAssets(PageKind kind) {
   ReportAssets a;
-  a.html_template = ReadAsset(kTemplateFile);
+  a.html_template = ReadAsset(kind == PageKind::kSweep ? kSweepTemplateFile : kTemplateFile);
   a.style = ReadAsset(kStyleFile);
-  a.script = ReadAsset(kScriptFile);
+  a.script = ReadAsset(kind == PageKind::kSweep ? kSweepScriptFile : kScriptFile);
   a.plotly = ReadAsset(kPlotlyFile);
   return a;
 }
@@ -258,14 +258,8 @@ std::string ReportDataJson(const std::vector<RunFolder>& runs, const ReportOptio
   return out;
 }
 
-std::string RenderReportHtml(const std::vector<RunFolder>& runs, const ReportAssets& assets,
-                             const ReportOptions& options) {
-  if (runs.empty()) throw std::invalid_argument("RenderReportHtml: no run");
-  std::string title = options.title;
-  if (title.empty()) {
-    for (const RunFolder& r : runs) title += (title.empty() ? "" : " vs ") + r.name;
-  }
-  const std::string data = ReportDataJson(runs, options);
+std::string RenderPage(const ReportAssets& assets, const std::string& title,
+                       const std::string& data) {
   const std::string& tpl = assets.html_template;
   std::string out;
   out.reserve(tpl.size() + assets.plotly.size() + data.size() + assets.script.size() +
@@ -296,6 +290,16 @@ std::string RenderReportHtml(const std::vector<RunFolder>& runs, const ReportAss
   }
   out.append(tpl, pos, std::string::npos);
   return out;
+}
+
+std::string RenderReportHtml(const std::vector<RunFolder>& runs, const ReportAssets& assets,
+                             const ReportOptions& options) {
+  if (runs.empty()) throw std::invalid_argument("RenderReportHtml: no run");
+  std::string title = options.title;
+  if (title.empty()) {
+    for (const RunFolder& r : runs) title += (title.empty() ? "" : " vs ") + r.name;
+  }
+  return RenderPage(assets, title, ReportDataJson(runs, options));
 }
 
 ReportResult WriteReport(const std::vector<fs::path>& dirs, const fs::path& out,

@@ -42,10 +42,22 @@ inline constexpr const char* kStyleFile = "web/report.css";
 inline constexpr const char* kScriptFile = "web/report.js";
 inline constexpr const char* kPlotlyFile =
     "web/node_modules/plotly.js-basic-dist-min/plotly-basic.min.js";
+/// The sweep page's template and script (sweep_page.h); the style sheet and plotly.js are shared.
+inline constexpr const char* kSweepTemplateFile = "web/sweep_report.html";
+inline constexpr const char* kSweepScriptFile = "web/sweep_report.js";
 
-/// Reads the four assets through FindDataFile; throws std::runtime_error naming the file that
-/// is missing and how to get it (`npm ci` in web/, which scripts/install-deps runs).
-[[nodiscard]] ReportAssets LoadReportAssets();
+/// Which page: the report of run folders or the report of a sweep results folder.
+enum class PageKind { kRuns, kSweep };
+
+/// Reads the four assets of `kind` through FindDataFile; throws std::runtime_error naming the
+/// file that is missing and how to get it (`npm ci` in web/, which scripts/install-deps runs).
+[[nodiscard]] ReportAssets LoadReportAssets(PageKind kind = PageKind::kRuns);
+
+/// The page: `assets.html_template` with its markers filled in one pass — the title (HTML-escaped,
+/// after "omnisteer report: "), the style, plotly.js, `data_json` and the script, each made safe
+/// inside a <script> element. Shared by the run and the sweep page.
+[[nodiscard]] std::string RenderPage(const ReportAssets& assets, const std::string& title,
+                                     const std::string& data_json);
 
 /// Options of the page.
 struct ReportOptions {

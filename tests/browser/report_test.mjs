@@ -10,7 +10,11 @@
 // read back from timeseries.csv; zooming one time axis zooms the others; an overlay of two runs
 // has both; a design-study run gets its own figure set; a 60 s run at 1 kHz is thinned for
 // display to the announced lengths; --png writes valid PNG images; bad or missing files fail with
-// exit 2 and a message naming the file. Load times are printed, not asserted.
+// exit 2 and a message naming the file. The report of a sweep results folder (a small real sweep):
+// no console error, one table row per row of results.csv with the failed runs marked, the scatter
+// plot's points are the runs with numbers on both axes, the x drop-down changes what is plotted,
+// a click on a column sorts the table, its --png writes scatter.png; a sweep folder mixed with a
+// run folder is exit 2. Load times are printed, not asserted.
 
 import {execFileSync, spawnSync} from 'node:child_process';
 import fs from 'node:fs';
@@ -106,6 +110,37 @@ const large = path.join(work, 'large');
 omnisteer(['run', '-q', largeYaml, '-o', large]);
 const largeReport = omnisteer(['report', large]);
 console.log('report of a 60 s run at 1 kHz: ' + largeReport.output.split('\n')[0]);
+
+// a small sweep (12 runs of a short straight, 3 rejected variants) and its report
+const sweepDir = path.join(work, 'sweep_small');
+omnisteer(['sweep', 'tests/integration/sweeps/small.yaml', '-q', '--jobs', '2', '-o', sweepDir]);
+const sweepPng = path.join(work, 'sweep_png');
+const sweepReport = omnisteer(['report', sweepDir, '--png', sweepPng]);
+console.log('report of a sweep: ' + sweepReport.output.split('\n')[0]);
+{
+  const r = omnisteer(['report', sweepDir, iso, '-o', path.join(work, 'mixed.html')], 2);
+  check(/is a sweep results folder .* is a run folder/.test(r.output),
+    'a sweep folder mixed with a run folder is refused: ' + r.output);
+}
+
+// RFC 4180 rows of results.csv (a reason may hold quoted commas)
+function readResults(file) {
+  const text = fs.readFileSync(file, 'utf8');
+  const rows = [];
+  let row = [], cell = '', quoted = false;
+  for (let i = 0; i < text.length; ++i) {
+    const c = text[i];
+    if (quoted) {
+      if (c === '"' && text[i + 1] === '"') { cell += '"'; ++i; } else if (c === '"') quoted = false;
+      else cell += c;
+    } else if (c === '"') quoted = true;
+    else if (c === ',') { row.push(cell); cell = ''; }
+    else if (c === '\n') { row.push(cell); rows.push(row); row = []; cell = ''; }
+    else cell += c;
+  }
+  if (cell !== '' || row.length > 0) { row.push(cell); rows.push(row); }
+  return {header: rows[0], rows: rows.slice(1)};
+}
 
 // ------------------------------------------------------------------ bad folders: exit 2
 {
@@ -326,11 +361,81 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
   check(problems.length === 0, '60 s at 1 kHz: no console errors: ' + problems.join('; '));
   await page.close();
 }
+// ---- the sweep report
+{
+  const {page, problems, loadMs} = await openReport(path.join(sweepDir, 'sweep_report.html'));
+  console.log('sweep report: drawn ' + loadMs + ' ms as seen by the test');
+  const csv = readResults(path.join(sweepDir, 'results.csv'));
+  const col = (n) => csv.header.indexOf(n);
+  const isNumber = (v) => v !== '' && Number.isFinite(Number(v));
+  check(await page.locator('#results-table tbody tr').count() === csv.rows.length,
+    'the table has one row per row of results.csv (' + csv.rows.length + ')');
+  check(await page.locator('#results-table thead th').count() === csv.header.length,
+    'the table has every column of results.csv');
+  const failedRows = csv.rows.filter((r) => r[col('status')] !== 'passed').length;
+  check(failedRows === 3 && await page.locator('#results-table tr.failed').count() === failedRows,
+    'the failed runs are marked (' + failedRows + ')');
+  const reasonShown = await page.locator('#results-table tr.failed td.reason').first().textContent();
+  check(/vehicle\.mass/.test(reasonShown), 'a failed run shows its reason: ' + reasonShown);
+  check(/3/.test(await page.textContent('#facts-table tr[data-key="failed"]')),
+    'the header gives the failed runs');
+
+  // the scatter plot: the runs with numbers on both axes, x from the drop-down
+  const scatterCheck = async (xName, yName, label) => {
+    const traces = await page.evaluate(() => window.omnisteerReport.scatter());
+    const want = csv.rows.filter((r) => isNumber(r[col(xName)]) && isNumber(r[col(yName)]));
+    const total = traces.reduce((n, t) => n + t.x.length, 0);
+    check(total === want.length && traces.every((t) => t.x.length === t.y.length),
+      label + ': the scatter draws ' + total + ' points, runs with numbers: ' + want.length);
+    const byRun = new Map(want.map((r) => [Number(r[col('run_id')]), r]));
+    let same = true;
+    for (const t of traces) {
+      t.runs.forEach((id, i) => {
+        const r = byRun.get(id);
+        same = same && r !== undefined && Math.abs(Number(r[col(xName)]) - t.x[i]) < 1e-9 &&
+          Math.abs(Number(r[col(yName)]) - t.y[i]) < 1e-9;
+      });
+    }
+    check(same, label + ': every point is its run\'s (' + xName + ', ' + yName + ')');
+    return traces;
+  };
+  const axes = await page.evaluate(() => window.omnisteerReport.axes());
+  const columns = await page.evaluate(() => window.omnisteerReport.data.columns.map((c) => c.name));
+  check(columns[axes.x] === 'trajectory.speed_kmh' && columns[axes.y] === 'max_abs_cross_track_error_m',
+    'default axes: ' + columns[axes.x] + ' / ' + columns[axes.y]);
+  const before = await scatterCheck('trajectory.speed_kmh', 'max_abs_cross_track_error_m', 'default axes');
+  const xTitle = () => page.evaluate(() => document.getElementById('fig-scatter').layout.xaxis.title.text);
+  check(await xTitle() === 'trajectory.speed_kmh [km/h]', 'the x axis carries its unit: ' + await xTitle());
+  await page.selectOption('#x-select', String(columns.indexOf('vehicle.mass')));
+  await page.waitForTimeout(100);
+  const after = await scatterCheck('vehicle.mass', 'max_abs_cross_track_error_m', 'x = vehicle.mass');
+  check(JSON.stringify(before.map((t) => t.x)) !== JSON.stringify(after.map((t) => t.x)),
+    'changing the x drop-down changes the plotted data');
+  check(await xTitle() === 'vehicle.mass [kg]', 'the new x axis is named: ' + await xTitle());
+  await page.selectOption('#colour-select', String(columns.indexOf('trajectory.speed_kmh')));
+  await page.waitForTimeout(100);
+  await scatterCheck('vehicle.mass', 'max_abs_cross_track_error_m', 'coloured by speed');
+
+  // sorting by a column, both ways
+  const order = () => page.evaluate(() => [...document.querySelectorAll('#results-table tbody tr')]
+    .map((tr) => tr.rowData[window.omnisteerReport.data.columns.findIndex((c) =>
+      c.name === 'vehicle.mass')]));
+  await page.click('#results-table th[data-col="' + columns.indexOf('vehicle.mass') + '"]');
+  const up = await order();
+  check(up.every((v, i) => i === 0 || v >= up[i - 1]), 'a click sorts ascending: ' + up);
+  await page.click('#results-table th[data-col="' + columns.indexOf('vehicle.mass') + '"]');
+  const down = await order();
+  check(down.every((v, i) => i === 0 || v <= down[i - 1]), 'a second click sorts descending: ' + down);
+  check(problems.length === 0, 'sweep report: no console errors or requests: ' + problems.join('; '));
+  await page.close();
+}
 await browser.close();
 
 // ------------------------------------------------------------------ PNG files
-for (const id of closedFigures.concat(['path_detail'])) {
-  const file = path.join(pngDir, id + '.png');
+const pngFiles = closedFigures.concat(['path_detail']).map((id) => path.join(pngDir, id + '.png'))
+  .concat([path.join(sweepPng, 'scatter.png')]);
+for (const file of pngFiles) {
+  const id = path.basename(file, '.png');
   if (!fs.existsSync(file)) { check(false, 'PNG ' + file + ' exists'); continue; }
   const b = fs.readFileSync(file);
   const signature = Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);

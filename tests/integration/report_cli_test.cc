@@ -1,5 +1,6 @@
 // End-to-end tests of `omnisteer report` and `omnisteer run --report`: exit codes, the files
-// written and the messages for bad run folders. Run from the project root (CTest sets it).
+// written and the messages for bad run folders; the report of a sweep results folder (a small
+// real sweep of tests/integration/sweeps/small.yaml). Run from the project root (CTest sets it).
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -170,6 +171,137 @@ TEST(ReportCliTest, PngWithoutChromiumIsAClearFailure) {
   EXPECT_EQ(WEXITSTATUS(status), 1) << output;
   EXPECT_NE(output.find("--png needs Chromium"), std::string::npos) << output;
   EXPECT_TRUE(fs::exists(out / "r3.html"));  // the HTML is written all the same
+}
+
+// ------------------------------------------------------------------ sweep reports
+
+// the sweep of tests/integration/sweeps/small.yaml (12 runs of a short straight, 3 of them
+// rejected variants), once per test process
+const fs::path& SmallSweep() {
+  static const fs::path dir = [] {
+    const fs::path d = TempDir(std::string("sweep_") +
+                               testing::UnitTest::GetInstance()->current_test_info()->name());
+    const Result r = RunCli("sweep tests/integration/sweeps/small.yaml -q --jobs 2 -o " + d.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return d;
+  }();
+  return dir;
+}
+
+std::size_t DataLines(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::size_t n = 0;
+  std::getline(in, line);
+  while (std::getline(in, line)) n += line.empty() ? 0 : 1;
+  return n;
+}
+
+TEST(ReportCliTest, ASweepFolderGivesASweepReportOfEveryRow) {
+  const fs::path& dir = SmallSweep();
+  const Result r = RunCli("report " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const fs::path out = dir / "sweep_report.html";
+  EXPECT_NE(r.output.find("sweep report: " + out.string() + " (12 of 12 runs, 3 failed"),
+            std::string::npos)
+      << r.output;
+  const std::string html = ReadText(out);
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(html.find("plotly.js (basic - minified) v"), std::string::npos);
+  EXPECT_EQ(html.find("<script src"), std::string::npos);
+  EXPECT_NE(html.find("id=\"results-table\""), std::string::npos);  // in the script
+  const nlohmann::json data = EmbeddedData(html);
+  ASSERT_TRUE(data.is_object());
+  EXPECT_EQ(data["kind"], "sweep");
+  EXPECT_EQ(data["sweep"]["run_count"], 12);
+  EXPECT_EQ(data["sweep"]["finished"], 12);
+  EXPECT_EQ(data["sweep"]["failed"], 3);
+  EXPECT_EQ(data["sweep"]["by_status"], (nlohmann::json{{"bad_variant", 3}, {"passed", 9}}));
+  EXPECT_EQ(data["sweep"]["varied"], (nlohmann::json{"trajectory.speed_kmh", "vehicle.mass"}));
+  ASSERT_EQ(data["rows"].size(), DataLines(dir / "results.csv"));
+  const nlohmann::json manifest = nlohmann::json::parse(ReadText(dir / "sweep.json"));
+  ASSERT_EQ(data["columns"].size(), manifest["header"].size());
+  for (std::size_t i = 0; i < data["columns"].size(); ++i) {
+    EXPECT_EQ(data["columns"][i]["name"], manifest["header"][i]);
+  }
+  const nlohmann::json& columns = data["columns"];
+  EXPECT_EQ(columns[data["default_x"].get<std::size_t>()]["name"], "trajectory.speed_kmh");
+  EXPECT_EQ(columns[data["default_x"].get<std::size_t>()]["unit"], "km/h");
+  EXPECT_EQ(columns[data["default_y"].get<std::size_t>()]["name"], "max_abs_cross_track_error_m");
+  EXPECT_EQ(columns[data["default_y"].get<std::size_t>()]["unit"], "m");
+  // the rejected variants keep their reason
+  std::size_t with_reason = 0;
+  for (const auto& row : data["rows"]) {
+    if (row[3] == "bad_variant") {
+      EXPECT_NE(row[4].get<std::string>().find("vehicle.mass"), std::string::npos) << row;
+      ++with_reason;
+    }
+  }
+  EXPECT_EQ(with_reason, 3u);
+
+  // -o and --title
+  const fs::path named = TempDir("sweep_named") / "s.html";
+  const Result o = RunCli("report " + dir.string() + " -o " + named.string() + " --title mine");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_EQ(EmbeddedData(ReadText(named))["title"], "mine");
+}
+
+TEST(ReportCliTest, ASweepFolderWithRunFoldersOrAnotherSweepIsExitTwo) {
+  const fs::path& sweep = SmallSweep();
+  const fs::path run = TempDir("sweep_mix_run");
+  const Result made = RunCli("run tests/integration/sweeps/short_straight.yaml -q -o " + run.string());
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  const fs::path out = TempDir("sweep_mix") / "mixed.html";
+  for (const std::string& args : {sweep.string() + " " + run.string(), run.string() + " " + sweep.string()}) {
+    const Result r = RunCli("report " + args + " -o " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(sweep.string() + " is a sweep results folder (sweep.json, results.csv) and " +
+                            run.string() + " is a run folder"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("expected `omnisteer report SWEEPDIR` or run folders only"),
+              std::string::npos)
+        << r.output;
+  }
+  const Result two = RunCli("report " + sweep.string() + " " + sweep.string() + " -o " + out.string());
+  EXPECT_EQ(two.exit_code, 2) << two.output;
+  EXPECT_NE(two.output.find("is another one"), std::string::npos) << two.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(ReportCliTest, ASweepFolderWithAMissingOrCorruptFileIsExitTwoWithTheFileNamed) {
+  const fs::path bad = TempDir("sweep_bad");
+  fs::copy(SmallSweep(), bad, fs::copy_options::recursive);
+  std::ofstream(bad / "sweep_report.html") << "previous report";
+  fs::rename(bad / "results.csv", bad / "results.csv.saved");
+  Result r = RunCli("report " + bad.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((bad / "results.csv").string() + ": missing: the sweep's results table"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(ReadText(bad / "sweep_report.html"), "previous report");
+
+  // a row cut short names its line
+  {
+    std::ifstream in(bad / "results.csv.saved");
+    std::ofstream cut(bad / "results.csv");
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) cut << (n == 5 ? line.substr(0, line.find(',', 3)) : line) << '\n';
+  }
+  r = RunCli("report " + bad.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((bad / "results.csv").string() + ":5: found 2 cells, expected"),
+            std::string::npos)
+      << r.output;
+
+  fs::rename(bad / "results.csv.saved", bad / "results.csv");
+  std::ofstream(bad / "sweep.json") << "{\"run_count\": 12, \"header\": [";
+  r = RunCli("report " + bad.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((bad / "sweep.json").string() + ": is not JSON"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(ReadText(bad / "sweep_report.html"), "previous report");
+  EXPECT_FALSE(fs::exists(bad / "sweep_report.html.tmp"));
 }
 
 }  // namespace

@@ -1,0 +1,78 @@
+#pragma once
+/// @file
+/// Reading a sweep results folder written by `omnisteer sweep` (docs/sweeps.md, "Sweep reports"
+/// in docs/report.md):
+///   sweep.json    required — the manifest: `fingerprint`, `run_count`, `header` (the columns
+///                 of results.csv);
+///   results.csv   required — the header line, then one row per finished run (RFC 4180 cells:
+///                 run_id, the varied keys, status, reason, seed, the summary fields).
+/// The per-run records under runs/ are not read: the table holds everything the report shows.
+///
+/// Every problem is an InputError naming the file, the line where it is known, what was found
+/// and what was expected: a missing file, a manifest that is not JSON or lacks its keys, a
+/// header that differs from the manifest's, a row with another number of cells than the header,
+/// a run id that is not an integer in [0, run_count) or appears twice.
+
+#include <cstddef>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace omnisteer::report {
+
+/// True when `dir` looks like a sweep results folder: it holds sweep.json or results.csv.
+[[nodiscard]] bool IsSweepFolder(const std::filesystem::path& dir);
+
+/// What a column of results.csv is.
+enum class SweepColumnRole { kRunId, kVaried, kStatus, kReason, kSeed, kSummary };
+
+/// One column of results.csv.
+struct SweepColumn {
+  std::string name;
+  std::string unit;      ///< from the name (SweepColumnUnit), empty when it carries none
+  SweepColumnRole role = SweepColumnRole::kSummary;
+  bool numeric = false;  ///< every non-empty cell is a finite number, and at least one is set
+};
+
+/// A sweep results folder as read.
+struct SweepFolder {
+  std::filesystem::path dir;
+  std::string name;             ///< the folder's name
+  nlohmann::json manifest;      ///< sweep.json as read
+  long long run_count = 0;      ///< runs of the sweep (manifest)
+  std::vector<SweepColumn> columns;                ///< in the order of results.csv
+  std::vector<std::vector<std::string>> rows;      ///< the cells of every row, as written
+  [[nodiscard]] std::size_t Column(std::string_view name) const;  ///< index, npos when absent
+  [[nodiscard]] std::vector<std::string> VariedKeys() const;
+  [[nodiscard]] std::size_t Failed() const;  ///< rows whose status is not `passed`
+};
+
+/// The unit a column name carries: the suffixes `_m` (m), `_s` (s), `_g` (g), `_n` (N), `_nm`
+/// (N m), `_mps` (m/s), `_mps2` (m/s²), `_rad` (rad), `_rads` (rad/s), `_deg` (deg), `_kmh`
+/// (km/h), `_kg` (kg), `_pct` (%), of the last part of a dotted key (`trajectory.speed_kmh` is in
+/// km/h); an unsuffixed scenario key in SI units by the project's convention (`vehicle.mass`:
+/// kg); empty otherwise.
+[[nodiscard]] std::string SweepColumnUnit(std::string_view name);
+
+/// Splits CSV text (RFC 4180: quoted cells may hold commas, doubled quotes and line breaks) into
+/// rows of cells; a blank line is skipped. `file` names the text in messages (an unterminated
+/// quote, text after a closing quote). `lines`, when given, receives each row's 1-based line.
+[[nodiscard]] std::vector<std::vector<std::string>> ParseCsvRows(std::string_view text,
+                                                                 const std::string& file,
+                                                                 std::vector<int>* lines = nullptr);
+
+/// Reads the sweep folder `dir`; throws InputError (see the file comment).
+[[nodiscard]] SweepFolder ReadSweepFolder(const std::filesystem::path& dir);
+
+/// The default axes of the scatter plot: x the first numeric varied key (else the first numeric
+/// column after run_id), y `max_abs_cross_track_error_m` when numeric, else the first numeric
+/// summary column; npos when there is none.
+struct ScatterDefaults {
+  std::size_t x = static_cast<std::size_t>(-1);
+  std::size_t y = static_cast<std::size_t>(-1);
+};
+[[nodiscard]] ScatterDefaults DefaultScatterAxes(const SweepFolder& sweep);
+
+}  // namespace omnisteer::report

@@ -1,0 +1,295 @@
+// omnisteer sweep report: draws the sweep embedded in #omnisteer-data (see
+// omnisteer/report/sweep_page.h for the data layout and docs/report.md, "Sweep reports").
+//
+// window.omnisteerReport = {data, kind: 'sweep', ready, setAxes({x, y, colour}), axes(),
+// scatter()} is what the browser test reads: scatter() lists the drawn traces with their points.
+(function () {
+  'use strict';
+
+  const data = JSON.parse(document.getElementById('omnisteer-data').textContent);
+  const columns = data.columns;
+  const rows = data.rows;
+  const role = (r) => columns.findIndex((c) => c.role === r);
+  const idCol = role('run_id');
+  const statusCol = role('status');
+  const reasonCol = role('reason');
+  // `#png=scatter&w=<px>&h=<px>`: draw the scatter plot alone at that size (the PNG export)
+  const hashValue = (key) => (new RegExp('[#&]' + key + '=([A-Za-z0-9_.-]+)')
+    .exec(window.location.hash) || [])[1] || null;
+  const pngFigure = hashValue('png');
+  const pngWidth = Number(hashValue('w')) || window.innerWidth;
+  const pngHeight = Number(hashValue('h')) || window.innerHeight;
+
+  const passed = (row) => row[statusCol] === 'passed';
+  const palette = ['#1f77b4', '#ff7f0e', '#2ca02c', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f',
+    '#bcbd22', '#17becf', '#d62728'];
+
+  function el(tag, attrs, text) {
+    const e = document.createElement(tag);
+    for (const [k, v] of Object.entries(attrs || {})) e.setAttribute(k, v);
+    if (text !== undefined) e.textContent = text;
+    return e;
+  }
+  function fmt(v, digits) {
+    if (v === null || v === undefined || v === '') return '–';
+    if (typeof v !== 'number') return String(v);
+    if (Number.isInteger(v)) return String(v);
+    return v.toPrecision(digits || 5).replace(/\.?0+(e|$)/, '$1');
+  }
+  function label(i) {
+    const c = columns[i];
+    return c.name + (c.unit ? ' [' + c.unit + ']' : '');
+  }
+  const numericCols = columns.map((c, i) => i).filter((i) => columns[i].numeric && i !== idCol);
+
+  // ---------------------------------------------------------------- header and facts
+  function buildHeader() {
+    const s = data.sweep;
+    document.getElementById('report-title').textContent = 'omnisteer sweep report: ' + data.title;
+    document.getElementById('report-meta').textContent = s.finished + ' of ' + s.run_count +
+      ' runs finished, ' + s.failed + ' did not pass · varied: ' +
+      (s.varied.length ? s.varied.join(', ') : 'nothing') + ' · folder ' + data.folder;
+    const table = el('table', {id: 'facts-table'});
+    const statuses = Object.entries(s.by_status).map(([k, n]) => k + ' ' + n).join(', ');
+    const facts = [
+      ['runs', String(s.run_count), 'run-count'],
+      ['finished (rows of results.csv)', String(s.finished), 'finished'],
+      ['failed (status other than passed)', String(s.failed), 'failed'],
+      ['not run yet', String(s.missing), 'missing'],
+      ['rows by status', statuses || '–', 'by-status'],
+      ['varied keys', s.varied.map((k, i) => label(columns.findIndex((c) => c.name === k)))
+        .join(', ') || '–', 'varied'],
+      ['fingerprint', s.fingerprint || '–', 'fingerprint'],
+    ];
+    for (const [name, value, key] of facts) {
+      const tr = el('tr', {'data-key': key});
+      tr.appendChild(el('td', {}, name));
+      const td = el('td', {}, value);
+      if (key === 'failed') td.className = s.failed > 0 ? 'bad' : 'good';
+      if (key === 'missing' && s.missing > 0) td.className = 'warn';
+      tr.appendChild(td);
+      table.appendChild(tr);
+    }
+    document.getElementById('facts').appendChild(table);
+    document.getElementById('report-footer').textContent = 'Written by ' + data.generator +
+      ' from sweep.json and results.csv. Values as in results.csv (SI units, angles in radians ' +
+      'unless the name says otherwise).';
+  }
+
+  // ---------------------------------------------------------------- scatter plot
+  const scatterDiv = document.getElementById('fig-scatter');
+  const xSelect = document.getElementById('x-select');
+  const ySelect = document.getElementById('y-select');
+  const colourSelect = document.getElementById('colour-select');
+  let axes = {x: data.default_x, y: data.default_y, colour: 'passfail'};
+
+  function hoverText(row, x, y, colour) {
+    const lines = ['run ' + row[idCol] + ' · ' + row[statusCol],
+      columns[x].name + ' = ' + fmt(row[x], 6), columns[y].name + ' = ' + fmt(row[y], 6)];
+    if (typeof colour === 'number' && colour !== x && colour !== y) {
+      lines.push(columns[colour].name + ' = ' + fmt(row[colour], 6));
+    }
+    for (const k of data.sweep.varied) {
+      const i = columns.findIndex((c) => c.name === k);
+      if (i !== x && i !== y && i !== colour) lines.push(k + ' = ' + fmt(row[i], 6));
+    }
+    if (!passed(row) && row[reasonCol]) lines.push('reason: ' + String(row[reasonCol]).slice(0, 120));
+    return lines.join('<br>');
+  }
+
+  // the traces for axes {x, y, colour}: only rows with a number on both axes
+  function scatterTraces(a) {
+    const shown = rows.filter((r) => typeof r[a.x] === 'number' && typeof r[a.y] === 'number');
+    const marker = {size: 9, line: {color: '#ffffff', width: 0.5}};
+    const trace = (name, list, extra) => Object.assign({
+      type: 'scatter', mode: 'markers', name: name + ' (' + list.length + ')',
+      x: list.map((r) => r[a.x]), y: list.map((r) => r[a.y]),
+      text: list.map((r) => hoverText(r, a.x, a.y, a.colour)), hoverinfo: 'text',
+      meta: {group: name, runs: list.map((r) => r[idCol])},
+    }, extra);
+    const traces = [];
+    if (a.colour === 'passfail') {
+      traces.push(trace('passed', shown.filter(passed),
+        {marker: Object.assign({}, marker, {color: '#1b7f3b'})}));
+      traces.push(trace('not passed', shown.filter((r) => !passed(r)),
+        {marker: Object.assign({}, marker, {color: '#b3261e', symbol: 'x', size: 10})}));
+    } else if (columns[a.colour].numeric) {
+      const has = shown.filter((r) => typeof r[a.colour] === 'number');
+      const none = shown.filter((r) => typeof r[a.colour] !== 'number');
+      traces.push(trace(columns[a.colour].name, has, {marker: Object.assign({}, marker, {
+        color: has.map((r) => r[a.colour]), colorscale: 'Viridis', showscale: true,
+        colorbar: {title: {text: label(a.colour), side: 'right'}, thickness: 14}})}));
+      if (none.length > 0) {
+        traces.push(trace('no ' + columns[a.colour].name, none,
+          {marker: Object.assign({}, marker, {color: '#aaaaaa'})}));
+      }
+    } else {
+      const groups = new Map();
+      for (const r of shown) {
+        const k = r[a.colour] === '' ? '(empty)' : String(r[a.colour]);
+        if (!groups.has(k)) groups.set(k, []);
+        groups.get(k).push(r);
+      }
+      [...groups.keys()].sort().forEach((k, i) => traces.push(trace(k, groups.get(k),
+        {marker: Object.assign({}, marker, {color: palette[i % palette.length]})})));
+    }
+    return {traces: traces.filter((t) => t.x.length > 0), shown: shown.length};
+  }
+
+  function drawScatter() {
+    if (axes.x === null || axes.y === null) {
+      scatterDiv.textContent = 'No numeric column to plot.';
+      return;
+    }
+    const {traces, shown} = scatterTraces(axes);
+    const layout = {
+      margin: {l: 78, r: 30, t: pngFigure ? 48 : 16, b: 60},
+      height: pngFigure ? pngHeight : 520,
+      width: pngFigure ? pngWidth : undefined,
+      title: pngFigure ? {text: label(axes.y) + ' over ' + label(axes.x) + ' — sweep ' +
+        data.title, x: 0.01, font: {size: 16}} : undefined,
+      xaxis: {title: {text: label(axes.x)}, zeroline: false, showgrid: true},
+      yaxis: {title: {text: label(axes.y)}, zeroline: false, showgrid: true},
+      hovermode: 'closest', showlegend: true,
+      legend: {orientation: 'h', y: 1.02, yanchor: 'bottom', x: 0, font: {size: 12}},
+      font: {family: 'system-ui, DejaVu Sans, sans-serif', size: 12},
+      plot_bgcolor: '#ffffff', paper_bgcolor: '#ffffff',
+    };
+    if (pngFigure) layout.legend = {orientation: 'v', x: 1.02, y: 1, font: {size: 12}};
+    Plotly.react(scatterDiv, traces, layout, {displaylogo: false, responsive: !pngFigure});
+    const left = rows.length - shown;
+    const caption = document.getElementById('scatter-caption');
+    if (caption) {
+      caption.textContent = shown + ' of ' + rows.length + ' runs drawn' + (left > 0 ? '; ' + left +
+        ' without a number for ' + columns[axes.x].name + ' or ' + columns[axes.y].name +
+        ' (e.g. a rejected variant) are in the table only' : '') + '. Hover a point for its run.';
+    }
+  }
+
+  function buildScatterControls() {
+    for (const i of numericCols) {
+      xSelect.appendChild(el('option', {value: String(i)}, label(i)));
+      ySelect.appendChild(el('option', {value: String(i)}, label(i)));
+    }
+    colourSelect.appendChild(el('option', {value: 'passfail'}, 'passed / not passed'));
+    columns.forEach((c, i) => {
+      if (i === idCol || i === reasonCol) return;
+      colourSelect.appendChild(el('option', {value: String(i)}, label(i)));
+    });
+    if (axes.x !== null) xSelect.value = String(axes.x);
+    if (axes.y !== null) ySelect.value = String(axes.y);
+    colourSelect.value = 'passfail';
+    const changed = () => {
+      axes = {x: Number(xSelect.value), y: Number(ySelect.value),
+        colour: colourSelect.value === 'passfail' ? 'passfail' : Number(colourSelect.value)};
+      drawScatter();
+    };
+    for (const s of [xSelect, ySelect, colourSelect]) s.addEventListener('change', changed);
+  }
+
+  function setAxes(a) {
+    axes = Object.assign({}, axes, a);
+    xSelect.value = String(axes.x);
+    ySelect.value = String(axes.y);
+    colourSelect.value = String(axes.colour);
+    drawScatter();
+  }
+
+  // ---------------------------------------------------------------- the table
+  let sortState = {col: idCol, dir: 1};
+
+  function compare(a, b, col) {
+    const u = a[col], v = b[col];
+    const empty = (x) => x === null || x === undefined || x === '';
+    if (empty(u) || empty(v)) return empty(u) === empty(v) ? 0 : (empty(u) ? 1 : -1);
+    if (typeof u === 'number' && typeof v === 'number') return u - v;
+    return String(u).localeCompare(String(v));
+  }
+
+  function buildTable() {
+    const table = el('table', {id: 'results-table'});
+    const thead = el('thead');
+    const head = el('tr');
+    columns.forEach((c, i) => {
+      const th = el('th', {'data-col': String(i), title: 'sort by ' + c.name}, label(i));
+      th.addEventListener('click', () => sortBy(i));
+      head.appendChild(th);
+    });
+    thead.appendChild(head);
+    table.appendChild(thead);
+    const tbody = el('tbody');
+    rows.forEach((row) => {
+      const tr = el('tr', {'data-run': String(row[idCol])});
+      if (!passed(row)) tr.className = 'failed';
+      row.forEach((v, i) => {
+        const cls = [];
+        if (typeof v === 'number') cls.push('num');
+        if (i === statusCol) cls.push(passed(row) ? 'good' : 'bad');
+        if (i === reasonCol) cls.push('reason');
+        tr.appendChild(el('td', cls.length ? {class: cls.join(' ')} : {},
+          i === reasonCol || i === statusCol ? String(v) : fmt(v, 6)));
+      });
+      tr.rowData = row;
+      tbody.appendChild(tr);
+    });
+    table.appendChild(tbody);
+    document.getElementById('table-box').appendChild(table);
+    markSort();
+  }
+
+  function markSort() {
+    for (const th of document.querySelectorAll('#results-table th')) {
+      const i = Number(th.getAttribute('data-col'));
+      if (i === sortState.col) th.setAttribute('aria-sort', sortState.dir > 0 ? 'ascending' : 'descending');
+      else th.removeAttribute('aria-sort');
+    }
+  }
+
+  function sortBy(col, dir) {
+    sortState = {col, dir: dir || (sortState.col === col ? -sortState.dir : 1)};
+    const tbody = document.querySelector('#results-table tbody');
+    const trs = [...tbody.children];
+    // empty cells last in either direction; ties by run id
+    trs.sort((p, q) => {
+      const a = p.rowData, b = q.rowData;
+      const ea = a[col] === null || a[col] === '', eb = b[col] === null || b[col] === '';
+      if (ea !== eb) return ea ? 1 : -1;
+      return sortState.dir * compare(a, b, col) || a[idCol] - b[idCol];
+    });
+    for (const tr of trs) tbody.appendChild(tr);
+    markSort();
+  }
+
+  // ---------------------------------------------------------------- assemble
+  function main() {
+    const started = performance.now();
+    if (pngFigure) {
+      document.body.classList.add('png-mode');
+      const target = el('div', {id: 'png-target'});
+      document.querySelector('main').appendChild(target);
+      if (pngFigure === 'scatter') {
+        target.appendChild(scatterDiv);
+        drawScatter();
+      } else {
+        target.appendChild(el('p', {id: 'png-error'}, 'no figure "' + pngFigure + '" in this report'));
+        console.error('omnisteer report: no figure ' + pngFigure);
+      }
+    } else {
+      buildHeader();
+      buildScatterControls();
+      drawScatter();
+      buildTable();
+    }
+    window.omnisteerReport.renderMs = performance.now() - started;
+    window.omnisteerReport.readyMs = performance.now();
+    window.omnisteerReport.ready = true;
+    document.body.setAttribute('data-ready', '1');
+  }
+
+  window.omnisteerReport = {
+    data, kind: 'sweep', ready: false, setAxes, sortBy, axes: () => Object.assign({}, axes),
+    scatter: () => (scatterDiv.data || []).map((t) => ({name: t.meta.group, runs: t.meta.runs,
+      x: t.x.slice(), y: t.y.slice()})),
+  };
+  main();
+})();
