@@ -156,7 +156,8 @@
       plot_bgcolor: '#ffffff', paper_bgcolor: '#ffffff',
     };
     if (pngFigure) layout.legend = {orientation: 'v', x: 1.02, y: 1, font: {size: 12}};
-    Plotly.react(scatterDiv, traces, layout, {displaylogo: false, responsive: !pngFigure});
+    Plotly.react(scatterDiv, traces, layout, {displaylogo: false, responsive: !pngFigure,
+      staticPlot: !!pngFigure, toImageButtonOptions: {format: 'png', scale: 2}});
     const left = rows.length - shown;
     const caption = document.getElementById('scatter-caption');
     if (caption) {

@@ -75,8 +75,7 @@ int SweepReport(const ReportCommandOptions& o) {
   const fs::path out =
       o.output.empty() ? fs::path(o.dirs.front()) / "sweep_report.html" : fs::path(o.output);
   const auto start = std::chrono::steady_clock::now();
-  const report::SweepReportResult result =
-      report::WriteSweepReport(o.dirs.front(), out, o.title);
+  const report::SweepReportResult result = report::WriteSweepReport(o.dirs.front(), out, o.title);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const report::SweepFolder& s = result.sweep;
@@ -158,7 +157,8 @@ CommandRunner RegisterReportCommand(CLI::App& app) {
   sub->add_option("--max-points", options->max_points,
                   "points per time-plot trace before min/max thinning for display (default 4000)")
       ->check(CLI::Range(std::size_t{4}, std::size_t{1000000}));
-  sub->add_option("--title", options->title, "page title (default: the run names; of a sweep its folder name)");
+  sub->add_option("--title", options->title,
+                  "page title (default: the run names; of a sweep its folder name)");
   return [options] { return Report(*options); };
 }
 

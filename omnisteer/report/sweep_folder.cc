@@ -86,8 +86,10 @@ std::size_t SweepFolder::Failed() const {
 std::string SweepColumnUnit(std::string_view name) {
   const std::size_t dot = name.rfind('.');
   const std::string_view last = dot == std::string_view::npos ? name : name.substr(dot + 1);
-  // longest suffixes first: `_mps2` before `_mps` before `_s`
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 13> kSuffixes{{
+  // longest suffixes first: `_deg_s` before `_s`, `_mps2` before `_mps`
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 15> kSuffixes{{
+      {"_deg_s", "deg/s"},
+      {"_rad_s", "rad/s"},
       {"_mps2", "m/s²"},
       {"_rads", "rad/s"},
       {"_mps", "m/s"},
@@ -163,8 +165,9 @@ std::vector<std::vector<std::string>> ParseCsvRows(std::string_view text, const 
       continue;
     }
     if (after_quote) {
-      Fail(file, line, std::string("text after the closing quote of a cell ('") + c +
-                           "'), expected ',' or the end of the line");
+      Fail(file, line,
+           std::string("text after the closing quote of a cell ('") + c +
+               "'), expected ',' or the end of the line");
     }
     if (c == '"' && cell.empty()) {
       quoted = true;
@@ -187,7 +190,8 @@ SweepFolder ReadSweepFolder(const fs::path& dir) {
   SweepFolder sweep;
   sweep.dir = dir;
   sweep.name = fs::absolute(dir).lexically_normal().filename().string();
-  if (sweep.name.empty()) sweep.name = fs::absolute(dir).lexically_normal().parent_path().filename().string();
+  if (sweep.name.empty())
+    sweep.name = fs::absolute(dir).lexically_normal().parent_path().filename().string();
 
   // the manifest
   const fs::path manifest_path = dir / "sweep.json";
@@ -196,15 +200,17 @@ SweepFolder ReadSweepFolder(const fs::path& dir) {
   try {
     sweep.manifest = nlohmann::json::parse(manifest_text);
   } catch (const nlohmann::json::parse_error& e) {
-    Fail(manifest_file, 0, std::string("is not JSON (") + e.what() +
-                               "), expected the manifest written by `omnisteer sweep`");
+    Fail(manifest_file, 0,
+         std::string("is not JSON (") + e.what() +
+             "), expected the manifest written by `omnisteer sweep`");
   }
   if (!sweep.manifest.is_object()) {
-    Fail(manifest_file, 0, "found " + std::string(sweep.manifest.type_name()) +
-                               ", expected an object with fingerprint, run_count and header");
+    Fail(manifest_file, 0,
+         "found " + std::string(sweep.manifest.type_name()) +
+             ", expected an object with fingerprint, run_count and header");
   }
-  const nlohmann::json& count = sweep.manifest.contains("run_count") ? sweep.manifest["run_count"]
-                                                                     : nlohmann::json();
+  const nlohmann::json& count =
+      sweep.manifest.contains("run_count") ? sweep.manifest["run_count"] : nlohmann::json();
   if (!count.is_number_integer() || count.get<long long>() < 0) {
     Fail(manifest_file, 0,
          "run_count: found " + (count.is_null() ? std::string("nothing") : count.dump()) +
@@ -241,13 +247,14 @@ SweepFolder ReadSweepFolder(const fs::path& dir) {
   std::vector<int> lines;
   std::vector<std::vector<std::string>> rows = ParseCsvRows(table_text, table_file, &lines);
   if (rows.empty()) {
-    Fail(table_file, 1, "empty, expected the header line " +
-                            nlohmann::json(header).dump() + " of sweep.json");
+    Fail(table_file, 1,
+         "empty, expected the header line " + nlohmann::json(header).dump() + " of sweep.json");
   }
   if (rows.front() != header) {
-    Fail(table_file, 1, "header " + nlohmann::json(rows.front()).dump() +
-                            " differs from the manifest's " + nlohmann::json(header).dump() +
-                            " (" + manifest_file + "): expected the table of this sweep");
+    Fail(table_file, 1,
+         "header " + nlohmann::json(rows.front()).dump() + " differs from the manifest's " +
+             nlohmann::json(header).dump() + " (" + manifest_file +
+             "): expected the table of this sweep");
   }
   bool seen_status = false;
   for (const std::string& h : header) {

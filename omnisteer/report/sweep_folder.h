@@ -31,7 +31,7 @@ enum class SweepColumnRole { kRunId, kVaried, kStatus, kReason, kSeed, kSummary 
 /// One column of results.csv.
 struct SweepColumn {
   std::string name;
-  std::string unit;      ///< from the name (SweepColumnUnit), empty when it carries none
+  std::string unit;  ///< from the name (SweepColumnUnit), empty when it carries none
   SweepColumnRole role = SweepColumnRole::kSummary;
   bool numeric = false;  ///< every non-empty cell is a finite number, and at least one is set
 };
@@ -39,21 +39,21 @@ struct SweepColumn {
 /// A sweep results folder as read.
 struct SweepFolder {
   std::filesystem::path dir;
-  std::string name;             ///< the folder's name
-  nlohmann::json manifest;      ///< sweep.json as read
-  long long run_count = 0;      ///< runs of the sweep (manifest)
-  std::vector<SweepColumn> columns;                ///< in the order of results.csv
-  std::vector<std::vector<std::string>> rows;      ///< the cells of every row, as written
+  std::string name;                            ///< the folder's name
+  nlohmann::json manifest;                     ///< sweep.json as read
+  long long run_count = 0;                     ///< runs of the sweep (manifest)
+  std::vector<SweepColumn> columns;            ///< in the order of results.csv
+  std::vector<std::vector<std::string>> rows;  ///< the cells of every row, as written
   [[nodiscard]] std::size_t Column(std::string_view name) const;  ///< index, npos when absent
   [[nodiscard]] std::vector<std::string> VariedKeys() const;
   [[nodiscard]] std::size_t Failed() const;  ///< rows whose status is not `passed`
 };
 
 /// The unit a column name carries: the suffixes `_m` (m), `_s` (s), `_g` (g), `_n` (N), `_nm`
-/// (N m), `_mps` (m/s), `_mps2` (m/s²), `_rad` (rad), `_rads` (rad/s), `_deg` (deg), `_kmh`
-/// (km/h), `_kg` (kg), `_pct` (%), of the last part of a dotted key (`trajectory.speed_kmh` is in
-/// km/h); an unsuffixed scenario key in SI units by the project's convention (`vehicle.mass`:
-/// kg); empty otherwise.
+/// (N m), `_mps` (m/s), `_mps2` (m/s²), `_rad` (rad), `_rads` and `_rad_s` (rad/s), `_deg` (deg),
+/// `_deg_s` (deg/s), `_kmh` (km/h), `_kg` (kg), `_pct` (%), of the last part of a dotted key
+/// (`trajectory.speed_kmh` is in km/h); an unsuffixed scenario key in SI units by the project's
+/// convention (`vehicle.mass`: kg); empty otherwise.
 [[nodiscard]] std::string SweepColumnUnit(std::string_view name);
 
 /// Splits CSV text (RFC 4180: quoted cells may hold commas, doubled quotes and line breaks) into

@@ -82,7 +82,8 @@ std::string SweepDataJson(const SweepFolder& sweep, const std::string& title) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& row : sweep.rows) {
     nlohmann::json cells = nlohmann::json::array();
-    for (std::size_t c = 0; c < row.size(); ++c) cells.push_back(Cell(row[c], sweep.columns[c].numeric));
+    for (std::size_t c = 0; c < row.size(); ++c)
+      cells.push_back(Cell(row[c], sweep.columns[c].numeric));
     rows.push_back(std::move(cells));
   }
   d["rows"] = std::move(rows);

@@ -35,8 +35,8 @@ namespace omnisteer::report {
 
 /// What WriteSweepReport did.
 struct SweepReportResult {
-  SweepFolder sweep;       ///< as read
-  std::size_t bytes = 0;   ///< size of the HTML file
+  SweepFolder sweep;      ///< as read
+  std::size_t bytes = 0;  ///< size of the HTML file
 };
 
 /// Reads the sweep folder `dir` (ReadSweepFolder; InputError on bad input), loads the assets

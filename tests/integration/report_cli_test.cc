@@ -46,8 +46,8 @@ nlohmann::json EmbeddedData(const std::string& html) {
 // process, in parallel: the folder is named after the test)
 const fs::path& DefaultRun() {
   static const fs::path dir = [] {
-    const fs::path d =
-        TempDir(std::string("iso_") + testing::UnitTest::GetInstance()->current_test_info()->name());
+    const fs::path d = TempDir(std::string("iso_") +
+                               testing::UnitTest::GetInstance()->current_test_info()->name());
     const Result r = RunCli("run -q -o " + d.string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return d;
@@ -181,7 +181,8 @@ const fs::path& SmallSweep() {
   static const fs::path dir = [] {
     const fs::path d = TempDir(std::string("sweep_") +
                                testing::UnitTest::GetInstance()->current_test_info()->name());
-    const Result r = RunCli("sweep tests/integration/sweeps/small.yaml -q --jobs 2 -o " + d.string());
+    const Result r =
+        RunCli("sweep tests/integration/sweeps/small.yaml -q --jobs 2 -o " + d.string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return d;
   }();
@@ -249,21 +250,25 @@ TEST(ReportCliTest, ASweepFolderGivesASweepReportOfEveryRow) {
 TEST(ReportCliTest, ASweepFolderWithRunFoldersOrAnotherSweepIsExitTwo) {
   const fs::path& sweep = SmallSweep();
   const fs::path run = TempDir("sweep_mix_run");
-  const Result made = RunCli("run tests/integration/sweeps/short_straight.yaml -q -o " + run.string());
+  const Result made =
+      RunCli("run tests/integration/sweeps/short_straight.yaml -q -o " + run.string());
   ASSERT_EQ(made.exit_code, 0) << made.output;
   const fs::path out = TempDir("sweep_mix") / "mixed.html";
-  for (const std::string& args : {sweep.string() + " " + run.string(), run.string() + " " + sweep.string()}) {
+  for (const std::string& args :
+       {sweep.string() + " " + run.string(), run.string() + " " + sweep.string()}) {
     const Result r = RunCli("report " + args + " -o " + out.string());
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find(sweep.string() + " is a sweep results folder (sweep.json, results.csv) and " +
-                            run.string() + " is a run folder"),
-              std::string::npos)
+    EXPECT_NE(
+        r.output.find(sweep.string() + " is a sweep results folder (sweep.json, results.csv) and " +
+                      run.string() + " is a run folder"),
+        std::string::npos)
         << r.output;
     EXPECT_NE(r.output.find("expected `omnisteer report SWEEPDIR` or run folders only"),
               std::string::npos)
         << r.output;
   }
-  const Result two = RunCli("report " + sweep.string() + " " + sweep.string() + " -o " + out.string());
+  const Result two =
+      RunCli("report " + sweep.string() + " " + sweep.string() + " -o " + out.string());
   EXPECT_EQ(two.exit_code, 2) << two.output;
   EXPECT_NE(two.output.find("is another one"), std::string::npos) << two.output;
   EXPECT_FALSE(fs::exists(out));
@@ -286,7 +291,8 @@ TEST(ReportCliTest, ASweepFolderWithAMissingOrCorruptFileIsExitTwoWithTheFileNam
     std::ifstream in(bad / "results.csv.saved");
     std::ofstream cut(bad / "results.csv");
     std::string line;
-    for (int n = 1; std::getline(in, line); ++n) cut << (n == 5 ? line.substr(0, line.find(',', 3)) : line) << '\n';
+    for (int n = 1; std::getline(in, line); ++n)
+      cut << (n == 5 ? line.substr(0, line.find(',', 3)) : line) << '\n';
   }
   r = RunCli("report " + bad.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -21,18 +21,13 @@ constexpr char kHeader[] =
     "run_id,trajectory.speed_kmh,vehicle.mass,status,reason,seed,cones_hit,"
     "max_abs_cross_track_error_m,termination,time_to_goal_s";
 
-const std::vector<std::string> kHeaderCells{"run_id",
-                                            "trajectory.speed_kmh",
-                                            "vehicle.mass",
-                                            "status",
-                                            "reason",
-                                            "seed",
-                                            "cones_hit",
-                                            "max_abs_cross_track_error_m",
-                                            "termination",
-                                            "time_to_goal_s"};
+const std::vector<std::string> kHeaderCells{
+    "run_id",    "trajectory.speed_kmh",        "vehicle.mass", "status",        "reason", "seed",
+    "cones_hit", "max_abs_cross_track_error_m", "termination",  "time_to_goal_s"};
 
-void Write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+void Write(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
 
 // a sweep of 4 runs with 3 rows: one passed, one bad variant with a quoted reason, one fault
 fs::path SmallSweep(const std::string& tag) {
@@ -69,17 +64,20 @@ TEST(SweepFolderTest, UnitsComeFromTheColumnNames) {
   EXPECT_EQ(SweepColumnUnit("final_speed_mps"), "m/s");
   EXPECT_EQ(SweepColumnUnit("trajectory.speed_kmh"), "km/h");
   EXPECT_EQ(SweepColumnUnit("max_abs_body_angle_error_rad"), "rad");
+  EXPECT_EQ(SweepColumnUnit("max_abs_yaw_rate_deg_s"), "deg/s");
+  EXPECT_EQ(SweepColumnUnit("final_yaw_deg"), "deg");
   EXPECT_EQ(SweepColumnUnit("vehicle.mass"), "kg");
   EXPECT_EQ(SweepColumnUnit("cones_hit"), "");
   EXPECT_EQ(SweepColumnUnit("road.friction.mu"), "");
-  EXPECT_EQ(SweepColumnUnit("status"), "");        // not `_s`: no underscore
+  EXPECT_EQ(SweepColumnUnit("status"), "");  // not `_s`: no underscore
   EXPECT_EQ(SweepColumnUnit("min_wheel_load_wheel"), "");
-  EXPECT_EQ(SweepColumnUnit("_m"), "");             // a suffix alone is no name
+  EXPECT_EQ(SweepColumnUnit("_m"), "");  // a suffix alone is no name
 }
 
 TEST(SweepFolderTest, CsvCellsFollowRfc4180) {
   std::vector<int> lines;
-  const auto rows = ParseCsvRows("a,b,c\r\n1,\"x, \"\"y\"\"\",\n\n2,\"two\nlines\",z", "t.csv", &lines);
+  const auto rows =
+      ParseCsvRows("a,b,c\r\n1,\"x, \"\"y\"\"\",\n\n2,\"two\nlines\",z", "t.csv", &lines);
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"a", "b", "c"}));
   EXPECT_EQ(rows[1], (std::vector<std::string>{"1", "x, \"y\"", ""}));
@@ -134,18 +132,20 @@ TEST(SweepFolderTest, TheDataHandedToThePageHasTheFactsColumnsAndTypedCells) {
   EXPECT_EQ(d["sweep"]["failed"], 2);
   EXPECT_EQ(d["sweep"]["missing"], 1);
   EXPECT_EQ(d["sweep"]["fingerprint"], "abc123");
-  EXPECT_EQ(d["sweep"]["by_status"], (nlohmann::json{{"bad_variant", 1}, {"monitor_fault", 1},
-                                                     {"passed", 1}}));
+  EXPECT_EQ(d["sweep"]["by_status"],
+            (nlohmann::json{{"bad_variant", 1}, {"monitor_fault", 1}, {"passed", 1}}));
   EXPECT_EQ(d["sweep"]["varied"], (nlohmann::json{"trajectory.speed_kmh", "vehicle.mass"}));
   ASSERT_EQ(d["columns"].size(), kHeaderCells.size());
-  EXPECT_EQ(d["columns"][1], (nlohmann::json{{"name", "trajectory.speed_kmh"}, {"unit", "km/h"},
-                                             {"role", "varied"}, {"numeric", true}}));
+  EXPECT_EQ(d["columns"][1], (nlohmann::json{{"name", "trajectory.speed_kmh"},
+                                             {"unit", "km/h"},
+                                             {"role", "varied"},
+                                             {"numeric", true}}));
   EXPECT_EQ(d["columns"][3]["role"], "status");
   EXPECT_EQ(d["default_x"], 1);
   EXPECT_EQ(d["default_y"], 7);
   ASSERT_EQ(d["rows"].size(), 3u);
-  EXPECT_EQ(d["rows"][0], (nlohmann::json{0, 20, 250, "passed", "", 1, 0, 0.0123, "goal_reached",
-                                          12.5}));
+  EXPECT_EQ(d["rows"][0],
+            (nlohmann::json{0, 20, 250, "passed", "", 1, 0, 0.0123, "goal_reached", 12.5}));
   EXPECT_TRUE(d["rows"][1][7].is_null());  // an empty numeric cell
   EXPECT_EQ(d["rows"][1][3], "bad_variant");
   EXPECT_DOUBLE_EQ(d["rows"][2][7].get<double>(), 0.15);
@@ -155,8 +155,9 @@ TEST(SweepFolderTest, TheDataHandedToThePageHasTheFactsColumnsAndTypedCells) {
 TEST(SweepFolderTest, TheSweepPageFillsItsOwnTemplate) {
   const SweepFolder s = ReadSweepFolder(SmallSweep("page"));
   ReportAssets a;
-  a.html_template = "<title>{{TITLE}}</title><script id=\"omnisteer-data\">{{DATA}}</script>"
-                    "<script>{{SCRIPT}}</script>";
+  a.html_template =
+      "<title>{{TITLE}}</title><script id=\"omnisteer-data\">{{DATA}}</script>"
+      "<script>{{SCRIPT}}</script>";
   a.script = "sweepPage();";
   const std::string html = RenderSweepHtml(s, a, "mine</script>");
   EXPECT_NE(html.find("<title>omnisteer report: sweep mine&lt;/script&gt;</title>"),
@@ -184,8 +185,7 @@ TEST(SweepFolderTest, MissingOrCorruptFilesNameTheFile) {
   {
     const fs::path dir = SmallSweep("bad_json");
     Write(dir / "sweep.json", "{\"run_count\": 4,");
-    EXPECT_NE(ErrorOf(dir).find((dir / "sweep.json").string() + ": is not JSON"),
-              std::string::npos)
+    EXPECT_NE(ErrorOf(dir).find((dir / "sweep.json").string() + ": is not JSON"), std::string::npos)
         << ErrorOf(dir);
   }
   {
@@ -197,7 +197,8 @@ TEST(SweepFolderTest, MissingOrCorruptFilesNameTheFile) {
   }
   {
     const fs::path dir = SmallSweep("bad_count");
-    Write(dir / "sweep.json", nlohmann::json{{"run_count", "four"}, {"header", kHeaderCells}}.dump());
+    Write(dir / "sweep.json",
+          nlohmann::json{{"run_count", "four"}, {"header", kHeaderCells}}.dump());
     EXPECT_NE(ErrorOf(dir).find("run_count: found \"four\", expected the number of runs"),
               std::string::npos)
         << ErrorOf(dir);
@@ -219,16 +220,18 @@ TEST(SweepFolderTest, MissingOrCorruptFilesNameTheFile) {
   }
   {
     const fs::path dir = SmallSweep("bad_id");
-    Write(dir / "results.csv", std::string(kHeader) + "\n0,20,250,passed,,1,0,0.1,goal_reached,1\n"
-                                                      "7,20,250,passed,,1,0,0.1,goal_reached,1\n");
+    Write(dir / "results.csv", std::string(kHeader) +
+                                   "\n0,20,250,passed,,1,0,0.1,goal_reached,1\n"
+                                   "7,20,250,passed,,1,0,0.1,goal_reached,1\n");
     EXPECT_NE(ErrorOf(dir).find("results.csv:3: run_id: found '7', expected an integer in [0, 4)"),
               std::string::npos)
         << ErrorOf(dir);
   }
   {
     const fs::path dir = SmallSweep("twice");
-    Write(dir / "results.csv", std::string(kHeader) + "\n0,20,250,passed,,1,0,0.1,goal_reached,1\n"
-                                                      "0,20,250,passed,,1,0,0.1,goal_reached,1\n");
+    Write(dir / "results.csv", std::string(kHeader) +
+                                   "\n0,20,250,passed,,1,0,0.1,goal_reached,1\n"
+                                   "0,20,250,passed,,1,0,0.1,goal_reached,1\n");
     EXPECT_NE(ErrorOf(dir).find("results.csv:3: run_id 0 appears twice"), std::string::npos)
         << ErrorOf(dir);
   }
