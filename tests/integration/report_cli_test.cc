@@ -210,7 +210,7 @@ TEST(ReportCliTest, ASweepFolderGivesASweepReportOfEveryRow) {
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_NE(html.find("plotly.js (basic - minified) v"), std::string::npos);
   EXPECT_EQ(html.find("<script src"), std::string::npos);
-  EXPECT_NE(html.find("id=\"results-table\""), std::string::npos);  // in the script
+  EXPECT_NE(html.find("id=\"fig-scatter\""), std::string::npos);  // the sweep page
   const nlohmann::json data = EmbeddedData(html);
   ASSERT_TRUE(data.is_object());
   EXPECT_EQ(data["kind"], "sweep");
