@@ -116,7 +116,7 @@
     } else if (columns[a.colour].numeric) {
       const has = shown.filter((r) => typeof r[a.colour] === 'number');
       const none = shown.filter((r) => typeof r[a.colour] !== 'number');
-      traces.push(trace(columns[a.colour].name, has, {marker: Object.assign({}, marker, {
+      traces.push(trace('runs', has, {marker: Object.assign({}, marker, {
         color: has.map((r) => r[a.colour]), colorscale: 'Viridis', showscale: true,
         colorbar: {title: {text: label(a.colour), side: 'right'}, thickness: 14}})}));
       if (none.length > 0) {
@@ -156,7 +156,7 @@
       plot_bgcolor: '#ffffff', paper_bgcolor: '#ffffff',
     };
     if (pngFigure) layout.legend = {orientation: 'v', x: 1.02, y: 1, font: {size: 12}};
-    Plotly.react(scatterDiv, traces, layout, {displaylogo: false, responsive: !pngFigure,
+    Plotly.newPlot(scatterDiv, traces, layout, {displaylogo: false, responsive: !pngFigure,
       staticPlot: !!pngFigure, toImageButtonOptions: {format: 'png', scale: 2}});
     const left = rows.length - shown;
     const caption = document.getElementById('scatter-caption');

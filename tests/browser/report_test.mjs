@@ -412,6 +412,9 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
   check(JSON.stringify(before.map((t) => t.x)) !== JSON.stringify(after.map((t) => t.x)),
     'changing the x drop-down changes the plotted data');
   check(await xTitle() === 'vehicle.mass [kg]', 'the new x axis is named: ' + await xTitle());
+  const height = await page.evaluate(() =>
+    document.getElementById('fig-scatter').getBoundingClientRect().height);
+  check(height > 400, 'the redrawn scatter keeps its height (' + height + ' px)');
   await page.selectOption('#colour-select', String(columns.indexOf('trajectory.speed_kmh')));
   await page.waitForTimeout(100);
   await scatterCheck('vehicle.mass', 'max_abs_cross_track_error_m', 'coloured by speed');
