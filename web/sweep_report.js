@@ -197,14 +197,49 @@
   }
 
   // ---------------------------------------------------------------- the table
+  // The rows are drawn a page at a time (a table of 10⁴ runs × 60 columns takes the browser
+  // seconds to lay out): the first `pageRows` in the current order, then all on request.
+  const pageRows = 500;
   let sortState = {col: idCol, dir: 1};
+  let order = rows.map((r, i) => i);
+  let showAll = rows.length <= pageRows;
+  const failedOnly = document.getElementById('failed-only');
 
   function compare(a, b, col) {
     const u = a[col], v = b[col];
-    const empty = (x) => x === null || x === undefined || x === '';
-    if (empty(u) || empty(v)) return empty(u) === empty(v) ? 0 : (empty(u) ? 1 : -1);
     if (typeof u === 'number' && typeof v === 'number') return u - v;
     return String(u).localeCompare(String(v));
+  }
+
+  function rowElement(row) {
+    const tr = el('tr', {'data-run': String(row[idCol])});
+    if (!passed(row)) tr.className = 'failed';
+    row.forEach((v, i) => {
+      const td = document.createElement('td');
+      const cls = [];
+      if (typeof v === 'number') cls.push('num');
+      if (i === statusCol) cls.push(passed(row) ? 'good' : 'bad');
+      if (i === reasonCol) cls.push('reason');
+      if (cls.length) td.className = cls.join(' ');
+      td.textContent = i === reasonCol || i === statusCol ? String(v) : fmt(v, 6);
+      tr.appendChild(td);
+    });
+    tr.rowData = row;
+    return tr;
+  }
+
+  function renderRows() {
+    const list = failedOnly.checked ? order.filter((i) => !passed(rows[i])) : order;
+    const shown = showAll ? list : list.slice(0, pageRows);
+    const body = document.createElement('tbody');
+    for (const i of shown) body.appendChild(rowElement(rows[i]));
+    const table = document.getElementById('results-table');
+    table.replaceChild(body, table.tBodies[0]);
+    document.getElementById('table-count').textContent = (shown.length < list.length
+      ? 'showing the first ' + shown.length + ' of ' : '') + list.length + ' rows';
+    const button = document.getElementById('show-all');
+    button.hidden = shown.length === list.length;
+    button.textContent = 'Show all ' + list.length + ' rows';
   }
 
   function buildTable() {
@@ -218,23 +253,14 @@
     });
     thead.appendChild(head);
     table.appendChild(thead);
-    const tbody = el('tbody');
-    rows.forEach((row) => {
-      const tr = el('tr', {'data-run': String(row[idCol])});
-      if (!passed(row)) tr.className = 'failed';
-      row.forEach((v, i) => {
-        const cls = [];
-        if (typeof v === 'number') cls.push('num');
-        if (i === statusCol) cls.push(passed(row) ? 'good' : 'bad');
-        if (i === reasonCol) cls.push('reason');
-        tr.appendChild(el('td', cls.length ? {class: cls.join(' ')} : {},
-          i === reasonCol || i === statusCol ? String(v) : fmt(v, 6)));
-      });
-      tr.rowData = row;
-      tbody.appendChild(tr);
-    });
-    table.appendChild(tbody);
+    table.appendChild(el('tbody'));
     document.getElementById('table-box').appendChild(table);
+    failedOnly.addEventListener('change', renderRows);
+    document.getElementById('show-all').addEventListener('click', () => {
+      showAll = true;
+      renderRows();
+    });
+    renderRows();
     markSort();
   }
 
@@ -246,18 +272,17 @@
     }
   }
 
+  // sorts by column `col` (`dir` 1 ascending, -1 descending; default: the other way on the
+  // same column, else ascending); empty cells last in either direction, ties by run id
   function sortBy(col, dir) {
     sortState = {col, dir: dir || (sortState.col === col ? -sortState.dir : 1)};
-    const tbody = document.querySelector('#results-table tbody');
-    const trs = [...tbody.children];
-    // empty cells last in either direction; ties by run id
-    trs.sort((p, q) => {
-      const a = p.rowData, b = q.rowData;
-      const ea = a[col] === null || a[col] === '', eb = b[col] === null || b[col] === '';
-      if (ea !== eb) return ea ? 1 : -1;
-      return sortState.dir * compare(a, b, col) || a[idCol] - b[idCol];
+    const empty = (v) => v === null || v === undefined || v === '';
+    order.sort((p, q) => {
+      const a = rows[p], b = rows[q];
+      if (empty(a[col]) !== empty(b[col])) return empty(a[col]) ? 1 : -1;
+      return (empty(a[col]) ? 0 : sortState.dir * compare(a, b, col)) || a[idCol] - b[idCol];
     });
-    for (const tr of trs) tbody.appendChild(tr);
+    renderRows();
     markSort();
   }
 

@@ -375,6 +375,10 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
   const failedRows = csv.rows.filter((r) => r[col('status')] !== 'passed').length;
   check(failedRows === 3 && await page.locator('#results-table tr.failed').count() === failedRows,
     'the failed runs are marked (' + failedRows + ')');
+  await page.check('#failed-only');
+  check(await page.locator('#results-table tbody tr').count() === failedRows,
+    'the filter shows only the runs that did not pass');
+  await page.uncheck('#failed-only');
   const reasonShown = await page.locator('#results-table tr.failed td.reason').first().textContent();
   check(/vehicle\.mass/.test(reasonShown), 'a failed run shows its reason: ' + reasonShown);
   check(/3/.test(await page.textContent('#facts-table tr[data-key="failed"]')),
