@@ -2,6 +2,7 @@
 # (uniform in [0.3, 1.0]) and, zipped with them, 24 look-ahead lengths (integers in [40, 120]).
 # The same file and seed give the same samples on any machine and rank count.
 # Run: omnisteer sweep scenarios/sweeps/iso3888_2_friction_random.yaml -o out/iso3888_2_mu
+# Report (table and scatter plot): omnisteer report out/iso3888_2_mu
 name: iso3888_2_friction_random
 base: ../thesis/iso3888_2_robot.yaml
 seed: 2024
