@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "apps/omnisteer/command.h"
@@ -39,10 +40,14 @@ void CheckSweepAlone(const std::vector<std::string>& dirs) {
     if (!report::IsSweepFolder(dirs[i])) continue;
     for (std::size_t j = 0; j < dirs.size(); ++j) {
       if (j == i) continue;
-      const bool other_sweep = report::IsSweepFolder(dirs[j]);
+      std::error_code ec;
+      const char* other = report::IsSweepFolder(dirs[j]) ? " is another one"
+                          : fs::exists(fs::path(dirs[j]) / "summary.json", ec)
+                              ? " is a run folder"
+                              : " is not a sweep folder";
       throw InputError(
           "DIR", dirs[i] + " is a sweep results folder (sweep.json, results.csv) and " + dirs[j] +
-                     (other_sweep ? " is another one" : " is a run folder") +
+                     other +
                      ": a sweep report takes exactly one sweep folder and nothing else; expected "
                      "`omnisteer report SWEEPDIR` or run folders only (timeseries.csv + "
                      "summary.json)");
