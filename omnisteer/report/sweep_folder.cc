@@ -189,9 +189,10 @@ SweepFolder ReadSweepFolder(const fs::path& dir) {
   }
   SweepFolder sweep;
   sweep.dir = dir;
-  sweep.name = fs::absolute(dir).lexically_normal().filename().string();
-  if (sweep.name.empty())
-    sweep.name = fs::absolute(dir).lexically_normal().parent_path().filename().string();
+  const fs::path normal = fs::absolute(dir).lexically_normal();
+  sweep.name =
+      normal.has_filename() ? normal.filename().string() : normal.parent_path().filename().string();
+  sweep.name = fs::absolute(dir).lexically_normal().parent_path().filename().string();
 
   // the manifest
   const fs::path manifest_path = dir / "sweep.json";
@@ -217,6 +218,10 @@ SweepFolder ReadSweepFolder(const fs::path& dir) {
              ", expected the number of runs (an integer ≥ 0)");
   }
   sweep.run_count = count.get<long long>();
+  if (sweep.manifest.contains("name") && sweep.manifest["name"].is_string() &&
+      !sweep.manifest["name"].get<std::string>().empty()) {
+    sweep.name = sweep.manifest["name"].get<std::string>();
+  }
   const nlohmann::json& header_json =
       sweep.manifest.contains("header") ? sweep.manifest["header"] : nlohmann::json();
   std::vector<std::string> header;

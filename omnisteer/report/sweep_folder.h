@@ -3,7 +3,7 @@
 /// Reading a sweep results folder written by `omnisteer sweep` (docs/sweeps.md, "Sweep reports"
 /// in docs/report.md):
 ///   sweep.json    required — the manifest: `fingerprint`, `run_count`, `header` (the columns
-///                 of results.csv);
+///                 of results.csv), `name` (optional: the sweep's name);
 ///   results.csv   required — the header line, then one row per finished run (RFC 4180 cells:
 ///                 run_id, the varied keys, status, reason, seed, the summary fields).
 /// The per-run records under runs/ are not read: the table holds everything the report shows.

@@ -15,7 +15,6 @@ namespace omnisteer::sweep {
 
 namespace fs = std::filesystem;
 
-
 fs::path RunRecordPath(const fs::path& dir, long long run_id) {
   char shard[32];
   char name[48];
@@ -25,7 +24,8 @@ fs::path RunRecordPath(const fs::path& dir, long long run_id) {
 }
 
 void OpenResultsDir(const fs::path& dir, const std::string& fingerprint, long long run_count,
-                    const std::vector<std::string>& header, const std::string& option) {
+                    const std::vector<std::string>& header, const std::string& option,
+                    const std::string& name) {
   std::error_code ec;
   fs::create_directories(dir / "runs", ec);
   if (ec || !fs::is_directory(dir / "runs")) {
@@ -57,6 +57,7 @@ void OpenResultsDir(const fs::path& dir, const std::string& fingerprint, long lo
   m["fingerprint"] = fingerprint;
   m["run_count"] = run_count;
   m["header"] = header;
+  if (!name.empty()) m["name"] = name;
   WriteTextAtomically(m.dump(2) + "\n", manifest);
 }
 

@@ -2,7 +2,7 @@
 /// @file
 /// The output directory of a sweep, safe to kill at any moment and to resume:
 ///   DIR/sweep.json               what the directory holds: the sweep's fingerprint, run count,
-///                                table header (written once, atomically)
+///                                table header and name (written once, atomically)
 ///   DIR/runs/<k>/<id>.json       one record per finished run (variant_run.h), written to a
 ///                                .tmp file and renamed, so a file either is complete or does
 ///                                not exist; <k> = id / 1000 keeps a folder at 1000 files
@@ -24,10 +24,11 @@ namespace omnisteer::sweep {
                                                   long long run_id);
 
 /// Creates DIR and its manifest, or checks that an existing DIR holds the same sweep
-/// (fingerprint and header); throws InputError naming `option` (e.g. "-o") otherwise.
+/// (fingerprint and header); throws InputError naming `option` (e.g. "-o") otherwise. `name`, the
+/// sweep's name, is written to a new manifest for the report's title (not compared).
 void OpenResultsDir(const std::filesystem::path& dir, const std::string& fingerprint,
                     long long run_count, const std::vector<std::string>& header,
-                    const std::string& option);
+                    const std::string& option, const std::string& name = "");
 
 /// Writes a run's record atomically (creating its folder).
 void WriteRunRecord(const std::filesystem::path& dir, const nlohmann::json& record);

@@ -183,7 +183,7 @@ SweepSession::SweepSession(const SweepSpec& spec, fs::path dir, const SweepOptio
   columns_ = SummaryColumns(builder.closed_loop());
   header_ = TableHeader(spec, columns_);
   total_ = RunCount(spec);
-  OpenResultsDir(dir_, SweepFingerprint(spec), total_, header_, "-o");
+  OpenResultsDir(dir_, SweepFingerprint(spec), total_, header_, "-o", spec.name);
   std::map<long long, nlohmann::json> done = LoadRunRecords(dir_, total_);
   for (auto it = done.begin(); it != done.end();) {
     const bool again = options.retry.count(it->second.value("status", std::string())) > 0;

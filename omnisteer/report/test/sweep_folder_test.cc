@@ -1,6 +1,7 @@
 #include "omnisteer/report/sweep_folder.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -150,6 +151,18 @@ TEST(SweepFolderTest, TheDataHandedToThePageHasTheFactsColumnsAndTypedCells) {
   EXPECT_EQ(d["rows"][1][3], "bad_variant");
   EXPECT_DOUBLE_EQ(d["rows"][2][7].get<double>(), 0.15);
   EXPECT_EQ(d["title"], s.name);
+  EXPECT_EQ(s.name, "omnisteer_sweep_folder_json_" + std::to_string(::getpid()));  // the folder's
+}
+
+TEST(SweepFolderTest, TheManifestsNameIsTheTitle) {
+  const fs::path dir = SmallSweep("named");
+  nlohmann::json m = nlohmann::json::parse(std::ifstream(dir / "sweep.json"));
+  m["name"] = "speed_mass";
+  Write(dir / "sweep.json", m.dump());
+  const SweepFolder s = ReadSweepFolder(dir);
+  EXPECT_EQ(s.name, "speed_mass");
+  EXPECT_EQ(nlohmann::json::parse(SweepDataJson(s))["title"], "speed_mass");
+  EXPECT_EQ(nlohmann::json::parse(SweepDataJson(s, "mine"))["title"], "mine");
 }
 
 TEST(SweepFolderTest, TheSweepPageFillsItsOwnTemplate) {

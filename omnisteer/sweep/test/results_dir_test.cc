@@ -1,5 +1,4 @@
 #include "omnisteer/sweep/results_dir.h"
-#include "omnisteer/core/test/temp_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -7,6 +6,7 @@
 #include <sstream>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/test/temp_dir.h"
 
 namespace omnisteer::sweep {
 namespace {
@@ -38,6 +38,16 @@ TEST(ResultsDirTest, TableIsSortedByRunIdAndWrittenWithoutLeftovers) {
   rows.erase(10);
   WriteResultsTable(dir, {"run_id", "v"}, rows);
   EXPECT_EQ(Read(dir / "results.csv"), "run_id,v\n2,y\n7,z\n");
+}
+
+TEST(ResultsDirTest, TheManifestNamesTheSweep) {
+  const fs::path dir = Fresh("named");
+  OpenResultsDir(dir, "abc", 4, {"run_id"}, "-o", "speed_mass");
+  const nlohmann::json m = nlohmann::json::parse(Read(dir / "sweep.json"));
+  EXPECT_EQ(m["name"], "speed_mass");
+  EXPECT_EQ(m["run_count"], 4);
+  // the name is not part of what a resume compares
+  EXPECT_NO_THROW(OpenResultsDir(dir, "abc", 4, {"run_id"}, "-o", "renamed"));
 }
 
 TEST(ResultsDirTest, RecordsAreLoadedByIdAndLeftoversRemoved) {
