@@ -40,7 +40,7 @@
     const c = columns[i];
     return c.name + (c.unit ? ' [' + c.unit + ']' : '');
   }
-  const numericCols = columns.map((c, i) => i).filter((i) => columns[i].numeric && i !== idCol);
+  const numericCols = columns.map((c, i) => i).filter((i) => columns[i].numeric);
 
   // ---------------------------------------------------------------- header and facts
   function buildHeader() {

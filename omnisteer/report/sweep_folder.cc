@@ -192,7 +192,6 @@ SweepFolder ReadSweepFolder(const fs::path& dir) {
   const fs::path normal = fs::absolute(dir).lexically_normal();
   sweep.name =
       normal.has_filename() ? normal.filename().string() : normal.parent_path().filename().string();
-  sweep.name = fs::absolute(dir).lexically_normal().parent_path().filename().string();
 
   // the manifest
   const fs::path manifest_path = dir / "sweep.json";
