@@ -163,7 +163,7 @@ CommandRunner RegisterReportCommand(CLI::App& app) {
                   "points per time-plot trace before min/max thinning for display (default 4000)")
       ->check(CLI::Range(std::size_t{4}, std::size_t{1000000}));
   sub->add_option("--title", options->title,
-                  "page title (default: the run names; of a sweep its folder name)");
+                  "page title (default: the run names; of a sweep its name)");
   return [options] { return Report(*options); };
 }
 
