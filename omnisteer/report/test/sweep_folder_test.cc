@@ -181,6 +181,21 @@ TEST(SweepFolderTest, TheSweepPageFillsItsOwnTemplate) {
   EXPECT_EQ(html.find("mine</script>"), std::string::npos);  // cannot end the data element
 }
 
+TEST(SweepFolderTest, TheShippedSweepPageHasEveryMarkerAndSharesTheStyleAndPlotly) {
+  const ReportAssets sweep = LoadReportAssets(PageKind::kSweep);
+  const ReportAssets runs = LoadReportAssets(PageKind::kRuns);
+  for (const char* marker : {"{{TITLE}}", "{{STYLE}}", "{{PLOTLY}}", "{{DATA}}", "{{SCRIPT}}"}) {
+    const std::size_t at = sweep.html_template.find(marker);
+    EXPECT_NE(at, std::string::npos) << marker;
+    EXPECT_EQ(sweep.html_template.find(marker, at + 1), std::string::npos) << marker;
+  }
+  EXPECT_NE(sweep.html_template.find("id=\"fig-scatter\""), std::string::npos);
+  EXPECT_NE(sweep.script.find("kind: 'sweep'"), std::string::npos);
+  EXPECT_NE(sweep.script, runs.script);
+  EXPECT_EQ(sweep.style, runs.style);
+  EXPECT_EQ(sweep.plotly, runs.plotly);
+}
+
 TEST(SweepFolderTest, MissingOrCorruptFilesNameTheFile) {
   {
     const fs::path dir = SmallSweep("no_manifest");
