@@ -64,13 +64,22 @@ void PrintReport(const sweep::SweepSpec& spec, const fs::path& dir, const sweep:
 
 int Run(const SweepCommandOptions& o) {
   const bool under_mpi = sweep::LaunchedByMpi();
-  const int rank = under_mpi ? sweep::MpiRankFromEnvironment() : 0;
+  [[maybe_unused]] const int rank = under_mpi ? sweep::MpiRankFromEnvironment() : 0;
   sweep::SweepSpec spec;
   try {
     spec = sweep::ReadSweepFile(o.sweep_file);
-  } catch (const InputError&) {
+  } catch (const InputError& e) {
+    if (!under_mpi) throw;
+#ifdef OMNISTEER_HAVE_MPI
+    try {
+      sweep::RejectSweepOverMpi(e.what());  // rank 0 says why, the others wait for it
+    } catch (const sweep::SweepRejectedOverMpi&) {
+      return kExitBadInput;
+    }
+#else
     if (rank != 0) return kExitBadInput;  // rank 0 says why
     throw;
+#endif
   }
   const fs::path dir = o.output_dir.empty() ? fs::path("out") / spec.name : fs::path(o.output_dir);
 
@@ -89,9 +98,8 @@ int Run(const SweepCommandOptions& o) {
     sweep::MpiSweepResult r;
     try {
       r = sweep::RunSweepOverMpi(spec, dir, options);
-    } catch (const InputError&) {
-      if (rank != 0) return kExitBadInput;
-      throw;
+    } catch (const sweep::SweepRejectedOverMpi&) {
+      return kExitBadInput;  // rank 0 has said why
     }
     if (r.rank == 0 && !o.quiet) PrintReport(spec, dir, r.stats, r.size);
     return kExitOk;

@@ -223,7 +223,24 @@ struct MpiScope {
   MpiScope& operator=(const MpiScope&) = delete;
 };
 
+// rank 0 prints the message, every rank waits for that, then all throw (MpiScope finalises)
+[[noreturn]] void Reject(int rank, const std::string& message) {
+  if (rank == 0) {
+    std::fprintf(stderr, "error: %s\n", message.c_str());
+    std::fflush(stderr);
+  }
+  Check(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
+  throw SweepRejectedOverMpi(message);
+}
+
 }  // namespace
+
+void RejectSweepOverMpi(const std::string& message) {
+  const MpiScope mpi;
+  int rank = 0;
+  Check(MPI_Comm_rank(MPI_COMM_WORLD, &rank), "MPI_Comm_rank");
+  Reject(rank, message);
+}
 
 MpiSweepResult RunSweepOverMpi(const SweepSpec& spec, const fs::path& dir,
                                const SweepOptions& options) {
@@ -246,17 +263,16 @@ MpiSweepResult RunSweepOverMpi(const SweepSpec& spec, const fs::path& dir,
   }
   int failed = error.empty() ? 0 : 1;
   Check(MPI_Bcast(&failed, 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Bcast");
-  if (failed != 0) throw InputError("", result.rank == 0 ? error : std::string());
+  if (failed != 0) Reject(result.rank, error);
 
   // DIR must be shared: every rank sees the manifest rank 0 wrote
   int sees = fs::exists(dir / "sweep.json") ? 1 : 0;
   int all_see = 0;
   Check(MPI_Allreduce(&sees, &all_see, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD), "MPI_Allreduce");
   if (all_see == 0) {
-    throw InputError("-o", result.rank == 0
-                               ? dir.string() + " is not seen by every rank: the output directory "
-                                                "must be on a filesystem shared by all nodes"
-                               : std::string());
+    Reject(result.rank, "-o: " + dir.string() +
+                            " is not seen by every rank: the output directory must be on a "
+                            "filesystem shared by all nodes");
   }
 
   try {

@@ -16,6 +16,8 @@
 /// does not depend on the rank or thread that ran it.
 
 #include <filesystem>
+#include <stdexcept>
+#include <string>
 
 #include "omnisteer/sweep/sweep_runner.h"
 
@@ -28,10 +30,22 @@ struct MpiSweepResult {
   SweepStats stats;  ///< the whole sweep's figures on rank 0; this rank's runs elsewhere
 };
 
+/// Thrown on every rank once rank 0 has written why the sweep was rejected to stderr and all
+/// ranks have met after it: the caller exits with the bad-input code and prints nothing more.
+/// (mpirun ends the whole job when the first rank exits with a non-zero code, so a rank that
+/// left early could cut rank 0 off before it printed the message.)
+struct SweepRejectedOverMpi : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// For a sweep that every rank has already found unusable (e.g. its file does not read):
+/// initialises MPI, writes `message` as "error: …" on rank 0, waits for every rank, finalises
+/// MPI and throws SweepRejectedOverMpi. `message` is only used on rank 0.
+[[noreturn]] void RejectSweepOverMpi(const std::string& message);
+
 /// Initialises MPI, runs the sweep over all ranks and finalises MPI. `options.jobs` = 0 gives
-/// hardware_concurrency / (ranks on this node) threads per rank. Throws InputError on every
-/// rank when rank 0 rejects the sweep or DIR (the message only on rank 0; `InputError` text is
-/// empty elsewhere — check MpiRankFromEnvironment() before printing).
+/// hardware_concurrency / (ranks on this node) threads per rank. Throws SweepRejectedOverMpi on
+/// every rank when rank 0 rejects the sweep or DIR, after rank 0 has printed why.
 [[nodiscard]] MpiSweepResult RunSweepOverMpi(const SweepSpec& spec, const std::filesystem::path& dir,
                                              const SweepOptions& options);
 
