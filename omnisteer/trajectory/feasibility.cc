@@ -112,7 +112,9 @@ void CheckKinematics(const ReferenceTable& table, const FeasibilityOptions& opti
   std::vector<double> previous(wheels, 0.0);
   std::vector<WheelCommand> commands(wheels);
   std::vector<double> rates(wheels, 0.0);
-  std::vector<Worst> range(segments), rate(segments), jump(segments), icr(segments);
+  std::vector<Worst> range(segments), rate(segments), jump(segments), icr(segments),
+      flip(segments);
+  std::vector<int> flips(segments, 0);
   auto index_of = [&](const ReferenceRow& row) {
     return std::min(static_cast<std::size_t>(std::max(row.segment, 0)), segments - 1);
   };
@@ -128,14 +130,26 @@ void CheckKinematics(const ReferenceTable& table, const FeasibilityOptions& opti
       if (status.held_wheels == static_cast<int>(wheels)) continue;
       started = true;
     } else {
+      // a flip (the other setting, after a stop) is a re-orientation, not a steering rate
+      double travel = 0.0;
+      for (std::size_t w = 0; w < wheels; ++w) {
+        const double t_w = std::abs(commands[w].travel);
+        if (t_w > 0.5 * kPi) {
+          flip[seg].Offer(t_w, row.t, static_cast<int>(w));
+          ++flips[seg];
+          ++report.wheel_flips;
+        } else {
+          travel = std::max(travel, t_w);
+        }
+      }
       const double dt_row = row.t - rows[k - 1].t;
       // at a user point the path may kink or its curvature jump: a warning, measured over at
       // least one time step
       if (row.user_point) {
-        const double r = status.max_abs_travel / std::max(dt_row, table.time_step());
-        if (r > options.max_steering_rate) jump[seg].Offer(status.max_abs_travel, row.t);
+        const double r = travel / std::max(dt_row, table.time_step());
+        if (r > options.max_steering_rate) jump[seg].Offer(travel, row.t);
       } else {
-        const double r = status.max_abs_travel / dt_row;
+        const double r = travel / dt_row;
         report.max_steering_rate = std::max(report.max_steering_rate, r);
         if (r > options.max_steering_rate) rate[seg].Offer(r, row.t);
       }
@@ -205,6 +219,25 @@ void CheckKinematics(const ReferenceTable& table, const FeasibilityOptions& opti
                 ""};
       f.message = Format("%s: steering rate %.3f rad/s at t = %.3f s exceeds the limit %.3f rad/s",
                          SegmentName(wp).c_str(), f.value, f.time, f.limit);
+      report.findings.push_back(f);
+    }
+    if (flip[i].set) {
+      Finding f{Severity::kWarning,
+                FindingKind::kWheelFlip,
+                wp,
+                flip[i].value,
+                0.5 * kPi,
+                flip[i].time,
+                flip[i].wheel,
+                ""};
+      const std::string name = layout.names.size() > static_cast<std::size_t>(f.wheel)
+                                   ? layout.names[static_cast<std::size_t>(f.wheel)]
+                                   : std::to_string(f.wheel);
+      f.message = Format(
+          "%s: %d wheel flip(s) at the steering stops, e.g. wheel %s at t = %.3f s: the heading "
+          "runs into a stop and the wheel turns by %.1f deg to drive the other way (a "
+          "re-orientation, not counted as a steering rate)",
+          SegmentName(wp).c_str(), flips[i], name.c_str(), f.time, RadToDeg(f.value));
       report.findings.push_back(f);
     }
     if (jump[i].set) {

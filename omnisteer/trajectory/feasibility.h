@@ -15,6 +15,11 @@
 ///     segment → infeasible; at a user point, where the piecewise path may have a kink or a
 ///     curvature jump by construction, the same is a warning (the wheels must re-steer there,
 ///     the tracking controller slows down or deviates briefly);
+///   * a wheel whose IK setting reverses between two rows (travel over 90°: the heading ran
+///     into a steering stop and the wheel turns to the other setting, δ ∓ π, driving the other
+///     way — a body that keeps turning against its path, §4.4.5.2) → warning, one per segment
+///     with the number of flips; the motion controller slews it as a re-orientation
+///     (motion_controller.h), so its travel does not count towards the steering rate;
 /// - the instantaneous centre of rotation (TwistIcr) closer than `min_icr_distance` to a wheel
 ///   centre → warning, with the steering rates it implies (SteeringRates, eq. 2.33–2.36).
 /// - a jump of the body yaw φ = ψ − β at a user point (the path kinks while β is continuous, see
@@ -60,6 +65,7 @@ enum class FindingKind {
   kSteeringJump,         ///< the same at a user point (kink or curvature jump of the path)
   kIcrNearWheel,         ///< the ICR close to a wheel centre
   kBodyYawJump,  ///< the body yaw φ = ψ − β jumps at a user point (a kink with β continuous)
+  kWheelFlip,    ///< a wheel reverses its setting at a steering stop (travel over 90°)
 };
 
 /// One finding of the report.
@@ -80,7 +86,8 @@ struct FeasibilityReport {
   double peak_lateral_acceleration = 0.0;  ///< max v²|κ| over the trajectory [m/s²]
   int peak_lateral_waypoint = -1;          ///< segment of that peak
   double max_abs_steer_angle = 0.0;        ///< max |δ| over wheels and rows [rad]
-  double max_steering_rate = 0.0;          ///< max |Δδ|/Δt inside segments [rad/s]
+  double max_steering_rate = 0.0;          ///< max |Δδ|/Δt inside segments, flips aside [rad/s]
+  int wheel_flips = 0;                     ///< flips of all wheels over the trajectory
   double min_icr_distance = -1.0;          ///< closest ICR to a wheel centre [m]; −1 when the
                                            ///< body never rotates
   /// No finding of severity kInfeasible.

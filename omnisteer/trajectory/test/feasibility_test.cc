@@ -127,6 +127,25 @@ TEST(FeasibilityTest, SteeringRangeExceededInRobotMode) {
   EXPECT_EQ(f->waypoint, 0);
 }
 
+// A straight at 1 m/s while β goes from 0 to −200°: the body turns by +200° against its path,
+// the wheel headings in the body sweep 0 → −200° and each wheel runs into the −135° stop once.
+// There it flips (−135° → +45°, 180° of travel, driving the other way): four warnings' worth
+// of flips in one finding, feasible, and the flips do not count as a steering rate.
+TEST(FeasibilityTest, WheelFlipsAtTheStopsAreWarningsNotSteeringRates) {
+  const ReferenceTable table = BuildReference(Pieces({Line(20, 1.0, -200.0)}, 1.0));
+  const FeasibilityReport report = CheckFeasibility(table);
+  EXPECT_TRUE(report.feasible()) << report.ToString();
+  EXPECT_EQ(report.wheel_flips, 4) << report.ToString();
+  const Finding* f = Find(report, FindingKind::kWheelFlip);
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->severity, Severity::kWarning);
+  EXPECT_EQ(f->waypoint, 0);
+  EXPECT_NEAR(f->value, kPi, 0.05);  // 180° of travel, give or take a row's sweep
+  // between the flips the headings sweep at about dβ/dt = 200°/20 s
+  EXPECT_LT(report.max_steering_rate, 2.0 * DegToRad(10.0));
+  EXPECT_EQ(Find(report, FindingKind::kSteeringRate), nullptr);
+}
+
 TEST(FeasibilityTest, CornerIsAWarningAtTheWaypoint) {
   // robot-mode corner: the wheels re-steer by 90° at user point 1, a warning, not infeasible
   TrajectorySpec spec;
