@@ -79,27 +79,48 @@ void StaggerFlips(const MotionControllerParams& p, const MotionControllerState& 
   for (std::size_t i = 0; i < n; ++i) {
     if (state.wheels[i].reorientation_time >= 0.0) return;
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    WheelCommand& c = ik[i];
-    if (c.held || c.unreachable) continue;
-    const double fraction = n > 1 ? static_cast<double>(i) / static_cast<double>(n - 1) : 0.0;
-    const double threshold =
-        p.flips.first_angle + fraction * (p.flips.last_angle - p.flips.first_angle);
-    double flipped = c.steer_angle;
-    if (c.steer_angle >= threshold) {
-      flipped = c.steer_angle - kPi;
-    } else if (c.steer_angle <= -threshold) {
-      flipped = c.steer_angle + kPi;
-    } else {
-      continue;
-    }
-    if (flipped < p.layout.min_steer_angle || flipped > p.layout.max_steer_angle) continue;
-    c.travel += flipped - c.steer_angle;
-    c.steer_angle = flipped;
+  // the flipped setting of a wheel, or false when it lies beyond a stop
+  auto flipped_angle = [&](const WheelCommand& c, double* out) {
+    *out = c.steer_angle > 0.0 ? c.steer_angle - kPi : c.steer_angle + kPi;
+    return *out >= p.layout.min_steer_angle && *out <= p.layout.max_steer_angle;
+  };
+  auto flip = [](WheelCommand& c, double angle) {
+    c.travel += angle - c.steer_angle;
+    c.steer_angle = angle;
     c.speed = -c.speed;
     c.wheel_rate = -c.wheel_rate;
     c.reversed = !c.reversed;
-    return;  // one flip at a time
+  };
+  const std::vector<Vector2>& r = p.layout.positions_B;
+  for (std::size_t i = 0; i < n; ++i) {
+    WheelCommand& c = ik[i];
+    if (c.held || c.unreachable) continue;
+    // with diagonal pairs, wheel i and the wheel opposite it through the CoG flip together
+    std::size_t partner = n;
+    if (p.flips.diagonal_pairs) {
+      double best = 0.2 * r[i].norm();
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j != i && (r[j] + r[i]).norm() < best) {
+          best = (r[j] + r[i]).norm();
+          partner = j;
+        }
+      }
+    }
+    const std::size_t slot = partner < i ? partner : i;  // a pair uses its first wheel's slot
+    const double fraction = n > 1 ? static_cast<double>(slot) / static_cast<double>(n - 1) : 0.0;
+    const double threshold =
+        p.flips.first_angle + fraction * (p.flips.last_angle - p.flips.first_angle);
+    if (std::abs(c.steer_angle) < threshold) continue;
+    double angle = 0.0;
+    if (!flipped_angle(c, &angle)) continue;
+    flip(c, angle);
+    double partner_angle = 0.0;
+    if (partner < n && !ik[partner].held && !ik[partner].unreachable &&
+        std::abs(ik[partner].steer_angle) > 0.5 * kPi &&
+        flipped_angle(ik[partner], &partner_angle)) {
+      flip(ik[partner], partner_angle);
+    }
+    return;  // one flip (or one pair) at a time
   }
 }
 

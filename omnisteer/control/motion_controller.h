@@ -56,7 +56,10 @@
 /// re-orienting. The thresholds are spread evenly from flips.first_angle (wheel 0) to
 /// flips.last_angle (the last wheel); both lie above 90°, so a flipped wheel sits 2θ_i − 180°
 /// inside the other threshold and does not flip back (hysteresis). A wheel that reaches its stop
-/// while another re-orients still flips at the stop, as without the option.
+/// while another re-orients still flips at the stop, as without the option. With
+/// flips.diagonal_pairs (the default) a wheel flips together with the wheel opposite it through
+/// the CoG: the two slide across their path at the same time, and the yaw moments of their
+/// sliding forces (r × F and (−r) × F) cancel, where one wheel alone would yaw the body.
 ///
 /// Controlled stop (after a fault, or on request): the twist block is no longer used; the steering
 /// targets are frozen where they are; each wheel's speed target ramps to 0 from its last value
@@ -169,6 +172,9 @@ struct FlipParams {
   bool staggered = false;
   double first_angle = 100.0 * 3.14159265358979323846 / 180.0;  ///< θ of wheel 0 [rad], > 90°
   double last_angle = 125.0 * 3.14159265358979323846 / 180.0;   ///< θ of the last wheel [rad]
+  /// flip each wheel together with the wheel opposite it through the CoG (their sliding
+  /// forces' yaw moments cancel); the pair takes the threshold of its lower-numbered wheel
+  bool diagonal_pairs = true;
 };
 
 /// All parameters of the motion controller.

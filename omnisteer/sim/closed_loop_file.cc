@@ -197,8 +197,9 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
   if (const YAML::Node f = node["flips"]; f.IsDefined()) {
     const std::string p = "controller.flips";
     if (r.ExpectMap(f, p)) {
-      r.CheckKeys(f, p, {"staggered", "first_angle_deg", "last_angle_deg"});
+      r.CheckKeys(f, p, {"staggered", "first_angle_deg", "last_angle_deg", "diagonal_pairs"});
       if (auto v = r.Bool(f, "staggered", p)) c->flips.staggered = *v;
+      if (auto v = r.Bool(f, "diagonal_pairs", p)) c->flips.diagonal_pairs = *v;
       Set(r, f, "first_angle_deg", p, &c->flips.first_angle, kPi / 180.0);
       Set(r, f, "last_angle_deg", p, &c->flips.last_angle, kPi / 180.0);
     }

@@ -19,7 +19,7 @@
 ///     monitors: {stop_on_fault: true, steering_saturation_time_s: 0.3,
 ///                stop_deceleration_mps2: 3, standstill_speed_mps: 0.05, stop_brake_torque_nm: 100,
 ///                max_reorientation_time_s: 2, arrival_distance_m: 0.1}
-///     flips: {staggered: false, first_angle_deg: 100, last_angle_deg: 125}  # early wheel flips
+///     flips: {staggered: false, first_angle_deg: 100, last_angle_deg: 125, diagonal_pairs: true}
 ///     body_angle_feed_forward: false   # add the target's rate to the body-angle sliding mode
 ///   sensors:                    # all off by default
 ///     position: {noise_m: 0.01, quantum_m: 0.001}

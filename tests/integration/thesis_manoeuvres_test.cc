@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "omnisteer/core/units.h"
@@ -63,10 +64,17 @@ std::string ReadText(const std::string& path) {
 }
 
 // Runs a shipped scenario; `edit` (optional) is inserted after its `plant_step:` line, e.g. a
-// `vehicle:` override, so that the variant is the shipped file plus exactly that change.
-ManoeuvreRun RunThesis(const std::string& name, const std::string& edit = "") {
+// `vehicle:` override, and `replace` (optional) swaps one piece of text of the file for another,
+// so that the variant is the shipped file plus exactly that change.
+ManoeuvreRun RunThesis(const std::string& name, const std::string& edit = "",
+                       const std::pair<std::string, std::string>& replace = {}) {
   const std::string path = "scenarios/thesis/" + name + ".yaml";
   std::string text = ReadText(path);
+  if (!replace.first.empty()) {
+    const std::size_t at = text.find(replace.first);
+    EXPECT_NE(at, std::string::npos) << path << ": " << replace.first;
+    if (at != std::string::npos) text.replace(at, replace.first.size(), replace.second);
+  }
   if (!edit.empty()) {
     const std::size_t at = text.find("\nplant_step:");
     EXPECT_NE(at, std::string::npos) << path;
@@ -235,17 +243,20 @@ TEST(ThesisManoeuvresTest, ClothoidWithAThreeQuarterBodyTurnEndsTurnedBy270Degre
 }
 
 // A full body turn with ±135° stops makes every wheel flip through 180° while the robot drives
-// (docs/closed_loop.md, "Body turns"): all four within half a second, as re-orientations with the
-// steering integrals held. At 30 km/h the robot gets through them and reaches the goal turned by
-// 360° (the target turns by 2π and the error stays under 0.4 rad, so the yaw turned with it); the
-// body-angle error of the flips is the largest of all manoeuvres. At 25, 28 and 35 km/h the drag
-// of four sliding wheels trips the speed-deviation monitor (docs/closed_loop.md).
+// (docs/closed_loop.md, "Wheel re-orientation"). The shipped file flips diagonal pairs one after
+// the other (their sliding forces' yaw moments cancel) with the steering integrals held, and
+// feeds the body-angle target's rate forward: the robot reaches the goal turned by 360° (the
+// target turns by 2π and the error stays under 0.35 rad, so the yaw turned with it), and it
+// does so from 25 to 35 km/h, not only at the file's 30.
 TEST(ThesisManoeuvresTest, ClothoidWithAFullBodyTurnGetsThroughTheWheelFlips) {
-  const ManoeuvreRun r = RunThesis("clothoid_full_turn");
-  ExpectGoalWithoutFault(r);
-  EXPECT_LT(r.summary.max_abs_cross_track_error_m, 0.3);
-  EXPECT_LT(r.summary.max_abs_body_angle_error_rad, 0.4);  // the monitor's bound is 0.5
-  EXPECT_NEAR(WrapToPi(r.samples.back().yaw), 0.0, DegToRad(2.0));  // 2π ≡ 0
+  for (const char* speed : {"speed_kmh: 30", "speed_kmh: 25", "speed_kmh: 35"}) {
+    SCOPED_TRACE(speed);
+    const ManoeuvreRun r = RunThesis("clothoid_full_turn", "", {"speed_kmh: 30", speed});
+    ExpectGoalWithoutFault(r);
+    EXPECT_LT(r.summary.max_abs_cross_track_error_m, 0.3);
+    EXPECT_LT(r.summary.max_abs_body_angle_error_rad, 0.35);  // the monitor's bound is 0.5
+    EXPECT_NEAR(WrapToPi(r.samples.back().yaw), 0.0, DegToRad(2.0));  // 2π ≡ 0
+  }
 }
 
 // --- §4.4.6 S-curve --------------------------------------------------------------------------

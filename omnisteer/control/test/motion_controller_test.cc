@@ -297,6 +297,7 @@ TEST(MotionControllerTest, SteeringIntegralHoldsDuringAReorientation) {
 TEST(MotionControllerTest, StaggeredFlipsFlipOneWheelAtATimePastItsThreshold) {
   MotionControllerParams params;
   params.flips.staggered = true;
+  params.flips.diagonal_pairs = false;
   params.flips.first_angle = DegToRad(100.0);
   params.flips.last_angle = DegToRad(130.0);
   const MotionControllerModel model = MakeMotionController(params);
@@ -325,6 +326,36 @@ TEST(MotionControllerTest, StaggeredFlipsFlipOneWheelAtATimePastItsThreshold) {
   for (std::size_t i = 0; i < 4; ++i) m.steer_angle[i] = heading;
   (void)StepTwist(DefaultModel(), twist, m, &plain);
   for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(plain.wheels[i].ik_angle, heading, 1e-9) << i;
+}
+
+// With diagonal pairs (the default) the thesis robot's fl flips with rr and fr with rl: the
+// wheels opposite each other through the CoG. All four at 112°, thresholds 100°…130°: the pair
+// (fl, rr) takes fl's 100° and flips at once, the pair (fr, rl) waits for it.
+TEST(MotionControllerTest, StaggeredFlipsFlipDiagonalPairsTogether) {
+  MotionControllerParams params;
+  params.flips.staggered = true;
+  params.flips.first_angle = DegToRad(100.0);
+  params.flips.last_angle = DegToRad(130.0);
+  ASSERT_TRUE(params.flips.diagonal_pairs);
+  const MotionControllerModel model = MakeMotionController(params);
+  RobotMeasurement m = AtStart(0.0);
+  const double heading = DegToRad(112.0);
+  for (std::size_t i = 0; i < 4; ++i) m.steer_angle[i] = heading;
+  const Twist2 twist{std::cos(heading), std::sin(heading), 0.0};
+  MotionControllerState state;
+  (void)StepTwist(model, twist, m, &state);
+  EXPECT_NEAR(state.wheels[0].ik_angle, heading - kPi, 1e-9);  // fl
+  EXPECT_NEAR(state.wheels[3].ik_angle, heading - kPi, 1e-9);  // rr, its diagonal
+  EXPECT_NEAR(state.wheels[1].ik_angle, heading, 1e-9);        // fr waits
+  EXPECT_NEAR(state.wheels[2].ik_angle, heading, 1e-9);        // rl waits
+  // the pair arrives: fr and rl flip together (slot of fr, 110° < 112°)
+  m.steer_angle[0] = m.steer_angle[3] = heading - kPi;
+  for (int k = 1; k < 100 && state.wheels[1].ik_angle > 0.0; ++k) {
+    m.time = 0.005 * k;
+    (void)StepTwist(model, twist, m, &state);
+  }
+  EXPECT_NEAR(state.wheels[1].ik_angle, heading - kPi, 1e-9);
+  EXPECT_NEAR(state.wheels[2].ik_angle, heading - kPi, 1e-9);
 }
 
 TEST(MotionControllerTest, StaggeredFlipAnglesAreChecked) {
