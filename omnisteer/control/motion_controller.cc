@@ -71,54 +71,36 @@ double TowardsZero(double value, double step) {
   return 0.0;
 }
 
-// Staggered early flips (see the header): at most one wheel starts a flip per period, and
-// none while another wheel re-orients; wheel i flips once |δ_IK| passes its own threshold.
+// Staggered early flips (see the header): at most one wheel (or one diagonal pair) starts a
+// flip per period, and none while another wheel re-orients; wheel i flips once |δ_IK| passes
+// its threshold (thresholds and partners: MakeMotionController).
 template <std::size_t N>
-void StaggerFlips(const MotionControllerParams& p, const MotionControllerState& state,
-                  std::size_t n, std::array<WheelCommand, N>& ik) noexcept {
+void StaggerFlips(const MotionControllerModel& model, const MotionControllerState& state,
+                  std::array<WheelCommand, N>& ik) noexcept {
+  const MotionControllerParams& p = model.params;
+  const std::size_t n = model.wheel_count;
   for (std::size_t i = 0; i < n; ++i) {
     if (state.wheels[i].reorientation_time >= 0.0) return;
   }
-  // the flipped setting of a wheel, or false when it lies beyond a stop
-  auto flipped_angle = [&](const WheelCommand& c, double* out) {
-    *out = c.steer_angle > 0.0 ? c.steer_angle - kPi : c.steer_angle + kPi;
-    return *out >= p.layout.min_steer_angle && *out <= p.layout.max_steer_angle;
-  };
-  auto flip = [](WheelCommand& c, double angle) {
+  // flips wheel c to its other setting when that lies within the stops
+  auto flip = [&](WheelCommand& c) {
+    const double angle = c.steer_angle > 0.0 ? c.steer_angle - kPi : c.steer_angle + kPi;
+    if (angle < p.layout.min_steer_angle || angle > p.layout.max_steer_angle) return false;
     c.travel += angle - c.steer_angle;
     c.steer_angle = angle;
     c.speed = -c.speed;
     c.wheel_rate = -c.wheel_rate;
     c.reversed = !c.reversed;
+    return true;
   };
-  const std::vector<Vector2>& r = p.layout.positions_B;
   for (std::size_t i = 0; i < n; ++i) {
     WheelCommand& c = ik[i];
-    if (c.held || c.unreachable) continue;
-    // with diagonal pairs, wheel i and the wheel opposite it through the CoG flip together
-    std::size_t partner = n;
-    if (p.flips.diagonal_pairs) {
-      double best = 0.2 * r[i].norm();
-      for (std::size_t j = 0; j < n; ++j) {
-        if (j != i && (r[j] + r[i]).norm() < best) {
-          best = (r[j] + r[i]).norm();
-          partner = j;
-        }
-      }
-    }
-    const std::size_t slot = partner < i ? partner : i;  // a pair uses its first wheel's slot
-    const double fraction = n > 1 ? static_cast<double>(slot) / static_cast<double>(n - 1) : 0.0;
-    const double threshold =
-        p.flips.first_angle + fraction * (p.flips.last_angle - p.flips.first_angle);
-    if (std::abs(c.steer_angle) < threshold) continue;
-    double angle = 0.0;
-    if (!flipped_angle(c, &angle)) continue;
-    flip(c, angle);
-    double partner_angle = 0.0;
+    if (c.held || c.unreachable || std::abs(c.steer_angle) < model.flip_threshold[i]) continue;
+    if (!flip(c)) continue;
+    const std::size_t partner = model.flip_partner[i];
     if (partner < n && !ik[partner].held && !ik[partner].unreachable &&
-        std::abs(ik[partner].steer_angle) > 0.5 * kPi &&
-        flipped_angle(ik[partner], &partner_angle)) {
-      flip(ik[partner], partner_angle);
+        std::abs(ik[partner].steer_angle) > 0.5 * kPi) {
+      (void)flip(ik[partner]);
     }
     return;  // one flip (or one pair) at a time
   }
@@ -231,6 +213,25 @@ MotionControllerModel MakeMotionController(const MotionControllerParams& params)
   model.steering_observer = MakeSteeringObserverModel(model.params.steering_observer);
   model.wheel_observer = MakeWheelObserverModel(model.params.wheel_observer);
   model.wheel_count = params.layout.positions_B.size();
+  const std::size_t n = model.wheel_count;
+  const std::vector<Vector2>& r = params.layout.positions_B;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t partner = n;
+    if (params.flips.diagonal_pairs) {  // the wheel opposite i through the CoG, if any
+      double best = 0.2 * r[i].norm();
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j != i && (r[j] + r[i]).norm() < best) {
+          best = (r[j] + r[i]).norm();
+          partner = j;
+        }
+      }
+    }
+    model.flip_partner[i] = partner;
+    const std::size_t slot = partner < i ? partner : i;  // a pair uses its first wheel's slot
+    const double fraction = n > 1 ? static_cast<double>(slot) / static_cast<double>(n - 1) : 0.0;
+    model.flip_threshold[i] =
+        params.flips.first_angle + fraction * (params.flips.last_angle - params.flips.first_angle);
+  }
   return model;
 }
 
@@ -294,7 +295,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     for (std::size_t i = 0; i < n; ++i) previous[i] = state->wheels[i].ik_angle;
     (void)InverseKinematics(p.layout, out.twist_B, std::span<const double>(previous.data(), n),
                             std::span<WheelCommand>(ik.data(), n));
-    if (p.flips.staggered) StaggerFlips(p, *state, n, ik);
+    if (p.flips.staggered) StaggerFlips(model, *state, ik);
     if (commanded == nullptr) {
       Monitor1(state, t, Monitor::kSpeedDeviation, -1, out.twist.speed.deviation_error,
                out.twist.speed.reference_filtered - out.twist.speed.measured_filtered, true, &out);
@@ -327,7 +328,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     double target_rate = 0.0;
     if (state->mode == ControlMode::kTracking) {
       // an IK flip (a jump of the target by more than 90°) starts a re-orientation
-      if (std::abs(WrapToPi(ik[i].steer_angle - w.ik_angle)) > 0.5 * kPi) {
+      if (IsFlip(ik[i])) {
         w.reorientation_time = 0.0;
       }
       w.ik_angle = ik[i].steer_angle;

@@ -200,6 +200,10 @@ struct MotionControllerModel {
   SteeringObserverModel steering_observer;
   WheelObserverModel wheel_observer;
   std::size_t wheel_count = 0;
+  /// staggered flips, fixed by the layout: each wheel's threshold |δ| [rad] and the wheel that
+  /// flips with it (its diagonal partner with flips.diagonal_pairs; wheel_count when none)
+  std::array<double, kMaxControlWheels> flip_threshold{};
+  std::array<std::size_t, kMaxControlWheels> flip_partner{};
 };
 
 /// Operating mode.

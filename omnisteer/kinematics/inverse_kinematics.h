@@ -16,6 +16,7 @@
 /// at least 180° one of the two is always reachable, and the rule is the thesis's:
 /// flip and reverse when the change would exceed 90°.
 
+#include <cmath>
 #include <span>
 
 #include "omnisteer/kinematics/wheel_layout.h"
@@ -33,6 +34,13 @@ struct WheelCommand {
                              ///< nearest stop and reported (possible only for ranges < 180°)
   double travel = 0.0;       ///< δ − δ_prev, the steering motion this command asks for [rad]
 };
+
+/// True when the command turns the wheel by more than 90° from its previous angle: it took the
+/// other setting (δ ∓ π, driving the other way) after a steering stop — a flip, which the
+/// motion controller slews as a re-orientation and the feasibility report counts apart.
+[[nodiscard]] inline bool IsFlip(const WheelCommand& command) noexcept {
+  return std::abs(command.travel) > 0.5 * 3.14159265358979323846;
+}
 
 /// Summary of one inverse-kinematics evaluation.
 struct InverseKinematicsStatus {

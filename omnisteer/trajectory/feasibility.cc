@@ -134,7 +134,7 @@ void CheckKinematics(const ReferenceTable& table, const FeasibilityOptions& opti
       double travel = 0.0;
       for (std::size_t w = 0; w < wheels; ++w) {
         const double t_w = std::abs(commands[w].travel);
-        if (t_w > 0.5 * kPi) {
+        if (IsFlip(commands[w])) {
           flip[seg].Offer(t_w, row.t, static_cast<int>(w));
           ++flips[seg];
           ++report.wheel_flips;
