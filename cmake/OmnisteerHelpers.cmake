@@ -3,7 +3,10 @@
 # Warnings (and -Werror when OMNISTEER_WERROR) and sanitizers for a target of this project.
 function(omnisteer_target_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                         -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast)
+                         -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast
+                         # omnisteer/core/lanes.h passes 32-byte vectors between functions of
+                         # one build; GCC notes that their ABI differs with and without AVX
+                         -Wno-psabi)
   if(OMNISTEER_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -2,7 +2,7 @@ omnisteer_add_module(core
   SOURCES atomic_file.cc diagnostics.cc fresnel.cc interpolation_table.cc
   DEPS Eigen3::Eigen)
 omnisteer_add_test(core_test
-  SOURCES test/atomic_file_test.cc test/diagnostics_test.cc test/fast_math_test.cc
+  SOURCES test/atomic_file_test.cc test/diagnostics_test.cc test/fast_math_test.cc test/lanes_test.cc
           test/fresnel_test.cc
           test/interpolation_table_test.cc
           test/pt1_test.cc

@@ -1,0 +1,278 @@
+#pragma once
+/// @file
+/// Lane-parallel double arithmetic for the wheels of one vehicle step: `Lanes` holds one value
+/// per wheel (kLaneWidth wheels at once), and every operation acts on each lane on its own, so
+/// the compiler maps it onto the SIMD registers the target has (two SSE2 halves, one AVX
+/// register). Lane k of a result depends only on lane k of the inputs.
+///
+/// The elementary functions here (`Atan`, `SinCos`, `Sin`, `Cos`, `Tan`, `Exp`, `Expm1`)
+/// are plain IEEE double arithmetic without tables or branches on the data, so the same input
+/// gives the same bits on every run. Each agrees with the correctly rounded value to a few
+/// units in the last place (measured in omnisteer/core/test/lanes_test.cc):
+///  - atan: |x| is mapped onto |r| ≤ tan(π/8) by r = |x| (|x| ≤ tan π/8),
+///    r = (|x| − 1)/(|x| + 1) (+π/4, up to tan 3π/8) or r = −1/|x| (+π/2), one division for
+///    all three; atan(r) = r + r·z·g(z), z = r², with g of degree 10 the Chebyshev
+///    interpolant of (atan(√z)/√z − 1)/z on [0, tan²(π/8)] (max error ≈ 1 ulp);
+///  - sin, cos: n = round(x·2/π), y = x − n·π/2 with π/2 in three parts (the first two with
+///    33 significant bits, exact for |n| < 2²⁰, i.e. |x| < 1.6e6); Taylor kernels to y¹⁵ and
+///    y¹⁶ on |y| ≤ π/4; the quadrant n mod 4 picks and signs them. A lane beyond
+///    kReductionLimit is evaluated by <cmath> (and NaN, ±∞ give NaN);
+///  - exp: k = round(x/ln 2), r = x − k·ln 2 (ln 2 in two parts), Taylor to r¹³ on
+///    |r| ≤ ln2/2, times 2^k built in the exponent bits; x is clamped to [−708, 709] (so
+///    exp never returns 0 or ∞: e^−708 ≈ 3e−308), NaN stays NaN;
+///  - expm1: 2^k·(e^r − 1) + (2^k − 1) from the same reduction (no cancellation).
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+// Lanes are passed by value between inline functions of one build; without AVX GCC notes
+// that 32-byte vectors cross a function boundary differently than with it.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace omnisteer {
+
+/// Wheels evaluated together (a vehicle of up to 2·kLaneWidth wheels takes two passes).
+inline constexpr int kLaneWidth = 4;
+
+/// One double per lane.
+using Lanes = double __attribute__((vector_size(kLaneWidth * sizeof(double))));
+/// The result of a comparison of `Lanes`: all bits set (true) or clear (false) per lane.
+using LaneMask = std::int64_t __attribute__((vector_size(kLaneWidth * sizeof(std::int64_t))));
+
+namespace lanes {
+
+/// Every lane = `x`.
+[[nodiscard]] inline Lanes Splat(double x) noexcept {
+  Lanes r;
+  for (int i = 0; i < kLaneWidth; ++i) r[i] = x;
+  return r;
+}
+
+/// Per lane: `mask` ? `a` : `b`.
+[[nodiscard]] inline Lanes Select(LaneMask mask, Lanes a, Lanes b) noexcept {
+  return mask ? a : b;
+}
+/// Per lane: `mask` ? `a` : 0.
+[[nodiscard]] inline Lanes SelectOrZero(LaneMask mask, Lanes a) noexcept {
+  return std::bit_cast<Lanes>(std::bit_cast<LaneMask>(a) & mask);
+}
+
+/// |x| (clears the sign bit, so |−0| = +0 and |NaN| is NaN).
+[[nodiscard]] inline Lanes Abs(Lanes x) noexcept {
+  constexpr std::int64_t kMagnitude = 0x7fffffffffffffff;
+  return std::bit_cast<Lanes>(std::bit_cast<LaneMask>(x) & kMagnitude);
+}
+/// std::min per lane (returns `a` unless b < a).
+[[nodiscard]] inline Lanes Min(Lanes a, Lanes b) noexcept { return b < a ? b : a; }
+[[nodiscard]] inline Lanes Min(Lanes a, double b) noexcept { return Min(a, Splat(b)); }
+/// std::max per lane (returns `a` unless a < b).
+[[nodiscard]] inline Lanes Max(Lanes a, Lanes b) noexcept { return a < b ? b : a; }
+[[nodiscard]] inline Lanes Max(Lanes a, double b) noexcept { return Max(a, Splat(b)); }
+/// std::clamp per lane (NaN stays NaN).
+[[nodiscard]] inline Lanes Clamp(Lanes x, Lanes lo, Lanes hi) noexcept {
+  return x < lo ? lo : (hi < x ? hi : x);
+}
+[[nodiscard]] inline Lanes Clamp(Lanes x, double lo, double hi) noexcept {
+  return Clamp(x, Splat(lo), Splat(hi));
+}
+/// −1 where x < 0, else +1 (also for ±0 and NaN).
+[[nodiscard]] inline Lanes SignOf(Lanes x) noexcept {
+  return Select(x < 0.0, Splat(-1.0), Splat(1.0));
+}
+/// `x` with the sign of `sign_of` (−0 counts as positive, as `SignOf`).
+[[nodiscard]] inline Lanes WithSignOf(Lanes x, Lanes sign_of) noexcept {
+  return Select(sign_of < 0.0, -x, x);
+}
+/// Lanes that are neither ±∞ nor NaN.
+[[nodiscard]] inline LaneMask IsFinite(Lanes x) noexcept { return (x - x) == 0.0; }
+/// √x per lane.
+[[nodiscard]] inline Lanes Sqrt(Lanes x) noexcept {
+  Lanes r;
+  for (int i = 0; i < kLaneWidth; ++i) r[i] = __builtin_sqrt(x[i]);
+  return r;
+}
+/// Whether any lane of `mask` is set.
+[[nodiscard]] inline bool Any(LaneMask mask) noexcept {
+  bool any = false;
+  for (int i = 0; i < kLaneWidth; ++i) any = any || mask[i] != 0;
+  return any;
+}
+
+namespace internal {
+
+inline constexpr double kRoundShift = 0x1.8p52;  ///< (v + 1.5·2⁵²) − 1.5·2⁵² rounds v
+inline constexpr std::int64_t kRoundShiftBits = 0x4338000000000000;  ///< bits of kRoundShift
+
+/// round(v) for |v| < 2⁵¹, as a double and as an integer.
+inline void Round(Lanes v, Lanes* as_double, LaneMask* as_integer) noexcept {
+  const Lanes shifted = v + kRoundShift;
+  *as_double = shifted - kRoundShift;
+  *as_integer = std::bit_cast<LaneMask>(shifted) - kRoundShiftBits;
+}
+
+}  // namespace internal
+
+/// atan(x) [rad] per lane, in [−π/2, π/2] (method in the file header).
+[[nodiscard]] inline Lanes Atan(Lanes x) noexcept {
+  constexpr double kTan3PiOver8 = 2.414213562373095;  // tan(3π/8)
+  constexpr double kTanPiOver8 = 0.41421356237309503;  // tan(π/8)
+  constexpr double kHalfPiHigh = 0x1.921fb54442d18p+0;
+  constexpr double kHalfPiLow = 0x1.1a62633145c07p-54;
+  constexpr double kQuarterPiHigh = 0x1.921fb54442d18p-1;
+  constexpr double kQuarterPiLow = 0x1.1a62633145c07p-55;
+  const Lanes a = Abs(x);
+  const LaneMask big = a > kTan3PiOver8;
+  const LaneMask mid = a > kTanPiOver8;
+  const Lanes one = Splat(1.0);
+  const Lanes num = big ? -one : (mid ? a - 1.0 : a);
+  const Lanes den = big ? a : (mid ? a + 1.0 : one);
+  const Lanes r = num / den;
+  const Lanes zero = Splat(0.0);
+  const Lanes offset_high = big ? Splat(kHalfPiHigh) : (mid ? Splat(kQuarterPiHigh) : zero);
+  const Lanes offset_low = big ? Splat(kHalfPiLow) : (mid ? Splat(kQuarterPiLow) : zero);
+  const Lanes z = r * r;
+  // (atan(√z)/√z − 1)/z, Chebyshev interpolant of degree 10 on [0, tan²(π/8)]
+  const Lanes g =
+      -0x1.5555555555555p-2 +
+      z * (0x1.999999999934ep-3 +
+           z * (-0x1.249249243638cp-3 +
+                z * (0x1.c71c718549846p-4 +
+                     z * (-0x1.745d0b2a30774p-4 +
+                          z * (0x1.3b1263241485ap-4 +
+                               z * (-0x1.10fa791db53f6p-4 +
+                                    z * (0x1.dfe65fb160931p-5 +
+                                         z * (-0x1.a09a07c714c07p-5 +
+                                              z * (0x1.4163e57d2a2aep-5 +
+                                                   z * -0x1.3a346488de91p-6)))))))));
+  const Lanes result = offset_high + ((offset_low + r * z * g) + r);
+  return WithSignOf(result, x);
+}
+
+/// sin(x) and cos(x) per lane (method in the file header).
+inline void SinCos(Lanes x, Lanes* sin_x, Lanes* cos_x) noexcept {
+  constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
+  constexpr double kHalfPi1 = 0x1.921fb54400000p+0;
+  constexpr double kHalfPi2 = 0x1.0b4611a600000p-34;
+  constexpr double kHalfPi3 = 0x1.3198a2e037073p-69;
+  constexpr double kReductionLimit = 1e5;
+  const LaneMask in_range = Abs(x) < kReductionLimit;
+  const Lanes x_safe = Select(in_range, x, Splat(0.0));
+  Lanes fn;
+  LaneMask n;
+  internal::Round(x_safe * kTwoOverPi, &fn, &n);
+  const Lanes y = ((x_safe - fn * kHalfPi1) - fn * kHalfPi2) - fn * kHalfPi3;
+  const Lanes z = y * y;
+  const Lanes sp =
+      -1.0 / 6.0 +
+      z * (1.0 / 120.0 +
+           z * (-1.0 / 5040.0 +
+                z * (1.0 / 362880.0 +
+                     z * (-1.0 / 39916800.0 +
+                          z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0))))));
+  const Lanes s = y + y * z * sp;
+  const Lanes cp =
+      1.0 / 24.0 +
+      z * (-1.0 / 720.0 +
+           z * (1.0 / 40320.0 +
+                z * (-1.0 / 3628800.0 +
+                     z * (1.0 / 479001600.0 +
+                          z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0))))));
+  const Lanes hz = 0.5 * z;
+  const Lanes w = 1.0 - hz;
+  const Lanes c = w + (((1.0 - w) - hz) + z * z * cp);
+  // quadrant n mod 4: sin(y + q·π/2) = s, c, −s, −c; cos = c, −s, −c, s
+  const LaneMask q = n & 3;
+  const LaneMask odd = (q & 1) != 0;
+  const Lanes sin_value = odd ? c : s;
+  const Lanes cos_value = odd ? s : c;
+  *sin_x = Select(q >= 2, -sin_value, sin_value);
+  *cos_x = Select((q == 1) | (q == 2), -cos_value, cos_value);
+  if (Any(~in_range)) {
+    for (int i = 0; i < kLaneWidth; ++i) {
+      if (!in_range[i]) {
+        (*sin_x)[i] = std::sin(x[i]);
+        (*cos_x)[i] = std::cos(x[i]);
+      }
+    }
+  }
+}
+
+/// sin(x) per lane.
+[[nodiscard]] inline Lanes Sin(Lanes x) noexcept {
+  Lanes s;
+  Lanes c;
+  SinCos(x, &s, &c);
+  return s;
+}
+/// cos(x) per lane.
+[[nodiscard]] inline Lanes Cos(Lanes x) noexcept {
+  Lanes s;
+  Lanes c;
+  SinCos(x, &s, &c);
+  return c;
+}
+/// tan(x) = sin(x)/cos(x) per lane.
+[[nodiscard]] inline Lanes Tan(Lanes x) noexcept {
+  Lanes s;
+  Lanes c;
+  SinCos(x, &s, &c);
+  return s / c;
+}
+
+/// e^r − 1 for |r| ≤ ln2/2 (plus rounding): r + r²·(1/2! + r/3! + … + r¹¹/13!).
+[[nodiscard]] inline Lanes Expm1Kernel(Lanes r) noexcept {
+  const Lanes p =
+      1.0 / 2.0 +
+      r * (1.0 / 6.0 +
+           r * (1.0 / 24.0 +
+                r * (1.0 / 120.0 +
+                     r * (1.0 / 720.0 +
+                          r * (1.0 / 5040.0 +
+                               r * (1.0 / 40320.0 +
+                                    r * (1.0 / 362880.0 +
+                                         r * (1.0 / 3628800.0 +
+                                              r * (1.0 / 39916800.0 +
+                                                   r * (1.0 / 479001600.0 +
+                                                        r * (1.0 / 6227020800.0)))))))))));
+  return r + r * r * p;
+}
+
+namespace internal {
+
+/// e^x = 2^k·(1 + p) with p = e^r − 1, |r| ≤ ln2/2; returns p and sets `scale` = 2^k.
+inline Lanes ExpParts(Lanes x, Lanes* scale) noexcept {
+  constexpr double kInvLn2 = 0x1.71547652b82fep0;
+  constexpr double kLn2High = 0x1.62e42fefa3800p-1;  // 43 significant bits: k·high exact
+  constexpr double kLn2Low = 0x1.ef35793c7673p-45;
+  const Lanes xc = Clamp(x, -708.0, 709.0);
+  Lanes fk;
+  LaneMask k;
+  Round(xc * kInvLn2, &fk, &k);
+  const Lanes r = (xc - fk * kLn2High) - fk * kLn2Low;
+  *scale = std::bit_cast<Lanes>((k + 1023) << 52);
+  return Expm1Kernel(r);
+}
+
+}  // namespace internal
+
+/// e^x per lane (method in the file header).
+[[nodiscard]] inline Lanes Exp(Lanes x) noexcept {
+  Lanes scale;
+  const Lanes p = internal::ExpParts(x, &scale);
+  return (p + 1.0) * scale;
+}
+
+/// e^x − 1 per lane, accurate also for small |x|: 2^k·p + (2^k − 1), which is the kernel
+/// itself for |x| < ln2/2 (k = 0).
+[[nodiscard]] inline Lanes Expm1(Lanes x) noexcept {
+  Lanes scale;
+  const Lanes p = internal::ExpParts(x, &scale);
+  return scale * p + (scale - 1.0);
+}
+
+}  // namespace lanes
+}  // namespace omnisteer
+
+#pragma GCC diagnostic pop

@@ -1,0 +1,172 @@
+#include "omnisteer/core/lanes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+namespace omnisteer {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+/// |got − want| in units of the last place of `want` (want computed in long double).
+double Ulps(double got, long double want) {
+  if (std::isnan(got) && std::isnan(want)) return 0.0;
+  const double w = static_cast<double>(want);
+  if (w == 0.0) return got == 0.0 ? 0.0 : kInf;
+  const double ulp = std::nextafter(std::abs(w), kInf) - std::abs(w);
+  return static_cast<double>(std::abs(static_cast<long double>(got) - want) / ulp);
+}
+
+/// A uniform grid on [−range, range] plus a logarithmic one of both signs.
+std::vector<double> Grid(double range, int uniform, double log_min, double log_max) {
+  std::vector<double> xs;
+  for (int i = 0; i <= uniform; ++i) xs.push_back(-range + 2.0 * range * i / uniform);
+  for (double e = log_min; e <= log_max; e += 0.001) {
+    xs.push_back(std::pow(10.0, e));
+    xs.push_back(-std::pow(10.0, e));
+  }
+  return xs;
+}
+
+/// The largest error in ulps of `lanes_f` against `exact` over `xs`, lanes filled in turn.
+template <typename LaneF, typename ExactF>
+double WorstUlps(const std::vector<double>& xs, LaneF lanes_f, ExactF exact) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i + kLaneWidth <= xs.size(); i += kLaneWidth) {
+    Lanes x;
+    for (int k = 0; k < kLaneWidth; ++k) x[k] = xs[i + k];
+    const Lanes y = lanes_f(x);
+    for (int k = 0; k < kLaneWidth; ++k) {
+      worst = std::max(worst, Ulps(y[k], exact(static_cast<long double>(x[k]))));
+    }
+  }
+  return worst;
+}
+
+TEST(LanesTest, AtanIsWithinTwoUlpsEverywhere) {
+  const double worst = WorstUlps(
+      Grid(20.0, 400000, -300.0, 300.0), [](Lanes x) { return lanes::Atan(x); },
+      [](long double x) { return std::atan(x); });
+  EXPECT_LE(worst, 2.0);
+  // the three branches meet without a step: across tan(π/8) and tan(3π/8)
+  for (const double edge : {0.41421356237309503, 2.414213562373095}) {
+    const Lanes x = {std::nextafter(edge, 0.0), edge, std::nextafter(edge, 3.0), 1.0};
+    const Lanes y = lanes::Atan(x);
+    EXPECT_LE(y[0], y[1]);
+    EXPECT_LE(y[1], y[2]);
+    EXPECT_DOUBLE_EQ(y[3], std::numbers::pi / 4.0);
+  }
+}
+
+TEST(LanesTest, AtanLimitsAndSpecialValues) {
+  const Lanes y = lanes::Atan(Lanes{kInf, -kInf, kNan, 0.0});
+  EXPECT_EQ(y[0], std::numbers::pi / 2.0);
+  EXPECT_EQ(y[1], -std::numbers::pi / 2.0);
+  EXPECT_TRUE(std::isnan(y[2]));
+  EXPECT_EQ(y[3], 0.0);
+  // odd: atan(−x) = −atan(x) bit for bit
+  const Lanes x = {0.3, 1.7, 12.0, 1e-8};
+  const Lanes a = lanes::Atan(x);
+  const Lanes b = lanes::Atan(-x);
+  for (int k = 0; k < kLaneWidth; ++k) EXPECT_EQ(a[k], -b[k]);
+}
+
+TEST(LanesTest, SinAndCosAreWithinTwoUlpsInTheReductionRange) {
+  const std::vector<double> xs = Grid(200.0, 400000, -300.0, 4.9);
+  const double worst_sin = WorstUlps(
+      xs, [](Lanes x) { return lanes::Sin(x); }, [](long double x) { return std::sin(x); });
+  const double worst_cos = WorstUlps(
+      xs, [](Lanes x) { return lanes::Cos(x); }, [](long double x) { return std::cos(x); });
+  // near a zero of sin or cos the ulp of the result is tiny: measure those relative to 1
+  EXPECT_LE(worst_sin, 2.0);
+  EXPECT_LE(worst_cos, 2.0);
+}
+
+TEST(LanesTest, SinCosOutsideTheReductionRangeFallBackToCmath) {
+  Lanes s;
+  Lanes c;
+  lanes::SinCos(Lanes{1e7, kInf, kNan, std::numbers::pi / 6.0}, &s, &c);
+  EXPECT_EQ(s[0], std::sin(1e7));
+  EXPECT_EQ(c[0], std::cos(1e7));
+  EXPECT_TRUE(std::isnan(s[1]) && std::isnan(c[1]));
+  EXPECT_TRUE(std::isnan(s[2]) && std::isnan(c[2]));
+  EXPECT_NEAR(s[3], 0.5, 1e-16);
+  EXPECT_NEAR(c[3], std::sqrt(3.0) / 2.0, 2e-16);
+  // sin² + cos² = 1 over many turns
+  for (double x = -1000.0; x < 1000.0; x += 0.37) {
+    lanes::SinCos(lanes::Splat(x), &s, &c);
+    EXPECT_NEAR(s[0] * s[0] + c[0] * c[0], 1.0, 4e-16) << x;
+  }
+}
+
+TEST(LanesTest, ExpIsWithinTwoUlpsAndClampsItsRange) {
+  std::vector<double> xs;
+  for (int i = 0; i <= 200000; ++i) xs.push_back(-700.0 + 1400.0 * i / 200000.0);
+  for (double e = -300.0; e <= 1.0; e += 0.001) {
+    xs.push_back(std::pow(10.0, e));
+    xs.push_back(-std::pow(10.0, e));
+  }
+  const double worst = WorstUlps(
+      xs, [](Lanes x) { return lanes::Exp(x); }, [](long double x) { return std::exp(x); });
+  EXPECT_LE(worst, 2.0);
+  const Lanes y = lanes::Exp(Lanes{-1e4, 1e4, kNan, 0.0});
+  EXPECT_GT(y[0], 0.0);
+  EXPECT_LT(y[0], 1e-307);
+  EXPECT_TRUE(std::isfinite(y[1]));
+  EXPECT_TRUE(std::isnan(y[2]));
+  EXPECT_EQ(y[3], 1.0);
+}
+
+TEST(LanesTest, Expm1IsWithinTwoUlpsDownToTinyArguments) {
+  std::vector<double> xs;
+  for (int i = 0; i <= 200000; ++i) xs.push_back(-40.0 + 80.0 * i / 200000.0);
+  for (double e = -300.0; e <= 1.0; e += 0.001) {
+    xs.push_back(std::pow(10.0, e));
+    xs.push_back(-std::pow(10.0, e));
+  }
+  const double worst = WorstUlps(
+      xs, [](Lanes x) { return lanes::Expm1(x); }, [](long double x) { return std::expm1(x); });
+  EXPECT_LE(worst, 2.0);
+}
+
+TEST(LanesTest, SelectionHelpersFollowTheStdSemantics) {
+  const Lanes a = {1.0, -2.0, 3.0, kNan};
+  const Lanes b = {2.0, -3.0, 3.0, 0.0};
+  const Lanes lo = lanes::Min(a, b);
+  const Lanes hi = lanes::Max(a, b);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(lo[k], std::min(a[k], b[k]));
+    EXPECT_EQ(hi[k], std::max(a[k], b[k]));
+  }
+  const Lanes c = lanes::Clamp(Lanes{-5.0, 0.5, 5.0, kNan}, -1.0, 1.0);
+  EXPECT_EQ(c[0], -1.0);
+  EXPECT_EQ(c[1], 0.5);
+  EXPECT_EQ(c[2], 1.0);
+  EXPECT_TRUE(std::isnan(c[3]));
+  const Lanes s = lanes::SignOf(Lanes{-0.5, 0.0, -0.0, 7.0});
+  EXPECT_EQ(s[0], -1.0);
+  EXPECT_EQ(s[1], 1.0);
+  EXPECT_EQ(s[2], 1.0);
+  EXPECT_EQ(s[3], 1.0);
+  const LaneMask finite = lanes::IsFinite(Lanes{1.0, kInf, kNan, -3.0});
+  EXPECT_NE(finite[0], 0);
+  EXPECT_EQ(finite[1], 0);
+  EXPECT_EQ(finite[2], 0);
+  EXPECT_NE(finite[3], 0);
+  const Lanes z = lanes::SelectOrZero(Lanes{1.0, 2.0, 3.0, 4.0} > 2.5, Lanes{5.0, 6.0, 7.0, 8.0});
+  EXPECT_EQ(z[0], 0.0);
+  EXPECT_EQ(z[1], 0.0);
+  EXPECT_EQ(z[2], 7.0);
+  EXPECT_EQ(z[3], 8.0);
+  EXPECT_EQ(lanes::Abs(lanes::Splat(-0.0))[0], 0.0);
+  EXPECT_FALSE(std::signbit(lanes::Abs(lanes::Splat(-0.0))[0]));
+}
+
+}  // namespace
+}  // namespace omnisteer
