@@ -20,6 +20,33 @@ option(OMNISTEER_BROWSER_TESTS "Register the report's browser test (needs node, 
 include(GNUInstallDirs)
 include(cmake/OmnisteerHelpers.cmake)
 
+# Instruction set. The plant evaluates the tyres of four wheels at once (omnisteer/core/lanes.h);
+# with AVX2 and FMA one register holds the four lanes, and the vehicle step is about 2.5x faster
+# than on the x86-64 baseline. Default: -march=x86-64-v3 when the compiler and this machine
+# have it. Set OMNISTEER_ARCH to another -march value, or to "" for the compiler's baseline.
+# The flag is a usage requirement of omnisteer::core, so every target and every project that
+# links omnisteer is built for the same instruction set. A given build gives bit-identical
+# results run after run; builds for different instruction sets differ in the last bits.
+if(NOT DEFINED OMNISTEER_ARCH)
+  set(_omnisteer_arch "")
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    include(CheckCXXSourceRuns)
+    set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
+    check_cxx_source_runs([[
+      int main() {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? 0 : 1;
+      }]] OMNISTEER_HOST_HAS_X86_64_V3)
+    unset(CMAKE_REQUIRED_FLAGS)
+    if(OMNISTEER_HOST_HAS_X86_64_V3)
+      set(_omnisteer_arch "x86-64-v3")
+    endif()
+  endif()
+  set(OMNISTEER_ARCH "${_omnisteer_arch}" CACHE STRING
+      "-march value for every omnisteer target (empty: the compiler's default)")
+endif()
+message(STATUS "omnisteer: instruction set ${OMNISTEER_ARCH}")
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)

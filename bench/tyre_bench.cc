@@ -41,23 +41,24 @@ void BM_MagicFormulaPure(benchmark::State& state) {
 }
 BENCHMARK(BM_MagicFormulaPure);
 
-// four wheels of a vehicle step: load terms and combined-slip forces, scalar fast path
-void BM_MagicFormulaFourScalar(benchmark::State& state) {
+// four wheels of a vehicle step: load terms and combined-slip forces, one wheel per lane
+void BM_MagicFormulaFourLanes(benchmark::State& state) {
   const MagicFormulaParams& p = Params();
   const auto c = omnisteer::plant::MakeMagicFormulaConstants(p);
-  double kappa = 0.05;
+  omnisteer::plant::MagicFormulaLanesInput in;
+  for (int k = 0; k < omnisteer::kLaneWidth; ++k) in.fz[k] = 600.0 + 50.0 * k;
+  in.kappa = omnisteer::lanes::Splat(0.05);
+  in.alpha = omnisteer::lanes::Splat(0.04);
+  in.tan_alpha = omnisteer::lanes::Splat(std::tan(0.04));
+  in.gamma = omnisteer::lanes::Splat(0.01);
+  in.vx = omnisteer::lanes::Splat(5.0);
   for (auto _ : state) {
-    kappa += 1e-9;
-    for (int i = 0; i < 4; ++i) {
-      const auto load =
-          omnisteer::plant::ComputeMagicFormulaLoad(p, c, 600.0 + 50.0 * i, 0.01, 1.0);
-      omnisteer::plant::MagicFormulaSlip slip{kappa, 0.04, std::tan(0.04), 5.0};
-      const auto out = omnisteer::plant::EvaluateMagicFormula(p, c, load, slip);
-      benchmark::DoNotOptimize(out);
-    }
+    in.kappa += 1e-9;
+    const auto out = omnisteer::plant::EvaluateMagicFormula(p, c, in);
+    benchmark::DoNotOptimize(out);
   }
 }
-BENCHMARK(BM_MagicFormulaFourScalar);
+BENCHMARK(BM_MagicFormulaFourLanes);
 
 
 void BM_RelaxationStep(benchmark::State& state) {

@@ -22,6 +22,8 @@
 ///    exp never returns 0 or ∞: e^−708 ≈ 3e−308), NaN stays NaN;
 ///  - expm1: 2^k·(e^r − 1) + (2^k − 1) from the same reduction (no cancellation).
 
+#include <immintrin.h>
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -87,17 +89,24 @@ namespace lanes {
 }
 /// Lanes that are neither ±∞ nor NaN.
 [[nodiscard]] inline LaneMask IsFinite(Lanes x) noexcept { return (x - x) == 0.0; }
-/// √x per lane.
+/// √x per lane (correctly rounded, as std::sqrt).
 [[nodiscard]] inline Lanes Sqrt(Lanes x) noexcept {
-  Lanes r;
-  for (int i = 0; i < kLaneWidth; ++i) r[i] = __builtin_sqrt(x[i]);
-  return r;
+  static_assert(kLaneWidth == 4, "the SIMD mapping below is written for four lanes");
+#if defined(__AVX__)
+  return _mm256_sqrt_pd(x);
+#else
+  const __m128d low = _mm_sqrt_pd(_mm_set_pd(x[1], x[0]));
+  const __m128d high = _mm_sqrt_pd(_mm_set_pd(x[3], x[2]));
+  return Lanes{low[0], low[1], high[0], high[1]};
+#endif
 }
 /// Whether any lane of `mask` is set.
 [[nodiscard]] inline bool Any(LaneMask mask) noexcept {
-  bool any = false;
-  for (int i = 0; i < kLaneWidth; ++i) any = any || mask[i] != 0;
-  return any;
+#if defined(__AVX__)
+  return _mm256_movemask_pd(std::bit_cast<__m256d>(mask)) != 0;
+#else
+  return ((mask[0] | mask[1]) | (mask[2] | mask[3])) != 0;
+#endif
 }
 
 namespace internal {
@@ -115,7 +124,7 @@ inline void Round(Lanes v, Lanes* as_double, LaneMask* as_integer) noexcept {
 }  // namespace internal
 
 /// atan(x) [rad] per lane, in [−π/2, π/2] (method in the file header).
-[[nodiscard]] inline Lanes Atan(Lanes x) noexcept {
+[[nodiscard]] [[gnu::always_inline]] inline Lanes Atan(Lanes x) noexcept {
   constexpr double kTan3PiOver8 = 2.414213562373095;  // tan(3π/8)
   constexpr double kTanPiOver8 = 0.41421356237309503;  // tan(π/8)
   constexpr double kHalfPiHigh = 0x1.921fb54442d18p+0;
@@ -133,25 +142,26 @@ inline void Round(Lanes v, Lanes* as_double, LaneMask* as_integer) noexcept {
   const Lanes offset_high = big ? Splat(kHalfPiHigh) : (mid ? Splat(kQuarterPiHigh) : zero);
   const Lanes offset_low = big ? Splat(kHalfPiLow) : (mid ? Splat(kQuarterPiLow) : zero);
   const Lanes z = r * r;
-  // (atan(√z)/√z − 1)/z, Chebyshev interpolant of degree 10 on [0, tan²(π/8)]
-  const Lanes g =
-      -0x1.5555555555555p-2 +
-      z * (0x1.999999999934ep-3 +
-           z * (-0x1.249249243638cp-3 +
-                z * (0x1.c71c718549846p-4 +
-                     z * (-0x1.745d0b2a30774p-4 +
-                          z * (0x1.3b1263241485ap-4 +
-                               z * (-0x1.10fa791db53f6p-4 +
-                                    z * (0x1.dfe65fb160931p-5 +
-                                         z * (-0x1.a09a07c714c07p-5 +
-                                              z * (0x1.4163e57d2a2aep-5 +
-                                                   z * -0x1.3a346488de91p-6)))))))));
+  // (atan(√z)/√z − 1)/z, Chebyshev interpolant of degree 10 on [0, tan²(π/8)], evaluated in
+  // Estrin's scheme (pairs in z, then z², z⁴, z⁸) for a short dependency chain
+  const Lanes z2 = z * z;
+  const Lanes z4 = z2 * z2;
+  const Lanes z8 = z4 * z4;
+  const Lanes p01 = -0x1.5555555555555p-2 + z * 0x1.999999999934ep-3;
+  const Lanes p23 = -0x1.249249243638cp-3 + z * 0x1.c71c718549846p-4;
+  const Lanes p45 = -0x1.745d0b2a30774p-4 + z * 0x1.3b1263241485ap-4;
+  const Lanes p67 = -0x1.10fa791db53f6p-4 + z * 0x1.dfe65fb160931p-5;
+  const Lanes p89 = -0x1.a09a07c714c07p-5 + z * 0x1.4163e57d2a2aep-5;
+  const Lanes p03 = p01 + z2 * p23;
+  const Lanes p47 = p45 + z2 * p67;
+  const Lanes p8a = p89 + z2 * -0x1.3a346488de91p-6;
+  const Lanes g = (p03 + z4 * p47) + z8 * p8a;
   const Lanes result = offset_high + ((offset_low + r * z * g) + r);
   return WithSignOf(result, x);
 }
 
 /// sin(x) and cos(x) per lane (method in the file header).
-inline void SinCos(Lanes x, Lanes* sin_x, Lanes* cos_x) noexcept {
+[[gnu::always_inline]] inline void SinCos(Lanes x, Lanes* sin_x, Lanes* cos_x) noexcept {
   constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
   constexpr double kHalfPi1 = 0x1.921fb54400000p+0;
   constexpr double kHalfPi2 = 0x1.0b4611a600000p-34;
@@ -164,24 +174,22 @@ inline void SinCos(Lanes x, Lanes* sin_x, Lanes* cos_x) noexcept {
   internal::Round(x_safe * kTwoOverPi, &fn, &n);
   const Lanes y = ((x_safe - fn * kHalfPi1) - fn * kHalfPi2) - fn * kHalfPi3;
   const Lanes z = y * y;
-  const Lanes sp =
-      -1.0 / 6.0 +
-      z * (1.0 / 120.0 +
-           z * (-1.0 / 5040.0 +
-                z * (1.0 / 362880.0 +
-                     z * (-1.0 / 39916800.0 +
-                          z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0))))));
+  const Lanes z2 = z * z;
+  const Lanes z4 = z2 * z2;
+  // Taylor kernels in Estrin's scheme: sin y = y + y·z·(−1/3! + z/5! − … − z⁶/15!),
+  // cos y = 1 − z/2 + z²·(1/4! − z/6! + … + z⁶/16!) with the leading difference kept exact
+  const Lanes s01 = -1.0 / 6.0 + z * (1.0 / 120.0);
+  const Lanes s23 = -1.0 / 5040.0 + z * (1.0 / 362880.0);
+  const Lanes s45 = -1.0 / 39916800.0 + z * (1.0 / 6227020800.0);
+  const Lanes sp = (s01 + z2 * s23) + z4 * (s45 + z2 * (-1.0 / 1307674368000.0));
   const Lanes s = y + y * z * sp;
-  const Lanes cp =
-      1.0 / 24.0 +
-      z * (-1.0 / 720.0 +
-           z * (1.0 / 40320.0 +
-                z * (-1.0 / 3628800.0 +
-                     z * (1.0 / 479001600.0 +
-                          z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0))))));
+  const Lanes c01 = 1.0 / 24.0 + z * (-1.0 / 720.0);
+  const Lanes c23 = 1.0 / 40320.0 + z * (-1.0 / 3628800.0);
+  const Lanes c45 = 1.0 / 479001600.0 + z * (-1.0 / 87178291200.0);
+  const Lanes cp = (c01 + z2 * c23) + z4 * (c45 + z2 * (1.0 / 20922789888000.0));
   const Lanes hz = 0.5 * z;
   const Lanes w = 1.0 - hz;
-  const Lanes c = w + (((1.0 - w) - hz) + z * z * cp);
+  const Lanes c = w + (((1.0 - w) - hz) + z2 * cp);
   // quadrant n mod 4: sin(y + q·π/2) = s, c, −s, −c; cos = c, −s, −c, s
   const LaneMask q = n & 3;
   const LaneMask odd = (q & 1) != 0;
@@ -200,21 +208,21 @@ inline void SinCos(Lanes x, Lanes* sin_x, Lanes* cos_x) noexcept {
 }
 
 /// sin(x) per lane.
-[[nodiscard]] inline Lanes Sin(Lanes x) noexcept {
+[[nodiscard]] [[gnu::always_inline]] inline Lanes Sin(Lanes x) noexcept {
   Lanes s;
   Lanes c;
   SinCos(x, &s, &c);
   return s;
 }
 /// cos(x) per lane.
-[[nodiscard]] inline Lanes Cos(Lanes x) noexcept {
+[[nodiscard]] [[gnu::always_inline]] inline Lanes Cos(Lanes x) noexcept {
   Lanes s;
   Lanes c;
   SinCos(x, &s, &c);
   return c;
 }
 /// tan(x) = sin(x)/cos(x) per lane.
-[[nodiscard]] inline Lanes Tan(Lanes x) noexcept {
+[[nodiscard]] [[gnu::always_inline]] inline Lanes Tan(Lanes x) noexcept {
   Lanes s;
   Lanes c;
   SinCos(x, &s, &c);
@@ -222,21 +230,19 @@ inline void SinCos(Lanes x, Lanes* sin_x, Lanes* cos_x) noexcept {
 }
 
 /// e^r − 1 for |r| ≤ ln2/2 (plus rounding): r + r²·(1/2! + r/3! + … + r¹¹/13!).
-[[nodiscard]] inline Lanes Expm1Kernel(Lanes r) noexcept {
-  const Lanes p =
-      1.0 / 2.0 +
-      r * (1.0 / 6.0 +
-           r * (1.0 / 24.0 +
-                r * (1.0 / 120.0 +
-                     r * (1.0 / 720.0 +
-                          r * (1.0 / 5040.0 +
-                               r * (1.0 / 40320.0 +
-                                    r * (1.0 / 362880.0 +
-                                         r * (1.0 / 3628800.0 +
-                                              r * (1.0 / 39916800.0 +
-                                                   r * (1.0 / 479001600.0 +
-                                                        r * (1.0 / 6227020800.0)))))))))));
-  return r + r * r * p;
+[[nodiscard]] [[gnu::always_inline]] inline Lanes Expm1Kernel(Lanes r) noexcept {
+  // Estrin's scheme: pairs in r, then r², r⁴, r⁸
+  const Lanes r2 = r * r;
+  const Lanes r4 = r2 * r2;
+  const Lanes r8 = r4 * r4;
+  const Lanes p01 = 1.0 / 2.0 + r * (1.0 / 6.0);
+  const Lanes p23 = 1.0 / 24.0 + r * (1.0 / 120.0);
+  const Lanes p45 = 1.0 / 720.0 + r * (1.0 / 5040.0);
+  const Lanes p67 = 1.0 / 40320.0 + r * (1.0 / 362880.0);
+  const Lanes p89 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0);
+  const Lanes pab = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
+  const Lanes p = ((p01 + r2 * p23) + r4 * (p45 + r2 * p67)) + r8 * (p89 + r2 * pab);
+  return r + r2 * p;
 }
 
 namespace internal {
@@ -258,7 +264,7 @@ inline Lanes ExpParts(Lanes x, Lanes* scale) noexcept {
 }  // namespace internal
 
 /// e^x per lane (method in the file header).
-[[nodiscard]] inline Lanes Exp(Lanes x) noexcept {
+[[nodiscard]] [[gnu::always_inline]] inline Lanes Exp(Lanes x) noexcept {
   Lanes scale;
   const Lanes p = internal::ExpParts(x, &scale);
   return (p + 1.0) * scale;
@@ -266,7 +272,7 @@ inline Lanes ExpParts(Lanes x, Lanes* scale) noexcept {
 
 /// e^x − 1 per lane, accurate also for small |x|: 2^k·p + (2^k − 1), which is the kernel
 /// itself for |x| < ln2/2 (k = 0).
-[[nodiscard]] inline Lanes Expm1(Lanes x) noexcept {
+[[nodiscard]] [[gnu::always_inline]] inline Lanes Expm1(Lanes x) noexcept {
   Lanes scale;
   const Lanes p = internal::ExpParts(x, &scale);
   return scale * p + (scale - 1.0);

@@ -26,16 +26,6 @@ Eigen::Quaterniond ExpMap(const Eigen::Vector3d& theta) {
   return Eigen::Quaterniond(cos_half, s * theta.x(), s * theta.y(), s * theta.z());
 }
 
-/// (1 − e^(−z))/z and e^(−z) − 1 for z ≥ 0 without cancellation.
-struct Decay {
-  double minus_one;  ///< e^(−z) − 1
-  double phi;        ///< (1 − e^(−z))/z, → 1 as z → 0
-};
-Decay ExpDecay(double z) {
-  const double m = std::expm1(-z);
-  return {m, z > 1e-12 ? -m / z : 1.0 - 0.5 * z};
-}
-
 bool IsFinite(const VehicleState& s, std::size_t n) {
   bool ok = s.position_W.allFinite() && s.velocity_B.allFinite() &&
             s.angular_velocity_B.allFinite() && s.orientation_WB.coeffs().allFinite();
@@ -47,6 +37,28 @@ bool IsFinite(const VehicleState& s, std::size_t n) {
   }
   return ok;
 }
+
+}  // namespace
+
+namespace {
+
+/// What the contact geometry of one wheel gives the tyre and the chassis.
+struct WheelContact {
+  Eigen::Vector3d r_centre_B;          ///< wheel centre in B [m]
+  Eigen::Vector3d spin_B;              ///< spin axis in B
+  Eigen::Vector3d e_x, e_y;            ///< contact axes in W (road plane)
+  Eigen::Vector3d contact_W;           ///< contact point in W [m]
+  Eigen::Vector3d r_contact_B;         ///< contact point in B [m]
+  Eigen::Vector3d contact_velocity_W;  ///< [m/s]
+};
+
+/// Per-lane quantities of the tyre pass (lane k of batch b is wheel kLaneWidth·b + k).
+struct TyreLanes {
+  Lanes rho{}, fz{}, vx{}, omega{}, vsy{}, gamma{}, mirror{}, mu{}, yaw_rate{};
+  Lanes kappa{}, tan_alpha{}, bore_angle{};  ///< tyre state before the step
+};
+
+constexpr std::size_t kBatches = (kMaxVehicleWheels + kLaneWidth - 1) / kLaneWidth;
 
 }  // namespace
 
@@ -85,41 +97,44 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   const double two_a = 2.0 * d.contact_half_length;
   const bool rough = road.spec().rough;
 
+  // --- 1. contact geometry and vertical tyre, wheel by wheel
+  std::array<WheelContact, kMaxVehicleWheels> contact;
+  std::array<TyreLanes, kBatches> tyre{};
   for (std::size_t i = 0; i < n; ++i) {
     const WheelParams& wp = params.wheels[i];
     WheelState& ws = s.wheels[i];
-    WheelOutput& wo = out.wheels[i];
-    const double delta = ws.steer_angle;
+    WheelContact& wc = contact[i];
+    TyreLanes& tl = tyre[i / kLaneWidth];
+    const std::size_t k = i % kLaneWidth;
     double sin_delta = 0.0;
     double cos_delta = 0.0;
-    FastSinCos(delta, &sin_delta, &cos_delta);
-    const Eigen::Vector3d r_centre_B(wp.position_B.x(), wp.position_B.y(), params.wheel_centre_z_B);
-    const Eigen::Vector3d spin_B(-sin_delta, cos_delta, 0.0);
-    const Eigen::Vector3d spin_W = rotation * spin_B;
-    const Eigen::Vector3d centre_W = s.position_W + rotation * r_centre_B;
-    const Eigen::Vector3d centre_velocity_W = rotation * (v + w.cross(r_centre_B));
+    FastSinCos(ws.steer_angle, &sin_delta, &cos_delta);
+    wc.r_centre_B = Eigen::Vector3d(wp.position_B.x(), wp.position_B.y(), params.wheel_centre_z_B);
+    wc.spin_B = Eigen::Vector3d(-sin_delta, cos_delta, 0.0);
+    const Eigen::Vector3d spin_W = rotation * wc.spin_B;
+    const Eigen::Vector3d centre_W = s.position_W + rotation * wc.r_centre_B;
+    const Eigen::Vector3d centre_velocity_W = rotation * (v + w.cross(wc.r_centre_B));
 
     // contact axes: e_x = spin × up normalised (the wheel heading in the road plane)
     // spin_W is a unit vector: no overflow, so no hypot
     const double cos_gamma = std::sqrt(spin_W.x() * spin_W.x() + spin_W.y() * spin_W.y());
-    Eigen::Vector3d e_x(spin_W.y(), -spin_W.x(), 0.0);
+    wc.e_x = Eigen::Vector3d(spin_W.y(), -spin_W.x(), 0.0);
     if (cos_gamma > 1e-9) {
-      e_x /= cos_gamma;
+      wc.e_x /= cos_gamma;
     } else {
-      e_x = Eigen::Vector3d(rotation(0, 0), rotation(1, 0), 0.0).normalized();
+      wc.e_x = Eigen::Vector3d(rotation(0, 0), rotation(1, 0), 0.0).normalized();
     }
-    const Eigen::Vector3d e_y(-e_x.y(), e_x.x(), 0.0);
+    wc.e_y = Eigen::Vector3d(-wc.e_x.y(), wc.e_x.x(), 0.0);
     const double gamma = std::asin(std::clamp(spin_W.z(), -1.0, 1.0));
-    const Eigen::Vector3d down_W = spin_W.cross(e_x);  // in the wheel plane, towards the road
+    const Eigen::Vector3d down_W = spin_W.cross(wc.e_x);  // in the wheel plane, towards the road
 
     // road under the wheel centre, enveloped over the contact length
     const RoadSample sample = road.At(centre_W.x(), centre_W.y());
-    const double height = rough ? road.EnvelopedHeight(centre_W.x(), centre_W.y(), e_x.x(), e_x.y(),
-                                                       two_a, params.contact_samples)
+    const double height = rough ? road.EnvelopedHeight(centre_W.x(), centre_W.y(), wc.e_x.x(),
+                                                       wc.e_x.y(), two_a, params.contact_samples)
                                 : sample.height;
     const double height_rate = (height - ws.road_height) / dt;
     ws.road_height = height;
-    const double mu = std::max(sample.mu, 0.0);
 
     // vertical tyre: radial deflection along the wheel plane, unilateral spring-damper
     const double safe_cos = std::max(cos_gamma, 0.1);
@@ -135,79 +150,118 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
       dissipated += (fz - d.vertical_stiffness * rho) * rho_rate;
     }
     const double lever = in_contact ? distance : d.unloaded_radius;
-    const Eigen::Vector3d contact_W = centre_W + lever * down_W;
-    const Eigen::Vector3d r_contact_B = r_centre_B + lever * (rotation.transpose() * down_W);
-    const Eigen::Vector3d contact_velocity_W = rotation * (v + w.cross(r_contact_B));
+    wc.contact_W = centre_W + lever * down_W;
+    wc.r_contact_B = wc.r_centre_B + lever * (rotation.transpose() * down_W);
+    wc.contact_velocity_W = rotation * (v + w.cross(wc.r_contact_B));
 
-    // slips
-    const double re = EffectiveRollingRadius(params, in_contact ? rho : 0.0);
-    const double omega = ws.spin_rate;
-    const double vx = centre_velocity_W.dot(e_x);
-    const double vsx = vx - omega * re;
-    const double vsy = contact_velocity_W.dot(e_y);
-    const double wheel_yaw_rate = yaw_rate_W + ws.steer_rate;
+    tl.rho[k] = in_contact ? rho : 0.0;
+    tl.fz[k] = fz;
+    tl.vx[k] = centre_velocity_W.dot(wc.e_x);
+    tl.omega[k] = ws.spin_rate;
+    tl.vsy[k] = wc.contact_velocity_W.dot(wc.e_y);
+    tl.gamma[k] = gamma;
+    tl.mirror[k] = wp.mirror_tyre ? -1.0 : 1.0;
+    tl.mu[k] = std::max(sample.mu, 0.0);
+    tl.yaw_rate[k] = yaw_rate_W + ws.steer_rate;
+    tl.kappa[k] = ws.slip.kappa;
+    tl.tan_alpha[k] = ws.slip.tan_alpha;
+    tl.bore_angle[k] = ws.bore_angle;
+  }
 
-    double fx = 0.0;
-    double fy = 0.0;
-    double mz = 0.0;
-    double my = 0.0;
-    double bore = 0.0;
-    double slip_angle = 0.0;  // atan(tan α') of the state after the step
-    if (fz > 0.0) {
-      const RelaxationLengths lengths = ComputeRelaxationLengths(params.tyre, fz, gamma);
-      const RelaxationState before = ws.slip;
-      RelaxationInput relax_in;
-      relax_in.vx = vx;
-      relax_in.slip_velocity_x = vsx;
-      relax_in.slip_velocity_y = vsy;
-      relax_in.lengths = lengths;
-      const RelaxationOutput slips = Step(d.relaxation_constants, relax_in, dt, &ws.slip);
-      slip_angle = slips.alpha;
-      const double mirror = wp.mirror_tyre ? -1.0 : 1.0;
-      const MagicFormulaLoad load =
-          ComputeMagicFormulaLoad(params.tyre, d.tyre_constants, fz, mirror * gamma, mu);
-      MagicFormulaSlip mf_slip;
-      mf_slip.kappa = slips.kappa;
-      mf_slip.alpha = mirror * slips.alpha;
-      mf_slip.tan_alpha = mirror * slips.tan_alpha;
-      mf_slip.vx = vx;
-      const MagicFormulaOutput mf =
-          EvaluateMagicFormula(params.tyre, d.tyre_constants, load, mf_slip);
-      fx = mf.fx;
-      fy = mirror * mf.fy;
-      mz = mirror * mf.mz;
-      my = mf.my;
+  // --- 2. the tyres, kLaneWidth wheels at a time: relaxed slips, Magic Formula, carcass
+  // damping, bore torque (a lifted wheel's patch carries no force and no deflection)
+  for (std::size_t b = 0; b * kLaneWidth < n; ++b) {
+    const TyreLanes& tl = tyre[b];
+    const LaneMask loaded = tl.fz > 0.0;
+    const Lanes re = EffectiveRollingRadius(params, tl.rho);
+    RelaxationLanesInput relax_in;
+    relax_in.vx = tl.vx;
+    relax_in.slip_velocity_x = tl.vx - tl.omega * re;
+    relax_in.slip_velocity_y = tl.vsy;
+    ComputeRelaxationLengths(params.tyre, tl.fz, tl.gamma, &relax_in.sigma_kappa,
+                             &relax_in.sigma_alpha);
+    Lanes kappa = tl.kappa;
+    Lanes tan_alpha = tl.tan_alpha;
+    const Lanes alpha = Step(d.relaxation_constants, relax_in, dt, &kappa, &tan_alpha);
 
-      // carcass damping on the realised patch deflection rate (zero in steady state and
-      // while the patch slides at the slip bound), limited to the friction peak
-      const double sigma_kappa = std::max(lengths.sigma_kappa, params.relaxation.min_length);
-      const double sigma_alpha = std::max(lengths.sigma_alpha, params.relaxation.min_length);
-      const double ux_rate = sigma_kappa * (ws.slip.kappa - before.kappa) / dt;
-      const double uy_rate = sigma_alpha * (ws.slip.tan_alpha - before.tan_alpha) / dt;
-      const double limit_x = std::max(std::abs(fx), d.peak_friction_x * mu * fz);
-      const double limit_y = std::max(std::abs(fy), d.peak_friction_y * mu * fz);
-      fx = std::clamp(fx + d.patch_damping_x * ux_rate, -limit_x, limit_x);
-      fy = std::clamp(fy - d.patch_damping_y * uy_rate, -limit_y, limit_y);
+    MagicFormulaLanesInput mf_in;
+    mf_in.fz = tl.fz;
+    mf_in.kappa = kappa;
+    mf_in.alpha = tl.mirror * alpha;
+    mf_in.tan_alpha = tl.mirror * tan_alpha;
+    mf_in.gamma = tl.mirror * tl.gamma;
+    mf_in.vx = tl.vx;
+    mf_in.friction_scale = tl.mu;
+    const MagicFormulaLanesOutput mf = EvaluateMagicFormula(params.tyre, d.tyre_constants, mf_in);
 
-      // bore torque: patch twist σ_b·dφ/dt + |Vx|·φ = σ_b·(wheel yaw rate), sliding at the limit
-      const double twist_before = ws.bore_angle;
-      const Decay decay = ExpDecay(std::abs(vx) * dt / d.bore_relaxation_length);
-      double twist = twist_before * (1.0 + decay.minus_one) + wheel_yaw_rate * dt * decay.phi;
-      const double bore_limit = mu * fz * d.bore_radius;
-      const double twist_limit = bore_limit / d.bore_stiffness;
-      twist = std::clamp(twist, -twist_limit, twist_limit);
-      const double twist_rate = (twist - twist_before) / dt;
-      bore = std::clamp(-d.bore_stiffness * twist - d.bore_damping * twist_rate, -bore_limit,
-                        bore_limit);
-      ws.bore_angle = twist;
-      dissipated += -bore * wheel_yaw_rate -
-                    0.5 * d.bore_stiffness * (twist * twist - twist_before * twist_before) / dt;
-      dissipated += -mz * wheel_yaw_rate;
-    } else {
-      // an unloaded patch carries no deflection
-      ws.slip = RelaxationState{};
-      ws.bore_angle = 0.0;
+    // carcass damping on the realised patch deflection rate (zero in steady state and
+    // while the patch slides at the slip bound), limited to the friction peak
+    const double min_length = params.relaxation.min_length;
+    const Lanes sigma_kappa = lanes::Max(relax_in.sigma_kappa, min_length);
+    const Lanes sigma_alpha = lanes::Max(relax_in.sigma_alpha, min_length);
+    const Lanes ux_rate = sigma_kappa * (kappa - tl.kappa) / dt;
+    const Lanes uy_rate = sigma_alpha * (tan_alpha - tl.tan_alpha) / dt;
+    const Lanes fy_raw = tl.mirror * mf.fy;
+    const Lanes limit_x = lanes::Max(lanes::Abs(mf.fx), d.peak_friction_x * tl.mu * tl.fz);
+    const Lanes limit_y = lanes::Max(lanes::Abs(fy_raw), d.peak_friction_y * tl.mu * tl.fz);
+    const Lanes fx = lanes::Clamp(mf.fx + d.patch_damping_x * ux_rate, -limit_x, limit_x);
+    const Lanes fy = lanes::Clamp(fy_raw - d.patch_damping_y * uy_rate, -limit_y, limit_y);
+    const Lanes mz = tl.mirror * mf.mz;
+
+    // bore torque: patch twist σ_b·dφ/dt + |Vx|·φ = σ_b·(wheel yaw rate), sliding at the limit
+    const Lanes z = lanes::Abs(tl.vx) * dt / d.bore_relaxation_length;
+    const Lanes decay = lanes::Expm1(-z);
+    const Lanes phi = lanes::Select(z > 1e-12, -decay / z, 1.0 - 0.5 * z);
+    const Lanes bore_limit = tl.mu * tl.fz * d.bore_radius;
+    const Lanes twist_limit = bore_limit / d.bore_stiffness;
+    const Lanes twist = lanes::Clamp(tl.bore_angle * (1.0 + decay) + tl.yaw_rate * dt * phi,
+                                     -twist_limit, twist_limit);
+    const Lanes twist_rate = (twist - tl.bore_angle) / dt;
+    const Lanes bore = lanes::Clamp(-d.bore_stiffness * twist - d.bore_damping * twist_rate,
+                                    -bore_limit, bore_limit);
+    const Lanes patch_loss =
+        -bore * tl.yaw_rate -
+        0.5 * d.bore_stiffness * (twist * twist - tl.bore_angle * tl.bore_angle) / dt -
+        mz * tl.yaw_rate;
+
+    for (std::size_t k = 0; k < kLaneWidth && b * kLaneWidth + k < n; ++k) {
+      const std::size_t i = b * kLaneWidth + k;
+      WheelState& ws = s.wheels[i];
+      WheelOutput& wo = out.wheels[i];
+      const bool on = loaded[k] != 0;
+      ws.slip.kappa = on ? kappa[k] : 0.0;
+      ws.slip.tan_alpha = on ? tan_alpha[k] : 0.0;
+      ws.bore_angle = on ? twist[k] : 0.0;
+      wo.fz = tl.fz[k];
+      wo.fx = on ? fx[k] : 0.0;
+      wo.fy = on ? fy[k] : 0.0;
+      wo.mz = on ? mz[k] : 0.0;
+      wo.bore_torque = on ? bore[k] : 0.0;
+      wo.slip_angle = on ? alpha[k] : 0.0;
+      wo.effective_radius = re[k];
+      wo.camber = tl.gamma[k];
+      wo.mu = tl.mu[k];
+      // rolling resistance moment, kept in the motor field until the spin DOF uses it
+      wo.motor_torque = on ? mf.my[k] : 0.0;
+      if (on) dissipated += patch_loss[k];
     }
+  }
+
+  // --- 3. motor, brake, spin and steering DOF, and the chassis loads, wheel by wheel
+  for (std::size_t i = 0; i < n; ++i) {
+    const WheelParams& wp = params.wheels[i];
+    WheelState& ws = s.wheels[i];
+    WheelOutput& wo = out.wheels[i];
+    const WheelContact& wc = contact[i];
+    const double fz = wo.fz;
+    const double fx = wo.fx;
+    const double fy = wo.fy;
+    const double mz = wo.mz;
+    const double my = wo.motor_torque;
+    const double bore = wo.bore_torque;
+    const double re = wo.effective_radius;
+    const double omega = ws.spin_rate;
+    const double vx = tyre[i / kLaneWidth].vx[i % kLaneWidth];
 
     // motor through the gear: losses both ways (regeneration needs ratio/η at the wheel)
     const MotorParams& motor = params.motor;
@@ -267,39 +321,30 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     ws.steer_rate = rate_new;
 
     // chassis: tyre force at the contact point, joint reactions
-    const Eigen::Vector3d force_W = fx * e_x + fy * e_y + fz * up_W;
+    const Eigen::Vector3d force_W = fx * wc.e_x + fy * wc.e_y + fz * up_W;
     const Eigen::Vector3d tyre_force_B = rotation.transpose() * force_W;
     force_B += tyre_force_B;
-    moment_B += r_contact_B.cross(tyre_force_B);
-    moment_B += (re * fx - drive_torque + spin_friction) * spin_B;
+    moment_B += wc.r_contact_B.cross(tyre_force_B);
+    moment_B += (re * fx - drive_torque + spin_friction) * wc.spin_B;
     moment_B.z() += steer_reaction;
 
     // powers: slip as applied (the chassis sees Re·Fx about the spin axis, the wheel −Re·Fx)
-    const double spin_pitch = spin_B.dot(w);
-    dissipated += -fx * (contact_velocity_W.dot(e_x) + re * spin_pitch - re * omega_mid) -
-                  fy * contact_velocity_W.dot(e_y) - my * omega_mid;
+    const double spin_pitch = wc.spin_B.dot(w);
+    dissipated += -fx * (wc.contact_velocity_W.dot(wc.e_x) + re * spin_pitch - re * omega_mid) -
+                  fy * wc.contact_velocity_W.dot(wc.e_y) - my * omega_mid;
     drive_power += drive_torque * omega_mid + steer_torque * steer_rate_mid;
     wheel_energy += 0.5 * spin_inertia * omega * omega + 0.5 * wp.steer_inertia * rate * rate;
 
     wo.steer_angle = ws.steer_angle;
     wo.steer_rate = ws.steer_rate;
     wo.spin_rate = ws.spin_rate;
-    wo.fz = fz;
-    wo.fx = fx;
-    wo.fy = fy;
-    wo.mz = mz;
-    wo.bore_torque = bore;
     wo.slip_ratio = ws.slip.kappa;
-    wo.slip_angle = slip_angle;
-    wo.camber = gamma;
     wo.motor_torque = motor_torque;
     wo.drive_torque = drive_torque;
     wo.brake_torque = -brake;
     wo.steer_torque = steer_torque;
-    wo.effective_radius = re;
-    wo.mu = mu;
-    wo.contact_x = contact_W.x();
-    wo.contact_y = contact_W.y();
+    wo.contact_x = wc.contact_W.x();
+    wo.contact_y = wc.contact_W.y();
     wo.in_contact = fz > 0.0;
     wo.motor_saturated = std::abs(demand) > motor_limit;
     if (!(fz > 0.0)) ++out.wheels_lifted;

@@ -246,6 +246,8 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
 /// Re = R0 − ρ/3).
 [[nodiscard]] double EffectiveRollingRadius(const VehicleParams& params,
                                             double deflection) noexcept;
+/// The same per lane (lane k: deflection[k]); the single-wheel function is lane 0 of this.
+[[nodiscard]] Lanes EffectiveRollingRadius(const VehicleParams& params, Lanes deflection) noexcept;
 
 /// Largest motor-side torque the motor can give at wheel rate `wheel_rate` [rad/s] (≥ 0).
 [[nodiscard]] double MotorTorqueLimit(const MotorParams& motor, double wheel_rate) noexcept;

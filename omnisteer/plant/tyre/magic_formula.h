@@ -51,6 +51,7 @@
 /// Fz ≤ FZMAX); Fz ≤ 0 gives zero forces. The evaluation is `noexcept`, allocates nothing
 /// and returns finite values for every finite input.
 
+#include "omnisteer/core/lanes.h"
 #include "omnisteer/plant/tyre/magic_formula_params.h"
 
 namespace omnisteer::plant {
@@ -76,9 +77,8 @@ struct MagicFormulaOutput {
 /// Whether the combined-slip weighting functions are applied (USE_MODE 4) or not (3).
 enum class SlipCombination { kPure, kCombined };
 
-/// Evaluates the steady-state Magic Formula (equations in the file header). The simple entry
-/// point: it derives `MagicFormulaConstants` and `MagicFormulaLoad` and calls the fast path
-/// below, so the same inputs give the same bits either way.
+/// Evaluates the steady-state Magic Formula (equations in the file header) for one tyre: lane 0
+/// of the lane-parallel evaluation below, so the same inputs give the same bits either way.
 [[nodiscard]] MagicFormulaOutput EvaluateMagicFormula(
     const MagicFormulaParams& params, const MagicFormulaInput& input,
     SlipCombination combination = SlipCombination::kCombined) noexcept;
@@ -105,46 +105,32 @@ struct MagicFormulaConstants {
 [[nodiscard]] MagicFormulaConstants MakeMagicFormulaConstants(
     const MagicFormulaParams& params) noexcept;
 
-/// Everything that depends on load, camber and road friction but not on the slips, for one
-/// wheel and step (see `ComputeMagicFormulaLoad`); symbols as in the file header.
-struct MagicFormulaLoad {
-  bool in_contact = false;  ///< Fz > 0 and all inputs finite; otherwise the forces are zero
-  double fz = 0.0;          ///< load clamped to FZMAX [N]
-  double dfz = 0.0;         ///< (Fz − Fz0')/Fz0'
-  double gamma = 0.0;       ///< camber clamped to CAMMIN..CAMMAX [rad]
-  double mu_y = 0.0;        ///< μy
-  double shx = 0.0, dx = 0.0, ex_base = 0.0, kx = 0.0, bx = 0.0, svx = 0.0;  ///< pure Fx
-  double shy = 0.0, dy = 0.0, ey_base = 0.0, ey_gamma = 0.0;                 ///< pure Fy
-  double kya = 0.0, kya_safe = 0.0, by = 0.0, svy = 0.0;                     ///< pure Fy
-  double exa = 0.0, shyk = 0.0, eyk = 0.0, dvyk = 0.0;                 ///< combined-slip weighting
-  double gamma_z = 0.0, sht = 0.0, tan_sht = 0.0, bt = 0.0, dt = 0.0;  ///< trail
-  double et_base = 0.0, et_sign = 0.0;                                 ///< trail curvature
-  double shf = 0.0, tan_shf = 0.0, br = 0.0, dr = 0.0;                 ///< residual torque
-  double s_base = 0.0;   ///< s/(R0·LS) without the Fy term
-  double my_base = 0.0;  ///< −R0·Fz·LMY [N m] (rolling resistance factor)
+/// One evaluation per lane: the tyres of several wheels at once (lane k is wheel k), with the
+/// per-file `constants` of `params`. Every lane computes exactly what
+/// `EvaluateMagicFormula(params, input)` computes for its own inputs (that function is lane 0
+/// of this one), whatever the other lanes hold.
+struct MagicFormulaLanesInput {
+  Lanes fz{};                  ///< vertical load [N] (≤ 0 or NaN: the lane has no force)
+  Lanes kappa{};               ///< κ [-]
+  Lanes alpha{};               ///< α [rad]
+  Lanes tan_alpha{};           ///< tan α (must match alpha; the relaxation state carries it)
+  Lanes gamma{};               ///< γ [rad]
+  Lanes vx{};                  ///< wheel-centre speed [m/s] (rolling resistance only)
+  Lanes friction_scale = lanes::Splat(1.0);  ///< road μ / nominal μ
 };
 
-/// The load terms at `fz` [N], camber `gamma` [rad] and road friction scale
-/// `friction_scale` (inputs as in `MagicFormulaInput`; one exp and at most two tan).
-[[nodiscard]] MagicFormulaLoad ComputeMagicFormulaLoad(const MagicFormulaParams& params,
-                                                       const MagicFormulaConstants& constants,
-                                                       double fz, double gamma,
-                                                       double friction_scale) noexcept;
-
-/// The slips of one evaluation on the fast path.
-struct MagicFormulaSlip {
-  double kappa = 0.0;      ///< κ [-]
-  double alpha = 0.0;      ///< α [rad]
-  double tan_alpha = 0.0;  ///< tan α (must match alpha; the relaxation state carries it)
-  double vx = 0.0;         ///< wheel-centre speed [m/s] (rolling resistance only)
+/// Forces and moments per lane, axes as in `MagicFormulaOutput`.
+struct MagicFormulaLanesOutput {
+  Lanes fx{};  ///< [N]
+  Lanes fy{};  ///< [N]
+  Lanes mz{};  ///< [N m]
+  Lanes my{};  ///< [N m]
 };
 
-/// The fast path: the Magic Formula from precomputed per-file (`constants` of `params`) and
-/// per-load terms. Equals `EvaluateMagicFormula(params, input)` at the same load and slips
-/// (up to the rounding of tan α when it comes from elsewhere).
-[[nodiscard]] MagicFormulaOutput EvaluateMagicFormula(
+/// The lane-parallel Magic Formula (equations in the file header).
+[[nodiscard]] MagicFormulaLanesOutput EvaluateMagicFormula(
     const MagicFormulaParams& params, const MagicFormulaConstants& constants,
-    const MagicFormulaLoad& load, const MagicFormulaSlip& slip,
+    const MagicFormulaLanesInput& input,
     SlipCombination combination = SlipCombination::kCombined) noexcept;
 
 }  // namespace omnisteer::plant

@@ -7,42 +7,51 @@ namespace omnisteer::plant {
 
 namespace {
 
+using lanes::Select;
+using lanes::Splat;
+
 /// x(dt) of σ·dx/dt + v·x = u with x(0) = x0 and v ≥ 0, σ > 0 (exact for constant u, v).
-double FirstOrderStep(double x0, double u, double v, double sigma, double dt) {
-  const double z = v * dt / sigma;
+Lanes FirstOrderStep(Lanes x0, Lanes u, Lanes v, Lanes sigma, double dt) {
+  const Lanes z = v * dt / sigma;
   // decay = exp(−z) − 1 without cancellation; phi = (1 − exp(−z))/z → 1 as z → 0
-  const double decay = std::expm1(-z);
-  const double phi = z > 1e-12 ? -decay / z : 1.0 - 0.5 * z;
+  const Lanes decay = lanes::Expm1(-z);
+  const Lanes phi = Select(z > 1e-12, -decay / z, 1.0 - 0.5 * z);
   return x0 * (1.0 + decay) + u * dt / sigma * phi;
 }
 
-double Finite(double x) { return std::isfinite(x) ? x : 0.0; }
+Lanes Finite(Lanes x) { return lanes::SelectOrZero(lanes::IsFinite(x), x); }
 
 }  // namespace
 
-RelaxationLengths ComputeRelaxationLengths(const MagicFormulaParams& params, double fz,
-                                           double gamma) noexcept {
-  RelaxationLengths out;
-  if (!(fz > 0.0)) return out;
+void ComputeRelaxationLengths(const MagicFormulaParams& params, Lanes fz, Lanes gamma,
+                              Lanes* sigma_kappa, Lanes* sigma_alpha) noexcept {
+  const LaneMask loaded = fz > 0.0;
   const TyreScalingParams& ls = params.scaling;
   const double r0 = params.dimension.unloaded_radius;
   const double fz0 = params.vertical.fnomin * ls.lfzo;
-  const double dfz = (fz - fz0) / fz0;
+  const Lanes dfz = (fz - fz0) / fz0;
   const TyreLongitudinalParams& lon = params.longitudinal;
-  out.sigma_kappa = std::max(
-      fz * (lon.ptx1 + lon.ptx2 * dfz) * std::exp(-lon.ptx3 * dfz) * (r0 / fz0) * ls.lsgkp, 0.0);
+  const Lanes sk = lanes::Max(
+      fz * (lon.ptx1 + lon.ptx2 * dfz) * lanes::Exp(-lon.ptx3 * dfz) * (r0 / fz0) * ls.lsgkp, 0.0);
+  Lanes sa = Splat(0.0);
   const TyreLateralParams& lat = params.lateral;
   if (lat.pty2 > 0.0) {
     // sin(2·atan(x)) = 2x/(1 + x²)
-    const double x = fz / (lat.pty2 * fz0);
-    out.sigma_alpha =
-        std::max(lat.pty1 * (2.0 * x / (1.0 + x * x)) *
-                     (1.0 - lat.pky3 * std::abs(gamma * ls.lgay)) * r0 * ls.lfzo * ls.lsgal,
-                 0.0);
+    const Lanes x = fz / (lat.pty2 * fz0);
+    sa = lanes::Max(lat.pty1 * (2.0 * x / (1.0 + x * x)) *
+                        (1.0 - lat.pky3 * lanes::Abs(gamma * ls.lgay)) * r0 * ls.lfzo * ls.lsgal,
+                    0.0);
   }
-  out.sigma_kappa = Finite(out.sigma_kappa);
-  out.sigma_alpha = Finite(out.sigma_alpha);
-  return out;
+  *sigma_kappa = lanes::SelectOrZero(loaded, Finite(sk));
+  *sigma_alpha = lanes::SelectOrZero(loaded, Finite(sa));
+}
+
+RelaxationLengths ComputeRelaxationLengths(const MagicFormulaParams& params, double fz,
+                                           double gamma) noexcept {
+  Lanes sk;
+  Lanes sa;
+  ComputeRelaxationLengths(params, Splat(fz), Splat(gamma), &sk, &sa);
+  return {sk[0], sa[0]};
 }
 
 RelaxationParams MakeRelaxationParams(const MagicFormulaParams& params) {
@@ -60,43 +69,50 @@ RelaxationConstants MakeRelaxationConstants(const RelaxationParams& params) noex
   return c;
 }
 
-namespace {
-
-RelaxationOutput StepWithBound(const RelaxationParams& params, double max_tan,
-                               const RelaxationInput& input, double dt,
-                               RelaxationState* state) noexcept {
-  const double speed = Finite(std::abs(input.vx));
+Lanes Step(const RelaxationConstants& constants, const RelaxationLanesInput& input, double dt,
+           Lanes* kappa, Lanes* tan_alpha) noexcept {
+  const RelaxationParams& params = constants.params;
+  const double max_tan = constants.max_tan_alpha;
+  const Lanes speed = Finite(lanes::Abs(input.vx));
   const double step = std::isfinite(dt) ? std::max(dt, 0.0) : 0.0;
-  const double sigma_kappa = std::max(Finite(input.lengths.sigma_kappa), params.min_length);
-  const double sigma_alpha = std::max(Finite(input.lengths.sigma_alpha), params.min_length);
+  const Lanes sigma_kappa = lanes::Max(Finite(input.sigma_kappa), params.min_length);
+  const Lanes sigma_alpha = lanes::Max(Finite(input.sigma_alpha), params.min_length);
 
   // exact first-order lag of each slip
-  const double kappa =
-      FirstOrderStep(state->kappa, -Finite(input.slip_velocity_x), speed, sigma_kappa, step);
-  const double tan_alpha =
-      FirstOrderStep(state->tan_alpha, Finite(input.slip_velocity_y), speed, sigma_alpha, step);
+  const Lanes kappa_new =
+      FirstOrderStep(*kappa, -Finite(input.slip_velocity_x), speed, sigma_kappa, step);
+  const Lanes tan_alpha_new =
+      FirstOrderStep(*tan_alpha, Finite(input.slip_velocity_y), speed, sigma_alpha, step);
 
   // a deflection beyond the slip range means the patch slides
-  state->kappa = std::clamp(Finite(kappa), -params.max_abs_kappa, params.max_abs_kappa);
-  state->tan_alpha = std::clamp(Finite(tan_alpha), -max_tan, max_tan);
-
-  RelaxationOutput out;
-  out.kappa = state->kappa;
-  out.alpha = std::atan(state->tan_alpha);
-  out.tan_alpha = state->tan_alpha;
-  return out;
-}
-
-}  // namespace
-
-RelaxationOutput Step(const RelaxationParams& params, const RelaxationInput& input, double dt,
-                      RelaxationState* state) noexcept {
-  return StepWithBound(params, std::tan(params.max_abs_alpha), input, dt, state);
+  *kappa = lanes::Clamp(Finite(kappa_new), -params.max_abs_kappa, params.max_abs_kappa);
+  *tan_alpha = lanes::Clamp(Finite(tan_alpha_new), -max_tan, max_tan);
+  return lanes::Atan(*tan_alpha);
 }
 
 RelaxationOutput Step(const RelaxationConstants& constants, const RelaxationInput& input, double dt,
                       RelaxationState* state) noexcept {
-  return StepWithBound(constants.params, constants.max_tan_alpha, input, dt, state);
+  RelaxationLanesInput in;
+  in.vx = Splat(input.vx);
+  in.slip_velocity_x = Splat(input.slip_velocity_x);
+  in.slip_velocity_y = Splat(input.slip_velocity_y);
+  in.sigma_kappa = Splat(input.lengths.sigma_kappa);
+  in.sigma_alpha = Splat(input.lengths.sigma_alpha);
+  Lanes kappa = Splat(state->kappa);
+  Lanes tan_alpha = Splat(state->tan_alpha);
+  const Lanes alpha = Step(constants, in, dt, &kappa, &tan_alpha);
+  state->kappa = kappa[0];
+  state->tan_alpha = tan_alpha[0];
+  RelaxationOutput out;
+  out.kappa = kappa[0];
+  out.alpha = alpha[0];
+  out.tan_alpha = tan_alpha[0];
+  return out;
+}
+
+RelaxationOutput Step(const RelaxationParams& params, const RelaxationInput& input, double dt,
+                      RelaxationState* state) noexcept {
+  return Step(MakeRelaxationConstants(params), input, dt, state);
 }
 
 }  // namespace omnisteer::plant

@@ -21,6 +21,7 @@
 /// the slip range of the tyre file so that a standing tyre pushed sideways saturates
 /// (the patch slides) instead of winding up.
 
+#include "omnisteer/core/lanes.h"
 #include "omnisteer/plant/tyre/magic_formula_params.h"
 
 namespace omnisteer::plant {
@@ -86,5 +87,25 @@ RelaxationOutput Step(const RelaxationParams& params, const RelaxationInput& inp
 /// The same step with the bound precomputed (bit-identical to the overload above).
 RelaxationOutput Step(const RelaxationConstants& constants, const RelaxationInput& input, double dt,
                       RelaxationState* state) noexcept;
+
+/// Relaxation lengths of several tyres at once (lane k: load fz[k], camber gamma[k]); each
+/// lane equals `ComputeRelaxationLengths(params, fz[k], gamma[k])`.
+void ComputeRelaxationLengths(const MagicFormulaParams& params, Lanes fz, Lanes gamma,
+                              Lanes* sigma_kappa, Lanes* sigma_alpha) noexcept;
+
+/// Inputs of several tyres held over one step (fields as in `RelaxationInput`, one per lane).
+struct RelaxationLanesInput {
+  Lanes vx{};               ///< [m/s]
+  Lanes slip_velocity_x{};  ///< Vsx [m/s]
+  Lanes slip_velocity_y{};  ///< Vsy [m/s]
+  Lanes sigma_kappa{};      ///< σκ [m]
+  Lanes sigma_alpha{};      ///< σα [m]
+};
+
+/// Advances the transient slips of several tyres by `dt` [s]: lane k of `kappa` and
+/// `tan_alpha` is the state of tyre k. Returns α' = atan(tan α') per lane. Each lane equals the
+/// single-tyre `Step` (which is lane 0 of this one).
+Lanes Step(const RelaxationConstants& constants, const RelaxationLanesInput& input, double dt,
+           Lanes* kappa, Lanes* tan_alpha) noexcept;
 
 }  // namespace omnisteer::plant
