@@ -160,6 +160,16 @@ inline void Round(Lanes v, Lanes* as_double, LaneMask* as_integer) noexcept {
   return WithSignOf(result, x);
 }
 
+/// atan2(y, x) per lane [rad], in [−π, π]: atan(y/x) moved by ±π for x < 0 (y/x = ±∞ at
+/// x = 0 gives ±π/2; atan2(0, 0) = 0). A few ulps, as `Atan` plus the rounding of y/x.
+[[nodiscard]] [[gnu::always_inline]] inline Lanes Atan2(Lanes y, Lanes x) noexcept {
+  constexpr double kPi = 0x1.921fb54442d18p+1;
+  const Lanes base = Atan(y / x);
+  const Lanes turned = base + Select(y < 0.0, Splat(-kPi), Splat(kPi));
+  const Lanes result = Select(x < 0.0, turned, base);
+  return Select((x == 0.0) & (y == 0.0), Splat(0.0), result);
+}
+
 /// sin(x) and cos(x) per lane (method in the file header).
 [[gnu::always_inline]] inline void SinCos(Lanes x, Lanes* sin_x, Lanes* cos_x) noexcept {
   constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;

@@ -54,7 +54,8 @@ struct WheelContact {
 
 /// Per-lane quantities of the tyre pass (lane k of batch b is wheel kLaneWidth·b + k).
 struct TyreLanes {
-  Lanes rho{}, fz{}, vx{}, omega{}, vsy{}, gamma{}, mirror{}, mu{}, yaw_rate{};
+  Lanes rho{}, fz{}, vx{}, omega{}, vsy{}, mirror{}, mu{}, yaw_rate{};
+  Lanes spin_z{}, cos_gamma{};  ///< world z of the spin axis and its horizontal length
   Lanes kappa{}, tan_alpha{}, bore_angle{};  ///< tyre state before the step
 };
 
@@ -97,6 +98,19 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   const double two_a = 2.0 * d.contact_half_length;
   const bool rough = road.spec().rough;
 
+  const double inv_dt = 1.0 / dt;
+  const double inv_low_speed = d.low_speed > 0.0 ? 1.0 / d.low_speed : 0.0;
+  // steering angles' sines and cosines, kLaneWidth wheels at a time
+  std::array<Lanes, kBatches> sin_delta{};
+  std::array<Lanes, kBatches> cos_delta{};
+  for (std::size_t b = 0; b * kLaneWidth < n; ++b) {
+    Lanes delta{};
+    for (std::size_t k = 0; k < kLaneWidth && b * kLaneWidth + k < n; ++k) {
+      delta[k] = s.wheels[b * kLaneWidth + k].steer_angle;
+    }
+    lanes::SinCos(delta, &sin_delta[b], &cos_delta[b]);
+  }
+
   // --- 1. contact geometry and vertical tyre, wheel by wheel
   std::array<WheelContact, kMaxVehicleWheels> contact;
   std::array<TyreLanes, kBatches> tyre{};
@@ -106,11 +120,10 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     WheelContact& wc = contact[i];
     TyreLanes& tl = tyre[i / kLaneWidth];
     const std::size_t k = i % kLaneWidth;
-    double sin_delta = 0.0;
-    double cos_delta = 0.0;
-    FastSinCos(ws.steer_angle, &sin_delta, &cos_delta);
+    const double sin_d = sin_delta[i / kLaneWidth][k];
+    const double cos_d = cos_delta[i / kLaneWidth][k];
     wc.r_centre_B = Eigen::Vector3d(wp.position_B.x(), wp.position_B.y(), params.wheel_centre_z_B);
-    wc.spin_B = Eigen::Vector3d(-sin_delta, cos_delta, 0.0);
+    wc.spin_B = Eigen::Vector3d(-sin_d, cos_d, 0.0);
     const Eigen::Vector3d spin_W = rotation * wc.spin_B;
     const Eigen::Vector3d centre_W = s.position_W + rotation * wc.r_centre_B;
     const Eigen::Vector3d centre_velocity_W = rotation * (v + w.cross(wc.r_centre_B));
@@ -125,7 +138,6 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
       wc.e_x = Eigen::Vector3d(rotation(0, 0), rotation(1, 0), 0.0).normalized();
     }
     wc.e_y = Eigen::Vector3d(-wc.e_x.y(), wc.e_x.x(), 0.0);
-    const double gamma = std::asin(std::clamp(spin_W.z(), -1.0, 1.0));
     const Eigen::Vector3d down_W = spin_W.cross(wc.e_x);  // in the wheel plane, towards the road
 
     // road under the wheel centre, enveloped over the contact length
@@ -133,7 +145,7 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     const double height = rough ? road.EnvelopedHeight(centre_W.x(), centre_W.y(), wc.e_x.x(),
                                                        wc.e_x.y(), two_a, params.contact_samples)
                                 : sample.height;
-    const double height_rate = (height - ws.road_height) / dt;
+    const double height_rate = (height - ws.road_height) * inv_dt;
     ws.road_height = height;
 
     // vertical tyre: radial deflection along the wheel plane, unilateral spring-damper
@@ -159,7 +171,8 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     tl.vx[k] = centre_velocity_W.dot(wc.e_x);
     tl.omega[k] = ws.spin_rate;
     tl.vsy[k] = wc.contact_velocity_W.dot(wc.e_y);
-    tl.gamma[k] = gamma;
+    tl.spin_z[k] = spin_W.z();
+    tl.cos_gamma[k] = cos_gamma;
     tl.mirror[k] = wp.mirror_tyre ? -1.0 : 1.0;
     tl.mu[k] = std::max(sample.mu, 0.0);
     tl.yaw_rate[k] = yaw_rate_W + ws.steer_rate;
@@ -173,12 +186,14 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   for (std::size_t b = 0; b * kLaneWidth < n; ++b) {
     const TyreLanes& tl = tyre[b];
     const LaneMask loaded = tl.fz > 0.0;
+    // camber: the wheel plane's lean, atan(spin_z/cos γ) = asin(spin_z) for the unit spin axis
+    const Lanes gamma = lanes::Atan(tl.spin_z / tl.cos_gamma);
     const Lanes re = EffectiveRollingRadius(params, tl.rho);
     RelaxationLanesInput relax_in;
     relax_in.vx = tl.vx;
     relax_in.slip_velocity_x = tl.vx - tl.omega * re;
     relax_in.slip_velocity_y = tl.vsy;
-    ComputeRelaxationLengths(params.tyre, tl.fz, tl.gamma, &relax_in.sigma_kappa,
+    ComputeRelaxationLengths(params.tyre, tl.fz, gamma, &relax_in.sigma_kappa,
                              &relax_in.sigma_alpha);
     Lanes kappa = tl.kappa;
     Lanes tan_alpha = tl.tan_alpha;
@@ -189,7 +204,7 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     mf_in.kappa = kappa;
     mf_in.alpha = tl.mirror * alpha;
     mf_in.tan_alpha = tl.mirror * tan_alpha;
-    mf_in.gamma = tl.mirror * tl.gamma;
+    mf_in.gamma = tl.mirror * gamma;
     mf_in.vx = tl.vx;
     mf_in.friction_scale = tl.mu;
     const MagicFormulaLanesOutput mf = EvaluateMagicFormula(params.tyre, d.tyre_constants, mf_in);
@@ -199,8 +214,8 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     const double min_length = params.relaxation.min_length;
     const Lanes sigma_kappa = lanes::Max(relax_in.sigma_kappa, min_length);
     const Lanes sigma_alpha = lanes::Max(relax_in.sigma_alpha, min_length);
-    const Lanes ux_rate = sigma_kappa * (kappa - tl.kappa) / dt;
-    const Lanes uy_rate = sigma_alpha * (tan_alpha - tl.tan_alpha) / dt;
+    const Lanes ux_rate = sigma_kappa * (kappa - tl.kappa) * inv_dt;
+    const Lanes uy_rate = sigma_alpha * (tan_alpha - tl.tan_alpha) * inv_dt;
     const Lanes fy_raw = tl.mirror * mf.fy;
     const Lanes limit_x = lanes::Max(lanes::Abs(mf.fx), d.peak_friction_x * tl.mu * tl.fz);
     const Lanes limit_y = lanes::Max(lanes::Abs(fy_raw), d.peak_friction_y * tl.mu * tl.fz);
@@ -216,12 +231,12 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     const Lanes twist_limit = bore_limit / d.bore_stiffness;
     const Lanes twist = lanes::Clamp(tl.bore_angle * (1.0 + decay) + tl.yaw_rate * dt * phi,
                                      -twist_limit, twist_limit);
-    const Lanes twist_rate = (twist - tl.bore_angle) / dt;
+    const Lanes twist_rate = (twist - tl.bore_angle) * inv_dt;
     const Lanes bore = lanes::Clamp(-d.bore_stiffness * twist - d.bore_damping * twist_rate,
                                     -bore_limit, bore_limit);
     const Lanes patch_loss =
         -bore * tl.yaw_rate -
-        0.5 * d.bore_stiffness * (twist * twist - tl.bore_angle * tl.bore_angle) / dt -
+        0.5 * d.bore_stiffness * (twist * twist - tl.bore_angle * tl.bore_angle) * inv_dt -
         mz * tl.yaw_rate;
 
     for (std::size_t k = 0; k < kLaneWidth && b * kLaneWidth + k < n; ++k) {
@@ -239,7 +254,7 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
       wo.bore_torque = on ? bore[k] : 0.0;
       wo.slip_angle = on ? alpha[k] : 0.0;
       wo.effective_radius = re[k];
-      wo.camber = tl.gamma[k];
+      wo.camber = gamma[k];
       wo.mu = tl.mu[k];
       // rolling resistance moment, kept in the motor field until the spin DOF uses it
       wo.motor_torque = on ? mf.my[k] : 0.0;
@@ -276,19 +291,20 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
 
     // spin DOF with the friction brake as discrete-time Coulomb friction
     const double spin_inertia = d.spin_inertia[i];
+    const double inv_spin_inertia = d.inv_spin_inertia[i];
     const double free_torque = drive_torque - re * fx + my;
-    const double omega_free = omega + dt * free_torque / spin_inertia;
+    const double omega_free = omega + dt * free_torque * inv_spin_inertia;
     const double brake_demand = std::isfinite(input.brake_torque[i]) ? input.brake_torque[i] : 0.0;
     const double brake_cap = std::clamp(brake_demand, 0.0, params.brake.max_torque);
     // below VXLOW the rolling resistance the Magic Formula fades out holds the wheel as
     // Coulomb friction, so a standing vehicle has no free rolling mode (no creep)
-    const double fade = d.low_speed > 0.0 ? std::min(std::abs(vx) / d.low_speed, 1.0) : 1.0;
+    const double fade = d.low_speed > 0.0 ? std::min(std::abs(vx) * inv_low_speed, 1.0) : 1.0;
     const double rolling_cap = d.rolling_resistance_arm * fz * (1.0 - fade);
     const double friction_cap = brake_cap + rolling_cap;
     const double spin_friction =
-        std::clamp(spin_inertia * omega_free / dt, -friction_cap, friction_cap);
+        std::clamp(spin_inertia * omega_free * inv_dt, -friction_cap, friction_cap);
     const double brake = friction_cap > 0.0 ? spin_friction * (brake_cap / friction_cap) : 0.0;
-    const double omega_new = omega_free - dt * spin_friction / spin_inertia;
+    const double omega_new = omega_free - dt * spin_friction * inv_spin_inertia;
     const double omega_mid = 0.5 * (omega + omega_new);
     dissipated += spin_friction * omega_mid;
     ws.spin_rate = omega_new;
@@ -300,10 +316,12 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     double rate_new = 0.0;
     if (!wp.steer_locked) {
       const double j = wp.steer_inertia;
+      const double inv_j = d.inv_steer_inertia[i];
       const double joint_free = steer_torque + tyre_moment - wp.steer_damping * rate;
-      const double rate_free = rate + dt * joint_free / j;
-      const double friction = std::clamp(j * rate_free / dt, -wp.steer_friction, wp.steer_friction);
-      rate_new = rate_free - dt * friction / j;
+      const double rate_free = rate + dt * joint_free * inv_j;
+      const double friction =
+          std::clamp(j * rate_free * inv_dt, -wp.steer_friction, wp.steer_friction);
+      rate_new = rate_free - dt * friction * inv_j;
       double angle = ws.steer_angle + dt * rate_new;
       if (angle > wp.max_steer_angle) {
         angle = wp.max_steer_angle;
@@ -317,7 +335,7 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     }
     const double steer_rate_mid = 0.5 * (rate + rate_new);
     // the joint passes the tyre moment on, minus what accelerates the steering inertia
-    const double steer_reaction = tyre_moment - wp.steer_inertia * (rate_new - rate) / dt;
+    const double steer_reaction = tyre_moment - wp.steer_inertia * (rate_new - rate) * inv_dt;
     ws.steer_rate = rate_new;
 
     // chassis: tyre force at the contact point, joint reactions
@@ -364,8 +382,10 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   const Eigen::Vector3d w_dot = d.inertia_inverse_B * (moment_B - w.cross(inertia * w));
   const Eigen::Vector3d v_new = v + dt * v_dot;
   const Eigen::Vector3d w_new = w + dt * w_dot;
-  const Eigen::Quaterniond q_half = (s.orientation_WB * ExpMap(0.5 * dt * w_new)).normalized();
-  s.orientation_WB = (s.orientation_WB * ExpMap(dt * w_new)).normalized();
+  // the half step's rotation composed with itself is the whole step's (same axis)
+  const Eigen::Quaterniond half_turn = ExpMap(0.5 * dt * w_new);
+  const Eigen::Quaterniond q_half = (s.orientation_WB * half_turn).normalized();
+  s.orientation_WB = (q_half * half_turn).normalized();
   s.position_W += dt * (q_half * v_new);
   s.velocity_B = v_new;
   s.angular_velocity_B = w_new;
@@ -374,10 +394,16 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   const Eigen::Matrix3d r_new = s.orientation_WB.toRotationMatrix();
   out.pose.x = s.position_W.x();
   out.pose.y = s.position_W.y();
-  out.pose.theta = std::atan2(r_new(1, 0), r_new(0, 0));
+  // ZYX Euler angles, the three at once: yaw = atan2(r10, r00), roll = atan2(r21, r22),
+  // pitch = asin(−r20) = atan2(−r20, √(r21² + r22²))
+  const Lanes angles =
+      lanes::Atan2(Lanes{r_new(1, 0), r_new(2, 1),  -r_new(2, 0), 0.0},
+                   Lanes{r_new(0, 0), r_new(2, 2),
+                         std::sqrt(r_new(2, 1) * r_new(2, 1) + r_new(2, 2) * r_new(2, 2)), 1.0});
+  out.pose.theta = angles[0];
   out.z = s.position_W.z();
-  out.pitch = std::asin(std::clamp(-r_new(2, 0), -1.0, 1.0));
-  out.roll = std::atan2(r_new(2, 1), r_new(2, 2));
+  out.pitch = angles[2];
+  out.roll = angles[1];
   out.twist_B = Twist2{v_new.x(), v_new.y(), w_new.z()};
   out.acceleration_B = acceleration_B;
   out.speed = std::hypot(v_new.x(), v_new.y());

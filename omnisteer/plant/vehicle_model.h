@@ -89,6 +89,8 @@ struct VehicleDerived {
   std::array<double, kMaxVehicleWheels> static_load{};          ///< Fz at rest on flat ground [N]
   std::array<double, kMaxVehicleWheels> static_deflection{};    ///< ρ at rest [m]
   std::array<double, kMaxVehicleWheels> spin_inertia{};         ///< J_w + ratio²·J_rotor [kg m^2]
+  std::array<double, kMaxVehicleWheels> inv_spin_inertia{};     ///< 1/spin_inertia [1/(kg m^2)]
+  std::array<double, kMaxVehicleWheels> inv_steer_inertia{};    ///< 1/J_s [1/(kg m^2)]
   double static_pitch = 0.0;     ///< pitch at rest on flat ground [rad] (uneven static deflection)
   double static_roll = 0.0;      ///< roll at rest on flat ground [rad]
   double unloaded_radius = 0.0;  ///< R0 [m]

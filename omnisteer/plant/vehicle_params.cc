@@ -254,6 +254,8 @@ VehicleParams MakeVehicleParams(VehicleParams p) {
     mean_rho += rho / static_cast<double>(n);
     d.spin_inertia[i] =
         p.wheels[i].spin_inertia + Square(p.motor.gear_ratio) * p.motor.rotor_inertia;
+    d.inv_spin_inertia[i] = 1.0 / d.spin_inertia[i];
+    d.inv_steer_inertia[i] = 1.0 / p.wheels[i].steer_inertia;
   }
   // wheel-centre world z = z_cog − sinθ·x + cosθ·sinφ·y + cosθ·cosφ·zc must equal R0 − ρ_i:
   // sinθ = b, cosθ·sinφ = −c, and z_cog = cog_height gives zc

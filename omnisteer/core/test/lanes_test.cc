@@ -77,6 +77,25 @@ TEST(LanesTest, AtanLimitsAndSpecialValues) {
   for (int k = 0; k < kLaneWidth; ++k) EXPECT_EQ(a[k], -b[k]);
 }
 
+TEST(LanesTest, Atan2CoversAllFourQuadrants) {
+  double worst = 0.0;
+  for (double angle = -3.14159; angle < 3.14159; angle += 0.001) {
+    const Lanes x = {std::cos(angle), 2.0 * std::cos(angle), 1e-3 * std::cos(angle), 1.0};
+    const Lanes y = {std::sin(angle), 2.0 * std::sin(angle), 1e-3 * std::sin(angle), 0.0};
+    const Lanes a = lanes::Atan2(y, x);
+    for (int k = 0; k < kLaneWidth; ++k) {
+      worst = std::max(worst, Ulps(a[k], std::atan2(static_cast<long double>(y[k]),
+                                                    static_cast<long double>(x[k]))));
+    }
+  }
+  EXPECT_LE(worst, 4.0);
+  const Lanes a = lanes::Atan2(Lanes{1.0, -1.0, 0.0, 0.0}, Lanes{0.0, 0.0, 0.0, -1.0});
+  EXPECT_EQ(a[0], std::numbers::pi / 2.0);
+  EXPECT_EQ(a[1], -std::numbers::pi / 2.0);
+  EXPECT_EQ(a[2], 0.0);
+  EXPECT_EQ(a[3], std::numbers::pi);
+}
+
 TEST(LanesTest, SinAndCosAreWithinTwoUlpsInTheReductionRange) {
   const std::vector<double> xs = Grid(200.0, 400000, -300.0, 4.9);
   const double worst_sin = WorstUlps(
