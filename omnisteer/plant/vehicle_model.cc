@@ -42,24 +42,37 @@ bool IsFinite(const VehicleState& s, std::size_t n) {
 
 namespace {
 
-/// What the contact geometry of one wheel gives the tyre and the chassis.
-struct WheelContact {
-  Eigen::Vector3d r_centre_B;          ///< wheel centre in B [m]
-  Eigen::Vector3d spin_B;              ///< spin axis in B
-  Eigen::Vector3d e_x, e_y;            ///< contact axes in W (road plane)
-  Eigen::Vector3d contact_W;           ///< contact point in W [m]
-  Eigen::Vector3d r_contact_B;         ///< contact point in B [m]
-  Eigen::Vector3d contact_velocity_W;  ///< [m/s]
+using lanes::Select;
+using lanes::SelectOrZero;
+using lanes::Splat;
+
+/// Σ of the lanes.
+double Sum(Lanes x) { return (x[0] + x[1]) + (x[2] + x[3]); }
+
+/// The three components of a vector per lane.
+struct Vec3Lanes {
+  Lanes x{}, y{}, z{};
 };
 
-/// Per-lane quantities of the tyre pass (lane k of batch b is wheel kLaneWidth·b + k).
-struct TyreLanes {
-  Lanes rho{}, fz{}, vx{}, omega{}, vsy{}, mirror{}, mu{}, yaw_rate{};
-  Lanes spin_z{}, cos_gamma{};  ///< world z of the spin axis and its horizontal length
-  Lanes kappa{}, tan_alpha{}, bore_angle{};  ///< tyre state before the step
-};
+/// R·u per lane for one rotation matrix R.
+Vec3Lanes Rotate(const Eigen::Matrix3d& r, const Vec3Lanes& u) {
+  return {r(0, 0) * u.x + r(0, 1) * u.y + r(0, 2) * u.z,
+          r(1, 0) * u.x + r(1, 1) * u.y + r(1, 2) * u.z,
+          r(2, 0) * u.x + r(2, 1) * u.y + r(2, 2) * u.z};
+}
 
-constexpr std::size_t kBatches = (kMaxVehicleWheels + kLaneWidth - 1) / kLaneWidth;
+/// Rᵀ·u per lane.
+Vec3Lanes RotateBack(const Eigen::Matrix3d& r, const Vec3Lanes& u) {
+  return {r(0, 0) * u.x + r(1, 0) * u.y + r(2, 0) * u.z,
+          r(0, 1) * u.x + r(1, 1) * u.y + r(2, 1) * u.z,
+          r(0, 2) * u.x + r(1, 2) * u.y + r(2, 2) * u.z};
+}
+
+/// v + w × r per lane (velocity of a body point r for the body twist v, w).
+Vec3Lanes PointVelocity(const Eigen::Vector3d& v, const Eigen::Vector3d& w, const Vec3Lanes& r) {
+  return {v.x() + (w.y() * r.z - w.z() * r.y), v.y() + (w.z() * r.x - w.x() * r.z),
+          v.z() + (w.x() * r.y - w.y() * r.x)};
+}
 
 }  // namespace
 
@@ -77,7 +90,6 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   const Eigen::Matrix3d rotation = s.orientation_WB.toRotationMatrix();
   const Eigen::Vector3d v = s.velocity_B;
   const Eigen::Vector3d w = s.angular_velocity_B;
-  const Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();
   const double mg = params.mass * params.gravity;
 
   Eigen::Vector3d force_B = rotation.transpose() * Eigen::Vector3d(0.0, 0.0, -mg);
@@ -97,116 +109,121 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   const double yaw_rate_W = (rotation * w).z();
   const double two_a = 2.0 * d.contact_half_length;
   const bool rough = road.spec().rough;
-
   const double inv_dt = 1.0 / dt;
   const double inv_low_speed = d.low_speed > 0.0 ? 1.0 / d.low_speed : 0.0;
-  // steering angles' sines and cosines, kLaneWidth wheels at a time
-  std::array<Lanes, kBatches> sin_delta{};
-  std::array<Lanes, kBatches> cos_delta{};
+  const MotorParams& motor = params.motor;
+  const double drive_gain = motor.gear_ratio * motor.gear_efficiency;
+  const double regen_gain = motor.gear_ratio / motor.gear_efficiency;
+  // the wheel heading when a spin axis stands vertical (γ = ±90°): the body's x-axis
+  const double heading_norm = std::hypot(rotation(0, 0), rotation(1, 0));
+  const double vertical_heading_x = rotation(0, 0) / heading_norm;
+  const double vertical_heading_y = rotation(1, 0) / heading_norm;
+
+  // kLaneWidth wheels at a time; every formula acts on each lane (wheel) on its own
   for (std::size_t b = 0; b * kLaneWidth < n; ++b) {
-    Lanes delta{};
-    for (std::size_t k = 0; k < kLaneWidth && b * kLaneWidth + k < n; ++k) {
-      delta[k] = s.wheels[b * kLaneWidth + k].steer_angle;
+    const WheelLanes& wl = d.wheel_lanes[b];
+    const std::size_t first = b * kLaneWidth;
+    const std::size_t count = std::min<std::size_t>(kLaneWidth, n - first);
+
+    // the state and the inputs of these wheels (inactive lanes stay 0)
+    Lanes delta{}, rate{}, omega{}, kappa0{}, tan_alpha0{}, bore0{}, road_height0{};
+    Lanes steer_in{}, motor_in{}, brake_in{};
+    for (std::size_t k = 0; k < count; ++k) {
+      const WheelState& ws = s.wheels[first + k];
+      delta[k] = ws.steer_angle;
+      rate[k] = ws.steer_rate;
+      omega[k] = ws.spin_rate;
+      kappa0[k] = ws.slip.kappa;
+      tan_alpha0[k] = ws.slip.tan_alpha;
+      bore0[k] = ws.bore_angle;
+      road_height0[k] = ws.road_height;
+      steer_in[k] = input.steer_torque[first + k];
+      motor_in[k] = input.motor_torque[first + k];
+      brake_in[k] = input.brake_torque[first + k];
     }
-    lanes::SinCos(delta, &sin_delta[b], &cos_delta[b]);
-  }
 
-  // --- 1. contact geometry and vertical tyre, wheel by wheel
-  std::array<WheelContact, kMaxVehicleWheels> contact;
-  std::array<TyreLanes, kBatches> tyre{};
-  for (std::size_t i = 0; i < n; ++i) {
-    const WheelParams& wp = params.wheels[i];
-    WheelState& ws = s.wheels[i];
-    WheelContact& wc = contact[i];
-    TyreLanes& tl = tyre[i / kLaneWidth];
-    const std::size_t k = i % kLaneWidth;
-    const double sin_d = sin_delta[i / kLaneWidth][k];
-    const double cos_d = cos_delta[i / kLaneWidth][k];
-    wc.r_centre_B = Eigen::Vector3d(wp.position_B.x(), wp.position_B.y(), params.wheel_centre_z_B);
-    wc.spin_B = Eigen::Vector3d(-sin_d, cos_d, 0.0);
-    const Eigen::Vector3d spin_W = rotation * wc.spin_B;
-    const Eigen::Vector3d centre_W = s.position_W + rotation * wc.r_centre_B;
-    const Eigen::Vector3d centre_velocity_W = rotation * (v + w.cross(wc.r_centre_B));
+    // --- 1. contact geometry and vertical tyre
+    Lanes sin_d;
+    Lanes cos_d;
+    lanes::SinCos(delta, &sin_d, &cos_d);
+    const Vec3Lanes spin_B{-sin_d, cos_d, Splat(0.0)};
+    const Vec3Lanes spin_W = Rotate(rotation, spin_B);
+    const Vec3Lanes r_centre_B{wl.x, wl.y, Splat(params.wheel_centre_z_B)};
+    Vec3Lanes centre_W = Rotate(rotation, r_centre_B);
+    centre_W.x += s.position_W.x();
+    centre_W.y += s.position_W.y();
+    centre_W.z += s.position_W.z();
+    const Vec3Lanes centre_velocity_W = Rotate(rotation, PointVelocity(v, w, r_centre_B));
 
-    // contact axes: e_x = spin × up normalised (the wheel heading in the road plane)
+    // contact axes: e_x = spin × up normalised (the wheel heading in the road plane);
     // spin_W is a unit vector: no overflow, so no hypot
-    const double cos_gamma = std::sqrt(spin_W.x() * spin_W.x() + spin_W.y() * spin_W.y());
-    wc.e_x = Eigen::Vector3d(spin_W.y(), -spin_W.x(), 0.0);
-    if (cos_gamma > 1e-9) {
-      wc.e_x /= cos_gamma;
-    } else {
-      wc.e_x = Eigen::Vector3d(rotation(0, 0), rotation(1, 0), 0.0).normalized();
-    }
-    wc.e_y = Eigen::Vector3d(-wc.e_x.y(), wc.e_x.x(), 0.0);
-    const Eigen::Vector3d down_W = spin_W.cross(wc.e_x);  // in the wheel plane, towards the road
+    const Lanes cos_gamma = lanes::Sqrt(spin_W.x * spin_W.x + spin_W.y * spin_W.y);
+    const LaneMask leaning = cos_gamma > 1e-9;
+    const Lanes ex_x = Select(leaning, spin_W.y / cos_gamma, Splat(vertical_heading_x));
+    const Lanes ex_y = Select(leaning, -spin_W.x / cos_gamma, Splat(vertical_heading_y));
+    const Lanes ey_x = -ex_y;
+    const Lanes ey_y = ex_x;
+    // spin_W × e_x: in the wheel plane, towards the road
+    const Vec3Lanes down_W{-spin_W.z * ex_y, spin_W.z * ex_x, spin_W.x * ex_y - spin_W.y * ex_x};
 
     // road under the wheel centre, enveloped over the contact length
-    const RoadSample sample = road.At(centre_W.x(), centre_W.y());
-    const double height = rough ? road.EnvelopedHeight(centre_W.x(), centre_W.y(), wc.e_x.x(),
-                                                       wc.e_x.y(), two_a, params.contact_samples)
-                                : sample.height;
-    const double height_rate = (height - ws.road_height) * inv_dt;
-    ws.road_height = height;
+    Lanes height{};
+    Lanes mu = Splat(1.0);
+    for (std::size_t k = 0; k < count; ++k) {
+      const RoadSample sample = road.At(centre_W.x[k], centre_W.y[k]);
+      height[k] = rough ? road.EnvelopedHeight(centre_W.x[k], centre_W.y[k], ex_x[k], ex_y[k], two_a,
+                                               params.contact_samples)
+                        : sample.height;
+      mu[k] = std::max(sample.mu, 0.0);
+      s.wheels[first + k].road_height = height[k];
+    }
+    const Lanes height_rate = (height - road_height0) * inv_dt;
 
     // vertical tyre: radial deflection along the wheel plane, unilateral spring-damper
-    const double safe_cos = std::max(cos_gamma, 0.1);
-    const double distance = (centre_W.z() - height) / safe_cos;
-    const double rho = d.unloaded_radius - distance;
-    const double rho_rate = -(centre_velocity_W.z() - height_rate) / safe_cos;
-    const bool in_contact = rho > 0.0;
-    const double fz =
-        in_contact ? std::max(0.0, d.vertical_stiffness * rho + d.vertical_damping * rho_rate)
-                   : 0.0;
-    if (in_contact) {
-      spring_energy += 0.5 * d.vertical_stiffness * rho * rho;
-      dissipated += (fz - d.vertical_stiffness * rho) * rho_rate;
-    }
-    const double lever = in_contact ? distance : d.unloaded_radius;
-    wc.contact_W = centre_W + lever * down_W;
-    wc.r_contact_B = wc.r_centre_B + lever * (rotation.transpose() * down_W);
-    wc.contact_velocity_W = rotation * (v + w.cross(wc.r_contact_B));
+    const Lanes safe_cos = lanes::Max(cos_gamma, 0.1);
+    const Lanes distance = (centre_W.z - height) / safe_cos;
+    const Lanes rho = d.unloaded_radius - distance;
+    const Lanes rho_rate = -(centre_velocity_W.z - height_rate) / safe_cos;
+    const LaneMask in_contact = (rho > 0.0) & wl.active;
+    const Lanes fz = SelectOrZero(
+        in_contact,
+        lanes::Max(Splat(0.0), d.vertical_stiffness * rho + d.vertical_damping * rho_rate));
+    spring_energy += Sum(SelectOrZero(in_contact, 0.5 * d.vertical_stiffness * rho * rho));
+    dissipated += Sum(SelectOrZero(in_contact, (fz - d.vertical_stiffness * rho) * rho_rate));
+    const Lanes lever = Select(in_contact, distance, Splat(d.unloaded_radius));
+    const Vec3Lanes contact_W{centre_W.x + lever * down_W.x, centre_W.y + lever * down_W.y,
+                              centre_W.z + lever * down_W.z};
+    const Vec3Lanes down_B = RotateBack(rotation, down_W);
+    const Vec3Lanes r_contact_B{r_centre_B.x + lever * down_B.x, r_centre_B.y + lever * down_B.y,
+                                r_centre_B.z + lever * down_B.z};
+    const Vec3Lanes contact_velocity_W = Rotate(rotation, PointVelocity(v, w, r_contact_B));
+    const Lanes vx = centre_velocity_W.x * ex_x + centre_velocity_W.y * ex_y;
+    const Lanes vsy = contact_velocity_W.x * ey_x + contact_velocity_W.y * ey_y;
+    const Lanes wheel_yaw_rate = yaw_rate_W + rate;
 
-    tl.rho[k] = in_contact ? rho : 0.0;
-    tl.fz[k] = fz;
-    tl.vx[k] = centre_velocity_W.dot(wc.e_x);
-    tl.omega[k] = ws.spin_rate;
-    tl.vsy[k] = wc.contact_velocity_W.dot(wc.e_y);
-    tl.spin_z[k] = spin_W.z();
-    tl.cos_gamma[k] = cos_gamma;
-    tl.mirror[k] = wp.mirror_tyre ? -1.0 : 1.0;
-    tl.mu[k] = std::max(sample.mu, 0.0);
-    tl.yaw_rate[k] = yaw_rate_W + ws.steer_rate;
-    tl.kappa[k] = ws.slip.kappa;
-    tl.tan_alpha[k] = ws.slip.tan_alpha;
-    tl.bore_angle[k] = ws.bore_angle;
-  }
-
-  // --- 2. the tyres, kLaneWidth wheels at a time: relaxed slips, Magic Formula, carcass
-  // damping, bore torque (a lifted wheel's patch carries no force and no deflection)
-  for (std::size_t b = 0; b * kLaneWidth < n; ++b) {
-    const TyreLanes& tl = tyre[b];
-    const LaneMask loaded = tl.fz > 0.0;
+    // --- 2. the tyre: relaxed slips, Magic Formula, carcass damping, bore torque (a lifted
+    // wheel's patch carries no force and no deflection)
+    const LaneMask loaded = fz > 0.0;
     // camber: the wheel plane's lean, atan(spin_z/cos γ) = asin(spin_z) for the unit spin axis
-    const Lanes gamma = lanes::Atan(tl.spin_z / tl.cos_gamma);
-    const Lanes re = EffectiveRollingRadius(params, tl.rho);
+    const Lanes gamma = lanes::Atan(spin_W.z / cos_gamma);
+    const Lanes re = EffectiveRollingRadius(params, SelectOrZero(in_contact, rho));
     RelaxationLanesInput relax_in;
-    relax_in.vx = tl.vx;
-    relax_in.slip_velocity_x = tl.vx - tl.omega * re;
-    relax_in.slip_velocity_y = tl.vsy;
-    ComputeRelaxationLengths(params.tyre, tl.fz, gamma, &relax_in.sigma_kappa,
-                             &relax_in.sigma_alpha);
-    Lanes kappa = tl.kappa;
-    Lanes tan_alpha = tl.tan_alpha;
+    relax_in.vx = vx;
+    relax_in.slip_velocity_x = vx - omega * re;
+    relax_in.slip_velocity_y = vsy;
+    ComputeRelaxationLengths(params.tyre, fz, gamma, &relax_in.sigma_kappa, &relax_in.sigma_alpha);
+    Lanes kappa = kappa0;
+    Lanes tan_alpha = tan_alpha0;
     const Lanes alpha = Step(d.relaxation_constants, relax_in, dt, &kappa, &tan_alpha);
 
     MagicFormulaLanesInput mf_in;
-    mf_in.fz = tl.fz;
+    mf_in.fz = fz;
     mf_in.kappa = kappa;
-    mf_in.alpha = tl.mirror * alpha;
-    mf_in.tan_alpha = tl.mirror * tan_alpha;
-    mf_in.gamma = tl.mirror * gamma;
-    mf_in.vx = tl.vx;
-    mf_in.friction_scale = tl.mu;
+    mf_in.alpha = wl.mirror * alpha;
+    mf_in.tan_alpha = wl.mirror * tan_alpha;
+    mf_in.gamma = wl.mirror * gamma;
+    mf_in.vx = vx;
+    mf_in.friction_scale = mu;
     const MagicFormulaLanesOutput mf = EvaluateMagicFormula(params.tyre, d.tyre_constants, mf_in);
 
     // carcass damping on the realised patch deflection rate (zero in steady state and
@@ -214,158 +231,148 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     const double min_length = params.relaxation.min_length;
     const Lanes sigma_kappa = lanes::Max(relax_in.sigma_kappa, min_length);
     const Lanes sigma_alpha = lanes::Max(relax_in.sigma_alpha, min_length);
-    const Lanes ux_rate = sigma_kappa * (kappa - tl.kappa) * inv_dt;
-    const Lanes uy_rate = sigma_alpha * (tan_alpha - tl.tan_alpha) * inv_dt;
-    const Lanes fy_raw = tl.mirror * mf.fy;
-    const Lanes limit_x = lanes::Max(lanes::Abs(mf.fx), d.peak_friction_x * tl.mu * tl.fz);
-    const Lanes limit_y = lanes::Max(lanes::Abs(fy_raw), d.peak_friction_y * tl.mu * tl.fz);
-    const Lanes fx = lanes::Clamp(mf.fx + d.patch_damping_x * ux_rate, -limit_x, limit_x);
-    const Lanes fy = lanes::Clamp(fy_raw - d.patch_damping_y * uy_rate, -limit_y, limit_y);
-    const Lanes mz = tl.mirror * mf.mz;
+    const Lanes ux_rate = sigma_kappa * (kappa - kappa0) * inv_dt;
+    const Lanes uy_rate = sigma_alpha * (tan_alpha - tan_alpha0) * inv_dt;
+    const Lanes fy_raw = wl.mirror * mf.fy;
+    const Lanes limit_x = lanes::Max(lanes::Abs(mf.fx), d.peak_friction_x * mu * fz);
+    const Lanes limit_y = lanes::Max(lanes::Abs(fy_raw), d.peak_friction_y * mu * fz);
+    const Lanes fx =
+        SelectOrZero(loaded, lanes::Clamp(mf.fx + d.patch_damping_x * ux_rate, -limit_x, limit_x));
+    const Lanes fy =
+        SelectOrZero(loaded, lanes::Clamp(fy_raw - d.patch_damping_y * uy_rate, -limit_y, limit_y));
+    const Lanes mz = SelectOrZero(loaded, wl.mirror * mf.mz);
+    const Lanes my = SelectOrZero(loaded, mf.my);
 
     // bore torque: patch twist σ_b·dφ/dt + |Vx|·φ = σ_b·(wheel yaw rate), sliding at the limit
-    const Lanes z = lanes::Abs(tl.vx) * dt / d.bore_relaxation_length;
+    const Lanes z = lanes::Abs(vx) * dt / d.bore_relaxation_length;
     const Lanes decay = lanes::Expm1(-z);
-    const Lanes phi = lanes::Select(z > 1e-12, -decay / z, 1.0 - 0.5 * z);
-    const Lanes bore_limit = tl.mu * tl.fz * d.bore_radius;
+    const Lanes phi = Select(z > 1e-12, -decay / z, 1.0 - 0.5 * z);
+    const Lanes bore_limit = mu * fz * d.bore_radius;
     const Lanes twist_limit = bore_limit / d.bore_stiffness;
-    const Lanes twist = lanes::Clamp(tl.bore_angle * (1.0 + decay) + tl.yaw_rate * dt * phi,
-                                     -twist_limit, twist_limit);
-    const Lanes twist_rate = (twist - tl.bore_angle) * inv_dt;
-    const Lanes bore = lanes::Clamp(-d.bore_stiffness * twist - d.bore_damping * twist_rate,
-                                    -bore_limit, bore_limit);
-    const Lanes patch_loss =
-        -bore * tl.yaw_rate -
-        0.5 * d.bore_stiffness * (twist * twist - tl.bore_angle * tl.bore_angle) * inv_dt -
-        mz * tl.yaw_rate;
+    const Lanes twist = SelectOrZero(
+        loaded,
+        lanes::Clamp(bore0 * (1.0 + decay) + wheel_yaw_rate * dt * phi, -twist_limit, twist_limit));
+    const Lanes twist_rate = (twist - bore0) * inv_dt;
+    const Lanes bore = SelectOrZero(
+        loaded, lanes::Clamp(-d.bore_stiffness * twist - d.bore_damping * twist_rate, -bore_limit,
+                             bore_limit));
+    dissipated += Sum(SelectOrZero(
+        loaded, -bore * wheel_yaw_rate -
+                    0.5 * d.bore_stiffness * (twist * twist - bore0 * bore0) * inv_dt -
+                    mz * wheel_yaw_rate));
 
-    for (std::size_t k = 0; k < kLaneWidth && b * kLaneWidth + k < n; ++k) {
-      const std::size_t i = b * kLaneWidth + k;
-      WheelState& ws = s.wheels[i];
-      WheelOutput& wo = out.wheels[i];
-      const bool on = loaded[k] != 0;
-      ws.slip.kappa = on ? kappa[k] : 0.0;
-      ws.slip.tan_alpha = on ? tan_alpha[k] : 0.0;
-      ws.bore_angle = on ? twist[k] : 0.0;
-      wo.fz = tl.fz[k];
-      wo.fx = on ? fx[k] : 0.0;
-      wo.fy = on ? fy[k] : 0.0;
-      wo.mz = on ? mz[k] : 0.0;
-      wo.bore_torque = on ? bore[k] : 0.0;
-      wo.slip_angle = on ? alpha[k] : 0.0;
-      wo.effective_radius = re[k];
-      wo.camber = gamma[k];
-      wo.mu = tl.mu[k];
-      // rolling resistance moment, kept in the motor field until the spin DOF uses it
-      wo.motor_torque = on ? mf.my[k] : 0.0;
-      if (on) dissipated += patch_loss[k];
-    }
-  }
-
-  // --- 3. motor, brake, spin and steering DOF, and the chassis loads, wheel by wheel
-  for (std::size_t i = 0; i < n; ++i) {
-    const WheelParams& wp = params.wheels[i];
-    WheelState& ws = s.wheels[i];
-    WheelOutput& wo = out.wheels[i];
-    const WheelContact& wc = contact[i];
-    const double fz = wo.fz;
-    const double fx = wo.fx;
-    const double fy = wo.fy;
-    const double mz = wo.mz;
-    const double my = wo.motor_torque;
-    const double bore = wo.bore_torque;
-    const double re = wo.effective_radius;
-    const double omega = ws.spin_rate;
-    const double vx = tyre[i / kLaneWidth].vx[i % kLaneWidth];
-
-    // motor through the gear: losses both ways (regeneration needs ratio/η at the wheel)
-    const MotorParams& motor = params.motor;
-    const double demand = std::isfinite(input.motor_torque[i]) ? input.motor_torque[i] : 0.0;
-    const bool regenerating = demand * omega < 0.0;
-    double motor_limit = MotorTorqueLimit(motor, omega);
-    if (regenerating && !motor.regenerative) motor_limit = 0.0;
-    const double motor_torque = std::clamp(demand, -motor_limit, motor_limit);
-    const double drive_torque = regenerating
-                                    ? motor_torque * motor.gear_ratio / motor.gear_efficiency
-                                    : motor_torque * motor.gear_ratio * motor.gear_efficiency;
+    // --- 3. motor through the gear: losses both ways (regeneration needs ratio/η at the wheel)
+    const Lanes demand = SelectOrZero(lanes::IsFinite(motor_in), motor_in);
+    const LaneMask regenerating = demand * omega < 0.0;
+    const Lanes wheel_rate = lanes::Abs(omega);
+    Lanes motor_limit = Select(
+        wheel_rate <= motor.max_wheel_speed,
+        Select(wheel_rate <= motor.base_wheel_speed, Splat(motor.peak_torque),
+               motor.peak_torque * motor.base_wheel_speed / wheel_rate),
+        Splat(0.0));
+    if (!motor.regenerative) motor_limit = Select(regenerating, Splat(0.0), motor_limit);
+    const Lanes motor_torque = lanes::Clamp(demand, -motor_limit, motor_limit);
+    const Lanes drive_torque = motor_torque * Select(regenerating, Splat(regen_gain),
+                                                     Splat(drive_gain));
 
     // spin DOF with the friction brake as discrete-time Coulomb friction
-    const double spin_inertia = d.spin_inertia[i];
-    const double inv_spin_inertia = d.inv_spin_inertia[i];
-    const double free_torque = drive_torque - re * fx + my;
-    const double omega_free = omega + dt * free_torque * inv_spin_inertia;
-    const double brake_demand = std::isfinite(input.brake_torque[i]) ? input.brake_torque[i] : 0.0;
-    const double brake_cap = std::clamp(brake_demand, 0.0, params.brake.max_torque);
+    const Lanes free_torque = drive_torque - re * fx + my;
+    const Lanes omega_free = omega + dt * free_torque * wl.inv_spin_inertia;
+    const Lanes brake_demand = SelectOrZero(lanes::IsFinite(brake_in), brake_in);
+    const Lanes brake_cap = lanes::Clamp(brake_demand, 0.0, params.brake.max_torque);
     // below VXLOW the rolling resistance the Magic Formula fades out holds the wheel as
     // Coulomb friction, so a standing vehicle has no free rolling mode (no creep)
-    const double fade = d.low_speed > 0.0 ? std::min(std::abs(vx) * inv_low_speed, 1.0) : 1.0;
-    const double rolling_cap = d.rolling_resistance_arm * fz * (1.0 - fade);
-    const double friction_cap = brake_cap + rolling_cap;
-    const double spin_friction =
-        std::clamp(spin_inertia * omega_free * inv_dt, -friction_cap, friction_cap);
-    const double brake = friction_cap > 0.0 ? spin_friction * (brake_cap / friction_cap) : 0.0;
-    const double omega_new = omega_free - dt * spin_friction * inv_spin_inertia;
-    const double omega_mid = 0.5 * (omega + omega_new);
-    dissipated += spin_friction * omega_mid;
-    ws.spin_rate = omega_new;
+    const Lanes fade =
+        d.low_speed > 0.0 ? lanes::Min(lanes::Abs(vx) * inv_low_speed, 1.0) : Splat(1.0);
+    const Lanes rolling_cap = d.rolling_resistance_arm * fz * (1.0 - fade);
+    const Lanes friction_cap = brake_cap + rolling_cap;
+    const Lanes spin_friction =
+        lanes::Clamp(wl.spin_inertia * omega_free * inv_dt, -friction_cap, friction_cap);
+    const Lanes brake =
+        SelectOrZero(friction_cap > 0.0, spin_friction * (brake_cap / friction_cap));
+    const Lanes omega_new = omega_free - dt * spin_friction * wl.inv_spin_inertia;
+    const Lanes omega_mid = 0.5 * (omega + omega_new);
+    dissipated += Sum(spin_friction * omega_mid);
 
     // steering DOF: joint damping, discrete-time Coulomb friction, hard stops
-    const double steer_torque = std::isfinite(input.steer_torque[i]) ? input.steer_torque[i] : 0.0;
-    const double tyre_moment = mz + bore;
-    const double rate = ws.steer_rate;
-    double rate_new = 0.0;
-    if (!wp.steer_locked) {
-      const double j = wp.steer_inertia;
-      const double inv_j = d.inv_steer_inertia[i];
-      const double joint_free = steer_torque + tyre_moment - wp.steer_damping * rate;
-      const double rate_free = rate + dt * joint_free * inv_j;
-      const double friction =
-          std::clamp(j * rate_free * inv_dt, -wp.steer_friction, wp.steer_friction);
-      rate_new = rate_free - dt * friction * inv_j;
-      double angle = ws.steer_angle + dt * rate_new;
-      if (angle > wp.max_steer_angle) {
-        angle = wp.max_steer_angle;
-        rate_new = std::min(rate_new, 0.0);
-      } else if (angle < wp.min_steer_angle) {
-        angle = wp.min_steer_angle;
-        rate_new = std::max(rate_new, 0.0);
-      }
-      ws.steer_angle = angle;
-      dissipated += wp.steer_damping * rate * rate + friction * rate_new;
-    }
-    const double steer_rate_mid = 0.5 * (rate + rate_new);
+    const Lanes steer_torque = SelectOrZero(lanes::IsFinite(steer_in), steer_in);
+    const Lanes tyre_moment = mz + bore;
+    const Lanes joint_free = steer_torque + tyre_moment - wl.steer_damping * rate;
+    const Lanes rate_free = rate + dt * joint_free * wl.inv_steer_inertia;
+    const Lanes joint_friction = lanes::Clamp(wl.steer_inertia * rate_free * inv_dt,
+                                              -wl.steer_friction, wl.steer_friction);
+    const Lanes rate_slid = rate_free - dt * joint_friction * wl.inv_steer_inertia;
+    const Lanes angle = delta + dt * rate_slid;
+    const LaneMask past_max = angle > wl.max_steer_angle;
+    const LaneMask past_min = angle < wl.min_steer_angle;
+    const Lanes angle_stopped =
+        Select(past_max, wl.max_steer_angle, Select(past_min, wl.min_steer_angle, angle));
+    const Lanes rate_stopped =
+        Select(past_max, lanes::Min(rate_slid, 0.0),
+               Select(past_min, lanes::Max(rate_slid, 0.0), rate_slid));
+    const Lanes rate_new = SelectOrZero(wl.steer_free, rate_stopped);
+    const Lanes angle_new = Select(wl.steer_free, angle_stopped, delta);
+    dissipated += Sum(SelectOrZero(
+        wl.steer_free, wl.steer_damping * rate * rate + joint_friction * rate_new));
+    const Lanes steer_rate_mid = 0.5 * (rate + rate_new);
     // the joint passes the tyre moment on, minus what accelerates the steering inertia
-    const double steer_reaction = tyre_moment - wp.steer_inertia * (rate_new - rate) * inv_dt;
-    ws.steer_rate = rate_new;
+    const Lanes steer_reaction = tyre_moment - wl.steer_inertia * (rate_new - rate) * inv_dt;
 
     // chassis: tyre force at the contact point, joint reactions
-    const Eigen::Vector3d force_W = fx * wc.e_x + fy * wc.e_y + fz * up_W;
-    const Eigen::Vector3d tyre_force_B = rotation.transpose() * force_W;
-    force_B += tyre_force_B;
-    moment_B += wc.r_contact_B.cross(tyre_force_B);
-    moment_B += (re * fx - drive_torque + spin_friction) * wc.spin_B;
-    moment_B.z() += steer_reaction;
+    const Vec3Lanes force_W{fx * ex_x + fy * ey_x, fx * ex_y + fy * ey_y, fz};
+    const Vec3Lanes tyre_force_B = RotateBack(rotation, force_W);
+    const Lanes spin_moment = re * fx - drive_torque + spin_friction;
+    force_B += Eigen::Vector3d(Sum(tyre_force_B.x), Sum(tyre_force_B.y), Sum(tyre_force_B.z));
+    moment_B += Eigen::Vector3d(
+        Sum(r_contact_B.y * tyre_force_B.z - r_contact_B.z * tyre_force_B.y +
+            spin_moment * spin_B.x),
+        Sum(r_contact_B.z * tyre_force_B.x - r_contact_B.x * tyre_force_B.z +
+            spin_moment * spin_B.y),
+        Sum(r_contact_B.x * tyre_force_B.y - r_contact_B.y * tyre_force_B.x + steer_reaction));
 
     // powers: slip as applied (the chassis sees Re·Fx about the spin axis, the wheel −Re·Fx)
-    const double spin_pitch = wc.spin_B.dot(w);
-    dissipated += -fx * (wc.contact_velocity_W.dot(wc.e_x) + re * spin_pitch - re * omega_mid) -
-                  fy * wc.contact_velocity_W.dot(wc.e_y) - my * omega_mid;
-    drive_power += drive_torque * omega_mid + steer_torque * steer_rate_mid;
-    wheel_energy += 0.5 * spin_inertia * omega * omega + 0.5 * wp.steer_inertia * rate * rate;
+    const Lanes spin_pitch = spin_B.x * w.x() + spin_B.y * w.y();
+    const Lanes contact_vx = contact_velocity_W.x * ex_x + contact_velocity_W.y * ex_y;
+    dissipated += Sum(-fx * (contact_vx + re * spin_pitch - re * omega_mid) - fy * vsy -
+                      my * omega_mid);
+    drive_power += Sum(drive_torque * omega_mid + steer_torque * steer_rate_mid);
+    wheel_energy += Sum(0.5 * wl.spin_inertia * omega * omega +
+                        0.5 * wl.steer_inertia * rate * rate);
 
-    wo.steer_angle = ws.steer_angle;
-    wo.steer_rate = ws.steer_rate;
-    wo.spin_rate = ws.spin_rate;
-    wo.slip_ratio = ws.slip.kappa;
-    wo.motor_torque = motor_torque;
-    wo.drive_torque = drive_torque;
-    wo.brake_torque = -brake;
-    wo.steer_torque = steer_torque;
-    wo.contact_x = wc.contact_W.x();
-    wo.contact_y = wc.contact_W.y();
-    wo.in_contact = fz > 0.0;
-    wo.motor_saturated = std::abs(demand) > motor_limit;
-    if (!(fz > 0.0)) ++out.wheels_lifted;
+    // the new state and the outputs of these wheels
+    for (std::size_t k = 0; k < count; ++k) {
+      WheelState& ws = s.wheels[first + k];
+      WheelOutput& wo = out.wheels[first + k];
+      const bool on = loaded[k] != 0;
+      ws.steer_angle = angle_new[k];
+      ws.steer_rate = rate_new[k];
+      ws.spin_rate = omega_new[k];
+      ws.slip.kappa = on ? kappa[k] : 0.0;
+      ws.slip.tan_alpha = on ? tan_alpha[k] : 0.0;
+      ws.bore_angle = twist[k];
+      wo.steer_angle = angle_new[k];
+      wo.steer_rate = rate_new[k];
+      wo.spin_rate = omega_new[k];
+      wo.fz = fz[k];
+      wo.fx = fx[k];
+      wo.fy = fy[k];
+      wo.mz = mz[k];
+      wo.bore_torque = bore[k];
+      wo.slip_ratio = ws.slip.kappa;
+      wo.slip_angle = on ? alpha[k] : 0.0;
+      wo.camber = gamma[k];
+      wo.motor_torque = motor_torque[k];
+      wo.drive_torque = drive_torque[k];
+      wo.brake_torque = -brake[k];
+      wo.steer_torque = steer_torque[k];
+      wo.effective_radius = re[k];
+      wo.mu = mu[k];
+      wo.contact_x = contact_W.x[k];
+      wo.contact_y = contact_W.y[k];
+      wo.in_contact = on;
+      wo.motor_saturated = std::abs(demand[k]) > motor_limit[k];
+      if (!on) ++out.wheels_lifted;
+    }
   }
 
   // energies of the state at the start of the step (the instant of the forces)

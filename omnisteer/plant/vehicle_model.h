@@ -81,6 +81,22 @@ struct WheelParams {
   bool mirror_tyre = false;   ///< use the tyre mirrored (right-hand side of the vehicle)
 };
 
+/// Passes of kLaneWidth wheels that cover kMaxVehicleWheels.
+inline constexpr std::size_t kWheelBatches = (kMaxVehicleWheels + kLaneWidth - 1) / kLaneWidth;
+
+/// The per-wheel constants of kLaneWidth wheels, one per lane (lane k of batch b is wheel
+/// kLaneWidth·b + k; lanes past the last wheel are inactive and hold harmless values).
+struct WheelLanes {
+  LaneMask active{};                   ///< the lane is a wheel
+  Lanes x{}, y{};                      ///< wheel centre in B [m]
+  Lanes mirror = lanes::Splat(1.0);    ///< −1: mirrored tyre
+  Lanes steer_inertia = lanes::Splat(1.0), inv_steer_inertia = lanes::Splat(1.0);
+  Lanes steer_damping{}, steer_friction{};        ///< [N m s/rad], [N m]
+  Lanes min_steer_angle{}, max_steer_angle{};     ///< [rad]
+  LaneMask steer_free{};                          ///< joint not locked
+  Lanes spin_inertia = lanes::Splat(1.0), inv_spin_inertia = lanes::Splat(1.0);
+};
+
 /// Per-step constants derived from `VehicleParams` by `MakeVehicleParams` (do not fill by
 /// hand). See docs/vehicle_model.md for each formula.
 struct VehicleDerived {
@@ -89,8 +105,7 @@ struct VehicleDerived {
   std::array<double, kMaxVehicleWheels> static_load{};          ///< Fz at rest on flat ground [N]
   std::array<double, kMaxVehicleWheels> static_deflection{};    ///< ρ at rest [m]
   std::array<double, kMaxVehicleWheels> spin_inertia{};         ///< J_w + ratio²·J_rotor [kg m^2]
-  std::array<double, kMaxVehicleWheels> inv_spin_inertia{};     ///< 1/spin_inertia [1/(kg m^2)]
-  std::array<double, kMaxVehicleWheels> inv_steer_inertia{};    ///< 1/J_s [1/(kg m^2)]
+  std::array<WheelLanes, kWheelBatches> wheel_lanes{};           ///< the wheels, per lane
   double static_pitch = 0.0;     ///< pitch at rest on flat ground [rad] (uneven static deflection)
   double static_roll = 0.0;      ///< roll at rest on flat ground [rad]
   double unloaded_radius = 0.0;  ///< R0 [m]

@@ -233,6 +233,7 @@ VehicleParams MakeVehicleParams(VehicleParams p) {
   }
   VehicleDerived& d = p.derived;
   const std::size_t n = p.wheels.size();
+  d.wheel_lanes = {};
   const MagicFormulaParams& tyre = p.tyre;
   d.unloaded_radius = tyre.dimension.unloaded_radius;
   d.vertical_stiffness = tyre.vertical.vertical_stiffness;
@@ -254,8 +255,22 @@ VehicleParams MakeVehicleParams(VehicleParams p) {
     mean_rho += rho / static_cast<double>(n);
     d.spin_inertia[i] =
         p.wheels[i].spin_inertia + Square(p.motor.gear_ratio) * p.motor.rotor_inertia;
-    d.inv_spin_inertia[i] = 1.0 / d.spin_inertia[i];
-    d.inv_steer_inertia[i] = 1.0 / p.wheels[i].steer_inertia;
+    WheelLanes& wl = d.wheel_lanes[i / kLaneWidth];
+    const std::size_t k = i % kLaneWidth;
+    const WheelParams& wp = p.wheels[i];
+    wl.active[k] = -1;
+    wl.x[k] = wp.position_B.x();
+    wl.y[k] = wp.position_B.y();
+    wl.mirror[k] = wp.mirror_tyre ? -1.0 : 1.0;
+    wl.steer_inertia[k] = wp.steer_inertia;
+    wl.inv_steer_inertia[k] = 1.0 / wp.steer_inertia;
+    wl.steer_damping[k] = wp.steer_damping;
+    wl.steer_friction[k] = wp.steer_friction;
+    wl.min_steer_angle[k] = wp.min_steer_angle;
+    wl.max_steer_angle[k] = wp.max_steer_angle;
+    wl.steer_free[k] = wp.steer_locked ? 0 : -1;
+    wl.spin_inertia[k] = d.spin_inertia[i];
+    wl.inv_spin_inertia[k] = 1.0 / d.spin_inertia[i];
   }
   // wheel-centre world z = z_cog − sinθ·x + cosθ·sinφ·y + cosθ·cosφ·zc must equal R0 − ρ_i:
   // sinθ = b, cosθ·sinφ = −c, and z_cog = cog_height gives zc
