@@ -5,7 +5,7 @@ if(OMNISTEER_ARCH)
   target_compile_options(omnisteer_core PUBLIC -march=${OMNISTEER_ARCH})
 endif()
 omnisteer_add_test(core_test
-  SOURCES test/atomic_file_test.cc test/diagnostics_test.cc test/fast_math_test.cc test/lanes_test.cc
+  SOURCES test/atomic_file_test.cc test/diagnostics_test.cc test/lanes_test.cc
           test/fresnel_test.cc
           test/interpolation_table_test.cc
           test/pt1_test.cc

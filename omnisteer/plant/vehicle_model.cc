@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "omnisteer/core/fast_math.h"
+#include "omnisteer/core/lanes.h"
 #include "omnisteer/plant/tyre/magic_formula.h"
 
 namespace omnisteer::plant {
@@ -19,11 +19,11 @@ Eigen::Quaterniond ExpMap(const Eigen::Vector3d& theta) {
   if (angle < 1e-12) {
     return Eigen::Quaterniond(1.0, 0.5 * theta.x(), 0.5 * theta.y(), 0.5 * theta.z());
   }
-  double sin_half = 0.0;
-  double cos_half = 0.0;
-  FastSinCos(0.5 * angle, &sin_half, &cos_half);
-  const double s = sin_half / angle;
-  return Eigen::Quaterniond(cos_half, s * theta.x(), s * theta.y(), s * theta.z());
+  Lanes sin_half;
+  Lanes cos_half;
+  lanes::SinCos(lanes::Splat(0.5 * angle), &sin_half, &cos_half);
+  const double s = sin_half[0] / angle;
+  return Eigen::Quaterniond(cos_half[0], s * theta.x(), s * theta.y(), s * theta.z());
 }
 
 bool IsFinite(const VehicleState& s, std::size_t n) {
