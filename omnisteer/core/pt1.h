@@ -31,6 +31,9 @@ struct Pt1Params {
 struct Pt1State {
   double y = 0.0;            ///< filtered value, unit of the input
   bool initialised = false;  ///< false: the next Step sets y to its input
+  double gain_dt = -1.0;     ///< dt and T of `gain` (the last step's; −1: none yet)
+  double gain_time_constant = -1.0;
+  double gain = 0.0;  ///< 1 − exp(−dt/T), kept while dt and T stay the same
 };
 
 /// Advances the filter by dt [s] (≥ 0) with u held; returns y at the end of the step.
@@ -44,7 +47,12 @@ struct Pt1State {
   }
   if (dt > 0.0) {
     // exact zero-order-hold discretisation of T·ẏ = u − y
-    state->y += (u - state->y) * -std::expm1(-dt / params.time_constant);
+    if (dt != state->gain_dt || params.time_constant != state->gain_time_constant) {
+      state->gain = -std::expm1(-dt / params.time_constant);
+      state->gain_dt = dt;
+      state->gain_time_constant = params.time_constant;
+    }
+    state->y += (u - state->y) * state->gain;
   }
   return state->y;
 }

@@ -8,6 +8,7 @@
 
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/core/pt1.h"
+#include "omnisteer/core/units.h"
 #include "omnisteer/scenario/yaml_reader.h"
 #include "omnisteer/tracking/locator.h"
 
@@ -261,6 +262,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
       setup.spec.track ? MakeConeWindows(*setup.spec.track) : std::vector<ConeWindow>{};
   const bool tracking = !setup.spec.command.has_value();
   const ReferenceRow goal = tracking ? table.rows()[table.user_rows().back()] : ReferenceRow{};
+  const double goal_tolerance_squared = Square(setup.spec.goal_tolerance);
   // commanded twist: the speed's PT1 and the ideal pose the command leads to
   Pt1State speed_filter_state;
   const Pt1Params speed_filter{tracking ? 0.0 : setup.spec.command->speed_filter};
@@ -351,8 +353,8 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
     } else if (tracking &&
                (controller_state.mode == control::ControlMode::kTracking ||
                 controller_state.mode == control::ControlMode::kArrived) &&
-               std::hypot(output.pose.x - goal.x, output.pose.y - goal.y) <=
-                   setup.spec.goal_tolerance &&
+               Square(output.pose.x - goal.x) + Square(output.pose.y - goal.y) <=
+                   goal_tolerance_squared &&
                output.speed < setup.spec.controller.monitors.standstill_speed) {
       termination = ClosedLoopTermination::kGoalReached;
       detail = fmt::format("goal reached at t = {:.3f} s", t_end);

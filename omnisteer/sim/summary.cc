@@ -39,7 +39,10 @@ void AccumulateSummary(const SummaryParams& params, const plant::VehicleParams& 
                az = out.acceleration_B.z();
 
   // accelerations: raw and through a PT1
-  const double k = -std::expm1(-dt / params.acceleration_filter_time);
+  if (state->first) {
+    state->acceleration_gain = -std::expm1(-dt / params.acceleration_filter_time);
+  }
+  const double k = state->acceleration_gain;
   if (state->first) {
     state->ax_filtered = ax;
     state->ay_filtered = ay;

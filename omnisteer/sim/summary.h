@@ -90,6 +90,7 @@ struct RunSummary {
 struct SummaryState {
   RunSummary summary;
   double ax_filtered = 0.0, ay_filtered = 0.0;
+  double acceleration_gain = 0.0;  ///< 1 − exp(−dt/T) of the acceleration filter, set first
   unsigned lifted_previous = 0;  ///< bit mask of the wheels lifted in the previous step
   int min_load_wheel = -1;       ///< index of the wheel of min_wheel_load_n
   int first_lift_wheel = -1;     ///< index of the first wheel to lift
