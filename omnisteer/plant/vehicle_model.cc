@@ -111,6 +111,8 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   const bool rough = road.spec().rough;
   const double inv_dt = 1.0 / dt;
   const double inv_low_speed = d.low_speed > 0.0 ? 1.0 / d.low_speed : 0.0;
+  const double bore_decay_rate = dt / d.bore_relaxation_length;  // z = |Vx|·dt/σ_b per |Vx|
+  const double inv_bore_stiffness = 1.0 / d.bore_stiffness;
   const MotorParams& motor = params.motor;
   const double drive_gain = motor.gear_ratio * motor.gear_efficiency;
   const double regen_gain = motor.gear_ratio / motor.gear_efficiency;
@@ -159,8 +161,9 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     // spin_W is a unit vector: no overflow, so no hypot
     const Lanes cos_gamma = lanes::Sqrt(spin_W.x * spin_W.x + spin_W.y * spin_W.y);
     const LaneMask leaning = cos_gamma > 1e-9;
-    const Lanes ex_x = Select(leaning, spin_W.y / cos_gamma, Splat(vertical_heading_x));
-    const Lanes ex_y = Select(leaning, -spin_W.x / cos_gamma, Splat(vertical_heading_y));
+    const Lanes inv_cos_gamma = 1.0 / cos_gamma;
+    const Lanes ex_x = Select(leaning, spin_W.y * inv_cos_gamma, Splat(vertical_heading_x));
+    const Lanes ex_y = Select(leaning, -spin_W.x * inv_cos_gamma, Splat(vertical_heading_y));
     const Lanes ey_x = -ex_y;
     const Lanes ey_y = ex_x;
     // spin_W × e_x: in the wheel plane, towards the road
@@ -180,10 +183,10 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     const Lanes height_rate = (height - road_height0) * inv_dt;
 
     // vertical tyre: radial deflection along the wheel plane, unilateral spring-damper
-    const Lanes safe_cos = lanes::Max(cos_gamma, 0.1);
-    const Lanes distance = (centre_W.z - height) / safe_cos;
+    const Lanes inv_safe_cos = 1.0 / lanes::Max(cos_gamma, 0.1);
+    const Lanes distance = (centre_W.z - height) * inv_safe_cos;
     const Lanes rho = d.unloaded_radius - distance;
-    const Lanes rho_rate = -(centre_velocity_W.z - height_rate) / safe_cos;
+    const Lanes rho_rate = -(centre_velocity_W.z - height_rate) * inv_safe_cos;
     const LaneMask in_contact = (rho > 0.0) & wl.active;
     const Lanes fz = SelectOrZero(
         in_contact,
@@ -205,7 +208,7 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     // wheel's patch carries no force and no deflection)
     const LaneMask loaded = fz > 0.0;
     // camber: the wheel plane's lean, atan(spin_z/cos γ) = asin(spin_z) for the unit spin axis
-    const Lanes gamma = lanes::Atan(spin_W.z / cos_gamma);
+    const Lanes gamma = lanes::Atan(spin_W.z * inv_cos_gamma);
     const Lanes re = EffectiveRollingRadius(params, SelectOrZero(in_contact, rho));
     RelaxationLanesInput relax_in;
     relax_in.vx = vx;
@@ -244,11 +247,11 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     const Lanes my = SelectOrZero(loaded, mf.my);
 
     // bore torque: patch twist σ_b·dφ/dt + |Vx|·φ = σ_b·(wheel yaw rate), sliding at the limit
-    const Lanes z = lanes::Abs(vx) * dt / d.bore_relaxation_length;
+    const Lanes z = lanes::Abs(vx) * bore_decay_rate;
     const Lanes decay = lanes::Expm1(-z);
     const Lanes phi = Select(z > 1e-12, -decay / z, 1.0 - 0.5 * z);
     const Lanes bore_limit = mu * fz * d.bore_radius;
-    const Lanes twist_limit = bore_limit / d.bore_stiffness;
+    const Lanes twist_limit = bore_limit * inv_bore_stiffness;
     const Lanes twist = SelectOrZero(
         loaded,
         lanes::Clamp(bore0 * (1.0 + decay) + wheel_yaw_rate * dt * phi, -twist_limit, twist_limit));

@@ -11,12 +11,14 @@ using lanes::Select;
 using lanes::Splat;
 
 /// x(dt) of σ·dx/dt + v·x = u with x(0) = x0 and v ≥ 0, σ > 0 (exact for constant u, v).
-Lanes FirstOrderStep(Lanes x0, Lanes u, Lanes v, Lanes sigma, double dt) {
-  const Lanes z = v * dt / sigma;
+[[gnu::always_inline]] inline Lanes FirstOrderStep(Lanes x0, Lanes u, Lanes v, Lanes sigma,
+                                                   double dt) {
+  const Lanes dt_over_sigma = dt / sigma;
+  const Lanes z = v * dt_over_sigma;
   // decay = exp(−z) − 1 without cancellation; phi = (1 − exp(−z))/z → 1 as z → 0
   const Lanes decay = lanes::Expm1(-z);
   const Lanes phi = Select(z > 1e-12, -decay / z, 1.0 - 0.5 * z);
-  return x0 * (1.0 + decay) + u * dt / sigma * phi;
+  return x0 * (1.0 + decay) + u * dt_over_sigma * phi;
 }
 
 Lanes Finite(Lanes x) { return lanes::SelectOrZero(lanes::IsFinite(x), x); }
