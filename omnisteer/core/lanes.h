@@ -134,13 +134,20 @@ inline void Round(Lanes v, Lanes* as_double, LaneMask* as_integer) noexcept {
   const Lanes a = Abs(x);
   const LaneMask big = a > kTan3PiOver8;
   const LaneMask mid = a > kTanPiOver8;
-  const Lanes one = Splat(1.0);
-  const Lanes num = big ? -one : (mid ? a - 1.0 : a);
-  const Lanes den = big ? a : (mid ? a + 1.0 : one);
-  const Lanes r = num / den;
   const Lanes zero = Splat(0.0);
-  const Lanes offset_high = big ? Splat(kHalfPiHigh) : (mid ? Splat(kQuarterPiHigh) : zero);
-  const Lanes offset_low = big ? Splat(kHalfPiLow) : (mid ? Splat(kQuarterPiLow) : zero);
+  // every lane already in the kernel's range: r = |x| and no offset, as below, without the
+  // division (the same bits)
+  Lanes r = a;
+  Lanes offset_high = zero;
+  Lanes offset_low = zero;
+  if (Any(mid)) {
+    const Lanes one = Splat(1.0);
+    const Lanes num = big ? -one : (mid ? a - 1.0 : a);
+    const Lanes den = big ? a : (mid ? a + 1.0 : one);
+    r = num / den;
+    offset_high = big ? Splat(kHalfPiHigh) : (mid ? Splat(kQuarterPiHigh) : zero);
+    offset_low = big ? Splat(kHalfPiLow) : (mid ? Splat(kQuarterPiLow) : zero);
+  }
   const Lanes z = r * r;
   // (atan(√z)/√z − 1)/z, Chebyshev interpolant of degree 10 on [0, tan²(π/8)], evaluated in
   // Estrin's scheme (pairs in z, then z², z⁴, z⁸) for a short dependency chain
@@ -177,12 +184,18 @@ inline void Round(Lanes v, Lanes* as_double, LaneMask* as_integer) noexcept {
   constexpr double kHalfPi2 = 0x1.0b4611a600000p-34;
   constexpr double kHalfPi3 = 0x1.3198a2e037073p-69;
   constexpr double kReductionLimit = 1e5;
+  constexpr double kQuarterPi = 0x1.921fb54442d18p-1;
   const LaneMask in_range = Abs(x) < kReductionLimit;
+  // every lane within ±π/4 (rounded down): n = 0 and y = x, as below, without the reduction
+  const bool reduce = Any(~(Abs(x) < kQuarterPi));
   const Lanes x_safe = Select(in_range, x, Splat(0.0));
-  Lanes fn;
-  LaneMask n;
-  internal::Round(x_safe * kTwoOverPi, &fn, &n);
-  const Lanes y = ((x_safe - fn * kHalfPi1) - fn * kHalfPi2) - fn * kHalfPi3;
+  Lanes fn = Splat(0.0);
+  LaneMask n{};
+  Lanes y = x;
+  if (reduce) {
+    internal::Round(x_safe * kTwoOverPi, &fn, &n);
+    y = ((x_safe - fn * kHalfPi1) - fn * kHalfPi2) - fn * kHalfPi3;
+  }
   const Lanes z = y * y;
   const Lanes z2 = z * z;
   const Lanes z4 = z2 * z2;
@@ -201,6 +214,11 @@ inline void Round(Lanes v, Lanes* as_double, LaneMask* as_integer) noexcept {
   const Lanes w = 1.0 - hz;
   const Lanes c = w + (((1.0 - w) - hz) + z2 * cp);
   // quadrant n mod 4: sin(y + q·π/2) = s, c, −s, −c; cos = c, −s, −c, s
+  if (!reduce) {
+    *sin_x = s;
+    *cos_x = c;
+    return;
+  }
   const LaneMask q = n & 3;
   const LaneMask odd = (q & 1) != 0;
   const Lanes sin_value = odd ? c : s;
@@ -231,12 +249,24 @@ inline void Round(Lanes v, Lanes* as_double, LaneMask* as_integer) noexcept {
   SinCos(x, &s, &c);
   return c;
 }
-/// tan(x) = sin(x)/cos(x) per lane.
+/// tan(x) per lane: for |x| ≤ 1/16 (the Magic Formula's shifts) its Taylor series to x¹³
+/// (first omitted term below 3e-20·|x|) in Estrin's scheme, otherwise sin(x)/cos(x) from one
+/// reduction (computed only when some lane needs it; the choice is made lane by lane).
 [[nodiscard]] [[gnu::always_inline]] inline Lanes Tan(Lanes x) noexcept {
+  constexpr double kSeriesLimit = 0.0625;
+  const Lanes z = x * x;
+  const Lanes z2 = z * z;
+  const Lanes z4 = z2 * z2;
+  const Lanes p01 = 1.0 / 3.0 + z * (2.0 / 15.0);
+  const Lanes p23 = 17.0 / 315.0 + z * (62.0 / 2835.0);
+  const Lanes p45 = 1382.0 / 155925.0 + z * (21844.0 / 6081075.0);
+  const Lanes series = x + x * z * ((p01 + z2 * p23) + z4 * p45);
+  const LaneMask small = Abs(x) <= kSeriesLimit;
+  if (!Any(~small)) return series;
   Lanes s;
   Lanes c;
   SinCos(x, &s, &c);
-  return s / c;
+  return Select(small, series, s / c);
 }
 
 /// e^r − 1 for |r| ≤ ln2/2 (plus rounding): r + r²·(1/2! + r/3! + … + r¹¹/13!).
@@ -262,6 +292,12 @@ inline Lanes ExpParts(Lanes x, Lanes* scale) noexcept {
   constexpr double kInvLn2 = 0x1.71547652b82fep0;
   constexpr double kLn2High = 0x1.62e42fefa3800p-1;  // 43 significant bits: k·high exact
   constexpr double kLn2Low = 0x1.ef35793c7673p-45;
+  constexpr double kHalfLn2 = 0x1.62e42fefa39efp-2;
+  // every lane within ±ln2/2 (rounded down): k = 0, r = x and 2^k = 1, without the reduction
+  if (!Any(~(Abs(x) < kHalfLn2))) {
+    *scale = Splat(1.0);
+    return Expm1Kernel(x);
+  }
   const Lanes xc = Clamp(x, -708.0, 709.0);
   Lanes fk;
   LaneMask k;

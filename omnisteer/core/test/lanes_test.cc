@@ -107,6 +107,22 @@ TEST(LanesTest, SinAndCosAreWithinTwoUlpsInTheReductionRange) {
   EXPECT_LE(worst_cos, 2.0);
 }
 
+TEST(LanesTest, TanIsWithinThreeUlpsOnTheSeriesAndTheQuotientBranch) {
+  // small arguments (all lanes on the series) and ordinary ones (sin/cos quotient)
+  const double small = WorstUlps(
+      Grid(0.0625, 100000, -300.0, std::log10(0.0625)), [](Lanes x) { return lanes::Tan(x); },
+      [](long double x) { return std::tan(x); });
+  const double large = WorstUlps(
+      Grid(1.5, 100000, -300.0, 0.17), [](Lanes x) { return lanes::Tan(x); },
+      [](long double x) { return std::tan(x); });
+  EXPECT_LE(small, 2.0);
+  EXPECT_LE(large, 3.0);
+  // the branch is chosen lane by lane: a lane beyond the series limit changes no other lane
+  const Lanes mixed = lanes::Tan(Lanes{0.01, -0.05, 0.0625, 0.7});
+  const Lanes series = lanes::Tan(Lanes{0.01, -0.05, 0.0625, 0.0});
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(mixed[k], series[k]);
+}
+
 TEST(LanesTest, SinCosOutsideTheReductionRangeFallBackToCmath) {
   Lanes s;
   Lanes c;
@@ -152,6 +168,30 @@ TEST(LanesTest, Expm1IsWithinTwoUlpsDownToTinyArguments) {
   const double worst = WorstUlps(
       xs, [](Lanes x) { return lanes::Expm1(x); }, [](long double x) { return std::expm1(x); });
   EXPECT_LE(worst, 2.0);
+}
+
+// When every lane is in the kernel's range the functions skip their range reduction; a lane
+// out of range sends all four through it. The other lanes' bits must not change.
+TEST(LanesTest, SkippingTheReductionGivesTheSameBits) {
+  for (double v = -0.78; v <= 0.78; v += 0.0173) {
+    const Lanes small = {v, 0.5 * v, 0.25 * v, -v};
+    const Lanes mixed = {v, 0.5 * v, 0.25 * v, 3.0};
+    Lanes s1, c1, s2, c2;
+    lanes::SinCos(small, &s1, &c1);
+    lanes::SinCos(mixed, &s2, &c2);
+    const Lanes x_small = 0.5 * small;  // |x| < tan(π/8) and < ln2/2
+    const Lanes x_mixed = {x_small[0], x_small[1], x_small[2], 3.0};
+    const Lanes a1 = lanes::Atan(x_small), a2 = lanes::Atan(x_mixed);
+    const Lanes e1 = lanes::Expm1(x_small), e2 = lanes::Expm1(x_mixed);
+    const Lanes x1 = lanes::Exp(x_small), x2 = lanes::Exp(x_mixed);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(s1[k], s2[k]) << v;
+      EXPECT_EQ(c1[k], c2[k]) << v;
+      EXPECT_EQ(a1[k], a2[k]) << v;
+      EXPECT_EQ(e1[k], e2[k]) << v;
+      EXPECT_EQ(x1[k], x2[k]) << v;
+    }
+  }
 }
 
 TEST(LanesTest, SelectionHelpersFollowTheStdSemantics) {

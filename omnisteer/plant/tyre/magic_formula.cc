@@ -201,14 +201,8 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
     // without longitudinal slip the equivalent angles are the angles themselves
     const LaneMask with_kappa = k_term > 0.0;
     if (lanes::Any(with_kappa)) {
-      Lanes sin_sht;
-      Lanes cos_sht;
-      Lanes sin_shf;
-      Lanes cos_shf;
-      lanes::SinCos(sht, &sin_sht, &cos_sht);
-      lanes::SinCos(shf, &sin_shf, &cos_shf);
-      const Lanes tan_sht = sin_sht / cos_sht;
-      const Lanes tan_shf = sin_shf / cos_shf;
+      const Lanes tan_sht = lanes::Tan(sht);
+      const Lanes tan_shf = lanes::Tan(shf);
       // tan(α + sh) = (tan α + tan sh)/(1 − tan α·tan sh)
       const Lanes tan_t = (tan_alpha + tan_sht) / (1.0 - tan_alpha * tan_sht);
       const Lanes tan_r = (tan_alpha + tan_shf) / (1.0 - tan_alpha * tan_shf);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -322,6 +323,44 @@ TEST(MagicFormulaTest, EvaluationAndRelaxationStepAllocateNothing) {
   const long after = omnisteer::test_support::g_allocation_calls.load();
   EXPECT_EQ(after - before, 0);
   EXPECT_TRUE(std::isfinite(sum));
+}
+
+// Each lane of the four-wheel evaluation is the single-tyre evaluation of its own inputs, bit
+// for bit, whatever the other lanes hold (lifted, sliding, NaN, cambered, on ice).
+TEST(MagicFormulaTest, EachLaneIsTheSingleTyreEvaluationOfItsInputs) {
+  const MagicFormulaParams& p = Shared();
+  const MagicFormulaConstants c = MakeMagicFormulaConstants(p);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Case {
+    double fz, kappa, alpha, gamma, vx, mu;
+  };
+  const Case cases[] = {{3800.0, 0.05, 0.04, 0.0, 10.0, 1.0},  {0.0, 0.3, 0.2, 0.0, 5.0, 1.0},
+                        {6000.0, -0.9, -0.6, 0.08, -3.0, 0.3}, {nan, 0.1, 0.1, 0.0, 1.0, 1.0},
+                        {2500.0, 0.0, 1.4, -0.1, 0.2, 0.05},  {4200.0, 0.02, 0.0, 0.0, 30.0, 0.8},
+                        {1e5, 2.0, 0.0, 0.0, 0.0, 1.0},       {3000.0, 0.1, -0.01, 0.2, 8.0, 1.0}};
+  for (int rotation = 0; rotation < 8; ++rotation) {
+    MagicFormulaLanesInput in;
+    for (int k = 0; k < kLaneWidth; ++k) {
+      const Case& x = cases[(rotation + k) % 8];
+      in.fz[k] = x.fz;
+      in.kappa[k] = x.kappa;
+      in.alpha[k] = std::clamp(x.alpha, p.ranges.alpmin, p.ranges.alpmax);
+      in.tan_alpha[k] = lanes::Tan(lanes::Splat(in.alpha[k]))[0];
+      in.gamma[k] = x.gamma;
+      in.vx[k] = x.vx;
+      in.friction_scale[k] = x.mu;
+    }
+    const MagicFormulaLanesOutput out = EvaluateMagicFormula(p, c, in);
+    for (int k = 0; k < kLaneWidth; ++k) {
+      const Case& x = cases[(rotation + k) % 8];
+      const MagicFormulaOutput one =
+          EvaluateMagicFormula(p, MagicFormulaInput{x.fz, x.kappa, x.alpha, x.gamma, x.vx, x.mu});
+      EXPECT_EQ(out.fx[k], one.fx) << rotation << " " << k;
+      EXPECT_EQ(out.fy[k], one.fy) << rotation << " " << k;
+      EXPECT_EQ(out.mz[k], one.mz) << rotation << " " << k;
+      EXPECT_EQ(out.my[k], one.my) << rotation << " " << k;
+    }
+  }
 }
 
 TEST(MagicFormulaTest, DefaultRobotTyrePeakFrictionIsNearOne) {
