@@ -20,7 +20,9 @@
 ///  - exp: k = round(x/ln 2), r = x − k·ln 2 (ln 2 in two parts), Taylor to r¹³ on
 ///    |r| ≤ ln2/2, times 2^k built in the exponent bits; x is clamped to [−708, 709] (so
 ///    exp never returns 0 or ∞: e^−708 ≈ 3e−308), NaN stays NaN;
-///  - expm1: 2^k·(e^r − 1) + (2^k − 1) from the same reduction (no cancellation).
+///  - expm1: 2^k·(e^r − 1) + (2^k − 1) from the same reduction (no cancellation);
+///  - `ExpDecay`: e^−z − 1 and (1 − e^−z)/z of a lag's step, the second without a division for
+///    z < ln2/2.
 
 #include <immintrin.h>
 
@@ -269,9 +271,11 @@ inline void Round(Lanes v, Lanes* as_double, LaneMask* as_integer) noexcept {
   return Select(small, series, s / c);
 }
 
-/// e^r − 1 for |r| ≤ ln2/2 (plus rounding): r + r²·(1/2! + r/3! + … + r¹¹/13!).
-[[nodiscard]] [[gnu::always_inline]] inline Lanes Expm1Kernel(Lanes r) noexcept {
-  // Estrin's scheme: pairs in r, then r², r⁴, r⁸
+namespace internal {
+
+/// p(r) = 1/2! + r/3! + … + r¹¹/13! in Estrin's scheme (pairs in r, then r², r⁴, r⁸), so that
+/// e^r − 1 = r + r²·p(r).
+[[nodiscard]] [[gnu::always_inline]] inline Lanes Expm1Poly(Lanes r) noexcept {
   const Lanes r2 = r * r;
   const Lanes r4 = r2 * r2;
   const Lanes r8 = r4 * r4;
@@ -281,8 +285,14 @@ inline void Round(Lanes v, Lanes* as_double, LaneMask* as_integer) noexcept {
   const Lanes p67 = 1.0 / 40320.0 + r * (1.0 / 362880.0);
   const Lanes p89 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0);
   const Lanes pab = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
-  const Lanes p = ((p01 + r2 * p23) + r4 * (p45 + r2 * p67)) + r8 * (p89 + r2 * pab);
-  return r + r2 * p;
+  return ((p01 + r2 * p23) + r4 * (p45 + r2 * p67)) + r8 * (p89 + r2 * pab);
+}
+
+}  // namespace internal
+
+/// e^r − 1 for |r| ≤ ln2/2 (plus rounding): r + r²·(1/2! + r/3! + … + r¹¹/13!).
+[[nodiscard]] [[gnu::always_inline]] inline Lanes Expm1Kernel(Lanes r) noexcept {
+  return r + r * r * internal::Expm1Poly(r);
 }
 
 namespace internal {
@@ -322,6 +332,22 @@ inline Lanes ExpParts(Lanes x, Lanes* scale) noexcept {
   Lanes scale;
   const Lanes p = internal::ExpParts(x, &scale);
   return scale * p + (scale - 1.0);
+}
+
+/// The decay of a first-order lag over a step, for z = rate·dt ≥ 0: `minus_one` = e^−z − 1
+/// (= Expm1(−z), the same bits) and `phi` = (1 − e^−z)/z (→ 1 as z → 0), without dividing
+/// where z < ln2/2: there e^−z − 1 = −z + z²·p(−z), so phi = 1 − z·p(−z). Lane by lane.
+[[gnu::always_inline]] inline void ExpDecay(Lanes z, Lanes* minus_one, Lanes* phi) noexcept {
+  constexpr double kHalfLn2 = 0x1.62e42fefa39efp-2;
+  const Lanes p = internal::Expm1Poly(-z);
+  const LaneMask small = z < kHalfLn2;
+  *minus_one = -z + z * z * p;
+  *phi = 1.0 - z * p;
+  if (Any(~small)) {
+    const Lanes m = Expm1(-z);
+    *minus_one = Select(small, *minus_one, m);
+    *phi = Select(small, *phi, -m / z);
+  }
 }
 
 }  // namespace lanes

@@ -117,7 +117,8 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   const double drive_gain = motor.gear_ratio * motor.gear_efficiency;
   const double regen_gain = motor.gear_ratio / motor.gear_efficiency;
   // the wheel heading when a spin axis stands vertical (γ = ±90°): the body's x-axis
-  const double heading_norm = std::hypot(rotation(0, 0), rotation(1, 0));
+  const double heading_norm =
+      std::sqrt(rotation(0, 0) * rotation(0, 0) + rotation(1, 0) * rotation(1, 0));
   const double vertical_heading_x = rotation(0, 0) / heading_norm;
   const double vertical_heading_y = rotation(1, 0) / heading_norm;
 
@@ -248,8 +249,9 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
 
     // bore torque: patch twist σ_b·dφ/dt + |Vx|·φ = σ_b·(wheel yaw rate), sliding at the limit
     const Lanes z = lanes::Abs(vx) * bore_decay_rate;
-    const Lanes decay = lanes::Expm1(-z);
-    const Lanes phi = Select(z > 1e-12, -decay / z, 1.0 - 0.5 * z);
+    Lanes decay;
+    Lanes phi;
+    lanes::ExpDecay(z, &decay, &phi);
     const Lanes bore_limit = mu * fz * d.bore_radius;
     const Lanes twist_limit = bore_limit * inv_bore_stiffness;
     const Lanes twist = SelectOrZero(
@@ -416,7 +418,7 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   out.roll = angles[1];
   out.twist_B = Twist2{v_new.x(), v_new.y(), w_new.z()};
   out.acceleration_B = acceleration_B;
-  out.speed = std::hypot(v_new.x(), v_new.y());
+  out.speed = std::sqrt(v_new.x() * v_new.x() + v_new.y() * v_new.y());
   out.finite =
       IsFinite(s, n) && std::isfinite(out.dissipated_power) && std::isfinite(out.kinetic_energy);
   return out;

@@ -170,6 +170,27 @@ TEST(LanesTest, Expm1IsWithinTwoUlpsDownToTinyArguments) {
   EXPECT_LE(worst, 2.0);
 }
 
+TEST(LanesTest, ExpDecayGivesExpm1AndTheLagFactor) {
+  double worst = 0.0;
+  std::vector<double> zs = {0.0};
+  for (double e = -300.0; e <= 2.5; e += 0.001) zs.push_back(std::pow(10.0, e));
+  for (std::size_t i = 0; i + kLaneWidth <= zs.size(); i += kLaneWidth) {
+    Lanes z;
+    for (int k = 0; k < kLaneWidth; ++k) z[k] = zs[i + k];
+    Lanes minus_one;
+    Lanes phi;
+    lanes::ExpDecay(z, &minus_one, &phi);
+    const Lanes m = lanes::Expm1(-z);
+    for (int k = 0; k < kLaneWidth; ++k) {
+      EXPECT_EQ(minus_one[k], m[k]) << z[k];
+      const long double zl = z[k];
+      const long double want = zl == 0.0L ? 1.0L : -std::expm1(-zl) / zl;
+      worst = std::max(worst, Ulps(phi[k], want));
+    }
+  }
+  EXPECT_LE(worst, 3.0);
+}
+
 // When every lane is in the kernel's range the functions skip their range reduction; a lane
 // out of range sends all four through it. The other lanes' bits must not change.
 TEST(LanesTest, SkippingTheReductionGivesTheSameBits) {

@@ -7,7 +7,6 @@ namespace omnisteer::plant {
 
 namespace {
 
-using lanes::Select;
 using lanes::Splat;
 
 /// x(dt) of σ·dx/dt + v·x = u with x(0) = x0 and v ≥ 0, σ > 0 (exact for constant u, v).
@@ -16,8 +15,9 @@ using lanes::Splat;
   const Lanes dt_over_sigma = dt / sigma;
   const Lanes z = v * dt_over_sigma;
   // decay = exp(−z) − 1 without cancellation; phi = (1 − exp(−z))/z → 1 as z → 0
-  const Lanes decay = lanes::Expm1(-z);
-  const Lanes phi = Select(z > 1e-12, -decay / z, 1.0 - 0.5 * z);
+  Lanes decay;
+  Lanes phi;
+  lanes::ExpDecay(z, &decay, &phi);
   return x0 * (1.0 + decay) + u * dt_over_sigma * phi;
 }
 
