@@ -174,11 +174,11 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     Lanes height{};
     Lanes mu = Splat(1.0);
     for (std::size_t k = 0; k < count; ++k) {
-      const RoadSample sample = road.At(centre_W.x[k], centre_W.y[k]);
-      height[k] = rough ? road.EnvelopedHeight(centre_W.x[k], centre_W.y[k], ex_x[k], ex_y[k], two_a,
-                                               params.contact_samples)
-                        : sample.height;
-      mu[k] = std::max(sample.mu, 0.0);
+      const double x = centre_W.x[k];
+      const double y = centre_W.y[k];
+      height[k] = rough ? road.EnvelopedHeight(x, y, ex_x[k], ex_y[k], two_a, params.contact_samples)
+                        : road.Height(x, y);
+      mu[k] = std::max(road.Friction(x, y), 0.0);
       s.wheels[first + k].road_height = height[k];
     }
     const Lanes height_rate = (height - road_height0) * inv_dt;

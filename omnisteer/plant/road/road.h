@@ -95,6 +95,10 @@ class Road {
 
   /// Height and friction at world point (x, y).
   [[nodiscard]] RoadSample At(double x, double y) const noexcept;
+  /// Height of the surface at (x, y) [m]: profile, lateral blend and end ramps.
+  [[nodiscard]] double Height(double x, double y) const noexcept;
+  /// Friction at (x, y): the last patch holding the point, else the μ-split, else the base μ.
+  [[nodiscard]] double Friction(double x, double y) const noexcept;
   /// Height averaged over a contact length centred at (x, y) along the unit direction (dx, dy):
   /// the mean of `samples` (≥ 1) heights spaced evenly over [−length/2, +length/2]. This is the
   /// enveloping that keeps a tyre from jumping on short wavelengths.
@@ -108,11 +112,6 @@ class Road {
   [[nodiscard]] const RoadSpec& spec() const { return spec_; }
 
  private:
-  // height of the surface at (x, y): profile, lateral blend and end ramps
-  [[nodiscard]] double Height(double x, double y) const noexcept;
-  // friction at (x, y): the last patch holding the point, else the μ-split, else the base μ
-  [[nodiscard]] double Friction(double x, double y) const noexcept;
-
   RoadSpec spec_;
   std::vector<double> left_;
   std::vector<double> right_;
