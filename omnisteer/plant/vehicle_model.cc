@@ -1,5 +1,6 @@
-// The vehicle step: chassis Newton–Euler, per wheel vertical tyre, contact kinematics,
-// relaxed Magic Formula forces, bore torque, steering and spin DOF (docs/vehicle_model.md).
+// The vehicle step: chassis Newton–Euler; per wheel, four wheels per lane-parallel pass
+// (omnisteer/core/lanes.h): contact kinematics, vertical tyre, relaxed Magic Formula forces,
+// bore torque, steering and spin DOF (docs/vehicle_model.md).
 
 #include "omnisteer/plant/vehicle_model.h"
 
@@ -38,16 +39,15 @@ bool IsFinite(const VehicleState& s, std::size_t n) {
   return ok;
 }
 
-}  // namespace
-
-namespace {
-
 using lanes::Select;
 using lanes::SelectOrZero;
 using lanes::Splat;
 
 /// Σ of the lanes.
-double Sum(Lanes x) { return (x[0] + x[1]) + (x[2] + x[3]); }
+double Sum(Lanes x) {
+  static_assert(kLaneWidth == 4, "the sum is written for four lanes");
+  return (x[0] + x[1]) + (x[2] + x[3]);
+}
 
 /// The three components of a vector per lane.
 struct Vec3Lanes {
