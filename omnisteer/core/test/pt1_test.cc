@@ -37,6 +37,19 @@ TEST(Pt1Test, OneLongStepEqualsManyShortOnes) {
   EXPECT_NEAR(b.y, expected, 1e-12);
 }
 
+// The gain 1 − exp(−dt/T) is kept between steps; a new dt or a new T must replace it.
+TEST(Pt1Test, ChangingTheStepOrTheTimeConstantUsesTheNewGain) {
+  Pt1State state{0.0, true};
+  const Pt1Params slow{0.1};
+  const Pt1Params fast{0.02};
+  for (int k = 0; k < 10; ++k) (void)Step(slow, 1.0, 1e-3, &state);  // y = 1 − e^(−0.01/0.1)
+  (void)Step(slow, 1.0, 0.05, &state);                                // + 0.05 s at T = 0.1
+  const double y1 = 1.0 - std::exp(-0.01 / 0.1) * std::exp(-0.05 / 0.1);
+  EXPECT_NEAR(state.y, y1, 1e-12);
+  (void)Step(fast, 1.0, 0.05, &state);  // same dt, new T
+  EXPECT_NEAR(state.y, 1.0 - (1.0 - y1) * std::exp(-0.05 / 0.02), 1e-12);
+}
+
 TEST(Pt1Test, ValueAfterOneTimeConstant) {
   Pt1State state{0.0, true};
   EXPECT_NEAR(Step(Pt1Params{0.1}, 4.0, 0.1, &state), 4.0 * (1.0 - std::exp(-1.0)), 1e-12);
