@@ -116,11 +116,6 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   const MotorParams& motor = params.motor;
   const double drive_gain = motor.gear_ratio * motor.gear_efficiency;
   const double regen_gain = motor.gear_ratio / motor.gear_efficiency;
-  // the wheel heading when a spin axis stands vertical (γ = ±90°): the body's x-axis
-  const double heading_norm =
-      std::sqrt(rotation(0, 0) * rotation(0, 0) + rotation(1, 0) * rotation(1, 0));
-  const double vertical_heading_x = rotation(0, 0) / heading_norm;
-  const double vertical_heading_y = rotation(1, 0) / heading_norm;
 
   // kLaneWidth wheels at a time; every formula acts on each lane (wheel) on its own
   for (std::size_t b = 0; b * kLaneWidth < n; ++b) {
@@ -163,8 +158,15 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     const Lanes cos_gamma = lanes::Sqrt(spin_W.x * spin_W.x + spin_W.y * spin_W.y);
     const LaneMask leaning = cos_gamma > 1e-9;
     const Lanes inv_cos_gamma = 1.0 / cos_gamma;
-    const Lanes ex_x = Select(leaning, spin_W.y * inv_cos_gamma, Splat(vertical_heading_x));
-    const Lanes ex_y = Select(leaning, -spin_W.x * inv_cos_gamma, Splat(vertical_heading_y));
+    Lanes ex_x = spin_W.y * inv_cos_gamma;
+    Lanes ex_y = -spin_W.x * inv_cos_gamma;
+    if (lanes::Any(~leaning)) {
+      // a spin axis standing vertical (γ = ±90°): the body's x-axis is the wheel heading
+      const double norm =
+          std::sqrt(rotation(0, 0) * rotation(0, 0) + rotation(1, 0) * rotation(1, 0));
+      ex_x = Select(leaning, ex_x, Splat(rotation(0, 0) / norm));
+      ex_y = Select(leaning, ex_y, Splat(rotation(1, 0) / norm));
+    }
     const Lanes ey_x = -ex_y;
     const Lanes ey_y = ex_x;
     // spin_W × e_x: in the wheel plane, towards the road
@@ -269,12 +271,7 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     // --- 3. motor through the gear: losses both ways (regeneration needs ratio/η at the wheel)
     const Lanes demand = SelectOrZero(lanes::IsFinite(motor_in), motor_in);
     const LaneMask regenerating = demand * omega < 0.0;
-    const Lanes wheel_rate = lanes::Abs(omega);
-    Lanes motor_limit = Select(
-        wheel_rate <= motor.max_wheel_speed,
-        Select(wheel_rate <= motor.base_wheel_speed, Splat(motor.peak_torque),
-               motor.peak_torque * motor.base_wheel_speed / wheel_rate),
-        Splat(0.0));
+    Lanes motor_limit = MotorTorqueLimit(motor, omega);
     if (!motor.regenerative) motor_limit = Select(regenerating, Splat(0.0), motor_limit);
     const Lanes motor_torque = lanes::Clamp(demand, -motor_limit, motor_limit);
     const Lanes drive_torque = motor_torque * Select(regenerating, Splat(regen_gain),

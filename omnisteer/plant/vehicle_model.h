@@ -268,5 +268,14 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
 
 /// Largest motor-side torque the motor can give at wheel rate `wheel_rate` [rad/s] (≥ 0).
 [[nodiscard]] double MotorTorqueLimit(const MotorParams& motor, double wheel_rate) noexcept;
+/// The same per lane; the single-wheel function is lane 0 of this (inline: it runs in the step).
+[[nodiscard]] inline Lanes MotorTorqueLimit(const MotorParams& motor, Lanes wheel_rate) noexcept {
+  const Lanes w = lanes::Abs(wheel_rate);
+  // beyond the top speed (and NaN) no torque; constant power above the base speed
+  return lanes::Select(w <= motor.max_wheel_speed,
+                       lanes::Select(w <= motor.base_wheel_speed, lanes::Splat(motor.peak_torque),
+                                     motor.peak_torque * motor.base_wheel_speed / w),
+                       lanes::Splat(0.0));
+}
 
 }  // namespace omnisteer::plant

@@ -81,10 +81,7 @@ double EffectiveRollingRadius(const VehicleParams& p, double deflection) noexcep
 }
 
 double MotorTorqueLimit(const MotorParams& motor, double wheel_rate) noexcept {
-  const double w = std::abs(wheel_rate);
-  if (!(w <= motor.max_wheel_speed)) return 0.0;  // also NaN
-  if (w <= motor.base_wheel_speed) return motor.peak_torque;
-  return motor.peak_torque * motor.base_wheel_speed / w;
+  return MotorTorqueLimit(motor, lanes::Splat(wheel_rate))[0];
 }
 
 std::vector<std::string> ValidateVehicleParams(const VehicleParams& p) {
