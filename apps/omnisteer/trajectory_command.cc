@@ -13,6 +13,7 @@
 
 #include "apps/omnisteer/command.h"
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/io/run_description.h"
 #include "omnisteer/scenario/trajectory_file.h"
 #include "omnisteer/scenario/trajectory_generator_file.h"
 #include "omnisteer/trajectory/feasibility.h"
@@ -56,13 +57,7 @@ void WriteFile(const std::string& out, const std::string& path, const std::strin
 }
 
 void WriteCsv(const ReferenceTable& table, const std::string& path) {
-  std::string out = "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point\n";
-  for (const ReferenceRow& r : table.rows()) {
-    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.x, r.y,
-                   r.s, r.beta, r.v, r.t, r.tx, r.ty, r.curvature, r.cx, r.cy, r.a,
-                   r.user_point ? 1 : 0);
-  }
-  WriteFile(out, path, "--csv");
+  WriteFile(io::ReferenceTableCsv(table, io::NumberDigits::kRoundTrip), path, "--csv");
 }
 
 void WriteCones(const Iso3888Track& track, const std::string& path) {

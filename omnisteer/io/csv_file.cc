@@ -1,7 +1,8 @@
 #include "omnisteer/io/csv_file.h"
 
+#include "omnisteer/io/number_text.h"
+
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <system_error>
@@ -48,11 +49,9 @@ void CsvFile::Open(const std::vector<std::string>& columns) {
 }
 
 void CsvFile::Put(double value) {
-  char* begin = buffer_.data() + used_;
-  char* end = buffer_.data() + buffer_.size();
   if (std::isfinite(value)) {
-    const auto r = std::to_chars(begin, end, value, std::chars_format::general, 9);
-    used_ = static_cast<std::size_t>(r.ptr - buffer_.data());
+    char* begin = buffer_.data() + used_;
+    used_ = static_cast<std::size_t>(FormatGeneral9(begin, value) - buffer_.data());
   } else {
     const char* text = std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
     for (const char* p = text; *p != '\0'; ++p) buffer_[used_++] = *p;

@@ -1,15 +1,14 @@
 #include "omnisteer/io/run_description.h"
 
-#include <fmt/format.h>
-
+#include <charconv>
 #include <cstdio>
-#include <iterator>
 #include <memory>
 #include <stdexcept>
 #include <system_error>
 
 #include "omnisteer/core/atomic_file.h"
 #include "omnisteer/io/json_summary.h"
+#include "omnisteer/io/number_text.h"
 #include "omnisteer/sim/closed_loop.h"
 
 namespace omnisteer::io {
@@ -55,19 +54,31 @@ nlohmann::json RunDescriptionToJson(const RunDescription& d) {
   return j;
 }
 
-std::string ReferenceTableCsv(const ReferenceTable& table) {
-  std::string out = "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point\n";
+std::string ReferenceTableCsv(const ReferenceTable& table, NumberDigits digits) {
+  static constexpr char kHeader[] = "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point\n";
+  constexpr std::size_t kColumns = 12;  // numbers before the user-point flag
+  std::string out(kHeader);
+  const std::size_t row_room = kColumns * (kGeneral9MaxChars + 1) + 4;
+  out.resize(out.size() + table.rows().size() * row_room);
+  char* p = out.data() + (sizeof kHeader - 1);
   for (const ReferenceRow& r : table.rows()) {
-    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.x, r.y,
-                   r.s, r.beta, r.v, r.t, r.tx, r.ty, r.curvature, r.cx, r.cy, r.a,
-                   r.user_point ? 1 : 0);
+    const double values[kColumns] = {r.x,  r.y,  r.s,         r.beta, r.v,  r.t,
+                                     r.tx, r.ty, r.curvature, r.cx,   r.cy, r.a};
+    for (const double v : values) {
+      p = digits == NumberDigits::kNine ? FormatGeneral9(p, v)
+                                        : std::to_chars(p, p + kGeneral9MaxChars, v).ptr;
+      *p++ = ',';
+    }
+    *p++ = r.user_point ? '1' : '0';
+    *p++ = '\n';
   }
+  out.resize(static_cast<std::size_t>(p - out.data()));
   return out;
 }
 
 void WriteRunDescription(const RunDescription& d, const std::filesystem::path& dir) {
   if (d.reference != nullptr)
-    WriteTextAtomically(ReferenceTableCsv(*d.reference), dir / "reference.csv");
+    WriteTextAtomically(ReferenceTableCsv(*d.reference, NumberDigits::kNine), dir / "reference.csv");
   WriteJsonAtomically(RunDescriptionToJson(d), dir / "run.json");
 }
 

@@ -42,10 +42,17 @@ struct RunDescription {
 /// The run.json object of `description` (`vehicle` must not be null).
 [[nodiscard]] nlohmann::json RunDescriptionToJson(const RunDescription& description);
 
-/// The reference table as CSV text (header and one line per row, full double precision).
-[[nodiscard]] std::string ReferenceTableCsv(const ReferenceTable& table);
+/// How the numbers of a reference table are written.
+enum class NumberDigits {
+  kRoundTrip,  ///< the shortest text that reads back as the same double (up to 17 digits)
+  kNine,       ///< 9 significant digits, as the time series (number_text.h)
+};
 
-/// Writes `dir/run.json` and, when `description.reference` is set, `dir/reference.csv`;
+/// The reference table as CSV text: the header and one line per row.
+[[nodiscard]] std::string ReferenceTableCsv(const ReferenceTable& table, NumberDigits digits);
+
+/// Writes `dir/run.json` and, when `description.reference` is set, `dir/reference.csv` (9
+/// significant digits, for the report's plots);
 /// throws std::runtime_error when a file cannot be written.
 void WriteRunDescription(const RunDescription& description, const std::filesystem::path& dir);
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -55,20 +57,39 @@ TEST(RunDescriptionTest, VehicleGeometryAndTrackAreWritten) {
   EXPECT_TRUE(j["reference_file"].is_null());
 }
 
+// every row, with its numbers read back exactly (round trip) or to 9 significant digits
 TEST(RunDescriptionTest, ReferenceCsvHasTheTrajectoryHeaderAndEveryRow) {
   const ReferenceTable table = Straight();
-  const std::string csv = ReferenceTableCsv(table);
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point");
-  std::size_t rows = 0, user = 0;
-  while (std::getline(in, line)) {
-    ++rows;
-    if (line.back() == '1') ++user;
+  for (const NumberDigits digits : {NumberDigits::kRoundTrip, NumberDigits::kNine}) {
+    const std::string csv = ReferenceTableCsv(table, digits);
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point");
+    std::size_t rows = 0, user = 0;
+    while (std::getline(in, line)) {
+      const ReferenceRow& r = table.rows()[rows];
+      const double expected[] = {r.x,  r.y,  r.s,         r.beta, r.v,  r.t,
+                                 r.tx, r.ty, r.curvature, r.cx,   r.cy, r.a};
+      std::istringstream fields(line);
+      std::string field;
+      for (const double e : expected) {
+        ASSERT_TRUE(std::getline(fields, field, ',')) << line;
+        const double v = std::stod(field);
+        if (digits == NumberDigits::kRoundTrip) {
+          EXPECT_EQ(v, e) << field;
+        } else {
+          EXPECT_LE(std::abs(v - e), 5e-9 * std::abs(e)) << field;
+        }
+      }
+      ASSERT_TRUE(std::getline(fields, field, ','));
+      EXPECT_EQ(field, r.user_point ? "1" : "0");
+      ++rows;
+      if (r.user_point) ++user;
+    }
+    EXPECT_EQ(rows, table.size());
+    EXPECT_EQ(user, table.user_point_count());
   }
-  EXPECT_EQ(rows, table.size());
-  EXPECT_EQ(user, table.user_point_count());
 }
 
 TEST(RunDescriptionTest, WritesBothFilesWithoutTemporaries) {
