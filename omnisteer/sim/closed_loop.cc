@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/core/pt1.h"
@@ -260,6 +261,18 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   std::vector<char> cone_hit(setup.spec.track ? setup.spec.track->cones.size() : 0, 0);
   const std::vector<ConeWindow> cone_windows =
       setup.spec.track ? MakeConeWindows(*setup.spec.track) : std::vector<ConeWindow>{};
+  // the cone check runs only while the footprint (within its circumradius of the pose) can
+  // reach the x range of a window
+  double windows_x_min = std::numeric_limits<double>::infinity();
+  double windows_x_max = -std::numeric_limits<double>::infinity();
+  for (const ConeWindow& w : cone_windows) {
+    if (!w.on_lane) continue;
+    windows_x_min = std::min(windows_x_min, w.x_min);
+    windows_x_max = std::max(windows_x_max, w.x_max);
+  }
+  const double footprint_radius =
+      std::sqrt(Square(std::max(std::abs(footprint.front), std::abs(footprint.rear))) +
+                Square(std::max(std::abs(footprint.left), std::abs(footprint.right))));
   const bool tracking = !setup.spec.command.has_value();
   const ReferenceRow goal = tracking ? table.rows()[table.user_rows().back()] : ReferenceRow{};
   const double goal_tolerance_squared = Square(setup.spec.goal_tolerance);
@@ -336,7 +349,8 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
     output = plant::Step(vehicle, *setup.road, input, dt, &state);
     const double t_end = t + dt;
     AccumulateSummary(summary_params, vehicle, rig, output, rig_out, t_end, &summary_state);
-    if (setup.spec.track) {
+    if (output.pose.x + footprint_radius >= windows_x_min &&
+        output.pose.x - footprint_radius <= windows_x_max) {
       CountConesHit(cone_windows, footprint, output.pose, &cone_hit);
     }
 
