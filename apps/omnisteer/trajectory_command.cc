@@ -57,7 +57,7 @@ void WriteFile(const std::string& out, const std::string& path, const std::strin
 }
 
 void WriteCsv(const ReferenceTable& table, const std::string& path) {
-  WriteFile(io::ReferenceTableCsv(table, io::NumberDigits::kRoundTrip), path, "--csv");
+  WriteFile(io::ReferenceTableCsv(table), path, "--csv");
 }
 
 void WriteCones(const Iso3888Track& track, const std::string& path) {

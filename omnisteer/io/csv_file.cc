@@ -11,7 +11,9 @@ namespace omnisteer::io {
 
 namespace {
 
-constexpr std::size_t kBufferSize = 1 << 20;
+// written out whenever a row ends past 64 KiB: small enough that a fresh process touches few
+// pages (each a page fault), large enough that the writes are few
+constexpr std::size_t kBufferSize = 64 * 1024;
 // room for one row: at most ~2600 channels of ≤ 25 characters
 constexpr std::size_t kRowReserve = 64 * 1024;
 

@@ -1,5 +1,6 @@
 #include "omnisteer/io/run_description.h"
 
+#include <array>
 #include <charconv>
 #include <cstdio>
 #include <memory>
@@ -8,7 +9,7 @@
 
 #include "omnisteer/core/atomic_file.h"
 #include "omnisteer/io/json_summary.h"
-#include "omnisteer/io/number_text.h"
+#include "omnisteer/io/csv_file.h"
 #include "omnisteer/sim/closed_loop.h"
 
 namespace omnisteer::io {
@@ -54,31 +55,56 @@ nlohmann::json RunDescriptionToJson(const RunDescription& d) {
   return j;
 }
 
-std::string ReferenceTableCsv(const ReferenceTable& table, NumberDigits digits) {
-  static constexpr char kHeader[] = "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point\n";
-  constexpr std::size_t kColumns = 12;  // numbers before the user-point flag
-  std::string out(kHeader);
-  const std::size_t row_room = kColumns * (kGeneral9MaxChars + 1) + 4;
-  out.resize(out.size() + table.rows().size() * row_room);
-  char* p = out.data() + (sizeof kHeader - 1);
+namespace {
+
+constexpr char kReferenceHeader[] = "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point";
+constexpr std::size_t kReferenceNumbers = 12;  // the columns before the user-point flag
+
+std::array<double, kReferenceNumbers> ReferenceNumbers(const ReferenceRow& r) {
+  return {r.x, r.y, r.s, r.beta, r.v, r.t, r.tx, r.ty, r.curvature, r.cx, r.cy, r.a};
+}
+
+}  // namespace
+
+std::string ReferenceTableCsv(const ReferenceTable& table) {
+  std::string out = std::string(kReferenceHeader) + "\n";
+  // room for typical rows (reserving touches no memory; the text grows past it if need be)
+  out.reserve(out.size() + table.rows().size() * 200);
+  char row[kReferenceNumbers * 32 + 4];
   for (const ReferenceRow& r : table.rows()) {
-    const double values[kColumns] = {r.x,  r.y,  r.s,         r.beta, r.v,  r.t,
-                                     r.tx, r.ty, r.curvature, r.cx,   r.cy, r.a};
-    for (const double v : values) {
-      p = digits == NumberDigits::kNine ? FormatGeneral9(p, v)
-                                        : std::to_chars(p, p + kGeneral9MaxChars, v).ptr;
+    char* p = row;
+    for (const double v : ReferenceNumbers(r)) {
+      p = std::to_chars(p, p + 32, v).ptr;
       *p++ = ',';
     }
     *p++ = r.user_point ? '1' : '0';
     *p++ = '\n';
+    out.append(row, static_cast<std::size_t>(p - row));
   }
-  out.resize(static_cast<std::size_t>(p - out.data()));
   return out;
+}
+
+void WriteReferenceCsv(const ReferenceTable& table, const std::filesystem::path& path) {
+  CsvFile file(path);
+  std::vector<std::string> columns;
+  for (const char* c = kReferenceHeader; *c != '\0';) {
+    const char* end = c;
+    while (*end != ',' && *end != '\0') ++end;
+    columns.emplace_back(c, end);
+    c = *end == ',' ? end + 1 : end;
+  }
+  file.Open(columns);
+  for (const ReferenceRow& r : table.rows()) {
+    for (const double v : ReferenceNumbers(r)) file.Put(v);
+    file.Put(r.user_point ? 1.0 : 0.0);
+    file.EndRow();
+  }
+  file.Close();
 }
 
 void WriteRunDescription(const RunDescription& d, const std::filesystem::path& dir) {
   if (d.reference != nullptr)
-    WriteTextAtomically(ReferenceTableCsv(*d.reference, NumberDigits::kNine), dir / "reference.csv");
+    WriteReferenceCsv(*d.reference, dir / "reference.csv");
   WriteJsonAtomically(RunDescriptionToJson(d), dir / "run.json");
 }
 

@@ -42,14 +42,14 @@ struct RunDescription {
 /// The run.json object of `description` (`vehicle` must not be null).
 [[nodiscard]] nlohmann::json RunDescriptionToJson(const RunDescription& description);
 
-/// How the numbers of a reference table are written.
-enum class NumberDigits {
-  kRoundTrip,  ///< the shortest text that reads back as the same double (up to 17 digits)
-  kNine,       ///< 9 significant digits, as the time series (number_text.h)
-};
+/// The reference table as CSV text: the header and one line per row, each number the
+/// shortest text that reads back as the same double (`omnisteer trajectory --csv`).
+[[nodiscard]] std::string ReferenceTableCsv(const ReferenceTable& table);
 
-/// The reference table as CSV text: the header and one line per row.
-[[nodiscard]] std::string ReferenceTableCsv(const ReferenceTable& table, NumberDigits digits);
+/// The same table as `path`, numbers with 9 significant digits as the time series
+/// (number_text.h), streamed through csv_file.h (a .tmp renamed when complete); throws
+/// std::runtime_error when the file cannot be written.
+void WriteReferenceCsv(const ReferenceTable& table, const std::filesystem::path& path);
 
 /// Writes `dir/run.json` and, when `description.reference` is set, `dir/reference.csv` (9
 /// significant digits, for the report's plots);

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -57,17 +58,23 @@ TEST(RunDescriptionTest, VehicleGeometryAndTrackAreWritten) {
   EXPECT_TRUE(j["reference_file"].is_null());
 }
 
-// every row, with its numbers read back exactly (round trip) or to 9 significant digits
+// every row, with its numbers read back exactly (ReferenceTableCsv) or to 9 significant
+// digits (WriteReferenceCsv)
 TEST(RunDescriptionTest, ReferenceCsvHasTheTrajectoryHeaderAndEveryRow) {
   const ReferenceTable table = Straight();
-  for (const NumberDigits digits : {NumberDigits::kRoundTrip, NumberDigits::kNine}) {
-    const std::string csv = ReferenceTableCsv(table, digits);
-    std::istringstream in(csv);
+  const fs::path file = test_support::FreshTempDir("reference_csv") / "reference.csv";
+  WriteReferenceCsv(table, file);
+  std::ifstream written(file);
+  const std::string nine((std::istreambuf_iterator<char>(written)),
+                         std::istreambuf_iterator<char>());
+  for (const bool round_trip : {true, false}) {
+    std::istringstream in(round_trip ? ReferenceTableCsv(table) : nine);
     std::string line;
     std::getline(in, line);
     EXPECT_EQ(line, "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point");
     std::size_t rows = 0, user = 0;
     while (std::getline(in, line)) {
+      ASSERT_LT(rows, table.size());
       const ReferenceRow& r = table.rows()[rows];
       const double expected[] = {r.x,  r.y,  r.s,         r.beta, r.v,  r.t,
                                  r.tx, r.ty, r.curvature, r.cx,   r.cy, r.a};
@@ -76,7 +83,7 @@ TEST(RunDescriptionTest, ReferenceCsvHasTheTrajectoryHeaderAndEveryRow) {
       for (const double e : expected) {
         ASSERT_TRUE(std::getline(fields, field, ',')) << line;
         const double v = std::stod(field);
-        if (digits == NumberDigits::kRoundTrip) {
+        if (round_trip) {
           EXPECT_EQ(v, e) << field;
         } else {
           EXPECT_LE(std::abs(v - e), 5e-9 * std::abs(e)) << field;
@@ -90,6 +97,7 @@ TEST(RunDescriptionTest, ReferenceCsvHasTheTrajectoryHeaderAndEveryRow) {
     EXPECT_EQ(rows, table.size());
     EXPECT_EQ(user, table.user_point_count());
   }
+  EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
 }
 
 TEST(RunDescriptionTest, WritesBothFilesWithoutTemporaries) {
