@@ -15,6 +15,9 @@ omnisteer_add_benchmark(vehicle_bench SOURCES vehicle_bench.cc DEPS omnisteer::p
 
 # a whole design study (full acceleration, 20 s) through the run loop, with and without output
 omnisteer_add_benchmark(run_bench SOURCES run_bench.cc DEPS omnisteer::io)
+# BM_CliRunDefault starts the omnisteer program itself (start-up included)
+add_dependencies(run_bench omnisteer)
+target_compile_definitions(run_bench PRIVATE OMNISTEER_CLI="$<TARGET_FILE:omnisteer>")
 
 # tracking: one twist-controller step (geometric / integrated body angle) and one locator step
 omnisteer_add_benchmark(tracking_bench SOURCES tracking_bench.cc DEPS omnisteer::tracking)

@@ -1,17 +1,26 @@
 // Whole runs (run from the project root): a design study (full acceleration, 20 s at a 1 ms step)
 // through the open-loop run loop, and the default closed-loop manoeuvre (ISO 3888-2, robot mode,
 // 30 km/h) — the co-simulation loop alone, and everything `omnisteer run` does in the process:
-// read the scenario, build the reference and the setup, run, write timeseries.csv and
-// summary.json.
+// read the scenario, build the reference and the setup, run, write timeseries.csv,
+// summary.json, run.json and reference.csv; and the `omnisteer run` program itself.
 
 #include <benchmark/benchmark.h>
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "omnisteer/io/closed_loop_output.h"
 #include "omnisteer/io/csv_writer.h"
 #include "omnisteer/io/json_summary.h"
+#include "omnisteer/io/run_description.h"
 #include "omnisteer/sim/closed_loop_run.h"
 #include "omnisteer/sim/scenario_file.h"
 #include "omnisteer/sim/scenario_run.h"
@@ -100,11 +109,49 @@ void BM_Iso3888WholeRun(benchmark::State& state) {
     }
     io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(s, spec, setup.vehicle),
                             dir / "summary.json");
+    io::RunDescription description;
+    description.kind = "closed_loop";
+    description.scenario = spec.name;
+    description.vehicle = &setup.vehicle;
+    description.reference = &setup.spec.table;
+    description.track = setup.spec.track ? &*setup.spec.track : nullptr;
+    io::WriteRunDescription(description, dir);
     total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++runs;
   }
   ReportClosedLoop(state, s, total / static_cast<double>(runs));
 }
 BENCHMARK(BM_Iso3888WholeRun)->Unit(benchmark::kMillisecond);
+
+// the README's main job without --report: the program `omnisteer run -o DIR --quiet` on its
+// built-in default manoeuvre, from process start to exit (wall time; the simulated time is
+// read from the summary.json it wrote)
+void BM_CliRunDefault(benchmark::State& state) {
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / "omnisteer_cli_bench").string();
+  const std::string program = OMNISTEER_CLI;
+  std::string a0 = "omnisteer", a1 = "run", a2 = "-o", a3 = "--quiet";
+  std::string a_dir = dir;
+  char* argv[] = {a0.data(), a1.data(), a2.data(), a_dir.data(), a3.data(), nullptr};
+  for (auto _ : state) {
+    pid_t pid = 0;
+    if (posix_spawn(&pid, program.c_str(), nullptr, nullptr, argv, environ) != 0) {
+      state.SkipWithError("cannot start the omnisteer program");
+      return;
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      state.SkipWithError("omnisteer run failed");
+      return;
+    }
+  }
+  std::ifstream summary(dir + "/summary.json");
+  const double simulated = nlohmann::json::parse(summary).at("simulated_time_s").get<double>();
+  state.counters["simulated_s"] = simulated;
+  state.counters["real_time_factor"] = benchmark::Counter(
+      simulated * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CliRunDefault)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

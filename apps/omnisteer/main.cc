@@ -1,15 +1,55 @@
 // The omnisteer command-line tool: one subcommand per job (see command.h).
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <map>
 
 #include "apps/omnisteer/command.h"
 #include "omnisteer/core/diagnostics.h"
 
+#ifdef OMNISTEER_MPI_PROGRAM
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "omnisteer/sweep/sweep_runner.h"
+
+namespace {
+
+// `sweep` started by mpirun: the sweep over MPI ranks is the sibling program with the MPI
+// libraries (this one starts without them). Returns only when that program cannot start.
+int ExecMpiSweep(char** argv) {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path program =
+      (ec ? std::filesystem::path(argv[0]) : self).parent_path() / OMNISTEER_MPI_PROGRAM;
+  execv(program.c_str(), argv);
+  std::fprintf(stderr, "error: the sweep over MPI ranks runs %s, which cannot start: %s\n",
+               program.c_str(), std::strerror(errno));
+  return omnisteer::cli::kExitFailure;
+}
+
+// the subcommand: the first argument that is not an option
+bool IsSweep(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] == '-') continue;
+    return std::string(argv[i]) == "sweep";
+  }
+  return false;
+}
+
+}  // namespace
+#endif
+
 int main(int argc, char** argv) {
   using namespace omnisteer::cli;
+#ifdef OMNISTEER_MPI_PROGRAM
+  if (omnisteer::sweep::LaunchedByMpi() && IsSweep(argc, argv)) return ExecMpiSweep(argv);
+#endif
   CLI::App app{
       "omnisteer: reference trajectories, wheel kinematics and vehicle studies for vehicles\n"
       "with four independently steered and driven wheels."};
