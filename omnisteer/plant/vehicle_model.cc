@@ -14,17 +14,33 @@ namespace omnisteer::plant {
 
 namespace {
 
-/// Unit quaternion of the rotation vector `theta` (the exponential map).
+/// Unit quaternion of the rotation vector `theta` (the exponential map). For the small turns
+/// of one step (|θ| < 0.02 rad) cos(|θ|/2) and sin(|θ|/2)/|θ| are their series in |θ|²
+/// (first omitted terms below 1e-20): no square root, division or reduction.
 Eigen::Quaterniond ExpMap(const Eigen::Vector3d& theta) {
-  const double angle = theta.norm();
-  if (angle < 1e-12) {
-    return Eigen::Quaterniond(1.0, 0.5 * theta.x(), 0.5 * theta.y(), 0.5 * theta.z());
+  const double angle2 = theta.squaredNorm();
+  if (angle2 < 4e-4) {
+    const double h2 = 0.25 * angle2;  // (|θ|/2)²
+    const double c = 1.0 - h2 * (1.0 / 2.0 - h2 * (1.0 / 24.0 - h2 * (1.0 / 720.0)));
+    const double s = 0.5 * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0 - h2 * (1.0 / 5040.0))));
+    return Eigen::Quaterniond(c, s * theta.x(), s * theta.y(), s * theta.z());
   }
+  const double angle = std::sqrt(angle2);
   Lanes sin_half;
   Lanes cos_half;
   lanes::SinCos(lanes::Splat(0.5 * angle), &sin_half, &cos_half);
   const double s = sin_half[0] / angle;
   return Eigen::Quaterniond(cos_half[0], s * theta.x(), s * theta.y(), s * theta.z());
+}
+
+/// `q` scaled to unit length. Within 1e-6 of unit length (a product of unit quaternions) one
+/// Newton step of 1/√(|q|²), q·(3 − |q|²)/2, whose error (3/8)·(|q|² − 1)² is below the
+/// rounding; otherwise q/|q|.
+Eigen::Quaterniond Normalized(const Eigen::Quaterniond& q) {
+  const double n2 = q.squaredNorm();
+  const double e = n2 - 1.0;
+  const double scale = (e < 1e-6 && e > -1e-6) ? 0.5 * (3.0 - n2) : 1.0 / std::sqrt(n2);
+  return Eigen::Quaterniond(scale * q.w(), scale * q.x(), scale * q.y(), scale * q.z());
 }
 
 bool IsFinite(const VehicleState& s, std::size_t n) {
@@ -393,8 +409,8 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   const Eigen::Vector3d w_new = w + dt * w_dot;
   // the half step's rotation composed with itself is the whole step's (same axis)
   const Eigen::Quaterniond half_turn = ExpMap(0.5 * dt * w_new);
-  const Eigen::Quaterniond q_half = (s.orientation_WB * half_turn).normalized();
-  s.orientation_WB = (q_half * half_turn).normalized();
+  const Eigen::Quaterniond q_half = Normalized(s.orientation_WB * half_turn);
+  s.orientation_WB = Normalized(q_half * half_turn);
   s.position_W += dt * (q_half * v_new);
   s.velocity_B = v_new;
   s.angular_velocity_B = w_new;
