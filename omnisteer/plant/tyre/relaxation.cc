@@ -31,15 +31,17 @@ void ComputeRelaxationLengths(const MagicFormulaParams& params, Lanes fz, Lanes 
   const TyreScalingParams& ls = params.scaling;
   const double r0 = params.dimension.unloaded_radius;
   const double fz0 = params.vertical.fnomin * ls.lfzo;
-  const Lanes dfz = (fz - fz0) / fz0;
+  // the lanes multiply by reciprocals of the parameters: no division on the load's path
+  const double inv_fz0 = 1.0 / fz0;
+  const Lanes dfz = (fz - fz0) * inv_fz0;
   const TyreLongitudinalParams& lon = params.longitudinal;
   const Lanes sk = lanes::Max(
-      fz * (lon.ptx1 + lon.ptx2 * dfz) * lanes::Exp(-lon.ptx3 * dfz) * (r0 / fz0) * ls.lsgkp, 0.0);
+      fz * (lon.ptx1 + lon.ptx2 * dfz) * lanes::Exp(-lon.ptx3 * dfz) * (r0 * inv_fz0) * ls.lsgkp, 0.0);
   Lanes sa = Splat(0.0);
   const TyreLateralParams& lat = params.lateral;
   if (lat.pty2 > 0.0) {
     // sin(2·atan(x)) = 2x/(1 + x²)
-    const Lanes x = fz / (lat.pty2 * fz0);
+    const Lanes x = fz * (1.0 / (lat.pty2 * fz0));
     sa = lanes::Max(lat.pty1 * (2.0 * x / (1.0 + x * x)) *
                         (1.0 - lat.pky3 * lanes::Abs(gamma * ls.lgay)) * r0 * ls.lfzo * ls.lsgal,
                     0.0);
