@@ -125,6 +125,8 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   const double yaw_rate_W = (rotation * w).z();
   const double two_a = 2.0 * d.contact_half_length;
   const bool rough = road.spec().rough;
+  // a flat road with one μ: the contact queries are constants
+  const bool uniform_road = road.IsUniform();
   const double inv_dt = 1.0 / dt;
   const double inv_low_speed = d.low_speed > 0.0 ? 1.0 / d.low_speed : 0.0;
   const double bore_decay_rate = dt / d.bore_relaxation_length;  // z = |Vx|·dt/σ_b per |Vx|
@@ -190,8 +192,9 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
 
     // road under the wheel centre, enveloped over the contact length
     Lanes height{};
-    Lanes mu = Splat(1.0);
-    for (std::size_t k = 0; k < count; ++k) {
+    Lanes mu = Splat(std::max(road.spec().friction.mu, 0.0));
+    for (std::size_t k = 0; k < count && uniform_road; ++k) s.wheels[first + k].road_height = 0.0;
+    for (std::size_t k = 0; k < count && !uniform_road; ++k) {
       const double x = centre_W.x[k];
       const double y = centre_W.y[k];
       height[k] = rough ? road.EnvelopedHeight(x, y, ex_x[k], ex_y[k], two_a, params.contact_samples)

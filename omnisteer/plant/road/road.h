@@ -99,6 +99,11 @@ class Road {
   [[nodiscard]] double Height(double x, double y) const noexcept;
   /// Friction at (x, y): the last patch holding the point, else the μ-split, else the base μ.
   [[nodiscard]] double Friction(double x, double y) const noexcept;
+  /// Whether the road is flat (height 0) with the base μ everywhere: no roughness, no μ-split,
+  /// no friction patch.
+  [[nodiscard]] bool IsUniform() const noexcept {
+    return left_.empty() && !spec_.friction.split && spec_.friction.patches.empty();
+  }
   /// Height averaged over a contact length centred at (x, y) along the unit direction (dx, dy):
   /// the mean of `samples` (≥ 1) heights spaced evenly over [−length/2, +length/2]. This is the
   /// enveloping that keeps a tyre from jumping on short wavelengths.

@@ -393,6 +393,36 @@ TEST(VehicleModelTest, SameInputsGiveBitIdenticalStates) {
   }
 }
 
+// a uniform road (flat, one μ) skips the per-wheel road queries; a friction patch the vehicle
+// never reaches makes them run, and the states are the same to the bit
+TEST(VehicleModelTest, UniformRoadShortcutGivesTheQueriedRoadsStates) {
+  const VehicleParams& p = Robot();
+  RoadSpec uniform_spec;
+  uniform_spec.friction.mu = 0.8;
+  RoadSpec patched_spec = uniform_spec;
+  patched_spec.friction.patches.push_back(FrictionPatch{1e5, 1e5 + 1.0, -1.0, 1.0, 0.1});
+  const Road uniform(uniform_spec);
+  const Road patched(patched_spec);
+  ASSERT_TRUE(uniform.IsUniform());
+  ASSERT_FALSE(patched.IsUniform());
+  VehicleState a = InitialState(p, uniform, Pose2{}, 6.0);
+  VehicleState b = InitialState(p, patched, Pose2{}, 6.0);
+  for (int k = 0; k < 2000; ++k) {
+    VehicleInput in;
+    for (int i = 0; i < 4; ++i) {
+      in.motor_torque[i] = 15.0 * std::sin(0.004 * k + i);
+      in.steer_torque[i] = 25.0 * std::cos(0.003 * k);
+    }
+    const VehicleOutput oa = Step(p, uniform, in, kDt, &a);
+    const VehicleOutput ob = Step(p, patched, in, kDt, &b);
+    ASSERT_EQ(oa.wheels[0].mu, 0.8);
+    ASSERT_EQ(oa.wheels[2].fx, ob.wheels[2].fx) << "step " << k;
+  }
+  EXPECT_EQ(a.position_W, b.position_W);
+  EXPECT_EQ(a.orientation_WB.coeffs(), b.orientation_WB.coeffs());
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(a.wheels[i].road_height, b.wheels[i].road_height);
+}
+
 TEST(VehicleModelTest, StepRefusesParamsNotMadeAndBadStep) {
   VehicleParams p = Robot();
   p.derived.ready = false;
