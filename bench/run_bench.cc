@@ -109,13 +109,7 @@ void BM_Iso3888WholeRun(benchmark::State& state) {
     }
     io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(s, spec, setup.vehicle),
                             dir / "summary.json");
-    io::RunDescription description;
-    description.kind = "closed_loop";
-    description.scenario = spec.name;
-    description.vehicle = &setup.vehicle;
-    description.reference = &setup.spec.table;
-    description.track = setup.spec.track ? &*setup.spec.track : nullptr;
-    io::WriteRunDescription(description, dir);
+    io::WriteRunDescription(io::ClosedLoopRunDescription(spec.name, setup), dir);
     total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++runs;
   }

@@ -61,13 +61,7 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec, con
   csv.reset();
   io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle),
                           dir / "summary.json");
-  io::RunDescription description;
-  description.kind = "closed_loop";
-  description.scenario = spec.name;
-  description.vehicle = &setup.vehicle;
-  description.reference = &setup.spec.table;
-  description.track = setup.spec.track ? &*setup.spec.track : nullptr;
-  io::WriteRunDescription(description, dir);
+  io::WriteRunDescription(io::ClosedLoopRunDescription(spec.name, setup), dir);
   if (!o.quiet) {
     std::fputs(io::FormatClosedLoopSummary(summary).c_str(), stdout);
     std::printf("  %-34s %s\n", "output", dir.string().c_str());

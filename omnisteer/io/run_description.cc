@@ -102,6 +102,17 @@ void WriteReferenceCsv(const ReferenceTable& table, const std::filesystem::path&
   file.Close();
 }
 
+RunDescription ClosedLoopRunDescription(const std::string& scenario,
+                                        const sim::ClosedLoopSetup& setup) {
+  RunDescription d;
+  d.kind = "closed_loop";
+  d.scenario = scenario;
+  d.vehicle = &setup.vehicle;
+  d.reference = &setup.spec.table;
+  d.track = setup.spec.track ? &*setup.spec.track : nullptr;
+  return d;
+}
+
 void WriteRunDescription(const RunDescription& d, const std::filesystem::path& dir) {
   if (d.reference != nullptr)
     WriteReferenceCsv(*d.reference, dir / "reference.csv");

@@ -25,6 +25,7 @@
 #include <string>
 
 #include "omnisteer/plant/vehicle_model.h"
+#include "omnisteer/sim/closed_loop.h"
 #include "omnisteer/trajectory/generators.h"
 #include "omnisteer/trajectory/reference_table.h"
 
@@ -38,6 +39,11 @@ struct RunDescription {
   const ReferenceTable* reference = nullptr;
   const Iso3888Track* track = nullptr;
 };
+
+/// The description of the closed-loop run of `setup` (named `scenario`): its vehicle, its
+/// reference table and, for an ISO 3888-2 manoeuvre, its track; it points into `setup`.
+[[nodiscard]] RunDescription ClosedLoopRunDescription(const std::string& scenario,
+                                                      const sim::ClosedLoopSetup& setup);
 
 /// The run.json object of `description` (`vehicle` must not be null).
 [[nodiscard]] nlohmann::json RunDescriptionToJson(const RunDescription& description);
