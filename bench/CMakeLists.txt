@@ -13,6 +13,9 @@ omnisteer_add_benchmark(road_bench SOURCES road_bench.cc DEPS omnisteer::plant)
 # vehicle: one step of the four-wheel model (combined slip, relaxation), flat and rough road
 omnisteer_add_benchmark(vehicle_bench SOURCES vehicle_bench.cc DEPS omnisteer::plant)
 
+# io: numbers as text, FormatGeneral9 against std::to_chars (9 significant digits)
+omnisteer_add_benchmark(io_bench SOURCES io_bench.cc DEPS omnisteer::io)
+
 # a whole design study (full acceleration, 20 s) through the run loop, with and without output
 omnisteer_add_benchmark(run_bench SOURCES run_bench.cc DEPS omnisteer::io)
 # BM_CliRunDefault starts the omnisteer program itself (start-up included)

@@ -1,9 +1,7 @@
 // The omnisteer command-line tool: one subcommand per job (see command.h).
 
 #include <CLI/CLI.hpp>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <map>
 
@@ -13,6 +11,8 @@
 #ifdef OMNISTEER_MPI_PROGRAM
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <string>
 

@@ -11,7 +11,7 @@ namespace omnisteer::io {
 
 namespace {
 
-// the fast path covers 1e-290 ≤ |value| < 1e290, so 10^k is needed for k in [−281, 298]
+// the fast path covers 1e-290 ≤ |value| < 1e290, so 10^k is needed for k in [−282, 298]
 constexpr int kMinPower = -300;
 constexpr int kMaxPower = 300;
 
@@ -74,13 +74,13 @@ char* FormatGeneral9(char* first, double value) noexcept {
   // that cannot matter
   auto digits_value = static_cast<std::uint32_t>(m);  // m < 10^9 + 1: fits, truncates
   const double fraction = m - static_cast<double>(digits_value);
-  if (std::fabs(fraction - 0.5) < 1e-6 || digits_value < 99999999U) return Fallback(first, value);
+  if (std::fabs(fraction - 0.5) < 1e-6) return Fallback(first, value);
   digits_value += fraction > 0.5 ? 1U : 0U;
   if (digits_value >= 1000000000U) {  // rounded up to 10^9: one digit more in front
     digits_value = 100000000U;
     ++e;
   }
-  if (digits_value < 100000000U) return Fallback(first, value);
+  if (digits_value < 100000000U) return Fallback(first, value);  // a guard: e ≤ log10 a keeps m ≥ 10^8
 
   // the nine digits, padded so that every copy below has a fixed length
   char digits[32];

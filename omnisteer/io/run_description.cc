@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <system_error>
+#include <vector>
 
 #include "omnisteer/core/atomic_file.h"
 #include "omnisteer/io/json_summary.h"
@@ -57,8 +59,10 @@ nlohmann::json RunDescriptionToJson(const RunDescription& d) {
 
 namespace {
 
-constexpr char kReferenceHeader[] = "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point";
-constexpr std::size_t kReferenceNumbers = 12;  // the columns before the user-point flag
+// the columns of reference.csv: twelve numbers, then the user-point flag
+const std::vector<std::string> kReferenceColumns = {
+    "x", "y", "s", "beta", "v", "t", "tx", "ty", "curvature", "cx", "cy", "a", "user_point"};
+constexpr std::size_t kReferenceNumbers = 12;
 
 std::array<double, kReferenceNumbers> ReferenceNumbers(const ReferenceRow& r) {
   return {r.x, r.y, r.s, r.beta, r.v, r.t, r.tx, r.ty, r.curvature, r.cx, r.cy, r.a};
@@ -67,7 +71,9 @@ std::array<double, kReferenceNumbers> ReferenceNumbers(const ReferenceRow& r) {
 }  // namespace
 
 std::string ReferenceTableCsv(const ReferenceTable& table) {
-  std::string out = std::string(kReferenceHeader) + "\n";
+  std::string out;
+  for (const std::string& c : kReferenceColumns) out += (out.empty() ? "" : ",") + c;
+  out += '\n';
   // room for typical rows (reserving touches no memory; the text grows past it if need be)
   out.reserve(out.size() + table.rows().size() * 200);
   char row[kReferenceNumbers * 32 + 4];
@@ -86,14 +92,7 @@ std::string ReferenceTableCsv(const ReferenceTable& table) {
 
 void WriteReferenceCsv(const ReferenceTable& table, const std::filesystem::path& path) {
   CsvFile file(path);
-  std::vector<std::string> columns;
-  for (const char* c = kReferenceHeader; *c != '\0';) {
-    const char* end = c;
-    while (*end != ',' && *end != '\0') ++end;
-    columns.emplace_back(c, end);
-    c = *end == ',' ? end + 1 : end;
-  }
-  file.Open(columns);
+  file.Open(kReferenceColumns);
   for (const ReferenceRow& r : table.rows()) {
     for (const double v : ReferenceNumbers(r)) file.Put(v);
     file.Put(r.user_point ? 1.0 : 0.0);

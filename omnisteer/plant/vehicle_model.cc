@@ -193,15 +193,17 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     // road under the wheel centre, enveloped over the contact length
     Lanes height{};
     Lanes mu = Splat(std::max(road.spec().friction.mu, 0.0));
-    for (std::size_t k = 0; k < count && uniform_road; ++k) s.wheels[first + k].road_height = 0.0;
-    for (std::size_t k = 0; k < count && !uniform_road; ++k) {
-      const double x = centre_W.x[k];
-      const double y = centre_W.y[k];
-      height[k] = rough ? road.EnvelopedHeight(x, y, ex_x[k], ex_y[k], two_a, params.contact_samples)
-                        : road.Height(x, y);
-      mu[k] = std::max(road.Friction(x, y), 0.0);
-      s.wheels[first + k].road_height = height[k];
+    if (!uniform_road) {
+      for (std::size_t k = 0; k < count; ++k) {
+        const double x = centre_W.x[k];
+        const double y = centre_W.y[k];
+        height[k] = rough ? road.EnvelopedHeight(x, y, ex_x[k], ex_y[k], two_a,
+                                                 params.contact_samples)
+                          : road.Height(x, y);
+        mu[k] = std::max(road.Friction(x, y), 0.0);
+      }
     }
+    for (std::size_t k = 0; k < count; ++k) s.wheels[first + k].road_height = height[k];
     const Lanes height_rate = (height - road_height0) * inv_dt;
 
     // vertical tyre: radial deflection along the wheel plane, unilateral spring-damper

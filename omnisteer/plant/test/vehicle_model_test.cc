@@ -287,8 +287,8 @@ TEST(VehicleModelTest, SteadyLowSpeedCorneringHasLateralAccelerationVSquaredOver
   // path radius from the planar kinematics: R = v/ψ̇; the ICR geometry sets it at low speed
   EXPECT_NEAR(v / out.twist_B.omega, radius, 0.02 * radius);
   EXPECT_NEAR(out.acceleration_B.y(), v * v / radius, 0.03 * v * v / radius);
-  // 4 s of turning at 0.3 rad/s: the orientation stays a unit quaternion, and its yaw is the
-  // integral of the yaw rate (the heading turned by the steps' exponential maps)
+  // 4 s of turning at 0.3 rad/s: the orientation stays a unit quaternion, and the output yaw is
+  // the yaw of that final orientation
   EXPECT_NEAR(s.orientation_WB.norm(), 1.0, 1e-14);
   EXPECT_NEAR(out.pose.theta, std::atan2(2.0 * (s.orientation_WB.w() * s.orientation_WB.z() +
                                                 s.orientation_WB.x() * s.orientation_WB.y()),
@@ -299,21 +299,24 @@ TEST(VehicleModelTest, SteadyLowSpeedCorneringHasLateralAccelerationVSquaredOver
 }
 
 // a step's turn far beyond the series range of the exponential map (a flying, tumbling
-// chassis): the orientation turns by |ω|·dt about ω and stays a unit quaternion
+// chassis): the orientation turns by |ω|·dt about ω and stays a unit quaternion; and the same
+// for a turn inside the series range (|ω|·dt = 0.01 rad), against the closed form
 TEST(VehicleModelTest, LargeTurnInOneStepIsTheExactRotation) {
   const VehicleParams p = Robot();
   const Road road;
-  VehicleState s = InitialState(p, road, Pose2{}, 0.0);
-  s.position_W.z() += 5.0;  // in the air: no tyre forces
-  s.angular_velocity_B = Eigen::Vector3d(0.0, 0.0, 50.0);  // 0.05 rad per 1 ms step
-  const Eigen::Quaterniond q0 = s.orientation_WB;
-  const VehicleOutput out = Step(p, road, VehicleInput{}, kDt, &s);
-  EXPECT_NEAR(s.orientation_WB.norm(), 1.0, 1e-15);
-  const double turned = 2.0 * std::atan2((q0.conjugate() * s.orientation_WB).vec().norm(),
-                                         (q0.conjugate() * s.orientation_WB).w());
-  EXPECT_NEAR(turned, s.angular_velocity_B.norm() * kDt, 1e-9);
-  // the yaw: the turn's z part (Izx couples a little roll and pitch rate into ω)
-  EXPECT_NEAR(out.pose.theta, s.angular_velocity_B.z() * kDt, 1e-7);
+  for (const double rate : {50.0, 10.0}) {  // 0.05 rad (closed form), 0.01 rad (series)
+    VehicleState s = InitialState(p, road, Pose2{}, 0.0);
+    s.position_W.z() += 5.0;  // in the air: no tyre forces
+    s.angular_velocity_B = Eigen::Vector3d(0.0, 0.0, rate);
+    const Eigen::Quaterniond q0 = s.orientation_WB;
+    const VehicleOutput out = Step(p, road, VehicleInput{}, kDt, &s);
+    EXPECT_NEAR(s.orientation_WB.norm(), 1.0, 1e-15) << rate;
+    const double turned = 2.0 * std::atan2((q0.conjugate() * s.orientation_WB).vec().norm(),
+                                           (q0.conjugate() * s.orientation_WB).w());
+    EXPECT_NEAR(turned, s.angular_velocity_B.norm() * kDt, 1e-9) << rate;
+    // the yaw: the turn's z part (Izx couples a little roll and pitch rate into ω)
+    EXPECT_NEAR(out.pose.theta, s.angular_velocity_B.z() * kDt, 1e-7) << rate;
+  }
 }
 
 TEST(VehicleModelTest, ValidationReportsEveryProblemAtOnce) {
