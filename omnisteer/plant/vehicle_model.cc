@@ -36,33 +36,35 @@ Eigen::Quaterniond ExpMap(const Eigen::Vector3d& theta) {
 /// `q` scaled to unit length. Within 1e-6 of unit length (a product of unit quaternions) one
 /// Newton step of 1/√(|q|²), q·(3 − |q|²)/2, whose error (3/8)·(|q|² − 1)² is below the
 /// rounding; otherwise q/|q|.
-Eigen::Quaterniond Normalized(const Eigen::Quaterniond& q) {
+[[gnu::always_inline]] inline Eigen::Quaterniond Normalized(const Eigen::Quaterniond& q) {
   const double n2 = q.squaredNorm();
   const double e = n2 - 1.0;
   const double scale = (e < 1e-6 && e > -1e-6) ? 0.5 * (3.0 - n2) : 1.0 / std::sqrt(n2);
   return Eigen::Quaterniond(scale * q.w(), scale * q.x(), scale * q.y(), scale * q.z());
 }
 
-bool IsFinite(const VehicleState& s, std::size_t n) {
-  bool ok = s.position_W.allFinite() && s.velocity_B.allFinite() &&
-            s.angular_velocity_B.allFinite() && s.orientation_WB.coeffs().allFinite();
-  for (std::size_t i = 0; i < n; ++i) {
-    const WheelState& w = s.wheels[i];
-    ok = ok && std::isfinite(w.steer_angle) && std::isfinite(w.steer_rate) &&
-         std::isfinite(w.spin_rate) && std::isfinite(w.slip.kappa) &&
-         std::isfinite(w.slip.tan_alpha) && std::isfinite(w.bore_angle);
-  }
-  return ok;
+/// Whether the chassis state is finite (the wheels' states are checked lane by lane).
+bool ChassisIsFinite(const VehicleState& s) {
+  return s.position_W.allFinite() && s.velocity_B.allFinite() &&
+         s.angular_velocity_B.allFinite() && s.orientation_WB.coeffs().allFinite();
 }
 
 using lanes::Select;
 using lanes::SelectOrZero;
 using lanes::Splat;
 
-/// Σ of the lanes.
-double Sum(Lanes x) {
-  static_assert(kLaneWidth == 4, "the sum is written for four lanes");
-  return (x[0] + x[1]) + (x[2] + x[3]);
+static_assert(kLaneWidth == 4, "the sums are written for four lanes");
+static_assert(kMaxVehicleWheels % kLaneWidth == 0, "every batch of wheels fills its lanes");
+
+/// The lane sums of four lane vectors at once: lane i = Σ of the lanes of the i-th argument,
+/// each as (x0 + x1) + (x2 + x3).
+[[gnu::always_inline]] inline Lanes Sums(Lanes a, Lanes b, Lanes c, Lanes e) {
+  using Index = std::int64_t __attribute__((vector_size(kLaneWidth * sizeof(std::int64_t))));
+  const Lanes ab = __builtin_shuffle(a, b, Index{0, 4, 2, 6}) +
+                   __builtin_shuffle(a, b, Index{1, 5, 3, 7});  // a0+a1, b0+b1, a2+a3, b2+b3
+  const Lanes ce = __builtin_shuffle(c, e, Index{0, 4, 2, 6}) +
+                   __builtin_shuffle(c, e, Index{1, 5, 3, 7});
+  return __builtin_shuffle(ab, ce, Index{0, 1, 4, 5}) + __builtin_shuffle(ab, ce, Index{2, 3, 6, 7});
 }
 
 /// The three components of a vector per lane.
@@ -71,21 +73,21 @@ struct Vec3Lanes {
 };
 
 /// R·u per lane for one rotation matrix R.
-Vec3Lanes Rotate(const Eigen::Matrix3d& r, const Vec3Lanes& u) {
+[[gnu::always_inline]] inline Vec3Lanes Rotate(const Eigen::Matrix3d& r, const Vec3Lanes& u) {
   return {r(0, 0) * u.x + r(0, 1) * u.y + r(0, 2) * u.z,
           r(1, 0) * u.x + r(1, 1) * u.y + r(1, 2) * u.z,
           r(2, 0) * u.x + r(2, 1) * u.y + r(2, 2) * u.z};
 }
 
 /// Rᵀ·u per lane.
-Vec3Lanes RotateBack(const Eigen::Matrix3d& r, const Vec3Lanes& u) {
+[[gnu::always_inline]] inline Vec3Lanes RotateBack(const Eigen::Matrix3d& r, const Vec3Lanes& u) {
   return {r(0, 0) * u.x + r(1, 0) * u.y + r(2, 0) * u.z,
           r(0, 1) * u.x + r(1, 1) * u.y + r(2, 1) * u.z,
           r(0, 2) * u.x + r(1, 2) * u.y + r(2, 2) * u.z};
 }
 
 /// v + w × r per lane (velocity of a body point r for the body twist v, w).
-Vec3Lanes PointVelocity(const Eigen::Vector3d& v, const Eigen::Vector3d& w, const Vec3Lanes& r) {
+[[gnu::always_inline]] inline Vec3Lanes PointVelocity(const Eigen::Vector3d& v, const Eigen::Vector3d& w, const Vec3Lanes& r) {
   return {v.x() + (w.y() * r.z - w.z() * r.y), v.y() + (w.z() * r.x - w.x() * r.z),
           v.z() + (w.x() * r.y - w.y() * r.x)};
 }
@@ -109,11 +111,16 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   const double mg = params.mass * params.gravity;
 
   Eigen::Vector3d force_B = rotation.transpose() * Eigen::Vector3d(0.0, 0.0, -mg);
-  Eigen::Vector3d moment_B = Eigen::Vector3d::Zero();
   double dissipated = 0.0;
-  double drive_power = 0.0;
-  double spring_energy = 0.0;
-  double wheel_energy = 0.0;
+  // the wheels' forces, moments, powers and energies, summed per lane over the batches and
+  // over the lanes at the end
+  Vec3Lanes wheel_force_B;
+  Vec3Lanes wheel_moment_B;
+  Lanes dissipated_lanes{};
+  Lanes drive_power_lanes{};
+  Lanes spring_energy_lanes{};
+  Lanes wheel_energy_lanes{};
+  LaneMask wheels_finite = ~LaneMask{};
 
   // aerodynamic drag at the CoG (no wind)
   if (params.air_drag_area > 0.0) {
@@ -141,10 +148,12 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     const std::size_t first = b * kLaneWidth;
     const std::size_t count = std::min<std::size_t>(kLaneWidth, n - first);
 
-    // the state and the inputs of these wheels (inactive lanes stay 0)
-    Lanes delta{}, rate{}, omega{}, kappa0{}, tan_alpha0{}, bore0{}, road_height0{};
-    Lanes steer_in{}, motor_in{}, brake_in{};
-    for (std::size_t k = 0; k < count; ++k) {
+    // the state and the inputs of these wheels (a batch's lanes are always within the
+    // arrays; inactive lanes are set to 0)
+    Lanes delta, rate, omega, kappa0, tan_alpha0, bore0, road_height0;
+    Lanes steer_in, motor_in, brake_in;
+#pragma GCC unroll 4
+    for (std::size_t k = 0; k < kLaneWidth; ++k) {
       const WheelState& ws = s.wheels[first + k];
       delta[k] = ws.steer_angle;
       rate[k] = ws.steer_rate;
@@ -156,6 +165,12 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
       steer_in[k] = input.steer_torque[first + k];
       motor_in[k] = input.motor_torque[first + k];
       brake_in[k] = input.brake_torque[first + k];
+    }
+    if (count < kLaneWidth) {
+      for (Lanes* x : {&delta, &rate, &omega, &kappa0, &tan_alpha0, &bore0, &road_height0,
+                       &steer_in, &motor_in, &brake_in}) {
+        *x = SelectOrZero(wl.active, *x);
+      }
     }
 
     // --- 1. contact geometry and vertical tyre
@@ -203,7 +218,8 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
         mu[k] = std::max(road.Friction(x, y), 0.0);
       }
     }
-    for (std::size_t k = 0; k < count; ++k) s.wheels[first + k].road_height = height[k];
+#pragma GCC unroll 4
+    for (std::size_t k = 0; k < kLaneWidth; ++k) s.wheels[first + k].road_height = height[k];
     const Lanes height_rate = (height - road_height0) * inv_dt;
 
     // vertical tyre: radial deflection along the wheel plane, unilateral spring-damper
@@ -215,8 +231,8 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     const Lanes fz = SelectOrZero(
         in_contact,
         lanes::Max(Splat(0.0), d.vertical_stiffness * rho + d.vertical_damping * rho_rate));
-    spring_energy += Sum(SelectOrZero(in_contact, 0.5 * d.vertical_stiffness * rho * rho));
-    dissipated += Sum(SelectOrZero(in_contact, (fz - d.vertical_stiffness * rho) * rho_rate));
+    spring_energy_lanes += SelectOrZero(in_contact, 0.5 * d.vertical_stiffness * rho * rho);
+    dissipated_lanes += SelectOrZero(in_contact, (fz - d.vertical_stiffness * rho) * rho_rate);
     const Lanes lever = Select(in_contact, distance, Splat(d.unloaded_radius));
     const Vec3Lanes contact_W{centre_W.x + lever * down_W.x, centre_W.y + lever * down_W.y,
                               centre_W.z + lever * down_W.z};
@@ -284,10 +300,10 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     const Lanes bore = SelectOrZero(
         loaded, lanes::Clamp(-d.bore_stiffness * twist - d.bore_damping * twist_rate, -bore_limit,
                              bore_limit));
-    dissipated += Sum(SelectOrZero(
+    dissipated_lanes += SelectOrZero(
         loaded, -bore * wheel_yaw_rate -
                     0.5 * d.bore_stiffness * (twist * twist - bore0 * bore0) * inv_dt -
-                    mz * wheel_yaw_rate));
+                    mz * wheel_yaw_rate);
 
     // --- 3. motor through the gear: losses both ways (regeneration needs ratio/η at the wheel)
     const Lanes demand = SelectOrZero(lanes::IsFinite(motor_in), motor_in);
@@ -315,7 +331,7 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
         SelectOrZero(friction_cap > 0.0, spin_friction * (brake_cap / friction_cap));
     const Lanes omega_new = omega_free - dt * spin_friction * wl.inv_spin_inertia;
     const Lanes omega_mid = 0.5 * (omega + omega_new);
-    dissipated += Sum(spin_friction * omega_mid);
+    dissipated_lanes += spin_friction * omega_mid;
 
     // steering DOF: joint damping, discrete-time Coulomb friction, hard stops
     const Lanes steer_torque = SelectOrZero(lanes::IsFinite(steer_in), steer_in);
@@ -335,8 +351,8 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
                Select(past_min, lanes::Max(rate_slid, 0.0), rate_slid));
     const Lanes rate_new = SelectOrZero(wl.steer_free, rate_stopped);
     const Lanes angle_new = Select(wl.steer_free, angle_stopped, delta);
-    dissipated += Sum(SelectOrZero(
-        wl.steer_free, wl.steer_damping * rate * rate + joint_friction * rate_new));
+    dissipated_lanes +=
+        SelectOrZero(wl.steer_free, wl.steer_damping * rate * rate + joint_friction * rate_new);
     const Lanes steer_rate_mid = 0.5 * (rate + rate_new);
     // the joint passes the tyre moment on, minus what accelerates the steering inertia
     const Lanes steer_reaction = tyre_moment - wl.steer_inertia * (rate_new - rate) * inv_dt;
@@ -345,33 +361,45 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
     const Vec3Lanes force_W{fx * ex_x + fy * ey_x, fx * ex_y + fy * ey_y, fz};
     const Vec3Lanes tyre_force_B = RotateBack(rotation, force_W);
     const Lanes spin_moment = re * fx - drive_torque + spin_friction;
-    force_B += Eigen::Vector3d(Sum(tyre_force_B.x), Sum(tyre_force_B.y), Sum(tyre_force_B.z));
-    moment_B += Eigen::Vector3d(
-        Sum(r_contact_B.y * tyre_force_B.z - r_contact_B.z * tyre_force_B.y +
-            spin_moment * spin_B.x),
-        Sum(r_contact_B.z * tyre_force_B.x - r_contact_B.x * tyre_force_B.z +
-            spin_moment * spin_B.y),
-        Sum(r_contact_B.x * tyre_force_B.y - r_contact_B.y * tyre_force_B.x + steer_reaction));
+    wheel_force_B.x += tyre_force_B.x;
+    wheel_force_B.y += tyre_force_B.y;
+    wheel_force_B.z += tyre_force_B.z;
+    wheel_moment_B.x += r_contact_B.y * tyre_force_B.z - r_contact_B.z * tyre_force_B.y +
+                        spin_moment * spin_B.x;
+    wheel_moment_B.y += r_contact_B.z * tyre_force_B.x - r_contact_B.x * tyre_force_B.z +
+                        spin_moment * spin_B.y;
+    wheel_moment_B.z += r_contact_B.x * tyre_force_B.y - r_contact_B.y * tyre_force_B.x +
+                        steer_reaction;
 
     // powers: slip as applied (the chassis sees Re·Fx about the spin axis, the wheel −Re·Fx)
     const Lanes spin_pitch = spin_B.x * w.x() + spin_B.y * w.y();
     const Lanes contact_vx = contact_velocity_W.x * ex_x + contact_velocity_W.y * ex_y;
-    dissipated += Sum(-fx * (contact_vx + re * spin_pitch - re * omega_mid) - fy * vsy -
-                      my * omega_mid);
-    drive_power += Sum(drive_torque * omega_mid + steer_torque * steer_rate_mid);
-    wheel_energy += Sum(0.5 * wl.spin_inertia * omega * omega +
-                        0.5 * wl.steer_inertia * rate * rate);
+    dissipated_lanes +=
+        -fx * (contact_vx + re * spin_pitch - re * omega_mid) - fy * vsy - my * omega_mid;
+    drive_power_lanes += drive_torque * omega_mid + steer_torque * steer_rate_mid;
+    wheel_energy_lanes +=
+        0.5 * wl.spin_inertia * omega * omega + 0.5 * wl.steer_inertia * rate * rate;
 
-    // the new state and the outputs of these wheels
-    for (std::size_t k = 0; k < count; ++k) {
+    // the new state and the outputs of these wheels (a lifted wheel keeps no slip)
+    const Lanes kappa_kept = SelectOrZero(loaded, kappa);
+    const Lanes tan_alpha_kept = SelectOrZero(loaded, tan_alpha);
+    const Lanes alpha_kept = SelectOrZero(loaded, alpha);
+    const Lanes brake_out = -brake;
+    const LaneMask saturated = lanes::Abs(demand) > motor_limit;
+    wheels_finite &= lanes::IsFinite(angle_new) & lanes::IsFinite(rate_new) &
+                     lanes::IsFinite(omega_new) & lanes::IsFinite(kappa_kept) &
+                     lanes::IsFinite(tan_alpha_kept) & lanes::IsFinite(twist);
+#pragma GCC unroll 4
+    for (std::size_t k = 0; k < kLaneWidth; ++k) {
+      if (k >= count) break;
       WheelState& ws = s.wheels[first + k];
       WheelOutput& wo = out.wheels[first + k];
       const bool on = loaded[k] != 0;
       ws.steer_angle = angle_new[k];
       ws.steer_rate = rate_new[k];
       ws.spin_rate = omega_new[k];
-      ws.slip.kappa = on ? kappa[k] : 0.0;
-      ws.slip.tan_alpha = on ? tan_alpha[k] : 0.0;
+      ws.slip.kappa = kappa_kept[k];
+      ws.slip.tan_alpha = tan_alpha_kept[k];
       ws.bore_angle = twist[k];
       wo.steer_angle = angle_new[k];
       wo.steer_rate = rate_new[k];
@@ -381,22 +409,33 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
       wo.fy = fy[k];
       wo.mz = mz[k];
       wo.bore_torque = bore[k];
-      wo.slip_ratio = ws.slip.kappa;
-      wo.slip_angle = on ? alpha[k] : 0.0;
+      wo.slip_ratio = kappa_kept[k];
+      wo.slip_angle = alpha_kept[k];
       wo.camber = gamma[k];
       wo.motor_torque = motor_torque[k];
       wo.drive_torque = drive_torque[k];
-      wo.brake_torque = -brake[k];
+      wo.brake_torque = brake_out[k];
       wo.steer_torque = steer_torque[k];
       wo.effective_radius = re[k];
       wo.mu = mu[k];
       wo.contact_x = contact_W.x[k];
       wo.contact_y = contact_W.y[k];
       wo.in_contact = on;
-      wo.motor_saturated = std::abs(demand[k]) > motor_limit[k];
-      if (!on) ++out.wheels_lifted;
+      wo.motor_saturated = saturated[k] != 0;
+      out.wheels_lifted += on ? 0 : 1;
     }
+    wheels_finite |= ~wl.active;
   }
+  const Lanes forces = Sums(wheel_force_B.x, wheel_force_B.y, wheel_force_B.z, wheel_moment_B.x);
+  const Lanes moments_powers =
+      Sums(wheel_moment_B.y, wheel_moment_B.z, dissipated_lanes, drive_power_lanes);
+  const Lanes energies = Sums(spring_energy_lanes, wheel_energy_lanes, Lanes{}, Lanes{});
+  force_B += Eigen::Vector3d(forces[0], forces[1], forces[2]);
+  const Eigen::Vector3d moment_B(forces[3], moments_powers[0], moments_powers[1]);
+  dissipated += moments_powers[2];
+  const double drive_power = moments_powers[3];
+  const double spring_energy = energies[0];
+  const double wheel_energy = energies[1];
 
   // energies of the state at the start of the step (the instant of the forces)
   const Eigen::Matrix3d& inertia = params.inertia_B;
@@ -437,8 +476,8 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   out.twist_B = Twist2{v_new.x(), v_new.y(), w_new.z()};
   out.acceleration_B = acceleration_B;
   out.speed = std::sqrt(v_new.x() * v_new.x() + v_new.y() * v_new.y());
-  out.finite =
-      IsFinite(s, n) && std::isfinite(out.dissipated_power) && std::isfinite(out.kinetic_energy);
+  out.finite = ChassisIsFinite(s) && !lanes::Any(~wheels_finite) &&
+               std::isfinite(out.dissipated_power) && std::isfinite(out.kinetic_energy);
   return out;
 }
 

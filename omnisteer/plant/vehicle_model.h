@@ -230,9 +230,9 @@ struct WheelOutput {
   double brake_torque = 0.0;      ///< applied brake torque at the wheel (signed, opposing Ω) [N m]
   double steer_torque = 0.0;      ///< applied steering torque [N m]
   double effective_radius = 0.0;  ///< Re [m]
-  double mu = 1.0;                ///< road friction at the patch
+  double mu = 0.0;                ///< road friction at the patch (0: no wheel)
   double contact_x = 0.0, contact_y = 0.0;  ///< contact point in W [m]
-  bool in_contact = true;
+  bool in_contact = false;
   bool motor_saturated = false;
 };
 
