@@ -263,8 +263,18 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
 /// Re = R0 − ρ/3).
 [[nodiscard]] double EffectiveRollingRadius(const VehicleParams& params,
                                             double deflection) noexcept;
-/// The same per lane (lane k: deflection[k]); the single-wheel function is lane 0 of this.
-[[nodiscard]] Lanes EffectiveRollingRadius(const VehicleParams& params, Lanes deflection) noexcept;
+/// The same per lane (lane k: deflection[k]); the single-wheel function is lane 0 of this
+/// (inline: it runs in the step).
+[[nodiscard]] inline Lanes EffectiveRollingRadius(const VehicleParams& params,
+                                                  Lanes deflection) noexcept {
+  const double r0 = params.tyre.dimension.unloaded_radius;
+  const Lanes rho = lanes::Max(deflection, 0.0);
+  const TyreVerticalParams& v = params.tyre.vertical;
+  if (!(v.breff != 0.0 || v.dreff != 0.0 || v.freff != 0.0)) return r0 - rho * (1.0 / 3.0);
+  const double scale = v.fnomin / v.vertical_stiffness;
+  const Lanes rho_d = rho * (v.vertical_stiffness / v.fnomin);
+  return r0 - scale * (v.dreff * lanes::Atan(v.breff * rho_d) + v.freff * rho_d);
+}
 
 /// Largest motor-side torque the motor can give at wheel rate `wheel_rate` [rad/s] (≥ 0).
 [[nodiscard]] double MotorTorqueLimit(const MotorParams& motor, double wheel_rate) noexcept;

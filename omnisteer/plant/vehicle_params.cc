@@ -66,16 +66,6 @@ Eigen::Vector3d StaticPlane(const VehicleParams& p) {
 
 }  // namespace
 
-Lanes EffectiveRollingRadius(const VehicleParams& p, Lanes deflection) noexcept {
-  const double r0 = p.tyre.dimension.unloaded_radius;
-  const Lanes rho = lanes::Max(deflection, 0.0);
-  const TyreVerticalParams& v = p.tyre.vertical;
-  if (!(v.breff != 0.0 || v.dreff != 0.0 || v.freff != 0.0)) return r0 - rho / 3.0;
-  const double scale = v.fnomin / v.vertical_stiffness;
-  const Lanes rho_d = rho / scale;
-  return r0 - scale * (v.dreff * lanes::Atan(v.breff * rho_d) + v.freff * rho_d);
-}
-
 double EffectiveRollingRadius(const VehicleParams& p, double deflection) noexcept {
   return EffectiveRollingRadius(p, lanes::Splat(deflection))[0];
 }
