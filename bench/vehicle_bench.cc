@@ -28,8 +28,10 @@ void RunSteps(benchmark::State& state, const omnisteer::plant::Road& road) {
     in.steer_torque[i] = 2.0 * (i % 2 == 0 ? 1.0 : -1.0);
   }
   long k = 0;
+  // one output overwritten by every step, as the simulation loops keep it
+  omnisteer::plant::VehicleOutput out;
   for (auto _ : state) {
-    const auto out = omnisteer::plant::Step(p, road, in, 1e-3, &s);
+    omnisteer::plant::Step(p, road, in, 1e-3, &s, &out);
     benchmark::DoNotOptimize(out);
     // restart a long run before it leaves the rough section
     if (++k % 20000 == 0) s = omnisteer::plant::InitialState(p, road, omnisteer::Pose2{}, 8.0);

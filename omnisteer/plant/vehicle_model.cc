@@ -97,12 +97,20 @@ struct Vec3Lanes {
 VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleInput& input,
                    double dt, VehicleState* state) noexcept {
   VehicleOutput out;
+  Step(params, road, input, dt, state, &out);
+  return out;
+}
+
+void Step(const VehicleParams& params, const Road& road, const VehicleInput& input, double dt,
+          VehicleState* state, VehicleOutput* output) noexcept {
+  VehicleOutput& out = *output;
   const VehicleDerived& d = params.derived;
   const std::size_t n = std::min(params.wheels.size(), kMaxVehicleWheels);
   out.wheel_count = static_cast<int>(n);
+  out.wheels_lifted = 0;
   if (!d.ready || !(dt > 0.0) || !std::isfinite(dt)) {
     out.finite = false;
-    return out;
+    return;
   }
   VehicleState& s = *state;
   const Eigen::Matrix3d rotation = s.orientation_WB.toRotationMatrix();
@@ -478,7 +486,6 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   out.speed = std::sqrt(v_new.x() * v_new.x() + v_new.y() * v_new.y());
   out.finite = ChassisIsFinite(s) && !lanes::Any(~wheels_finite) &&
                std::isfinite(out.dissipated_power) && std::isfinite(out.kinetic_energy);
-  return out;
 }
 
 }  // namespace omnisteer::plant

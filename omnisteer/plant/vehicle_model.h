@@ -258,6 +258,13 @@ struct VehicleOutput {
 VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleInput& input,
                    double dt, VehicleState* state) noexcept;
 
+/// The same step writing into `out`, for a loop that keeps one output: every vehicle field and
+/// every field of the first `wheel_count` wheels is overwritten (the entries beyond are left
+/// as they are; a refused step, with params not made or dt not > 0, sets only `wheel_count`,
+/// `wheels_lifted` and `finite` = false). Bit-identical to the form above.
+void Step(const VehicleParams& params, const Road& road, const VehicleInput& input, double dt,
+          VehicleState* state, VehicleOutput* out) noexcept;
+
 /// Effective rolling radius at tyre deflection `deflection` [m] (PAC2002 with BREFF, DREFF,
 /// FREFF: Re = R0 − (Fz0/Cz)·(DREFF·atan(BREFF·ρd) + FREFF·ρd), ρd = ρ·Cz/Fz0; without them
 /// Re = R0 − ρ/3).

@@ -346,7 +346,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
             std::max(result.max_abs_body_angle_error_rad, std::abs(command.twist.body_angle.error));
       }
     }
-    output = plant::Step(vehicle, *setup.road, input, dt, &state);
+    plant::Step(vehicle, *setup.road, input, dt, &state, &output);
     const double t_end = t + dt;
     AccumulateSummary(summary_params, vehicle, rig, output, rig_out, t_end, &summary_state);
     if (output.pose.x + footprint_radius >= windows_x_min &&

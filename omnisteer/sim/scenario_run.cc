@@ -103,10 +103,11 @@ RunSummary RunScenario(const ScenarioSetup& setup, const RunOptions& options, Re
   if (recorder != nullptr) recorder->Begin(vehicle);
   const Clock::time_point start = Clock::now();
   long long tick = 0;
+  plant::VehicleOutput output;  // one output, overwritten by every step
   for (; tick < setup.tick_count; ++tick) {
     const double t = static_cast<double>(tick) * dt;
     const OpenLoopOutput rig = StepOpenLoop(setup.rig, t, state, dt, &rig_state);
-    const plant::VehicleOutput output = plant::Step(vehicle, road, rig.input, dt, &state);
+    plant::Step(vehicle, road, rig.input, dt, &state, &output);
     const double t_end = static_cast<double>(tick + 1) * dt;
     if (!output.finite) {
       // keep the failing step in the time series, then stop

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -394,6 +396,73 @@ TEST(VehicleModelTest, SameInputsGiveBitIdenticalStates) {
     EXPECT_EQ(a.wheels[i].slip.kappa, b.wheels[i].slip.kappa);
     EXPECT_EQ(a.wheels[i].bore_angle, b.wheels[i].bore_angle);
   }
+}
+
+// the step that writes into a kept output gives the returned output's every field, to the bit,
+// also into an output that holds garbage from before (here: NaN in every byte pattern) and
+// through a lift-off (a wheel's slip and outputs drop to zero)
+TEST(VehicleModelTest, StepIntoAKeptOutputGivesTheReturnedOutput) {
+  const VehicleParams& p = Robot();
+  RoadSpec spec;
+  spec.rough = true;
+  const Road road(spec);
+  VehicleState a = InitialState(p, road, Pose2{}, 5.0);
+  VehicleState b = a;
+  VehicleOutput kept;
+  std::memset(static_cast<void*>(&kept), 0xff, sizeof(kept));
+  int lifted_steps = 0;
+  for (int k = 0; k < 3000; ++k) {
+    VehicleInput in;
+    for (int i = 0; i < 4; ++i) {
+      in.motor_torque[i] = 20.0 * std::sin(0.003 * k + i);
+      in.steer_torque[i] = 20.0 * std::cos(0.002 * k);
+      in.brake_torque[i] = k > 2000 ? 50.0 : 0.0;
+    }
+    if (k == 1000) a.velocity_B.z() = b.velocity_B.z() = 1.5;  // a hop: the wheels lift
+    const VehicleOutput returned = Step(p, road, in, kDt, &a);
+    Step(p, road, in, kDt, &b, &kept);
+    lifted_steps += returned.wheels_lifted > 0 ? 1 : 0;
+    ASSERT_EQ(returned.wheel_count, kept.wheel_count);
+    // every field but the padding and the wheels beyond wheel_count
+    const auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+    ASSERT_TRUE(same(returned.pose.x, kept.pose.x) && same(returned.pose.y, kept.pose.y) &&
+                same(returned.pose.theta, kept.pose.theta) && same(returned.z, kept.z) &&
+                same(returned.roll, kept.roll) && same(returned.pitch, kept.pitch) &&
+                same(returned.speed, kept.speed))
+        << k;
+    ASSERT_TRUE(same(returned.twist_B.vx, kept.twist_B.vx) &&
+                same(returned.twist_B.vy, kept.twist_B.vy) &&
+                same(returned.twist_B.omega, kept.twist_B.omega))
+        << k;
+    for (int j = 0; j < 3; ++j) ASSERT_TRUE(same(returned.acceleration_B(j), kept.acceleration_B(j)));
+    ASSERT_TRUE(same(returned.kinetic_energy, kept.kinetic_energy) &&
+                same(returned.potential_energy, kept.potential_energy) &&
+                same(returned.dissipated_power, kept.dissipated_power) &&
+                same(returned.drive_power, kept.drive_power))
+        << k;
+    ASSERT_EQ(returned.wheels_lifted, kept.wheels_lifted) << k;
+    ASSERT_EQ(returned.finite, kept.finite) << k;
+    for (int i = 0; i < returned.wheel_count; ++i) {
+      const WheelOutput& r = returned.wheels[i];
+      const WheelOutput& q = kept.wheels[i];
+      const double rv[] = {r.steer_angle, r.steer_rate,   r.spin_rate,    r.fz,
+                           r.fx,          r.fy,           r.mz,           r.bore_torque,
+                           r.slip_ratio,  r.slip_angle,   r.camber,       r.motor_torque,
+                           r.drive_torque, r.brake_torque, r.steer_torque, r.effective_radius,
+                           r.mu,          r.contact_x,    r.contact_y};
+      const double qv[] = {q.steer_angle, q.steer_rate,   q.spin_rate,    q.fz,
+                           q.fx,          q.fy,           q.mz,           q.bore_torque,
+                           q.slip_ratio,  q.slip_angle,   q.camber,       q.motor_torque,
+                           q.drive_torque, q.brake_torque, q.steer_torque, q.effective_radius,
+                           q.mu,          q.contact_x,    q.contact_y};
+      for (std::size_t f = 0; f < std::size(rv); ++f) ASSERT_TRUE(same(rv[f], qv[f])) << k << " " << f;
+      ASSERT_EQ(r.in_contact, q.in_contact);
+      ASSERT_EQ(r.motor_saturated, q.motor_saturated);
+    }
+  }
+  EXPECT_GT(lifted_steps, 0);  // the hop lifted the wheels
+  EXPECT_EQ(a.position_W, b.position_W);
+  EXPECT_EQ(a.orientation_WB.coeffs(), b.orientation_WB.coeffs());
 }
 
 // a uniform road (flat, one μ) skips the per-wheel road queries; a friction patch the vehicle
