@@ -29,6 +29,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 // Lanes are passed by value between inline functions of one build; without AVX GCC notes
 // that 32-byte vectors cross a function boundary differently than with it.
@@ -110,6 +111,30 @@ namespace lanes {
   return ((mask[0] | mask[1]) | (mask[2] | mask[3])) != 0;
 #endif
 }
+
+/// The 4×4 transpose of the rows a, b, c, d: lane k of `r[j]` is lane j of the k-th row
+/// (r[0] = a0 b0 c0 d0, …), e.g. four fields of four wheels into the four fields of each wheel.
+inline void Transpose(Lanes a, Lanes b, Lanes c, Lanes d, Lanes r[4]) noexcept {
+  static_assert(kLaneWidth == 4, "the transpose is written for four lanes");
+  using Index = std::int64_t __attribute__((vector_size(kLaneWidth * sizeof(std::int64_t))));
+  const Lanes ab_even = __builtin_shuffle(a, b, Index{0, 4, 2, 6});  // a0 b0 a2 b2
+  const Lanes ab_odd = __builtin_shuffle(a, b, Index{1, 5, 3, 7});   // a1 b1 a3 b3
+  const Lanes cd_even = __builtin_shuffle(c, d, Index{0, 4, 2, 6});
+  const Lanes cd_odd = __builtin_shuffle(c, d, Index{1, 5, 3, 7});
+  r[0] = __builtin_shuffle(ab_even, cd_even, Index{0, 1, 4, 5});
+  r[1] = __builtin_shuffle(ab_odd, cd_odd, Index{0, 1, 4, 5});
+  r[2] = __builtin_shuffle(ab_even, cd_even, Index{2, 3, 6, 7});
+  r[3] = __builtin_shuffle(ab_odd, cd_odd, Index{2, 3, 6, 7});
+}
+
+/// kLaneWidth consecutive doubles from `p` (no alignment needed).
+[[nodiscard]] inline Lanes Load(const double* p) noexcept {
+  Lanes x;
+  std::memcpy(&x, p, sizeof x);
+  return x;
+}
+/// `x` to kLaneWidth consecutive doubles at `p` (no alignment needed).
+inline void Store(Lanes x, double* p) noexcept { std::memcpy(p, &x, sizeof x); }
 
 namespace internal {
 

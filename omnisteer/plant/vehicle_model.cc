@@ -5,7 +5,9 @@
 #include "omnisteer/plant/vehicle_model.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 
 #include "omnisteer/core/lanes.h"
 #include "omnisteer/plant/tyre/magic_formula.h"
@@ -55,6 +57,38 @@ using lanes::Splat;
 
 static_assert(kLaneWidth == 4, "the sums are written for four lanes");
 static_assert(kMaxVehicleWheels % kLaneWidth == 0, "every batch of wheels fills its lanes");
+
+// the fields moved four at a time between the lanes and the wheels (lanes::Transpose)
+#define OMNISTEER_NEXT_FIELD(type, a, b) (offsetof(type, b) == offsetof(type, a) + sizeof(double))
+static_assert(OMNISTEER_NEXT_FIELD(WheelState, steer_angle, steer_rate) &&
+              OMNISTEER_NEXT_FIELD(WheelState, steer_rate, spin_rate) &&
+              offsetof(WheelState, slip) == offsetof(WheelState, spin_rate) + sizeof(double) &&
+              offsetof(RelaxationState, kappa) == 0);
+static_assert(OMNISTEER_NEXT_FIELD(WheelOutput, steer_angle, steer_rate) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, steer_rate, spin_rate) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, spin_rate, fz) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, fz, fx) && OMNISTEER_NEXT_FIELD(WheelOutput, fx, fy) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, fy, mz) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, mz, bore_torque) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, bore_torque, slip_ratio) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, slip_ratio, slip_angle) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, slip_angle, camber) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, camber, motor_torque) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, motor_torque, drive_torque) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, drive_torque, brake_torque) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, brake_torque, steer_torque) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, steer_torque, effective_radius));
+#undef OMNISTEER_NEXT_FIELD
+
+/// Four fields of four wheels: lane k of `fields[j]` to field j of wheel k, starting at
+/// `first_field` of each (four consecutive doubles).
+template <typename Wheel>
+[[gnu::always_inline]] inline void ScatterFour(const Lanes (&fields)[4], Wheel* wheels,
+                                               double Wheel::*first_field) {
+  Lanes per_wheel[4];
+  lanes::Transpose(fields[0], fields[1], fields[2], fields[3], per_wheel);
+  for (int k = 0; k < 4; ++k) lanes::Store(per_wheel[k], &(wheels[k].*first_field));
+}
 
 /// The lane sums of four lane vectors at once: lane i = Σ of the lanes of the i-th argument,
 /// each as (x0 + x1) + (x2 + x3).
@@ -158,22 +192,24 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
 
     // the state and the inputs of these wheels (a batch's lanes are always within the
     // arrays; inactive lanes are set to 0)
-    Lanes delta, rate, omega, kappa0, tan_alpha0, bore0, road_height0;
-    Lanes steer_in, motor_in, brake_in;
+    const WheelState* wheel_states = &s.wheels[first];
+    Lanes first_four[4];  // δ, δ̇, Ω, κ' of the four wheels
+    lanes::Transpose(lanes::Load(&wheel_states[0].steer_angle),
+                     lanes::Load(&wheel_states[1].steer_angle),
+                     lanes::Load(&wheel_states[2].steer_angle),
+                     lanes::Load(&wheel_states[3].steer_angle), first_four);
+    Lanes delta = first_four[0], rate = first_four[1], omega = first_four[2],
+          kappa0 = first_four[3];
+    Lanes tan_alpha0, bore0, road_height0;
 #pragma GCC unroll 4
     for (std::size_t k = 0; k < kLaneWidth; ++k) {
-      const WheelState& ws = s.wheels[first + k];
-      delta[k] = ws.steer_angle;
-      rate[k] = ws.steer_rate;
-      omega[k] = ws.spin_rate;
-      kappa0[k] = ws.slip.kappa;
-      tan_alpha0[k] = ws.slip.tan_alpha;
-      bore0[k] = ws.bore_angle;
-      road_height0[k] = ws.road_height;
-      steer_in[k] = input.steer_torque[first + k];
-      motor_in[k] = input.motor_torque[first + k];
-      brake_in[k] = input.brake_torque[first + k];
+      tan_alpha0[k] = wheel_states[k].slip.tan_alpha;
+      bore0[k] = wheel_states[k].bore_angle;
+      road_height0[k] = wheel_states[k].road_height;
     }
+    Lanes steer_in = lanes::Load(&input.steer_torque[first]);
+    Lanes motor_in = lanes::Load(&input.motor_torque[first]);
+    Lanes brake_in = lanes::Load(&input.brake_torque[first]);
     if (count < kLaneWidth) {
       for (Lanes* x : {&delta, &rate, &omega, &kappa0, &tan_alpha0, &bore0, &road_height0,
                        &steer_in, &motor_in, &brake_in}) {
@@ -226,8 +262,6 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
         mu[k] = std::max(road.Friction(x, y), 0.0);
       }
     }
-#pragma GCC unroll 4
-    for (std::size_t k = 0; k < kLaneWidth; ++k) s.wheels[first + k].road_height = height[k];
     const Lanes height_rate = (height - road_height0) * inv_dt;
 
     // vertical tyre: radial deflection along the wheel plane, unilateral spring-damper
@@ -397,41 +431,38 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
     wheels_finite &= lanes::IsFinite(angle_new) & lanes::IsFinite(rate_new) &
                      lanes::IsFinite(omega_new) & lanes::IsFinite(kappa_kept) &
                      lanes::IsFinite(tan_alpha_kept) & lanes::IsFinite(twist);
+    // four fields at a time through a transpose: straight into the arrays for a full batch,
+    // else into rows of which the wheels there are are copied
+    const auto write = [&](WheelState* ws, WheelOutput* wo) {
+      ScatterFour({angle_new, rate_new, omega_new, kappa_kept}, ws, &WheelState::steer_angle);
+      ScatterFour({angle_new, rate_new, omega_new, fz}, wo, &WheelOutput::steer_angle);
+      ScatterFour({fx, fy, mz, bore}, wo, &WheelOutput::fx);
+      ScatterFour({kappa_kept, alpha_kept, gamma, motor_torque}, wo, &WheelOutput::slip_ratio);
+      ScatterFour({drive_torque, brake_out, steer_torque, re}, wo, &WheelOutput::drive_torque);
 #pragma GCC unroll 4
-    for (std::size_t k = 0; k < kLaneWidth; ++k) {
-      if (k >= count) break;
-      WheelState& ws = s.wheels[first + k];
-      WheelOutput& wo = out.wheels[first + k];
-      const bool on = loaded[k] != 0;
-      ws.steer_angle = angle_new[k];
-      ws.steer_rate = rate_new[k];
-      ws.spin_rate = omega_new[k];
-      ws.slip.kappa = kappa_kept[k];
-      ws.slip.tan_alpha = tan_alpha_kept[k];
-      ws.bore_angle = twist[k];
-      wo.steer_angle = angle_new[k];
-      wo.steer_rate = rate_new[k];
-      wo.spin_rate = omega_new[k];
-      wo.fz = fz[k];
-      wo.fx = fx[k];
-      wo.fy = fy[k];
-      wo.mz = mz[k];
-      wo.bore_torque = bore[k];
-      wo.slip_ratio = kappa_kept[k];
-      wo.slip_angle = alpha_kept[k];
-      wo.camber = gamma[k];
-      wo.motor_torque = motor_torque[k];
-      wo.drive_torque = drive_torque[k];
-      wo.brake_torque = brake_out[k];
-      wo.steer_torque = steer_torque[k];
-      wo.effective_radius = re[k];
-      wo.mu = mu[k];
-      wo.contact_x = contact_W.x[k];
-      wo.contact_y = contact_W.y[k];
-      wo.in_contact = on;
-      wo.motor_saturated = saturated[k] != 0;
-      out.wheels_lifted += on ? 0 : 1;
+      for (std::size_t k = 0; k < kLaneWidth; ++k) {
+        ws[k].slip.tan_alpha = tan_alpha_kept[k];
+        ws[k].bore_angle = twist[k];
+        ws[k].road_height = height[k];
+        wo[k].mu = mu[k];
+        wo[k].contact_x = contact_W.x[k];
+        wo[k].contact_y = contact_W.y[k];
+        wo[k].in_contact = loaded[k] != 0;
+        wo[k].motor_saturated = saturated[k] != 0;
+      }
+    };
+    if (count == kLaneWidth) {
+      write(&s.wheels[first], &out.wheels[first]);
+    } else {
+      std::array<WheelState, kLaneWidth> state_rows;
+      std::array<WheelOutput, kLaneWidth> output_rows;
+      write(state_rows.data(), output_rows.data());
+      for (std::size_t k = 0; k < count; ++k) {
+        s.wheels[first + k] = state_rows[k];
+        out.wheels[first + k] = output_rows[k];
+      }
     }
+    for (std::size_t k = 0; k < count; ++k) out.wheels_lifted += loaded[k] != 0 ? 0 : 1;
     wheels_finite |= ~wl.active;
   }
   const Lanes forces = Sums(wheel_force_B.x, wheel_force_B.y, wheel_force_B.z, wheel_moment_B.x);

@@ -215,6 +215,25 @@ TEST(LanesTest, SkippingTheReductionGivesTheSameBits) {
   }
 }
 
+TEST(LanesTest, TransposeSwapsRowsAndColumnsAndLoadStoreCopy) {
+  const Lanes a{1, 2, 3, 4}, b{5, 6, 7, 8}, c{9, 10, 11, 12}, d{13, 14, 15, 16};
+  Lanes r[4];
+  lanes::Transpose(a, b, c, d, r);
+  const Lanes rows[4] = {a, b, c, d};
+  for (int j = 0; j < 4; ++j) {
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(r[j][k], rows[k][j]) << j << " " << k;
+  }
+  // unaligned: one double past the start of an array
+  double buffer[6] = {0, -1, -2, -3, -4, 0};
+  const Lanes loaded = lanes::Load(buffer + 1);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(loaded[k], -1.0 - k);
+  lanes::Store(a, buffer + 1);
+  EXPECT_EQ(buffer[0], 0.0);
+  EXPECT_EQ(buffer[1], 1.0);
+  EXPECT_EQ(buffer[4], 4.0);
+  EXPECT_EQ(buffer[5], 0.0);
+}
+
 TEST(LanesTest, SelectionHelpersFollowTheStdSemantics) {
   const Lanes a = {1.0, -2.0, 3.0, kNan};
   const Lanes b = {2.0, -3.0, 3.0, 0.0};

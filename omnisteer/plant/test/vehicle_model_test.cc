@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/units.h"
 #include "omnisteer/plant/test/vehicle_test_util.h"
 
 namespace omnisteer::plant {
@@ -65,6 +66,53 @@ TEST(VehicleModelTest, StaticEquilibriumCarriesWeightSplitByCogPosition) {
   // the CoG rests at the CoG height of Fig. 3.5
   EXPECT_NEAR(out.z, p.cog_height, 1e-4);
   EXPECT_EQ(out.wheels_lifted, 0);
+}
+
+// vehicles whose wheels do not fill the lane batches (3, 5, 6 wheels) and one that fills
+// two (8): wheels on a regular polygon around the CoG (turned by half a step, so that an even
+// count pairs each wheel with its mirror image across the x-axis, the right one on the
+// mirrored tyre), the inertia tensor diagonal. At rest every wheel carries m·g/n; driven
+// straight ahead with equal torque the vehicle accelerates by Σ Fx = m·a, and a mirror-
+// symmetric one stays symmetric (no side speed, no yaw)
+TEST(VehicleModelTest, PartlyFilledWheelBatchesCarryTheirShareAndDriveStraight) {
+  for (const int n : {3, 5, 6, 8}) {
+    VehicleParams p = Robot();
+    p.inertia_B = Eigen::Vector3d(120.0, 120.0, 150.0).asDiagonal();
+    const WheelParams wheel = p.wheels[0];
+    p.wheels.clear();
+    for (int i = 0; i < n; ++i) {
+      WheelParams w = wheel;
+      const double angle = 2.0 * kPi * (i + 0.5) / n;
+      w.position_B = Eigen::Vector2d(0.55 * std::cos(angle), 0.55 * std::sin(angle));
+      w.mirror_tyre = w.position_B.y() < -1e-9;
+      p.wheels.push_back(w);
+    }
+    ASSERT_TRUE(ValidateVehicleParams(p).empty()) << n;
+    p = MakeVehicleParams(p);
+    const Road road;
+    VehicleState s = InitialState(p, road, Pose2{}, 0.0);
+    const VehicleOutput rest = RunSteps(p, road, VehicleInput{}, 3000, &s);
+    ASSERT_EQ(rest.wheel_count, n);
+    const double weight = p.mass * p.gravity;
+    EXPECT_NEAR(SumFz(rest), weight, 1e-3 * weight) << n;
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(rest.wheels[i].fz, weight / n, 2e-3 * weight / n) << n;
+
+    VehicleInput in;
+    for (int i = 0; i < n; ++i) in.motor_torque[i] = 3.0;
+    VehicleState moving = InitialState(p, road, Pose2{}, 2.0);
+    const VehicleOutput before = RunSteps(p, road, in, 2000, &moving);
+    const VehicleOutput after = RunSteps(p, road, in, 500, &moving);
+    const double a = (after.twist_B.vx - before.twist_B.vx) / 0.5;
+    double fx = 0.0;
+    for (int i = 0; i < n; ++i) fx += after.wheels[i].fx;
+    EXPECT_GT(a, 0.1) << n;
+    EXPECT_NEAR(fx, p.mass * a, 0.05 * p.mass * a) << n;  // less the rolling resistance
+    if (n % 2 == 0) {
+      EXPECT_LT(std::abs(after.twist_B.vy), 1e-9) << n;
+      EXPECT_LT(std::abs(after.twist_B.omega), 1e-9) << n;
+    }
+    EXPECT_EQ(after.wheels_lifted, 0) << n;
+  }
 }
 
 TEST(VehicleModelTest, SteadyAccelerationTransfersLoadByMomentBalance) {
