@@ -124,23 +124,38 @@ std::vector<ConeWindow> MakeConeWindows(const Iso3888Track& track) {
 
 int CountConesHit(const std::vector<ConeWindow>& windows, const Footprint& footprint,
                   const Pose2& pose, std::vector<char>* hit) noexcept {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  auto world = [&](double x, double y) {
-    return Vector2(pose.x + c * x - s * y, pose.y + s * x + c * y);
-  };
-  const std::array<Vector2, 4> corners = {
-      world(footprint.front, footprint.left), world(footprint.rear, footprint.left),
-      world(footprint.rear, footprint.right), world(footprint.front, footprint.right)};
-  double fx_min = corners[0].x(), fx_max = corners[0].x();
-  for (const Vector2& p : corners) {
-    fx_min = std::min(fx_min, p.x());
-    fx_max = std::max(fx_max, p.x());
-  }
+  // the footprint lies within its circumcircle about the CoG: a window the circle does not
+  // reach, or whose line it does not cross, is not touched (the exact test below would say
+  // the same), and while no window is left the corners are not computed
+  const double reach_x = std::max(footprint.front, -footprint.rear);
+  const double reach_y = std::max(footprint.left, -footprint.right);
+  const double reach = std::sqrt(reach_x * reach_x + reach_y * reach_y) + 1e-9;
+  std::array<Vector2, 4> corners;
+  double fx_min = 0.0, fx_max = 0.0;
+  bool have_corners = false;
   int newly = 0;
   const std::size_t n = std::min(windows.size(), hit->size());
   for (std::size_t i = 0; i < n; ++i) {
     const ConeWindow& w = windows[i];
-    if ((*hit)[i] || !w.on_lane || fx_max < w.x_min || fx_min > w.x_max) continue;
+    if ((*hit)[i] || !w.on_lane || pose.x + reach < w.x_min || pose.x - reach > w.x_max ||
+        (w.left ? pose.y + reach <= w.y : pose.y - reach >= w.y)) {
+      continue;
+    }
+    if (!have_corners) {
+      const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+      auto world = [&](double x, double y) {
+        return Vector2(pose.x + c * x - s * y, pose.y + s * x + c * y);
+      };
+      corners = {world(footprint.front, footprint.left), world(footprint.rear, footprint.left),
+                 world(footprint.rear, footprint.right), world(footprint.front, footprint.right)};
+      fx_min = fx_max = corners[0].x();
+      for (const Vector2& p : corners) {
+        fx_min = std::min(fx_min, p.x());
+        fx_max = std::max(fx_max, p.x());
+      }
+      have_corners = true;
+    }
+    if (fx_max < w.x_min || fx_min > w.x_max) continue;
     double y_max = 0.0, y_min = 0.0;
     if (!SlabExtent(corners, w.x_min, w.x_max, &y_max, &y_min)) continue;
     if ((w.left && y_max > w.y) || (!w.left && y_min < w.y)) {

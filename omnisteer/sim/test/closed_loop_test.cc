@@ -68,6 +68,12 @@ TEST(ConeCheckTest, AYawedBodyReachesFartherWithItsCorner) {
   EXPECT_EQ(CountConesHit(w, kBox, Pose2{5.0, 0.0, kPi / 4.0}, &hit), 0);
   EXPECT_GE(CountConesHit(w, kBox, Pose2{5.0, 0.2, kPi / 4.0}, &hit), 1);
   EXPECT_EQ(hit[7], 1);
+  // within the circumcircle (radius 0.860) of the line but 0.5 mm short of it with the corner,
+  // then 0.5 mm across
+  std::vector<char> fresh(w.size(), 0);
+  const double corner = 1.2 / std::sqrt(2.0);
+  EXPECT_EQ(CountConesHit(w, kBox, Pose2{5.0, 1.0 - corner - 5e-4, kPi / 4.0}, &fresh), 0);
+  EXPECT_EQ(CountConesHit(w, kBox, Pose2{5.0, 1.0 - corner + 5e-4, kPi / 4.0}, &fresh), 1);
 }
 
 }  // namespace
