@@ -122,7 +122,22 @@ std::vector<ConeWindow> MakeConeWindows(const Iso3888Track& track) {
   return windows;
 }
 
-int CountConesHit(const std::vector<ConeWindow>& windows, const Footprint& footprint,
+SortedConeWindows SortConeWindows(const std::vector<ConeWindow>& windows) {
+  SortedConeWindows sorted;
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    if (windows[i].on_lane) sorted.cone.push_back(i);
+  }
+  std::stable_sort(sorted.cone.begin(), sorted.cone.end(), [&](std::size_t a, std::size_t b) {
+    return windows[a].x_min < windows[b].x_min;
+  });
+  for (const std::size_t i : sorted.cone) {
+    sorted.windows.push_back(windows[i]);
+    sorted.max_width = std::max(sorted.max_width, windows[i].x_max - windows[i].x_min);
+  }
+  return sorted;
+}
+
+int CountConesHit(const SortedConeWindows& windows, const Footprint& footprint,
                   const Pose2& pose, std::vector<char>* hit) noexcept {
   // the footprint lies within its circumcircle about the CoG: a window the circle does not
   // reach, or whose line it does not cross, is not touched (the exact test below would say
@@ -130,14 +145,19 @@ int CountConesHit(const std::vector<ConeWindow>& windows, const Footprint& footp
   const double reach_x = std::max(footprint.front, -footprint.rear);
   const double reach_y = std::max(footprint.left, -footprint.right);
   const double reach = std::sqrt(reach_x * reach_x + reach_y * reach_y) + 1e-9;
+  const std::vector<ConeWindow>& w_sorted = windows.windows;
+  // windows that start before x − reach − (widest window) end before x − reach
+  const auto first = std::lower_bound(
+      w_sorted.begin(), w_sorted.end(), pose.x - reach - windows.max_width,
+      [](const ConeWindow& w, double x) { return w.x_min < x; });
   std::array<Vector2, 4> corners;
   double fx_min = 0.0, fx_max = 0.0;
   bool have_corners = false;
   int newly = 0;
-  const std::size_t n = std::min(windows.size(), hit->size());
-  for (std::size_t i = 0; i < n; ++i) {
-    const ConeWindow& w = windows[i];
-    if ((*hit)[i] || !w.on_lane || pose.x + reach < w.x_min || pose.x - reach > w.x_max ||
+  for (auto it = first; it != w_sorted.end() && it->x_min <= pose.x + reach; ++it) {
+    const ConeWindow& w = *it;
+    const std::size_t cone = windows.cone[static_cast<std::size_t>(it - w_sorted.begin())];
+    if (cone >= hit->size() || (*hit)[cone] || pose.x - reach > w.x_max ||
         (w.left ? pose.y + reach <= w.y : pose.y - reach >= w.y)) {
       continue;
     }
@@ -159,7 +179,7 @@ int CountConesHit(const std::vector<ConeWindow>& windows, const Footprint& footp
     double y_max = 0.0, y_min = 0.0;
     if (!SlabExtent(corners, w.x_min, w.x_max, &y_max, &y_min)) continue;
     if ((w.left && y_max > w.y) || (!w.left && y_min < w.y)) {
-      (*hit)[i] = 1;
+      (*hit)[cone] = 1;
       ++newly;
     }
   }
@@ -274,20 +294,9 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   LocatorState locator_state;
   const Footprint footprint = VehicleFootprint(vehicle);
   std::vector<char> cone_hit(setup.spec.track ? setup.spec.track->cones.size() : 0, 0);
-  const std::vector<ConeWindow> cone_windows =
-      setup.spec.track ? MakeConeWindows(*setup.spec.track) : std::vector<ConeWindow>{};
-  // the cone check runs only while the footprint (within its circumradius of the pose) can
-  // reach the x range of a window
-  double windows_x_min = std::numeric_limits<double>::infinity();
-  double windows_x_max = -std::numeric_limits<double>::infinity();
-  for (const ConeWindow& w : cone_windows) {
-    if (!w.on_lane) continue;
-    windows_x_min = std::min(windows_x_min, w.x_min);
-    windows_x_max = std::max(windows_x_max, w.x_max);
-  }
-  const double footprint_radius =
-      std::sqrt(Square(std::max(std::abs(footprint.front), std::abs(footprint.rear))) +
-                Square(std::max(std::abs(footprint.left), std::abs(footprint.right))));
+  // a step looks only at the cone windows around the footprint
+  const SortedConeWindows cone_windows = SortConeWindows(
+      setup.spec.track ? MakeConeWindows(*setup.spec.track) : std::vector<ConeWindow>{});
   const bool tracking = !setup.spec.command.has_value();
   const ReferenceRow goal = tracking ? table.rows()[table.user_rows().back()] : ReferenceRow{};
   const double goal_tolerance_squared = Square(setup.spec.goal_tolerance);
@@ -364,10 +373,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
     plant::Step(vehicle, *setup.road, input, dt, &state, &output);
     const double t_end = t + dt;
     AccumulateSummary(summary_params, vehicle, rig, output, rig_out, t_end, &summary_state);
-    if (output.pose.x + footprint_radius >= windows_x_min &&
-        output.pose.x - footprint_radius <= windows_x_max) {
-      CountConesHit(cone_windows, footprint, output.pose, &cone_hit);
-    }
+    CountConesHit(cone_windows, footprint, output.pose, &cone_hit);
 
     const bool record = recorder != nullptr && ((k + 1) % setup.output_every == 0);
     if (!output.finite) {

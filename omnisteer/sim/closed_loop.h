@@ -172,10 +172,21 @@ struct ConeWindow {
 /// The windows of every cone of `track`, in the order of track.cones (built once per run).
 [[nodiscard]] std::vector<ConeWindow> MakeConeWindows(const Iso3888Track& track);
 
+/// The windows on a lane line in ascending x_min, for the check every plant step: a step looks
+/// only at the windows around the footprint (built once per run by `SortConeWindows`).
+struct SortedConeWindows {
+  std::vector<ConeWindow> windows;  ///< by ascending x_min
+  std::vector<std::size_t> cone;    ///< the cone (index in track.cones) of each window
+  double max_width = 0.0;           ///< the widest window's x_max − x_min [m]
+};
+
+/// `windows` (in cone order, as from MakeConeWindows) sorted, those on no lane line left out.
+[[nodiscard]] SortedConeWindows SortConeWindows(const std::vector<ConeWindow>& windows);
+
 /// Cones the footprint at `pose` touches: cone i counts when the footprint reaches across its
 /// line within its window. `hit` (one flag per cone) is or-ed; returns the number of flags
 /// newly set. Allocation-free.
-int CountConesHit(const std::vector<ConeWindow>& windows, const Footprint& footprint,
+int CountConesHit(const SortedConeWindows& windows, const Footprint& footprint,
                   const Pose2& pose, std::vector<char>* hit) noexcept;
 
 }  // namespace omnisteer::sim

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "omnisteer/core/units.h"
@@ -36,17 +37,38 @@ TEST(ConeCheckTest, WindowsAreHalfTheSpacingClippedToTheLane) {
   EXPECT_TRUE(w[7].left);
 }
 
+TEST(ConeCheckTest, SortedWindowsAscendInXAndKeepTheirCones) {
+  Iso3888Track track = OneLane();
+  track.cones.push_back(Cone{5.0, 3.0});  // on no lane line: left out
+  const std::vector<ConeWindow> w = MakeConeWindows(track);
+  const SortedConeWindows sorted = SortConeWindows(w);
+  ASSERT_EQ(sorted.windows.size(), 10u);
+  ASSERT_EQ(sorted.cone.size(), 10u);
+  double widest = 0.0;
+  for (std::size_t k = 0; k < sorted.windows.size(); ++k) {
+    const ConeWindow& original = w[sorted.cone[k]];
+    EXPECT_EQ(sorted.windows[k].x_min, original.x_min);
+    EXPECT_EQ(sorted.windows[k].y, original.y);
+    if (k > 0) {
+      EXPECT_LE(sorted.windows[k - 1].x_min, sorted.windows[k].x_min);
+    }
+    widest = std::max(widest, original.x_max - original.x_min);
+  }
+  EXPECT_DOUBLE_EQ(sorted.max_width, 2.5);
+  EXPECT_EQ(sorted.max_width, widest);
+}
+
 TEST(ConeCheckTest, CentredInTheLaneHitsNothing) {
-  const std::vector<ConeWindow> w = MakeConeWindows(OneLane());
-  std::vector<char> hit(w.size(), 0);
+  const SortedConeWindows w = SortConeWindows(MakeConeWindows(OneLane()));
+  std::vector<char> hit(OneLane().cones.size(), 0);
   for (double x = 0.0; x <= 10.0; x += 0.1) {
     EXPECT_EQ(CountConesHit(w, kBox, Pose2{x, 0.0, 0.0}, &hit), 0) << x;
   }
 }
 
 TEST(ConeCheckTest, ReachingAcrossALineHitsTheConesOfItsWindowOnly) {
-  const std::vector<ConeWindow> w = MakeConeWindows(OneLane());
-  std::vector<char> hit(w.size(), 0);
+  const SortedConeWindows w = SortConeWindows(MakeConeWindows(OneLane()));
+  std::vector<char> hit(OneLane().cones.size(), 0);
   // at y = 0.6 the left edge is at 1.1 > 1: across the left line, x from 4.3 to 5.7, which
   // overlaps the window of the cone at x = 5 ([3.75, 6.25]) only
   EXPECT_EQ(CountConesHit(w, kBox, Pose2{5.0, 0.6, 0.0}, &hit), 1);
@@ -54,15 +76,15 @@ TEST(ConeCheckTest, ReachingAcrossALineHitsTheConesOfItsWindowOnly) {
   // the same pose again: nothing newly hit
   EXPECT_EQ(CountConesHit(w, kBox, Pose2{5.0, 0.6, 0.0}, &hit), 0);
   // touching exactly (edge at y = 1) does not count; 1 mm more does
-  std::vector<char> fresh(w.size(), 0);
+  std::vector<char> fresh(hit.size(), 0);
   EXPECT_EQ(CountConesHit(w, kBox, Pose2{1.0, 0.5, 0.0}, &fresh), 0);
   // x from 0.3 to 1.7 overlaps the windows of the cones at 0 ([0, 1.25]) and 2.5 ([1.25, 3.75])
   EXPECT_EQ(CountConesHit(w, kBox, Pose2{1.0, 0.501, 0.0}, &fresh), 2);
 }
 
 TEST(ConeCheckTest, AYawedBodyReachesFartherWithItsCorner) {
-  const std::vector<ConeWindow> w = MakeConeWindows(OneLane());
-  std::vector<char> hit(w.size(), 0);
+  const SortedConeWindows w = SortConeWindows(MakeConeWindows(OneLane()));
+  std::vector<char> hit(OneLane().cones.size(), 0);
   // centred at y = 0: straight the edge is at 0.5; yawed by 45° the corner reaches
   // (0.7 + 0.5)/√2 = 0.849 < 1 (no hit); at y = 0.2 it reaches 1.049 > 1
   EXPECT_EQ(CountConesHit(w, kBox, Pose2{5.0, 0.0, kPi / 4.0}, &hit), 0);
@@ -70,7 +92,7 @@ TEST(ConeCheckTest, AYawedBodyReachesFartherWithItsCorner) {
   EXPECT_EQ(hit[7], 1);
   // within the circumcircle (radius 0.860) of the line but 0.5 mm short of it with the corner,
   // then 0.5 mm across
-  std::vector<char> fresh(w.size(), 0);
+  std::vector<char> fresh(hit.size(), 0);
   const double corner = 1.2 / std::sqrt(2.0);
   EXPECT_EQ(CountConesHit(w, kBox, Pose2{5.0, 1.0 - corner - 5e-4, kPi / 4.0}, &fresh), 0);
   EXPECT_EQ(CountConesHit(w, kBox, Pose2{5.0, 1.0 - corner + 5e-4, kPi / 4.0}, &fresh), 1);
