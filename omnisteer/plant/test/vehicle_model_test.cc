@@ -415,20 +415,31 @@ TEST(VehicleModelTest, ValidationReportsEveryProblemAtOnce) {
   EXPECT_TRUE(coincident);
 }
 
-TEST(VehicleModelTest, SameInputsGiveBitIdenticalStates) {
-  const VehicleParams& p = Robot();
+/// An ISO 8608 class C road (the default seed).
+Road RoughRoad() {
   RoadSpec spec;
   spec.rough = true;
-  const Road road(spec);
+  return Road(spec);
+}
+
+/// Drive and steering torques that vary over the steps, the brakes on after step 2000.
+VehicleInput VaryingInput(int k, double motor_amplitude) {
+  VehicleInput in;
+  for (int i = 0; i < 4; ++i) {
+    in.motor_torque[i] = motor_amplitude * std::sin(0.003 * k + i);
+    in.steer_torque[i] = 20.0 * std::cos(0.002 * k);
+    in.brake_torque[i] = k > 2000 ? 50.0 : 0.0;
+  }
+  return in;
+}
+
+TEST(VehicleModelTest, SameInputsGiveBitIdenticalStates) {
+  const VehicleParams& p = Robot();
+  const Road road = RoughRoad();
   VehicleState a = InitialState(p, road, Pose2{}, 5.0);
   VehicleState b = a;
   for (int k = 0; k < 3000; ++k) {
-    VehicleInput in;
-    for (int i = 0; i < 4; ++i) {
-      in.motor_torque[i] = 10.0 * std::sin(0.003 * k + i);
-      in.steer_torque[i] = 20.0 * std::cos(0.002 * k);
-      in.brake_torque[i] = k > 2000 ? 50.0 : 0.0;
-    }
+    const VehicleInput in = VaryingInput(k, 10.0);
     const VehicleOutput oa = Step(p, road, in, kDt, &a);
     const VehicleOutput ob = Step(p, road, in, kDt, &b);
     ASSERT_TRUE(oa.finite);
@@ -451,21 +462,14 @@ TEST(VehicleModelTest, SameInputsGiveBitIdenticalStates) {
 // through a lift-off (a wheel's slip and outputs drop to zero)
 TEST(VehicleModelTest, StepIntoAKeptOutputGivesTheReturnedOutput) {
   const VehicleParams& p = Robot();
-  RoadSpec spec;
-  spec.rough = true;
-  const Road road(spec);
+  const Road road = RoughRoad();
   VehicleState a = InitialState(p, road, Pose2{}, 5.0);
   VehicleState b = a;
   VehicleOutput kept;
   std::memset(static_cast<void*>(&kept), 0xff, sizeof(kept));
   int lifted_steps = 0;
   for (int k = 0; k < 3000; ++k) {
-    VehicleInput in;
-    for (int i = 0; i < 4; ++i) {
-      in.motor_torque[i] = 20.0 * std::sin(0.003 * k + i);
-      in.steer_torque[i] = 20.0 * std::cos(0.002 * k);
-      in.brake_torque[i] = k > 2000 ? 50.0 : 0.0;
-    }
+    const VehicleInput in = VaryingInput(k, 20.0);
     if (k == 1000) a.velocity_B.z() = b.velocity_B.z() = 1.5;  // a hop: the wheels lift
     const VehicleOutput returned = Step(p, road, in, kDt, &a);
     Step(p, road, in, kDt, &b, &kept);
