@@ -1,11 +1,11 @@
 #include "omnisteer/io/csv_file.h"
 
-#include "omnisteer/io/number_text.h"
-
 #include <cerrno>
 #include <cmath>
 #include <stdexcept>
 #include <system_error>
+
+#include "omnisteer/io/number_text.h"
 
 namespace omnisteer::io {
 

@@ -1,10 +1,10 @@
 #pragma once
 /// @file
 /// The file underneath both time-series writers (csv_writer.h, closed_loop_output.h): a CSV
-/// written through a 64 KiB buffer (numbers with 9 significant digits as printf's %.9g, number_text.h; non-finite
-/// values spelled `nan`, `inf`, `-inf` as NumPy and pandas read them) into `path.tmp`, renamed
-/// to `path` at Close(), so a reader never sees a half file under the final name. What was
-/// written before a run stopped is kept.
+/// written through a 64 KiB buffer (numbers with 9 significant digits as printf's %.9g,
+/// number_text.h; non-finite values spelled `nan`, `inf`, `-inf` as NumPy and pandas read
+/// them) into `path.tmp`, renamed to `path` at Close(), so a reader never sees a half file
+/// under the final name. What was written before a run stopped is kept.
 
 #include <cstdio>
 #include <filesystem>

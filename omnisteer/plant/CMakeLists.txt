@@ -30,7 +30,7 @@ omnisteer_add_test(plant_vehicle_model_test
 omnisteer_add_test(plant_vehicle_allocation_test
   SOURCES test/vehicle_allocation_test.cc
   DEPS omnisteer::plant)
-# The step's two hot files at -O3 in optimised builds (their loops over lanes unroll; 7 % faster
-# plant step in bench/vehicle_bench, same results)
+# The step's two hot files at -O3 in optimised builds (their loops over lanes unroll; the plant
+# step in bench/vehicle_bench 5 % faster)
 set_source_files_properties(vehicle_model.cc tyre/magic_formula.cc
   PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")

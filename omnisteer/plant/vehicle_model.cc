@@ -55,7 +55,6 @@ using lanes::Select;
 using lanes::SelectOrZero;
 using lanes::Splat;
 
-static_assert(kLaneWidth == 4, "the sums are written for four lanes");
 static_assert(kMaxVehicleWheels % kLaneWidth == 0, "every batch of wheels fills its lanes");
 
 // the fields moved four at a time between the lanes and the wheels (lanes::Transpose)
@@ -88,17 +87,6 @@ template <typename Wheel>
   Lanes per_wheel[4];
   lanes::Transpose(fields[0], fields[1], fields[2], fields[3], per_wheel);
   for (int k = 0; k < 4; ++k) lanes::Store(per_wheel[k], &(wheels[k].*first_field));
-}
-
-/// The lane sums of four lane vectors at once: lane i = Σ of the lanes of the i-th argument,
-/// each as (x0 + x1) + (x2 + x3).
-[[gnu::always_inline]] inline Lanes Sums(Lanes a, Lanes b, Lanes c, Lanes e) {
-  using Index = std::int64_t __attribute__((vector_size(kLaneWidth * sizeof(std::int64_t))));
-  const Lanes ab = __builtin_shuffle(a, b, Index{0, 4, 2, 6}) +
-                   __builtin_shuffle(a, b, Index{1, 5, 3, 7});  // a0+a1, b0+b1, a2+a3, b2+b3
-  const Lanes ce = __builtin_shuffle(c, e, Index{0, 4, 2, 6}) +
-                   __builtin_shuffle(c, e, Index{1, 5, 3, 7});
-  return __builtin_shuffle(ab, ce, Index{0, 1, 4, 5}) + __builtin_shuffle(ab, ce, Index{2, 3, 6, 7});
 }
 
 /// The three components of a vector per lane.
@@ -174,8 +162,9 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
   const double yaw_rate_W = (rotation * w).z();
   const double two_a = 2.0 * d.contact_half_length;
   const bool rough = road.spec().rough;
-  // a flat road with one μ: the contact queries are constants
+  // a flat road with one μ (Road::IsUniform) is the same under every wheel
   const bool uniform_road = road.IsUniform();
+  const RoadSample uniform = uniform_road ? road.UniformSample() : RoadSample{0.0, 0.0};
   const double inv_dt = 1.0 / dt;
   const double inv_low_speed = d.low_speed > 0.0 ? 1.0 / d.low_speed : 0.0;
   const double bore_decay_rate = dt / d.bore_relaxation_length;  // z = |Vx|·dt/σ_b per |Vx|
@@ -250,8 +239,8 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
     const Vec3Lanes down_W{-spin_W.z * ex_y, spin_W.z * ex_x, spin_W.x * ex_y - spin_W.y * ex_x};
 
     // road under the wheel centre, enveloped over the contact length
-    Lanes height{};
-    Lanes mu = Splat(std::max(road.spec().friction.mu, 0.0));
+    Lanes height = Splat(uniform.height);
+    Lanes mu = Splat(std::max(uniform.mu, 0.0));
     if (!uniform_road) {
       for (std::size_t k = 0; k < count; ++k) {
         const double x = centre_W.x[k];
@@ -465,10 +454,10 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
     for (std::size_t k = 0; k < count; ++k) out.wheels_lifted += loaded[k] != 0 ? 0 : 1;
     wheels_finite |= ~wl.active;
   }
-  const Lanes forces = Sums(wheel_force_B.x, wheel_force_B.y, wheel_force_B.z, wheel_moment_B.x);
+  const Lanes forces = lanes::Sums(wheel_force_B.x, wheel_force_B.y, wheel_force_B.z, wheel_moment_B.x);
   const Lanes moments_powers =
-      Sums(wheel_moment_B.y, wheel_moment_B.z, dissipated_lanes, drive_power_lanes);
-  const Lanes energies = Sums(spring_energy_lanes, wheel_energy_lanes, Lanes{}, Lanes{});
+      lanes::Sums(wheel_moment_B.y, wheel_moment_B.z, dissipated_lanes, drive_power_lanes);
+  const Lanes energies = lanes::Sums(spring_energy_lanes, wheel_energy_lanes, Lanes{}, Lanes{});
   force_B += Eigen::Vector3d(forces[0], forces[1], forces[2]);
   const Eigen::Vector3d moment_B(forces[3], moments_powers[0], moments_powers[1]);
   dissipated += moments_powers[2];

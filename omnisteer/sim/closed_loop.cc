@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/core/pt1.h"
@@ -139,6 +138,7 @@ SortedConeWindows SortConeWindows(const std::vector<ConeWindow>& windows) {
 
 int CountConesHit(const SortedConeWindows& windows, const Footprint& footprint,
                   const Pose2& pose, std::vector<char>* hit) noexcept {
+  if (windows.windows.empty()) return 0;  // no ISO 3888-2 track
   // the footprint lies within its circumcircle about the CoG: a window the circle does not
   // reach, or whose line it does not cross, is not touched (the exact test below would say
   // the same), and while no window is left the corners are not computed

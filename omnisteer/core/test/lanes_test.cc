@@ -234,6 +234,24 @@ TEST(LanesTest, TransposeSwapsRowsAndColumnsAndLoadStoreCopy) {
   EXPECT_EQ(buffer[5], 0.0);
 }
 
+// each lane of Sums is its argument's lanes added as (x0 + x1) + (x2 + x3), to the bit: values
+// chosen so that another order rounds differently
+TEST(LanesTest, SumsAddEachArgumentsLanesInPairs) {
+  const Lanes a{1.0, 1e-16, -1.0, 1e-16};  // (1 + 1e-16) + (−1 + 1e-16) = 1.1102e-16
+  const Lanes b{1e16, 1.0, -1e16, 1.0};    // (1e16 + 1) + (−1e16 + 1) = 0: each 1 is rounded off
+  const Lanes c{0.1, 0.2, 0.3, 0.4};
+  const Lanes d{-2.5, 0.0, 7.0, -3.25};
+  const Lanes sums = lanes::Sums(a, b, c, d);
+  const Lanes args[4] = {a, b, c, d};
+  for (int j = 0; j < 4; ++j) {
+    const Lanes& x = args[j];
+    EXPECT_EQ(sums[j], (x[0] + x[1]) + (x[2] + x[3])) << j;
+  }
+  EXPECT_NE(sums[0], ((a[0] + a[2]) + a[1]) + a[3]);  // the order shows in the bits
+  EXPECT_EQ(sums[1], 0.0);
+  EXPECT_EQ(sums[3], 1.25);
+}
+
 TEST(LanesTest, SelectionHelpersFollowTheStdSemantics) {
   const Lanes a = {1.0, -2.0, 3.0, kNan};
   const Lanes b = {2.0, -3.0, 3.0, 0.0};

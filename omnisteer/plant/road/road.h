@@ -104,6 +104,10 @@ class Road {
   [[nodiscard]] bool IsUniform() const noexcept {
     return left_.empty() && !spec_.friction.split && spec_.friction.patches.empty();
   }
+  /// On a uniform road (IsUniform), what At(x, y) gives at every (x, y): height 0, the base μ.
+  [[nodiscard]] RoadSample UniformSample() const noexcept {
+    return RoadSample{0.0, spec_.friction.mu};
+  }
   /// Height averaged over a contact length centred at (x, y) along the unit direction (dx, dy):
   /// the mean of `samples` (≥ 1) heights spaced evenly over [−length/2, +length/2]. This is the
   /// enveloping that keeps a tyre from jumping on short wavelengths.

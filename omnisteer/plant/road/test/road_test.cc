@@ -254,6 +254,14 @@ TEST(RoadFlatTest, HeightIsZeroAndFrictionIsTheBaseValue) {
   const Road wet(spec);
   EXPECT_EQ(wet.At(3.0, 1.0).height, 0.0);
   EXPECT_EQ(wet.At(3.0, 1.0).mu, 0.8);
+  // both are uniform, and their uniform sample is what every query gives
+  for (const Road* road : {&flat, &wet}) {
+    ASSERT_TRUE(road->IsUniform());
+    for (double x : {-1e6, 0.0, 7.5}) {
+      EXPECT_EQ(road->UniformSample().height, road->At(x, -2.0).height);
+      EXPECT_EQ(road->UniformSample().mu, road->At(x, -2.0).mu);
+    }
+  }
 }
 
 TEST(RoadFrictionTest, MuSplitAndPatchesWithTheLastPatchWinning) {
