@@ -50,9 +50,42 @@ message(STATUS "omnisteer: instruction set ${OMNISTEER_ARCH}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(fmt REQUIRED)
+find_package(fmt REQUIRED)  # used header-only (fmt::fmt-header-only): no libfmt to load or link
 find_package(CLI11 REQUIRED)
+
+# The program `omnisteer` is linked statically where the static libraries are installed (glibc,
+# libstdc++ and yaml-cpp; Debian ships them with the -dev packages). A run of the default
+# manoeuvre takes about 20 ms; loading and relocating five shared libraries, each page of them
+# a page fault, cost it 2–3 ms of that (docs/closed_loop.md, "Speed"). The libraries and every
+# other program link yaml-cpp's archive too then; a project that links installed omnisteer
+# libraries finds yaml-cpp on its own.
+option(OMNISTEER_STATIC_PROGRAM "Link the omnisteer program statically when the static libraries are there" ON)
+set(OMNISTEER_WITH_STATIC_PROGRAM OFF)
+if(OMNISTEER_STATIC_PROGRAM AND NOT OMNISTEER_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  find_library(OMNISTEER_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_LINK_OPTIONS "-static")
+  check_cxx_source_compiles([[
+    #include <cmath>
+    #include <string>
+    #include <thread>
+    int main(int argc, char**) {
+      std::thread t([] {});
+      t.join();
+      return static_cast<int>(std::string(static_cast<std::size_t>(argc), 'x').size() +
+                              std::lround(std::atan2(1.0, argc)));
+    }]] OMNISTEER_CAN_LINK_STATICALLY)
+  unset(CMAKE_REQUIRED_LINK_OPTIONS)
+  if(OMNISTEER_YAML_CPP_ARCHIVE AND OMNISTEER_CAN_LINK_STATICALLY)
+    set_target_properties(yaml-cpp PROPERTIES IMPORTED_LOCATION "${OMNISTEER_YAML_CPP_ARCHIVE}"
+                          IMPORTED_LOCATION_NONE "${OMNISTEER_YAML_CPP_ARCHIVE}")
+    set_property(TARGET yaml-cpp PROPERTY IMPORTED_SONAME_NONE)
+    set(OMNISTEER_WITH_STATIC_PROGRAM ON)
+  endif()
+endif()
+message(STATUS "omnisteer: static program ${OMNISTEER_WITH_STATIC_PROGRAM}")
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 # MPI (OpenMPI from Debian: libopenmpi-dev) is optional: without it `omnisteer sweep` uses the
 # threads of one machine. Only MPI's C API is used, from C++ (no C++ bindings, no C compiler).
 set(OMNISTEER_WITH_MPI OFF)

@@ -57,7 +57,8 @@ std::vector<std::string> ClosedLoopChannels(const plant::VehicleParams& vehicle)
   return c;
 }
 
-ClosedLoopCsvWriter::ClosedLoopCsvWriter(std::filesystem::path path) : file_(std::move(path)) {}
+ClosedLoopCsvWriter::ClosedLoopCsvWriter(std::filesystem::path path, CsvFile::Formatting formatting)
+    : file_(std::move(path), formatting) {}
 
 ClosedLoopCsvWriter::~ClosedLoopCsvWriter() = default;
 

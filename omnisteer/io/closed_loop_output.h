@@ -30,7 +30,9 @@ namespace omnisteer::io {
 /// Writes `DIR/timeseries.csv` of a closed-loop run (via a .tmp file and a rename at End).
 class ClosedLoopCsvWriter final : public sim::ClosedLoopRecorder {
  public:
-  explicit ClosedLoopCsvWriter(std::filesystem::path path);
+  /// `formatting`: who turns the rows into text (csv_file.h).
+  explicit ClosedLoopCsvWriter(std::filesystem::path path,
+                               CsvFile::Formatting formatting = CsvFile::Formatting::kAuto);
   ~ClosedLoopCsvWriter() override;
   ClosedLoopCsvWriter(const ClosedLoopCsvWriter&) = delete;
   ClosedLoopCsvWriter& operator=(const ClosedLoopCsvWriter&) = delete;

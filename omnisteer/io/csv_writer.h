@@ -35,7 +35,9 @@ namespace omnisteer::io {
 class CsvWriter final : public sim::Recorder {
  public:
   /// `path` is the final file name (e.g. DIR/timeseries.csv); the temporary is path + ".tmp".
-  explicit CsvWriter(std::filesystem::path path);
+  /// `formatting`: who turns the rows into text (csv_file.h).
+  explicit CsvWriter(std::filesystem::path path,
+                     CsvFile::Formatting formatting = CsvFile::Formatting::kAuto);
   ~CsvWriter() override;
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;

@@ -13,7 +13,7 @@ omnisteer_add_test(scenario_test
 # the `omnisteer trajectory` subcommand end to end (exit codes, CSV), without the main program
 omnisteer_add_test(trajectory_command_test
   SOURCES test/trajectory_command_test.cc ${PROJECT_SOURCE_DIR}/apps/omnisteer/trajectory_command.cc
-  DEPS omnisteer::scenario omnisteer::io CLI11::CLI11 fmt::fmt)
+  DEPS omnisteer::scenario omnisteer::io CLI11::CLI11 fmt::fmt-header-only)
 # the vehicle: and road: sections of a scenario file, and the data-file lookup
 omnisteer_add_test(scenario_vehicle_file_test
   SOURCES test/vehicle_file_test.cc

@@ -3,7 +3,7 @@ omnisteer_add_module(sim
   SOURCES open_loop.cc scenario_file.cc scenario_run.cc summary.cc sensors.cc closed_loop.cc
           closed_loop_file.cc closed_loop_run.cc
   DEPS omnisteer::plant omnisteer::scenario omnisteer::control
-  PRIVATE_DEPS fmt::fmt)
+  PRIVATE_DEPS fmt::fmt-header-only)
 
 omnisteer_add_test(sim_open_loop_test
   SOURCES test/open_loop_test.cc

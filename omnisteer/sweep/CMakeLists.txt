@@ -1,5 +1,4 @@
 # sweep: many runs of one scenario with varied keys (sweep files, results directory, limit search)
-find_package(Threads REQUIRED)
 omnisteer_add_module(sweep
   SOURCES sweep_file.cc key_path.cc variants.cc variant_run.cc results_dir.cc sweep_runner.cc
           condition.cc limit_search.cc
