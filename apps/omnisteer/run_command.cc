@@ -8,10 +8,12 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
 #include <system_error>
+#include <thread>
 
 #include "apps/omnisteer/command.h"
 #include "omnisteer/core/diagnostics.h"
@@ -52,16 +54,27 @@ void WriteRunReport(const RunCommandOptions& o, const fs::path& dir) {
               static_cast<double>(r.bytes) / 1e6);
 }
 
+// Work beside the simulation (files that depend on the setup only) runs on a thread of its own
+// where there is a second hardware thread, else when its result is asked for.
+std::launch BesideTheRun() {
+  return std::thread::hardware_concurrency() > 1 ? std::launch::async : std::launch::deferred;
+}
+
 int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec, const fs::path& dir) {
   sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
   setup.wall_time_limit = o.time_limit;
+  // run.json and reference.csv describe the setup, which the run only reads: written while the
+  // loop runs
+  std::future<void> description = std::async(BesideTheRun(), [&setup, &spec, &dir] {
+    io::WriteRunDescription(io::ClosedLoopRunDescription(spec.name, setup), dir);
+  });
   std::unique_ptr<io::ClosedLoopCsvWriter> csv;
   if (!o.no_time_series) csv = std::make_unique<io::ClosedLoopCsvWriter>(dir / "timeseries.csv");
   const sim::ClosedLoopSummary summary = sim::RunClosedLoop(setup, csv.get());
   csv.reset();
   io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle),
                           dir / "summary.json");
-  io::WriteRunDescription(io::ClosedLoopRunDescription(spec.name, setup), dir);
+  description.get();  // its failure, if any, is thrown here
   if (!o.quiet) {
     std::fputs(io::FormatClosedLoopSummary(summary).c_str(), stdout);
     std::printf("  %-34s %s\n", "output", dir.string().c_str());

@@ -91,7 +91,8 @@ std::string ReferenceTableCsv(const ReferenceTable& table) {
 }
 
 void WriteReferenceCsv(const ReferenceTable& table, const std::filesystem::path& path) {
-  CsvFile file(path);
+  // one table at once: nothing to overlap the formatting with here
+  CsvFile file(path, CsvFile::Formatting::kInline);
   file.Open(kReferenceColumns);
   for (const ReferenceRow& r : table.rows()) {
     for (const double v : ReferenceNumbers(r)) file.Put(v);
