@@ -172,9 +172,10 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
                          Num(stop * 180.0 / kPi) + "°] (the nearer steering stop)");
     }
     if (!(std::isfinite(f.last_angle) && f.last_angle >= f.first_angle && f.last_angle <= stop)) {
-      problems.push_back("controller.flips.last_angle_deg: found " +
-                         Num(f.last_angle * 180.0 / kPi) + "°, expected a value in [first_angle_deg = " +
-                         Num(f.first_angle * 180.0 / kPi) + "°, " + Num(stop * 180.0 / kPi) + "°]");
+      problems.push_back(
+          "controller.flips.last_angle_deg: found " + Num(f.last_angle * 180.0 / kPi) +
+          "°, expected a value in [first_angle_deg = " + Num(f.first_angle * 180.0 / kPi) + "°, " +
+          Num(stop * 180.0 / kPi) + "°]");
     }
   }
   if (!(std::isfinite(m.arrival_distance) && m.arrival_distance >= 0.0)) {
@@ -307,7 +308,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
       const ReferenceRow& goal =
           table->user_rows().empty() ? rows.back() : rows[table->user_rows().back()];
       const double to_goal =
-          std::hypot(measurement.pose_W.x - goal.x, measurement.pose_W.y - goal.y);
+          Vector2(measurement.pose_W.x - goal.x, measurement.pose_W.y - goal.y).norm();
       if (p.monitors.arrival_distance > 0.0 && to_goal <= p.monitors.arrival_distance &&
           speed < p.monitors.standstill_speed && state->mode == ControlMode::kTracking) {
         state->mode = ControlMode::kArrived;

@@ -19,6 +19,8 @@ using Vector2 = Eigen::Vector2d;
 
 /// Wraps an angle to (−π, π].
 [[nodiscard]] inline double WrapToPi(double angle) {
+  // already within: remainder would return it unchanged (n = 0), without its cost
+  if (angle > -kPi && angle <= kPi) return angle;
   double a = std::remainder(angle, 2.0 * kPi);  // in [−π, π]
   if (a <= -kPi) a += 2.0 * kPi;
   return a;

@@ -151,7 +151,7 @@ MobilityResult AnalyseMobility(const WheelLayout& layout, std::span<const double
 }
 
 bool TwistIcr(const Twist2& twist_B, Vector2* icr_B) noexcept {
-  const double speed = std::hypot(twist_B.vx, twist_B.vy);
+  const double speed = Vector2(twist_B.vx, twist_B.vy).norm();
   if (!(std::abs(twist_B.omega) > kInfiniteIcrRatio * speed) || twist_B.omega == 0.0) {
     return false;
   }

@@ -24,7 +24,7 @@ WheelCommand SolveWheel(const WheelLayout& layout, const Vector2& v_B, double pr
   WheelCommand command;
   const double lo = layout.min_steer_angle;
   const double hi = layout.max_steer_angle;
-  const double magnitude = std::hypot(v_B.x(), v_B.y());
+  const double magnitude = v_B.norm();  // a speed: no overflow to guard against (hypot)
   // a non-finite previous angle (a broken measurement) is taken as straight ahead
   const bool bad_velocity = !std::isfinite(magnitude);
   *non_finite = bad_velocity || !std::isfinite(previous);

@@ -136,8 +136,8 @@ SortedConeWindows SortConeWindows(const std::vector<ConeWindow>& windows) {
   return sorted;
 }
 
-int CountConesHit(const SortedConeWindows& windows, const Footprint& footprint,
-                  const Pose2& pose, std::vector<char>* hit) noexcept {
+int CountConesHit(const SortedConeWindows& windows, const Footprint& footprint, const Pose2& pose,
+                  std::vector<char>* hit) noexcept {
   if (windows.windows.empty()) return 0;  // no ISO 3888-2 track
   // the footprint lies within its circumcircle about the CoG: a window the circle does not
   // reach, or whose line it does not cross, is not touched (the exact test below would say
@@ -147,9 +147,9 @@ int CountConesHit(const SortedConeWindows& windows, const Footprint& footprint,
   const double reach = std::sqrt(reach_x * reach_x + reach_y * reach_y) + 1e-9;
   const std::vector<ConeWindow>& w_sorted = windows.windows;
   // windows that start before x − reach − (widest window) end before x − reach
-  const auto first = std::lower_bound(
-      w_sorted.begin(), w_sorted.end(), pose.x - reach - windows.max_width,
-      [](const ConeWindow& w, double x) { return w.x_min < x; });
+  const auto first =
+      std::lower_bound(w_sorted.begin(), w_sorted.end(), pose.x - reach - windows.max_width,
+                       [](const ConeWindow& w, double x) { return w.x_min < x; });
   std::array<Vector2, 4> corners;
   double fx_min = 0.0, fx_max = 0.0;
   bool have_corners = false;
@@ -229,8 +229,7 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
     }
     if (spec.command) {
       if (!(spec.command->speed_filter >= 0.0 && std::isfinite(spec.command->speed_filter))) {
-        problems.Add("command.speed_filter_s", "found " +
-                                                   FormatNumber(spec.command->speed_filter) +
+        problems.Add("command.speed_filter_s", "found " + FormatNumber(spec.command->speed_filter) +
                                                    ", expected a time constant ≥ 0 s");
       }
     }
@@ -292,6 +291,13 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   plant::VehicleInput input;
   LocatorParams locator_params = setup.spec.controller.twist.locator;
   LocatorState locator_state;
+  // without noise, rounding or delay on the position the controller's locator sees the true
+  // position; while it locates every controller step from the same state as the metric's, its
+  // result is taken instead of a second search
+  const SensorParams& sensors = setup.spec.sensors;
+  const bool exact_position = sensors.position.noise == 0.0 && sensors.position.quantum == 0.0 &&
+                              sensors.delay_periods <= 0;
+  bool locators_in_step = true;
   const Footprint footprint = VehicleFootprint(vehicle);
   std::vector<char> cone_hit(setup.spec.track ? setup.spec.track->cones.size() : 0, 0);
   // a step looks only at the cone windows around the footprint
@@ -305,8 +311,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   const Pt1Params speed_filter{tracking ? 0.0 : setup.spec.command->speed_filter};
   Pose2 ideal = output.pose;
   ReferenceSample commanded_reference;
-  const double controller_dt =
-      static_cast<double>(setup.controller_every) * setup.plant_step;
+  const double controller_dt = static_cast<double>(setup.controller_every) * setup.plant_step;
 
   double cross_track = 0.0, sum_sq = 0.0;
   long long samples = 0;
@@ -320,12 +325,13 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
     const double t = static_cast<double>(k) * dt;
     if (k % setup.controller_every == 0) {
       const control::RobotMeasurement m = Measure(setup.spec.sensors, output, t, &sensor_state);
+      const bool controller_locates = controller_state.mode == control::ControlMode::kTracking;
       if (tracking) {
         command = control::Step(setup.controller, table, m, &controller_state);
       } else {
         const TwistCommandSpec& c = *setup.spec.command;
-        const double v =
-            Step(speed_filter, EvaluateProfile(c.speed, t).value, controller_dt, &speed_filter_state);
+        const double v = Step(speed_filter, EvaluateProfile(c.speed, t).value, controller_dt,
+                              &speed_filter_state);
         const double direction = EvaluateProfile(c.direction, t).value;
         const double omega = EvaluateProfile(c.yaw_rate, t).value;
         const Twist2 twist{v * std::cos(direction), v * std::sin(direction), omega};
@@ -357,9 +363,18 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
       }
       // metrics of the tracking on the true position
       if (tracking) {
-        const LocatorOutput where =
-            Step(locator_params, table, Vector2(output.pose.x, output.pose.y), &locator_state);
-        cross_track = where.cross_track_error;
+        if (exact_position && locators_in_step && controller_locates &&
+            command.twist.location.valid) {
+          // the controller's locator, from the same state, saw the true position: its result
+          // is the metric's, and its state is kept for the steps it does not locate
+          cross_track = command.twist.location.cross_track_error;
+          locator_state = controller_state.twist.locator;
+        } else {
+          const LocatorOutput where =
+              Step(locator_params, table, Vector2(output.pose.x, output.pose.y), &locator_state);
+          cross_track = where.cross_track_error;
+          locators_in_step = false;
+        }
       }
       if (tracking && controller_state.mode == control::ControlMode::kTracking) {
         result.max_abs_cross_track_error_m =

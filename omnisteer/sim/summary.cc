@@ -34,7 +34,6 @@ void AccumulateSummary(const SummaryParams& params, const plant::VehicleParams& 
                        const OpenLoopOutput& rig_out, double t, SummaryState* state) noexcept {
   RunSummary& s = state->summary;
   const double dt = params.plant_step;
-  const double g = kGravity;
   const double ax = out.acceleration_B.x(), ay = out.acceleration_B.y(),
                az = out.acceleration_B.z();
 
@@ -50,14 +49,15 @@ void AccumulateSummary(const SummaryParams& params, const plant::VehicleParams& 
     state->ax_filtered += k * (ax - state->ax_filtered);
     state->ay_filtered += k * (ay - state->ay_filtered);
   }
-  s.max_longitudinal_acceleration_g = std::max(s.max_longitudinal_acceleration_g, ax / g);
-  s.min_longitudinal_acceleration_g = std::min(s.min_longitudinal_acceleration_g, ax / g);
+  // in m/s² and rad until FinishSummary converts to g and degrees
+  s.max_longitudinal_acceleration_g = std::max(s.max_longitudinal_acceleration_g, ax);
+  s.min_longitudinal_acceleration_g = std::min(s.min_longitudinal_acceleration_g, ax);
   s.max_longitudinal_acceleration_filtered_g =
-      std::max(s.max_longitudinal_acceleration_filtered_g, state->ax_filtered / g);
-  s.max_lateral_acceleration_g = std::max(s.max_lateral_acceleration_g, std::abs(ay) / g);
+      std::max(s.max_longitudinal_acceleration_filtered_g, state->ax_filtered);
+  s.max_lateral_acceleration_g = std::max(s.max_lateral_acceleration_g, std::abs(ay));
   s.max_lateral_acceleration_filtered_g =
-      std::max(s.max_lateral_acceleration_filtered_g, std::abs(state->ay_filtered) / g);
-  s.max_vertical_acceleration_g = std::max(s.max_vertical_acceleration_g, std::abs(az) / g);
+      std::max(s.max_lateral_acceleration_filtered_g, std::abs(state->ay_filtered));
+  s.max_vertical_acceleration_g = std::max(s.max_vertical_acceleration_g, std::abs(az));
 
   // wheels
   const bool moving = out.speed >= params.slip_min_speed;
@@ -90,7 +90,7 @@ void AccumulateSummary(const SummaryParams& params, const plant::VehicleParams& 
       } else {
         s.max_abs_slip_ratio_rear = std::max(s.max_abs_slip_ratio_rear, kappa);
       }
-      s.max_abs_slip_angle_deg = std::max(s.max_abs_slip_angle_deg, RadToDeg(std::abs(w.slip_angle)));
+      s.max_abs_slip_angle_deg = std::max(s.max_abs_slip_angle_deg, std::abs(w.slip_angle));
     }
     s.max_abs_steering_torque_nm = std::max(s.max_abs_steering_torque_nm, std::abs(w.steer_torque));
     s.max_abs_drive_torque_nm = std::max(s.max_abs_drive_torque_nm, std::abs(w.drive_torque));
@@ -101,8 +101,8 @@ void AccumulateSummary(const SummaryParams& params, const plant::VehicleParams& 
           std::max(s.max_abs_steering_torque_demand_nm, std::abs(r.steer_torque_demand));
       s.max_abs_tyre_steering_moment_nm =
           std::max(s.max_abs_tyre_steering_moment_nm, std::abs(w.mz + w.bore_torque));
-      s.max_abs_steering_error_deg = std::max(
-          s.max_abs_steering_error_deg, RadToDeg(std::abs(r.steer_target - w.steer_angle)));
+      s.max_abs_steering_error_deg =
+          std::max(s.max_abs_steering_error_deg, std::abs(r.steer_target - w.steer_angle));
       steer_saturated = steer_saturated || r.steer_saturated;
     }
   }
@@ -114,13 +114,13 @@ void AccumulateSummary(const SummaryParams& params, const plant::VehicleParams& 
   // motion
   s.max_speed_mps = std::max(s.max_speed_mps, out.speed);
   s.distance_m += out.speed * dt;
-  s.max_abs_yaw_rate_deg_s = std::max(s.max_abs_yaw_rate_deg_s, RadToDeg(std::abs(out.twist_B.omega)));
-  s.max_abs_roll_deg = std::max(s.max_abs_roll_deg, RadToDeg(std::abs(out.roll)));
-  s.max_abs_pitch_deg = std::max(s.max_abs_pitch_deg, RadToDeg(std::abs(out.pitch)));
+  s.max_abs_yaw_rate_deg_s = std::max(s.max_abs_yaw_rate_deg_s, std::abs(out.twist_B.omega));
+  s.max_abs_roll_deg = std::max(s.max_abs_roll_deg, std::abs(out.roll));
+  s.max_abs_pitch_deg = std::max(s.max_abs_pitch_deg, std::abs(out.pitch));
   s.final_speed_mps = out.speed;
   s.final_x_m = out.pose.x;
   s.final_y_m = out.pose.y;
-  s.final_yaw_deg = RadToDeg(out.pose.theta);
+  s.final_yaw_deg = out.pose.theta;
   s.simulated_time_s = t;
   ++s.step_count;
   state->first = false;
@@ -128,9 +128,23 @@ void AccumulateSummary(const SummaryParams& params, const plant::VehicleParams& 
 
 RunSummary FinishSummary(const plant::VehicleParams& vehicle, const SummaryState& state) {
   RunSummary s = state.summary;
+  // the extremes were taken in m/s² and rad: dividing by g and multiplying by 180/π are
+  // monotonic in their rounding too, so the extreme of the converted values is the converted
+  // extreme, to the bit
+  const double g = kGravity;
+  for (double* a : {&s.max_longitudinal_acceleration_g, &s.min_longitudinal_acceleration_g,
+                    &s.max_longitudinal_acceleration_filtered_g, &s.max_lateral_acceleration_g,
+                    &s.max_lateral_acceleration_filtered_g, &s.max_vertical_acceleration_g}) {
+    *a = *a / g;
+  }
+  for (double* a :
+       {&s.max_abs_slip_angle_deg, &s.max_abs_steering_error_deg, &s.max_abs_yaw_rate_deg_s,
+        &s.max_abs_roll_deg, &s.max_abs_pitch_deg, &s.final_yaw_deg}) {
+    *a = RadToDeg(*a);
+  }
   auto name = [&](int i) {
     return i >= 0 && i < static_cast<int>(vehicle.wheels.size()) ? vehicle.wheels[i].name
-                                                                  : std::string();
+                                                                 : std::string();
   };
   s.min_wheel_load_wheel = name(state.min_load_wheel);
   s.first_lift_wheel = name(state.first_lift_wheel);
@@ -146,8 +160,8 @@ std::string FormatSummaryTable(const RunSummary& s) {
   row("termination", std::string(TerminationName(s.termination)) +
                          (s.termination_detail.empty() ? "" : " (" + s.termination_detail + ")"));
   row("simulated time [s]", fmt::format("{:.3f} ({} steps)", s.simulated_time_s, s.step_count));
-  row("wall-clock time [ms]", fmt::format("{:.1f} (real-time factor {:.0f})", s.wall_time_s * 1e3,
-                                           s.real_time_factor));
+  row("wall-clock time [ms]",
+      fmt::format("{:.1f} (real-time factor {:.0f})", s.wall_time_s * 1e3, s.real_time_factor));
   row("max / final speed [km/h]",
       fmt::format("{:.2f} / {:.2f}", MpsToKmh(s.max_speed_mps), MpsToKmh(s.final_speed_mps)));
   row("distance [m]", fmt::format("{:.2f}", s.distance_m));
@@ -160,7 +174,8 @@ std::string FormatSummaryTable(const RunSummary& s) {
   row("wheel load min / max [N]",
       fmt::format("{:.1f} ({} at {:.3f} s) / {:.1f}", s.min_wheel_load_n, s.min_wheel_load_wheel,
                   s.min_wheel_load_time_s, s.max_wheel_load_n));
-  row("wheel lift [s]", fmt::format("{:.4f} ({} events)", s.wheel_lift_time_s, s.wheel_lift_events));
+  row("wheel lift [s]",
+      fmt::format("{:.4f} ({} events)", s.wheel_lift_time_s, s.wheel_lift_events));
   row("max |slip ratio| front / rear [-]",
       fmt::format("{:.4f} / {:.4f}", s.max_abs_slip_ratio_front, s.max_abs_slip_ratio_rear));
   row("max |slip angle| [deg]", fmt::format("{:.3f}", s.max_abs_slip_angle_deg));

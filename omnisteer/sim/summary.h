@@ -23,9 +23,9 @@ namespace omnisteer::sim {
 
 /// How a run ended.
 enum class Termination {
-  kCompleted,       ///< reached the scenario's duration
-  kNonFinite,       ///< the plant state became non-finite (the time series up to it is kept)
-  kWallTimeLimit,   ///< the wall-clock limit of the run was reached
+  kCompleted,      ///< reached the scenario's duration
+  kNonFinite,      ///< the plant state became non-finite (the time series up to it is kept)
+  kWallTimeLimit,  ///< the wall-clock limit of the run was reached
 };
 
 /// Text of a termination: "completed", "non_finite_state", "wall_time_limit".
@@ -33,20 +33,20 @@ enum class Termination {
 
 /// Settings of the metrics.
 struct SummaryParams {
-  double slip_min_speed = 1.0;            ///< [m/s], see the file comment
-  double acceleration_filter_time = 0.02; ///< PT1 time constant of the filtered peaks [s]
-  double plant_step = 0.001;              ///< [s]
+  double slip_min_speed = 1.0;             ///< [m/s], see the file comment
+  double acceleration_filter_time = 0.02;  ///< PT1 time constant of the filtered peaks [s]
+  double plant_step = 0.001;               ///< [s]
 };
 
 /// Everything a run reports (summary.json).
 struct RunSummary {
-  std::string scenario;                   ///< scenario name
+  std::string scenario;  ///< scenario name
   Termination termination = Termination::kCompleted;
-  std::string termination_detail;         ///< e.g. which value became non-finite, and when
-  double simulated_time_s = 0.0;          ///< [s]
-  long long step_count = 0;               ///< plant steps
-  double wall_time_s = 0.0;               ///< wall-clock time of the loop [s]
-  double real_time_factor = 0.0;          ///< simulated / wall-clock time
+  std::string termination_detail;  ///< e.g. which value became non-finite, and when
+  double simulated_time_s = 0.0;   ///< [s]
+  long long step_count = 0;        ///< plant steps
+  double wall_time_s = 0.0;        ///< wall-clock time of the loop [s]
+  double real_time_factor = 0.0;   ///< simulated / wall-clock time
 
   double max_longitudinal_acceleration_g = 0.0;           ///< max a_x (driving) [g]
   double min_longitudinal_acceleration_g = 0.0;           ///< min a_x (braking) [g]
@@ -55,14 +55,14 @@ struct RunSummary {
   double max_lateral_acceleration_filtered_g = 0.0;       ///< max |PT1(a_y)| [g]
   double max_vertical_acceleration_g = 0.0;               ///< max |a_z| [g] (ride)
 
-  double min_wheel_load_n = 0.0;          ///< min Fz over all wheels and steps [N]
-  double min_wheel_load_time_s = 0.0;     ///< when [s]
-  std::string min_wheel_load_wheel;       ///< which wheel
-  double max_wheel_load_n = 0.0;          ///< max Fz [N]
-  double wheel_lift_time_s = 0.0;         ///< time with any wheel at Fz = 0 [s]
-  int wheel_lift_events = 0;              ///< lift-offs (a wheel leaving the ground)
-  std::string first_lift_wheel;           ///< the first wheel to lift ("" if none)
-  double first_lift_time_s = -1.0;        ///< [s], −1 if none
+  double min_wheel_load_n = 0.0;       ///< min Fz over all wheels and steps [N]
+  double min_wheel_load_time_s = 0.0;  ///< when [s]
+  std::string min_wheel_load_wheel;    ///< which wheel
+  double max_wheel_load_n = 0.0;       ///< max Fz [N]
+  double wheel_lift_time_s = 0.0;      ///< time with any wheel at Fz = 0 [s]
+  int wheel_lift_events = 0;           ///< lift-offs (a wheel leaving the ground)
+  std::string first_lift_wheel;        ///< the first wheel to lift ("" if none)
+  double first_lift_time_s = -1.0;     ///< [s], −1 if none
 
   double max_abs_slip_ratio = 0.0;        ///< all wheels [-]
   double max_abs_slip_ratio_front = 0.0;  ///< [-]
@@ -78,22 +78,24 @@ struct RunSummary {
   double max_abs_drive_torque_nm = 0.0;            ///< at the wheel [N m]
   double motor_saturation_time_s = 0.0;            ///< time with any motor at its torque limit
 
-  double max_speed_mps = 0.0;             ///< [m/s]
-  double final_speed_mps = 0.0;           ///< [m/s]
-  double distance_m = 0.0;                ///< path length of the CoG [m]
+  double max_speed_mps = 0.0;    ///< [m/s]
+  double final_speed_mps = 0.0;  ///< [m/s]
+  double distance_m = 0.0;       ///< path length of the CoG [m]
   double final_x_m = 0.0, final_y_m = 0.0, final_yaw_deg = 0.0;
-  double max_abs_yaw_rate_deg_s = 0.0;    ///< [deg/s]
+  double max_abs_yaw_rate_deg_s = 0.0;  ///< [deg/s]
   double max_abs_roll_deg = 0.0, max_abs_pitch_deg = 0.0;
 };
 
 /// Running state of the metrics (no allocation after construction).
 struct SummaryState {
+  /// The metrics so far; its accelerations and angles are in m/s² and rad until FinishSummary
+  /// converts them to g and degrees.
   RunSummary summary;
   double ax_filtered = 0.0, ay_filtered = 0.0;
   double acceleration_gain = 0.0;  ///< 1 − exp(−dt/T) of the acceleration filter, set first
-  unsigned lifted_previous = 0;  ///< bit mask of the wheels lifted in the previous step
-  int min_load_wheel = -1;       ///< index of the wheel of min_wheel_load_n
-  int first_lift_wheel = -1;     ///< index of the first wheel to lift
+  unsigned lifted_previous = 0;    ///< bit mask of the wheels lifted in the previous step
+  int min_load_wheel = -1;         ///< index of the wheel of min_wheel_load_n
+  int first_lift_wheel = -1;       ///< index of the first wheel to lift
   bool first = true;
 };
 
