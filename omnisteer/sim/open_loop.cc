@@ -229,6 +229,15 @@ OpenLoopParams MakeOpenLoopParams(const OpenLoopSpec& spec, const plant::Vehicle
         break;
       case SteerLayout::kFrontAckermann:
         q.steered = w.position_B.x() > 0.0 && !w.steer_locked;
+        if (q.steered && spec.steer.angle.kind == ProfileSpec::Kind::kConstant) {
+          // the map SteerTargets would compute at every step, the same numbers
+          const AckermannSample m = Ackermann(q.ackermann_arm, q.lateral, p.wheelbase,
+                                              EvaluateProfile(p.angle, 0.0).value);
+          q.ackermann_fixed = true;
+          q.ackermann_angle = m.angle;
+          q.ackermann_d1 = m.d1;
+          q.ackermann_d2 = m.d2;
+        }
         break;
     }
   }
@@ -260,7 +269,9 @@ void SteerTargets(const OpenLoopParams& params, double t, double* angles, double
         case SteerLayout::kFrontAckermann:
           if (w.steered) {
             const AckermannSample m =
-                Ackermann(w.ackermann_arm, w.lateral, params.wheelbase, delta.value);
+                w.ackermann_fixed
+                    ? AckermannSample{w.ackermann_angle, w.ackermann_d1, w.ackermann_d2}
+                    : Ackermann(w.ackermann_arm, w.lateral, params.wheelbase, delta.value);
             a = m.angle;
             r = m.d1 * delta.rate;
             acc = m.d2 * delta.rate * delta.rate + m.d1 * delta.acceleration;
@@ -328,7 +339,8 @@ OpenLoopOutput StepOpenLoop(const OpenLoopParams& params, double t,
             (w.drive.gains.kp * error + w.drive.gains.ki * integral) * to_motor;
         const double motor = std::clamp(unlimited, lower, limit);
         const bool saturated = motor != unlimited;
-        if (!saturated || (unlimited > limit && error < 0.0) || (unlimited < lower && error > 0.0)) {
+        if (!saturated || (unlimited > limit && error < 0.0) ||
+            (unlimited < lower && error > 0.0)) {
           integral += error * dt;
         }
         wo.wheel_rate_target = target;

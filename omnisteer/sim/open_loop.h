@@ -100,8 +100,8 @@ enum class DriveMode { kNone, kTorque, kSpeedServo };
 
 /// Gains of the wheel-speed servo, at the wheel.
 struct WheelSpeedServoGains {
-  double kp = 100.0;  ///< [N m/(rad/s)]
-  double ki = 500.0;  ///< [N m/rad]
+  double kp = 100.0;              ///< [N m/(rad/s)]
+  double ki = 500.0;              ///< [N m/rad]
   bool kinematic_targets = true;  ///< per-wheel free-rolling targets (see the file comment)
 };
 
@@ -133,7 +133,7 @@ struct SteerSpec {
 
 /// Everything the rig is told, per wheel where it applies (vectors sized to the wheel count).
 struct OpenLoopSpec {
-  std::vector<DriveSpec> drive;    ///< one per wheel (missing entries: not driven)
+  std::vector<DriveSpec> drive;  ///< one per wheel (missing entries: not driven)
   SteerSpec steer;
   std::vector<ProfileSpec> brake;  ///< brake torque at the wheel [N m], one per wheel
 };
@@ -147,6 +147,10 @@ struct OpenLoopWheelParams {
   ProfileSpec angle;           ///< kPerWheel target [rad]
   double ackermann_arm = 0.0;  ///< L_i = x_i − x_rear [m] (kFrontAckermann)
   double lateral = 0.0;        ///< y_i [m] (kFrontAckermann)
+  /// kFrontAckermann with a constant δ: the map at that δ, computed once (angle [rad], its
+  /// first and second derivatives by δ)
+  bool ackermann_fixed = false;
+  double ackermann_angle = 0.0, ackermann_d1 = 0.0, ackermann_d2 = 0.0;
   double x = 0.0;              ///< wheel centre x in B [m] (kinematic speed targets)
   double steer_kp = 0.0;       ///< [N m/rad]
   double steer_kd = 0.0;       ///< [N m s/rad]
@@ -157,8 +161,8 @@ struct OpenLoopWheelParams {
 /// Immutable rig parameters.
 struct OpenLoopParams {
   SteerLayout layout = SteerLayout::kNone;
-  ProfileSpec angle;            ///< δ(t) of kAllWheels / kFrontAckermann [rad]
-  double wheelbase = 0.0;       ///< L [m] (kFrontAckermann)
+  ProfileSpec angle;       ///< δ(t) of kAllWheels / kFrontAckermann [rad]
+  double wheelbase = 0.0;  ///< L [m] (kFrontAckermann)
   double max_steer_torque = 60.0;
   double rolling_radius = 0.2;  ///< Re at the static load [m] (wheel-speed servo)
   plant::MotorParams motor;
@@ -195,8 +199,8 @@ struct OpenLoopWheelOutput {
   double steer_target = 0.0;         ///< δ* [rad]
   double steer_torque_demand = 0.0;  ///< servo torque before the limit [N m]
   bool steer_saturated = false;
-  double wheel_rate_target = 0.0;    ///< Ω* of the speed servo [rad/s] (0 when not used)
-  bool drive_saturated = false;      ///< the speed servo hit the motor limit
+  double wheel_rate_target = 0.0;  ///< Ω* of the speed servo [rad/s] (0 when not used)
+  bool drive_saturated = false;    ///< the speed servo hit the motor limit
 };
 
 /// Outputs of one rig step.

@@ -62,6 +62,18 @@ TEST(OpenLoopTest, FrontAckermannMeetsTheAckermannConditionAndLocksTheRear) {
   EXPECT_NEAR(1.0 / std::tan(a[0]), radius - 0.5, 1e-12);
   EXPECT_EQ(a[2], 0.0);
   EXPECT_EQ(a[3], 0.0);
+
+  // with a constant δ the map is computed once: the same numbers as computed at every step
+  EXPECT_TRUE(p.wheels[0].ackermann_fixed);
+  EXPECT_FALSE(p.wheels[2].ackermann_fixed);
+  OpenLoopParams per_step = p;
+  for (OpenLoopWheelParams& w : per_step.wheels) w.ackermann_fixed = false;
+  std::array<double, kMaxVehicleWheels> rate{}, accel{}, b{}, b_rate{}, b_accel{};
+  SteerTargets(p, 0.3, a.data(), rate.data(), accel.data());
+  SteerTargets(per_step, 0.3, b.data(), b_rate.data(), b_accel.data());
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(rate, b_rate);
+  EXPECT_EQ(accel, b_accel);
 }
 
 TEST(OpenLoopTest, AckermannRatesAreTheDerivativesOfTheAngles) {
