@@ -3,6 +3,13 @@ omnisteer_add_module(core
   DEPS Eigen3::Eigen)
 if(OMNISTEER_ARCH)
   target_compile_options(omnisteer_core PUBLIC -march=${OMNISTEER_ARCH})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13 AND
+     OMNISTEER_ARCH MATCHES "v4|avx512")
+    # GCC 12 warns of an uninitialised value inside its own AVX-512 intrinsics (the purposely
+    # undefined _mm256_undefined_pd) wherever Eigen's AVX-512 kernels are inlined; it comes
+    # with the instruction set, so it travels with the flag
+    target_compile_options(omnisteer_core PUBLIC -Wno-maybe-uninitialized)
+  endif()
 endif()
 omnisteer_add_test(core_test
   SOURCES test/atomic_file_test.cc test/diagnostics_test.cc test/lanes_test.cc
