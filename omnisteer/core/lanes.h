@@ -46,6 +46,22 @@ using Lanes = double __attribute__((vector_size(kLaneWidth * sizeof(double))));
 /// The result of a comparison of `Lanes`: all bits set (true) or clear (false) per lane.
 using LaneMask = std::int64_t __attribute__((vector_size(kLaneWidth * sizeof(std::int64_t))));
 
+/// Eight lanes: two sets of four side by side, for two independent evaluations of one
+/// function at once (Atan, SinCos, Sqrt): one register with AVX-512, two otherwise. Lane k of
+/// the result is what the four-lane function gives for lane k, to the bit.
+using Lanes8 = double __attribute__((vector_size(2 * kLaneWidth * sizeof(double))));
+/// Whether one register holds eight lanes (AVX-512). Without it a Lanes8 operation is two of
+/// four lanes, and GCC compiles the eight-lane functions poorly: callers then use the
+/// four-lane ones twice (the same bits).
+inline constexpr bool kEightLanesInOneRegister =
+#if defined(__AVX512F__)
+    true;
+#else
+    false;
+#endif
+/// A per-lane condition of Lanes8.
+using LaneMask8 = std::int64_t __attribute__((vector_size(2 * kLaneWidth * sizeof(std::int64_t))));
+
 namespace lanes {
 
 /// Every lane = `x`.
@@ -56,9 +72,7 @@ namespace lanes {
 }
 
 /// Per lane: `mask` ? `a` : `b`.
-[[nodiscard]] inline Lanes Select(LaneMask mask, Lanes a, Lanes b) noexcept {
-  return mask ? a : b;
-}
+[[nodiscard]] inline Lanes Select(LaneMask mask, Lanes a, Lanes b) noexcept { return mask ? a : b; }
 /// Per lane: `mask` ? `a` : 0.
 [[nodiscard]] inline Lanes SelectOrZero(LaneMask mask, Lanes a) noexcept {
   return std::bit_cast<Lanes>(std::bit_cast<LaneMask>(a) & mask);
@@ -112,15 +126,83 @@ namespace lanes {
 #endif
 }
 
+/// `a` in lanes 0–3, `b` in lanes 4–7.
+[[nodiscard]] inline Lanes8 Join(Lanes a, Lanes b) noexcept {
+  return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
+}
+/// Lanes 0–3 of `x`.
+[[nodiscard]] inline Lanes Low(Lanes8 x) noexcept {
+  return __builtin_shufflevector(x, x, 0, 1, 2, 3);
+}
+/// Lanes 4–7 of `x`.
+[[nodiscard]] inline Lanes High(Lanes8 x) noexcept {
+  return __builtin_shufflevector(x, x, 4, 5, 6, 7);
+}
+/// Whether any lane of `mask` is set.
+[[nodiscard]] inline bool Any(LaneMask8 mask) noexcept {
+#if defined(__AVX512F__)
+  return _mm512_test_epi64_mask(std::bit_cast<__m512i>(mask), std::bit_cast<__m512i>(mask)) != 0;
+#else
+  return Any(__builtin_shufflevector(mask, mask, 0, 1, 2, 3)) ||
+         Any(__builtin_shufflevector(mask, mask, 4, 5, 6, 7));
+#endif
+}
+/// √x per lane (correctly rounded, as std::sqrt).
+[[nodiscard]] inline Lanes8 Sqrt(Lanes8 x) noexcept {
+#if defined(__AVX512F__)
+  return _mm512_sqrt_pd(x);
+#else
+  return Join(Sqrt(Low(x)), Sqrt(High(x)));
+#endif
+}
+
+namespace internal {
+
+/// The mask type of a lane vector.
+template <typename V>
+struct MaskOfT;
+template <>
+struct MaskOfT<Lanes> {
+  using type = LaneMask;
+};
+template <>
+struct MaskOfT<Lanes8> {
+  using type = LaneMask8;
+};
+template <typename V>
+using MaskOf = typename MaskOfT<V>::type;
+/// Lanes of V.
+template <typename V>
+inline constexpr int kCount = static_cast<int>(sizeof(V) / sizeof(double));
+
+/// Splat, Abs and WithSignOf for either lane vector (the same operations).
+template <typename V>
+[[nodiscard]] inline V SplatOf(double x) noexcept {
+  V r;
+  for (int i = 0; i < kCount<V>; ++i) r[i] = x;
+  return r;
+}
+template <typename V>
+[[nodiscard]] inline V AbsOf(V x) noexcept {
+  constexpr std::int64_t kMagnitude = 0x7fffffffffffffff;
+  return std::bit_cast<V>(std::bit_cast<MaskOf<V>>(x) & kMagnitude);
+}
+template <typename V>
+[[nodiscard]] inline V WithSignOfOf(V x, V sign_of) noexcept {
+  return sign_of < 0.0 ? -x : x;
+}
+
+}  // namespace internal
+
 namespace internal {
 
 static_assert(kLaneWidth == 4, "the transpose and the sums are written for four lanes");
 /// Lane indices of __builtin_shuffle over two `Lanes` (0–3 the first, 4–7 the second).
 using ShuffleIndex = LaneMask;
-inline constexpr ShuffleIndex kEvenPairs{0, 4, 2, 6};  ///< a0 b0 a2 b2
-inline constexpr ShuffleIndex kOddPairs{1, 5, 3, 7};   ///< a1 b1 a3 b3
-inline constexpr ShuffleIndex kLowHalves{0, 1, 4, 5};  ///< a0 a1 b0 b1
-inline constexpr ShuffleIndex kHighHalves{2, 3, 6, 7}; ///< a2 a3 b2 b3
+inline constexpr ShuffleIndex kEvenPairs{0, 4, 2, 6};   ///< a0 b0 a2 b2
+inline constexpr ShuffleIndex kOddPairs{1, 5, 3, 7};    ///< a1 b1 a3 b3
+inline constexpr ShuffleIndex kLowHalves{0, 1, 4, 5};   ///< a0 a1 b0 b1
+inline constexpr ShuffleIndex kHighHalves{2, 3, 6, 7};  ///< a2 a3 b2 b3
 
 }  // namespace internal
 
@@ -163,56 +245,72 @@ inline constexpr double kRoundShift = 0x1.8p52;  ///< (v + 1.5·2⁵²) − 1.5�
 inline constexpr std::int64_t kRoundShiftBits = 0x4338000000000000;  ///< bits of kRoundShift
 
 /// round(v) for |v| < 2⁵¹, as a double and as an integer.
-inline void Round(Lanes v, Lanes* as_double, LaneMask* as_integer) noexcept {
-  const Lanes shifted = v + kRoundShift;
+template <typename V>
+inline void Round(V v, V* as_double, MaskOf<V>* as_integer) noexcept {
+  const V shifted = v + kRoundShift;
   *as_double = shifted - kRoundShift;
-  *as_integer = std::bit_cast<LaneMask>(shifted) - kRoundShiftBits;
+  *as_integer = std::bit_cast<MaskOf<V>>(shifted) - kRoundShiftBits;
+}
+
+}  // namespace internal
+
+namespace internal {
+
+/// atan(x) [rad] per lane, in [−π/2, π/2] (method in the file header), for either vector.
+template <typename V>
+[[nodiscard]] [[gnu::always_inline]] inline V AtanOf(V x) noexcept {
+  using M = MaskOf<V>;
+  constexpr double kTan3PiOver8 = 2.414213562373095;   // tan(3π/8)
+  constexpr double kTanPiOver8 = 0.41421356237309503;  // tan(π/8)
+  constexpr double kHalfPiHigh = 0x1.921fb54442d18p+0;
+  constexpr double kHalfPiLow = 0x1.1a62633145c07p-54;
+  constexpr double kQuarterPiHigh = 0x1.921fb54442d18p-1;
+  constexpr double kQuarterPiLow = 0x1.1a62633145c07p-55;
+  const V a = AbsOf(x);
+  const M big = a > kTan3PiOver8;
+  const M mid = a > kTanPiOver8;
+  const V zero = SplatOf<V>(0.0);
+  // every lane already in the kernel's range: r = |x| and no offset, as below, without the
+  // division (the same bits)
+  V r = a;
+  V offset_high = zero;
+  V offset_low = zero;
+  if (Any(mid)) {
+    const V one = SplatOf<V>(1.0);
+    const V num = big ? -one : (mid ? a - 1.0 : a);
+    const V den = big ? a : (mid ? a + 1.0 : one);
+    r = num / den;
+    offset_high = big ? SplatOf<V>(kHalfPiHigh) : (mid ? SplatOf<V>(kQuarterPiHigh) : zero);
+    offset_low = big ? SplatOf<V>(kHalfPiLow) : (mid ? SplatOf<V>(kQuarterPiLow) : zero);
+  }
+  const V z = r * r;
+  // (atan(√z)/√z − 1)/z, Chebyshev interpolant of degree 10 on [0, tan²(π/8)], evaluated in
+  // Estrin's scheme (pairs in z, then z², z⁴, z⁸) for a short dependency chain
+  const V z2 = z * z;
+  const V z4 = z2 * z2;
+  const V z8 = z4 * z4;
+  const V p01 = -0x1.5555555555555p-2 + z * 0x1.999999999934ep-3;
+  const V p23 = -0x1.249249243638cp-3 + z * 0x1.c71c718549846p-4;
+  const V p45 = -0x1.745d0b2a30774p-4 + z * 0x1.3b1263241485ap-4;
+  const V p67 = -0x1.10fa791db53f6p-4 + z * 0x1.dfe65fb160931p-5;
+  const V p89 = -0x1.a09a07c714c07p-5 + z * 0x1.4163e57d2a2aep-5;
+  const V p03 = p01 + z2 * p23;
+  const V p47 = p45 + z2 * p67;
+  const V p8a = p89 + z2 * -0x1.3a346488de91p-6;
+  const V g = (p03 + z4 * p47) + z8 * p8a;
+  const V result = offset_high + ((offset_low + r * z * g) + r);
+  return WithSignOfOf(result, x);
 }
 
 }  // namespace internal
 
 /// atan(x) [rad] per lane, in [−π/2, π/2] (method in the file header).
 [[nodiscard]] [[gnu::always_inline]] inline Lanes Atan(Lanes x) noexcept {
-  constexpr double kTan3PiOver8 = 2.414213562373095;  // tan(3π/8)
-  constexpr double kTanPiOver8 = 0.41421356237309503;  // tan(π/8)
-  constexpr double kHalfPiHigh = 0x1.921fb54442d18p+0;
-  constexpr double kHalfPiLow = 0x1.1a62633145c07p-54;
-  constexpr double kQuarterPiHigh = 0x1.921fb54442d18p-1;
-  constexpr double kQuarterPiLow = 0x1.1a62633145c07p-55;
-  const Lanes a = Abs(x);
-  const LaneMask big = a > kTan3PiOver8;
-  const LaneMask mid = a > kTanPiOver8;
-  const Lanes zero = Splat(0.0);
-  // every lane already in the kernel's range: r = |x| and no offset, as below, without the
-  // division (the same bits)
-  Lanes r = a;
-  Lanes offset_high = zero;
-  Lanes offset_low = zero;
-  if (Any(mid)) {
-    const Lanes one = Splat(1.0);
-    const Lanes num = big ? -one : (mid ? a - 1.0 : a);
-    const Lanes den = big ? a : (mid ? a + 1.0 : one);
-    r = num / den;
-    offset_high = big ? Splat(kHalfPiHigh) : (mid ? Splat(kQuarterPiHigh) : zero);
-    offset_low = big ? Splat(kHalfPiLow) : (mid ? Splat(kQuarterPiLow) : zero);
-  }
-  const Lanes z = r * r;
-  // (atan(√z)/√z − 1)/z, Chebyshev interpolant of degree 10 on [0, tan²(π/8)], evaluated in
-  // Estrin's scheme (pairs in z, then z², z⁴, z⁸) for a short dependency chain
-  const Lanes z2 = z * z;
-  const Lanes z4 = z2 * z2;
-  const Lanes z8 = z4 * z4;
-  const Lanes p01 = -0x1.5555555555555p-2 + z * 0x1.999999999934ep-3;
-  const Lanes p23 = -0x1.249249243638cp-3 + z * 0x1.c71c718549846p-4;
-  const Lanes p45 = -0x1.745d0b2a30774p-4 + z * 0x1.3b1263241485ap-4;
-  const Lanes p67 = -0x1.10fa791db53f6p-4 + z * 0x1.dfe65fb160931p-5;
-  const Lanes p89 = -0x1.a09a07c714c07p-5 + z * 0x1.4163e57d2a2aep-5;
-  const Lanes p03 = p01 + z2 * p23;
-  const Lanes p47 = p45 + z2 * p67;
-  const Lanes p8a = p89 + z2 * -0x1.3a346488de91p-6;
-  const Lanes g = (p03 + z4 * p47) + z8 * p8a;
-  const Lanes result = offset_high + ((offset_low + r * z * g) + r);
-  return WithSignOf(result, x);
+  return internal::AtanOf(x);
+}
+/// atan(x) of eight lanes (two sets of four at once).
+[[nodiscard]] [[gnu::always_inline]] inline Lanes8 Atan(Lanes8 x) noexcept {
+  return internal::AtanOf(x);
 }
 
 /// atan2(y, x) per lane [rad], in [−π, π]: atan(y/x) moved by ±π for x < 0 (y/x = ±∞ at
@@ -225,62 +323,77 @@ inline void Round(Lanes v, Lanes* as_double, LaneMask* as_integer) noexcept {
   return Select((x == 0.0) & (y == 0.0), Splat(0.0), result);
 }
 
-/// sin(x) and cos(x) per lane (method in the file header).
-[[gnu::always_inline]] inline void SinCos(Lanes x, Lanes* sin_x, Lanes* cos_x) noexcept {
+namespace internal {
+
+/// sin(x) and cos(x) per lane (method in the file header), for either vector.
+template <typename V>
+[[gnu::always_inline]] inline void SinCosOf(V x, V* sin_x, V* cos_x) noexcept {
+  using M = MaskOf<V>;
   constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
   constexpr double kHalfPi1 = 0x1.921fb54400000p+0;
   constexpr double kHalfPi2 = 0x1.0b4611a600000p-34;
   constexpr double kHalfPi3 = 0x1.3198a2e037073p-69;
   constexpr double kReductionLimit = 1e5;
   constexpr double kQuarterPi = 0x1.921fb54442d18p-1;
-  const LaneMask in_range = Abs(x) < kReductionLimit;
+  const M in_range = AbsOf(x) < kReductionLimit;
   // every lane within ±π/4 (rounded down): n = 0 and y = x, as below, without the reduction
-  const bool reduce = Any(~(Abs(x) < kQuarterPi));
-  const Lanes x_safe = Select(in_range, x, Splat(0.0));
-  Lanes fn = Splat(0.0);
-  LaneMask n{};
-  Lanes y = x;
+  const bool reduce = Any(~(AbsOf(x) < kQuarterPi));
+  const V x_safe = (in_range ? x : SplatOf<V>(0.0));
+  V fn = SplatOf<V>(0.0);
+  M n{};
+  V y = x;
   if (reduce) {
-    internal::Round(x_safe * kTwoOverPi, &fn, &n);
+    Round(x_safe * kTwoOverPi, &fn, &n);
     y = ((x_safe - fn * kHalfPi1) - fn * kHalfPi2) - fn * kHalfPi3;
   }
-  const Lanes z = y * y;
-  const Lanes z2 = z * z;
-  const Lanes z4 = z2 * z2;
+  const V z = y * y;
+  const V z2 = z * z;
+  const V z4 = z2 * z2;
   // Taylor kernels in Estrin's scheme: sin y = y + y·z·(−1/3! + z/5! − … − z⁶/15!),
   // cos y = 1 − z/2 + z²·(1/4! − z/6! + … + z⁶/16!) with the leading difference kept exact
-  const Lanes s01 = -1.0 / 6.0 + z * (1.0 / 120.0);
-  const Lanes s23 = -1.0 / 5040.0 + z * (1.0 / 362880.0);
-  const Lanes s45 = -1.0 / 39916800.0 + z * (1.0 / 6227020800.0);
-  const Lanes sp = (s01 + z2 * s23) + z4 * (s45 + z2 * (-1.0 / 1307674368000.0));
-  const Lanes s = y + y * z * sp;
-  const Lanes c01 = 1.0 / 24.0 + z * (-1.0 / 720.0);
-  const Lanes c23 = 1.0 / 40320.0 + z * (-1.0 / 3628800.0);
-  const Lanes c45 = 1.0 / 479001600.0 + z * (-1.0 / 87178291200.0);
-  const Lanes cp = (c01 + z2 * c23) + z4 * (c45 + z2 * (1.0 / 20922789888000.0));
-  const Lanes hz = 0.5 * z;
-  const Lanes w = 1.0 - hz;
-  const Lanes c = w + (((1.0 - w) - hz) + z2 * cp);
+  const V s01 = -1.0 / 6.0 + z * (1.0 / 120.0);
+  const V s23 = -1.0 / 5040.0 + z * (1.0 / 362880.0);
+  const V s45 = -1.0 / 39916800.0 + z * (1.0 / 6227020800.0);
+  const V sp = (s01 + z2 * s23) + z4 * (s45 + z2 * (-1.0 / 1307674368000.0));
+  const V s = y + y * z * sp;
+  const V c01 = 1.0 / 24.0 + z * (-1.0 / 720.0);
+  const V c23 = 1.0 / 40320.0 + z * (-1.0 / 3628800.0);
+  const V c45 = 1.0 / 479001600.0 + z * (-1.0 / 87178291200.0);
+  const V cp = (c01 + z2 * c23) + z4 * (c45 + z2 * (1.0 / 20922789888000.0));
+  const V hz = 0.5 * z;
+  const V w = 1.0 - hz;
+  const V c = w + (((1.0 - w) - hz) + z2 * cp);
   // quadrant n mod 4: sin(y + q·π/2) = s, c, −s, −c; cos = c, −s, −c, s
   if (!reduce) {
     *sin_x = s;
     *cos_x = c;
     return;
   }
-  const LaneMask q = n & 3;
-  const LaneMask odd = (q & 1) != 0;
-  const Lanes sin_value = odd ? c : s;
-  const Lanes cos_value = odd ? s : c;
-  *sin_x = Select(q >= 2, -sin_value, sin_value);
-  *cos_x = Select((q == 1) | (q == 2), -cos_value, cos_value);
+  const M q = n & 3;
+  const M odd = (q & 1) != 0;
+  const V sin_value = odd ? c : s;
+  const V cos_value = odd ? s : c;
+  *sin_x = q >= 2 ? -sin_value : sin_value;
+  *cos_x = (q == 1) | (q == 2) ? -cos_value : cos_value;
   if (Any(~in_range)) {
-    for (int i = 0; i < kLaneWidth; ++i) {
+    for (int i = 0; i < kCount<V>; ++i) {
       if (!in_range[i]) {
         (*sin_x)[i] = std::sin(x[i]);
         (*cos_x)[i] = std::cos(x[i]);
       }
     }
   }
+}
+
+}  // namespace internal
+
+/// sin(x) and cos(x) per lane (method in the file header).
+[[gnu::always_inline]] inline void SinCos(Lanes x, Lanes* sin_x, Lanes* cos_x) noexcept {
+  internal::SinCosOf(x, sin_x, cos_x);
+}
+/// sin(x) and cos(x) of eight lanes (two sets of four at once).
+[[gnu::always_inline]] inline void SinCos(Lanes8 x, Lanes8* sin_x, Lanes8* cos_x) noexcept {
+  internal::SinCosOf(x, sin_x, cos_x);
 }
 
 /// sin(x) per lane.
@@ -294,6 +407,20 @@ inline void Round(Lanes v, Lanes* as_double, LaneMask* as_integer) noexcept {
 [[nodiscard]] [[gnu::always_inline]] inline Lanes Cos(Lanes x) noexcept {
   Lanes s;
   Lanes c;
+  SinCos(x, &s, &c);
+  return c;
+}
+/// sin(x) of eight lanes.
+[[nodiscard]] [[gnu::always_inline]] inline Lanes8 Sin(Lanes8 x) noexcept {
+  Lanes8 s;
+  Lanes8 c;
+  SinCos(x, &s, &c);
+  return s;
+}
+/// cos(x) of eight lanes.
+[[nodiscard]] [[gnu::always_inline]] inline Lanes8 Cos(Lanes8 x) noexcept {
+  Lanes8 s;
+  Lanes8 c;
   SinCos(x, &s, &c);
   return c;
 }

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <vector>
@@ -283,6 +285,47 @@ TEST(LanesTest, SelectionHelpersFollowTheStdSemantics) {
   EXPECT_EQ(z[3], 8.0);
   EXPECT_EQ(lanes::Abs(lanes::Splat(-0.0))[0], 0.0);
   EXPECT_FALSE(std::signbit(lanes::Abs(lanes::Splat(-0.0))[0]));
+}
+
+// Eight lanes are two sets of four side by side: lane by lane the same bits as the four-lane
+// functions, also when one set takes a branch (atan's reduction, sin/cos's quadrants, the
+// cmath fallback) and the other does not.
+TEST(LanesTest, EightLanesGiveTheBitsOfFourLanesEachHalf) {
+  const auto same = [](Lanes a, Lanes b) {
+    for (int k = 0; k < kLaneWidth; ++k) {
+      if (std::isnan(a[k]) && std::isnan(b[k])) continue;
+      if (std::bit_cast<std::uint64_t>(a[k]) != std::bit_cast<std::uint64_t>(b[k])) return false;
+    }
+    return true;
+  };
+  const std::vector<Lanes> sets = {
+      Lanes{0.1, -0.2, 0.3, 1e-9},        // no reduction anywhere
+      Lanes{0.5, -3.0, 100.0, -0.0},      // atan reduced (mid, big), sin/cos in other quadrants
+      Lanes{1e7, kInf, kNan, 2.5},        // beyond sin/cos's reduction range, non-finite
+      Lanes{-1e-300, 0.41, 0.42, -2.41},  // around atan's range limits
+  };
+  for (const Lanes& a : sets) {
+    for (const Lanes& b : sets) {
+      const Lanes8 x = lanes::Join(a, b);
+      EXPECT_TRUE(same(lanes::Low(lanes::Atan(x)), lanes::Atan(a)));
+      EXPECT_TRUE(same(lanes::High(lanes::Atan(x)), lanes::Atan(b)));
+      Lanes8 s8;
+      Lanes8 c8;
+      lanes::SinCos(x, &s8, &c8);
+      Lanes s;
+      Lanes c;
+      lanes::SinCos(a, &s, &c);
+      EXPECT_TRUE(same(lanes::Low(s8), s) && same(lanes::Low(c8), c));
+      lanes::SinCos(b, &s, &c);
+      EXPECT_TRUE(same(lanes::High(s8), s) && same(lanes::High(c8), c));
+      EXPECT_TRUE(same(lanes::High(lanes::Sin(x)), lanes::Sin(b)));
+      EXPECT_TRUE(same(lanes::Low(lanes::Cos(x)), lanes::Cos(a)));
+      const Lanes8 r = lanes::Sqrt(lanes::Join(lanes::Abs(a), lanes::Abs(b)));
+      EXPECT_TRUE(same(lanes::Low(r), lanes::Sqrt(lanes::Abs(a))));
+      EXPECT_TRUE(same(lanes::High(r), lanes::Sqrt(lanes::Abs(b))));
+      EXPECT_EQ(lanes::Any(lanes::Join(a, b) > 50.0), lanes::Any(a > 50.0) || lanes::Any(b > 50.0));
+    }
+  }
 }
 
 }  // namespace

@@ -19,16 +19,50 @@ constexpr double kEpsilon = 1e-9;
 // below this load [N] the tyre is out of contact
 constexpr double kMinLoad = 1e-6;
 
-/// The Magic Formula sine curve D·sin(C·atan(B·x − E·(B·x − atan(B·x)))).
-[[gnu::always_inline]] inline Lanes SineCurve(Lanes b, double c, Lanes d, Lanes e, Lanes x) {
-  const Lanes bx = b * x;
-  return d * lanes::Sin(c * lanes::Atan(bx - e * (bx - lanes::Atan(bx))));
-}
-
 /// The combined-slip weighting cos(C·atan(B·x − E·(B·x − atan(B·x)))).
 [[gnu::always_inline]] inline Lanes CosineCurve(Lanes b, double c, Lanes e, Lanes x) {
   const Lanes bx = b * x;
   return lanes::Cos(c * lanes::Atan(bx - e * (bx - lanes::Atan(bx))));
+}
+
+/// Two Magic Formula sine curves D·sin(C·atan(B·x − E·(B·x − atan(B·x)))): at once in eight
+/// lanes (Lanes8) where one register holds eight (AVX-512), with half the evaluations of the
+/// elementary functions, else one after the other; the same numbers either way.
+[[gnu::always_inline]] inline void SineCurves(Lanes b1, double c1, Lanes d1, Lanes e1, Lanes x1,
+                                              Lanes b2, double c2, Lanes d2, Lanes e2, Lanes x2,
+                                              Lanes* y1, Lanes* y2) {
+  if constexpr (kEightLanesInOneRegister) {
+    using lanes::Join;
+    const Lanes8 bx = Join(b1 * x1, b2 * x2);
+    const Lanes8 e = Join(e1, e2);
+    const Lanes8 c = Join(Splat(c1), Splat(c2));
+    const Lanes8 y = lanes::Sin(c * lanes::Atan(bx - e * (bx - lanes::Atan(bx))));
+    *y1 = d1 * lanes::Low(y);
+    *y2 = d2 * lanes::High(y);
+  } else {
+    const Lanes bx1 = b1 * x1;
+    const Lanes bx2 = b2 * x2;
+    *y1 = d1 * lanes::Sin(c1 * lanes::Atan(bx1 - e1 * (bx1 - lanes::Atan(bx1))));
+    *y2 = d2 * lanes::Sin(c2 * lanes::Atan(bx2 - e2 * (bx2 - lanes::Atan(bx2))));
+  }
+}
+
+/// Two combined-slip weightings cos(C·atan(B·x − E·(B·x − atan(B·x)))) at once (as SineCurves).
+[[gnu::always_inline]] inline void CosineCurves(Lanes b1, double c1, Lanes e1, Lanes x1, Lanes b2,
+                                                double c2, Lanes e2, Lanes x2, Lanes* y1,
+                                                Lanes* y2) {
+  if constexpr (kEightLanesInOneRegister) {
+    using lanes::Join;
+    const Lanes8 bx = Join(b1 * x1, b2 * x2);
+    const Lanes8 e = Join(e1, e2);
+    const Lanes8 c = Join(Splat(c1), Splat(c2));
+    const Lanes8 y = lanes::Cos(c * lanes::Atan(bx - e * (bx - lanes::Atan(bx))));
+    *y1 = lanes::Low(y);
+    *y2 = lanes::High(y);
+  } else {
+    *y1 = CosineCurve(b1, c1, e1, x1);
+    *y2 = CosineCurve(b2, c2, e2, x2);
+  }
 }
 
 /// cos(atan(x)) without the two transcendental calls.
@@ -113,8 +147,8 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
   const Lanes ey_gamma = lat.pey3 + lat.pey4 * gamma_y;
   // sin(PKY4·atan(x)); the PAC2002 case PKY4 = 2 is 2x/(1 + x²)
   const Lanes x = fz * c.kya_load_scale;
-  const Lanes sin_pky = c.pky4_is_two ? 2.0 * x / (1.0 + x * x)
-                                      : lanes::Sin(lat.pky4 * lanes::Atan(x));
+  const Lanes sin_pky =
+      c.pky4_is_two ? 2.0 * x / (1.0 + x * x) : lanes::Sin(lat.pky4 * lanes::Atan(x));
   const Lanes kya = c.kya_peak * sin_pky * (1.0 - lat.pky3 * Abs(gamma_y)) * ls.lky;
   // kya keeps its (negative) sign away from zero
   const Lanes kya_safe = lanes::WithSignOf(AtLeastEpsilon(kya), kya);
@@ -125,10 +159,13 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
   // --- pure slip forces
   const Lanes kappa_x = kappa + shx;
   const Lanes ex = lanes::Min(ex_base * (1.0 - lon.pex4 * SignOf(kappa_x)) * ls.lex, 1.0);
-  const Lanes fx0 = SineCurve(bx, c.cx, dx, ex, kappa_x) + svx;
   const Lanes alpha_y = alpha + shy;
   const Lanes ey = lanes::Min(ey_base * (1.0 - ey_gamma * SignOf(alpha_y)) * ls.ley, 1.0);
-  const Lanes fy0 = SineCurve(by, c.cy, dy, ey, alpha_y) + svy;
+  Lanes fx_curve;
+  Lanes fy_curve;
+  SineCurves(bx, c.cx, dx, ex, kappa_x, by, c.cy, dy, ey, alpha_y, &fx_curve, &fy_curve);
+  const Lanes fx0 = fx_curve + svx;
+  const Lanes fy0 = fy_curve + svy;
 
   // --- combined slip weighting
   Lanes fx = fx0;
@@ -140,9 +177,6 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
     const double shxa = lon.rhx1;
     const Lanes bxa = lon.rbx1 * CosAtan(lon.rbx2 * kappa) * ls.lxal;
     const double cxa = lon.rcx1;
-    const Lanes gxa0 = shxa == 0.0 ? Splat(1.0) : CosineCurve(bxa, cxa, exa, Splat(shxa));
-    const Lanes gxa = CosineCurve(bxa, cxa, exa, alpha + shxa) / gxa0;
-    fx = gxa * fx0;
 
     // Gyk: reduction of Fy by slip ratio (= 1 at kappa = 0), plus kappa-induced side force
     const Lanes shyk = lat.rhy1 + lat.rhy2 * dfz;
@@ -150,9 +184,28 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
     const Lanes byk = lat.rby1 * CosAtan(lat.rby2 * (alpha - lat.rby3)) * ls.lyka;
     const double cyk = lat.rcy1;
     const LaneMask no_shyk = shyk == 0.0;
+
+    // the weightings at zero cross-slip (Gxa at alpha = 0, Gyk at kappa = 0: 1 without shift),
+    // both at once where both are needed
+    const bool with_shxa = shxa != 0.0;
+    const bool with_shyk = lanes::Any(~no_shyk);
+    Lanes gxa0 = Splat(1.0);
     Lanes gyk0 = Splat(1.0);
-    if (lanes::Any(~no_shyk)) gyk0 = Select(no_shyk, gyk0, CosineCurve(byk, cyk, eyk, shyk));
-    const Lanes gyk = CosineCurve(byk, cyk, eyk, kappa + shyk) / gyk0;
+    if (with_shxa && with_shyk) {
+      Lanes gyk0_curve;
+      CosineCurves(bxa, cxa, exa, Splat(shxa), byk, cyk, eyk, shyk, &gxa0, &gyk0_curve);
+      gyk0 = Select(no_shyk, gyk0, gyk0_curve);
+    } else if (with_shxa) {
+      gxa0 = CosineCurve(bxa, cxa, exa, Splat(shxa));
+    } else if (with_shyk) {
+      gyk0 = Select(no_shyk, gyk0, CosineCurve(byk, cyk, eyk, shyk));
+    }
+    Lanes gxa_curve;
+    Lanes gyk_curve;
+    CosineCurves(bxa, cxa, exa, alpha + shxa, byk, cyk, eyk, kappa + shyk, &gxa_curve, &gyk_curve);
+    const Lanes gxa = gxa_curve / gxa0;
+    fx = gxa * fx0;
+    const Lanes gyk = gyk_curve / gyk0;
     // kappa-induced side force (zero whenever RVY6·kappa = 0)
     if (lat.rvy6 != 0.0) {
       const Lanes dvyk = mu_y * fz * (lat.rvy1 + lat.rvy2 * dfz + lat.rvy3 * gamma);
@@ -206,8 +259,18 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
       // tan(α + sh) = (tan α + tan sh)/(1 − tan α·tan sh)
       const Lanes tan_t = (tan_alpha + tan_sht) / (1.0 - tan_alpha * tan_sht);
       const Lanes tan_r = (tan_alpha + tan_shf) / (1.0 - tan_alpha * tan_shf);
-      const Lanes eq_t = lanes::Atan(lanes::Sqrt(tan_t * tan_t + k_term)) * SignOf(alpha_t);
-      const Lanes eq_r = lanes::Atan(lanes::Sqrt(tan_r * tan_r + k_term)) * SignOf(alpha_r);
+      Lanes eq_t;
+      Lanes eq_r;
+      if constexpr (kEightLanesInOneRegister) {
+        // both angles at once
+        const Lanes8 eq =
+            lanes::Atan(lanes::Sqrt(lanes::Join(tan_t * tan_t + k_term, tan_r * tan_r + k_term)));
+        eq_t = lanes::Low(eq) * SignOf(alpha_t);
+        eq_r = lanes::High(eq) * SignOf(alpha_r);
+      } else {
+        eq_t = lanes::Atan(lanes::Sqrt(tan_t * tan_t + k_term)) * SignOf(alpha_t);
+        eq_r = lanes::Atan(lanes::Sqrt(tan_r * tan_r + k_term)) * SignOf(alpha_r);
+      }
       alpha_t_eq = Select(with_kappa, eq_t, alpha_t);
       alpha_r_eq = Select(with_kappa, eq_r, alpha_r);
     }
