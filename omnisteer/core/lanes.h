@@ -304,12 +304,9 @@ template <typename V>
 
 }  // namespace internal
 
-/// atan(x) [rad] per lane, in [−π/2, π/2] (method in the file header).
-[[nodiscard]] [[gnu::always_inline]] inline Lanes Atan(Lanes x) noexcept {
-  return internal::AtanOf(x);
-}
-/// atan(x) of eight lanes (two sets of four at once).
-[[nodiscard]] [[gnu::always_inline]] inline Lanes8 Atan(Lanes8 x) noexcept {
+/// atan(x) [rad] per lane, in [−π/2, π/2] (method in the file header); of Lanes or Lanes8.
+template <typename V, typename = internal::MaskOf<V>>
+[[nodiscard]] [[gnu::always_inline]] inline V Atan(V x) noexcept {
   return internal::AtanOf(x);
 }
 
@@ -387,41 +384,25 @@ template <typename V>
 
 }  // namespace internal
 
-/// sin(x) and cos(x) per lane (method in the file header).
-[[gnu::always_inline]] inline void SinCos(Lanes x, Lanes* sin_x, Lanes* cos_x) noexcept {
+/// sin(x) and cos(x) per lane (method in the file header); of Lanes or Lanes8.
+template <typename V, typename = internal::MaskOf<V>>
+[[gnu::always_inline]] inline void SinCos(V x, V* sin_x, V* cos_x) noexcept {
   internal::SinCosOf(x, sin_x, cos_x);
 }
-/// sin(x) and cos(x) of eight lanes (two sets of four at once).
-[[gnu::always_inline]] inline void SinCos(Lanes8 x, Lanes8* sin_x, Lanes8* cos_x) noexcept {
-  internal::SinCosOf(x, sin_x, cos_x);
-}
-
-/// sin(x) per lane.
-[[nodiscard]] [[gnu::always_inline]] inline Lanes Sin(Lanes x) noexcept {
-  Lanes s;
-  Lanes c;
-  SinCos(x, &s, &c);
+/// sin(x) per lane; of Lanes or Lanes8.
+template <typename V, typename = internal::MaskOf<V>>
+[[nodiscard]] [[gnu::always_inline]] inline V Sin(V x) noexcept {
+  V s;
+  V c;
+  internal::SinCosOf(x, &s, &c);
   return s;
 }
-/// cos(x) per lane.
-[[nodiscard]] [[gnu::always_inline]] inline Lanes Cos(Lanes x) noexcept {
-  Lanes s;
-  Lanes c;
-  SinCos(x, &s, &c);
-  return c;
-}
-/// sin(x) of eight lanes.
-[[nodiscard]] [[gnu::always_inline]] inline Lanes8 Sin(Lanes8 x) noexcept {
-  Lanes8 s;
-  Lanes8 c;
-  SinCos(x, &s, &c);
-  return s;
-}
-/// cos(x) of eight lanes.
-[[nodiscard]] [[gnu::always_inline]] inline Lanes8 Cos(Lanes8 x) noexcept {
-  Lanes8 s;
-  Lanes8 c;
-  SinCos(x, &s, &c);
+/// cos(x) per lane; of Lanes or Lanes8.
+template <typename V, typename = internal::MaskOf<V>>
+[[nodiscard]] [[gnu::always_inline]] inline V Cos(V x) noexcept {
+  V s;
+  V c;
+  internal::SinCosOf(x, &s, &c);
   return c;
 }
 /// tan(x) per lane: for |x| ≤ 1/16 (the Magic Formula's shifts) its Taylor series to x¹³

@@ -19,49 +19,41 @@ constexpr double kEpsilon = 1e-9;
 // below this load [N] the tyre is out of contact
 constexpr double kMinLoad = 1e-6;
 
+/// The angle of the Magic Formula's curves, C·atan(B·x − E·(B·x − atan(B·x))), from B·x.
+template <typename V>
+[[gnu::always_inline]] inline V CurveAngle(V bx, V c, V e) {
+  return c * lanes::Atan(bx - e * (bx - lanes::Atan(bx)));
+}
+
 /// The combined-slip weighting cos(C·atan(B·x − E·(B·x − atan(B·x)))).
 [[gnu::always_inline]] inline Lanes CosineCurve(Lanes b, double c, Lanes e, Lanes x) {
-  const Lanes bx = b * x;
-  return lanes::Cos(c * lanes::Atan(bx - e * (bx - lanes::Atan(bx))));
+  return lanes::Cos(CurveAngle(b * x, Splat(c), e));
 }
 
-/// Two Magic Formula sine curves D·sin(C·atan(B·x − E·(B·x − atan(B·x)))): at once in eight
-/// lanes (Lanes8) where one register holds eight (AVX-512), with half the evaluations of the
-/// elementary functions, else one after the other; the same numbers either way.
-[[gnu::always_inline]] inline void SineCurves(Lanes b1, double c1, Lanes d1, Lanes e1, Lanes x1,
-                                              Lanes b2, double c2, Lanes d2, Lanes e2, Lanes x2,
-                                              Lanes* y1, Lanes* y2) {
+/// The sine (Fx0, Fy0, before the factor D) or the cosine (the combined-slip weightings) of
+/// two curves' angles: at once in eight lanes (Lanes8) where one register holds eight
+/// (AVX-512), with half the evaluations of the elementary functions, else one after the other;
+/// the same numbers either way.
+enum class Wave { kSine, kCosine };
+template <Wave kWave>
+[[gnu::always_inline]] inline void TwoCurves(Lanes b1, double c1, Lanes e1, Lanes x1, Lanes b2,
+                                             double c2, Lanes e2, Lanes x2, Lanes* y1, Lanes* y2) {
+  const auto wave = [](auto angle) {
+    if constexpr (kWave == Wave::kSine) {
+      return lanes::Sin(angle);
+    } else {
+      return lanes::Cos(angle);
+    }
+  };
   if constexpr (kEightLanesInOneRegister) {
     using lanes::Join;
-    const Lanes8 bx = Join(b1 * x1, b2 * x2);
-    const Lanes8 e = Join(e1, e2);
-    const Lanes8 c = Join(Splat(c1), Splat(c2));
-    const Lanes8 y = lanes::Sin(c * lanes::Atan(bx - e * (bx - lanes::Atan(bx))));
-    *y1 = d1 * lanes::Low(y);
-    *y2 = d2 * lanes::High(y);
-  } else {
-    const Lanes bx1 = b1 * x1;
-    const Lanes bx2 = b2 * x2;
-    *y1 = d1 * lanes::Sin(c1 * lanes::Atan(bx1 - e1 * (bx1 - lanes::Atan(bx1))));
-    *y2 = d2 * lanes::Sin(c2 * lanes::Atan(bx2 - e2 * (bx2 - lanes::Atan(bx2))));
-  }
-}
-
-/// Two combined-slip weightings cos(C·atan(B·x − E·(B·x − atan(B·x)))) at once (as SineCurves).
-[[gnu::always_inline]] inline void CosineCurves(Lanes b1, double c1, Lanes e1, Lanes x1, Lanes b2,
-                                                double c2, Lanes e2, Lanes x2, Lanes* y1,
-                                                Lanes* y2) {
-  if constexpr (kEightLanesInOneRegister) {
-    using lanes::Join;
-    const Lanes8 bx = Join(b1 * x1, b2 * x2);
-    const Lanes8 e = Join(e1, e2);
-    const Lanes8 c = Join(Splat(c1), Splat(c2));
-    const Lanes8 y = lanes::Cos(c * lanes::Atan(bx - e * (bx - lanes::Atan(bx))));
+    const Lanes8 y =
+        wave(CurveAngle(Join(b1 * x1, b2 * x2), Join(Splat(c1), Splat(c2)), Join(e1, e2)));
     *y1 = lanes::Low(y);
     *y2 = lanes::High(y);
   } else {
-    *y1 = CosineCurve(b1, c1, e1, x1);
-    *y2 = CosineCurve(b2, c2, e2, x2);
+    *y1 = wave(CurveAngle(b1 * x1, Splat(c1), e1));
+    *y2 = wave(CurveAngle(b2 * x2, Splat(c2), e2));
   }
 }
 
@@ -161,11 +153,12 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
   const Lanes ex = lanes::Min(ex_base * (1.0 - lon.pex4 * SignOf(kappa_x)) * ls.lex, 1.0);
   const Lanes alpha_y = alpha + shy;
   const Lanes ey = lanes::Min(ey_base * (1.0 - ey_gamma * SignOf(alpha_y)) * ls.ley, 1.0);
-  Lanes fx_curve;
-  Lanes fy_curve;
-  SineCurves(bx, c.cx, dx, ex, kappa_x, by, c.cy, dy, ey, alpha_y, &fx_curve, &fy_curve);
-  const Lanes fx0 = fx_curve + svx;
-  const Lanes fy0 = fy_curve + svy;
+  // D·sin(C·atan(B·x − E·(B·x − atan(B·x)))) of both
+  Lanes sin_x;
+  Lanes sin_y;
+  TwoCurves<Wave::kSine>(bx, c.cx, ex, kappa_x, by, c.cy, ey, alpha_y, &sin_x, &sin_y);
+  const Lanes fx0 = dx * sin_x + svx;
+  const Lanes fy0 = dy * sin_y + svy;
 
   // --- combined slip weighting
   Lanes fx = fx0;
@@ -193,7 +186,7 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
     Lanes gyk0 = Splat(1.0);
     if (with_shxa && with_shyk) {
       Lanes gyk0_curve;
-      CosineCurves(bxa, cxa, exa, Splat(shxa), byk, cyk, eyk, shyk, &gxa0, &gyk0_curve);
+      TwoCurves<Wave::kCosine>(bxa, cxa, exa, Splat(shxa), byk, cyk, eyk, shyk, &gxa0, &gyk0_curve);
       gyk0 = Select(no_shyk, gyk0, gyk0_curve);
     } else if (with_shxa) {
       gxa0 = CosineCurve(bxa, cxa, exa, Splat(shxa));
@@ -202,7 +195,8 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
     }
     Lanes gxa_curve;
     Lanes gyk_curve;
-    CosineCurves(bxa, cxa, exa, alpha + shxa, byk, cyk, eyk, kappa + shyk, &gxa_curve, &gyk_curve);
+    TwoCurves<Wave::kCosine>(bxa, cxa, exa, alpha + shxa, byk, cyk, eyk, kappa + shyk, &gxa_curve,
+                             &gyk_curve);
     const Lanes gxa = gxa_curve / gxa0;
     fx = gxa * fx0;
     const Lanes gyk = gyk_curve / gyk0;
