@@ -428,46 +428,54 @@ template <typename V, typename = internal::MaskOf<V>>
 namespace internal {
 
 /// p(r) = 1/2! + r/3! + … + r¹¹/13! in Estrin's scheme (pairs in r, then r², r⁴, r⁸), so that
-/// e^r − 1 = r + r²·p(r).
-[[nodiscard]] [[gnu::always_inline]] inline Lanes Expm1Poly(Lanes r) noexcept {
-  const Lanes r2 = r * r;
-  const Lanes r4 = r2 * r2;
-  const Lanes r8 = r4 * r4;
-  const Lanes p01 = 1.0 / 2.0 + r * (1.0 / 6.0);
-  const Lanes p23 = 1.0 / 24.0 + r * (1.0 / 120.0);
-  const Lanes p45 = 1.0 / 720.0 + r * (1.0 / 5040.0);
-  const Lanes p67 = 1.0 / 40320.0 + r * (1.0 / 362880.0);
-  const Lanes p89 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0);
-  const Lanes pab = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
+/// e^r − 1 = r + r²·p(r); for either vector.
+template <typename V>
+[[nodiscard]] [[gnu::always_inline]] inline V Expm1Poly(V r) noexcept {
+  const V r2 = r * r;
+  const V r4 = r2 * r2;
+  const V r8 = r4 * r4;
+  const V p01 = 1.0 / 2.0 + r * (1.0 / 6.0);
+  const V p23 = 1.0 / 24.0 + r * (1.0 / 120.0);
+  const V p45 = 1.0 / 720.0 + r * (1.0 / 5040.0);
+  const V p67 = 1.0 / 40320.0 + r * (1.0 / 362880.0);
+  const V p89 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0);
+  const V pab = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
   return ((p01 + r2 * p23) + r4 * (p45 + r2 * p67)) + r8 * (p89 + r2 * pab);
 }
 
 }  // namespace internal
 
-/// e^r − 1 for |r| ≤ ln2/2 (plus rounding): r + r²·(1/2! + r/3! + … + r¹¹/13!).
-[[nodiscard]] [[gnu::always_inline]] inline Lanes Expm1Kernel(Lanes r) noexcept {
+/// e^r − 1 for |r| ≤ ln2/2 (plus rounding): r + r²·(1/2! + r/3! + … + r¹¹/13!); of Lanes or
+/// Lanes8.
+template <typename V, typename = internal::MaskOf<V>>
+[[nodiscard]] [[gnu::always_inline]] inline V Expm1Kernel(V r) noexcept {
   return r + r * r * internal::Expm1Poly(r);
 }
 
 namespace internal {
 
-/// e^x = 2^k·(1 + p) with p = e^r − 1, |r| ≤ ln2/2; returns p and sets `scale` = 2^k.
-inline Lanes ExpParts(Lanes x, Lanes* scale) noexcept {
+/// e^x = 2^k·(1 + p) with p = e^r − 1, |r| ≤ ln2/2; returns p and sets `scale` = 2^k; for
+/// either vector.
+template <typename V>
+inline V ExpParts(V x, V* scale) noexcept {
   constexpr double kInvLn2 = 0x1.71547652b82fep0;
   constexpr double kLn2High = 0x1.62e42fefa3800p-1;  // 43 significant bits: k·high exact
   constexpr double kLn2Low = 0x1.ef35793c7673p-45;
   constexpr double kHalfLn2 = 0x1.62e42fefa39efp-2;
   // every lane within ±ln2/2 (rounded down): k = 0, r = x and 2^k = 1, without the reduction
-  if (!Any(~(Abs(x) < kHalfLn2))) {
-    *scale = Splat(1.0);
+  if (!Any(~(AbsOf(x) < kHalfLn2))) {
+    *scale = SplatOf<V>(1.0);
     return Expm1Kernel(x);
   }
-  const Lanes xc = Clamp(x, -708.0, 709.0);
-  Lanes fk;
-  LaneMask k;
+  // clamped to [−708, 709] (as Clamp)
+  const V low = SplatOf<V>(-708.0);
+  const V high = SplatOf<V>(709.0);
+  const V xc = x < low ? low : (high < x ? high : x);
+  V fk;
+  MaskOf<V> k;
   Round(xc * kInvLn2, &fk, &k);
-  const Lanes r = (xc - fk * kLn2High) - fk * kLn2Low;
-  *scale = std::bit_cast<Lanes>((k + 1023) << 52);
+  const V r = (xc - fk * kLn2High) - fk * kLn2Low;
+  *scale = std::bit_cast<V>((k + 1023) << 52);
   return Expm1Kernel(r);
 }
 
@@ -481,26 +489,29 @@ inline Lanes ExpParts(Lanes x, Lanes* scale) noexcept {
 }
 
 /// e^x − 1 per lane, accurate also for small |x|: 2^k·p + (2^k − 1), which is the kernel
-/// itself for |x| < ln2/2 (k = 0).
-[[nodiscard]] [[gnu::always_inline]] inline Lanes Expm1(Lanes x) noexcept {
-  Lanes scale;
-  const Lanes p = internal::ExpParts(x, &scale);
+/// itself for |x| < ln2/2 (k = 0); of Lanes or Lanes8.
+template <typename V, typename = internal::MaskOf<V>>
+[[nodiscard]] [[gnu::always_inline]] inline V Expm1(V x) noexcept {
+  V scale;
+  const V p = internal::ExpParts(x, &scale);
   return scale * p + (scale - 1.0);
 }
 
 /// The decay of a first-order lag over a step, for z = rate·dt ≥ 0: `minus_one` = e^−z − 1
 /// (= Expm1(−z), the same bits) and `phi` = (1 − e^−z)/z (→ 1 as z → 0), without dividing
-/// where z < ln2/2: there e^−z − 1 = −z + z²·p(−z), so phi = 1 − z·p(−z). Lane by lane.
-[[gnu::always_inline]] inline void ExpDecay(Lanes z, Lanes* minus_one, Lanes* phi) noexcept {
+/// where z < ln2/2: there e^−z − 1 = −z + z²·p(−z), so phi = 1 − z·p(−z). Lane by lane; of
+/// Lanes or Lanes8.
+template <typename V, typename = internal::MaskOf<V>>
+[[gnu::always_inline]] inline void ExpDecay(V z, V* minus_one, V* phi) noexcept {
   constexpr double kHalfLn2 = 0x1.62e42fefa39efp-2;
-  const Lanes p = internal::Expm1Poly(-z);
-  const LaneMask small = z < kHalfLn2;
+  const V p = internal::Expm1Poly(-z);
+  const internal::MaskOf<V> small = z < kHalfLn2;
   *minus_one = -z + z * z * p;
   *phi = 1.0 - z * p;
   if (Any(~small)) {
-    const Lanes m = Expm1(-z);
-    *minus_one = Select(small, *minus_one, m);
-    *phi = Select(small, *phi, -m / z);
+    const V m = Expm1(-z);
+    *minus_one = small ? *minus_one : m;
+    *phi = small ? *phi : -m / z;
   }
 }
 

@@ -279,8 +279,20 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
     // wheel's patch carries no force and no deflection)
     const LaneMask loaded = fz > 0.0;
     // camber: the wheel plane's lean, atan(spin_z/cos γ) = asin(spin_z) for the unit spin axis
-    const Lanes gamma = lanes::Atan(spin_W.z * inv_cos_gamma);
-    const Lanes re = EffectiveRollingRadius(params, SelectOrZero(in_contact, rho));
+    // (its atan and the rolling radius's at once where a register holds eight lanes)
+    const Lanes camber_tan = spin_W.z * inv_cos_gamma;
+    const Lanes deflection = SelectOrZero(in_contact, rho);
+    Lanes gamma;
+    Lanes re;
+    if (kEightLanesInOneRegister && EffectiveRollingRadiusHasAtan(params)) {
+      const Lanes8 both = lanes::Atan(
+          lanes::Join(camber_tan, EffectiveRollingRadiusAtanArgument(params, deflection)));
+      gamma = lanes::Low(both);
+      re = EffectiveRollingRadius(params, deflection, lanes::High(both));
+    } else {
+      gamma = lanes::Atan(camber_tan);
+      re = EffectiveRollingRadius(params, deflection);
+    }
     RelaxationLanesInput relax_in;
     relax_in.vx = vx;
     relax_in.slip_velocity_x = vx - omega * re;

@@ -270,17 +270,37 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
 /// Re = R0 − ρ/3).
 [[nodiscard]] double EffectiveRollingRadius(const VehicleParams& params,
                                             double deflection) noexcept;
+/// Whether `EffectiveRollingRadius` takes an atan (the file has BREFF, DREFF or FREFF).
+[[nodiscard]] inline bool EffectiveRollingRadiusHasAtan(const VehicleParams& params) noexcept {
+  const TyreVerticalParams& v = params.tyre.vertical;
+  return v.breff != 0.0 || v.dreff != 0.0 || v.freff != 0.0;
+}
+/// The argument BREFF·ρd of that atan, per lane.
+[[nodiscard]] inline Lanes EffectiveRollingRadiusAtanArgument(const VehicleParams& params,
+                                                              Lanes deflection) noexcept {
+  const TyreVerticalParams& v = params.tyre.vertical;
+  return v.breff * (lanes::Max(deflection, 0.0) * (v.vertical_stiffness / v.fnomin));
+}
+/// The radius per lane given `atan_of_argument` = atan(BREFF·ρd) (unused without the terms),
+/// for a caller that evaluates that atan together with another.
+[[nodiscard]] inline Lanes EffectiveRollingRadius(const VehicleParams& params, Lanes deflection,
+                                                  Lanes atan_of_argument) noexcept {
+  const double r0 = params.tyre.dimension.unloaded_radius;
+  const Lanes rho = lanes::Max(deflection, 0.0);
+  if (!EffectiveRollingRadiusHasAtan(params)) return r0 - rho * (1.0 / 3.0);
+  const TyreVerticalParams& v = params.tyre.vertical;
+  const double scale = v.fnomin / v.vertical_stiffness;
+  const Lanes rho_d = rho * (v.vertical_stiffness / v.fnomin);
+  return r0 - scale * (v.dreff * atan_of_argument + v.freff * rho_d);
+}
 /// The same per lane (lane k: deflection[k]); the single-wheel function is lane 0 of this
 /// (inline: it runs in the step).
 [[nodiscard]] inline Lanes EffectiveRollingRadius(const VehicleParams& params,
                                                   Lanes deflection) noexcept {
-  const double r0 = params.tyre.dimension.unloaded_radius;
-  const Lanes rho = lanes::Max(deflection, 0.0);
-  const TyreVerticalParams& v = params.tyre.vertical;
-  if (!(v.breff != 0.0 || v.dreff != 0.0 || v.freff != 0.0)) return r0 - rho * (1.0 / 3.0);
-  const double scale = v.fnomin / v.vertical_stiffness;
-  const Lanes rho_d = rho * (v.vertical_stiffness / v.fnomin);
-  return r0 - scale * (v.dreff * lanes::Atan(v.breff * rho_d) + v.freff * rho_d);
+  const Lanes atan_of_argument = EffectiveRollingRadiusHasAtan(params)
+                                     ? lanes::Atan(EffectiveRollingRadiusAtanArgument(params, deflection))
+                                     : lanes::Splat(0.0);
+  return EffectiveRollingRadius(params, deflection, atan_of_argument);
 }
 
 /// Largest motor-side torque the motor can give at wheel rate `wheel_rate` [rad/s] (≥ 0).

@@ -303,6 +303,7 @@ TEST(LanesTest, EightLanesGiveTheBitsOfFourLanesEachHalf) {
       Lanes{0.5, -3.0, 100.0, -0.0},      // atan reduced (mid, big), sin/cos in other quadrants
       Lanes{1e7, kInf, kNan, 2.5},        // beyond sin/cos's reduction range, non-finite
       Lanes{-1e-300, 0.41, 0.42, -2.41},  // around atan's range limits
+      Lanes{0.34, 0.35, -800.0, 720.0},   // around exp's kernel range, beyond its clamp
   };
   for (const Lanes& a : sets) {
     for (const Lanes& b : sets) {
@@ -324,6 +325,18 @@ TEST(LanesTest, EightLanesGiveTheBitsOfFourLanesEachHalf) {
       EXPECT_TRUE(same(lanes::Low(r), lanes::Sqrt(lanes::Abs(a))));
       EXPECT_TRUE(same(lanes::High(r), lanes::Sqrt(lanes::Abs(b))));
       EXPECT_EQ(lanes::Any(lanes::Join(a, b) > 50.0), lanes::Any(a > 50.0) || lanes::Any(b > 50.0));
+      // e^x − 1 (reduced beyond ±ln2/2, clamped beyond [−708, 709]) and a lag's decay (z ≥ 0)
+      EXPECT_TRUE(same(lanes::Low(lanes::Expm1(x)), lanes::Expm1(a)));
+      EXPECT_TRUE(same(lanes::High(lanes::Expm1(x)), lanes::Expm1(b)));
+      Lanes8 m8;
+      Lanes8 phi8;
+      lanes::ExpDecay(lanes::Join(lanes::Abs(a), lanes::Abs(b)), &m8, &phi8);
+      Lanes m;
+      Lanes phi;
+      lanes::ExpDecay(lanes::Abs(a), &m, &phi);
+      EXPECT_TRUE(same(lanes::Low(m8), m) && same(lanes::Low(phi8), phi));
+      lanes::ExpDecay(lanes::Abs(b), &m, &phi);
+      EXPECT_TRUE(same(lanes::High(m8), m) && same(lanes::High(phi8), phi));
     }
   }
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <iterator>
@@ -316,6 +317,34 @@ TEST(VehicleModelTest, MotorTorqueLimitIsConstantTorqueThenConstantPower) {
   EXPECT_NEAR(MotorTorqueLimit(m, -60.0), 800.0 / 60.0, 1e-12);
   EXPECT_EQ(MotorTorqueLimit(m, 66.1), 0.0);
   EXPECT_EQ(MotorTorqueLimit(m, std::nan("")), 0.0);
+}
+
+TEST(VehicleModelTest, EffectiveRollingRadiusIsThePac2002Curve) {
+  const VehicleParams& p = Robot();
+  const TyreVerticalParams& v = p.tyre.vertical;
+  const double r0 = p.tyre.dimension.unloaded_radius;
+  ASSERT_TRUE(EffectiveRollingRadiusHasAtan(p));
+  const Lanes deflection{0.0, 0.002, 0.008, -0.001};
+  // by hand: Re = R0 − (Fz0/Cz)·(DREFF·atan(BREFF·ρd) + FREFF·ρd), ρd = ρ·Cz/Fz0, ρ ≥ 0
+  const Lanes atan_argument = EffectiveRollingRadiusAtanArgument(p, deflection);
+  const Lanes whole = EffectiveRollingRadius(p, deflection);
+  const Lanes from_parts = EffectiveRollingRadius(p, deflection, lanes::Atan(atan_argument));
+  for (int k = 0; k < kLaneWidth; ++k) {
+    const double rho_d = std::max(deflection[k], 0.0) * v.vertical_stiffness / v.fnomin;
+    EXPECT_NEAR(atan_argument[k], v.breff * rho_d, 1e-15);
+    const double re =
+        r0 - v.fnomin / v.vertical_stiffness * (v.dreff * std::atan(v.breff * rho_d) + v.freff * rho_d);
+    EXPECT_NEAR(whole[k], re, 1e-15);
+    EXPECT_EQ(from_parts[k], whole[k]);  // the parts are the same evaluation
+    EXPECT_EQ(EffectiveRollingRadius(p, deflection[k]), whole[k]);
+  }
+  EXPECT_EQ(whole[0], r0);
+  EXPECT_LT(whole[2], whole[1]);
+  // without BREFF, DREFF, FREFF: Re = R0 − ρ/3
+  VehicleParams plain = p;
+  plain.tyre.vertical.breff = plain.tyre.vertical.dreff = plain.tyre.vertical.freff = 0.0;
+  EXPECT_FALSE(EffectiveRollingRadiusHasAtan(plain));
+  EXPECT_NEAR(EffectiveRollingRadius(plain, 0.009), r0 - 0.003, 1e-15);
 }
 
 TEST(VehicleModelTest, SteadyLowSpeedCorneringHasLateralAccelerationVSquaredOverR) {

@@ -272,15 +272,29 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
     s = c.r0 * (s_base + al.ssz2 * (fy * c.inv_fz0)) * ls.ls;
     fx_arm = fx;
   }
-  // trail curvature, with its slip-direction term only where the file has one
+  // trail curvature, with its slip-direction term only where the file has one; the trail
+  // curve cos(Ct·atan(Bt·x − Et·(Bt·x − atan(Bt·x)))) at x = αt,eq
   const LaneMask no_et_sign = et_sign == 0.0;
+  const Lanes bt_x = bt * alpha_t_eq;
   Lanes et_direction = Splat(1.0);
-  if (lanes::Any(~no_et_sign)) {
-    et_direction = Select(no_et_sign, et_direction,
-                          1.0 + et_sign * (2.0 / kPi) * lanes::Atan(bt * ct * alpha_t));
+  Lanes atan_bt_x;
+  if (!lanes::Any(~no_et_sign)) {
+    atan_bt_x = lanes::Atan(bt_x);
+  } else {
+    // the direction term's atan and the curve's inner one, at once where a register holds both
+    Lanes atan_direction;
+    if constexpr (kEightLanesInOneRegister) {
+      const Lanes8 both = lanes::Atan(lanes::Join(bt * ct * alpha_t, bt_x));
+      atan_direction = lanes::Low(both);
+      atan_bt_x = lanes::High(both);
+    } else {
+      atan_direction = lanes::Atan(bt * ct * alpha_t);
+      atan_bt_x = lanes::Atan(bt_x);
+    }
+    et_direction = Select(no_et_sign, et_direction, 1.0 + et_sign * (2.0 / kPi) * atan_direction);
   }
   const Lanes et = lanes::Min(et_base * et_direction, 1.0);
-  const Lanes trail = dt * CosineCurve(bt, ct, et, alpha_t_eq) * cos_alpha;
+  const Lanes trail = dt * lanes::Cos(ct * lanes::Atan(bt_x - et * (bt_x - atan_bt_x))) * cos_alpha;
   const Lanes mzr = dr * CosAtan(br * alpha_r_eq) * cos_alpha;
   const Lanes fy_trail = combined ? fy - svyk : fy0;
   const Lanes mz = -trail * fy_trail + mzr + s * fx_arm;

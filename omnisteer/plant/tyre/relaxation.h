@@ -75,14 +75,15 @@ struct RelaxationConstants {
 
 namespace internal {
 
-/// x(dt) of σ·dx/dt + v·x = u with x(0) = x0 and v ≥ 0, σ > 0 (exact for constant u, v).
-[[gnu::always_inline]] inline Lanes FirstOrderStep(Lanes x0, Lanes u, Lanes v, Lanes sigma,
-                                                   double dt) {
-  const Lanes dt_over_sigma = dt / sigma;
-  const Lanes z = v * dt_over_sigma;
+/// x(dt) of σ·dx/dt + v·x = u with x(0) = x0 and v ≥ 0, σ > 0 (exact for constant u, v);
+/// of Lanes or Lanes8.
+template <typename V>
+[[gnu::always_inline]] inline V FirstOrderStep(V x0, V u, V v, V sigma, double dt) {
+  const V dt_over_sigma = dt / sigma;
+  const V z = v * dt_over_sigma;
   // decay = exp(−z) − 1 without cancellation; phi = (1 − exp(−z))/z → 1 as z → 0
-  Lanes decay;
-  Lanes phi;
+  V decay;
+  V phi;
   lanes::ExpDecay(z, &decay, &phi);
   return x0 * (1.0 + decay) + u * dt_over_sigma * phi;
 }
@@ -163,11 +164,21 @@ struct RelaxationLanesInput {
   const Lanes sigma_kappa = lanes::Max(Finite(input.sigma_kappa), params.min_length);
   const Lanes sigma_alpha = lanes::Max(Finite(input.sigma_alpha), params.min_length);
 
-  // exact first-order lag of each slip
-  const Lanes kappa_new =
-      FirstOrderStep(*kappa, -Finite(input.slip_velocity_x), speed, sigma_kappa, step);
-  const Lanes tan_alpha_new =
-      FirstOrderStep(*tan_alpha, Finite(input.slip_velocity_y), speed, sigma_alpha, step);
+  // exact first-order lag of each slip; both in one register where it holds eight lanes
+  const Lanes kappa_input = -Finite(input.slip_velocity_x);
+  const Lanes alpha_input = Finite(input.slip_velocity_y);
+  Lanes kappa_new;
+  Lanes tan_alpha_new;
+  if constexpr (kEightLanesInOneRegister) {
+    using lanes::Join;
+    const Lanes8 both = FirstOrderStep(Join(*kappa, *tan_alpha), Join(kappa_input, alpha_input),
+                                       Join(speed, speed), Join(sigma_kappa, sigma_alpha), step);
+    kappa_new = lanes::Low(both);
+    tan_alpha_new = lanes::High(both);
+  } else {
+    kappa_new = FirstOrderStep(*kappa, kappa_input, speed, sigma_kappa, step);
+    tan_alpha_new = FirstOrderStep(*tan_alpha, alpha_input, speed, sigma_alpha, step);
+  }
 
   // a deflection beyond the slip range means the patch slides
   *kappa = lanes::Clamp(Finite(kappa_new), -params.max_abs_kappa, params.max_abs_kappa);
