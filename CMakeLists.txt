@@ -15,6 +15,8 @@ option(OMNISTEER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(OMNISTEER_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(BUILD_TESTING "Build the tests" ON)
 option(OMNISTEER_INTEGRATION_TESTS "Build the end-to-end tests of tests/integration (with BUILD_TESTING)" ON)
+option(OMNISTEER_BUILD_PROGRAMS "Build the programs omnisteer and omnisteer-mpi (apps/); the end-to-end,
+  browser and benchmark targets need them" ON)
 option(OMNISTEER_MPI "Build the MPI distribution of `omnisteer sweep` when MPI is found" ON)
 option(OMNISTEER_BROWSER_TESTS "Register the report's browser test (needs node, web/node_modules, chromium)" OFF)
 
@@ -119,8 +121,16 @@ if(BUILD_TESTING)
   include(GoogleTest)
 endif()
 
+if((OMNISTEER_INTEGRATION_TESTS AND BUILD_TESTING) OR OMNISTEER_BROWSER_TESTS OR OMNISTEER_BUILD_BENCH)
+  if(NOT OMNISTEER_BUILD_PROGRAMS)
+    message(FATAL_ERROR "OMNISTEER_BUILD_PROGRAMS=OFF needs OMNISTEER_INTEGRATION_TESTS, "
+                        "OMNISTEER_BROWSER_TESTS and OMNISTEER_BUILD_BENCH OFF (they run the program)")
+  endif()
+endif()
 add_subdirectory(omnisteer)
-add_subdirectory(apps/omnisteer)
+if(OMNISTEER_BUILD_PROGRAMS)
+  add_subdirectory(apps/omnisteer)
+endif()
 if(BUILD_TESTING AND OMNISTEER_INTEGRATION_TESTS)
   add_subdirectory(tests/integration)
 endif()
