@@ -297,9 +297,10 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
 /// (inline: it runs in the step).
 [[nodiscard]] inline Lanes EffectiveRollingRadius(const VehicleParams& params,
                                                   Lanes deflection) noexcept {
-  const Lanes atan_of_argument = EffectiveRollingRadiusHasAtan(params)
-                                     ? lanes::Atan(EffectiveRollingRadiusAtanArgument(params, deflection))
-                                     : lanes::Splat(0.0);
+  const Lanes atan_of_argument =
+      EffectiveRollingRadiusHasAtan(params)
+          ? lanes::Atan(EffectiveRollingRadiusAtanArgument(params, deflection))
+          : lanes::Splat(0.0);
   return EffectiveRollingRadius(params, deflection, atan_of_argument);
 }
 

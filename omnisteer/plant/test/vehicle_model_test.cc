@@ -332,8 +332,8 @@ TEST(VehicleModelTest, EffectiveRollingRadiusIsThePac2002Curve) {
   for (int k = 0; k < kLaneWidth; ++k) {
     const double rho_d = std::max(deflection[k], 0.0) * v.vertical_stiffness / v.fnomin;
     EXPECT_NEAR(atan_argument[k], v.breff * rho_d, 1e-15);
-    const double re =
-        r0 - v.fnomin / v.vertical_stiffness * (v.dreff * std::atan(v.breff * rho_d) + v.freff * rho_d);
+    const double re = r0 - v.fnomin / v.vertical_stiffness *
+                               (v.dreff * std::atan(v.breff * rho_d) + v.freff * rho_d);
     EXPECT_NEAR(whole[k], re, 1e-15);
     EXPECT_EQ(from_parts[k], whole[k]);  // the parts are the same evaluation
     EXPECT_EQ(EffectiveRollingRadius(p, deflection[k]), whole[k]);
