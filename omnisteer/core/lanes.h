@@ -89,9 +89,16 @@ namespace lanes {
 /// std::max per lane (returns `a` unless a < b).
 [[nodiscard]] inline Lanes Max(Lanes a, Lanes b) noexcept { return a < b ? b : a; }
 [[nodiscard]] inline Lanes Max(Lanes a, double b) noexcept { return Max(a, Splat(b)); }
+namespace internal {
+/// std::clamp per lane (NaN stays NaN), for either vector.
+template <typename V>
+[[nodiscard]] inline V ClampOf(V x, V lo, V hi) noexcept {
+  return x < lo ? lo : (hi < x ? hi : x);
+}
+}  // namespace internal
 /// std::clamp per lane (NaN stays NaN).
 [[nodiscard]] inline Lanes Clamp(Lanes x, Lanes lo, Lanes hi) noexcept {
-  return x < lo ? lo : (hi < x ? hi : x);
+  return internal::ClampOf(x, lo, hi);
 }
 [[nodiscard]] inline Lanes Clamp(Lanes x, double lo, double hi) noexcept {
   return Clamp(x, Splat(lo), Splat(hi));
@@ -310,6 +317,20 @@ template <typename V, typename = internal::MaskOf<V>>
   return internal::AtanOf(x);
 }
 
+/// atan(a) and atan(b): in one evaluation of eight lanes where one register holds them
+/// (AVX-512), else one after the other; the same bits either way.
+[[gnu::always_inline]] inline void AtanOfBoth(Lanes a, Lanes b, Lanes* atan_a,
+                                              Lanes* atan_b) noexcept {
+  if constexpr (kEightLanesInOneRegister) {
+    const Lanes8 both = Atan(Join(a, b));
+    *atan_a = Low(both);
+    *atan_b = High(both);
+  } else {
+    *atan_a = Atan(a);
+    *atan_b = Atan(b);
+  }
+}
+
 /// atan2(y, x) per lane [rad], in [−π, π]: atan(y/x) moved by ±π for x < 0 (y/x = ±∞ at
 /// x = 0 gives ±π/2; atan2(0, 0) = 0). A few ulps, as `Atan` plus the rounding of y/x.
 [[nodiscard]] [[gnu::always_inline]] inline Lanes Atan2(Lanes y, Lanes x) noexcept {
@@ -467,10 +488,7 @@ inline V ExpParts(V x, V* scale) noexcept {
     *scale = SplatOf<V>(1.0);
     return Expm1Kernel(x);
   }
-  // clamped to [−708, 709] (as Clamp)
-  const V low = SplatOf<V>(-708.0);
-  const V high = SplatOf<V>(709.0);
-  const V xc = x < low ? low : (high < x ? high : x);
+  const V xc = ClampOf(x, SplatOf<V>(-708.0), SplatOf<V>(709.0));
   V fk;
   MaskOf<V> k;
   Round(xc * kInvLn2, &fk, &k);

@@ -284,11 +284,11 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
     const Lanes deflection = SelectOrZero(in_contact, rho);
     Lanes gamma;
     Lanes re;
-    if (kEightLanesInOneRegister && EffectiveRollingRadiusHasAtan(params)) {
-      const Lanes8 both = lanes::Atan(
-          lanes::Join(camber_tan, EffectiveRollingRadiusAtanArgument(params, deflection)));
-      gamma = lanes::Low(both);
-      re = EffectiveRollingRadius(params, deflection, lanes::High(both));
+    if (EffectiveRollingRadiusHasAtan(params)) {
+      Lanes atan_of_argument;
+      lanes::AtanOfBoth(camber_tan, EffectiveRollingRadiusAtanArgument(params, deflection), &gamma,
+                        &atan_of_argument);
+      re = EffectiveRollingRadius(params, deflection, atan_of_argument);
     } else {
       gamma = lanes::Atan(camber_tan);
       re = EffectiveRollingRadius(params, deflection);

@@ -19,10 +19,17 @@ constexpr double kEpsilon = 1e-9;
 // below this load [N] the tyre is out of contact
 constexpr double kMinLoad = 1e-6;
 
-/// The angle of the Magic Formula's curves, C·atan(B·x − E·(B·x − atan(B·x))), from B·x.
+/// The angle of the Magic Formula's curves, C·atan(B·x − E·(B·x − atan(B·x))), from B·x and
+/// its atan (for a caller that evaluates that atan together with another).
+template <typename V>
+[[gnu::always_inline]] inline V CurveAngleOf(V bx, V atan_bx, V c, V e) {
+  return c * lanes::Atan(bx - e * (bx - atan_bx));
+}
+
+/// The same from B·x alone.
 template <typename V>
 [[gnu::always_inline]] inline V CurveAngle(V bx, V c, V e) {
-  return c * lanes::Atan(bx - e * (bx - lanes::Atan(bx)));
+  return CurveAngleOf(bx, lanes::Atan(bx), c, e);
 }
 
 /// The combined-slip weighting cos(C·atan(B·x − E·(B·x − atan(B·x)))).
@@ -255,18 +262,10 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
       const Lanes tan_r = (tan_alpha + tan_shf) / (1.0 - tan_alpha * tan_shf);
       Lanes eq_t;
       Lanes eq_r;
-      if constexpr (kEightLanesInOneRegister) {
-        // both angles at once
-        const Lanes8 eq =
-            lanes::Atan(lanes::Sqrt(lanes::Join(tan_t * tan_t + k_term, tan_r * tan_r + k_term)));
-        eq_t = lanes::Low(eq) * SignOf(alpha_t);
-        eq_r = lanes::High(eq) * SignOf(alpha_r);
-      } else {
-        eq_t = lanes::Atan(lanes::Sqrt(tan_t * tan_t + k_term)) * SignOf(alpha_t);
-        eq_r = lanes::Atan(lanes::Sqrt(tan_r * tan_r + k_term)) * SignOf(alpha_r);
-      }
-      alpha_t_eq = Select(with_kappa, eq_t, alpha_t);
-      alpha_r_eq = Select(with_kappa, eq_r, alpha_r);
+      lanes::AtanOfBoth(lanes::Sqrt(tan_t * tan_t + k_term), lanes::Sqrt(tan_r * tan_r + k_term),
+                        &eq_t, &eq_r);
+      alpha_t_eq = Select(with_kappa, eq_t * SignOf(alpha_t), alpha_t);
+      alpha_r_eq = Select(with_kappa, eq_r * SignOf(alpha_r), alpha_r);
     }
     const Lanes s_base = al.ssz1 + (al.ssz3 + al.ssz4 * dfz) * gamma_z;
     s = c.r0 * (s_base + al.ssz2 * (fy * c.inv_fz0)) * ls.ls;
@@ -281,20 +280,13 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
   if (!lanes::Any(~no_et_sign)) {
     atan_bt_x = lanes::Atan(bt_x);
   } else {
-    // the direction term's atan and the curve's inner one, at once where a register holds both
+    // the direction term's atan together with the curve's inner one
     Lanes atan_direction;
-    if constexpr (kEightLanesInOneRegister) {
-      const Lanes8 both = lanes::Atan(lanes::Join(bt * ct * alpha_t, bt_x));
-      atan_direction = lanes::Low(both);
-      atan_bt_x = lanes::High(both);
-    } else {
-      atan_direction = lanes::Atan(bt * ct * alpha_t);
-      atan_bt_x = lanes::Atan(bt_x);
-    }
+    lanes::AtanOfBoth(bt * ct * alpha_t, bt_x, &atan_direction, &atan_bt_x);
     et_direction = Select(no_et_sign, et_direction, 1.0 + et_sign * (2.0 / kPi) * atan_direction);
   }
   const Lanes et = lanes::Min(et_base * et_direction, 1.0);
-  const Lanes trail = dt * lanes::Cos(ct * lanes::Atan(bt_x - et * (bt_x - atan_bt_x))) * cos_alpha;
+  const Lanes trail = dt * lanes::Cos(CurveAngleOf(bt_x, atan_bt_x, Splat(ct), et)) * cos_alpha;
   const Lanes mzr = dr * CosAtan(br * alpha_r_eq) * cos_alpha;
   const Lanes fy_trail = combined ? fy - svyk : fy0;
   const Lanes mz = -trail * fy_trail + mzr + s * fx_arm;
