@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "apps/omnisteer/command.h"
+#include "omnisteer/core/atomic_file.h"
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/core/units.h"
 #include "omnisteer/plant/tyre/magic_formula.h"
@@ -142,7 +143,7 @@ void WriteCsv(const std::string& path, const plant::MagicFormulaInput& base,
     std::filesystem::remove(temp, ec);
     throw InputError("--csv", fmt::format("writing \"{}\" failed; expected a writable path", path));
   }
-  std::filesystem::rename(temp, path, ec);
+  ReplaceFile(temp, path, ec);
   if (ec) {
     std::filesystem::remove(temp, ec);
     throw InputError("--csv", fmt::format("cannot rename the output into \"{}\"", path));

@@ -5,7 +5,31 @@
 #include <stdexcept>
 #include <system_error>
 
+#if defined(__linux__)
+#include <fcntl.h>  // renameat2, RENAME_EXCHANGE, AT_FDCWD (glibc 2.28)
+#include <stdio.h>
+#endif
+
 namespace omnisteer {
+
+void ReplaceFile(const std::filesystem::path& from, const std::filesystem::path& to,
+                 std::error_code& ec) noexcept {
+  ec.clear();
+#if defined(__linux__) && defined(RENAME_EXCHANGE)
+  // `to` is a file: swap the two names atomically, then remove the old file (now under
+  // `from`); no `to` yet, anything else there (a folder stays and the rename fails), or no
+  // exchange on this file system: the plain rename below
+  std::error_code status_ec;
+  if (std::filesystem::symlink_status(to, status_ec).type() ==
+          std::filesystem::file_type::regular &&
+      ::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_EXCHANGE) == 0) {
+    std::error_code ignored;  // a left-over old file loses nothing
+    std::filesystem::remove(from, ignored);
+    return;
+  }
+#endif
+  std::filesystem::rename(from, to, ec);
+}
 
 void WriteTextAtomically(const std::string& text, const std::filesystem::path& path) {
   std::filesystem::path tmp = path;
@@ -24,7 +48,7 @@ void WriteTextAtomically(const std::string& text, const std::filesystem::path& p
     throw std::runtime_error("cannot write " + tmp.string());
   }
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  ReplaceFile(tmp, path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ignored);
     throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +

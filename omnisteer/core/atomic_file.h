@@ -6,8 +6,18 @@
 
 #include <filesystem>
 #include <string>
+#include <system_error>
 
 namespace omnisteer {
+
+/// Moves the complete file `from` to `to`, replacing a `to` that exists so that a reader sees
+/// either the old or the new file, never neither or half. Where the system can, the two are
+/// exchanged in one step and the old file is then removed: a plain rename over an existing
+/// file makes ext4 write the new file's data out at once (its `auto_da_alloc` guard against
+/// an unsynced replace), which costs about 1 ms per MB. On failure `to` stays as it was and
+/// `ec` says why.
+void ReplaceFile(const std::filesystem::path& from, const std::filesystem::path& to,
+                 std::error_code& ec) noexcept;
 
 /// Writes `text` to `path` atomically (see the file comment); throws std::runtime_error naming
 /// the file when it cannot be created, written or renamed (e.g. a missing folder).

@@ -12,6 +12,7 @@
 #include <system_error>
 #include <thread>
 
+#include "omnisteer/core/atomic_file.h"
 #include "omnisteer/io/number_text.h"
 
 namespace omnisteer::io {
@@ -281,7 +282,7 @@ void CsvFile::Close() {
   row_start_ = next_ = end_ = nullptr;
   writer->Finish();
   std::error_code ec;
-  std::filesystem::rename(tmp_path_, path_, ec);
+  ReplaceFile(tmp_path_, path_, ec);
   if (ec) {
     throw std::runtime_error("cannot rename " + tmp_path_.string() + " to " + path_.string() +
                              ": " + ec.message());

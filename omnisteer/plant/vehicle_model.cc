@@ -47,8 +47,8 @@ Eigen::Quaterniond ExpMap(const Eigen::Vector3d& theta) {
 
 /// Whether the chassis state is finite (the wheels' states are checked lane by lane).
 bool ChassisIsFinite(const VehicleState& s) {
-  return s.position_W.allFinite() && s.velocity_B.allFinite() &&
-         s.angular_velocity_B.allFinite() && s.orientation_WB.coeffs().allFinite();
+  return s.position_W.allFinite() && s.velocity_B.allFinite() && s.angular_velocity_B.allFinite() &&
+         s.orientation_WB.coeffs().allFinite();
 }
 
 using lanes::Select;
@@ -66,7 +66,8 @@ static_assert(OMNISTEER_NEXT_FIELD(WheelState, steer_angle, steer_rate) &&
 static_assert(OMNISTEER_NEXT_FIELD(WheelOutput, steer_angle, steer_rate) &&
               OMNISTEER_NEXT_FIELD(WheelOutput, steer_rate, spin_rate) &&
               OMNISTEER_NEXT_FIELD(WheelOutput, spin_rate, fz) &&
-              OMNISTEER_NEXT_FIELD(WheelOutput, fz, fx) && OMNISTEER_NEXT_FIELD(WheelOutput, fx, fy) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, fz, fx) &&
+              OMNISTEER_NEXT_FIELD(WheelOutput, fx, fy) &&
               OMNISTEER_NEXT_FIELD(WheelOutput, fy, mz) &&
               OMNISTEER_NEXT_FIELD(WheelOutput, mz, bore_torque) &&
               OMNISTEER_NEXT_FIELD(WheelOutput, bore_torque, slip_ratio) &&
@@ -109,7 +110,9 @@ struct Vec3Lanes {
 }
 
 /// v + w × r per lane (velocity of a body point r for the body twist v, w).
-[[gnu::always_inline]] inline Vec3Lanes PointVelocity(const Eigen::Vector3d& v, const Eigen::Vector3d& w, const Vec3Lanes& r) {
+[[gnu::always_inline]] inline Vec3Lanes PointVelocity(const Eigen::Vector3d& v,
+                                                      const Eigen::Vector3d& w,
+                                                      const Vec3Lanes& r) {
   return {v.x() + (w.y() * r.z - w.z() * r.y), v.y() + (w.z() * r.x - w.x() * r.z),
           v.z() + (w.x() * r.y - w.y() * r.x)};
 }
@@ -123,8 +126,13 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
   return out;
 }
 
-void Step(const VehicleParams& params, const Road& road, const VehicleInput& input, double dt,
-          VehicleState* state, VehicleOutput* output) noexcept {
+namespace {
+
+/// The step, with the energy terms (kinetic and potential energy, dissipated and drive power)
+/// where `kEnergies`.
+template <bool kEnergies>
+void StepImpl(const VehicleParams& params, const Road& road, const VehicleInput& input, double dt,
+              VehicleState* state, VehicleOutput* output) noexcept {
   VehicleOutput& out = *output;
   const VehicleDerived& d = params.derived;
   const std::size_t n = std::min(params.wheels.size(), kMaxVehicleWheels);
@@ -157,7 +165,7 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
     const double speed = v.norm();
     const double k = 0.5 * params.air_density * params.air_drag_area;
     force_B -= k * speed * v;
-    dissipated += k * speed * speed * speed;
+    if constexpr (kEnergies) dissipated += k * speed * speed * speed;
   }
   const double yaw_rate_W = (rotation * w).z();
   const double two_a = 2.0 * d.contact_half_length;
@@ -245,9 +253,9 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
       for (std::size_t k = 0; k < count; ++k) {
         const double x = centre_W.x[k];
         const double y = centre_W.y[k];
-        height[k] = rough ? road.EnvelopedHeight(x, y, ex_x[k], ex_y[k], two_a,
-                                                 params.contact_samples)
-                          : road.Height(x, y);
+        height[k] =
+            rough ? road.EnvelopedHeight(x, y, ex_x[k], ex_y[k], two_a, params.contact_samples)
+                  : road.Height(x, y);
         mu[k] = std::max(road.Friction(x, y), 0.0);
       }
     }
@@ -262,8 +270,10 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
     const Lanes fz = SelectOrZero(
         in_contact,
         lanes::Max(Splat(0.0), d.vertical_stiffness * rho + d.vertical_damping * rho_rate));
-    spring_energy_lanes += SelectOrZero(in_contact, 0.5 * d.vertical_stiffness * rho * rho);
-    dissipated_lanes += SelectOrZero(in_contact, (fz - d.vertical_stiffness * rho) * rho_rate);
+    if constexpr (kEnergies) {
+      spring_energy_lanes += SelectOrZero(in_contact, 0.5 * d.vertical_stiffness * rho * rho);
+      dissipated_lanes += SelectOrZero(in_contact, (fz - d.vertical_stiffness * rho) * rho_rate);
+    }
     const Lanes lever = Select(in_contact, distance, Splat(d.unloaded_radius));
     const Vec3Lanes contact_W{centre_W.x + lever * down_W.x, centre_W.y + lever * down_W.y,
                               centre_W.z + lever * down_W.z};
@@ -340,13 +350,15 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
         loaded,
         lanes::Clamp(bore0 * (1.0 + decay) + wheel_yaw_rate * dt * phi, -twist_limit, twist_limit));
     const Lanes twist_rate = (twist - bore0) * inv_dt;
-    const Lanes bore = SelectOrZero(
-        loaded, lanes::Clamp(-d.bore_stiffness * twist - d.bore_damping * twist_rate, -bore_limit,
-                             bore_limit));
-    dissipated_lanes += SelectOrZero(
-        loaded, -bore * wheel_yaw_rate -
-                    0.5 * d.bore_stiffness * (twist * twist - bore0 * bore0) * inv_dt -
-                    mz * wheel_yaw_rate);
+    const Lanes bore =
+        SelectOrZero(loaded, lanes::Clamp(-d.bore_stiffness * twist - d.bore_damping * twist_rate,
+                                          -bore_limit, bore_limit));
+    if constexpr (kEnergies) {
+      dissipated_lanes += SelectOrZero(
+          loaded, -bore * wheel_yaw_rate -
+                      0.5 * d.bore_stiffness * (twist * twist - bore0 * bore0) * inv_dt -
+                      mz * wheel_yaw_rate);
+    }
 
     // --- 3. motor through the gear: losses both ways (regeneration needs ratio/η at the wheel)
     const Lanes demand = SelectOrZero(lanes::IsFinite(motor_in), motor_in);
@@ -354,8 +366,8 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
     Lanes motor_limit = MotorTorqueLimit(motor, omega);
     if (!motor.regenerative) motor_limit = Select(regenerating, Splat(0.0), motor_limit);
     const Lanes motor_torque = lanes::Clamp(demand, -motor_limit, motor_limit);
-    const Lanes drive_torque = motor_torque * Select(regenerating, Splat(regen_gain),
-                                                     Splat(drive_gain));
+    const Lanes drive_torque =
+        motor_torque * Select(regenerating, Splat(regen_gain), Splat(drive_gain));
 
     // spin DOF with the friction brake as discrete-time Coulomb friction
     const Lanes free_torque = drive_torque - re * fx + my;
@@ -374,29 +386,29 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
         SelectOrZero(friction_cap > 0.0, spin_friction * (brake_cap / friction_cap));
     const Lanes omega_new = omega_free - dt * spin_friction * wl.inv_spin_inertia;
     const Lanes omega_mid = 0.5 * (omega + omega_new);
-    dissipated_lanes += spin_friction * omega_mid;
+    if constexpr (kEnergies) dissipated_lanes += spin_friction * omega_mid;
 
     // steering DOF: joint damping, discrete-time Coulomb friction, hard stops
     const Lanes steer_torque = SelectOrZero(lanes::IsFinite(steer_in), steer_in);
     const Lanes tyre_moment = mz + bore;
     const Lanes joint_free = steer_torque + tyre_moment - wl.steer_damping * rate;
     const Lanes rate_free = rate + dt * joint_free * wl.inv_steer_inertia;
-    const Lanes joint_friction = lanes::Clamp(wl.steer_inertia * rate_free * inv_dt,
-                                              -wl.steer_friction, wl.steer_friction);
+    const Lanes joint_friction =
+        lanes::Clamp(wl.steer_inertia * rate_free * inv_dt, -wl.steer_friction, wl.steer_friction);
     const Lanes rate_slid = rate_free - dt * joint_friction * wl.inv_steer_inertia;
     const Lanes angle = delta + dt * rate_slid;
     const LaneMask past_max = angle > wl.max_steer_angle;
     const LaneMask past_min = angle < wl.min_steer_angle;
     const Lanes angle_stopped =
         Select(past_max, wl.max_steer_angle, Select(past_min, wl.min_steer_angle, angle));
-    const Lanes rate_stopped =
-        Select(past_max, lanes::Min(rate_slid, 0.0),
-               Select(past_min, lanes::Max(rate_slid, 0.0), rate_slid));
+    const Lanes rate_stopped = Select(past_max, lanes::Min(rate_slid, 0.0),
+                                      Select(past_min, lanes::Max(rate_slid, 0.0), rate_slid));
     const Lanes rate_new = SelectOrZero(wl.steer_free, rate_stopped);
     const Lanes angle_new = Select(wl.steer_free, angle_stopped, delta);
-    dissipated_lanes +=
-        SelectOrZero(wl.steer_free, wl.steer_damping * rate * rate + joint_friction * rate_new);
-    const Lanes steer_rate_mid = 0.5 * (rate + rate_new);
+    if constexpr (kEnergies) {
+      dissipated_lanes +=
+          SelectOrZero(wl.steer_free, wl.steer_damping * rate * rate + joint_friction * rate_new);
+    }
     // the joint passes the tyre moment on, minus what accelerates the steering inertia
     const Lanes steer_reaction = tyre_moment - wl.steer_inertia * (rate_new - rate) * inv_dt;
 
@@ -407,21 +419,24 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
     wheel_force_B.x += tyre_force_B.x;
     wheel_force_B.y += tyre_force_B.y;
     wheel_force_B.z += tyre_force_B.z;
-    wheel_moment_B.x += r_contact_B.y * tyre_force_B.z - r_contact_B.z * tyre_force_B.y +
-                        spin_moment * spin_B.x;
-    wheel_moment_B.y += r_contact_B.z * tyre_force_B.x - r_contact_B.x * tyre_force_B.z +
-                        spin_moment * spin_B.y;
-    wheel_moment_B.z += r_contact_B.x * tyre_force_B.y - r_contact_B.y * tyre_force_B.x +
-                        steer_reaction;
+    wheel_moment_B.x +=
+        r_contact_B.y * tyre_force_B.z - r_contact_B.z * tyre_force_B.y + spin_moment * spin_B.x;
+    wheel_moment_B.y +=
+        r_contact_B.z * tyre_force_B.x - r_contact_B.x * tyre_force_B.z + spin_moment * spin_B.y;
+    wheel_moment_B.z +=
+        r_contact_B.x * tyre_force_B.y - r_contact_B.y * tyre_force_B.x + steer_reaction;
 
-    // powers: slip as applied (the chassis sees Re·Fx about the spin axis, the wheel −Re·Fx)
-    const Lanes spin_pitch = spin_B.x * w.x() + spin_B.y * w.y();
-    const Lanes contact_vx = contact_velocity_W.x * ex_x + contact_velocity_W.y * ex_y;
-    dissipated_lanes +=
-        -fx * (contact_vx + re * spin_pitch - re * omega_mid) - fy * vsy - my * omega_mid;
-    drive_power_lanes += drive_torque * omega_mid + steer_torque * steer_rate_mid;
-    wheel_energy_lanes +=
-        0.5 * wl.spin_inertia * omega * omega + 0.5 * wl.steer_inertia * rate * rate;
+    if constexpr (kEnergies) {
+      // powers: slip as applied (the chassis sees Re·Fx about the spin axis, the wheel −Re·Fx)
+      const Lanes spin_pitch = spin_B.x * w.x() + spin_B.y * w.y();
+      const Lanes contact_vx = contact_velocity_W.x * ex_x + contact_velocity_W.y * ex_y;
+      const Lanes steer_rate_mid = 0.5 * (rate + rate_new);
+      dissipated_lanes +=
+          -fx * (contact_vx + re * spin_pitch - re * omega_mid) - fy * vsy - my * omega_mid;
+      drive_power_lanes += drive_torque * omega_mid + steer_torque * steer_rate_mid;
+      wheel_energy_lanes +=
+          0.5 * wl.spin_inertia * omega * omega + 0.5 * wl.steer_inertia * rate * rate;
+    }
 
     // the new state and the outputs of these wheels (a lifted wheel keeps no slip)
     const Lanes kappa_kept = SelectOrZero(loaded, kappa);
@@ -466,24 +481,24 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
     for (std::size_t k = 0; k < count; ++k) out.wheels_lifted += loaded[k] != 0 ? 0 : 1;
     wheels_finite |= ~wl.active;
   }
-  const Lanes forces = lanes::Sums(wheel_force_B.x, wheel_force_B.y, wheel_force_B.z, wheel_moment_B.x);
+  const Lanes forces =
+      lanes::Sums(wheel_force_B.x, wheel_force_B.y, wheel_force_B.z, wheel_moment_B.x);
   const Lanes moments_powers =
       lanes::Sums(wheel_moment_B.y, wheel_moment_B.z, dissipated_lanes, drive_power_lanes);
-  const Lanes energies = lanes::Sums(spring_energy_lanes, wheel_energy_lanes, Lanes{}, Lanes{});
   force_B += Eigen::Vector3d(forces[0], forces[1], forces[2]);
   const Eigen::Vector3d moment_B(forces[3], moments_powers[0], moments_powers[1]);
-  dissipated += moments_powers[2];
-  const double drive_power = moments_powers[3];
-  const double spring_energy = energies[0];
-  const double wheel_energy = energies[1];
-
-  // energies of the state at the start of the step (the instant of the forces)
   const Eigen::Matrix3d& inertia = params.inertia_B;
-  out.kinetic_energy =
-      0.5 * params.mass * v.squaredNorm() + 0.5 * w.dot(inertia * w) + wheel_energy;
-  out.potential_energy = mg * s.position_W.z() + spring_energy;
-  out.dissipated_power = dissipated;
-  out.drive_power = drive_power;
+  if constexpr (kEnergies) {
+    // energies of the state at the start of the step (the instant of the forces)
+    const Lanes energies = lanes::Sums(spring_energy_lanes, wheel_energy_lanes, Lanes{}, Lanes{});
+    out.kinetic_energy =
+        0.5 * params.mass * v.squaredNorm() + 0.5 * w.dot(inertia * w) + energies[1];
+    out.potential_energy = mg * s.position_W.z() + energies[0];
+    out.dissipated_power = dissipated + moments_powers[2];
+    out.drive_power = moments_powers[3];
+  } else {
+    out.kinetic_energy = out.potential_energy = out.dissipated_power = out.drive_power = 0.0;
+  }
 
   // chassis Newton–Euler in B, semi-implicit Euler: velocities first, then the pose
   const Eigen::Vector3d acceleration_B = force_B / params.mass;
@@ -506,7 +521,7 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
   // ZYX Euler angles, the three at once: yaw = atan2(r10, r00), roll = atan2(r21, r22),
   // pitch = asin(−r20) = atan2(−r20, √(r21² + r22²))
   const Lanes angles =
-      lanes::Atan2(Lanes{r_new(1, 0), r_new(2, 1),  -r_new(2, 0), 0.0},
+      lanes::Atan2(Lanes{r_new(1, 0), r_new(2, 1), -r_new(2, 0), 0.0},
                    Lanes{r_new(0, 0), r_new(2, 2),
                          std::sqrt(r_new(2, 1) * r_new(2, 1) + r_new(2, 2) * r_new(2, 2)), 1.0});
   out.pose.theta = angles[0];
@@ -518,6 +533,17 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
   out.speed = std::sqrt(v_new.x() * v_new.x() + v_new.y() * v_new.y());
   out.finite = ChassisIsFinite(s) && !lanes::Any(~wheels_finite) &&
                std::isfinite(out.dissipated_power) && std::isfinite(out.kinetic_energy);
+}
+
+}  // namespace
+
+void Step(const VehicleParams& params, const Road& road, const VehicleInput& input, double dt,
+          VehicleState* state, VehicleOutput* output, Energies energies) noexcept {
+  if (energies == Energies::kComputed) {
+    StepImpl<true>(params, road, input, dt, state, output);
+  } else {
+    StepImpl<false>(params, road, input, dt, state, output);
+  }
 }
 
 }  // namespace omnisteer::plant

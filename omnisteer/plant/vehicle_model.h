@@ -87,13 +87,13 @@ inline constexpr std::size_t kWheelBatches = (kMaxVehicleWheels + kLaneWidth - 1
 /// The per-wheel constants of kLaneWidth wheels, one per lane (lane k of batch b is wheel
 /// kLaneWidth·b + k; lanes past the last wheel are inactive and hold harmless values).
 struct WheelLanes {
-  LaneMask active{};                   ///< the lane is a wheel
-  Lanes x{}, y{};                      ///< wheel centre in B [m]
-  Lanes mirror = lanes::Splat(1.0);    ///< −1: mirrored tyre
+  LaneMask active{};                 ///< the lane is a wheel
+  Lanes x{}, y{};                    ///< wheel centre in B [m]
+  Lanes mirror = lanes::Splat(1.0);  ///< −1: mirrored tyre
   Lanes steer_inertia = lanes::Splat(1.0), inv_steer_inertia = lanes::Splat(1.0);
-  Lanes steer_damping{}, steer_friction{};        ///< [N m s/rad], [N m]
-  Lanes min_steer_angle{}, max_steer_angle{};     ///< [rad]
-  LaneMask steer_free{};                          ///< joint not locked
+  Lanes steer_damping{}, steer_friction{};     ///< [N m s/rad], [N m]
+  Lanes min_steer_angle{}, max_steer_angle{};  ///< [rad]
+  LaneMask steer_free{};                       ///< joint not locked
   Lanes spin_inertia = lanes::Splat(1.0), inv_spin_inertia = lanes::Splat(1.0);
 };
 
@@ -105,7 +105,7 @@ struct VehicleDerived {
   std::array<double, kMaxVehicleWheels> static_load{};          ///< Fz at rest on flat ground [N]
   std::array<double, kMaxVehicleWheels> static_deflection{};    ///< ρ at rest [m]
   std::array<double, kMaxVehicleWheels> spin_inertia{};         ///< J_w + ratio²·J_rotor [kg m^2]
-  std::array<WheelLanes, kWheelBatches> wheel_lanes{};           ///< the wheels, per lane
+  std::array<WheelLanes, kWheelBatches> wheel_lanes{};          ///< the wheels, per lane
   double static_pitch = 0.0;     ///< pitch at rest on flat ground [rad] (uneven static deflection)
   double static_roll = 0.0;      ///< roll at rest on flat ground [rad]
   double unloaded_radius = 0.0;  ///< R0 [m]
@@ -125,8 +125,8 @@ struct VehicleDerived {
   /// R0·QSY1·LMY [m]: below VXLOW the part of the rolling resistance that the Magic Formula
   /// fades out acts as Coulomb friction of up to this·Fz·(1 − |Vx|/VXLOW) on the spin DOF
   double rolling_resistance_arm = 0.0;
-  double low_speed = 1.0;  ///< VXLOW [m/s]
-  MagicFormulaConstants tyre_constants;     ///< per-file constants of `tyre`
+  double low_speed = 1.0;                    ///< VXLOW [m/s]
+  MagicFormulaConstants tyre_constants;      ///< per-file constants of `tyre`
   RelaxationConstants relaxation_constants;  ///< `relaxation` with tan(max_abs_alpha)
 };
 
@@ -254,6 +254,12 @@ struct VehicleOutput {
   bool finite = true;             ///< false: the state became non-finite (the run must end)
 };
 
+/// Whether a step computes the energy terms of `VehicleOutput` (kinetic and potential energy,
+/// dissipated and drive power: the energy balance of the tests and of a user's own checks).
+/// A loop that reads none of them skips them (they are then 0); the motion is the same to
+/// the bit either way.
+enum class Energies { kComputed, kSkipped };
+
 /// Advances the vehicle by `dt` [s].
 VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleInput& input,
                    double dt, VehicleState* state) noexcept;
@@ -263,7 +269,8 @@ VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleI
 /// as they are; a refused step, with params not made or dt not > 0, sets only `wheel_count`,
 /// `wheels_lifted` and `finite` = false). Bit-identical to the form above.
 void Step(const VehicleParams& params, const Road& road, const VehicleInput& input, double dt,
-          VehicleState* state, VehicleOutput* out) noexcept;
+          VehicleState* state, VehicleOutput* out,
+          Energies energies = Energies::kComputed) noexcept;
 
 /// Effective rolling radius at tyre deflection `deflection` [m] (PAC2002 with BREFF, DREFF,
 /// FREFF: Re = R0 − (Fz0/Cz)·(DREFF·atan(BREFF·ρd) + FREFF·ρd), ρd = ρ·Cz/Fz0; without them

@@ -16,6 +16,8 @@
 #include <system_error>
 #include <thread>
 
+#include "omnisteer/core/atomic_file.h"
+
 namespace omnisteer::report {
 
 namespace {
@@ -199,7 +201,7 @@ std::vector<fs::path> RenderPngs(const fs::path& html, const std::vector<std::st
                                ") wrote no image for figure '" + j.figure + "' (exit status " +
                                std::to_string(status) + "); it printed:\n" + printed);
     }
-    fs::rename(j.tmp, j.out, ec);
+    ReplaceFile(j.tmp, j.out, ec);
     if (ec) throw std::runtime_error("cannot rename " + j.tmp.string() + ": " + ec.message());
   };
 

@@ -385,7 +385,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
             std::max(result.max_abs_body_angle_error_rad, std::abs(command.twist.body_angle.error));
       }
     }
-    plant::Step(vehicle, *setup.road, input, dt, &state, &output);
+    plant::Step(vehicle, *setup.road, input, dt, &state, &output, plant::Energies::kSkipped);
     const double t_end = t + dt;
     AccumulateSummary(summary_params, vehicle, rig, output, rig_out, t_end, &summary_state);
     CountConesHit(cone_windows, footprint, output.pose, &cone_hit);

@@ -71,10 +71,9 @@ ScenarioSetup MakeScenarioSetup(const ScenarioSpec& spec) {
   std::array<double, kMaxVehicleWheels> angles{};
   SteerTargets(setup.rig, 0.0, angles.data(), nullptr, nullptr);
   const std::span<const double> steer(angles.data(), setup.vehicle.wheels.size());
-  setup.initial_state =
-      plant::InitialState(setup.vehicle, *setup.road,
-                          Pose2{spec.initial.x, spec.initial.y, spec.initial.yaw},
-                          spec.initial.speed, steer);
+  setup.initial_state = plant::InitialState(setup.vehicle, *setup.road,
+                                            Pose2{spec.initial.x, spec.initial.y, spec.initial.yaw},
+                                            spec.initial.speed, steer);
   // the steered wheels start on their profiles: at the target rate too (a sine starts moving)
   std::array<double, kMaxVehicleWheels> rates{};
   SteerTargets(setup.rig, 0.0, nullptr, rates.data(), nullptr);
@@ -107,7 +106,7 @@ RunSummary RunScenario(const ScenarioSetup& setup, const RunOptions& options, Re
   for (; tick < setup.tick_count; ++tick) {
     const double t = static_cast<double>(tick) * dt;
     const OpenLoopOutput rig = StepOpenLoop(setup.rig, t, state, dt, &rig_state);
-    plant::Step(vehicle, road, rig.input, dt, &state, &output);
+    plant::Step(vehicle, road, rig.input, dt, &state, &output, plant::Energies::kSkipped);
     const double t_end = static_cast<double>(tick + 1) * dt;
     if (!output.finite) {
       // keep the failing step in the time series, then stop

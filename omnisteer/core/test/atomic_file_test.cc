@@ -1,13 +1,15 @@
 #include "omnisteer/core/atomic_file.h"
-#include "omnisteer/core/test/temp_dir.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "omnisteer/core/test/temp_dir.h"
 
 namespace omnisteer {
 namespace {
@@ -46,6 +48,38 @@ TEST(AtomicFileTest, AFailedWriteKeepsTheExistingFileAndNamesThePath) {
   EXPECT_THROW(WriteTextAtomically("x", dir / "no" / "such" / "d.txt"), std::runtime_error);
   EXPECT_FALSE(fs::exists(dir / "no"));
   EXPECT_EQ(Read(dir / "b.txt"), "kept");
+}
+
+TEST(AtomicFileTest, ReplaceFileReplacesCreatesAndRefusesAFolder) {
+  const fs::path dir = test_support::FreshTempDir("atomic_file_replace");
+  const auto write = [](const fs::path& p, const std::string& text) {
+    std::ofstream(p, std::ios::binary) << text;
+  };
+  std::error_code ec;
+  // no file there yet: moved into place
+  write(dir / "new.tmp", "one");
+  ReplaceFile(dir / "new.tmp", dir / "a.csv", ec);
+  EXPECT_FALSE(ec) << ec.message();
+  EXPECT_EQ(Read(dir / "a.csv"), "one");
+  EXPECT_FALSE(fs::exists(dir / "new.tmp"));
+  // a file there: replaced, and the old one is gone rather than left under the temporary name
+  write(dir / "new.tmp", "two, longer");
+  ReplaceFile(dir / "new.tmp", dir / "a.csv", ec);
+  EXPECT_FALSE(ec) << ec.message();
+  EXPECT_EQ(Read(dir / "a.csv"), "two, longer");
+  EXPECT_FALSE(fs::exists(dir / "new.tmp"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  // a folder there: an error, the folder and the new file stay where they are
+  fs::create_directories(dir / "b.csv" / "inside");
+  write(dir / "new.tmp", "three");
+  ReplaceFile(dir / "new.tmp", dir / "b.csv", ec);
+  EXPECT_TRUE(ec);
+  EXPECT_TRUE(fs::is_directory(dir / "b.csv" / "inside"));
+  EXPECT_EQ(Read(dir / "new.tmp"), "three");
+  // a missing source: an error, the file there is kept
+  ReplaceFile(dir / "missing.tmp", dir / "a.csv", ec);
+  EXPECT_TRUE(ec);
+  EXPECT_EQ(Read(dir / "a.csv"), "two, longer");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <iterator>
 #include <string>
@@ -369,10 +370,11 @@ TEST(VehicleModelTest, SteadyLowSpeedCorneringHasLateralAccelerationVSquaredOver
   // 4 s of turning at 0.3 rad/s: the orientation stays a unit quaternion, and the output yaw is
   // the yaw of that final orientation
   EXPECT_NEAR(s.orientation_WB.norm(), 1.0, 1e-14);
-  EXPECT_NEAR(out.pose.theta, std::atan2(2.0 * (s.orientation_WB.w() * s.orientation_WB.z() +
-                                                s.orientation_WB.x() * s.orientation_WB.y()),
-                                         1.0 - 2.0 * (s.orientation_WB.y() * s.orientation_WB.y() +
-                                                      s.orientation_WB.z() * s.orientation_WB.z())),
+  EXPECT_NEAR(out.pose.theta,
+              std::atan2(2.0 * (s.orientation_WB.w() * s.orientation_WB.z() +
+                                s.orientation_WB.x() * s.orientation_WB.y()),
+                         1.0 - 2.0 * (s.orientation_WB.y() * s.orientation_WB.y() +
+                                      s.orientation_WB.z() * s.orientation_WB.z())),
               1e-12);
   EXPECT_GT(out.pose.theta, 0.9);  // 4 s at ≈ 0.3 rad/s
 }
@@ -515,7 +517,8 @@ TEST(VehicleModelTest, StepIntoAKeptOutputGivesTheReturnedOutput) {
                 same(returned.twist_B.vy, kept.twist_B.vy) &&
                 same(returned.twist_B.omega, kept.twist_B.omega))
         << k;
-    for (int j = 0; j < 3; ++j) ASSERT_TRUE(same(returned.acceleration_B(j), kept.acceleration_B(j)));
+    for (int j = 0; j < 3; ++j)
+      ASSERT_TRUE(same(returned.acceleration_B(j), kept.acceleration_B(j)));
     ASSERT_TRUE(same(returned.kinetic_energy, kept.kinetic_energy) &&
                 same(returned.potential_energy, kept.potential_energy) &&
                 same(returned.dissipated_power, kept.dissipated_power) &&
@@ -526,17 +529,18 @@ TEST(VehicleModelTest, StepIntoAKeptOutputGivesTheReturnedOutput) {
     for (int i = 0; i < returned.wheel_count; ++i) {
       const WheelOutput& r = returned.wheels[i];
       const WheelOutput& q = kept.wheels[i];
-      const double rv[] = {r.steer_angle, r.steer_rate,   r.spin_rate,    r.fz,
-                           r.fx,          r.fy,           r.mz,           r.bore_torque,
-                           r.slip_ratio,  r.slip_angle,   r.camber,       r.motor_torque,
+      const double rv[] = {r.steer_angle,  r.steer_rate,   r.spin_rate,    r.fz,
+                           r.fx,           r.fy,           r.mz,           r.bore_torque,
+                           r.slip_ratio,   r.slip_angle,   r.camber,       r.motor_torque,
                            r.drive_torque, r.brake_torque, r.steer_torque, r.effective_radius,
-                           r.mu,          r.contact_x,    r.contact_y};
-      const double qv[] = {q.steer_angle, q.steer_rate,   q.spin_rate,    q.fz,
-                           q.fx,          q.fy,           q.mz,           q.bore_torque,
-                           q.slip_ratio,  q.slip_angle,   q.camber,       q.motor_torque,
+                           r.mu,           r.contact_x,    r.contact_y};
+      const double qv[] = {q.steer_angle,  q.steer_rate,   q.spin_rate,    q.fz,
+                           q.fx,           q.fy,           q.mz,           q.bore_torque,
+                           q.slip_ratio,   q.slip_angle,   q.camber,       q.motor_torque,
                            q.drive_torque, q.brake_torque, q.steer_torque, q.effective_radius,
-                           q.mu,          q.contact_x,    q.contact_y};
-      for (std::size_t f = 0; f < std::size(rv); ++f) ASSERT_TRUE(same(rv[f], qv[f])) << k << " " << f;
+                           q.mu,           q.contact_x,    q.contact_y};
+      for (std::size_t f = 0; f < std::size(rv); ++f)
+        ASSERT_TRUE(same(rv[f], qv[f])) << k << " " << f;
       ASSERT_EQ(r.in_contact, q.in_contact);
       ASSERT_EQ(r.motor_saturated, q.motor_saturated);
     }
@@ -544,6 +548,48 @@ TEST(VehicleModelTest, StepIntoAKeptOutputGivesTheReturnedOutput) {
   EXPECT_GT(lifted_steps, 0);  // the hop lifted the wheels
   EXPECT_EQ(a.position_W, b.position_W);
   EXPECT_EQ(a.orientation_WB.coeffs(), b.orientation_WB.coeffs());
+}
+
+// skipping the energy terms changes no bit of the motion, and leaves those terms at 0
+TEST(VehicleModelTest, SkippedEnergiesLeaveTheMotionAsItIs) {
+  const VehicleParams& p = Robot();
+  const Road road = RoughRoad();
+  VehicleState a = InitialState(p, road, Pose2{}, 5.0);
+  VehicleState b = a;
+  VehicleOutput computed;
+  VehicleOutput skipped;
+  for (int k = 0; k < 3000; ++k) {
+    const VehicleInput in = VaryingInput(k, 20.0);
+    if (k == 1000) a.velocity_B.z() = b.velocity_B.z() = 1.5;  // a hop: the wheels lift
+    Step(p, road, in, kDt, &a, &computed, Energies::kComputed);
+    Step(p, road, in, kDt, &b, &skipped, Energies::kSkipped);
+    ASSERT_EQ(std::memcmp(a.position_W.data(), b.position_W.data(), 3 * sizeof(double)), 0) << k;
+    ASSERT_EQ(std::memcmp(a.orientation_WB.coeffs().data(), b.orientation_WB.coeffs().data(),
+                          4 * sizeof(double)),
+              0)
+        << k;
+    ASSERT_EQ(std::memcmp(a.velocity_B.data(), b.velocity_B.data(), 3 * sizeof(double)), 0) << k;
+    ASSERT_EQ(
+        std::memcmp(a.angular_velocity_B.data(), b.angular_velocity_B.data(), 3 * sizeof(double)),
+        0)
+        << k;
+    ASSERT_EQ(std::memcmp(a.wheels.data(), b.wheels.data(), sizeof(a.wheels)), 0) << k;
+    for (int i = 0; i < computed.wheel_count; ++i) {  // the doubles, then the flags
+      ASSERT_EQ(
+          std::memcmp(&computed.wheels[i], &skipped.wheels[i], offsetof(WheelOutput, in_contact)),
+          0)
+          << k;
+      ASSERT_EQ(computed.wheels[i].in_contact, skipped.wheels[i].in_contact);
+      ASSERT_EQ(computed.wheels[i].motor_saturated, skipped.wheels[i].motor_saturated);
+    }
+    ASSERT_EQ(skipped.kinetic_energy, 0.0);
+    ASSERT_EQ(skipped.potential_energy, 0.0);
+    ASSERT_EQ(skipped.dissipated_power, 0.0);
+    ASSERT_EQ(skipped.drive_power, 0.0);
+    ASSERT_EQ(computed.finite, skipped.finite);
+  }
+  EXPECT_GT(computed.kinetic_energy, 0.0);  // the computed ones are there
+  EXPECT_GT(computed.potential_energy, 0.0);
 }
 
 // a uniform road (flat, one μ) skips the per-wheel road queries; a friction patch the vehicle
