@@ -97,12 +97,19 @@ void BM_Iso3888WholeRun(benchmark::State& state) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "omnisteer_run_bench";
   std::filesystem::create_directories(dir);
   sim::ClosedLoopSummary s;
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
   double total = 0.0;
+  double read = 0.0;  // the phases: scenario file, setup (reference, controller, road), loop
+  double set_up = 0.0;
+  double loop = 0.0;
   long long runs = 0;
   for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     const sim::ScenarioSpec spec = sim::ReadScenarioFile(kDefaultManoeuvre);
+    const auto read_end = Clock::now();
     const sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
+    const auto setup_end = Clock::now();
     {
       io::ClosedLoopCsvWriter csv(dir / "timeseries.csv");
       s = sim::RunClosedLoop(setup, &csv);
@@ -110,10 +117,21 @@ void BM_Iso3888WholeRun(benchmark::State& state) {
     io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(s, spec, setup.vehicle),
                             dir / "summary.json");
     io::WriteRunDescription(io::ClosedLoopRunDescription(spec.name, setup), dir);
-    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto end = Clock::now();
+    total += seconds(end - start);
+    read += seconds(read_end - start);
+    set_up += seconds(setup_end - read_end);
+    loop += s.run.wall_time_s;
     ++runs;
   }
   ReportClosedLoop(state, s, total / static_cast<double>(runs));
+  // where the time goes, per run [ms]: the loop with its recorder, and the rest (the files'
+  // completion, summary.json, run.json, reference.csv)
+  const double n = static_cast<double>(runs);
+  state.counters["read_ms"] = 1e3 * read / n;
+  state.counters["setup_ms"] = 1e3 * set_up / n;
+  state.counters["loop_ms"] = 1e3 * loop / n;
+  state.counters["rest_ms"] = 1e3 * (total - read - set_up - loop) / n;
 }
 BENCHMARK(BM_Iso3888WholeRun)->Unit(benchmark::kMillisecond);
 
