@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "bench/hardware_counters.h"
 #include "omnisteer/control/motion_controller.h"
 #include "omnisteer/trajectory/generators.h"
 #include "omnisteer/trajectory/reference_builder.h"
@@ -18,6 +19,8 @@ void BM_MotionControllerStep(benchmark::State& state) {
   const MotionControllerModel model = MakeMotionController({});
   MotionControllerState controller;
   long k = 0;
+  bench::HardwareCounters counters;
+  counters.Start();
   for (auto _ : state) {
     // a robot driving along the lane change at 30 km/h with a small offset
     RobotMeasurement m;
@@ -33,6 +36,8 @@ void BM_MotionControllerStep(benchmark::State& state) {
     benchmark::DoNotOptimize(out);
     ++k;
   }
+  counters.Stop();
+  counters.Report(state, static_cast<double>(state.iterations()), "step");
 }
 BENCHMARK(BM_MotionControllerStep);
 

@@ -5,7 +5,6 @@
 // summary.json, run.json and reference.csv; and the `omnisteer run` program itself.
 
 #include <benchmark/benchmark.h>
-
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,10 +12,10 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "bench/hardware_counters.h"
 #include "omnisteer/io/closed_loop_output.h"
 #include "omnisteer/io/csv_writer.h"
 #include "omnisteer/io/json_summary.h"
@@ -43,11 +42,15 @@ void Report(benchmark::State& state, const sim::RunSummary& s) {
 void BM_FullAccelerationNoOutput(benchmark::State& state) {
   const sim::ScenarioSetup& setup = Setup();
   sim::RunSummary s;
+  bench::HardwareCounters counters;
+  counters.Start();
   for (auto _ : state) {
     s = sim::RunScenario(setup, {}, nullptr);
     benchmark::DoNotOptimize(s.final_speed_mps);
   }
+  counters.Stop();
   Report(state, s);
+  counters.Report(state, static_cast<double>(state.iterations() * s.step_count), "step");
 }
 BENCHMARK(BM_FullAccelerationNoOutput)->Unit(benchmark::kMillisecond);
 
@@ -83,11 +86,15 @@ void BM_Iso3888ClosedLoopNoOutput(benchmark::State& state) {
   static const sim::ClosedLoopSetup setup =
       sim::MakeClosedLoopScenario(sim::ReadScenarioFile(kDefaultManoeuvre));
   sim::ClosedLoopSummary s;
+  bench::HardwareCounters counters;
+  counters.Start();
   for (auto _ : state) {
     s = sim::RunClosedLoop(setup, nullptr);
     benchmark::DoNotOptimize(s.max_abs_cross_track_error_m);
   }
+  counters.Stop();
   ReportClosedLoop(state, s, s.run.wall_time_s);
+  counters.Report(state, static_cast<double>(state.iterations() * s.run.step_count), "plant_step");
 }
 BENCHMARK(BM_Iso3888ClosedLoopNoOutput)->Unit(benchmark::kMillisecond);
 
@@ -139,8 +146,7 @@ BENCHMARK(BM_Iso3888WholeRun)->Unit(benchmark::kMillisecond);
 // built-in default manoeuvre, from process start to exit (wall time; the simulated time is
 // read from the summary.json it wrote)
 void BM_CliRunDefault(benchmark::State& state) {
-  const std::string dir =
-      (std::filesystem::temp_directory_path() / "omnisteer_cli_bench").string();
+  const std::string dir = (std::filesystem::temp_directory_path() / "omnisteer_cli_bench").string();
   const std::string program = OMNISTEER_CLI;
   std::string a0 = "omnisteer", a1 = "run", a2 = "-o", a3 = "--quiet";
   std::string a_dir = dir;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "bench/hardware_counters.h"
 #include "omnisteer/plant/tyre/magic_formula_params.h"
 #include "omnisteer/plant/vehicle_model.h"
 
@@ -30,14 +31,18 @@ void RunSteps(benchmark::State& state, const omnisteer::plant::Road& road) {
   long k = 0;
   // one output overwritten by every step, as the simulation loops keep it
   omnisteer::plant::VehicleOutput out;
+  omnisteer::bench::HardwareCounters counters;
+  counters.Start();
   for (auto _ : state) {
     omnisteer::plant::Step(p, road, in, 1e-3, &s, &out);
     benchmark::DoNotOptimize(out);
     // restart a long run before it leaves the rough section
     if (++k % 20000 == 0) s = omnisteer::plant::InitialState(p, road, omnisteer::Pose2{}, 8.0);
   }
+  counters.Stop();
   state.counters["realtime_factor"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * 1e-3, benchmark::Counter::kIsRate);
+  counters.Report(state, static_cast<double>(state.iterations()), "step");
 }
 
 void BM_VehicleStepFlat(benchmark::State& state) {

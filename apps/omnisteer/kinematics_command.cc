@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "apps/omnisteer/command.h"
+#include "apps/omnisteer/number_argument.h"
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/core/units.h"
 #include "omnisteer/kinematics/forward_kinematics.h"
@@ -54,17 +55,6 @@ std::vector<std::string_view> Split(std::string_view s, char separator) {
     if (end == std::string_view::npos) return parts;
     start = end + 1;
   }
-}
-
-// the whole token as a double, or nullopt
-std::optional<double> ParseDouble(std::string_view token) {
-  token = Trim(token);
-  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-  if (token.empty()) return std::nullopt;
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (error != std::errc() || end != token.data() + token.size()) return std::nullopt;
-  return value;
 }
 
 // a comma-separated list of exactly names.size() finite numbers; problems go to `diagnostics`

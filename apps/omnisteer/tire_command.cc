@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "apps/omnisteer/command.h"
+#include "apps/omnisteer/number_argument.h"
 #include "omnisteer/core/atomic_file.h"
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/core/units.h"
@@ -45,23 +46,10 @@ struct Sweep {
 constexpr long kMaxCount = 1000000;
 constexpr std::size_t kMaxRows = 10000000;
 
-std::optional<double> ParseDouble(std::string_view token) {
-  while (!token.empty() && token.front() == ' ') token.remove_prefix(1);
-  while (!token.empty() && token.back() == ' ') token.remove_suffix(1);
-  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-  if (token.empty()) return std::nullopt;
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (error != std::errc() || end != token.data() + token.size() || !std::isfinite(value)) {
-    return std::nullopt;
-  }
-  return value;
-}
-
 /// A finite number within [lo, hi]; a problem naming `option` otherwise.
 std::optional<double> ParseNumber(std::string_view option, const std::string& text, double lo,
                                   double hi, std::string_view expected, Diagnostics* diagnostics) {
-  const std::optional<double> value = ParseDouble(text);
+  const std::optional<double> value = ParseFiniteDouble(text);
   if (!value || *value < lo || *value > hi) {
     diagnostics->Add(std::string(option), fmt::format("found \"{}\"; expected {}", text, expected));
     return std::nullopt;
@@ -92,7 +80,7 @@ std::optional<Sweep> ParseSweep(std::string_view option, const std::string& text
   if (parts.size() != 1 && parts.size() != 3) {
     return bad(fmt::format(" with {} colon-separated parts", parts.size()));
   }
-  const std::optional<double> start = ParseDouble(parts[0]);
+  const std::optional<double> start = ParseFiniteDouble(parts[0]);
   if (!start) return bad(fmt::format(" (\"{}\" is not a finite number)", parts[0]));
   Sweep sweep;
   if (parts.size() == 1) {
@@ -100,9 +88,9 @@ std::optional<Sweep> ParseSweep(std::string_view option, const std::string& text
     sweep.values.push_back(*start);
     return sweep;
   }
-  const std::optional<double> stop = ParseDouble(parts[1]);
+  const std::optional<double> stop = ParseFiniteDouble(parts[1]);
   if (!stop) return bad(fmt::format(" (stop \"{}\" is not a finite number)", parts[1]));
-  const std::optional<double> count = ParseDouble(parts[2]);
+  const std::optional<double> count = ParseFiniteDouble(parts[2]);
   if (!count || *count < 1.0 || *count != std::floor(*count) ||
       *count > static_cast<double>(kMaxCount)) {
     return bad(fmt::format(" (count \"{}\" is not an integer in [1, {}])", parts[2], kMaxCount));
