@@ -119,6 +119,14 @@ if(BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # The test programs' precompiled header: GoogleTest and Eigen, which every test file would
+  # otherwise parse again (2–3.5 s of each one's compile); built once, reused by every test
+  # target (omnisteer_add_test). Linking omnisteer::core gives it the tests' -march.
+  add_library(omnisteer_test_pch OBJECT tests/test_pch.cc)
+  target_link_libraries(omnisteer_test_pch PRIVATE omnisteer::core GTest::gtest Eigen3::Eigen)
+  omnisteer_target_options(omnisteer_test_pch)
+  target_precompile_headers(omnisteer_test_pch PRIVATE <gtest/gtest.h> <Eigen/Dense> <cmath>
+                            <string> <vector>)
 endif()
 
 if(NOT OMNISTEER_BUILD_PROGRAMS AND ((BUILD_TESTING AND OMNISTEER_INTEGRATION_TESTS) OR
