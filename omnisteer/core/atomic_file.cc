@@ -6,8 +6,8 @@
 #include <system_error>
 
 #if defined(__linux__)
-#include <fcntl.h>  // renameat2, RENAME_EXCHANGE, AT_FDCWD (glibc 2.28)
-#include <stdio.h>
+#include <fcntl.h>  // AT_FDCWD
+#include <stdio.h>  // renameat2, RENAME_EXCHANGE (glibc 2.28)
 #endif
 
 namespace omnisteer {
