@@ -10,11 +10,17 @@
 
 namespace omnisteer::cli {
 
+/// `s` without the spaces and tabs around it.
+[[nodiscard]] inline std::string_view Trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
 /// The number the whole of `token` spells, with spaces and tabs around it and a leading '+'
 /// allowed (and "inf" and "nan" as std::from_chars reads them); nullopt for anything else.
 [[nodiscard]] inline std::optional<double> ParseDouble(std::string_view token) {
-  while (!token.empty() && (token.front() == ' ' || token.front() == '\t')) token.remove_prefix(1);
-  while (!token.empty() && (token.back() == ' ' || token.back() == '\t')) token.remove_suffix(1);
+  token = Trim(token);
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);
   if (token.empty()) return std::nullopt;
   double value = 0.0;

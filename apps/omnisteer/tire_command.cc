@@ -3,15 +3,13 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 #include "apps/omnisteer/command.h"
@@ -110,31 +108,19 @@ struct Row {
   plant::MagicFormulaOutput out;
 };
 
-/// Writes the CSV to a temporary file next to `path`, then renames it into place.
+/// Writes the CSV atomically (a temporary file next to `path`, then moved into place).
 void WriteCsv(const std::string& path, const plant::MagicFormulaInput& base,
               const std::vector<Row>& rows) {
-  const std::string temp = path + ".tmp";
-  std::FILE* f = std::fopen(temp.c_str(), "w");
-  if (f == nullptr) {
-    throw InputError("--csv", fmt::format("cannot write \"{}\"; expected a writable path", path));
-  }
   std::string text = "fz,kappa,alpha,gamma,vx,fx,fy,mz\n";
   for (const Row& r : rows) {
     text +=
         fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", base.fz,
                     r.kappa, r.alpha, base.gamma, base.vx, r.out.fx, r.out.fy, r.out.mz);
   }
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  const bool closed = std::fclose(f) == 0;
-  std::error_code ec;
-  if (!written || !closed) {
-    std::filesystem::remove(temp, ec);
-    throw InputError("--csv", fmt::format("writing \"{}\" failed; expected a writable path", path));
-  }
-  ReplaceFile(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw InputError("--csv", fmt::format("cannot rename the output into \"{}\"", path));
+  try {
+    WriteTextAtomically(text, path);
+  } catch (const std::runtime_error& e) {
+    throw InputError("--csv", fmt::format("{}; expected a writable path", e.what()));
   }
 }
 

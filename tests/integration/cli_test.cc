@@ -3,17 +3,18 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/integration/cli_runner.h"
-
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "tests/integration/cli_runner.h"
 
 namespace {
 
@@ -36,6 +37,59 @@ std::vector<double> SplitNumbers(const std::string& line) {
   std::stringstream ss(line);
   for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
   return v;
+}
+
+// `omnisteer tire`: the columns, a kappa range, the ISO signs, and a rerun that replaces the file
+TEST(TireCliTest, WritesTheColumnsOfARangeAndReplacesAnEarlierFile) {
+  const fs::path dir = TempDir("tire_range");
+  const std::string csv = (dir / "tyre.csv").string();
+  const std::string args =
+      "tire data/tyres/robot_10in.tir --fz 726 --kappa \" 0:0.2:5\" "
+      "--alpha +0.05 --csv " +
+      csv;
+  { std::ofstream(csv) << "an earlier file\n"; }
+  for (int run = 0; run < 2; ++run) {
+    const Result r = RunCli(args);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const std::vector<std::string> lines = ReadLines(csv);
+  ASSERT_EQ(lines.size(), 6u);
+  EXPECT_EQ(lines[0], "fz,kappa,alpha,gamma,vx,fx,fy,mz");
+  std::vector<std::vector<double>> rows;
+  for (std::size_t i = 1; i < lines.size(); ++i) rows.push_back(SplitNumbers(lines[i]));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 8u);
+    EXPECT_EQ(rows[i][0], 726.0);
+    EXPECT_NEAR(rows[i][1], 0.05 * static_cast<double>(i), 1e-12);  // 0, 0.05, …, 0.2
+    EXPECT_EQ(rows[i][2], 0.05);
+    EXPECT_LT(rows[i][6], 0.0);  // a positive slip angle: Fy towards −y (ISO)
+  }
+  EXPECT_GT(rows[1][5], rows[0][5]);  // driving slip: Fx forward and growing at first
+  EXPECT_GT(rows[1][5], 0.0);
+  EXPECT_FALSE(fs::exists(csv + ".tmp"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+TEST(TireCliTest, BadValuesAreNamedAtOnceAndTheEarlierFileStays) {
+  const fs::path dir = TempDir("tire_bad");
+  const std::string csv = (dir / "tyre.csv").string();
+  { std::ofstream(csv) << "kept\n"; }
+  const Result r = RunCli(
+      "tire data/tyres/robot_10in.tir --fz 726 --kappa 0:0.2:x --alpha nan "
+      "--csv " +
+      csv);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--kappa"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--alpha"), std::string::npos) << r.output;
+  EXPECT_EQ(ReadLines(csv), std::vector<std::string>{"kept"});
+  // a folder that does not exist: the --csv option is named
+  const Result missing = RunCli(
+      "tire data/tyres/robot_10in.tir --fz 726 --kappa 0 --alpha 0 "
+      "--csv " +
+      (dir / "no" / "tyre.csv").string());
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("--csv"), std::string::npos) << missing.output;
+  EXPECT_FALSE(fs::exists(dir / "no"));
 }
 
 TEST(KinematicsCliTest, StrafeJsonGivesNinetyDegreesOnEveryWheel) {
