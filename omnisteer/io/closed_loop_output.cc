@@ -9,12 +9,6 @@
 
 namespace omnisteer::io {
 
-namespace {
-
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
-}  // namespace
-
 std::vector<std::string> ClosedLoopChannels(const plant::VehicleParams& vehicle) {
   std::vector<std::string> c = {"t[s]",
                                 "x_ref[m]",
@@ -131,24 +125,24 @@ nlohmann::json ClosedLoopSummaryToJson(const sim::ClosedLoopSummary& s,
   j["termination"] = sim::TerminationName(s.termination);
   j["termination_detail"] = s.termination_detail;
   // a commanded twist has no reference: the tracking metrics do not apply (null)
-  auto tracking = [&](double v) { return s.tracking ? Number(v) : nlohmann::json(); };
+  auto tracking = [&](double v) { return s.tracking ? JsonNumber(v) : nlohmann::json(); };
   j["control"] = s.tracking ? "trajectory" : "commanded_twist";
   j["max_abs_cross_track_error_m"] = tracking(s.max_abs_cross_track_error_m);
   j["rms_cross_track_error_m"] = tracking(s.rms_cross_track_error_m);
   j["final_position_error_m"] = tracking(s.final_position_error_m);
   j["max_abs_body_angle_error_rad"] = tracking(s.max_abs_body_angle_error_rad);
-  j["max_abs_drive_torque_command_nm"] = Number(s.max_abs_drive_torque_command_nm);
+  j["max_abs_drive_torque_command_nm"] = JsonNumber(s.max_abs_drive_torque_command_nm);
   j["time_to_goal_s"] = tracking(s.time_to_goal_s);
   j["cones_hit"] = s.cones_hit >= 0 ? nlohmann::json(s.cones_hit) : nlohmann::json();
   nlohmann::json events = nlohmann::json::array();
   for (const control::MonitorEvent& e : s.monitor_events) {
     nlohmann::json ev;
-    ev["time_s"] = Number(e.time);
+    ev["time_s"] = JsonNumber(e.time);
     ev["monitor"] = control::MonitorName(e.monitor);
     ev["wheel"] = e.wheel >= 0 && static_cast<std::size_t>(e.wheel) < vehicle.wheels.size()
                       ? nlohmann::json(vehicle.wheels[e.wheel].name)
                       : nlohmann::json();
-    ev["value"] = Number(e.value);
+    ev["value"] = JsonNumber(e.value);
     ev["severity"] = e.fault ? "fault" : "warning";
     events.push_back(ev);
   }

@@ -9,26 +9,24 @@
 
 namespace omnisteer::io {
 
-namespace {
-
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
-}  // namespace
+nlohmann::json JsonNumber(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 nlohmann::json SummaryToJson(const sim::RunSummary& s, const sim::ScenarioSpec& spec) {
   nlohmann::json j;
   j["omnisteer"] = "0.1.0";
   j["scenario"] = s.scenario;
   j["description"] = spec.description;
-  j["duration_s"] = Number(spec.duration);
-  j["plant_step_s"] = Number(spec.plant_step);
+  j["duration_s"] = JsonNumber(spec.duration);
+  j["plant_step_s"] = JsonNumber(spec.plant_step);
   j["termination"] = sim::TerminationName(s.termination);
   j["termination_detail"] = s.termination_detail;
-  j["simulated_time_s"] = Number(s.simulated_time_s);
+  j["simulated_time_s"] = JsonNumber(s.simulated_time_s);
   j["step_count"] = s.step_count;
-  j["wall_time_s"] = Number(s.wall_time_s);
-  j["real_time_factor"] = Number(s.real_time_factor);
-#define OMNISTEER_FIELD(name) j[#name] = Number(s.name)
+  j["wall_time_s"] = JsonNumber(s.wall_time_s);
+  j["real_time_factor"] = JsonNumber(s.real_time_factor);
+#define OMNISTEER_FIELD(name) j[#name] = JsonNumber(s.name)
   OMNISTEER_FIELD(max_longitudinal_acceleration_g);
   OMNISTEER_FIELD(min_longitudinal_acceleration_g);
   OMNISTEER_FIELD(max_longitudinal_acceleration_filtered_g);

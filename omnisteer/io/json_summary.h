@@ -14,6 +14,9 @@
 
 namespace omnisteer::io {
 
+/// `v` as a JSON number, or null where it is not finite (JSON has no NaN or infinity).
+[[nodiscard]] nlohmann::json JsonNumber(double v);
+
 /// The summary as a JSON object.
 [[nodiscard]] nlohmann::json SummaryToJson(const sim::RunSummary& summary,
                                            const sim::ScenarioSpec& spec);

@@ -17,8 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::size_t kNpos = static_cast<std::size_t>(-1);
-
 [[noreturn]] void Fail(const std::string& file, int line, std::string message) {
   Problem p;
   p.file = file;
@@ -65,7 +63,7 @@ std::size_t SweepFolder::Column(std::string_view n) const {
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (columns[i].name == n) return i;
   }
-  return kNpos;
+  return kNoColumn;
 }
 
 std::vector<std::string> SweepFolder::VariedKeys() const {
@@ -79,7 +77,7 @@ std::vector<std::string> SweepFolder::VariedKeys() const {
 std::size_t SweepFolder::Failed() const {
   const std::size_t status = Column("status");
   std::size_t n = 0;
-  for (const auto& row : rows) n += (status != kNpos && row[status] != "passed") ? 1 : 0;
+  for (const auto& row : rows) n += (status != kNoColumn && row[status] != "passed") ? 1 : 0;
   return n;
 }
 
@@ -321,18 +319,18 @@ SweepFolder ReadSweepFolder(const fs::path& dir) {
 ScatterDefaults DefaultScatterAxes(const SweepFolder& sweep) {
   ScatterDefaults d;
   const auto& cols = sweep.columns;
-  for (std::size_t i = 0; i < cols.size() && d.x == kNpos; ++i) {
+  for (std::size_t i = 0; i < cols.size() && d.x == kNoColumn; ++i) {
     if (cols[i].role == SweepColumnRole::kVaried && cols[i].numeric) d.x = i;
   }
-  for (std::size_t i = 1; i < cols.size() && d.x == kNpos; ++i) {
+  for (std::size_t i = 1; i < cols.size() && d.x == kNoColumn; ++i) {
     if (cols[i].numeric) d.x = i;
   }
   const std::size_t preferred = sweep.Column("max_abs_cross_track_error_m");
-  if (preferred != kNpos && cols[preferred].numeric) d.y = preferred;
-  for (std::size_t i = 0; i < cols.size() && d.y == kNpos; ++i) {
+  if (preferred != kNoColumn && cols[preferred].numeric) d.y = preferred;
+  for (std::size_t i = 0; i < cols.size() && d.y == kNoColumn; ++i) {
     if (cols[i].role == SweepColumnRole::kSummary && cols[i].numeric && i != d.x) d.y = i;
   }
-  for (std::size_t i = 1; i < cols.size() && d.y == kNpos; ++i) {
+  for (std::size_t i = 1; i < cols.size() && d.y == kNoColumn; ++i) {
     if (cols[i].numeric && i != d.x) d.y = i;
   }
   return d;

@@ -22,6 +22,9 @@
 
 namespace omnisteer::report {
 
+/// The column index that stands for "no such column".
+inline constexpr std::size_t kNoColumn = static_cast<std::size_t>(-1);
+
 /// True when `dir` looks like a sweep results folder: it holds sweep.json or results.csv.
 [[nodiscard]] bool IsSweepFolder(const std::filesystem::path& dir);
 
@@ -44,7 +47,7 @@ struct SweepFolder {
   long long run_count = 0;                     ///< runs of the sweep (manifest)
   std::vector<SweepColumn> columns;            ///< in the order of results.csv
   std::vector<std::vector<std::string>> rows;  ///< the cells of every row, as written
-  [[nodiscard]] std::size_t Column(std::string_view name) const;  ///< index, npos when absent
+  [[nodiscard]] std::size_t Column(std::string_view name) const;  ///< index, kNoColumn when absent
   [[nodiscard]] std::vector<std::string> VariedKeys() const;
   [[nodiscard]] std::size_t Failed() const;  ///< rows whose status is not `passed`
 };
@@ -68,10 +71,10 @@ struct SweepFolder {
 
 /// The default axes of the scatter plot: x the first numeric varied key (else the first numeric
 /// column after run_id), y `max_abs_cross_track_error_m` when numeric, else the first numeric
-/// summary column; npos when there is none.
+/// summary column; kNoColumn when there is none.
 struct ScatterDefaults {
-  std::size_t x = static_cast<std::size_t>(-1);
-  std::size_t y = static_cast<std::size_t>(-1);
+  std::size_t x = kNoColumn;
+  std::size_t y = kNoColumn;
 };
 [[nodiscard]] ScatterDefaults DefaultScatterAxes(const SweepFolder& sweep);
 

@@ -11,8 +11,6 @@ namespace omnisteer::report {
 
 namespace {
 
-constexpr std::size_t kNpos = static_cast<std::size_t>(-1);
-
 const char* RoleName(SweepColumnRole role) {
   switch (role) {
     case SweepColumnRole::kRunId:
@@ -46,7 +44,7 @@ nlohmann::json Cell(const std::string& text, bool numeric) {
 }
 
 nlohmann::json Index(std::size_t i) {
-  return i == kNpos ? nlohmann::json(nullptr) : nlohmann::json(i);
+  return i == kNoColumn ? nlohmann::json(nullptr) : nlohmann::json(i);
 }
 
 }  // namespace

@@ -12,10 +12,9 @@ namespace omnisteer {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr NumberRule kCoordinate{.min_inclusive = -1e7, .max_inclusive = 1e7};
 constexpr NumberRule kSpeed{.min_inclusive = 0.0, .max_inclusive = 100.0};
 constexpr NumberRule kAngleDeg{.min_inclusive = -720.0, .max_inclusive = 720.0};
-constexpr NumberRule kPositive{.min_exclusive = 0.0, .max_inclusive = 1e7};
+constexpr NumberRule kPositiveLength{.min_exclusive = 0.0, .max_inclusive = 1e7};
 
 SourceLocation Where(const YAML::Node& node, const std::string& path) {
   SourceLocation s;
@@ -98,7 +97,7 @@ void ReadPolar(YamlReader& r, const YAML::Node& node, const std::string& polar,
       q.source = Where(p, path);
       if (r.ExpectMap(p, path)) {
         r.CheckKeys(p, path, {"distance", "direction_deg", "v", "beta_deg", "shape"});
-        q.distance = Or(r.RequiredNumber(p, "distance", path, kPositive));
+        q.distance = Or(r.RequiredNumber(p, "distance", path, kPositiveLength));
         q.direction = DegToRad(Or(r.RequiredNumber(p, "direction_deg", path, kAngleDeg)));
         q.speed = Or(r.RequiredNumber(p, "v", path, kSpeed));
         q.beta = DegToRad(Or(r.Number(p, "beta_deg", path, kAngleDeg), 0.0));
@@ -155,15 +154,15 @@ void ReadPieces(YamlReader& r, const YAML::Node& root, const std::string& prefix
     }
     if (YamlReader::Has(p, "line")) {
       piece.kind = PieceSpecKind::kLine;
-      piece.length = Or(r.Number(p, "line", path, kPositive));
+      piece.length = Or(r.Number(p, "line", path, kPositiveLength));
     } else if (YamlReader::Has(p, "clothoid")) {
       piece.kind = PieceSpecKind::kClothoid;
-      piece.length = Or(r.Number(p, "clothoid", path, kPositive));
+      piece.length = Or(r.Number(p, "clothoid", path, kPositiveLength));
       piece.curvature_end = Or(r.RequiredNumber(p, "curvature_end", path,
                                                 {.min_inclusive = -100.0, .max_inclusive = 100.0}));
     } else if (YamlReader::Has(p, "arc")) {
       piece.kind = PieceSpecKind::kArc;
-      piece.length = Or(r.Number(p, "arc", path, kPositive));
+      piece.length = Or(r.Number(p, "arc", path, kPositiveLength));
       if (YamlReader::Has(p, "radius")) {
         r.Report(p["radius"], YamlReader::Join(path, "radius"),
                  "a radius needs arc_deg (its sign gives the direction), not arc");
@@ -179,7 +178,7 @@ void ReadPieces(YamlReader& r, const YAML::Node& root, const std::string& prefix
         piece.angle = kNaN;
       }
       if (YamlReader::Has(p, "radius")) {
-        const double radius = Or(r.Number(p, "radius", path, kPositive));
+        const double radius = Or(r.Number(p, "radius", path, kPositiveLength));
         piece.has_curvature = true;
         piece.curvature = (piece.angle < 0.0 ? -1.0 : 1.0) / radius;
       }

@@ -25,7 +25,6 @@ constexpr NumberRule kInertiaEntry{.min_inclusive = -1e6, .max_inclusive = 1e6};
 constexpr NumberRule kSteerDeg{.min_inclusive = -360.0, .max_inclusive = 360.0};
 constexpr NumberRule kFraction{.min_exclusive = 0.0, .max_inclusive = 1.0};
 constexpr NumberRule kFriction{.min_inclusive = 0.0, .max_inclusive = 10.0};
-constexpr NumberRule kCoordinate{.min_inclusive = -1e7, .max_inclusive = 1e7};
 
 // assigns when present
 void Set(std::optional<double> value, double* target) {

@@ -34,6 +34,9 @@ struct NumberRule {
   std::optional<double> max_exclusive = std::nullopt;
 };
 
+/// A position coordinate in the plane [m]: within ±10 000 km.
+inline constexpr NumberRule kCoordinate{.min_inclusive = -1e7, .max_inclusive = 1e7};
+
 class YamlReader {
  public:
   /// Parses `path`; throws `InputError` naming the file (and line) when it cannot be

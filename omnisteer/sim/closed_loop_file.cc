@@ -10,11 +10,11 @@ namespace omnisteer::sim {
 
 namespace {
 
-constexpr NumberRule kAny{};
+constexpr NumberRule kUnbounded{};
 
 void Set(YamlReader& r, const YAML::Node& node, const char* key, const std::string& path,
          double* value, double scale = 1.0) {
-  if (auto v = r.Number(node, key, path, kAny)) *value = *v * scale;
+  if (auto v = r.Number(node, key, path, kUnbounded)) *value = *v * scale;
 }
 
 void ReadPoles(YamlReader& r, const YAML::Node& node, const std::string& path, double* poles,
@@ -29,7 +29,7 @@ void ReadPoles(YamlReader& r, const YAML::Node& node, const std::string& path, d
     return;
   }
   for (std::size_t i = 0; i < count; ++i) {
-    if (auto v = r.NumberValue(list[i], YamlReader::Index(p, i), kAny)) poles[i] = *v;
+    if (auto v = r.NumberValue(list[i], YamlReader::Index(p, i), kUnbounded)) poles[i] = *v;
   }
 }
 
@@ -52,7 +52,7 @@ void ReadTable(YamlReader& r, const YAML::Node& node, const char* key, const std
         std::string(part) == "breakpoints" ? table->breakpoints : table->values;
     out.clear();
     for (std::size_t i = 0; i < list.size(); ++i) {
-      out.push_back(r.NumberValue(list[i], YamlReader::Index(pp, i), kAny).value_or(0.0));
+      out.push_back(r.NumberValue(list[i], YamlReader::Index(pp, i), kUnbounded).value_or(0.0));
     }
   }
 }

@@ -14,7 +14,8 @@ namespace {
 
 constexpr double kKmh = 3.6;  // m/s → km/h
 
-std::string Fmt(double value) {
+// the shortest text that reads back as `value`
+std::string ExactText(double value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
   return std::string(buffer, result.ptr);
@@ -25,7 +26,7 @@ class Checker {
  public:
   void Require(bool ok, const std::string& key, double found, const std::string& expected) {
     if (!ok)
-      problems_.push_back("trajectory." + key + ": found " + Fmt(found) + ", expected " + expected);
+      problems_.push_back("trajectory." + key + ": found " + ExactText(found) + ", expected " + expected);
   }
   void Positive(const std::string& key, double value, double scale = 1.0) {
     Require(std::isfinite(value) && value > 0.0, key, value * scale, "> 0");
@@ -169,7 +170,7 @@ std::vector<std::string> Validate(const StraightSpec& spec) {
   c.Require(std::isfinite(spec.heading), "heading_deg", RadToDeg(spec.heading), "a finite angle");
   if (std::isfinite(spec.length) && spec.accelerate_distance + spec.brake_distance > spec.length) {
     c.Require(false, "accelerate_distance", spec.accelerate_distance,
-              "accelerate_distance + brake_distance <= length (" + Fmt(spec.length) + " m)");
+              "accelerate_distance + brake_distance <= length (" + ExactText(spec.length) + " m)");
   }
   return c.Take();
 }
@@ -256,13 +257,13 @@ std::vector<std::string> Validate(const CornerSpec& spec) {
   if (std::isfinite(spec.leg_length) && spec.accelerate_distance + cut_length >= spec.leg_length) {
     c.Require(false, cut ? "radius" : "accelerate_distance",
               cut ? spec.radius : spec.accelerate_distance,
-              "accelerate_distance + radius < leg_length (" + Fmt(spec.leg_length) + " m)");
+              "accelerate_distance + radius < leg_length (" + ExactText(spec.leg_length) + " m)");
   }
   if (std::isfinite(spec.second_leg_length) &&
       spec.brake_distance + cut_length >= spec.second_leg_length) {
     c.Require(
         false, cut ? "radius" : "brake_distance", cut ? spec.radius : spec.brake_distance,
-        "brake_distance + radius < second_leg_length (" + Fmt(spec.second_leg_length) + " m)");
+        "brake_distance + radius < second_leg_length (" + ExactText(spec.second_leg_length) + " m)");
   }
   return c.Take();
 }
@@ -322,7 +323,7 @@ std::vector<std::string> Validate(const ClothoidHalfCircleSpec& spec) {
   if (std::isfinite(spec.radius) && spec.radius > 0.0 &&
       !(spec.clothoid_length < kPi * spec.radius)) {
     c.Require(false, "clothoid_length", spec.clothoid_length,
-              "< π·radius (" + Fmt(kPi * spec.radius) +
+              "< π·radius (" + ExactText(kPi * spec.radius) +
                   " m) so that the arc keeps a positive "
                   "angle");
   }
@@ -334,7 +335,7 @@ std::vector<std::string> Validate(const ClothoidHalfCircleSpec& spec) {
     c.Require(std::isfinite(spec.speed_change_amount) && spec.speed_change_amount > 0.0 &&
                   spec.speed_change_amount < spec.speed,
               "speed_change_kmh", spec.speed_change_amount * kKmh,
-              "in (0, speed_kmh = " + Fmt(spec.speed * kKmh) + ")");
+              "in (0, speed_kmh = " + ExactText(spec.speed * kKmh) + ")");
   }
   if (spec.body_turn != BodyTurn::kNone && spec.mode != BodyMode::kWaypoints) {
     c.Text("mode", std::string("found '") + (spec.mode == BodyMode::kCar ? "car" : "robot") +
@@ -479,11 +480,11 @@ std::vector<std::string> Validate(const Iso3888Spec& spec) {
   const double down = track.lane_centre_y[1] - track.lane_centre_y[2];
   if (!(up < spec.section_lengths[1])) {
     c.Require(false, "section_lengths[1]", spec.section_lengths[1],
-              "> the first lane change's offset " + Fmt(up) + " m");
+              "> the first lane change's offset " + ExactText(up) + " m");
   }
   if (!(down < spec.section_lengths[3])) {
     c.Require(false, "section_lengths[3]", spec.section_lengths[3],
-              "> the second lane change's offset " + Fmt(down) + " m");
+              "> the second lane change's offset " + ExactText(down) + " m");
   }
   return c.Take();
 }

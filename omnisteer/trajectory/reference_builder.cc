@@ -35,7 +35,8 @@ void AddProblem(Diagnostics& diagnostics, const std::string& file, const SourceL
   diagnostics.Add(std::move(p));
 }
 
-std::string Fmt(double value) {
+// `value` to six significant digits, for a message
+std::string SixDigits(double value) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", value);
   return buf;
@@ -120,7 +121,7 @@ std::vector<PathPiece> PiecesOfPieceForm(const TrajectorySpec& spec, Diagnostics
     // (NaN entries come from a reader that has reported them already: pass them silently)
     if (p.length <= 0.0 && !(p.kind == PieceSpecKind::kArc && p.has_angle)) {
       AddProblem(diagnostics, spec.file, p.source, "",
-                 "length must be > 0, found " + Fmt(p.length));
+                 "length must be > 0, found " + SixDigits(p.length));
       continue;
     }
     PathPiece piece;
@@ -144,8 +145,8 @@ std::vector<PathPiece> PiecesOfPieceForm(const TrajectorySpec& spec, Diagnostics
           length = p.angle / kappa;
           if (length <= 0.0) {
             AddProblem(diagnostics, spec.file, p.source, ".arc_deg",
-                       "turning angle " + Fmt(RadToDeg(p.angle)) +
-                           " deg is against the current curvature " + Fmt(kappa) +
+                       "turning angle " + SixDigits(RadToDeg(p.angle)) +
+                           " deg is against the current curvature " + SixDigits(kappa) +
                            " 1/m (positive angles turn left); give a radius or change the sign");
             continue;
           }
@@ -217,7 +218,7 @@ void CheckSpec(const TrajectorySpec& spec, Diagnostics& diagnostics) {
   const std::string& file = spec.file;
   if (!(spec.time_step > 0.0) || !std::isfinite(spec.time_step)) {
     AddProblem(diagnostics, file, {}, "time_step",
-               "must be a finite number > 0, found " + Fmt(spec.time_step));
+               "must be a finite number > 0, found " + SixDigits(spec.time_step));
   }
   const std::size_t count =
       spec.form == TrajectoryForm::kWaypoints ? spec.waypoints.size() : spec.pieces.size() + 1;
@@ -232,7 +233,7 @@ void CheckSpec(const TrajectorySpec& spec, Diagnostics& diagnostics) {
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double v = points[i].speed;
     if (v < 0.0) {
-      AddProblem(diagnostics, file, points[i].source, ".v", "must be >= 0, found " + Fmt(v));
+      AddProblem(diagnostics, file, points[i].source, ".v", "must be >= 0, found " + SixDigits(v));
     } else if (v == 0.0 && i > 0 && i + 1 < points.size()) {
       AddProblem(diagnostics, file, points[i].source, ".v",
                  "must be > 0 at an interior point (the speed may be 0 only at the first and the "
@@ -321,7 +322,7 @@ ReferenceTable BuildReference(const TrajectorySpec& spec) {
   if (total_steps > kMaxRows) {
     throw InputError(
         {Problem{spec.file, 0, 0, "time_step",
-                 "the table would have " + Fmt(total_steps) + " rows (more than " + Fmt(kMaxRows) +
+                 "the table would have " + SixDigits(total_steps) + " rows (more than " + SixDigits(kMaxRows) +
                      "): raise time_step or the speeds, or shorten the route"}});
   }
   std::vector<ReferenceRow> rows;

@@ -13,9 +13,12 @@
 #include <sstream>
 #include <string>
 
+#include "omnisteer/core/test/file_text.h"
 #include "tests/integration/cli_runner.h"
 
 namespace {
+
+using omnisteer::test_support::ReadText;
 
 namespace fs = std::filesystem;
 
@@ -24,13 +27,6 @@ using omnisteer::cli_test::RunCli;
 
 fs::path TempDir(const std::string& name) {
   return omnisteer::cli_test::TempDir("report_cli_test", name);
-}
-
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // the data object embedded in a report

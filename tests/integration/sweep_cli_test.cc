@@ -19,11 +19,14 @@
 #include <thread>
 #include <vector>
 
+#include "omnisteer/core/test/file_text.h"
 #include "tests/integration/cli_runner.h"
 
 extern char** environ;
 
 namespace {
+
+using omnisteer::test_support::ReadText;
 
 namespace fs = std::filesystem;
 
@@ -31,13 +34,6 @@ using omnisteer::cli_test::Result;
 using omnisteer::cli_test::RunCli;
 
 fs::path TempDir(const std::string& name) { return omnisteer::cli_test::TempDir("sweep", name); }
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<std::string> Lines(const fs::path& p) {
   std::ifstream in(p);
@@ -137,7 +133,7 @@ TEST(SweepCliTest, WritesOneRowPerRunWithFailingVariantsRecordedWithTheirReason)
   const fs::path one = TempDir("small_one_thread");
   const Result r1 = RunCli(std::string("sweep ") + kSmall + " -o " + one.string() + " --jobs 1 -q");
   ASSERT_EQ(r1.exit_code, 0) << r1.output;
-  EXPECT_EQ(ReadFile(one / "results.csv"), ReadFile(dir / "results.csv"));
+  EXPECT_EQ(ReadText(one / "results.csv"), ReadText(dir / "results.csv"));
 
   // a rerun finds everything done and recomputes nothing
   const auto before = RecordFiles(dir);
@@ -145,7 +141,7 @@ TEST(SweepCliTest, WritesOneRowPerRunWithFailingVariantsRecordedWithTheirReason)
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_NE(again.output.find("12 runs, 12 resumed, 0 run now"), std::string::npos) << again.output;
   EXPECT_EQ(RecordFiles(dir), before);
-  EXPECT_EQ(ReadFile(one / "results.csv"), ReadFile(dir / "results.csv"));
+  EXPECT_EQ(ReadText(one / "results.csv"), ReadText(dir / "results.csv"));
 
   // the directory of this sweep does not take another one
   const Result other = RunCli(std::string("sweep ") + kResume + " -o " + dir.string() + " -q");
@@ -213,7 +209,7 @@ TEST(SweepCliTest, ResumesAfterAKillWithoutDuplicateOrMissingRows) {
   const fs::path fresh = TempDir("resume_fresh");
   const Result f = RunCli("sweep " + std::string(kResume) + " -o " + fresh.string() + " -q");
   ASSERT_EQ(f.exit_code, 0) << f.output;
-  EXPECT_EQ(ReadFile(fresh / "results.csv"), ReadFile(dir / "results.csv"));
+  EXPECT_EQ(ReadText(fresh / "results.csv"), ReadText(dir / "results.csv"));
 }
 
 TEST(LimitCliTest, BisectionOnAMonotoneConditionFindsTheThreshold) {

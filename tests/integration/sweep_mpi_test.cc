@@ -15,20 +15,16 @@
 #include <thread>
 #include <vector>
 
+#include "omnisteer/core/test/file_text.h"
 #include "tests/integration/cli_runner.h"
 
 extern char** environ;
 
 namespace {
 
-namespace fs = std::filesystem;
+using omnisteer::test_support::ReadText;
 
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+namespace fs = std::filesystem;
 
 std::size_t CountLines(const std::string& text) {
   std::size_t n = 0;
@@ -62,8 +58,8 @@ TEST(SweepMpiTest, TwoRanksGiveTheTableOfOneProcessCellForCell) {
   const auto r2 = RunMpi(2, "sweep " + sweep + " -o " + two.string() + " --progress lines");
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
   EXPECT_NE(r2.output.find("(2 processes)"), std::string::npos) << r2.output;
-  const std::string a = ReadFile(one / "results.csv");
-  const std::string b = ReadFile(two / "results.csv");
+  const std::string a = ReadText(one / "results.csv");
+  const std::string b = ReadText(two / "results.csv");
   EXPECT_EQ(CountLines(b), 41u);
   EXPECT_EQ(a, b);
   // the first rows of the failing-variant sweep too (bad_variant rows from either rank)
@@ -75,7 +71,7 @@ TEST(SweepMpiTest, TwoRanksGiveTheTableOfOneProcessCellForCell) {
             0);
   const auto r3 = RunMpi(2, "sweep tests/integration/sweeps/small.yaml -q -o " + small2.string());
   ASSERT_EQ(r3.exit_code, 0) << r3.output;
-  EXPECT_EQ(ReadFile(small1 / "results.csv"), ReadFile(small2 / "results.csv"));
+  EXPECT_EQ(ReadText(small1 / "results.csv"), ReadText(small2 / "results.csv"));
 }
 
 std::size_t RecordCount(const fs::path& dir) {
@@ -92,12 +88,12 @@ pid_t FindProcess(const std::string& marker, const std::string& env) {
   for (const auto& e : fs::directory_iterator("/proc")) {
     const std::string name = e.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    const std::string cmdline = ReadFile(e.path() / "cmdline");
+    const std::string cmdline = ReadText(e.path() / "cmdline");
     if (cmdline.find("omnisteer") == std::string::npos || cmdline.find(marker) == std::string::npos ||
         cmdline.find("mpirun") != std::string::npos) {
       continue;
     }
-    const std::string environ_text = ReadFile(e.path() / "environ");
+    const std::string environ_text = ReadText(e.path() / "environ");
     if (environ_text.find(env) != std::string::npos) return static_cast<pid_t>(std::stol(name));
   }
   return -1;
@@ -139,7 +135,7 @@ TEST(SweepMpiTest, ARankThatDiesLosesOnlyItsRunsInFlight) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find(std::to_string(kept) + " resumed"), std::string::npos) << r.output;
   ASSERT_EQ(omnisteer::cli_test::RunCli("sweep " + sweep + " -q --jobs 1 -o " + one.string()).exit_code, 0);
-  EXPECT_EQ(ReadFile(one / "results.csv"), ReadFile(dir / "results.csv"));
+  EXPECT_EQ(ReadText(one / "results.csv"), ReadText(dir / "results.csv"));
 }
 
 TEST(SweepMpiTest, ABadSweepFileIsExitTwoOnEveryRank) {

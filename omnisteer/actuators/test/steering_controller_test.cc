@@ -12,14 +12,12 @@
 #include <vector>
 
 #include "omnisteer/actuators/steering_observer.h"
+#include "omnisteer/actuators/test/robot_constants.h"
 #include "omnisteer/core/pt1.h"
 #include "omnisteer/core/units.h"
 
 namespace omnisteer {
 namespace {
-
-constexpr double kJ = 3.2674;  // wheel inertia about the steering axis, Tab. B.4
-constexpr double kH = 0.005;   // controller period T_csim, Tab. B.3
 
 TEST(SteeringControllerTest, DefaultsAreTableB3) {
   const SteeringControllerParams p;
@@ -37,12 +35,12 @@ TEST(SteeringControllerTest, TorqueIsTheSuperTwistingLawPlusTheRestoringTorque) 
   const SteeringControllerParams params;
   SteeringControllerState state{0.2};
   const SteeringControllerInput in{0.3, 0.1, 0.25, 0.4, 1.5};
-  const SteeringControllerOutput out = Step(params, in, kH, &state);
+  const SteeringControllerOutput out = Step(params, in, test::kControllerPeriod, &state);
   // e = 0.05, ė = −0.3, σ = p·e + ė = −0.25 (eq. 4.39–4.40)
   const double sigma = -0.25;
   const double s = sigma / (0.25 + 0.01);
-  const double lambda = std::sqrt(0.409), w = 1.1 * 0.409;         // eq. B.12–B.13
-  const double m_res = kJ * (lambda * s * std::sqrt(0.25) + 0.2);  // eq. 4.41
+  const double lambda = std::sqrt(0.409), w = 1.1 * 0.409;  // eq. B.12–B.13
+  const double m_res = test::kSteerInertia * (lambda * s * std::sqrt(0.25) + 0.2);  // eq. 4.41
   EXPECT_NEAR(out.angle_error, 0.05, 1e-15);
   EXPECT_NEAR(out.sigma, sigma, 1e-15);
   EXPECT_NEAR(out.resultant_torque, m_res, 1e-12);
@@ -50,7 +48,7 @@ TEST(SteeringControllerTest, TorqueIsTheSuperTwistingLawPlusTheRestoringTorque) 
   EXPECT_FALSE(out.saturated);
   EXPECT_FALSE(out.angle_error_exceeded);
   // z ← z + h·W·s(σ), after the torque was formed from the old z
-  EXPECT_NEAR(state.integral, 0.2 + kH * w * s, 1e-15);
+  EXPECT_NEAR(state.integral, 0.2 + test::kControllerPeriod * w * s, 1e-15);
 }
 
 TEST(SteeringControllerTest, SmoothSignIsTheBoundaryLayerApproximation) {
@@ -71,38 +69,43 @@ TEST(SteeringControllerTest, InsideTheBoundaryLayerTheLawIsLinear) {
   for (const double sigma : {1e-6, -2e-6, 4e-6}) {
     SteeringControllerState state;
     // σ = p·e with ė = 0
-    const SteeringControllerOutput out = Step(params, {sigma, 0.0, 0.0, 0.0, 0.0}, kH, &state);
+    const SteeringControllerOutput out =
+        Step(params, {sigma, 0.0, 0.0, 0.0, 0.0}, test::kControllerPeriod, &state);
     // integral action ż = (W/ε)·σ to relative order |σ|/ε
-    const double linear = kH * w * sigma / params.epsilon;
+    const double linear = test::kControllerPeriod * w * sigma / params.epsilon;
     EXPECT_NEAR(state.integral, linear, std::fabs(linear) * std::fabs(sigma) / params.epsilon);
     // the root term λ·σ·√|σ|/(|σ| + ε) is of order |σ|^{3/2}: negligible against J·(W/ε)·σ
-    EXPECT_LE(std::fabs(out.resultant_torque),
-              kJ * lambda * std::pow(std::fabs(sigma), 1.5) / params.epsilon + 1e-18);
+    EXPECT_LE(
+        std::fabs(out.resultant_torque),
+        test::kSteerInertia * lambda * std::pow(std::fabs(sigma), 1.5) / params.epsilon + 1e-18);
   }
   // and outside it the sign is saturated: the torque is J·λ·√|σ| to relative ε/|σ|
   SteeringControllerState state;
-  const SteeringControllerOutput big = Step(params, {4.0, 0.0, 0.0, 0.0, 0.0}, kH, &state);
-  EXPECT_NEAR(big.resultant_torque, kJ * lambda * 2.0, kJ * lambda * 2.0 * 0.01 / 4.0);
+  const SteeringControllerOutput big =
+      Step(params, {4.0, 0.0, 0.0, 0.0, 0.0}, test::kControllerPeriod, &state);
+  EXPECT_NEAR(big.resultant_torque, test::kSteerInertia * lambda * 2.0,
+              test::kSteerInertia * lambda * 2.0 * 0.01 / 4.0);
 }
 
 TEST(SteeringControllerTest, SaturatesAtSixtyNewtonMetresAndFreezesTheIntegral) {
   const SteeringControllerParams params;
   SteeringControllerState state{0.5};
   // a restoring torque beyond the limit: the command saturates, σ > 0 would wind z up
-  SteeringControllerOutput out = Step(params, {0.1, 0.0, 0.0, 0.0, 80.0}, kH, &state);
+  SteeringControllerOutput out =
+      Step(params, {0.1, 0.0, 0.0, 0.0, 80.0}, test::kControllerPeriod, &state);
   EXPECT_EQ(out.torque, 60.0);
   EXPECT_TRUE(out.saturated);
   EXPECT_TRUE(out.integral_frozen);
   EXPECT_EQ(state.integral, 0.5);
   // at the lower limit with σ > 0 the integral unwinds (it moves out of the limit)
-  out = Step(params, {0.1, 0.0, 0.0, 0.0, -80.0}, kH, &state);
+  out = Step(params, {0.1, 0.0, 0.0, 0.0, -80.0}, test::kControllerPeriod, &state);
   EXPECT_EQ(out.torque, -60.0);
   EXPECT_TRUE(out.saturated);
   EXPECT_FALSE(out.integral_frozen);
   EXPECT_GT(state.integral, 0.5);
   // at the lower limit with σ < 0 it is frozen
   const double z = state.integral;
-  out = Step(params, {-0.1, 0.0, 0.0, 0.0, -80.0}, kH, &state);
+  out = Step(params, {-0.1, 0.0, 0.0, 0.0, -80.0}, test::kControllerPeriod, &state);
   EXPECT_TRUE(out.integral_frozen);
   EXPECT_EQ(state.integral, z);
 }
@@ -110,9 +113,12 @@ TEST(SteeringControllerTest, SaturatesAtSixtyNewtonMetresAndFreezesTheIntegral) 
 TEST(SteeringControllerTest, FlagsAnAngleErrorAboveThirtyDegrees) {
   const SteeringControllerParams params;
   SteeringControllerState state;
-  EXPECT_FALSE(Step(params, {DegToRad(29.9), 0, 0, 0, 0}, kH, &state).angle_error_exceeded);
-  EXPECT_TRUE(Step(params, {DegToRad(30.1), 0, 0, 0, 0}, kH, &state).angle_error_exceeded);
-  EXPECT_TRUE(Step(params, {0.0, 0, DegToRad(31.0), 0, 0}, kH, &state).angle_error_exceeded);
+  EXPECT_FALSE(Step(params, {DegToRad(29.9), 0, 0, 0, 0}, test::kControllerPeriod, &state)
+                   .angle_error_exceeded);
+  EXPECT_TRUE(Step(params, {DegToRad(30.1), 0, 0, 0, 0}, test::kControllerPeriod, &state)
+                  .angle_error_exceeded);
+  EXPECT_TRUE(Step(params, {0.0, 0, DegToRad(31.0), 0, 0}, test::kControllerPeriod, &state)
+                  .angle_error_exceeded);
 }
 
 TEST(SteeringControllerTest, NonPositiveStepFormsTheTorqueOnly) {
@@ -186,12 +192,14 @@ LoopResult RunSteeringLoop(const std::function<double(double)>& restoring_torque
   for (int k = 0; k <= ticks; ++k) {
     const double t = k * tick;
     if (k % 5 == 0) {
-      const SteeringObserverOutput est = Step(model, {angle, torque}, kH, &observer);
+      const SteeringObserverOutput est =
+          Step(model, {angle, torque}, test::kControllerPeriod, &observer);
       const double target_raw = t >= step_time ? step : 0.0;
-      const double target = Step(filter, target_raw, kH, &filtered);
+      const double target = Step(filter, target_raw, test::kControllerPeriod, &filtered);
       const double target_rate = Derivative(filter, target_raw, filtered);
-      const SteeringControllerOutput out = Step(
-          params, {target, target_rate, angle, est.rate, est.restoring_torque}, kH, &controller);
+      const SteeringControllerOutput out =
+          Step(params, {target, target_rate, angle, est.rate, est.restoring_torque},
+               test::kControllerPeriod, &controller);
       torque = out.torque;
       r.max_abs_torque = std::max(r.max_abs_torque, std::fabs(torque));
       r.saturated = r.saturated || out.saturated;
@@ -202,7 +210,7 @@ LoopResult RunSteeringLoop(const std::function<double(double)>& restoring_torque
       if (t >= step_time) r.max_overshoot = std::max(r.max_overshoot, angle - step);
     }
     // plant over one tick with M held: exact for constant acceleration
-    const double acceleration = (torque - restoring_torque(t + 0.5 * tick)) / kJ;
+    const double acceleration = (torque - restoring_torque(t + 0.5 * tick)) / test::kSteerInertia;
     angle += rate * tick + 0.5 * acceleration * tick * tick;
     rate += acceleration * tick;
   }
@@ -235,7 +243,7 @@ TEST(SuperTwistingTest, ConvergesToABoundUnderASlowlyVaryingRestoringTorque) {
   const LoopResult r = RunSteeringLoop(
       [&](double t) { return 8.0 + amplitude * std::sin(omega * t); }, 0.3, 2.0, 12.0, 40.0);
   const double eps = 0.01, p = 1.0;
-  const double observer_rate_bias = 15.0 * amplitude * omega / (125.0 * kJ);
+  const double observer_rate_bias = 15.0 * amplitude * omega / (125.0 * test::kSteerInertia);
   const double bound = (eps + observer_rate_bias) / p;
   EXPECT_LE(r.max_abs_error_late, bound);
   // the bound is not loose by an order of magnitude: the bias is what limits the accuracy

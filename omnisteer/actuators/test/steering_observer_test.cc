@@ -10,21 +10,19 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <complex>
 #include <string>
 #include <vector>
 
+#include "omnisteer/actuators/test/robot_constants.h"
+#include "omnisteer/actuators/test/spectrum.h"
 #include "omnisteer/core/diagnostics.h"
 
 namespace omnisteer {
 namespace {
 
-constexpr double kJ = 3.2674;
-constexpr double kH = 0.005;
-
-Eigen::Matrix3d ContinuousA() {
+Eigen::Matrix3d SteeringA() {
   Eigen::Matrix3d a;
-  a << 0, 1, 0, 0, 0, -1 / kJ, 0, 0, 0;  // eq. B.22
+  a << 0, 1, 0, 0, 0, -1 / test::kSteerInertia, 0, 0, 0;  // eq. B.22
   return a;
 }
 
@@ -45,64 +43,60 @@ Eigen::Matrix3d Closed(const Eigen::Matrix3d& a, const std::array<double, 3>& l)
   return a - lc;
 }
 
-std::vector<double> SortedRealEigenvalues(const Eigen::Matrix3d& m) {
-  Eigen::EigenSolver<Eigen::Matrix3d> solver(m);
-  std::vector<double> out;
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR(solver.eigenvalues()[i].imag(), 0.0, 1e-9);
-    out.push_back(solver.eigenvalues()[i].real());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 TEST(SteeringObserverTest, ContinuousGainIsEquationB31ToB33) {
-  const std::array<double, 3> l = SteeringObserverContinuousGain(kJ, {-5.0, -5.0, -5.0});
+  const std::array<double, 3> l =
+      SteeringObserverContinuousGain(test::kSteerInertia, {-5.0, -5.0, -5.0});
   EXPECT_NEAR(l[0], 15.0, 1e-12);
   EXPECT_NEAR(l[1], 75.0, 1e-12);
-  EXPECT_NEAR(l[2], -125.0 * kJ, 1e-12);
+  EXPECT_NEAR(l[2], -125.0 * test::kSteerInertia, 1e-12);
   // det(sI − A + L·C) = (s + 5)³
-  const std::array<double, 3> c = CharPoly(Closed(ContinuousA(), l));
+  const std::array<double, 3> c = CharPoly(Closed(SteeringA(), l));
   const std::array<double, 3> want = PolyFromRoots(-5, -5, -5);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(c[i], want[i], 1e-9 * std::fabs(want[i]));
 }
 
 TEST(SteeringObserverTest, ContinuousGainPlacesDistinctPoles) {
-  const std::array<double, 3> l = SteeringObserverContinuousGain(kJ, {-2.0, -5.0, -9.0});
-  const std::vector<double> eig = SortedRealEigenvalues(Closed(ContinuousA(), l));
-  EXPECT_NEAR(eig[0], -9.0, 1e-9);
-  EXPECT_NEAR(eig[1], -5.0, 1e-9);
-  EXPECT_NEAR(eig[2], -2.0, 1e-9);
+  const std::array<double, 3> l =
+      SteeringObserverContinuousGain(test::kSteerInertia, {-2.0, -5.0, -9.0});
+  const Eigen::Matrix3d m = Closed(SteeringA(), l);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(test::EigenvalueOffset<3>(m, {-2.0, -5.0, -9.0}, i), 0.0, 1e-9) << i;
+  }
 }
 
 // Φ = I + A·h + A²·h²/2 (A³ = 0), built here independently of the code
 Eigen::Matrix3d Transition(double h) {
-  const Eigen::Matrix3d a = ContinuousA();
+  const Eigen::Matrix3d a = SteeringA();
   return Eigen::Matrix3d::Identity() + a * h + a * a * (h * h / 2);
 }
 
 TEST(SteeringObserverTest, DiscreteGainPlacesThePolesAtExpLambdaH) {
   for (const std::array<double, 3> poles :
        {std::array<double, 3>{-5, -5, -5}, std::array<double, 3>{-2, -5, -9}}) {
-    const std::array<double, 3> lp = SteeringObserverPredictorGain(kJ, poles, kH);
-    const Eigen::Matrix3d m = Closed(Transition(kH), lp);
+    const std::array<double, 3> lp =
+        SteeringObserverPredictorGain(test::kSteerInertia, poles, test::kControllerPeriod);
+    const Eigen::Matrix3d m = Closed(Transition(test::kControllerPeriod), lp);
     const std::array<double, 3> c = CharPoly(m);
-    const std::array<double, 3> want =
-        PolyFromRoots(std::exp(poles[0] * kH), std::exp(poles[1] * kH), std::exp(poles[2] * kH));
+    const std::array<double, 3> want = PolyFromRoots(std::exp(poles[0] * test::kControllerPeriod),
+                                                     std::exp(poles[1] * test::kControllerPeriod),
+                                                     std::exp(poles[2] * test::kControllerPeriod));
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(c[i], want[i], 1e-12);
     if (poles[0] != poles[1]) {
-      const std::vector<double> eig = SortedRealEigenvalues(m);
-      EXPECT_NEAR(eig[0], std::exp(-9 * kH), 1e-9);
-      EXPECT_NEAR(eig[1], std::exp(-5 * kH), 1e-9);
-      EXPECT_NEAR(eig[2], std::exp(-2 * kH), 1e-9);
+      const std::array<double, 3> z = {std::exp(-2 * test::kControllerPeriod),
+                                       std::exp(-5 * test::kControllerPeriod),
+                                       std::exp(-9 * test::kControllerPeriod)};
+      for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_NEAR(test::EigenvalueOffset<3>(m, z, i), 0.0, 1e-9) << i;
+      }
     }
   }
 }
 
 TEST(SteeringObserverTest, DiscreteGainTendsToTheContinuousOneTimesH) {
-  const std::array<double, 3> l = SteeringObserverContinuousGain(kJ, {-5, -5, -5});
+  const std::array<double, 3> l = SteeringObserverContinuousGain(test::kSteerInertia, {-5, -5, -5});
   for (const double h : {1e-3, 1e-5}) {
-    const std::array<double, 3> lp = SteeringObserverPredictorGain(kJ, {-5, -5, -5}, h);
+    const std::array<double, 3> lp =
+        SteeringObserverPredictorGain(test::kSteerInertia, {-5, -5, -5}, h);
     // L_p = h·L·(1 + O(|λ|·h))
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(lp[i] / h, l[i], std::fabs(l[i]) * 20.0 * h);
   }
@@ -112,11 +106,11 @@ TEST(SteeringObserverTest, ModelHoldsTheGains) {
   const SteeringObserverModel model = MakeSteeringObserverModel({});
   EXPECT_EQ(model.params.poles[0], -5.0);
   EXPECT_EQ(model.params.period, 0.005);
-  EXPECT_NEAR(model.continuous_gain[2], -125.0 * kJ, 1e-12);
+  EXPECT_NEAR(model.continuous_gain[2], -125.0 * test::kSteerInertia, 1e-12);
   // L_c = Φ⁻¹·L_p
   const Eigen::Vector3d lp(model.predictor_gain[0], model.predictor_gain[1],
                            model.predictor_gain[2]);
-  const Eigen::Vector3d lc = Transition(kH).inverse() * lp;
+  const Eigen::Vector3d lc = Transition(test::kControllerPeriod).inverse() * lp;
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(model.correction_gain[i], lc[i], 1e-12 * std::max(1.0, std::fabs(lc[i])));
   }
@@ -125,7 +119,7 @@ TEST(SteeringObserverTest, ModelHoldsTheGains) {
 // the time after which e^{-x}(1 + x + x²/2) < fraction, x = |λ|·t: the error of M̂_r for a
 // triple pole λ and an initial error in M_r alone is ΔM·e^{λt}(1 − λt + λ²t²/2), from
 // E₃(s) = ΔM·(s² + l₁s + l₂)/(s − λ)³ = ΔM·[1/(s−λ) − λ/(s−λ)² + λ²/(s−λ)³]
-double TimeToFraction(double pole, double fraction) {
+double TimeToFractionTriplePole(double pole, double fraction) {
   double lo = 0.0, hi = 100.0;
   for (int i = 0; i < 200; ++i) {
     const double x = 0.5 * (lo + hi);
@@ -137,7 +131,7 @@ double TimeToFraction(double pole, double fraction) {
 TEST(SteeringObserverTest, EstimateConvergesToTheTrueRestoringTorque) {
   const SteeringObserverModel model = MakeSteeringObserverModel({});
   const double true_mr = 7.5;
-  const double t1 = TimeToFraction(-5.0, 0.01);  // 1.681 s
+  const double t1 = TimeToFractionTriplePole(-5.0, 0.01);  // 1.681 s
   EXPECT_NEAR(t1, 8.406 / 5.0, 1e-3);
   SteeringObserverState state;
   double angle = 0.2, rate = 0.0, torque = 0.0;
@@ -145,15 +139,19 @@ TEST(SteeringObserverTest, EstimateConvergesToTheTrueRestoringTorque) {
   for (int k = 0; k <= 6000; ++k) {
     const double t = k * 1e-3;
     if (k % 5 == 0) {
-      const SteeringObserverOutput est = Step(model, {angle, torque}, kH, &state);
+      const SteeringObserverOutput est =
+          Step(model, {angle, torque}, test::kControllerPeriod, &state);
       const double err = std::fabs(est.restoring_torque - true_mr);
-      if (std::fabs(t - std::ceil(t1 / kH) * kH) < 1e-9) error_at_t1 = err;
-      if (std::fabs(t - std::round(0.5 * t1 / kH) * kH) < 1e-9) error_half = err;
+      if (std::fabs(t - std::ceil(t1 / test::kControllerPeriod) * test::kControllerPeriod) < 1e-9)
+        error_at_t1 = err;
+      if (std::fabs(t - std::round(0.5 * t1 / test::kControllerPeriod) * test::kControllerPeriod) <
+          1e-9)
+        error_half = err;
       if (t >= 5.0) error_late = std::max(error_late, err);
       // any torque, held over the period
       torque = 10.0 * std::sin(2.0 * t) + 7.5;
     }
-    const double acceleration = (torque - true_mr) / kJ;
+    const double acceleration = (torque - true_mr) / test::kSteerInertia;
     angle += rate * 1e-3 + 0.5 * acceleration * 1e-6;
     rate += acceleration * 1e-3;
   }
@@ -173,11 +171,12 @@ TEST(SteeringObserverTest, RampRestoringTorqueLagsByTheSteadyStateError) {
   for (int k = 0; k <= 8000; ++k) {
     const double t = k * 1e-3;
     if (k % 5 == 0) {
-      const SteeringObserverOutput est = Step(model, {angle, torque}, kH, &state);
+      const SteeringObserverOutput est =
+          Step(model, {angle, torque}, test::kControllerPeriod, &state);
       last_error = c * t - est.restoring_torque;
       torque = c * t;  // keeps the wheel near rest
     }
-    const double acceleration = (torque - c * (t + 0.5e-3)) / kJ;
+    const double acceleration = (torque - c * (t + 0.5e-3)) / test::kSteerInertia;
     angle += rate * 1e-3 + 0.5 * acceleration * 1e-6;
     rate += acceleration * 1e-3;
   }
@@ -202,7 +201,7 @@ TEST(SteeringObserverTest, OffNominalPeriodUsesItsOwnExactGain) {
 TEST(SteeringObserverTest, FirstStepStartsAtTheMeasurement) {
   const SteeringObserverModel model = MakeSteeringObserverModel({});
   SteeringObserverState state;
-  const SteeringObserverOutput out = Step(model, {0.4, 12.0}, kH, &state);
+  const SteeringObserverOutput out = Step(model, {0.4, 12.0}, test::kControllerPeriod, &state);
   EXPECT_TRUE(state.initialised);
   EXPECT_EQ(out.angle, 0.4);
   EXPECT_EQ(out.rate, 0.0);

@@ -12,15 +12,15 @@
 #include <string>
 #include <vector>
 
+#include "omnisteer/actuators/test/robot_constants.h"
+#include "omnisteer/actuators/test/spectrum.h"
+
 namespace omnisteer {
 namespace {
 
-constexpr double kJ = 1.3154;  // wheel inertia about the spin axis, Tab. B.4
-constexpr double kH = 0.005;
-
-Eigen::Matrix2d ContinuousA() {
+Eigen::Matrix2d WheelA() {
   Eigen::Matrix2d a;
-  a << 0, -1 / kJ, 0, 0;  // eq. B.35
+  a << 0, -1 / test::kSpinInertia, 0, 0;  // eq. B.35
   return a;
 }
 
@@ -31,45 +31,45 @@ Eigen::Matrix2d Closed(const Eigen::Matrix2d& a, const std::array<double, 2>& l)
 }
 
 TEST(WheelObserverTest, ContinuousGainIsEquationB44ToB45) {
-  const std::array<double, 2> l = WheelObserverContinuousGain(kJ, {-25.0, -25.0});
+  const std::array<double, 2> l = WheelObserverContinuousGain(test::kSpinInertia, {-25.0, -25.0});
   EXPECT_NEAR(l[0], 50.0, 1e-12);
-  EXPECT_NEAR(l[1], -625.0 * kJ, 1e-12);
+  EXPECT_NEAR(l[1], -625.0 * test::kSpinInertia, 1e-12);
   // det(sI − A + L·C) = s² − tr·s + det = (s + 25)²
-  const Eigen::Matrix2d m = Closed(ContinuousA(), l);
+  const Eigen::Matrix2d m = Closed(WheelA(), l);
   EXPECT_NEAR(-m.trace(), 50.0, 1e-9 * 50.0);
   EXPECT_NEAR(m.determinant(), 625.0, 1e-9 * 625.0);
 }
 
 TEST(WheelObserverTest, ContinuousAndDiscreteGainsPlaceDistinctPoles) {
   const std::array<double, 2> poles{-10.0, -40.0};
-  Eigen::EigenSolver<Eigen::Matrix2d> continuous(
-      Closed(ContinuousA(), WheelObserverContinuousGain(kJ, poles)));
-  std::vector<double> eig{continuous.eigenvalues()[0].real(), continuous.eigenvalues()[1].real()};
-  std::sort(eig.begin(), eig.end());
-  EXPECT_NEAR(eig[0], -40.0, 1e-9);
-  EXPECT_NEAR(eig[1], -10.0, 1e-9);
+  const Eigen::Matrix2d m =
+      Closed(WheelA(), WheelObserverContinuousGain(test::kSpinInertia, poles));
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(test::EigenvalueOffset<2>(m, poles, i), 0.0, 1e-9) << i;
+  }
   // Φ = I + A·h (A² = 0)
-  const Eigen::Matrix2d phi = Eigen::Matrix2d::Identity() + ContinuousA() * kH;
-  Eigen::EigenSolver<Eigen::Matrix2d> discrete(
-      Closed(phi, WheelObserverPredictorGain(kJ, poles, kH)));
-  eig = {discrete.eigenvalues()[0].real(), discrete.eigenvalues()[1].real()};
-  std::sort(eig.begin(), eig.end());
-  EXPECT_NEAR(eig[0], std::exp(-40.0 * kH), 1e-9);
-  EXPECT_NEAR(eig[1], std::exp(-10.0 * kH), 1e-9);
-  EXPECT_NEAR(discrete.eigenvalues()[0].imag(), 0.0, 1e-9);
+  const Eigen::Matrix2d phi = Eigen::Matrix2d::Identity() + WheelA() * test::kControllerPeriod;
+  const Eigen::Matrix2d m_discrete =
+      Closed(phi, WheelObserverPredictorGain(test::kSpinInertia, poles, test::kControllerPeriod));
+  const std::array<double, 2> z = {std::exp(poles[0] * test::kControllerPeriod),
+                                   std::exp(poles[1] * test::kControllerPeriod)};
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(test::EigenvalueOffset<2>(m_discrete, z, i), 0.0, 1e-9) << i;
+  }
 }
 
 TEST(WheelObserverTest, DiscreteDoublePoleHasTheRightCharacteristicPolynomial) {
-  const Eigen::Matrix2d phi = Eigen::Matrix2d::Identity() + ContinuousA() * kH;
-  const Eigen::Matrix2d m = Closed(phi, WheelObserverPredictorGain(kJ, {-25.0, -25.0}, kH));
-  const double z = std::exp(-25.0 * kH);
+  const Eigen::Matrix2d phi = Eigen::Matrix2d::Identity() + WheelA() * test::kControllerPeriod;
+  const Eigen::Matrix2d m = Closed(
+      phi, WheelObserverPredictorGain(test::kSpinInertia, {-25.0, -25.0}, test::kControllerPeriod));
+  const double z = std::exp(-25.0 * test::kControllerPeriod);
   EXPECT_NEAR(m.trace(), 2 * z, 1e-12);
   EXPECT_NEAR(m.determinant(), z * z, 1e-12);
 }
 
 // the error of M̂_r for a double pole λ and an initial error in M_r alone:
 // E₂(s) = ΔM·(s + l₁)/(s − λ)² → ΔM·e^{λt}(1 − λt); 1 % at x = |λ|t with e^{−x}(1 + x) = 0.01
-double TimeToFraction(double pole, double fraction) {
+double TimeToFractionDoublePole(double pole, double fraction) {
   double lo = 0.0, hi = 100.0;
   for (int i = 0; i < 200; ++i) {
     const double x = 0.5 * (lo + hi);
@@ -81,7 +81,7 @@ double TimeToFraction(double pole, double fraction) {
 TEST(WheelObserverTest, EstimateConvergesToTheTrueRestoringTorque) {
   const WheelObserverModel model = MakeWheelObserverModel({});
   const double true_mr = 31.0;  // ≈ 144 N of tyre force at 0.215 m
-  const double t1 = TimeToFraction(-25.0, 0.01);
+  const double t1 = TimeToFractionDoublePole(-25.0, 0.01);
   EXPECT_NEAR(t1, 6.638 / 25.0, 1e-3);
   WheelObserverState state;
   double speed = 12.0, torque = 0.0;
@@ -89,14 +89,17 @@ TEST(WheelObserverTest, EstimateConvergesToTheTrueRestoringTorque) {
   for (int k = 0; k <= 2000; ++k) {
     const double t = k * 1e-3;
     if (k % 5 == 0) {
-      const WheelObserverOutput est = Step(model, {speed, torque}, kH, &state);
+      const WheelObserverOutput est = Step(model, {speed, torque}, test::kControllerPeriod, &state);
       const double err = std::fabs(est.restoring_torque - true_mr);
-      if (std::fabs(t - std::ceil(t1 / kH) * kH) < 1e-9) error_at_t1 = err;
-      if (std::fabs(t - std::round(0.5 * t1 / kH) * kH) < 1e-9) error_half = err;
+      if (std::fabs(t - std::ceil(t1 / test::kControllerPeriod) * test::kControllerPeriod) < 1e-9)
+        error_at_t1 = err;
+      if (std::fabs(t - std::round(0.5 * t1 / test::kControllerPeriod) * test::kControllerPeriod) <
+          1e-9)
+        error_half = err;
       if (t >= 1.0) error_late = std::max(error_late, err);
       torque = 40.0 + 20.0 * std::sin(5.0 * t);
     }
-    speed += (torque - true_mr) / kJ * 1e-3;
+    speed += (torque - true_mr) / test::kSpinInertia * 1e-3;
   }
   EXPECT_LE(error_at_t1, 0.01 * true_mr);
   EXPECT_GT(error_half, 0.01 * true_mr);

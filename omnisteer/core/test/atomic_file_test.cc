@@ -9,25 +9,21 @@
 #include <stdexcept>
 #include <string>
 
+#include "omnisteer/core/test/file_text.h"
 #include "omnisteer/core/test/temp_dir.h"
 
 namespace omnisteer {
 namespace {
 
-namespace fs = std::filesystem;
+using test_support::ReadText;
 
-std::string Read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+namespace fs = std::filesystem;
 
 TEST(AtomicFileTest, WritesTheTextAndLeavesNoTemporary) {
   const fs::path dir = test_support::FreshTempDir("atomic_file_write");
   WriteTextAtomically("first\n", dir / "a.txt");
   WriteTextAtomically(std::string("second\0binary", 13), dir / "a.txt");  // replaces it
-  EXPECT_EQ(Read(dir / "a.txt"), std::string("second\0binary", 13));
+  EXPECT_EQ(ReadText(dir / "a.txt"), std::string("second\0binary", 13));
   EXPECT_FALSE(fs::exists(dir / "a.txt.tmp"));
 }
 
@@ -47,7 +43,7 @@ TEST(AtomicFileTest, AFailedWriteKeepsTheExistingFileAndNamesThePath) {
   // a missing folder: nothing is created
   EXPECT_THROW(WriteTextAtomically("x", dir / "no" / "such" / "d.txt"), std::runtime_error);
   EXPECT_FALSE(fs::exists(dir / "no"));
-  EXPECT_EQ(Read(dir / "b.txt"), "kept");
+  EXPECT_EQ(ReadText(dir / "b.txt"), "kept");
 }
 
 TEST(AtomicFileTest, ReplaceFileReplacesCreatesAndRefusesAFolder) {
@@ -60,13 +56,13 @@ TEST(AtomicFileTest, ReplaceFileReplacesCreatesAndRefusesAFolder) {
   write(dir / "new.tmp", "one");
   ReplaceFile(dir / "new.tmp", dir / "a.csv", ec);
   EXPECT_FALSE(ec) << ec.message();
-  EXPECT_EQ(Read(dir / "a.csv"), "one");
+  EXPECT_EQ(ReadText(dir / "a.csv"), "one");
   EXPECT_FALSE(fs::exists(dir / "new.tmp"));
   // a file there: replaced, and the old one is gone rather than left under the temporary name
   write(dir / "new.tmp", "two, longer");
   ReplaceFile(dir / "new.tmp", dir / "a.csv", ec);
   EXPECT_FALSE(ec) << ec.message();
-  EXPECT_EQ(Read(dir / "a.csv"), "two, longer");
+  EXPECT_EQ(ReadText(dir / "a.csv"), "two, longer");
   EXPECT_FALSE(fs::exists(dir / "new.tmp"));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
   // a folder there: an error, the folder and the new file stay where they are
@@ -75,11 +71,11 @@ TEST(AtomicFileTest, ReplaceFileReplacesCreatesAndRefusesAFolder) {
   ReplaceFile(dir / "new.tmp", dir / "b.csv", ec);
   EXPECT_TRUE(ec);
   EXPECT_TRUE(fs::is_directory(dir / "b.csv" / "inside"));
-  EXPECT_EQ(Read(dir / "new.tmp"), "three");
+  EXPECT_EQ(ReadText(dir / "new.tmp"), "three");
   // a missing source: an error, the file there is kept
   ReplaceFile(dir / "missing.tmp", dir / "a.csv", ec);
   EXPECT_TRUE(ec);
-  EXPECT_EQ(Read(dir / "a.csv"), "two, longer");
+  EXPECT_EQ(ReadText(dir / "a.csv"), "two, longer");
 }
 
 }  // namespace

@@ -13,20 +13,16 @@
 #include <string>
 #include <vector>
 
+#include "omnisteer/core/test/file_text.h"
 #include "omnisteer/core/test/temp_dir.h"
 
 namespace omnisteer::io {
 namespace {
 
+using test_support::ReadText;
+
 namespace fs = std::filesystem;
 using Formatting = CsvFile::Formatting;
-
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// The text of one cell as the standard library writes it (9 significant digits, %.9g).
 std::string Cell(double v) {
@@ -97,7 +93,7 @@ TEST(CsvFileTest, InlineAndBackgroundWriteTheStandardLibrarysText) {
   for (const Formatting f : {Formatting::kInline, Formatting::kBackground}) {
     const fs::path path = dir / (f == Formatting::kInline ? "inline.csv" : "background.csv");
     Write(path, f, rows);
-    EXPECT_EQ(ReadAll(path), expected);
+    EXPECT_EQ(ReadText(path), expected);
     EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
   }
 }
@@ -111,7 +107,7 @@ TEST(CsvFileTest, ARowNotEndedIsLeftOut) {
   file.EndRow();
   file.Put(3.0);
   file.Close();
-  EXPECT_EQ(ReadAll(path), "x,y\n1,2\n");
+  EXPECT_EQ(ReadText(path), "x,y\n1,2\n");
 }
 
 // A write that fails (the file size limit of the process) is reported by Close in both

@@ -11,7 +11,7 @@
 namespace omnisteer {
 namespace {
 
-constexpr double kTol = 1e-12;
+constexpr double kRoundoff = 1e-12;
 
 // square layout with wheels at (+-0.5, +-0.5), order fl, fr, rl, rr
 WheelLayout Square() {
@@ -55,10 +55,10 @@ TEST(ForwardKinematicsTest, StraightDriveFromMeasurements) {
   const std::vector<double> angles(4, 0.0), speeds(4, 1.25);
   const ForwardKinematicsResult r = ForwardKinematics(ThesisRobotLayout(), angles, speeds);
   EXPECT_TRUE(r.well_posed);
-  EXPECT_NEAR(r.twist_B.vx, 1.25, kTol);
-  EXPECT_NEAR(r.twist_B.vy, 0.0, kTol);
-  EXPECT_NEAR(r.twist_B.omega, 0.0, kTol);
-  EXPECT_NEAR(r.residual_rms, 0.0, kTol);
+  EXPECT_NEAR(r.twist_B.vx, 1.25, kRoundoff);
+  EXPECT_NEAR(r.twist_B.vy, 0.0, kRoundoff);
+  EXPECT_NEAR(r.twist_B.omega, 0.0, kRoundoff);
+  EXPECT_NEAR(r.residual_rms, 0.0, kRoundoff);
 }
 
 TEST(ForwardKinematicsTest, ForwardOfInverseReturnsTheTwist) {
@@ -78,10 +78,10 @@ TEST(ForwardKinematicsTest, ForwardOfInverseReturnsTheTwist) {
         const Measurement m = FromInverse(*layout, twist, previous);
         const ForwardKinematicsResult r = ForwardKinematics(*layout, m.angles, m.speeds);
         EXPECT_TRUE(r.well_posed);
-        EXPECT_TRUE(IsNear(r.twist_B, twist, kTol))
+        EXPECT_TRUE(IsNear(r.twist_B, twist, kRoundoff))
             << twist.vx << " " << twist.vy << " " << twist.omega << " -> " << r.twist_B.vx << " "
             << r.twist_B.vy << " " << r.twist_B.omega;
-        EXPECT_NEAR(r.residual_rms, 0.0, kTol);
+        EXPECT_NEAR(r.residual_rms, 0.0, kRoundoff);
       }
     }
   }
@@ -95,10 +95,10 @@ TEST(ForwardKinematicsTest, InconsistentAnglesLeaveAResidual) {
   const std::vector<double> angles{kPi / 2.0, 0.0, 0.0, 0.0}, speeds(4, 1.0);
   const ForwardKinematicsResult r = ForwardKinematics(Square(), angles, speeds);
   EXPECT_TRUE(r.well_posed);
-  EXPECT_NEAR(r.twist_B.vx, 0.75, kTol);
-  EXPECT_NEAR(r.twist_B.vy, 0.25, kTol);
-  EXPECT_NEAR(r.twist_B.omega, 0.5, kTol);
-  EXPECT_NEAR(r.residual_rms, std::sqrt(1.0 / 8.0), kTol);
+  EXPECT_NEAR(r.twist_B.vx, 0.75, kRoundoff);
+  EXPECT_NEAR(r.twist_B.vy, 0.25, kRoundoff);
+  EXPECT_NEAR(r.twist_B.omega, 0.5, kRoundoff);
+  EXPECT_NEAR(r.residual_rms, std::sqrt(1.0 / 8.0), kRoundoff);
 }
 
 TEST(ForwardKinematicsTest, OffCentreLayoutRefersTheTwistToTheCog) {
@@ -111,10 +111,10 @@ TEST(ForwardKinematicsTest, OffCentreLayoutRefersTheTwistToTheCog) {
   const std::vector<double> speeds(2, std::sqrt(5.0));
   const ForwardKinematicsResult r = ForwardKinematics(layout, angles, speeds);
   EXPECT_TRUE(r.well_posed);
-  EXPECT_NEAR(r.twist_B.vx, 0.0, kTol);
-  EXPECT_NEAR(r.twist_B.vy, 0.0, kTol);
-  EXPECT_NEAR(r.twist_B.omega, 2.0, kTol);
-  EXPECT_NEAR(r.residual_rms, 0.0, kTol);
+  EXPECT_NEAR(r.twist_B.vx, 0.0, kRoundoff);
+  EXPECT_NEAR(r.twist_B.vy, 0.0, kRoundoff);
+  EXPECT_NEAR(r.twist_B.omega, 2.0, kRoundoff);
+  EXPECT_NEAR(r.residual_rms, 0.0, kRoundoff);
 }
 
 TEST(ForwardKinematicsTest, CoincidentWheelsAreNotWellPosed) {
@@ -124,7 +124,7 @@ TEST(ForwardKinematicsTest, CoincidentWheelsAreNotWellPosed) {
   const std::vector<double> angles(2, 0.0), speeds(2, 1.0);
   const ForwardKinematicsResult r = ForwardKinematics(layout, angles, speeds);
   EXPECT_FALSE(r.well_posed);
-  EXPECT_NEAR(r.twist_B.vx, 1.0, kTol);
+  EXPECT_NEAR(r.twist_B.vx, 1.0, kRoundoff);
   EXPECT_EQ(r.twist_B.omega, 0.0);
 }
 
@@ -138,7 +138,7 @@ TEST(MobilityTest, ConstraintMatrixRowsFollowEquation2_10) {
   // rr at -45 deg: (h, h, h x - h y)
   const std::array<double, 12> expected{-1.0, 0.0,  0.5,    0.0, 1.0, 0.5021,
                                         0.0,  -1.0, 0.4979, h,   h,   h * (-0.4979 + 0.5)};
-  for (std::size_t k = 0; k < 12; ++k) EXPECT_NEAR(c1[k], expected[k], kTol) << k;
+  for (std::size_t k = 0; k < 12; ++k) EXPECT_NEAR(c1[k], expected[k], kRoundoff) << k;
 }
 
 TEST(MobilityTest, RegularConfigurationHasRankTwoAndTheIcr) {
@@ -153,13 +153,13 @@ TEST(MobilityTest, RegularConfigurationHasRankTwoAndTheIcr) {
   EXPECT_EQ(m.degree_of_steerability, 2);
   EXPECT_TRUE(m.has_icr);
   EXPECT_FALSE(m.translation_only);
-  EXPECT_NEAR(m.icr_B.x(), 0.0, kTol);
-  EXPECT_NEAR(m.icr_B.y(), 2.0, kTol);
+  EXPECT_NEAR(m.icr_B.x(), 0.0, kRoundoff);
+  EXPECT_NEAR(m.icr_B.y(), 2.0, kRoundoff);
   // rl (-0.4979, 0.5) is nearer to (0, 2) than fl (0.5021, 0.5)
   EXPECT_EQ(m.nearest_wheel, 2);
-  EXPECT_NEAR(m.icr_to_wheel_distance, std::hypot(0.4979, 1.5), kTol);
+  EXPECT_NEAR(m.icr_to_wheel_distance, std::hypot(0.4979, 1.5), kRoundoff);
   EXPECT_FALSE(m.singular);
-  EXPECT_NEAR(m.smallest_singular_value, 0.0, kTol);
+  EXPECT_NEAR(m.smallest_singular_value, 0.0, kRoundoff);
 }
 
 TEST(MobilityTest, FlippedWheelsDoNotChangeTheIcr) {
@@ -169,7 +169,7 @@ TEST(MobilityTest, FlippedWheelsDoNotChangeTheIcr) {
   angles[0] -= kPi;  // fl reversed
   const MobilityResult m = AnalyseMobility(layout, angles);
   EXPECT_EQ(m.rank, 2);
-  EXPECT_NEAR(m.icr_B.y(), 2.0, kTol);
+  EXPECT_NEAR(m.icr_B.y(), 2.0, kRoundoff);
 }
 
 TEST(MobilityTest, ParallelWheelsTranslate) {
@@ -208,8 +208,8 @@ TEST(MobilityTest, TwoWheelsWithTheIcrOnTheirAxisLineLoseRank) {
   EXPECT_EQ(m.degree_of_steerability, 1);
   EXPECT_FALSE(m.has_icr);
   EXPECT_TRUE(m.singular);
-  EXPECT_NEAR(m.singular_values[0], std::sqrt(2.0), kTol);
-  EXPECT_NEAR(m.singular_values[1], 0.0, kTol);
+  EXPECT_NEAR(m.singular_values[0], std::sqrt(2.0), kRoundoff);
+  EXPECT_NEAR(m.singular_values[1], 0.0, kRoundoff);
 }
 
 TEST(MobilityTest, TwoWheelsOffTheirAxisLineKeepRankTwo) {
@@ -233,10 +233,10 @@ TEST(MobilityTest, IcrAtAWheelCentreIsSingular) {
   const MobilityResult m = AnalyseMobility(layout, angles);
   EXPECT_EQ(m.rank, 2);
   EXPECT_TRUE(m.has_icr);
-  EXPECT_NEAR(m.icr_B.x(), 0.5021, kTol);
-  EXPECT_NEAR(m.icr_B.y(), 0.5, kTol);
+  EXPECT_NEAR(m.icr_B.x(), 0.5021, kRoundoff);
+  EXPECT_NEAR(m.icr_B.y(), 0.5, kRoundoff);
   EXPECT_EQ(m.nearest_wheel, 0);
-  EXPECT_NEAR(m.icr_to_wheel_distance, 0.0, kTol);
+  EXPECT_NEAR(m.icr_to_wheel_distance, 0.0, kRoundoff);
   EXPECT_TRUE(m.singular);
 }
 
@@ -256,11 +256,11 @@ TEST(MobilityTest, IcrJustOutsideTheSingularDistanceIsRegular) {
 TEST(MobilityTest, TwistIcrIsWhereTheVelocityVanishes) {
   Vector2 icr;
   ASSERT_TRUE(TwistIcr({1.0, 0.0, 0.5}, &icr));
-  EXPECT_NEAR(icr.x(), 0.0, kTol);
-  EXPECT_NEAR(icr.y(), 2.0, kTol);
+  EXPECT_NEAR(icr.x(), 0.0, kRoundoff);
+  EXPECT_NEAR(icr.y(), 2.0, kRoundoff);
   ASSERT_TRUE(TwistIcr({0.0, 1.0, -0.5}, &icr));
-  EXPECT_NEAR(icr.x(), 2.0, kTol);
-  EXPECT_NEAR(icr.y(), 0.0, kTol);
+  EXPECT_NEAR(icr.x(), 2.0, kRoundoff);
+  EXPECT_NEAR(icr.y(), 0.0, kRoundoff);
   EXPECT_FALSE(TwistIcr({1.0, 0.0, 0.0}, &icr));
   EXPECT_FALSE(TwistIcr({0.0, 0.0, 0.0}, &icr));
 }

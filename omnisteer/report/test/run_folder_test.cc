@@ -8,18 +8,17 @@
 #include <string>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/test/file_text.h"
 
 namespace omnisteer::report {
 namespace {
+
+using test_support::WriteText;
 
 namespace fs = std::filesystem;
 
 fs::path Folder(const std::string& name) {
   return test_support::FreshTempDir("run_folder_test_" + name);
-}
-
-void Write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
 }
 
 constexpr char kSummary[] = R"({"scenario": "study", "termination": "completed"})";
@@ -38,8 +37,8 @@ std::string ErrorOf(F f) {
 
 TEST(RunFolderTest, ReadsChannelsUnitsAndSummary) {
   const fs::path dir = Folder("good");
-  Write(dir / "summary.json", kSummary);
-  Write(dir / "timeseries.csv", kCsv);
+  WriteText(dir / "summary.json", kSummary);
+  WriteText(dir / "timeseries.csv", kCsv);
   const RunFolder run = ReadRunFolder(dir);
   EXPECT_EQ(run.name, "study");
   EXPECT_EQ(run.kind, "open_loop");
@@ -57,7 +56,7 @@ TEST(RunFolderTest, MissingFilesAreNamed) {
   const fs::path dir = Folder("missing");
   EXPECT_NE(ErrorOf([&] { (void)ReadRunFolder(dir); }).find("summary.json: missing"),
             std::string::npos);
-  Write(dir / "summary.json", kSummary);
+  WriteText(dir / "summary.json", kSummary);
   const std::string e = ErrorOf([&] { (void)ReadRunFolder(dir); });
   EXPECT_NE(e.find("timeseries.csv: missing"), std::string::npos) << e;
   EXPECT_NE(ErrorOf([&] { (void)ReadRunFolder(dir / "nope"); }).find("run folder not found"),
@@ -66,12 +65,12 @@ TEST(RunFolderTest, MissingFilesAreNamed) {
 
 TEST(RunFolderTest, BadSummaryIsNamed) {
   const fs::path dir = Folder("bad_summary");
-  Write(dir / "summary.json", "{\"termination\": ");
-  Write(dir / "timeseries.csv", kCsv);
+  WriteText(dir / "summary.json", "{\"termination\": ");
+  WriteText(dir / "timeseries.csv", kCsv);
   const std::string e = ErrorOf([&] { (void)ReadRunFolder(dir); });
   EXPECT_NE(e.find("summary.json"), std::string::npos) << e;
   EXPECT_NE(e.find("not valid JSON"), std::string::npos) << e;
-  Write(dir / "summary.json", "{\"scenario\": \"x\"}");
+  WriteText(dir / "summary.json", "{\"scenario\": \"x\"}");
   EXPECT_NE(ErrorOf([&] { (void)ReadRunFolder(dir); }).find("termination"), std::string::npos);
 }
 
@@ -101,8 +100,8 @@ TEST(RunFolderTest, NonFiniteIsAnErrorUnlessTheRunEndedOnIt) {
   EXPECT_EQ(cut, 3u);
 
   const fs::path dir = Folder("non_finite");
-  Write(dir / "summary.json", R"({"termination": "non_finite_state"})");
-  Write(dir / "timeseries.csv", text);
+  WriteText(dir / "summary.json", R"({"termination": "non_finite_state"})");
+  WriteText(dir / "timeseries.csv", text);
   const RunFolder run = ReadRunFolder(dir);
   EXPECT_EQ(run.series.rows, 1u);
   ASSERT_FALSE(run.notes.empty());
@@ -131,13 +130,13 @@ TEST(RunFolderTest, HeaderAndTimeAreChecked) {
 
 TEST(RunFolderTest, ReferenceAndDescriptionAreRead) {
   const fs::path dir = Folder("closed");
-  Write(dir / "summary.json",
+  WriteText(dir / "summary.json",
         R"({"scenario": "iso", "mode": "closed_loop", "termination": "goal_reached"})");
-  Write(dir / "timeseries.csv", kCsv);
-  Write(dir / "reference.csv",
+  WriteText(dir / "timeseries.csv", kCsv);
+  WriteText(dir / "reference.csv",
         "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point\n"
         "0,0,0,0,1,0,1,0,0,0,0,0,1\n0.5,0,0.5,0,1,0.5,1,0,0,0,0,0,0\n1,0,1,0,1,1,1,0,0,0,0,0,1\n");
-  Write(dir / "run.json", R"({"kind": "closed_loop", "vehicle": {"wheels": [{"name": "fl"}]}})");
+  WriteText(dir / "run.json", R"({"kind": "closed_loop", "vehicle": {"wheels": [{"name": "fl"}]}})");
   const RunFolder run = ReadRunFolder(dir);
   EXPECT_EQ(run.kind, "closed_loop");
   ASSERT_TRUE(run.reference.has_value());
@@ -147,11 +146,11 @@ TEST(RunFolderTest, ReferenceAndDescriptionAreRead) {
   EXPECT_EQ(run.description["vehicle"]["wheels"][0]["name"], "fl");
   EXPECT_TRUE(run.notes.empty());
 
-  Write(dir / "reference.csv", "x,y,t,user_point\n0,0,0,1\n0.5,zz,0.5,0\n");
+  WriteText(dir / "reference.csv", "x,y,t,user_point\n0,0,0,1\n0.5,zz,0.5,0\n");
   const std::string e = ErrorOf([&] { (void)ReadRunFolder(dir); });
   EXPECT_NE(e.find("reference.csv:3:5"), std::string::npos) << e;
-  Write(dir / "reference.csv", "x,y,t,user_point\n0,0,0,1\n");
-  Write(dir / "run.json", R"({"vehicle": 3})");
+  WriteText(dir / "reference.csv", "x,y,t,user_point\n0,0,0,1\n");
+  WriteText(dir / "run.json", R"({"vehicle": 3})");
   EXPECT_NE(ErrorOf([&] { (void)ReadRunFolder(dir); }).find("run.json"), std::string::npos);
 }
 

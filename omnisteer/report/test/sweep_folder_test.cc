@@ -10,11 +10,14 @@
 #include <vector>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/test/file_text.h"
 #include "omnisteer/core/test/temp_dir.h"
 #include "omnisteer/report/sweep_page.h"
 
 namespace omnisteer::report {
 namespace {
+
+using test_support::WriteText;
 
 namespace fs = std::filesystem;
 
@@ -26,10 +29,6 @@ const std::vector<std::string> kHeaderCells{
     "run_id",    "trajectory.speed_kmh",        "vehicle.mass", "status",        "reason", "seed",
     "cones_hit", "max_abs_cross_track_error_m", "termination",  "time_to_goal_s"};
 
-void Write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
-
 // a sweep of 4 runs with 3 rows: one passed, one bad variant with a quoted reason, one fault
 fs::path SmallSweep(const std::string& tag) {
   const fs::path dir = test_support::FreshTempDir("sweep_folder_" + tag);
@@ -38,16 +37,16 @@ fs::path SmallSweep(const std::string& tag) {
   m["fingerprint"] = "abc123";
   m["run_count"] = 4;
   m["header"] = kHeaderCells;
-  Write(dir / "sweep.json", m.dump(2));
-  Write(dir / "results.csv",
-        std::string(kHeader) + "\n" +
-            "0,20,250,passed,,1,0,0.0123,goal_reached,12.5\n"
-            "1,20,-5,bad_variant,\"vehicle.mass: found -5, expected > 0 (\"\"kg\"\")\",1,,,,\n"
-            "3,45,350,monitor_fault,wheel lift,1,2,1.5e-1,monitor_fault,\n");
+  WriteText(dir / "sweep.json", m.dump(2));
+  WriteText(dir / "results.csv",
+            std::string(kHeader) + "\n" +
+                "0,20,250,passed,,1,0,0.0123,goal_reached,12.5\n"
+                "1,20,-5,bad_variant,\"vehicle.mass: found -5, expected > 0 (\"\"kg\"\")\",1,,,,\n"
+                "3,45,350,monitor_fault,wheel lift,1,2,1.5e-1,monitor_fault,\n");
   return dir;
 }
 
-std::string ErrorOf(const fs::path& dir) {
+std::string SweepFolderError(const fs::path& dir) {
   try {
     (void)ReadSweepFolder(dir);
   } catch (const InputError& e) {
@@ -158,7 +157,7 @@ TEST(SweepFolderTest, TheManifestsNameIsTheTitle) {
   const fs::path dir = SmallSweep("named");
   nlohmann::json m = nlohmann::json::parse(std::ifstream(dir / "sweep.json"));
   m["name"] = "speed_mass";
-  Write(dir / "sweep.json", m.dump());
+  WriteText(dir / "sweep.json", m.dump());
   const SweepFolder s = ReadSweepFolder(dir);
   EXPECT_EQ(s.name, "speed_mass");
   EXPECT_EQ(nlohmann::json::parse(SweepDataJson(s))["title"], "speed_mass");
@@ -201,75 +200,84 @@ TEST(SweepFolderTest, MissingOrCorruptFilesNameTheFile) {
     const fs::path dir = SmallSweep("no_manifest");
     fs::remove(dir / "sweep.json");
     EXPECT_TRUE(IsSweepFolder(dir));
-    EXPECT_NE(ErrorOf(dir).find((dir / "sweep.json").string() + ": missing"), std::string::npos)
-        << ErrorOf(dir);
+    EXPECT_NE(SweepFolderError(dir).find((dir / "sweep.json").string() + ": missing"),
+              std::string::npos)
+        << SweepFolderError(dir);
   }
   {
     const fs::path dir = SmallSweep("no_table");
     fs::remove(dir / "results.csv");
-    EXPECT_NE(ErrorOf(dir).find((dir / "results.csv").string() + ": missing"), std::string::npos)
-        << ErrorOf(dir);
+    EXPECT_NE(SweepFolderError(dir).find((dir / "results.csv").string() + ": missing"),
+              std::string::npos)
+        << SweepFolderError(dir);
   }
   {
     const fs::path dir = SmallSweep("bad_json");
-    Write(dir / "sweep.json", "{\"run_count\": 4,");
-    EXPECT_NE(ErrorOf(dir).find((dir / "sweep.json").string() + ": is not JSON"), std::string::npos)
-        << ErrorOf(dir);
+    WriteText(dir / "sweep.json", "{\"run_count\": 4,");
+    EXPECT_NE(SweepFolderError(dir).find((dir / "sweep.json").string() + ": is not JSON"),
+              std::string::npos)
+        << SweepFolderError(dir);
   }
   {
     const fs::path dir = SmallSweep("no_header");
-    Write(dir / "sweep.json", "{\"run_count\": 4, \"fingerprint\": \"x\"}");
-    EXPECT_NE(ErrorOf(dir).find("sweep.json: header: found nothing, expected the list of column"),
+    WriteText(dir / "sweep.json", "{\"run_count\": 4, \"fingerprint\": \"x\"}");
+    EXPECT_NE(SweepFolderError(dir).find(
+                  "sweep.json: header: found nothing, expected the list of column"),
               std::string::npos)
-        << ErrorOf(dir);
+        << SweepFolderError(dir);
   }
   {
     const fs::path dir = SmallSweep("bad_count");
-    Write(dir / "sweep.json",
-          nlohmann::json{{"run_count", "four"}, {"header", kHeaderCells}}.dump());
-    EXPECT_NE(ErrorOf(dir).find("run_count: found \"four\", expected the number of runs"),
+    WriteText(dir / "sweep.json",
+              nlohmann::json{{"run_count", "four"}, {"header", kHeaderCells}}.dump());
+    EXPECT_NE(SweepFolderError(dir).find("run_count: found \"four\", expected the number of runs"),
               std::string::npos)
-        << ErrorOf(dir);
+        << SweepFolderError(dir);
   }
   {
     const fs::path dir = SmallSweep("other_header");
-    Write(dir / "results.csv", "run_id,status,reason,seed\n0,passed,,1\n");
-    EXPECT_NE(ErrorOf(dir).find("results.csv:1: header [\"run_id\",\"status\",\"reason\",\"seed\"] "
-                                "differs from the manifest's"),
+    WriteText(dir / "results.csv", "run_id,status,reason,seed\n0,passed,,1\n");
+    EXPECT_NE(SweepFolderError(dir).find(
+                  "results.csv:1: header [\"run_id\",\"status\",\"reason\",\"seed\"] "
+                  "differs from the manifest's"),
               std::string::npos)
-        << ErrorOf(dir);
+        << SweepFolderError(dir);
   }
   {
     const fs::path dir = SmallSweep("short_row");
-    Write(dir / "results.csv", std::string(kHeader) + "\n0,20,250,passed,,1,0\n");
-    EXPECT_NE(ErrorOf(dir).find("results.csv:2: found 7 cells, expected 10 as in the header"),
-              std::string::npos)
-        << ErrorOf(dir);
+    WriteText(dir / "results.csv", std::string(kHeader) + "\n0,20,250,passed,,1,0\n");
+    EXPECT_NE(
+        SweepFolderError(dir).find("results.csv:2: found 7 cells, expected 10 as in the header"),
+        std::string::npos)
+        << SweepFolderError(dir);
   }
   {
     const fs::path dir = SmallSweep("bad_id");
-    Write(dir / "results.csv", std::string(kHeader) +
-                                   "\n0,20,250,passed,,1,0,0.1,goal_reached,1\n"
-                                   "7,20,250,passed,,1,0,0.1,goal_reached,1\n");
-    EXPECT_NE(ErrorOf(dir).find("results.csv:3: run_id: found '7', expected an integer in [0, 4)"),
+    WriteText(dir / "results.csv", std::string(kHeader) +
+                                       "\n0,20,250,passed,,1,0,0.1,goal_reached,1\n"
+                                       "7,20,250,passed,,1,0,0.1,goal_reached,1\n");
+    EXPECT_NE(SweepFolderError(dir).find(
+                  "results.csv:3: run_id: found '7', expected an integer in [0, 4)"),
               std::string::npos)
-        << ErrorOf(dir);
+        << SweepFolderError(dir);
   }
   {
     const fs::path dir = SmallSweep("twice");
-    Write(dir / "results.csv", std::string(kHeader) +
-                                   "\n0,20,250,passed,,1,0,0.1,goal_reached,1\n"
-                                   "0,20,250,passed,,1,0,0.1,goal_reached,1\n");
-    EXPECT_NE(ErrorOf(dir).find("results.csv:3: run_id 0 appears twice"), std::string::npos)
-        << ErrorOf(dir);
+    WriteText(dir / "results.csv", std::string(kHeader) +
+                                       "\n0,20,250,passed,,1,0,0.1,goal_reached,1\n"
+                                       "0,20,250,passed,,1,0,0.1,goal_reached,1\n");
+    EXPECT_NE(SweepFolderError(dir).find("results.csv:3: run_id 0 appears twice"),
+              std::string::npos)
+        << SweepFolderError(dir);
   }
-  EXPECT_NE(ErrorOf("/nonexistent/sweep").find("sweep folder not found"), std::string::npos);
+  EXPECT_NE(SweepFolderError("/nonexistent/sweep").find("sweep folder not found"),
+            std::string::npos);
 }
 
 TEST(SweepFolderTest, AFailedReportLeavesAnExistingFileAsItWas) {
   const fs::path dir = SmallSweep("atomic");
   fs::remove(dir / "results.csv");
-  Write(dir / "sweep_report.html", "previous");
+  WriteText(dir / "sweep_report.html", "previous");
   EXPECT_THROW((void)WriteSweepReport(dir, dir / "sweep_report.html"), InputError);
   std::ifstream in(dir / "sweep_report.html");
   std::string text;

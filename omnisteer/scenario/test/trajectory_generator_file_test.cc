@@ -11,7 +11,7 @@
 namespace omnisteer {
 namespace {
 
-std::vector<Problem> Problems(const std::string& text) {
+std::vector<Problem> SectionProblems(const std::string& text) {
   try {
     (void)ReadTrajectorySectionYaml(text, "scenario.yaml");
   } catch (const InputError& e) {
@@ -97,7 +97,7 @@ TEST(TrajectoryGeneratorFileTest, ReadsTheWaypointFormsWithPrefixedKeys) {
 }
 
 TEST(TrajectoryGeneratorFileTest, ReportsEveryProblemOfAWaypointSectionWithPaths) {
-  const std::vector<Problem> p = Problems(
+  const std::vector<Problem> p = SectionProblems(
       "trajectory:\n"
       "  time_step: -1\n"
       "  colour: red\n"
@@ -118,7 +118,7 @@ TEST(TrajectoryGeneratorFileTest, ReportsEveryProblemOfAWaypointSectionWithPaths
 }
 
 TEST(TrajectoryGeneratorFileTest, ReportsEveryProblemOfAGeneratorAtOnce) {
-  const std::vector<Problem> p = Problems(
+  const std::vector<Problem> p = SectionProblems(
       "trajectory:\n"
       "  generator: clothoid_half_circle\n"
       "  speed_kmh: -50\n"
@@ -149,7 +149,7 @@ TEST(TrajectoryGeneratorFileTest, ReportsEveryProblemOfAGeneratorAtOnce) {
 }
 
 TEST(TrajectoryGeneratorFileTest, ReportsNestedGeneratorProblems) {
-  const std::vector<Problem> p = Problems(
+  const std::vector<Problem> p = SectionProblems(
       "trajectory:\n"
       "  generator: s_curve\n"
       "  arcs:\n"
@@ -167,14 +167,14 @@ TEST(TrajectoryGeneratorFileTest, ReportsNestedGeneratorProblems) {
 }
 
 TEST(TrajectoryGeneratorFileTest, RejectsUnknownGeneratorsAndSectionLengths) {
-  std::vector<Problem> p = Problems("trajectory: {generator: slalom}\n");
+  std::vector<Problem> p = SectionProblems("trajectory: {generator: slalom}\n");
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].key_path, "trajectory.generator");
   EXPECT_NE(p[0].message.find("iso3888_2"), std::string::npos) << p[0].message;
-  p = Problems("trajectory: {generator: iso3888_2, section_lengths: [12, 13.5, 11]}\n");
+  p = SectionProblems("trajectory: {generator: iso3888_2, section_lengths: [12, 13.5, 11]}\n");
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].key_path, "trajectory.section_lengths");
-  p = Problems("other: 1\n");
+  p = SectionProblems("other: 1\n");
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].key_path, "trajectory");
 }

@@ -6,22 +6,18 @@
 #include <sstream>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/test/file_text.h"
 #include "omnisteer/core/test/temp_dir.h"
 
 namespace omnisteer::sweep {
 namespace {
 
+using test_support::ReadText;
+
 namespace fs = std::filesystem;
 
 fs::path Fresh(const std::string& name) {
   return test_support::FreshTempDir("sweep_results_" + name, /*create=*/false);
-}
-
-std::string Read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 TEST(ResultsDirTest, TableIsSortedByRunIdAndWrittenWithoutLeftovers) {
@@ -32,18 +28,18 @@ TEST(ResultsDirTest, TableIsSortedByRunIdAndWrittenWithoutLeftovers) {
   rows[2] = "2,y";
   rows[7] = "7,z";
   WriteResultsTable(dir, {"run_id", "v"}, rows);
-  EXPECT_EQ(Read(dir / "results.csv"), "run_id,v\n2,y\n7,z\n10,x\n");
+  EXPECT_EQ(ReadText(dir / "results.csv"), "run_id,v\n2,y\n7,z\n10,x\n");
   EXPECT_FALSE(fs::exists(dir / "results.csv.tmp"));
   // rewriting replaces the file whole
   rows.erase(10);
   WriteResultsTable(dir, {"run_id", "v"}, rows);
-  EXPECT_EQ(Read(dir / "results.csv"), "run_id,v\n2,y\n7,z\n");
+  EXPECT_EQ(ReadText(dir / "results.csv"), "run_id,v\n2,y\n7,z\n");
 }
 
 TEST(ResultsDirTest, TheManifestNamesTheSweep) {
   const fs::path dir = Fresh("named");
   OpenResultsDir(dir, "abc", 4, {"run_id"}, "-o", "speed_mass");
-  const nlohmann::json m = nlohmann::json::parse(Read(dir / "sweep.json"));
+  const nlohmann::json m = nlohmann::json::parse(ReadText(dir / "sweep.json"));
   EXPECT_EQ(m["name"], "speed_mass");
   EXPECT_EQ(m["run_count"], 4);
   // the name is not part of what a resume compares

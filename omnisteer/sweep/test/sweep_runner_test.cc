@@ -8,18 +8,14 @@
 
 #include "omnisteer/sweep/results_dir.h"
 #include "omnisteer/sweep/test/test_support.h"
+#include "omnisteer/core/test/file_text.h"
 
 namespace omnisteer::sweep {
 namespace {
 
-namespace fs = std::filesystem;
+using test_support::ReadText;
 
-std::string Read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+namespace fs = std::filesystem;
 
 SweepSpec Spec(const fs::path& dir) {
   return ReadSweepYaml(R"(base: base.yaml
@@ -44,8 +40,8 @@ TEST(SweepRunnerTest, ThreadsGiveTheTableOfOneThreadAndResumeSkipsFinishedRuns) 
   options.jobs = 3;
   const SweepStats three = RunSweep(spec, dir / "three", options);
   EXPECT_EQ(three.workers, 3);
-  const std::string table = Read(dir / "one" / "results.csv");
-  EXPECT_EQ(table, Read(dir / "three" / "results.csv"));
+  const std::string table = ReadText(dir / "one" / "results.csv");
+  EXPECT_EQ(table, ReadText(dir / "three" / "results.csv"));
   // header and six rows, sorted by run id
   std::istringstream lines(table);
   std::string line;
@@ -61,14 +57,14 @@ TEST(SweepRunnerTest, ThreadsGiveTheTableOfOneThreadAndResumeSkipsFinishedRuns) 
   const SweepStats resumed = RunSweep(spec, dir / "three", options);
   EXPECT_EQ(resumed.skipped, 4);
   EXPECT_EQ(resumed.ran, 2);
-  EXPECT_EQ(Read(dir / "three" / "results.csv"), table);
+  EXPECT_EQ(ReadText(dir / "three" / "results.csv"), table);
   // --retry bad_variant: the two bad rows are done again, the rest kept
   options.retry = {"bad_variant"};
   const SweepStats retried = RunSweep(spec, dir / "three", options);
   EXPECT_EQ(retried.skipped, 4);
   EXPECT_EQ(retried.ran, 2);
   EXPECT_EQ(retried.by_status.at("bad_variant"), 2);
-  EXPECT_EQ(Read(dir / "three" / "results.csv"), table);
+  EXPECT_EQ(ReadText(dir / "three" / "results.csv"), table);
 }
 
 TEST(SweepRunnerTest, PlainProgressLinesSayDoneRateAndTimeLeft) {
@@ -82,7 +78,7 @@ TEST(SweepRunnerTest, PlainProgressLinesSayDoneRateAndTimeLeft) {
     p.End(6, 1);
   }
   std::fclose(f);
-  const std::string text = Read(log);
+  const std::string text = ReadText(log);
   EXPECT_NE(text.find("sweep: 4/10 runs (40.0%), 0.00 runs/s, -- left, 0 failed\n"), std::string::npos)
       << text;
   EXPECT_NE(text.find("sweep: 10/10 runs (100.0%), "), std::string::npos) << text;

@@ -11,7 +11,7 @@
 namespace omnisteer {
 namespace {
 
-constexpr double kDt = 0.005;
+using testing::kDt;
 
 BodyAngleControllerOutput Once(const BodyAngleControllerParams& params, const ReferenceTable& table,
                                const Vector2& p, double yaw) {

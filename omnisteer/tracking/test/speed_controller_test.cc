@@ -4,10 +4,12 @@
 
 #include <cmath>
 
+#include "omnisteer/tracking/test/tables.h"
+
 namespace omnisteer {
 namespace {
 
-constexpr double kDt = 0.005;
+using testing::kDt;
 
 TEST(SpeedControllerTest, Eq421AtSteadyStateWithThesisGain) {
   SpeedControllerParams params;  // p_v = −0.8

@@ -1,5 +1,5 @@
 #pragma once
-// Small reference tables shared by the tracking tests.
+// Small reference tables and the controller period shared by the tracking tests.
 
 #include <cmath>
 
@@ -7,6 +7,8 @@
 #include "omnisteer/trajectory/reference_table.h"
 
 namespace omnisteer::testing {
+
+inline constexpr double kDt = 0.005;  // controller period T_csim [s], Tab. B.3
 
 // straight from (x0, y0) to (x1, y1) at constant speed v and constant β
 inline ReferenceTable Straight(double x0, double y0, double x1, double y1, double v,

@@ -13,7 +13,7 @@
 namespace omnisteer {
 namespace {
 
-constexpr double kDt = 0.005;
+using testing::kDt;
 
 bool HasProblem(const std::vector<std::string>& problems, const std::string& start) {
   for (const std::string& p : problems) {
