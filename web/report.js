@@ -10,10 +10,14 @@
   const data = JSON.parse(document.getElementById('omnisteer-data').textContent);
   const runs = data.runs;
   const multi = runs.length > 1;
-  // `#png=<figure>&w=<px>&h=<px>`: draw that figure alone at that size (the PNG export)
-  const hashValue = (key) => (new RegExp('[#&]' + key + '=([A-Za-z0-9_.-]+)')
+  // `#png=<figure>&w=<px>&h=<px>`: draw that figure alone at that size (for a screenshot);
+  // `#pngs=<figure>,<figure>,…&w=<px>&h=<px>`: draw them one after the other at that size and
+  // put each as a PNG data URL into <pre class="png-out" data-figure="…"> (the PNG export, which
+  // reads them from Chromium's --dump-dom)
+  const hashValue = (key) => (new RegExp('[#&]' + key + '=([A-Za-z0-9_.,-]+)')
     .exec(window.location.hash) || [])[1] || null;
-  const pngFigure = hashValue('png');
+  const pngBatch = hashValue('pngs') ? hashValue('pngs').split(',').filter((f) => f) : null;
+  let pngFigure = pngBatch ? pngBatch[0] : hashValue('png');
   const pngWidth = Number(hashValue('w')) || window.innerWidth;
   const pngHeight = Number(hashValue('h')) || window.innerHeight;
 
@@ -769,20 +773,58 @@
     return closed ? closedLoopFigures : openLoopFigures;
   }
 
+  // draws figure `id` alone into `target` (PNG mode); false when the report has no such figure
+  function drawPngFigure(id, target) {
+    if (id === 'path' || id === 'path_detail') {
+      makePathFigure(target, id === 'path_detail');
+      return true;
+    }
+    const fig = figureSet().find((f) => f.id === id);
+    return !!fig && !!makeTimeFigure(fig, target);
+  }
+
+  // the PNG export: every figure of the batch drawn, rendered to a PNG data URL and removed
+  async function renderPngBatch(started) {
+    const out = document.querySelector('main');
+    for (const id of pngBatch) {
+      pngFigure = id;
+      const target = el('div', {class: 'png-target'});
+      out.appendChild(target);
+      const drawn = drawPngFigure(id, target);
+      const div = drawn ? target.querySelector('.js-plotly-plot') : null;
+      if (div) {
+        const url = await Plotly.toImage(div, {format: 'png', width: pngWidth, height: pngHeight});
+        Plotly.purge(div);
+        out.appendChild(el('pre', {class: 'png-out', 'data-figure': id}, url));
+      } else {
+        out.appendChild(el('pre', {class: 'png-error', 'data-figure': id},
+          'no figure "' + id + '" in this report'));
+        console.error('omnisteer report: no figure ' + id);
+      }
+      target.remove();
+    }
+    out.appendChild(el('pre', {id: 'png-done'}, String(pngBatch.length)));
+    finish(started);
+  }
+
   function main() {
     const started = performance.now();
+    if (pngBatch) {
+      document.body.classList.add('png-mode');
+      renderPngBatch(started).catch((e) => {
+        document.querySelector('main').appendChild(el('pre', {class: 'png-error',
+          'data-figure': pngFigure}, 'the figure could not be rendered: ' + e));
+        console.error('omnisteer report: ' + e);
+      });
+      return;
+    }
     if (pngFigure) {
       document.body.classList.add('png-mode');
       const target = el('div', {id: 'png-target'});
       document.querySelector('main').appendChild(target);
-      if (pngFigure === 'path' || pngFigure === 'path_detail') {
-        makePathFigure(target, pngFigure === 'path_detail');
-      } else {
-        const fig = figureSet().find((f) => f.id === pngFigure);
-        if (!fig || !makeTimeFigure(fig, target)) {
-          target.appendChild(el('p', {id: 'png-error'}, 'no figure "' + pngFigure + '" in this report'));
-          console.error('omnisteer report: no figure ' + pngFigure);
-        }
+      if (!drawPngFigure(pngFigure, target)) {
+        target.appendChild(el('p', {id: 'png-error'}, 'no figure "' + pngFigure + '" in this report'));
+        console.error('omnisteer report: no figure ' + pngFigure);
       }
     } else {
       // first what a reader sees on opening; then the time plots one at a time, so the page

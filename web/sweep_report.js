@@ -13,10 +13,13 @@
   const idCol = role('run_id');
   const statusCol = role('status');
   const reasonCol = role('reason');
-  // `#png=scatter&w=<px>&h=<px>`: draw the scatter plot alone at that size (the PNG export)
-  const hashValue = (key) => (new RegExp('[#&]' + key + '=([A-Za-z0-9_.-]+)')
+  // `#png=scatter&w=<px>&h=<px>`: draw the scatter plot alone at that size (for a screenshot);
+  // `#pngs=scatter&w=<px>&h=<px>`: draw it and put it as a PNG data URL into
+  // <pre class="png-out" data-figure="scatter"> (the PNG export, as in report.js)
+  const hashValue = (key) => (new RegExp('[#&]' + key + '=([A-Za-z0-9_.,-]+)')
     .exec(window.location.hash) || [])[1] || null;
-  const pngFigure = hashValue('png');
+  const pngBatch = hashValue('pngs') ? hashValue('pngs').split(',').filter((f) => f) : null;
+  const pngFigure = pngBatch ? pngBatch[0] : hashValue('png');
   const pngWidth = Number(hashValue('w')) || window.innerWidth;
   const pngHeight = Number(hashValue('h')) || window.innerHeight;
 
@@ -287,9 +290,39 @@
   }
 
   // ---------------------------------------------------------------- assemble
+  // the PNG export of the batch (only the scatter plot is a figure of this page)
+  async function renderPngBatch() {
+    const out = document.querySelector('main');
+    for (const id of pngBatch) {
+      if (id === 'scatter') {
+        const target = el('div', {class: 'png-target'});
+        out.appendChild(target);
+        target.appendChild(scatterDiv);
+        drawScatter();
+        if (scatterDiv.data) {
+          const url = await Plotly.toImage(scatterDiv,
+            {format: 'png', width: pngWidth, height: pngHeight});
+          out.appendChild(el('pre', {class: 'png-out', 'data-figure': id}, url));
+          continue;
+        }
+      }
+      out.appendChild(el('pre', {class: 'png-error', 'data-figure': id},
+        id === 'scatter' ? 'no numeric column to plot' : 'no figure "' + id + '" in this report'));
+      console.error('omnisteer report: no figure ' + id);
+    }
+    out.appendChild(el('pre', {id: 'png-done'}, String(pngBatch.length)));
+  }
+
   function main() {
     const started = performance.now();
-    if (pngFigure) {
+    if (pngBatch) {
+      document.body.classList.add('png-mode');
+      renderPngBatch().catch((e) => {
+        document.querySelector('main').appendChild(el('pre', {class: 'png-error',
+          'data-figure': pngFigure}, 'the figure could not be rendered: ' + e));
+        console.error('omnisteer report: ' + e);
+      });
+    } else if (pngFigure) {
       document.body.classList.add('png-mode');
       const target = el('div', {id: 'png-target'});
       document.querySelector('main').appendChild(target);

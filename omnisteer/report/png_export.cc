@@ -10,9 +10,11 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
-#include <memory>
+#include <functional>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
 #include <thread>
 
@@ -53,19 +55,24 @@ std::string ReadText(const fs::path& p) {
   return ss.str();
 }
 
-// starts `args` (no shell) with stdout and stderr into `log`, in its own process group
-pid_t StartProcess(const std::vector<std::string>& args, const fs::path& log) {
+// starts `args` (no shell) with stdout into `out` and stderr into `log`, in its own process
+// group
+pid_t StartProcess(const std::vector<std::string>& args, const fs::path& out, const fs::path& log) {
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("cannot start " + args.front() + " (fork failed)");
   if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, 1);
-      dup2(fd, 2);
-      close(fd);
+    const int out_fd = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out_fd >= 0) {
+      dup2(out_fd, 1);
+      close(out_fd);
+    }
+    const int log_fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (log_fd >= 0) {
+      dup2(log_fd, 2);
+      close(log_fd);
     }
     const int null_in = open("/dev/null", O_RDONLY);
     if (null_in >= 0) dup2(null_in, 0);
@@ -75,16 +82,6 @@ pid_t StartProcess(const std::vector<std::string>& args, const fs::path& log) {
   }
   return pid;
 }
-
-// one figure being rendered
-struct Job {
-  std::string figure;
-  std::unique_ptr<TempFolder> profile;
-  fs::path tmp;  // Chromium writes here; renamed to out when complete
-  fs::path out;
-  pid_t pid = -1;
-  std::chrono::steady_clock::time_point deadline;
-};
 
 bool IsExecutable(const fs::path& p) {
   std::error_code ec;
@@ -106,6 +103,71 @@ std::string FileUrl(const fs::path& p) {
     }
   }
   return out;
+}
+
+// the bytes of standard base64 `text` (RFC 4648, with or without padding); nullopt when it
+// holds another character
+std::optional<std::string> DecodeBase64(std::string_view text) {
+  auto value = [](char c) -> int {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    if (c == '+') return 62;
+    if (c == '/') return 63;
+    return -1;
+  };
+  while (!text.empty() && text.back() == '=') text.remove_suffix(1);
+  std::string out;
+  out.reserve(text.size() * 3 / 4);
+  unsigned bits = 0;
+  int count = 0;
+  for (const char c : text) {
+    const int v = value(c);
+    if (v < 0) return std::nullopt;
+    bits = (bits << 6) | static_cast<unsigned>(v);
+    count += 6;
+    if (count >= 8) {
+      count -= 8;
+      out += static_cast<char>((bits >> count) & 0xFFu);
+    }
+  }
+  return out;
+}
+
+// the text of the first <pre class="CLASS" data-figure="FIGURE"> in `dom` (Chromium's
+// --dump-dom), or nullopt
+std::optional<std::string_view> PreText(std::string_view dom, std::string_view css_class,
+                                        std::string_view figure) {
+  const std::string open =
+      "<pre class=\"" + std::string(css_class) + "\" data-figure=\"" + std::string(figure) + "\">";
+  const std::size_t start = dom.find(open);
+  if (start == std::string_view::npos) return std::nullopt;
+  const std::size_t begin = start + open.size();
+  const std::size_t end = dom.find("</pre>", begin);
+  if (end == std::string_view::npos) return std::nullopt;
+  return dom.substr(begin, end - begin);
+}
+
+// the PNG of `figure` that the page put into the dump, or an exception with what went wrong
+std::string FigurePng(std::string_view dom, const std::string& figure,
+                      const std::function<std::string()>& chromium_said) {
+  if (const auto error = PreText(dom, "png-error", figure)) {
+    throw std::runtime_error("the report cannot render figure '" + figure +
+                             "': " + std::string(*error));
+  }
+  const auto url = PreText(dom, "png-out", figure);
+  constexpr std::string_view kPrefix = "data:image/png;base64,";
+  if (!url || url->substr(0, kPrefix.size()) != kPrefix) {
+    throw std::runtime_error("Chromium gave no image for figure '" + figure + "'; it printed:\n" +
+                             chromium_said());
+  }
+  const std::optional<std::string> png = DecodeBase64(url->substr(kPrefix.size()));
+  constexpr std::string_view kSignature = "\x89PNG\r\n\x1a\n";
+  if (!png || png->substr(0, kSignature.size()) != kSignature) {
+    throw std::runtime_error("the image Chromium gave for figure '" + figure +
+                             "' is not a PNG file");
+  }
+  return *png;
 }
 
 }  // namespace
@@ -148,94 +210,69 @@ std::vector<fs::path> RenderPngs(const fs::path& html, const std::vector<std::st
     throw std::runtime_error("cannot create the PNG folder " + out_dir.string() +
                              (ec ? ": " + ec.message() : std::string()));
   }
-  const std::size_t parallel = std::max(1, o.parallel);
-  std::vector<Job> running;
-  // ends every Chromium still running (on an error)
-  auto kill_all = [&] {
-    for (Job& j : running) {
-      int status = 0;
-      kill(-j.pid, SIGKILL);
-      waitpid(j.pid, &status, 0);
-      fs::remove(j.tmp, ec);
+  std::vector<fs::path> written;
+  if (figures.empty()) return written;
+  // one Chromium for every figure: the page draws them one after the other and puts each as a
+  // PNG data URL into the document, which --dump-dom prints once the page is idle
+  const TempFolder profile("omnisteer_chromium_");
+  const fs::path dom_file = profile.path() / "dom.html";
+  const fs::path log_file = profile.path() / "chromium.log";
+  std::string list;
+  for (const std::string& f : figures) list += (list.empty() ? "" : ",") + f;
+  const std::vector<std::string> args = {
+      o.chromium.string(),
+      "--headless",
+      "--no-sandbox",
+      "--disable-gpu",
+      "--disable-quic",
+      "--no-first-run",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--disable-sync",
+      "--disable-extensions",
+      "--hide-scrollbars",
+      "--mute-audio",
+      "--user-data-dir=" + (profile.path() / "profile").string(),
+      "--window-size=" + std::to_string(o.width) + "," + std::to_string(o.height),
+      "--virtual-time-budget=" + std::to_string(15000 * figures.size()),
+      "--dump-dom",
+      FileUrl(html) + "#pngs=" + list + "&w=" + std::to_string(o.width) +
+          "&h=" + std::to_string(o.height)};
+  const pid_t pid = StartProcess(args, dom_file, log_file);
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(o.timeout_s * static_cast<double>(figures.size())));
+  int status = 0;
+  for (;;) {
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0) throw std::runtime_error("lost the Chromium process");
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(-pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      throw std::runtime_error("Chromium did not render the " + std::to_string(figures.size()) +
+                               " figures within " + std::to_string(static_cast<int>(o.timeout_s)) +
+                               " s each");
     }
-    running.clear();
-  };
-  auto start = [&](const std::string& figure) {
-    Job j;
-    j.figure = figure;
-    j.profile = std::make_unique<TempFolder>("omnisteer_chromium_");
-    j.out = fs::absolute(out_dir / (figure + ".png"));
-    j.tmp = fs::absolute(out_dir / (figure + ".tmp.png"));
-    fs::remove(j.tmp, ec);
-    const std::vector<std::string> args = {
-        o.chromium.string(),
-        "--headless",
-        "--no-sandbox",
-        "--disable-gpu",
-        "--disable-quic",
-        "--no-first-run",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-        "--disable-extensions",
-        "--hide-scrollbars",
-        "--mute-audio",
-        "--user-data-dir=" + (j.profile->path() / "profile").string(),
-        "--window-size=" + std::to_string(o.width) + "," + std::to_string(o.height),
-        "--virtual-time-budget=15000",
-        "--screenshot=" + j.tmp.string(),
-        FileUrl(html) + "#png=" + figure + "&w=" + std::to_string(o.width) +
-            "&h=" + std::to_string(o.height)};
-    j.pid = StartProcess(args, j.profile->path() / "chromium.log");
-    j.deadline = std::chrono::steady_clock::now() +
-                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                     std::chrono::duration<double>(o.timeout_s));
-    running.push_back(std::move(j));
-  };
-  auto finish = [&](Job& j, int status) {
-    if (status != 0 || !fs::exists(j.tmp) || fs::file_size(j.tmp, ec) == 0) {
-      fs::remove(j.tmp, ec);
-      std::string printed = ReadText(j.profile->path() / "chromium.log");
-      if (printed.size() > 2000) printed = "…" + printed.substr(printed.size() - 2000);
-      throw std::runtime_error("Chromium (" + o.chromium.string() +
-                               ") wrote no image for figure '" + j.figure + "' (exit status " +
-                               std::to_string(status) + "); it printed:\n" + printed);
-    }
-    ReplaceFile(j.tmp, j.out, ec);
-    if (ec) throw std::runtime_error("cannot rename " + j.tmp.string() + ": " + ec.message());
-  };
-
-  try {
-    std::size_t next = 0;
-    while (next < figures.size() || !running.empty()) {
-      while (next < figures.size() && running.size() < parallel) start(figures[next++]);
-      for (std::size_t i = 0; i < running.size();) {
-        int status = 0;
-        const pid_t r = waitpid(running[i].pid, &status, WNOHANG);
-        if (r == running[i].pid) {
-          Job done = std::move(running[i]);
-          running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
-          finish(done, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
-          continue;
-        }
-        if (r < 0) throw std::runtime_error("lost the Chromium process");
-        if (std::chrono::steady_clock::now() > running[i].deadline) {
-          throw std::runtime_error("Chromium did not finish figure '" + running[i].figure +
-                                   "' within " + std::to_string(static_cast<int>(o.timeout_s)) +
-                                   " s");
-        }
-        ++i;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-  } catch (...) {
-    kill_all();
-    throw;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  // in the order asked for
-  std::vector<fs::path> ordered;
-  for (const std::string& f : figures) ordered.push_back(fs::absolute(out_dir / (f + ".png")));
-  return ordered;
+  const auto chromium_said = [&] {
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::string printed = ReadText(log_file);
+    if (printed.size() > 2000) printed = "…" + printed.substr(printed.size() - 2000);
+    return "(exit status " + std::to_string(code) + ")\n" + printed;
+  };
+  const std::string dom = ReadText(dom_file);
+  // every image first, then the files: a figure that fails leaves every earlier file as it was
+  std::vector<std::string> pngs;
+  for (const std::string& f : figures) pngs.push_back(FigurePng(dom, f, chromium_said));
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    const fs::path out = fs::absolute(out_dir / (figures[i] + ".png"));
+    WriteTextAtomically(pngs[i], out);
+    written.push_back(out);
+  }
+  return written;
 }
 
 }  // namespace omnisteer::report

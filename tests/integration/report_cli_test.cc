@@ -169,6 +169,93 @@ TEST(ReportCliTest, PngWithoutChromiumIsAClearFailure) {
   EXPECT_TRUE(fs::exists(out / "r3.html"));  // the HTML is written all the same
 }
 
+// `omnisteer report … --png` run with OMNISTEER_CHROMIUM=`chromium`: exit code and output
+int ReportWithChromium(const fs::path& chromium, const std::string& args, std::string* output) {
+  const std::string cmd = "env OMNISTEER_CHROMIUM=" + chromium.string() + " " + OMNISTEER_CLI +
+                          std::string(" report ") + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return -1;
+  char buf[4096];
+  for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) output->append(buf, n);
+  return WEXITSTATUS(pclose(pipe));
+}
+
+// a 1×1 PNG (RGBA, one transparent pixel), as bytes and as the base64 of a data URL
+const std::string kTinyPngBase64 =
+    "iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mNkYPhfDwAChwGA60e6kgAAAABJRU5ErkJggg"
+    "==";
+
+// A stand-in for Chromium's --dump-dom: prints a document with a <pre class="png-out"> of the
+// tiny PNG for every figure of the URL's #pngs= list except `missing`, and the arguments it got.
+fs::path FakeChromium(const fs::path& dir, const std::string& missing) {
+  std::string text = R"(#!/bin/sh
+echo "$@" > '@ARGUMENTS@'
+for a in "$@"; do url="$a"; done
+list=${url#*#pngs=}; list=${list%%&*}
+echo '<html><body><main>'
+for f in $(echo "$list" | tr ',' ' '); do
+  [ "$f" = "@MISSING@" ] && continue
+  echo "<pre class=\"png-out\" data-figure=\"$f\">data:image/png;base64,@PNG@</pre>"
+done
+echo '</main></body></html>'
+)";
+  const auto put = [&](const std::string& key, const std::string& value) {
+    text.replace(text.find(key), key.size(), value);
+  };
+  put("@ARGUMENTS@", (dir / "arguments.txt").string());
+  put("@MISSING@", missing);
+  put("@PNG@", kTinyPngBase64);
+  const fs::path script = dir / "fake_chromium";
+  omnisteer::test_support::WriteText(script, text);
+  fs::permissions(script, fs::perms::owner_all);
+  return script;
+}
+
+TEST(ReportCliTest, PngExportDecodesTheImagesOfOneChromiumRun) {
+  const fs::path& dir = DefaultRun();
+  const fs::path out = TempDir("png_fake");
+  std::string output;
+  const int code = ReportWithChromium(
+      FakeChromium(out, ""),
+      dir.string() + " -o " + (out / "r.html").string() + " --png " + (out / "png").string(),
+      &output);
+  ASSERT_EQ(code, 0) << output;
+  // one Chromium for all eleven figures of a closed-loop run, at 1400 × 800, DOM dumped
+  const std::string arguments = ReadText(out / "arguments.txt");
+  EXPECT_NE(arguments.find("--dump-dom"), std::string::npos) << arguments;
+  EXPECT_NE(arguments.find("#pngs=path,path_detail,deviation,speed,body_angle,steering,"
+                           "wheel_speed,torques,wheel_loads,slip,accelerations&w=1400&h=800"),
+            std::string::npos)
+      << arguments;
+  const std::string png = ReadText(out / "png" / "speed.png");
+  ASSERT_EQ(png.size(), 70u);  // the decoded bytes of kTinyPngBase64
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_EQ(png.substr(12, 4), "IHDR");
+  EXPECT_EQ(png.substr(png.size() - 8, 4), "IEND");
+  for (const char* f : {"path", "path_detail", "deviation", "body_angle", "steering", "wheel_speed",
+                        "torques", "wheel_loads", "slip", "accelerations"}) {
+    EXPECT_EQ(ReadText(out / "png" / (std::string(f) + ".png")), png) << f;
+  }
+}
+
+TEST(ReportCliTest, AFigureChromiumDidNotRenderFailsAndKeepsTheEarlierImages) {
+  const fs::path& dir = DefaultRun();
+  const fs::path out = TempDir("png_fake_missing");
+  const fs::path png = out / "png";
+  fs::create_directories(png);
+  omnisteer::test_support::WriteText(png / "path.png", "an earlier image");
+  std::string output;
+  const int code = ReportWithChromium(
+      FakeChromium(out, "torques"),
+      dir.string() + " -o " + (out / "r.html").string() + " --png " + png.string(), &output);
+  EXPECT_EQ(code, 1) << output;
+  EXPECT_NE(output.find("no image for figure 'torques'"), std::string::npos) << output;
+  // the images are written only when all are there: the earlier file stays, no other appears
+  EXPECT_EQ(ReadText(png / "path.png"), "an earlier image");
+  EXPECT_FALSE(fs::exists(png / "speed.png"));
+  EXPECT_TRUE(fs::exists(out / "r.html"));
+}
+
 // ------------------------------------------------------------------ sweep reports
 
 // the sweep of tests/integration/sweeps/small.yaml (12 runs of a short straight, 3 of them
