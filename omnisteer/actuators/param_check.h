@@ -64,16 +64,8 @@ inline void RequireStablePole(std::vector<std::string>* problems, std::string_vi
 
 /// Throws InputError holding every "key: message" string of a Validate function.
 inline void ThrowIfAny(const std::vector<std::string>& problems) {
-  if (problems.empty()) return;
   Diagnostics diagnostics;
-  for (const std::string& problem : problems) {
-    const std::size_t colon = problem.find(": ");
-    if (colon == std::string::npos) {
-      diagnostics.Add("", problem);
-    } else {
-      diagnostics.Add(problem.substr(0, colon), problem.substr(colon + 2));
-    }
-  }
+  diagnostics.AddTexts(problems);
   diagnostics.ThrowIfAny();
 }
 

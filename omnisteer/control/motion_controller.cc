@@ -194,19 +194,9 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
 }
 
 MotionControllerModel MakeMotionController(const MotionControllerParams& params) {
-  const std::vector<std::string> problems = Validate(params);
-  if (!problems.empty()) {
-    Diagnostics diagnostics;
-    for (const std::string& problem : problems) {
-      const std::size_t colon = problem.find(": ");
-      if (colon == std::string::npos) {
-        diagnostics.Add("", problem);
-      } else {
-        diagnostics.Add(problem.substr(0, colon), problem.substr(colon + 2));
-      }
-    }
-    diagnostics.ThrowIfAny();
-  }
+  Diagnostics diagnostics;
+  diagnostics.AddTexts(Validate(params));
+  diagnostics.ThrowIfAny();
   MotionControllerModel model;
   model.params = params;
   model.params.steering_observer.period = params.period;

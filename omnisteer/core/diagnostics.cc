@@ -24,6 +24,22 @@ void Diagnostics::Add(std::string key_path, std::string message) {
   problems_.push_back(std::move(p));
 }
 
+Problem ProblemFromText(const std::string& text) {
+  Problem p;
+  const std::size_t colon = text.find(": ");
+  if (colon != std::string::npos && text.find(' ') >= colon) {
+    p.key_path = text.substr(0, colon);
+    p.message = text.substr(colon + 2);
+  } else {
+    p.message = text;
+  }
+  return p;
+}
+
+void Diagnostics::AddTexts(const std::vector<std::string>& texts) {
+  for (const std::string& text : texts) problems_.push_back(ProblemFromText(text));
+}
+
 namespace {
 std::string Join(const std::vector<Problem>& problems) {
   std::string out;
@@ -45,6 +61,7 @@ InputError::InputError(std::vector<Problem> problems)
     : std::runtime_error(Join(problems)), problems_(std::move(problems)) {}
 
 InputError::InputError(std::string key_path, std::string message)
-    : InputError(std::vector<Problem>{Problem{{}, 0, 0, std::move(key_path), std::move(message)}}) {}
+    : InputError(std::vector<Problem>{Problem{{}, 0, 0, std::move(key_path), std::move(message)}}) {
+}
 
 }  // namespace omnisteer

@@ -25,12 +25,19 @@ struct Problem {
   [[nodiscard]] std::string ToString() const;
 };
 
+/// A problem from the text of a `Validate` function, "key.path: message": the text before the
+/// first ": " is the key path when it holds no space; otherwise the whole text is the message
+/// and the key path is empty.
+[[nodiscard]] Problem ProblemFromText(const std::string& text);
+
 /// An ordered collection of problems.
 class Diagnostics {
  public:
   void Add(Problem problem) { problems_.push_back(std::move(problem)); }
   /// Adds a problem without file position.
   void Add(std::string key_path, std::string message);
+  /// Adds every "key.path: message" text (`ProblemFromText`), in order.
+  void AddTexts(const std::vector<std::string>& texts);
 
   [[nodiscard]] bool empty() const { return problems_.empty(); }
   [[nodiscard]] std::size_t size() const { return problems_.size(); }

@@ -206,18 +206,9 @@ std::vector<std::string> ValidateVehicleParams(const VehicleParams& p) {
 }
 
 VehicleParams MakeVehicleParams(VehicleParams p) {
-  const std::vector<std::string> problems = ValidateVehicleParams(p);
-  if (!problems.empty()) {
-    std::vector<Problem> list;
-    for (const std::string& text : problems) {
-      Problem problem;
-      const std::size_t colon = text.find(": ");
-      problem.key_path = colon == std::string::npos ? std::string() : text.substr(0, colon);
-      problem.message = colon == std::string::npos ? text : text.substr(colon + 2);
-      list.push_back(std::move(problem));
-    }
-    throw InputError(std::move(list));
-  }
+  Diagnostics problems;
+  problems.AddTexts(ValidateVehicleParams(p));
+  problems.ThrowIfAny();
   VehicleDerived& d = p.derived;
   const std::size_t n = p.wheels.size();
   d.wheel_lanes = {};

@@ -84,12 +84,11 @@ YAML::Node NodeAt(const YAML::Node& section, const std::string& key) {
 void ReportValidation(YamlReader& r, const YAML::Node& section, const std::string& path,
                       const std::vector<std::string>& problems) {
   constexpr std::string_view kPrefix = "trajectory.";
-  for (const std::string& p : problems) {
-    const std::size_t colon = p.find(": ");
-    std::string key = p.substr(0, colon);
+  for (const std::string& text : problems) {
+    const Problem p = ProblemFromText(text);
+    std::string key = p.key_path;
     if (key.starts_with(kPrefix)) key = key.substr(kPrefix.size());
-    const std::string message = colon == std::string::npos ? p : p.substr(colon + 2);
-    r.Report(NodeAt(section, key), YamlReader::Join(path, key), message);
+    r.Report(NodeAt(section, key), YamlReader::Join(path, key), p.message);
   }
 }
 

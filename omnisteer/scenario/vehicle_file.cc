@@ -233,17 +233,10 @@ double StaticLoadedRadius(const VehicleParams& params) {
 
 void AddValidationProblems(YamlReader& r, const std::vector<std::string>& messages) {
   for (const std::string& m : messages) {
-    const std::size_t colon = m.find(": ");
-    std::string key = colon == std::string::npos ? std::string() : m.substr(0, colon);
-    std::string text = colon == std::string::npos ? m : m.substr(colon + 2);
-    // a key path has no spaces; otherwise the message has no key
-    if (key.find(' ') != std::string::npos) {
-      key.clear();
-      text = m;
-    }
-    const std::string file_key = FileKeyPath(key);
-    const YAML::Node node = key.empty() ? r.root() : DeepestNode(r.root(), file_key);
-    r.Report(node, file_key, text);
+    const Problem p = ProblemFromText(m);
+    const std::string file_key = FileKeyPath(p.key_path);
+    const YAML::Node node = p.key_path.empty() ? r.root() : DeepestNode(r.root(), file_key);
+    r.Report(node, file_key, p.message);
   }
 }
 

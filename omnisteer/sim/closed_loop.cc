@@ -220,10 +220,7 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
                                               " s, expected a whole multiple of plant_step (" +
                                               FormatNumber(plant_step) + " s)");
     }
-    for (const std::string& m : Validate(spec.sensors)) {
-      const std::size_t colon = m.find(": ");
-      problems.Add(m.substr(0, colon), colon == std::string::npos ? m : m.substr(colon + 2));
-    }
+    problems.AddTexts(Validate(spec.sensors));
     if (!spec.command && spec.table.size() < 4) {
       problems.Add("trajectory", "the reference has fewer than 4 rows");
     }

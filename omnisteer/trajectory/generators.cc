@@ -44,16 +44,9 @@ class Checker {
 };
 
 void ThrowIfAny(const std::vector<std::string>& problems) {
-  if (problems.empty()) return;
-  std::vector<Problem> list;
-  for (const std::string& p : problems) {
-    Problem problem;
-    const std::size_t colon = p.find(": ");
-    problem.key_path = p.substr(0, colon);
-    problem.message = colon == std::string::npos ? p : p.substr(colon + 2);
-    list.push_back(std::move(problem));
-  }
-  throw InputError(std::move(list));
+  Diagnostics diagnostics;
+  diagnostics.AddTexts(problems);
+  diagnostics.ThrowIfAny();
 }
 
 double Sign(TurnDirection turn) { return turn == TurnDirection::kLeft ? 1.0 : -1.0; }
