@@ -85,6 +85,20 @@ Footprint VehicleFootprint(const plant::VehicleParams& vehicle) {
   return f;
 }
 
+WheelLayout VehicleLayout(const plant::VehicleParams& vehicle, WheelLayout base) {
+  base.positions_B.clear();
+  base.names.clear();
+  for (const plant::WheelParams& w : vehicle.wheels) {
+    base.positions_B.push_back(w.position_B);
+    base.names.push_back(w.name);
+  }
+  if (!vehicle.wheels.empty()) {
+    base.min_steer_angle = vehicle.wheels.front().min_steer_angle;
+    base.max_steer_angle = vehicle.wheels.front().max_steer_angle;
+  }
+  return base;
+}
+
 std::vector<ConeWindow> MakeConeWindows(const Iso3888Track& track) {
   std::vector<ConeWindow> windows(track.cones.size());
   for (std::size_t i = 0; i < track.cones.size(); ++i) {
@@ -239,16 +253,7 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
   // the controller's kinematics are the vehicle's: wheel positions, stops, rolling radius
   control::MotionControllerParams& c = spec.controller;
   c.period = controller_period;
-  c.layout.positions_B.clear();
-  c.layout.names.clear();
-  for (const plant::WheelParams& w : setup.vehicle.wheels) {
-    c.layout.positions_B.push_back(w.position_B);
-    c.layout.names.push_back(w.name);
-  }
-  if (!setup.vehicle.wheels.empty()) {
-    c.layout.min_steer_angle = setup.vehicle.wheels.front().min_steer_angle;
-    c.layout.max_steer_angle = setup.vehicle.wheels.front().max_steer_angle;
-  }
+  c.layout = VehicleLayout(setup.vehicle, c.layout);
   double deflection = 0.0;
   for (std::size_t i = 0; i < setup.vehicle.wheels.size(); ++i) {
     deflection += setup.vehicle.derived.static_deflection[i];

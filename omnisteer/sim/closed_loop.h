@@ -66,21 +66,26 @@ struct Footprint {
 /// half the tyre width (the wheels are the outermost parts of the thesis robot, Fig. 3.5).
 [[nodiscard]] Footprint VehicleFootprint(const plant::VehicleParams& vehicle);
 
+/// `base` with the wheels of `vehicle`: their positions and names, and the steering stops of
+/// the first wheel (the layout has one range for all); the rest of `base` (wheel radius, hold
+/// speed) as it is. The controller and the feasibility check see the vehicle through this.
+[[nodiscard]] WheelLayout VehicleLayout(const plant::VehicleParams& vehicle, WheelLayout base);
+
 /// A commanded body twist instead of a reference (the thesis's steering-angle and wheel-speed
 /// tests, §4.4.1–4.4.2): the motion controller alone (control::StepTwist). The CoG velocity has
 /// magnitude `speed` and direction `direction` in B (0 = along body x), the body turns at
 /// `yaw_rate`; `speed` passes a PT1 of `speed_filter` [s] first (0: none, a step stays a step —
 /// the thesis's "unverzögerter Drehzahlsprung").
 struct TwistCommandSpec {
-  ProfileSpec speed;      ///< [m/s]
-  ProfileSpec direction;  ///< [rad]
-  ProfileSpec yaw_rate;   ///< [rad/s]
+  ProfileSpec speed;          ///< [m/s]
+  ProfileSpec direction;      ///< [rad]
+  ProfileSpec yaw_rate;       ///< [rad/s]
   double speed_filter = 0.0;  ///< [s]
 };
 
 /// Everything a closed-loop run needs besides the plant (allocates; the loop does not).
 struct ClosedLoopSpec {
-  ReferenceTable table;  ///< the reference (matrix M); empty with `command`
+  ReferenceTable table;                     ///< the reference (matrix M); empty with `command`
   std::optional<TwistCommandSpec> command;  ///< set: follow this twist, no path tracking
   control::MotionControllerParams controller;
   SensorParams sensors;
@@ -186,7 +191,7 @@ struct SortedConeWindows {
 /// Cones the footprint at `pose` touches: cone i counts when the footprint reaches across its
 /// line within its window. `hit` (one flag per cone) is or-ed; returns the number of flags
 /// newly set. Allocation-free.
-int CountConesHit(const SortedConeWindows& windows, const Footprint& footprint,
-                  const Pose2& pose, std::vector<char>* hit) noexcept;
+int CountConesHit(const SortedConeWindows& windows, const Footprint& footprint, const Pose2& pose,
+                  std::vector<char>* hit) noexcept;
 
 }  // namespace omnisteer::sim

@@ -19,16 +19,7 @@ FeasibilityReport CheckScenarioFeasibility(const ScenarioSpec& spec, const Refer
     options.lateral_acceleration_limit =
         spec.closed_loop->trajectory.lateral_acceleration_limit_g * kGravity;
   }
-  options.layout.positions_B.clear();
-  options.layout.names.clear();
-  for (const plant::WheelParams& w : spec.vehicle.wheels) {
-    options.layout.positions_B.push_back(w.position_B);
-    options.layout.names.push_back(w.name);
-  }
-  if (!spec.vehicle.wheels.empty()) {
-    options.layout.min_steer_angle = spec.vehicle.wheels.front().min_steer_angle;
-    options.layout.max_steer_angle = spec.vehicle.wheels.front().max_steer_angle;
-  }
+  options.layout = VehicleLayout(spec.vehicle, options.layout);
   return CheckFeasibility(table, options);
 }
 
@@ -49,8 +40,8 @@ ClosedLoopSetup MakeClosedLoopScenario(const ScenarioSpec& spec) {
           ? plant::InitialState(vehicle, *road,
                                 Pose2{spec.initial.x, spec.initial.y, spec.initial.yaw},
                                 spec.initial.speed)
-          : cl.command ? plant::InitialState(vehicle, *road, Pose2{0.0, 0.0, 0.0}, 0.0)
-                       : InitialStateOnTable(vehicle, *road, loop.table);
+      : cl.command ? plant::InitialState(vehicle, *road, Pose2{0.0, 0.0, 0.0}, 0.0)
+                   : InitialStateOnTable(vehicle, *road, loop.table);
   const double period = cl.controller.period;
   return MakeClosedLoopSetup(spec.name, vehicle, road, initial, std::move(loop), spec.duration,
                              spec.plant_step, period, spec.output_step);

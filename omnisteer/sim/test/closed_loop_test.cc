@@ -25,11 +25,37 @@ Iso3888Track OneLane() {
 // a 1.4 m × 1.0 m footprint centred on the CoG
 constexpr Footprint kBox{0.7, -0.7, 0.5, -0.5};
 
+TEST(VehicleLayoutTest, TakesTheWheelsAndTheirStopsAndKeepsTheRest) {
+  plant::VehicleParams vehicle;
+  vehicle.wheels.resize(3);
+  const char* names[] = {"a", "b", "c"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    vehicle.wheels[i].name = names[i];
+    vehicle.wheels[i].position_B = Vector2(0.5 * static_cast<double>(i), -0.25);
+    vehicle.wheels[i].min_steer_angle = DegToRad(-90.0 - static_cast<double>(i));
+    vehicle.wheels[i].max_steer_angle = DegToRad(80.0 + static_cast<double>(i));
+  }
+  WheelLayout base = ThesisRobotLayout();  // four wheels, to be replaced
+  base.wheel_radius = 0.3;
+  base.hold_speed = 0.01;
+  const WheelLayout layout = VehicleLayout(vehicle, base);
+  ASSERT_EQ(layout.positions_B.size(), 3u);
+  ASSERT_EQ(layout.names.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(layout.names[i], names[i]);
+    EXPECT_EQ(layout.positions_B[i], vehicle.wheels[i].position_B);
+  }
+  EXPECT_EQ(layout.min_steer_angle, DegToRad(-90.0));  // the first wheel's range
+  EXPECT_EQ(layout.max_steer_angle, DegToRad(80.0));
+  EXPECT_EQ(layout.wheel_radius, 0.3);
+  EXPECT_EQ(layout.hold_speed, 0.01);
+}
+
 TEST(ConeCheckTest, WindowsAreHalfTheSpacingClippedToTheLane) {
   const std::vector<ConeWindow> w = MakeConeWindows(OneLane());
   ASSERT_EQ(w.size(), 10u);
   EXPECT_TRUE(w[0].on_lane);
-  EXPECT_FALSE(w[0].left);  // y = −1 is the right line
+  EXPECT_FALSE(w[0].left);            // y = −1 is the right line
   EXPECT_DOUBLE_EQ(w[0].x_min, 0.0);  // clipped at the lane's start
   EXPECT_DOUBLE_EQ(w[0].x_max, 1.25);
   EXPECT_DOUBLE_EQ(w[2].x_min, 3.75);
