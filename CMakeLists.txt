@@ -21,8 +21,9 @@ option(OMNISTEER_MPI "Build the MPI distribution of `omnisteer sweep` when MPI i
 option(OMNISTEER_BROWSER_TESTS "Register the report's browser test (needs node, web/node_modules, chromium)" OFF)
 # Unity build: each target's sources compiled in batches of up to eight files as one translation
 # unit, so that Eigen, GoogleTest, nlohmann-json and fmt are parsed once a batch instead of once
-# a file (each costs a file 2–4 s). The files of a target must then not define the same name
-# in their anonymous namespaces. Turn it off for the quickest rebuild after editing one file.
+# a file (each costs a file 2–4 s; CLI11 2.1, header-only, about 8 s in each command file). The
+# files of a target must then not define the same name in their anonymous namespaces. Turn it
+# off for the quickest rebuild after editing one file.
 option(OMNISTEER_UNITY_BUILD "Compile each target's sources in batches (unity build)" ON)
 if(OMNISTEER_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)

@@ -17,6 +17,8 @@
   const hashValue = (key) => (new RegExp('[#&]' + key + '=([A-Za-z0-9_.,-]+)')
     .exec(window.location.hash) || [])[1] || null;
   const pngBatch = hashValue('pngs') ? hashValue('pngs').split(',').filter((f) => f) : null;
+  // the figure drawn in PNG mode (a batch sets it to each of its figures in turn); the figure
+  // builders read it for the size, the title and what to leave out
   let pngFigure = pngBatch ? pngBatch[0] : hashValue('png');
   const pngWidth = Number(hashValue('w')) || window.innerWidth;
   const pngHeight = Number(hashValue('h')) || window.innerHeight;

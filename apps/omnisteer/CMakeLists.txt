@@ -6,14 +6,10 @@ target_include_directories(omnisteer_cli_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(omnisteer_cli_commands PUBLIC omnisteer::omnisteer CLI11::CLI11 fmt::fmt-header-only
                       nlohmann_json::nlohmann_json)
 omnisteer_target_options(omnisteer_cli_commands)
-# each target one translation unit: CLI11 2.1 (header-only) costs every file that includes it
-# about 8 s of compiling
-set_target_properties(omnisteer_cli_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
 add_executable(omnisteer main.cc sweep_command.cc)
 target_link_libraries(omnisteer PRIVATE omnisteer_cli_commands)
 omnisteer_target_options(omnisteer)
-set_target_properties(omnisteer PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 if(OMNISTEER_WITH_STATIC_PROGRAM)
   target_link_options(omnisteer PRIVATE -static)
 endif()
@@ -27,7 +23,6 @@ if(OMNISTEER_WITH_MPI)
   add_executable(omnisteer-mpi main.cc sweep_command.cc)
   target_link_libraries(omnisteer-mpi PRIVATE omnisteer_cli_commands omnisteer_sweep_mpi)
   omnisteer_target_options(omnisteer-mpi)
-  set_target_properties(omnisteer-mpi PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   target_compile_definitions(omnisteer PRIVATE OMNISTEER_MPI_PROGRAM="omnisteer-mpi")
   add_dependencies(omnisteer omnisteer-mpi)
   install(TARGETS omnisteer-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,7 +4,6 @@
 /// Every message reads "key: found <value>[ unit], expected <what>".
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,13 +11,6 @@
 #include "omnisteer/core/diagnostics.h"
 
 namespace omnisteer::actuators_internal {
-
-/// Short text of a number for messages ("0.409", "-5", "nan").
-inline std::string Num(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
-  return buffer;
-}
 
 /// `prefix.name`, or `name` alone for an empty prefix.
 inline std::string Key(std::string_view prefix, std::string_view name) {
@@ -33,7 +25,7 @@ inline void RequirePositive(std::vector<std::string>* problems, std::string_view
                             std::string_view name, double value, std::string_view unit,
                             double scale = 1.0) {
   if (std::isfinite(value) && value > 0.0) return;
-  problems->push_back(Key(prefix, name) + ": found " + Num(value * scale) +
+  problems->push_back(Key(prefix, name) + ": found " + FormatSixDigits(value * scale) +
                       (unit.empty() ? "" : " ") + std::string(unit) +
                       ", expected a finite value > 0");
 }
@@ -42,31 +34,27 @@ inline void RequirePositive(std::vector<std::string>* problems, std::string_view
 inline void RequireNegative(std::vector<std::string>* problems, std::string_view prefix,
                             std::string_view name, double value, std::string_view unit) {
   if (std::isfinite(value) && value < 0.0) return;
-  problems->push_back(Key(prefix, name) + ": found " + Num(value) + (unit.empty() ? "" : " ") +
-                      std::string(unit) + ", expected a finite value < 0");
+  problems->push_back(Key(prefix, name) + ": found " + FormatSixDigits(value) +
+                      (unit.empty() ? "" : " ") + std::string(unit) +
+                      ", expected a finite value < 0");
 }
 
 /// Appends a problem when `value` is not finite and ≥ 0.
 inline void RequireNonNegative(std::vector<std::string>* problems, std::string_view prefix,
                                std::string_view name, double value, std::string_view unit) {
   if (std::isfinite(value) && value >= 0.0) return;
-  problems->push_back(Key(prefix, name) + ": found " + Num(value) + (unit.empty() ? "" : " ") +
-                      std::string(unit) + ", expected a finite value >= 0");
+  problems->push_back(Key(prefix, name) + ": found " + FormatSixDigits(value) +
+                      (unit.empty() ? "" : " ") + std::string(unit) +
+                      ", expected a finite value >= 0");
 }
 
 /// Appends a problem when an observer pole is not finite and strictly in the left half-plane.
 inline void RequireStablePole(std::vector<std::string>* problems, std::string_view prefix,
                               std::string_view name, std::size_t index, double pole) {
   if (std::isfinite(pole) && pole < 0.0) return;
-  problems->push_back(Key(prefix, name) + "[" + std::to_string(index) + "]: found " + Num(pole) +
+  problems->push_back(Key(prefix, name) + "[" + std::to_string(index) + "]: found " +
+                      FormatSixDigits(pole) +
                       " 1/s, expected a finite pole < 0 (left half-plane, not at 0)");
-}
-
-/// Throws InputError holding every "key: message" string of a Validate function.
-inline void ThrowIfAny(const std::vector<std::string>& problems) {
-  Diagnostics diagnostics;
-  diagnostics.AddTexts(problems);
-  diagnostics.ThrowIfAny();
 }
 
 }  // namespace omnisteer::actuators_internal

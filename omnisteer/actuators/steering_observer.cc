@@ -41,7 +41,7 @@ std::array<double, 3> CorrectionGain(double inertia, const std::array<double, 3>
 }  // namespace
 
 SteeringObserverModel MakeSteeringObserverModel(const SteeringObserverParams& params) {
-  actuators_internal::ThrowIfAny(Validate(params));
+  ThrowIfAnyText(Validate(params));
   SteeringObserverModel model;
   model.params = params;
   model.continuous_gain = SteeringObserverContinuousGain(params.inertia, params.poles);

@@ -31,7 +31,7 @@ std::array<double, 2> CorrectionGain(double inertia, const std::array<double, 2>
 }  // namespace
 
 WheelObserverModel MakeWheelObserverModel(const WheelObserverParams& params) {
-  actuators_internal::ThrowIfAny(Validate(params));
+  ThrowIfAnyText(Validate(params));
   WheelObserverModel model;
   model.params = params;
   model.continuous_gain = WheelObserverContinuousGain(params.inertia, params.poles);

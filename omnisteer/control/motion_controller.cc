@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <span>
 
@@ -13,16 +12,10 @@ namespace omnisteer::control {
 
 namespace {
 
-std::string Num(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
-  return buffer;
-}
-
 void RequirePositive(std::vector<std::string>* problems, const char* key, double value,
                      const char* unit) {
   if (std::isfinite(value) && value > 0.0) return;
-  problems->push_back(std::string(key) + ": found " + Num(value) + " " + unit +
+  problems->push_back(std::string(key) + ": found " + FormatSixDigits(value) + " " + unit +
                       ", expected a finite value > 0");
 }
 
@@ -158,7 +151,8 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
   const MonitorParams& m = params.monitors;
   if (!(std::isfinite(m.steering_saturation_time) && m.steering_saturation_time >= 0.0)) {
     problems.push_back("controller.monitors.steering_saturation_time_s: found " +
-                       Num(m.steering_saturation_time) + " s, expected a finite value >= 0");
+                       FormatSixDigits(m.steering_saturation_time) +
+                       " s, expected a finite value >= 0");
   }
   RequirePositive(&problems, "controller.monitors.stop_deceleration_mps2", m.stop_deceleration,
                   "m/s^2");
@@ -168,35 +162,37 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
     const double stop = std::min(params.layout.max_steer_angle, -params.layout.min_steer_angle);
     if (!(std::isfinite(f.first_angle) && f.first_angle > 0.5 * kPi && f.first_angle <= stop)) {
       problems.push_back("controller.flips.first_angle_deg: found " +
-                         Num(f.first_angle * 180.0 / kPi) + "°, expected a value in (90°, " +
-                         Num(stop * 180.0 / kPi) + "°] (the nearer steering stop)");
+                         FormatSixDigits(f.first_angle * 180.0 / kPi) +
+                         "°, expected a value in (90°, " + FormatSixDigits(stop * 180.0 / kPi) +
+                         "°] (the nearer steering stop)");
     }
     if (!(std::isfinite(f.last_angle) && f.last_angle >= f.first_angle && f.last_angle <= stop)) {
-      problems.push_back(
-          "controller.flips.last_angle_deg: found " + Num(f.last_angle * 180.0 / kPi) +
-          "°, expected a value in [first_angle_deg = " + Num(f.first_angle * 180.0 / kPi) + "°, " +
-          Num(stop * 180.0 / kPi) + "°]");
+      problems.push_back("controller.flips.last_angle_deg: found " +
+                         FormatSixDigits(f.last_angle * 180.0 / kPi) +
+                         "°, expected a value in [first_angle_deg = " +
+                         FormatSixDigits(f.first_angle * 180.0 / kPi) + "°, " +
+                         FormatSixDigits(stop * 180.0 / kPi) + "°]");
     }
   }
   if (!(std::isfinite(m.arrival_distance) && m.arrival_distance >= 0.0)) {
-    problems.push_back("controller.monitors.arrival_distance_m: found " + Num(m.arrival_distance) +
+    problems.push_back("controller.monitors.arrival_distance_m: found " +
+                       FormatSixDigits(m.arrival_distance) +
                        " m, expected a finite value >= 0 (0: no hold at the goal)");
   }
   if (!(std::isfinite(m.max_reorientation_time) && m.max_reorientation_time >= 0.0)) {
     problems.push_back("controller.monitors.max_reorientation_time_s: found " +
-                       Num(m.max_reorientation_time) + " s, expected a finite value >= 0");
+                       FormatSixDigits(m.max_reorientation_time) +
+                       " s, expected a finite value >= 0");
   }
   if (!(std::isfinite(m.stop_brake_torque) && m.stop_brake_torque >= 0.0)) {
     problems.push_back("controller.monitors.stop_brake_torque_nm: found " +
-                       Num(m.stop_brake_torque) + " N m, expected a finite value >= 0");
+                       FormatSixDigits(m.stop_brake_torque) + " N m, expected a finite value >= 0");
   }
   return problems;
 }
 
 MotionControllerModel MakeMotionController(const MotionControllerParams& params) {
-  Diagnostics diagnostics;
-  diagnostics.AddTexts(Validate(params));
-  diagnostics.ThrowIfAny();
+  ThrowIfAnyText(Validate(params));
   MotionControllerModel model;
   model.params = params;
   model.params.steering_observer.period = params.period;

@@ -1,5 +1,8 @@
 #include "omnisteer/core/diagnostics.h"
 
+#include <charconv>
+#include <cstdio>
+
 namespace omnisteer {
 
 std::string Problem::ToString() const {
@@ -24,6 +27,19 @@ void Diagnostics::Add(std::string key_path, std::string message) {
   problems_.push_back(std::move(p));
 }
 
+std::string FormatNumber(double value) {
+  char buffer[64];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  if (error != std::errc()) return "?";
+  return std::string(buffer, end);
+}
+
+std::string FormatSixDigits(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
 Problem ProblemFromText(const std::string& text) {
   Problem p;
   const std::size_t colon = text.find(": ");
@@ -38,6 +54,12 @@ Problem ProblemFromText(const std::string& text) {
 
 void Diagnostics::AddTexts(const std::vector<std::string>& texts) {
   for (const std::string& text : texts) problems_.push_back(ProblemFromText(text));
+}
+
+void ThrowIfAnyText(const std::vector<std::string>& texts) {
+  Diagnostics diagnostics;
+  diagnostics.AddTexts(texts);
+  diagnostics.ThrowIfAny();
 }
 
 namespace {

@@ -30,6 +30,17 @@ struct Problem {
 /// and the key path is empty.
 [[nodiscard]] Problem ProblemFromText(const std::string& text);
 
+/// Throws `InputError` holding every "key.path: message" text of a `Validate` function
+/// (`ProblemFromText`); nothing when there is none.
+void ThrowIfAnyText(const std::vector<std::string>& texts);
+
+/// The shortest text that reads back as `value` (std::to_chars: "0.1", "1e-09", "inf"), for a
+/// message.
+[[nodiscard]] std::string FormatNumber(double value);
+
+/// `value` to six significant digits (printf "%.6g": "0.409", "-5", "nan"), for a message.
+[[nodiscard]] std::string FormatSixDigits(double value);
+
 /// An ordered collection of problems.
 class Diagnostics {
  public:

@@ -15,10 +15,11 @@
 /// A state that has not been set yet takes the first input (y = u, no start-up transient).
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "omnisteer/core/diagnostics.h"
 
 namespace omnisteer {
 
@@ -71,9 +72,7 @@ struct Pt1State {
                                                        std::string_view key) {
   std::vector<std::string> problems;
   if (!(params.time_constant >= 0.0) || !std::isfinite(params.time_constant)) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof(buffer), "%.6g", params.time_constant);
-    problems.push_back(std::string(key) + ": found " + buffer +
+    problems.push_back(std::string(key) + ": found " + FormatSixDigits(params.time_constant) +
                        " s, expected a finite time constant >= 0 (0 passes the input through)");
   }
   return problems;

@@ -1,20 +1,16 @@
 #include "omnisteer/kinematics/wheel_layout.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "omnisteer/core/diagnostics.h"
 
 namespace omnisteer {
 
 namespace {
 
-// shortest round-trip-ish text of a number for messages ("0.5", "-2.35619")
-std::string Num(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
-  return buffer;
+std::string Point(const Vector2& p) {
+  return "(" + FormatSixDigits(p.x()) + ", " + FormatSixDigits(p.y()) + ")";
 }
-
-std::string Point(const Vector2& p) { return "(" + Num(p.x()) + ", " + Num(p.y()) + ")"; }
 
 std::string Key(const char* name, std::size_t index) {
   return std::string(name) + "[" + std::to_string(index) + "]";
@@ -73,7 +69,7 @@ std::vector<std::string> ValidateLayout(const WheelLayout& layout) {
   }
 
   if (!std::isfinite(layout.wheel_radius) || layout.wheel_radius <= 0.0) {
-    problems.push_back("wheel_radius: found " + Num(layout.wheel_radius) +
+    problems.push_back("wheel_radius: found " + FormatSixDigits(layout.wheel_radius) +
                        ", expected a finite value > 0 [m]");
   }
 
@@ -82,22 +78,23 @@ std::vector<std::string> ValidateLayout(const WheelLayout& layout) {
   const double hi = layout.max_steer_angle;
   bool stops_ok = true;
   if (!std::isfinite(lo) || lo < -kPi || lo > kPi) {
-    problems.push_back("min_steer_angle: found " + Num(lo) +
+    problems.push_back("min_steer_angle: found " + FormatSixDigits(lo) +
                        " rad, expected a finite value within [-pi, pi]");
     stops_ok = false;
   }
   if (!std::isfinite(hi) || hi < -kPi || hi > kPi) {
-    problems.push_back("max_steer_angle: found " + Num(hi) +
+    problems.push_back("max_steer_angle: found " + FormatSixDigits(hi) +
                        " rad, expected a finite value within [-pi, pi]");
     stops_ok = false;
   }
   if (stops_ok && !(lo < hi)) {
-    problems.push_back("max_steer_angle: found " + Num(hi) + " rad, expected greater than " +
-                       "min_steer_angle " + Num(lo) + " rad (an empty or inverted range)");
+    problems.push_back("max_steer_angle: found " + FormatSixDigits(hi) +
+                       " rad, expected greater than " + "min_steer_angle " + FormatSixDigits(lo) +
+                       " rad (an empty or inverted range)");
   }
 
   if (!std::isfinite(layout.hold_speed) || layout.hold_speed < 0.0) {
-    problems.push_back("hold_speed: found " + Num(layout.hold_speed) +
+    problems.push_back("hold_speed: found " + FormatSixDigits(layout.hold_speed) +
                        ", expected a finite value >= 0 [m/s]");
   }
   return problems;

@@ -206,9 +206,7 @@ std::vector<std::string> ValidateVehicleParams(const VehicleParams& p) {
 }
 
 VehicleParams MakeVehicleParams(VehicleParams p) {
-  Diagnostics problems;
-  problems.AddTexts(ValidateVehicleParams(p));
-  problems.ThrowIfAny();
+  ThrowIfAnyText(ValidateVehicleParams(p));
   VehicleDerived& d = p.derived;
   const std::size_t n = p.wheels.size();
   d.wheel_lanes = {};

@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
-#include <functional>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -150,7 +149,7 @@ std::optional<std::string_view> PreText(std::string_view dom, std::string_view c
 
 // the PNG of `figure` that the page put into the dump, or an exception with what went wrong
 std::string FigurePng(std::string_view dom, const std::string& figure,
-                      const std::function<std::string()>& chromium_said) {
+                      const std::string& chromium_said) {
   if (const auto error = PreText(dom, "png-error", figure)) {
     throw std::runtime_error("the report cannot render figure '" + figure +
                              "': " + std::string(*error));
@@ -159,7 +158,7 @@ std::string FigurePng(std::string_view dom, const std::string& figure,
   constexpr std::string_view kPrefix = "data:image/png;base64,";
   if (!url || url->substr(0, kPrefix.size()) != kPrefix) {
     throw std::runtime_error("Chromium gave no image for figure '" + figure + "'; it printed:\n" +
-                             chromium_said());
+                             chromium_said);
   }
   const std::optional<std::string> png = DecodeBase64(url->substr(kPrefix.size()));
   constexpr std::string_view kSignature = "\x89PNG\r\n\x1a\n";
@@ -257,12 +256,11 @@ std::vector<fs::path> RenderPngs(const fs::path& html, const std::vector<std::st
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  const auto chromium_said = [&] {
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::string printed = ReadText(log_file);
-    if (printed.size() > 2000) printed = "…" + printed.substr(printed.size() - 2000);
-    return "(exit status " + std::to_string(code) + ")\n" + printed;
-  };
+  // what Chromium said, for the message of a figure it gave no image for
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  std::string printed = ReadText(log_file);
+  if (printed.size() > 2000) printed = "…" + printed.substr(printed.size() - 2000);
+  const std::string chromium_said = "(exit status " + std::to_string(code) + ")\n" + printed;
   const std::string dom = ReadText(dom_file);
   // every image first, then the files: a figure that fails leaves every earlier file as it was
   std::vector<std::string> pngs;

@@ -14,8 +14,6 @@ omnisteer_add_test(scenario_test
 omnisteer_add_test(trajectory_command_test
   SOURCES test/trajectory_command_test.cc ${PROJECT_SOURCE_DIR}/apps/omnisteer/trajectory_command.cc
   DEPS omnisteer::scenario omnisteer::io CLI11::CLI11 fmt::fmt-header-only)
-# one translation unit: both files include CLI11 (about 8 s of compiling each)
-set_target_properties(trajectory_command_test PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 # the vehicle: and road: sections of a scenario file, and the data-file lookup
 omnisteer_add_test(scenario_vehicle_file_test
   SOURCES test/vehicle_file_test.cc

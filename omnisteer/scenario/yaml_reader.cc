@@ -42,13 +42,6 @@ std::optional<double> ParseDouble(const std::string& s) {
 
 }  // namespace
 
-std::string FormatNumber(double value) {
-  char buf[64];
-  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);
-  if (ec != std::errc()) return "?";
-  return std::string(buf, ptr);
-}
-
 YamlReader YamlReader::FromFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {

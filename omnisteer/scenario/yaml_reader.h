@@ -102,7 +102,4 @@ class YamlReader {
   Diagnostics diagnostics_;
 };
 
-/// Shortest round-trip text of a double for messages ("0.1", "1e-09", "inf").
-[[nodiscard]] std::string FormatNumber(double value);
-
 }  // namespace omnisteer

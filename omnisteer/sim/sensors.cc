@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <utility>
+
+#include "omnisteer/core/diagnostics.h"
 
 namespace omnisteer::sim {
 
@@ -43,10 +44,8 @@ double Apply(const SensorChannel& c, double x, SensorState* s) {
 void CheckChannel(std::vector<std::string>* problems, const char* name, const SensorChannel& c) {
   for (auto [key, v] : {std::pair{"noise", c.noise}, std::pair{"quantum", c.quantum}}) {
     if (std::isfinite(v) && v >= 0.0) continue;
-    char buffer[32];
-    std::snprintf(buffer, sizeof(buffer), "%.6g", v);
-    problems->push_back(std::string("sensors.") + name + "." + key + ": found " + buffer +
-                        ", expected a finite value >= 0");
+    problems->push_back(std::string("sensors.") + name + "." + key + ": found " +
+                        FormatSixDigits(v) + ", expected a finite value >= 0");
   }
 }
 

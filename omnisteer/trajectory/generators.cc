@@ -1,7 +1,6 @@
 #include "omnisteer/trajectory/generators.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "omnisteer/core/diagnostics.h"
@@ -14,19 +13,13 @@ namespace {
 
 constexpr double kKmh = 3.6;  // m/s → km/h
 
-// the shortest text that reads back as `value`
-std::string ExactText(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
-
 // collects "trajectory.KEY: found …, expected …"
 class Checker {
  public:
   void Require(bool ok, const std::string& key, double found, const std::string& expected) {
     if (!ok)
-      problems_.push_back("trajectory." + key + ": found " + ExactText(found) + ", expected " + expected);
+      problems_.push_back("trajectory." + key + ": found " + FormatNumber(found) + ", expected " +
+                          expected);
   }
   void Positive(const std::string& key, double value, double scale = 1.0) {
     Require(std::isfinite(value) && value > 0.0, key, value * scale, "> 0");
@@ -42,12 +35,6 @@ class Checker {
  private:
   std::vector<std::string> problems_;
 };
-
-void ThrowIfAny(const std::vector<std::string>& problems) {
-  Diagnostics diagnostics;
-  diagnostics.AddTexts(problems);
-  diagnostics.ThrowIfAny();
-}
 
 double Sign(TurnDirection turn) { return turn == TurnDirection::kLeft ? 1.0 : -1.0; }
 
@@ -162,14 +149,15 @@ std::vector<std::string> Validate(const StraightSpec& spec) {
   c.NonNegative("brake_distance", spec.brake_distance);
   c.Require(std::isfinite(spec.heading), "heading_deg", RadToDeg(spec.heading), "a finite angle");
   if (std::isfinite(spec.length) && spec.accelerate_distance + spec.brake_distance > spec.length) {
-    c.Require(false, "accelerate_distance", spec.accelerate_distance,
-              "accelerate_distance + brake_distance <= length (" + ExactText(spec.length) + " m)");
+    c.Require(
+        false, "accelerate_distance", spec.accelerate_distance,
+        "accelerate_distance + brake_distance <= length (" + FormatNumber(spec.length) + " m)");
   }
   return c.Take();
 }
 
 TrajectorySpec GenerateStraight(const StraightSpec& spec) {
-  ThrowIfAny(Validate(spec));
+  ThrowIfAnyText(Validate(spec));
   const double cruise = spec.length - spec.accelerate_distance - spec.brake_distance;
   Pieces p(spec.heading, spec.accelerate_distance > 0.0 ? spec.start_speed : spec.speed);
   p.Line(spec.accelerate_distance, spec.speed);
@@ -198,7 +186,7 @@ StraightSpec ToStraight(const AccelerationBrakingSpec& spec) {
 }
 
 TrajectorySpec GenerateAccelerationBraking(const AccelerationBrakingSpec& spec) {
-  ThrowIfAny(Validate(spec));
+  ThrowIfAnyText(Validate(spec));
   return GenerateStraight(ToStraight(spec));
 }
 
@@ -226,7 +214,7 @@ StraightSpec ToStraight(const MuSplitBrakingSpec& spec) {
 }
 
 TrajectorySpec GenerateMuSplitBraking(const MuSplitBrakingSpec& spec) {
-  ThrowIfAny(Validate(spec));
+  ThrowIfAnyText(Validate(spec));
   return GenerateStraight(ToStraight(spec));
 }
 
@@ -248,21 +236,21 @@ std::vector<std::string> Validate(const CornerSpec& spec) {
   // the speed phases must fit on the straight parts of the legs
   const double cut_length = cut ? spec.radius : 0.0;
   if (std::isfinite(spec.leg_length) && spec.accelerate_distance + cut_length >= spec.leg_length) {
-    c.Require(false, cut ? "radius" : "accelerate_distance",
-              cut ? spec.radius : spec.accelerate_distance,
-              "accelerate_distance + radius < leg_length (" + ExactText(spec.leg_length) + " m)");
+    c.Require(
+        false, cut ? "radius" : "accelerate_distance", cut ? spec.radius : spec.accelerate_distance,
+        "accelerate_distance + radius < leg_length (" + FormatNumber(spec.leg_length) + " m)");
   }
   if (std::isfinite(spec.second_leg_length) &&
       spec.brake_distance + cut_length >= spec.second_leg_length) {
-    c.Require(
-        false, cut ? "radius" : "brake_distance", cut ? spec.radius : spec.brake_distance,
-        "brake_distance + radius < second_leg_length (" + ExactText(spec.second_leg_length) + " m)");
+    c.Require(false, cut ? "radius" : "brake_distance", cut ? spec.radius : spec.brake_distance,
+              "brake_distance + radius < second_leg_length (" +
+                  FormatNumber(spec.second_leg_length) + " m)");
   }
   return c.Take();
 }
 
 TrajectorySpec GenerateCorner(const CornerSpec& spec) {
-  ThrowIfAny(Validate(spec));
+  ThrowIfAnyText(Validate(spec));
   const double side = Sign(spec.turn);
   const double v = spec.speed;
   const double l1 = spec.leg_length;
@@ -316,7 +304,7 @@ std::vector<std::string> Validate(const ClothoidHalfCircleSpec& spec) {
   if (std::isfinite(spec.radius) && spec.radius > 0.0 &&
       !(spec.clothoid_length < kPi * spec.radius)) {
     c.Require(false, "clothoid_length", spec.clothoid_length,
-              "< π·radius (" + ExactText(kPi * spec.radius) +
+              "< π·radius (" + FormatNumber(kPi * spec.radius) +
                   " m) so that the arc keeps a positive "
                   "angle");
   }
@@ -328,7 +316,7 @@ std::vector<std::string> Validate(const ClothoidHalfCircleSpec& spec) {
     c.Require(std::isfinite(spec.speed_change_amount) && spec.speed_change_amount > 0.0 &&
                   spec.speed_change_amount < spec.speed,
               "speed_change_kmh", spec.speed_change_amount * kKmh,
-              "in (0, speed_kmh = " + ExactText(spec.speed * kKmh) + ")");
+              "in (0, speed_kmh = " + FormatNumber(spec.speed * kKmh) + ")");
   }
   if (spec.body_turn != BodyTurn::kNone && spec.mode != BodyMode::kWaypoints) {
     c.Text("mode", std::string("found '") + (spec.mode == BodyMode::kCar ? "car" : "robot") +
@@ -338,7 +326,7 @@ std::vector<std::string> Validate(const ClothoidHalfCircleSpec& spec) {
 }
 
 TrajectorySpec GenerateClothoidHalfCircle(const ClothoidHalfCircleSpec& spec) {
-  ThrowIfAny(Validate(spec));
+  ThrowIfAnyText(Validate(spec));
   const double side = Sign(spec.turn);
   const double kappa = side / spec.radius;
   const double arc = kPi * spec.radius - spec.clothoid_length;  // arc turns π − L_c/R
@@ -403,7 +391,7 @@ std::vector<std::string> Validate(const SCurveSpec& spec) {
 }
 
 TrajectorySpec GenerateSCurve(const SCurveSpec& spec) {
-  ThrowIfAny(Validate(spec));
+  ThrowIfAnyText(Validate(spec));
   Pieces p(0.0, spec.entry_length > 0.0 ? spec.start_speed : spec.speed);
   p.Line(spec.entry_length, spec.speed);
   for (std::size_t i = 0; i < spec.arcs.size(); ++i) {
@@ -473,17 +461,17 @@ std::vector<std::string> Validate(const Iso3888Spec& spec) {
   const double down = track.lane_centre_y[1] - track.lane_centre_y[2];
   if (!(up < spec.section_lengths[1])) {
     c.Require(false, "section_lengths[1]", spec.section_lengths[1],
-              "> the first lane change's offset " + ExactText(up) + " m");
+              "> the first lane change's offset " + FormatNumber(up) + " m");
   }
   if (!(down < spec.section_lengths[3])) {
     c.Require(false, "section_lengths[3]", spec.section_lengths[3],
-              "> the second lane change's offset " + ExactText(down) + " m");
+              "> the second lane change's offset " + FormatNumber(down) + " m");
   }
   return c.Take();
 }
 
 Iso3888Track Iso3888Layout(const Iso3888Spec& spec) {
-  ThrowIfAny(Validate(spec));
+  ThrowIfAnyText(Validate(spec));
   Iso3888Track t;
   const double w = spec.vehicle_width;
   t.section_x[0] = 0.0;

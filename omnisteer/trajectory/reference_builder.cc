@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "omnisteer/core/check.h"
+#include "omnisteer/core/diagnostics.h"
 
 namespace omnisteer {
 
@@ -33,13 +33,6 @@ void AddProblem(Diagnostics& diagnostics, const std::string& file, const SourceL
   p.key_path = where.key_path + key_suffix;
   p.message = std::move(message);
   diagnostics.Add(std::move(p));
-}
-
-// `value` to six significant digits, for a message
-std::string SixDigits(double value) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", value);
-  return buf;
 }
 
 // the arc from p1 to p2 on the circle through p0, p1, p2, travelled p0 → p1 → p2
@@ -121,7 +114,7 @@ std::vector<PathPiece> PiecesOfPieceForm(const TrajectorySpec& spec, Diagnostics
     // (NaN entries come from a reader that has reported them already: pass them silently)
     if (p.length <= 0.0 && !(p.kind == PieceSpecKind::kArc && p.has_angle)) {
       AddProblem(diagnostics, spec.file, p.source, "",
-                 "length must be > 0, found " + SixDigits(p.length));
+                 "length must be > 0, found " + FormatSixDigits(p.length));
       continue;
     }
     PathPiece piece;
@@ -145,8 +138,8 @@ std::vector<PathPiece> PiecesOfPieceForm(const TrajectorySpec& spec, Diagnostics
           length = p.angle / kappa;
           if (length <= 0.0) {
             AddProblem(diagnostics, spec.file, p.source, ".arc_deg",
-                       "turning angle " + SixDigits(RadToDeg(p.angle)) +
-                           " deg is against the current curvature " + SixDigits(kappa) +
+                       "turning angle " + FormatSixDigits(RadToDeg(p.angle)) +
+                           " deg is against the current curvature " + FormatSixDigits(kappa) +
                            " 1/m (positive angles turn left); give a radius or change the sign");
             continue;
           }
@@ -218,7 +211,7 @@ void CheckSpec(const TrajectorySpec& spec, Diagnostics& diagnostics) {
   const std::string& file = spec.file;
   if (!(spec.time_step > 0.0) || !std::isfinite(spec.time_step)) {
     AddProblem(diagnostics, file, {}, "time_step",
-               "must be a finite number > 0, found " + SixDigits(spec.time_step));
+               "must be a finite number > 0, found " + FormatSixDigits(spec.time_step));
   }
   const std::size_t count =
       spec.form == TrajectoryForm::kWaypoints ? spec.waypoints.size() : spec.pieces.size() + 1;
@@ -233,7 +226,8 @@ void CheckSpec(const TrajectorySpec& spec, Diagnostics& diagnostics) {
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double v = points[i].speed;
     if (v < 0.0) {
-      AddProblem(diagnostics, file, points[i].source, ".v", "must be >= 0, found " + SixDigits(v));
+      AddProblem(diagnostics, file, points[i].source, ".v",
+                 "must be >= 0, found " + FormatSixDigits(v));
     } else if (v == 0.0 && i > 0 && i + 1 < points.size()) {
       AddProblem(diagnostics, file, points[i].source, ".v",
                  "must be > 0 at an interior point (the speed may be 0 only at the first and the "
@@ -320,10 +314,10 @@ ReferenceTable BuildReference(const TrajectorySpec& spec) {
   double total_steps = 0.0;
   for (const ReferenceSegment& seg : segments) total_steps += std::ceil(seg.duration / dt) + 1.0;
   if (total_steps > kMaxRows) {
-    throw InputError(
-        {Problem{spec.file, 0, 0, "time_step",
-                 "the table would have " + SixDigits(total_steps) + " rows (more than " + SixDigits(kMaxRows) +
-                     "): raise time_step or the speeds, or shorten the route"}});
+    throw InputError({Problem{spec.file, 0, 0, "time_step",
+                              "the table would have " + FormatSixDigits(total_steps) +
+                                  " rows (more than " + FormatSixDigits(kMaxRows) +
+                                  "): raise time_step or the speeds, or shorten the route"}});
   }
   std::vector<ReferenceRow> rows;
   rows.reserve(static_cast<std::size_t>(total_steps) + 8);

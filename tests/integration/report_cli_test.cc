@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
 #include "omnisteer/core/test/file_text.h"
@@ -151,24 +150,6 @@ TEST(ReportCliTest, BadOrMissingFilesAreExitTwoWithTheFileNamed) {
   EXPECT_FALSE(fs::exists(bad / "report.html.tmp"));
 }
 
-TEST(ReportCliTest, PngWithoutChromiumIsAClearFailure) {
-  const fs::path& dir = DefaultRun();
-  const fs::path out = TempDir("no_chromium");
-  const std::string env_cmd = "env OMNISTEER_CHROMIUM=/nonexistent/chromium ";
-  const std::string cmd = env_cmd + OMNISTEER_CLI + std::string(" report ") + dir.string() +
-                          " -o " + (out / "r3.html").string() + " --png " +
-                          (out / "png3").string() + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buf[4096];
-  for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) output.append(buf, n);
-  const int status = pclose(pipe);
-  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
-  EXPECT_NE(output.find("--png needs Chromium"), std::string::npos) << output;
-  EXPECT_TRUE(fs::exists(out / "r3.html"));  // the HTML is written all the same
-}
-
 // `omnisteer report … --png` run with OMNISTEER_CHROMIUM=`chromium`: exit code and output
 int ReportWithChromium(const fs::path& chromium, const std::string& args, std::string* output) {
   const std::string cmd = "env OMNISTEER_CHROMIUM=" + chromium.string() + " " + OMNISTEER_CLI +
@@ -180,7 +161,20 @@ int ReportWithChromium(const fs::path& chromium, const std::string& args, std::s
   return WEXITSTATUS(pclose(pipe));
 }
 
-// a 1×1 PNG (RGBA, one transparent pixel), as bytes and as the base64 of a data URL
+TEST(ReportCliTest, PngWithoutChromiumIsAClearFailure) {
+  const fs::path& dir = DefaultRun();
+  const fs::path out = TempDir("no_chromium");
+  std::string output;
+  const int code = ReportWithChromium(
+      "/nonexistent/chromium",
+      dir.string() + " -o " + (out / "r3.html").string() + " --png " + (out / "png3").string(),
+      &output);
+  EXPECT_EQ(code, 1) << output;
+  EXPECT_NE(output.find("--png needs Chromium"), std::string::npos) << output;
+  EXPECT_TRUE(fs::exists(out / "r3.html"));  // the HTML is written all the same
+}
+
+// a 1×1 PNG (RGBA, one transparent pixel) as the base64 of a data URL (70 bytes decoded)
 const std::string kTinyPngBase64 =
     "iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mNkYPhfDwAChwGA60e6kgAAAABJRU5ErkJggg"
     "==";

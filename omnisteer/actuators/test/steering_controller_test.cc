@@ -19,6 +19,9 @@
 namespace omnisteer {
 namespace {
 
+using test::kControllerPeriod;
+using test::kSteerInertia;
+
 TEST(SteeringControllerTest, DefaultsAreTableB3) {
   const SteeringControllerParams p;
   EXPECT_EQ(p.inertia, 3.2674);
@@ -35,12 +38,12 @@ TEST(SteeringControllerTest, TorqueIsTheSuperTwistingLawPlusTheRestoringTorque) 
   const SteeringControllerParams params;
   SteeringControllerState state{0.2};
   const SteeringControllerInput in{0.3, 0.1, 0.25, 0.4, 1.5};
-  const SteeringControllerOutput out = Step(params, in, test::kControllerPeriod, &state);
+  const SteeringControllerOutput out = Step(params, in, kControllerPeriod, &state);
   // e = 0.05, ė = −0.3, σ = p·e + ė = −0.25 (eq. 4.39–4.40)
   const double sigma = -0.25;
   const double s = sigma / (0.25 + 0.01);
-  const double lambda = std::sqrt(0.409), w = 1.1 * 0.409;  // eq. B.12–B.13
-  const double m_res = test::kSteerInertia * (lambda * s * std::sqrt(0.25) + 0.2);  // eq. 4.41
+  const double lambda = std::sqrt(0.409), w = 1.1 * 0.409;                    // eq. B.12–B.13
+  const double m_res = kSteerInertia * (lambda * s * std::sqrt(0.25) + 0.2);  // eq. 4.41
   EXPECT_NEAR(out.angle_error, 0.05, 1e-15);
   EXPECT_NEAR(out.sigma, sigma, 1e-15);
   EXPECT_NEAR(out.resultant_torque, m_res, 1e-12);
@@ -48,7 +51,7 @@ TEST(SteeringControllerTest, TorqueIsTheSuperTwistingLawPlusTheRestoringTorque) 
   EXPECT_FALSE(out.saturated);
   EXPECT_FALSE(out.angle_error_exceeded);
   // z ← z + h·W·s(σ), after the torque was formed from the old z
-  EXPECT_NEAR(state.integral, 0.2 + test::kControllerPeriod * w * s, 1e-15);
+  EXPECT_NEAR(state.integral, 0.2 + kControllerPeriod * w * s, 1e-15);
 }
 
 TEST(SteeringControllerTest, SmoothSignIsTheBoundaryLayerApproximation) {
@@ -70,21 +73,20 @@ TEST(SteeringControllerTest, InsideTheBoundaryLayerTheLawIsLinear) {
     SteeringControllerState state;
     // σ = p·e with ė = 0
     const SteeringControllerOutput out =
-        Step(params, {sigma, 0.0, 0.0, 0.0, 0.0}, test::kControllerPeriod, &state);
+        Step(params, {sigma, 0.0, 0.0, 0.0, 0.0}, kControllerPeriod, &state);
     // integral action ż = (W/ε)·σ to relative order |σ|/ε
-    const double linear = test::kControllerPeriod * w * sigma / params.epsilon;
+    const double linear = kControllerPeriod * w * sigma / params.epsilon;
     EXPECT_NEAR(state.integral, linear, std::fabs(linear) * std::fabs(sigma) / params.epsilon);
     // the root term λ·σ·√|σ|/(|σ| + ε) is of order |σ|^{3/2}: negligible against J·(W/ε)·σ
-    EXPECT_LE(
-        std::fabs(out.resultant_torque),
-        test::kSteerInertia * lambda * std::pow(std::fabs(sigma), 1.5) / params.epsilon + 1e-18);
+    EXPECT_LE(std::fabs(out.resultant_torque),
+              kSteerInertia * lambda * std::pow(std::fabs(sigma), 1.5) / params.epsilon + 1e-18);
   }
   // and outside it the sign is saturated: the torque is J·λ·√|σ| to relative ε/|σ|
   SteeringControllerState state;
   const SteeringControllerOutput big =
-      Step(params, {4.0, 0.0, 0.0, 0.0, 0.0}, test::kControllerPeriod, &state);
-  EXPECT_NEAR(big.resultant_torque, test::kSteerInertia * lambda * 2.0,
-              test::kSteerInertia * lambda * 2.0 * 0.01 / 4.0);
+      Step(params, {4.0, 0.0, 0.0, 0.0, 0.0}, kControllerPeriod, &state);
+  EXPECT_NEAR(big.resultant_torque, kSteerInertia * lambda * 2.0,
+              kSteerInertia * lambda * 2.0 * 0.01 / 4.0);
 }
 
 TEST(SteeringControllerTest, SaturatesAtSixtyNewtonMetresAndFreezesTheIntegral) {
@@ -92,20 +94,20 @@ TEST(SteeringControllerTest, SaturatesAtSixtyNewtonMetresAndFreezesTheIntegral) 
   SteeringControllerState state{0.5};
   // a restoring torque beyond the limit: the command saturates, σ > 0 would wind z up
   SteeringControllerOutput out =
-      Step(params, {0.1, 0.0, 0.0, 0.0, 80.0}, test::kControllerPeriod, &state);
+      Step(params, {0.1, 0.0, 0.0, 0.0, 80.0}, kControllerPeriod, &state);
   EXPECT_EQ(out.torque, 60.0);
   EXPECT_TRUE(out.saturated);
   EXPECT_TRUE(out.integral_frozen);
   EXPECT_EQ(state.integral, 0.5);
   // at the lower limit with σ > 0 the integral unwinds (it moves out of the limit)
-  out = Step(params, {0.1, 0.0, 0.0, 0.0, -80.0}, test::kControllerPeriod, &state);
+  out = Step(params, {0.1, 0.0, 0.0, 0.0, -80.0}, kControllerPeriod, &state);
   EXPECT_EQ(out.torque, -60.0);
   EXPECT_TRUE(out.saturated);
   EXPECT_FALSE(out.integral_frozen);
   EXPECT_GT(state.integral, 0.5);
   // at the lower limit with σ < 0 it is frozen
   const double z = state.integral;
-  out = Step(params, {-0.1, 0.0, 0.0, 0.0, -80.0}, test::kControllerPeriod, &state);
+  out = Step(params, {-0.1, 0.0, 0.0, 0.0, -80.0}, kControllerPeriod, &state);
   EXPECT_TRUE(out.integral_frozen);
   EXPECT_EQ(state.integral, z);
 }
@@ -113,12 +115,12 @@ TEST(SteeringControllerTest, SaturatesAtSixtyNewtonMetresAndFreezesTheIntegral) 
 TEST(SteeringControllerTest, FlagsAnAngleErrorAboveThirtyDegrees) {
   const SteeringControllerParams params;
   SteeringControllerState state;
-  EXPECT_FALSE(Step(params, {DegToRad(29.9), 0, 0, 0, 0}, test::kControllerPeriod, &state)
-                   .angle_error_exceeded);
-  EXPECT_TRUE(Step(params, {DegToRad(30.1), 0, 0, 0, 0}, test::kControllerPeriod, &state)
-                  .angle_error_exceeded);
-  EXPECT_TRUE(Step(params, {0.0, 0, DegToRad(31.0), 0, 0}, test::kControllerPeriod, &state)
-                  .angle_error_exceeded);
+  EXPECT_FALSE(
+      Step(params, {DegToRad(29.9), 0, 0, 0, 0}, kControllerPeriod, &state).angle_error_exceeded);
+  EXPECT_TRUE(
+      Step(params, {DegToRad(30.1), 0, 0, 0, 0}, kControllerPeriod, &state).angle_error_exceeded);
+  EXPECT_TRUE(
+      Step(params, {0.0, 0, DegToRad(31.0), 0, 0}, kControllerPeriod, &state).angle_error_exceeded);
 }
 
 TEST(SteeringControllerTest, NonPositiveStepFormsTheTorqueOnly) {
@@ -192,14 +194,13 @@ LoopResult RunSteeringLoop(const std::function<double(double)>& restoring_torque
   for (int k = 0; k <= ticks; ++k) {
     const double t = k * tick;
     if (k % 5 == 0) {
-      const SteeringObserverOutput est =
-          Step(model, {angle, torque}, test::kControllerPeriod, &observer);
+      const SteeringObserverOutput est = Step(model, {angle, torque}, kControllerPeriod, &observer);
       const double target_raw = t >= step_time ? step : 0.0;
-      const double target = Step(filter, target_raw, test::kControllerPeriod, &filtered);
+      const double target = Step(filter, target_raw, kControllerPeriod, &filtered);
       const double target_rate = Derivative(filter, target_raw, filtered);
       const SteeringControllerOutput out =
           Step(params, {target, target_rate, angle, est.rate, est.restoring_torque},
-               test::kControllerPeriod, &controller);
+               kControllerPeriod, &controller);
       torque = out.torque;
       r.max_abs_torque = std::max(r.max_abs_torque, std::fabs(torque));
       r.saturated = r.saturated || out.saturated;
@@ -210,7 +211,7 @@ LoopResult RunSteeringLoop(const std::function<double(double)>& restoring_torque
       if (t >= step_time) r.max_overshoot = std::max(r.max_overshoot, angle - step);
     }
     // plant over one tick with M held: exact for constant acceleration
-    const double acceleration = (torque - restoring_torque(t + 0.5 * tick)) / test::kSteerInertia;
+    const double acceleration = (torque - restoring_torque(t + 0.5 * tick)) / kSteerInertia;
     angle += rate * tick + 0.5 * acceleration * tick * tick;
     rate += acceleration * tick;
   }
@@ -243,7 +244,7 @@ TEST(SuperTwistingTest, ConvergesToABoundUnderASlowlyVaryingRestoringTorque) {
   const LoopResult r = RunSteeringLoop(
       [&](double t) { return 8.0 + amplitude * std::sin(omega * t); }, 0.3, 2.0, 12.0, 40.0);
   const double eps = 0.01, p = 1.0;
-  const double observer_rate_bias = 15.0 * amplitude * omega / (125.0 * test::kSteerInertia);
+  const double observer_rate_bias = 15.0 * amplitude * omega / (125.0 * kSteerInertia);
   const double bound = (eps + observer_rate_bias) / p;
   EXPECT_LE(r.max_abs_error_late, bound);
   // the bound is not loose by an order of magnitude: the bias is what limits the accuracy

@@ -20,9 +20,12 @@
 namespace omnisteer {
 namespace {
 
+using test::kControllerPeriod;
+using test::kSteerInertia;
+
 Eigen::Matrix3d SteeringA() {
   Eigen::Matrix3d a;
-  a << 0, 1, 0, 0, 0, -1 / test::kSteerInertia, 0, 0, 0;  // eq. B.22
+  a << 0, 1, 0, 0, 0, -1 / kSteerInertia, 0, 0, 0;  // eq. B.22
   return a;
 }
 
@@ -44,11 +47,10 @@ Eigen::Matrix3d Closed(const Eigen::Matrix3d& a, const std::array<double, 3>& l)
 }
 
 TEST(SteeringObserverTest, ContinuousGainIsEquationB31ToB33) {
-  const std::array<double, 3> l =
-      SteeringObserverContinuousGain(test::kSteerInertia, {-5.0, -5.0, -5.0});
+  const std::array<double, 3> l = SteeringObserverContinuousGain(kSteerInertia, {-5.0, -5.0, -5.0});
   EXPECT_NEAR(l[0], 15.0, 1e-12);
   EXPECT_NEAR(l[1], 75.0, 1e-12);
-  EXPECT_NEAR(l[2], -125.0 * test::kSteerInertia, 1e-12);
+  EXPECT_NEAR(l[2], -125.0 * kSteerInertia, 1e-12);
   // det(sI − A + L·C) = (s + 5)³
   const std::array<double, 3> c = CharPoly(Closed(SteeringA(), l));
   const std::array<double, 3> want = PolyFromRoots(-5, -5, -5);
@@ -56,8 +58,7 @@ TEST(SteeringObserverTest, ContinuousGainIsEquationB31ToB33) {
 }
 
 TEST(SteeringObserverTest, ContinuousGainPlacesDistinctPoles) {
-  const std::array<double, 3> l =
-      SteeringObserverContinuousGain(test::kSteerInertia, {-2.0, -5.0, -9.0});
+  const std::array<double, 3> l = SteeringObserverContinuousGain(kSteerInertia, {-2.0, -5.0, -9.0});
   const Eigen::Matrix3d m = Closed(SteeringA(), l);
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_NEAR(test::EigenvalueOffset<3>(m, {-2.0, -5.0, -9.0}, i), 0.0, 1e-9) << i;
@@ -74,17 +75,17 @@ TEST(SteeringObserverTest, DiscreteGainPlacesThePolesAtExpLambdaH) {
   for (const std::array<double, 3> poles :
        {std::array<double, 3>{-5, -5, -5}, std::array<double, 3>{-2, -5, -9}}) {
     const std::array<double, 3> lp =
-        SteeringObserverPredictorGain(test::kSteerInertia, poles, test::kControllerPeriod);
-    const Eigen::Matrix3d m = Closed(Transition(test::kControllerPeriod), lp);
+        SteeringObserverPredictorGain(kSteerInertia, poles, kControllerPeriod);
+    const Eigen::Matrix3d m = Closed(Transition(kControllerPeriod), lp);
     const std::array<double, 3> c = CharPoly(m);
-    const std::array<double, 3> want = PolyFromRoots(std::exp(poles[0] * test::kControllerPeriod),
-                                                     std::exp(poles[1] * test::kControllerPeriod),
-                                                     std::exp(poles[2] * test::kControllerPeriod));
+    const std::array<double, 3> want = PolyFromRoots(std::exp(poles[0] * kControllerPeriod),
+                                                     std::exp(poles[1] * kControllerPeriod),
+                                                     std::exp(poles[2] * kControllerPeriod));
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(c[i], want[i], 1e-12);
     if (poles[0] != poles[1]) {
-      const std::array<double, 3> z = {std::exp(-2 * test::kControllerPeriod),
-                                       std::exp(-5 * test::kControllerPeriod),
-                                       std::exp(-9 * test::kControllerPeriod)};
+      const std::array<double, 3> z = {std::exp(-2 * kControllerPeriod),
+                                       std::exp(-5 * kControllerPeriod),
+                                       std::exp(-9 * kControllerPeriod)};
       for (std::size_t i = 0; i < 3; ++i) {
         EXPECT_NEAR(test::EigenvalueOffset<3>(m, z, i), 0.0, 1e-9) << i;
       }
@@ -93,10 +94,9 @@ TEST(SteeringObserverTest, DiscreteGainPlacesThePolesAtExpLambdaH) {
 }
 
 TEST(SteeringObserverTest, DiscreteGainTendsToTheContinuousOneTimesH) {
-  const std::array<double, 3> l = SteeringObserverContinuousGain(test::kSteerInertia, {-5, -5, -5});
+  const std::array<double, 3> l = SteeringObserverContinuousGain(kSteerInertia, {-5, -5, -5});
   for (const double h : {1e-3, 1e-5}) {
-    const std::array<double, 3> lp =
-        SteeringObserverPredictorGain(test::kSteerInertia, {-5, -5, -5}, h);
+    const std::array<double, 3> lp = SteeringObserverPredictorGain(kSteerInertia, {-5, -5, -5}, h);
     // L_p = h·L·(1 + O(|λ|·h))
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(lp[i] / h, l[i], std::fabs(l[i]) * 20.0 * h);
   }
@@ -106,11 +106,11 @@ TEST(SteeringObserverTest, ModelHoldsTheGains) {
   const SteeringObserverModel model = MakeSteeringObserverModel({});
   EXPECT_EQ(model.params.poles[0], -5.0);
   EXPECT_EQ(model.params.period, 0.005);
-  EXPECT_NEAR(model.continuous_gain[2], -125.0 * test::kSteerInertia, 1e-12);
+  EXPECT_NEAR(model.continuous_gain[2], -125.0 * kSteerInertia, 1e-12);
   // L_c = Φ⁻¹·L_p
   const Eigen::Vector3d lp(model.predictor_gain[0], model.predictor_gain[1],
                            model.predictor_gain[2]);
-  const Eigen::Vector3d lc = Transition(test::kControllerPeriod).inverse() * lp;
+  const Eigen::Vector3d lc = Transition(kControllerPeriod).inverse() * lp;
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(model.correction_gain[i], lc[i], 1e-12 * std::max(1.0, std::fabs(lc[i])));
   }
@@ -139,19 +139,17 @@ TEST(SteeringObserverTest, EstimateConvergesToTheTrueRestoringTorque) {
   for (int k = 0; k <= 6000; ++k) {
     const double t = k * 1e-3;
     if (k % 5 == 0) {
-      const SteeringObserverOutput est =
-          Step(model, {angle, torque}, test::kControllerPeriod, &state);
+      const SteeringObserverOutput est = Step(model, {angle, torque}, kControllerPeriod, &state);
       const double err = std::fabs(est.restoring_torque - true_mr);
-      if (std::fabs(t - std::ceil(t1 / test::kControllerPeriod) * test::kControllerPeriod) < 1e-9)
+      if (std::fabs(t - std::ceil(t1 / kControllerPeriod) * kControllerPeriod) < 1e-9)
         error_at_t1 = err;
-      if (std::fabs(t - std::round(0.5 * t1 / test::kControllerPeriod) * test::kControllerPeriod) <
-          1e-9)
+      if (std::fabs(t - std::round(0.5 * t1 / kControllerPeriod) * kControllerPeriod) < 1e-9)
         error_half = err;
       if (t >= 5.0) error_late = std::max(error_late, err);
       // any torque, held over the period
       torque = 10.0 * std::sin(2.0 * t) + 7.5;
     }
-    const double acceleration = (torque - true_mr) / test::kSteerInertia;
+    const double acceleration = (torque - true_mr) / kSteerInertia;
     angle += rate * 1e-3 + 0.5 * acceleration * 1e-6;
     rate += acceleration * 1e-3;
   }
@@ -171,12 +169,11 @@ TEST(SteeringObserverTest, RampRestoringTorqueLagsByTheSteadyStateError) {
   for (int k = 0; k <= 8000; ++k) {
     const double t = k * 1e-3;
     if (k % 5 == 0) {
-      const SteeringObserverOutput est =
-          Step(model, {angle, torque}, test::kControllerPeriod, &state);
+      const SteeringObserverOutput est = Step(model, {angle, torque}, kControllerPeriod, &state);
       last_error = c * t - est.restoring_torque;
       torque = c * t;  // keeps the wheel near rest
     }
-    const double acceleration = (torque - c * (t + 0.5e-3)) / test::kSteerInertia;
+    const double acceleration = (torque - c * (t + 0.5e-3)) / kSteerInertia;
     angle += rate * 1e-3 + 0.5 * acceleration * 1e-6;
     rate += acceleration * 1e-3;
   }
@@ -201,7 +198,7 @@ TEST(SteeringObserverTest, OffNominalPeriodUsesItsOwnExactGain) {
 TEST(SteeringObserverTest, FirstStepStartsAtTheMeasurement) {
   const SteeringObserverModel model = MakeSteeringObserverModel({});
   SteeringObserverState state;
-  const SteeringObserverOutput out = Step(model, {0.4, 12.0}, test::kControllerPeriod, &state);
+  const SteeringObserverOutput out = Step(model, {0.4, 12.0}, kControllerPeriod, &state);
   EXPECT_TRUE(state.initialised);
   EXPECT_EQ(out.angle, 0.4);
   EXPECT_EQ(out.rate, 0.0);

@@ -18,9 +18,12 @@
 namespace omnisteer {
 namespace {
 
+using test::kControllerPeriod;
+using test::kSpinInertia;
+
 Eigen::Matrix2d WheelA() {
   Eigen::Matrix2d a;
-  a << 0, -1 / test::kSpinInertia, 0, 0;  // eq. B.35
+  a << 0, -1 / kSpinInertia, 0, 0;  // eq. B.35
   return a;
 }
 
@@ -31,9 +34,9 @@ Eigen::Matrix2d Closed(const Eigen::Matrix2d& a, const std::array<double, 2>& l)
 }
 
 TEST(WheelObserverTest, ContinuousGainIsEquationB44ToB45) {
-  const std::array<double, 2> l = WheelObserverContinuousGain(test::kSpinInertia, {-25.0, -25.0});
+  const std::array<double, 2> l = WheelObserverContinuousGain(kSpinInertia, {-25.0, -25.0});
   EXPECT_NEAR(l[0], 50.0, 1e-12);
-  EXPECT_NEAR(l[1], -625.0 * test::kSpinInertia, 1e-12);
+  EXPECT_NEAR(l[1], -625.0 * kSpinInertia, 1e-12);
   // det(sI − A + L·C) = s² − tr·s + det = (s + 25)²
   const Eigen::Matrix2d m = Closed(WheelA(), l);
   EXPECT_NEAR(-m.trace(), 50.0, 1e-9 * 50.0);
@@ -42,27 +45,26 @@ TEST(WheelObserverTest, ContinuousGainIsEquationB44ToB45) {
 
 TEST(WheelObserverTest, ContinuousAndDiscreteGainsPlaceDistinctPoles) {
   const std::array<double, 2> poles{-10.0, -40.0};
-  const Eigen::Matrix2d m =
-      Closed(WheelA(), WheelObserverContinuousGain(test::kSpinInertia, poles));
+  const Eigen::Matrix2d m = Closed(WheelA(), WheelObserverContinuousGain(kSpinInertia, poles));
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_NEAR(test::EigenvalueOffset<2>(m, poles, i), 0.0, 1e-9) << i;
   }
   // Φ = I + A·h (A² = 0)
-  const Eigen::Matrix2d phi = Eigen::Matrix2d::Identity() + WheelA() * test::kControllerPeriod;
+  const Eigen::Matrix2d phi = Eigen::Matrix2d::Identity() + WheelA() * kControllerPeriod;
   const Eigen::Matrix2d m_discrete =
-      Closed(phi, WheelObserverPredictorGain(test::kSpinInertia, poles, test::kControllerPeriod));
-  const std::array<double, 2> z = {std::exp(poles[0] * test::kControllerPeriod),
-                                   std::exp(poles[1] * test::kControllerPeriod)};
+      Closed(phi, WheelObserverPredictorGain(kSpinInertia, poles, kControllerPeriod));
+  const std::array<double, 2> z = {std::exp(poles[0] * kControllerPeriod),
+                                   std::exp(poles[1] * kControllerPeriod)};
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_NEAR(test::EigenvalueOffset<2>(m_discrete, z, i), 0.0, 1e-9) << i;
   }
 }
 
 TEST(WheelObserverTest, DiscreteDoublePoleHasTheRightCharacteristicPolynomial) {
-  const Eigen::Matrix2d phi = Eigen::Matrix2d::Identity() + WheelA() * test::kControllerPeriod;
-  const Eigen::Matrix2d m = Closed(
-      phi, WheelObserverPredictorGain(test::kSpinInertia, {-25.0, -25.0}, test::kControllerPeriod));
-  const double z = std::exp(-25.0 * test::kControllerPeriod);
+  const Eigen::Matrix2d phi = Eigen::Matrix2d::Identity() + WheelA() * kControllerPeriod;
+  const Eigen::Matrix2d m =
+      Closed(phi, WheelObserverPredictorGain(kSpinInertia, {-25.0, -25.0}, kControllerPeriod));
+  const double z = std::exp(-25.0 * kControllerPeriod);
   EXPECT_NEAR(m.trace(), 2 * z, 1e-12);
   EXPECT_NEAR(m.determinant(), z * z, 1e-12);
 }
@@ -89,17 +91,16 @@ TEST(WheelObserverTest, EstimateConvergesToTheTrueRestoringTorque) {
   for (int k = 0; k <= 2000; ++k) {
     const double t = k * 1e-3;
     if (k % 5 == 0) {
-      const WheelObserverOutput est = Step(model, {speed, torque}, test::kControllerPeriod, &state);
+      const WheelObserverOutput est = Step(model, {speed, torque}, kControllerPeriod, &state);
       const double err = std::fabs(est.restoring_torque - true_mr);
-      if (std::fabs(t - std::ceil(t1 / test::kControllerPeriod) * test::kControllerPeriod) < 1e-9)
+      if (std::fabs(t - std::ceil(t1 / kControllerPeriod) * kControllerPeriod) < 1e-9)
         error_at_t1 = err;
-      if (std::fabs(t - std::round(0.5 * t1 / test::kControllerPeriod) * test::kControllerPeriod) <
-          1e-9)
+      if (std::fabs(t - std::round(0.5 * t1 / kControllerPeriod) * kControllerPeriod) < 1e-9)
         error_half = err;
       if (t >= 1.0) error_late = std::max(error_late, err);
       torque = 40.0 + 20.0 * std::sin(5.0 * t);
     }
-    speed += (torque - true_mr) / test::kSpinInertia * 1e-3;
+    speed += (torque - true_mr) / kSpinInertia * 1e-3;
   }
   EXPECT_LE(error_at_t1, 0.01 * true_mr);
   EXPECT_GT(error_half, 0.01 * true_mr);

@@ -18,6 +18,9 @@
 namespace omnisteer {
 namespace {
 
+using test::kControllerPeriod;
+using test::kSpinInertia;
+
 TEST(WheelSpeedControllerTest, DefaultsAreTableB3) {
   const WheelSpeedControllerParams p;
   EXPECT_EQ(p.inertia, 1.3154);
@@ -35,28 +38,27 @@ TEST(WheelSpeedControllerTest, TorqueIsThePiLawPlusTheRestoringTorque) {
   const WheelSpeedControllerParams params;
   WheelSpeedControllerState state{1.5};
   const WheelSpeedControllerOutput out =
-      Step(params, {20.0, 17.0, 12.0}, test::kControllerPeriod, &state);
+      Step(params, {20.0, 17.0, 12.0}, kControllerPeriod, &state);
   // e = 3, M_res = J·(P·e + u_i) = J·(6 + 1.5) (eq. 4.44), M = M_res + M̂_r
   EXPECT_NEAR(out.speed_error, 3.0, 1e-15);
-  EXPECT_NEAR(out.resultant_torque, test::kSpinInertia * 7.5, 1e-12);
-  EXPECT_NEAR(out.torque, test::kSpinInertia * 7.5 + 12.0, 1e-12);
+  EXPECT_NEAR(out.resultant_torque, kSpinInertia * 7.5, 1e-12);
+  EXPECT_NEAR(out.torque, kSpinInertia * 7.5 + 12.0, 1e-12);
   EXPECT_FALSE(out.saturated);
   // unsaturated: u_i ← u_i + h·I·e
-  EXPECT_NEAR(state.integral, 1.5 + test::kControllerPeriod * 0.5 * 3.0, 1e-15);
+  EXPECT_NEAR(state.integral, 1.5 + kControllerPeriod * 0.5 * 3.0, 1e-15);
 }
 
 TEST(WheelSpeedControllerTest, LimitIsTheMotorTorqueTimesTheGear) {
   const WheelSpeedControllerParams params;
   WheelSpeedControllerState state;
-  WheelSpeedControllerOutput out = Step(params, {200.0, 0.0, 0.0}, test::kControllerPeriod, &state);
+  WheelSpeedControllerOutput out = Step(params, {200.0, 0.0, 0.0}, kControllerPeriod, &state);
   EXPECT_EQ(out.torque, 140.0);
   EXPECT_TRUE(out.saturated);
   // back-calculation: u_i ← u_i + h·(I·e + a_w·(M − M_cmd))
   EXPECT_NEAR(state.integral,
-              test::kControllerPeriod * (0.5 * 200.0 + 0.05 * (140.0 - test::kSpinInertia * 400.0)),
-              1e-12);
+              kControllerPeriod * (0.5 * 200.0 + 0.05 * (140.0 - kSpinInertia * 400.0)), 1e-12);
   state = {};
-  out = Step(params, {-200.0, 0.0, 0.0}, test::kControllerPeriod, &state);
+  out = Step(params, {-200.0, 0.0, 0.0}, kControllerPeriod, &state);
   EXPECT_EQ(out.torque, -140.0);
   EXPECT_TRUE(out.saturated);
 }
@@ -69,7 +71,7 @@ TEST(WheelSpeedControllerTest, WarningsNeedTheConditionToPersist) {
   std::vector<bool> error_warning, saturation_warning;
   for (int k = 0; k < 6; ++k) {
     const WheelSpeedControllerOutput out =
-        Step(params, {130.0, 100.0, 150.0}, test::kControllerPeriod, &state);
+        Step(params, {130.0, 100.0, 150.0}, kControllerPeriod, &state);
     EXPECT_TRUE(out.speed_error_exceeded);
     EXPECT_TRUE(out.saturated);
     error_warning.push_back(out.speed_error_warning);
@@ -79,7 +81,7 @@ TEST(WheelSpeedControllerTest, WarningsNeedTheConditionToPersist) {
   EXPECT_EQ(saturation_warning, error_warning);
   // one good step resets the timers
   const WheelSpeedControllerOutput ok =
-      Step(params, {100.0, 100.0, 0.0}, test::kControllerPeriod, &state);
+      Step(params, {100.0, 100.0, 0.0}, kControllerPeriod, &state);
   EXPECT_FALSE(ok.speed_error_warning);
   EXPECT_EQ(state.speed_error_time, 0.0);
   EXPECT_EQ(state.saturation_time, 0.0);
@@ -100,15 +102,14 @@ struct WheelLoop {
     const int ticks = static_cast<int>(std::lround(duration / 1e-3));
     for (int k = 0; k < ticks; ++k) {
       if (k % 5 == 0) {
-        const WheelObserverOutput est =
-            Step(model, {speed, torque}, test::kControllerPeriod, &observer);
+        const WheelObserverOutput est = Step(model, {speed, torque}, kControllerPeriod, &observer);
         const WheelSpeedControllerOutput out =
             Step(params, {target, speed, use_observer ? est.restoring_torque : 0.0},
-                 test::kControllerPeriod, &controller);
+                 kControllerPeriod, &controller);
         torque = out.torque;
         if (each_period) each_period(speed);
       }
-      speed = blocked ? 0.0 : speed + (torque - restoring_torque) / test::kSpinInertia * 1e-3;
+      speed = blocked ? 0.0 : speed + (torque - restoring_torque) / kSpinInertia * 1e-3;
     }
   }
 };
@@ -127,7 +128,7 @@ TEST(WheelSpeedControllerTest, SmallStepFollowsTheLinearPiResponse) {
   loop.Run(8.0, 10.0 + r, 12.0, [&](double speed) {
     const double e = r * (p1 * std::exp(p1 * t) - p2 * std::exp(p2 * t)) / (p1 - p2);
     max_deviation = std::max(max_deviation, std::fabs((10.0 + r - speed) - e));
-    t += test::kControllerPeriod;
+    t += kControllerPeriod;
   });
   // zero-order hold and Euler integral at 5 ms: O(h) against the continuous response
   EXPECT_LE(max_deviation, 0.02 * r);
@@ -142,13 +143,11 @@ TEST(AntiWindupTest, IntegratorStaysBoundedUnderASaturatedDemand) {
   for (const double a_w : {0.05, 1.0}) {
     WheelSpeedControllerParams params;
     params.a_w_motion = a_w;
-    const double u_star =
-        0.5 * r / (a_w * test::kSpinInertia) + m_lim / test::kSpinInertia - 2.0 * r;
-    const double rho = 1.0 - test::kControllerPeriod * a_w * test::kSpinInertia;
+    const double u_star = 0.5 * r / (a_w * kSpinInertia) + m_lim / kSpinInertia - 2.0 * r;
+    const double rho = 1.0 - kControllerPeriod * a_w * kSpinInertia;
     WheelSpeedControllerState state;
     for (int k = 1; k <= 6000; ++k) {
-      const WheelSpeedControllerOutput out =
-          Step(params, {r, 0.0, 0.0}, test::kControllerPeriod, &state);
+      const WheelSpeedControllerOutput out = Step(params, {r, 0.0, 0.0}, kControllerPeriod, &state);
       ASSERT_TRUE(out.saturated);
       ASSERT_NEAR(state.integral, u_star * (1.0 - std::pow(rho, k)), 1e-9 * u_star) << k;
       ASSERT_LE(state.integral, u_star);
@@ -158,10 +157,9 @@ TEST(AntiWindupTest, IntegratorStaysBoundedUnderASaturatedDemand) {
   WheelSpeedControllerParams none;
   none.a_w_motion = 0.0;
   WheelSpeedControllerState state;
-  for (int k = 1; k <= 6000; ++k) (void)Step(none, {r, 0.0, 0.0}, test::kControllerPeriod, &state);
-  EXPECT_NEAR(state.integral, 6000 * test::kControllerPeriod * 0.5 * r, 1e-9);
-  EXPECT_GT(state.integral,
-            0.5 * r / (0.05 * test::kSpinInertia) + m_lim / test::kSpinInertia - 2.0 * r);
+  for (int k = 1; k <= 6000; ++k) (void)Step(none, {r, 0.0, 0.0}, kControllerPeriod, &state);
+  EXPECT_NEAR(state.integral, 6000 * kControllerPeriod * 0.5 * r, 1e-9);
+  EXPECT_GT(state.integral, 0.5 * r / (0.05 * kSpinInertia) + m_lim / kSpinInertia - 2.0 * r);
 }
 
 // After T_b = 3 s blocked at r = 60 rad/s the wheel is freed and the demand returns to its
@@ -175,7 +173,7 @@ TEST(AntiWindupTest, RecoversWithinTheBoundOnceTheDemandReturns) {
   const double t_peak = std::log(p2 / p1) / (p1 - p2);
   const double kappa = (std::exp(p1 * t_peak) - std::exp(p2 * t_peak)) / (p1 - p2);
   EXPECT_NEAR(kappa, 0.4066, 1e-4);
-  const int periods = static_cast<int>(std::lround(t_block / test::kControllerPeriod));
+  const int periods = static_cast<int>(std::lround(t_block / kControllerPeriod));
 
   const auto excursion = [&](double a_w) {
     WheelLoop loop;
@@ -191,16 +189,14 @@ TEST(AntiWindupTest, RecoversWithinTheBoundOnceTheDemandReturns) {
   };
   // windup at release: the closed form above (a_w > 0) or h·k·I·r (a_w = 0)
   const auto wound_up = [&](double a_w) {
-    if (a_w == 0.0) return periods * test::kControllerPeriod * 0.5 * r;
-    const double u_star =
-        0.5 * r / (a_w * test::kSpinInertia) + m_lim / test::kSpinInertia - 2.0 * r;
-    return u_star *
-           (1.0 - std::pow(1.0 - test::kControllerPeriod * a_w * test::kSpinInertia, periods));
+    if (a_w == 0.0) return periods * kControllerPeriod * 0.5 * r;
+    const double u_star = 0.5 * r / (a_w * kSpinInertia) + m_lim / kSpinInertia - 2.0 * r;
+    return u_star * (1.0 - std::pow(1.0 - kControllerPeriod * a_w * kSpinInertia, periods));
   };
   std::vector<double> excursions;
   for (const double a_w : {0.0, 0.05, 1.0}) {
     const double u_b = wound_up(a_w);
-    ASSERT_LE(test::kSpinInertia * u_b, m_lim);  // premise: the recovery is unsaturated
+    ASSERT_LE(kSpinInertia * u_b, m_lim);  // premise: the recovery is unsaturated
     const double bound = kappa * u_b;
     const double x = excursion(a_w);
     EXPECT_LE(x, 1.03 * bound) << "a_w = " << a_w;

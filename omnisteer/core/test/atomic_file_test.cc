@@ -3,9 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iterator>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +14,7 @@ namespace omnisteer {
 namespace {
 
 using test_support::ReadText;
+using test_support::WriteText;
 
 namespace fs = std::filesystem;
 
@@ -48,18 +47,15 @@ TEST(AtomicFileTest, AFailedWriteKeepsTheExistingFileAndNamesThePath) {
 
 TEST(AtomicFileTest, ReplaceFileReplacesCreatesAndRefusesAFolder) {
   const fs::path dir = test_support::FreshTempDir("atomic_file_replace");
-  const auto write = [](const fs::path& p, const std::string& text) {
-    std::ofstream(p, std::ios::binary) << text;
-  };
   std::error_code ec;
   // no file there yet: moved into place
-  write(dir / "new.tmp", "one");
+  WriteText(dir / "new.tmp", "one");
   ReplaceFile(dir / "new.tmp", dir / "a.csv", ec);
   EXPECT_FALSE(ec) << ec.message();
   EXPECT_EQ(ReadText(dir / "a.csv"), "one");
   EXPECT_FALSE(fs::exists(dir / "new.tmp"));
   // a file there: replaced, and the old one is gone rather than left under the temporary name
-  write(dir / "new.tmp", "two, longer");
+  WriteText(dir / "new.tmp", "two, longer");
   ReplaceFile(dir / "new.tmp", dir / "a.csv", ec);
   EXPECT_FALSE(ec) << ec.message();
   EXPECT_EQ(ReadText(dir / "a.csv"), "two, longer");
@@ -67,7 +63,7 @@ TEST(AtomicFileTest, ReplaceFileReplacesCreatesAndRefusesAFolder) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
   // a folder there: an error, the folder and the new file stay where they are
   fs::create_directories(dir / "b.csv" / "inside");
-  write(dir / "new.tmp", "three");
+  WriteText(dir / "new.tmp", "three");
   ReplaceFile(dir / "new.tmp", dir / "b.csv", ec);
   EXPECT_TRUE(ec);
   EXPECT_TRUE(fs::is_directory(dir / "b.csv" / "inside"));

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string_view>
 
+#include "omnisteer/core/diagnostics.h"
+
 namespace omnisteer::plant {
 
 namespace {
@@ -195,12 +197,6 @@ std::string KeyPath(std::string_view section, std::string_view key) {
   return "[" + std::string(section) + "]." + std::string(key);
 }
 
-std::string FormatNumber(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
-  return buffer;
-}
-
 std::string RuleText(Rule rule) {
   switch (rule) {
     case Rule::kPositive:
@@ -287,8 +283,8 @@ void CheckConsistency(const TirFile& tir, const MagicFormulaParams& p, Diagnosti
     if (lo < hi) return;
     const TirEntry* e = tir.Find(section, hi_key);
     d.Add(Problem{tir.file(), e != nullptr ? e->line : 0, 0, KeyPath(section, hi_key),
-                  "found " + FormatNumber(hi) + ", expected more than " + std::string(lo_key) +
-                      " = " + FormatNumber(lo)});
+                  "found " + FormatSixDigits(hi) + ", expected more than " + std::string(lo_key) +
+                      " = " + FormatSixDigits(lo)});
   };
   order("LONG_SLIP_RANGE", "KPUMIN", "KPUMAX", p.ranges.kpumin, p.ranges.kpumax);
   order("SLIP_ANGLE_RANGE", "ALPMIN", "ALPMAX", p.ranges.alpmin, p.ranges.alpmax);
@@ -296,10 +292,10 @@ void CheckConsistency(const TirFile& tir, const MagicFormulaParams& p, Diagnosti
   order("VERTICAL_FORCE_RANGE", "FZMIN", "FZMAX", p.ranges.fzmin, p.ranges.fzmax);
   if (p.dimension.unloaded_radius > 0.0 && p.dimension.rim_radius >= p.dimension.unloaded_radius) {
     const TirEntry* e = tir.Find("DIMENSION", "RIM_RADIUS");
-    d.Add(Problem{
-        tir.file(), e != nullptr ? e->line : 0, 0, KeyPath("DIMENSION", "RIM_RADIUS"),
-        "found " + FormatNumber(p.dimension.rim_radius) +
-            ", expected less than UNLOADED_RADIUS = " + FormatNumber(p.dimension.unloaded_radius)});
+    d.Add(Problem{tir.file(), e != nullptr ? e->line : 0, 0, KeyPath("DIMENSION", "RIM_RADIUS"),
+                  "found " + FormatSixDigits(p.dimension.rim_radius) +
+                      ", expected less than UNLOADED_RADIUS = " +
+                      FormatSixDigits(p.dimension.unloaded_radius)});
   }
 }
 
@@ -347,8 +343,9 @@ MagicFormulaParams ReadMagicFormulaParams(const TirFile& tir) {
             " (ISO / TYDEX W-axis files have a negative cornering stiffness; a positive PKY1 "
             "is a file in another sign convention)";
       }
-      d.Add(Problem{tir.file(), entry->line, 0, path,
-                    "found " + FormatNumber(*value) + ", expected " + RuleText(spec.rule) + why});
+      d.Add(
+          Problem{tir.file(), entry->line, 0, path,
+                  "found " + FormatSixDigits(*value) + ", expected " + RuleText(spec.rule) + why});
       continue;
     }
     spec.field(p) = *value;

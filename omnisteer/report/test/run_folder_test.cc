@@ -1,14 +1,13 @@
 #include "omnisteer/report/run_folder.h"
-#include "omnisteer/core/test/temp_dir.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/core/test/file_text.h"
+#include "omnisteer/core/test/temp_dir.h"
 
 namespace omnisteer::report {
 namespace {
@@ -131,12 +130,14 @@ TEST(RunFolderTest, HeaderAndTimeAreChecked) {
 TEST(RunFolderTest, ReferenceAndDescriptionAreRead) {
   const fs::path dir = Folder("closed");
   WriteText(dir / "summary.json",
-        R"({"scenario": "iso", "mode": "closed_loop", "termination": "goal_reached"})");
+            R"({"scenario": "iso", "mode": "closed_loop", "termination": "goal_reached"})");
   WriteText(dir / "timeseries.csv", kCsv);
-  WriteText(dir / "reference.csv",
-        "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point\n"
-        "0,0,0,0,1,0,1,0,0,0,0,0,1\n0.5,0,0.5,0,1,0.5,1,0,0,0,0,0,0\n1,0,1,0,1,1,1,0,0,0,0,0,1\n");
-  WriteText(dir / "run.json", R"({"kind": "closed_loop", "vehicle": {"wheels": [{"name": "fl"}]}})");
+  WriteText(
+      dir / "reference.csv",
+      "x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point\n"
+      "0,0,0,0,1,0,1,0,0,0,0,0,1\n0.5,0,0.5,0,1,0.5,1,0,0,0,0,0,0\n1,0,1,0,1,1,1,0,0,0,0,0,1\n");
+  WriteText(dir / "run.json",
+            R"({"kind": "closed_loop", "vehicle": {"wheels": [{"name": "fl"}]}})");
   const RunFolder run = ReadRunFolder(dir);
   EXPECT_EQ(run.kind, "closed_loop");
   ASSERT_TRUE(run.reference.has_value());

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/core/test/file_text.h"

@@ -3,12 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
+#include "omnisteer/core/test/file_text.h"
 #include "omnisteer/sweep/results_dir.h"
 #include "omnisteer/sweep/test/test_support.h"
-#include "omnisteer/core/test/file_text.h"
 
 namespace omnisteer::sweep {
 namespace {
