@@ -169,13 +169,23 @@ struct VehicleParams {
 /// given tyre.
 [[nodiscard]] VehicleParams ThesisRobotParams(const MagicFormulaParams& tyre);
 
+/// The thesis robot's values as ThesisRobotParams has them, before MakeVehicleParams: neither
+/// checked nor derived (for a caller that changes fields and then makes or validates them).
+[[nodiscard]] VehicleParams ThesisRobotDefinition(const MagicFormulaParams& tyre);
+
+/// Which checks ValidateVehicleParams makes: all, or those that do not need the tyre (for a
+/// vehicle whose tyre data could not be read: the tyre's data and the statics, which stand on
+/// its vertical stiffness, are left out).
+enum class VehicleChecks { kAll, kWithoutTyre };
+
 /// Problems ("key: found …, expected …" with scenario-file key names such as
 /// `vehicle.mass`, `vehicle.wheels[2].x`): non-positive mass, an inertia tensor that is not
 /// symmetric positive definite or violates the triangle inequality, wheels not around the CoG
 /// (CoG not strictly inside the convex hull of the wheel centres), fewer than 3 or more than
 /// kMaxVehicleWheels wheels (a rigid chassis without suspension needs 3 to stand), coincident
 /// wheels, non-positive inertias, negative damping, …
-[[nodiscard]] std::vector<std::string> ValidateVehicleParams(const VehicleParams& params);
+[[nodiscard]] std::vector<std::string> ValidateVehicleParams(
+    const VehicleParams& params, VehicleChecks checks = VehicleChecks::kAll);
 
 /// Per-wheel state.
 struct WheelState {

@@ -74,7 +74,7 @@ double MotorTorqueLimit(const MotorParams& motor, double wheel_rate) noexcept {
   return MotorTorqueLimit(motor, lanes::Splat(wheel_rate))[0];
 }
 
-std::vector<std::string> ValidateVehicleParams(const VehicleParams& p) {
+std::vector<std::string> ValidateVehicleParams(const VehicleParams& p, VehicleChecks checks) {
   std::vector<std::string> problems;
   auto finite = [](double x) { return std::isfinite(x); };
   Expect(&problems, finite(p.mass) && p.mass > 0.0, "vehicle.mass", p.mass, "> 0 [kg]");
@@ -180,6 +180,8 @@ std::vector<std::string> ValidateVehicleParams(const VehicleParams& p) {
          "vehicle.motor.rotor_inertia", m.rotor_inertia, ">= 0 [kg m^2]");
   Expect(&problems, finite(p.brake.max_torque) && p.brake.max_torque >= 0.0,
          "vehicle.brake.max_torque", p.brake.max_torque, ">= 0 [N m]");
+
+  if (checks == VehicleChecks::kWithoutTyre) return problems;
 
   // the tyre data the vehicle needs (the reader checks the rest)
   const double r0 = p.tyre.dimension.unloaded_radius;
@@ -315,6 +317,10 @@ VehicleParams MakeVehicleParams(VehicleParams p) {
 }
 
 VehicleParams ThesisRobotParams(const MagicFormulaParams& tyre) {
+  return MakeVehicleParams(ThesisRobotDefinition(tyre));
+}
+
+VehicleParams ThesisRobotDefinition(const MagicFormulaParams& tyre) {
   VehicleParams p;
   p.mass = 296.09;
   p.cog_height = 0.2536;
@@ -337,7 +343,7 @@ VehicleParams ThesisRobotParams(const MagicFormulaParams& tyre) {
     wheel.mirror_tyre = file_is_left ? (w.y < 0.0) : (w.y > 0.0);
     p.wheels.push_back(wheel);
   }
-  return MakeVehicleParams(std::move(p));
+  return p;
 }
 
 VehicleState InitialState(const VehicleParams& params, const Road& road, const Pose2& pose,

@@ -268,19 +268,22 @@ VehicleParams ReadVehicleSection(YamlReader& r, const YAML::Node& node, const st
       }
     }
   }
-  // without a tyre the remaining keys are still read for their problems
-  VehicleParams params;
+  // without a tyre the remaining keys are still read, and checked, for their problems
+  // (a tyre that could not be read is the default-constructed one here)
+  VehicleParams params = plant::ThesisRobotDefinition(tyre);
   if (tyre_ok) {
     try {
-      params = plant::ThesisRobotParams(tyre);
+      params = plant::MakeVehicleParams(params);
     } catch (const InputError& e) {
       // a tyre the thesis robot cannot stand on (e.g. no vertical stiffness)
       for (const Problem& p : e.problems()) r.Report(node, p.key_path, p.message);
       tyre_ok = false;
     }
   }
+  const plant::VehicleChecks checks =
+      tyre_ok ? plant::VehicleChecks::kAll : plant::VehicleChecks::kWithoutTyre;
   if (!present) {
-    if (tyre_ok) AddValidationProblems(r, plant::ValidateVehicleParams(params));
+    AddValidationProblems(r, plant::ValidateVehicleParams(params, checks));
     return params;
   }
 
@@ -312,12 +315,11 @@ VehicleParams ReadVehicleSection(YamlReader& r, const YAML::Node& node, const st
       Set(r.Number(brake, "max_torque_nm", bp, kNonNegative), &params.brake.max_torque);
     }
   }
-  // the plant's own checks, unless the tyre is missing (they would only repeat that); then the
-  // derived constants for the new values
-  if (!tyre_ok) return params;
-  const std::vector<std::string> problems = plant::ValidateVehicleParams(params);
+  // the plant's own checks (without a tyre those that do not need it); then the derived
+  // constants for the new values
+  const std::vector<std::string> problems = plant::ValidateVehicleParams(params, checks);
   AddValidationProblems(r, problems);
-  if (problems.empty()) params = plant::MakeVehicleParams(std::move(params));
+  if (tyre_ok && problems.empty()) params = plant::MakeVehicleParams(std::move(params));
   return params;
 }
 

@@ -248,6 +248,7 @@ TEST(RunCliTest, BadScenarioGivesEveryProblemAndExitTwo) {
   const Result r = RunCli("run " + (dir / "bad.yaml").string() + " -o " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("vehicle.mass"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("vehicle.inertia"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("road.class"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("motor_torqe_nm: unknown key"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("broken.tir"), std::string::npos) << r.output;

@@ -446,6 +446,28 @@ TEST(VehicleModelTest, ValidationReportsEveryProblemAtOnce) {
   EXPECT_TRUE(coincident);
 }
 
+TEST(VehicleModelTest, WithoutTheTyreTheChecksLeaveOutTheTyreDataAndTheStatics) {
+  // a tyre without data (as when its file could not be read) on the thesis robot's body
+  VehicleParams p = ThesisRobotDefinition(MagicFormulaParams{});
+  p.tyre.vertical.vertical_stiffness = 0.0;
+  const std::vector<std::string> all = ValidateVehicleParams(p);
+  bool tyre_problem = false;
+  for (const std::string& text : all) {
+    tyre_problem = tyre_problem || text.rfind("vehicle.tyre.VERTICAL_STIFFNESS:", 0) == 0;
+  }
+  EXPECT_TRUE(tyre_problem);
+  EXPECT_TRUE(ValidateVehicleParams(p, VehicleChecks::kWithoutTyre).empty());
+  // the body's own problems stay
+  p.mass = 0.0;
+  const std::vector<std::string> body = ValidateVehicleParams(p, VehicleChecks::kWithoutTyre);
+  ASSERT_EQ(body.size(), 1u);
+  EXPECT_EQ(body[0].rfind("vehicle.mass:", 0), 0u) << body[0];
+  // the definition is what ThesisRobotParams makes
+  const VehicleParams made = MakeVehicleParams(ThesisRobotDefinition(Robot().tyre));
+  EXPECT_EQ(made.mass, Robot().mass);
+  EXPECT_EQ(made.wheel_centre_z_B, Robot().wheel_centre_z_B);
+}
+
 /// An ISO 8608 class C road (the default seed).
 Road RoughRoad() {
   RoadSpec spec;

@@ -207,6 +207,46 @@ TEST(VehicleFileTest, ABadTyreFileGivesItsProblemsWithTheScenarios) {
   EXPECT_GE(r.problems.size(), 4u) << Dump(r.problems);
 }
 
+TEST(VehicleFileTest, ABadTyreFileLeavesTheChecksThatDoNotNeedTheTyre) {
+  const fs::path dir = TempDir("bad_tir_body");
+  {
+    std::ofstream out(dir / "bad.tir");
+    out << "[MODEL]\nFITTYP = 99\n";
+  }
+  const Read r = ReadText(
+      "vehicle:\n"
+      "  tyre_file: bad.tir\n"
+      "  inertia: {ixx: 1, iyy: 1, izz: 5}\n"  // line 3: with the default Ixz not definite
+      "  wheels:\n"
+      "    - {name: a, x: 1.0, y: 0.5}\n"
+      "    - {name: b, x: 1.0, y: -0.5}\n"
+      "    - {name: c, x: 2.0, y: 0.0}\n",
+      dir);
+  EXPECT_TRUE(HasProblem(r.problems, "vehicle.inertia", "positive definite", 3))
+      << Dump(r.problems);
+  EXPECT_TRUE(HasProblem(r.problems, "vehicle.wheels", "convex hull", 5)) << Dump(r.problems);
+  // the tyre's own problems, and none about tyre data the file did not give
+  bool tir_problem = false;
+  for (const Problem& p : r.problems) {
+    tir_problem = tir_problem || (p.file + p.message).find("bad.tir") != std::string::npos;
+    EXPECT_EQ(p.key_path.find("vehicle.tyre."), std::string::npos) << Dump(r.problems);
+  }
+  EXPECT_TRUE(tir_problem) << Dump(r.problems);
+}
+
+TEST(VehicleFileTest, WithoutAVehicleSectionABadTyreGivesOnlyItsOwnProblems) {
+  const fs::path dir = TempDir("bad_tir_default");
+  {
+    std::ofstream out(dir / "bad.tir");
+    out << "[MODEL]\nFITTYP = 99\n";
+  }
+  const Read r = ReadText("vehicle:\n  tyre_file: bad.tir\n", dir);
+  ASSERT_FALSE(r.problems.empty());
+  for (const Problem& p : r.problems) {
+    EXPECT_NE((p.file + p.message).find("bad.tir"), std::string::npos) << Dump(r.problems);
+  }
+}
+
 TEST(VehicleFileTest, RoughnessKeysOnAFlatRoadAreErrors) {
   const Read r = ReadText("road:\n  class: C\n");
   ASSERT_EQ(r.problems.size(), 1u) << Dump(r.problems);
