@@ -11,10 +11,11 @@ namespace omnisteer::sim {
 namespace {
 
 constexpr NumberRule kUnbounded{};
+constexpr NumberRule kNonNegative{.min_inclusive = 0.0};
 
 void Set(YamlReader& r, const YAML::Node& node, const char* key, const std::string& path,
-         double* value, double scale = 1.0) {
-  if (auto v = r.Number(node, key, path, kUnbounded)) *value = *v * scale;
+         double* value, double scale = 1.0, const NumberRule& rule = kUnbounded) {
+  if (auto v = r.Number(node, key, path, rule)) *value = *v * scale;
 }
 
 void ReadPoles(YamlReader& r, const YAML::Node& node, const std::string& path, double* poles,
@@ -215,8 +216,9 @@ void ReadChannel(YamlReader& r, const YAML::Node& node, const char* key, const c
   const std::string noise = std::string("noise_") + unit;
   const std::string quantum = std::string("quantum_") + unit;
   r.CheckKeys(c, p, {noise, quantum});
-  Set(r, c, noise.c_str(), p, &channel->noise, scale);
-  Set(r, c, quantum.c_str(), p, &channel->quantum, scale);
+  // checked here, in the file's unit and under the file's key (Validate would name the SI value)
+  Set(r, c, noise.c_str(), p, &channel->noise, scale, kNonNegative);
+  Set(r, c, quantum.c_str(), p, &channel->quantum, scale, kNonNegative);
 }
 
 void ReadSensors(YamlReader& r, const YAML::Node& node, SensorParams* s) {

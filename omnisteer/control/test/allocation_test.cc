@@ -5,13 +5,14 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 
 #include "omnisteer/control/motion_controller.h"
+#include "omnisteer/core/test/allocation_counter.h"
 #include "omnisteer/trajectory/generators.h"
 #include "omnisteer/trajectory/reference_builder.h"
-#include "omnisteer/core/test/allocation_counter.h"
 
 namespace omnisteer::control {
 namespace {
@@ -42,6 +43,34 @@ TEST(ControlAllocationTest, StepDoesNotAllocate) {
   }
   EXPECT_EQ(counter.count(), 0);
   EXPECT_TRUE(std::isfinite(sink));
+}
+
+// The counter sees every form of operator new a step could reach: plain, array, over-aligned
+// and nothrow (an allocation-free step that the counter could miss would prove nothing).
+TEST(ControlAllocationTest, TheCounterCountsEveryFormOfNew) {
+  struct alignas(64) Wide {
+    double x[8];
+  };
+  const omnisteer::test_support::AllocationCounter counter;
+  void* blocks[6] = {
+      ::operator new(8),
+      ::operator new[](16),
+      ::operator new (sizeof(Wide), std::align_val_t{alignof(Wide)}),
+      ::operator new[](3 * sizeof(Wide), std::align_val_t{alignof(Wide)}),
+      ::operator new(8, std::nothrow),
+      ::operator new (sizeof(Wide), std::align_val_t{alignof(Wide)}, std::nothrow),
+  };
+  // the blocks escape, so no call can be left out
+  asm volatile("" : : "r"(blocks) : "memory");
+  EXPECT_EQ(counter.count(), 6);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(blocks[2]) % alignof(Wide), 0u);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(blocks[3]) % alignof(Wide), 0u);
+  ::operator delete(blocks[0]);
+  ::operator delete[](blocks[1]);
+  ::operator delete (blocks[2], std::align_val_t{alignof(Wide)});
+  ::operator delete[](blocks[3], std::align_val_t{alignof(Wide)});
+  ::operator delete(blocks[4]);
+  ::operator delete (blocks[5], std::align_val_t{alignof(Wide)});
 }
 
 }  // namespace

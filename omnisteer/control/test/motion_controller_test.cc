@@ -399,6 +399,190 @@ TEST(MotionControllerTest, InvalidParametersAreReportedTogether) {
   EXPECT_THROW((void)MakeMotionController(params), InputError);
 }
 
+// The first logged event of `monitor` (any wheel), or nullptr.
+const MonitorEvent* FirstEvent(const MotionControllerState& state, Monitor monitor) {
+  for (std::size_t e = 0; e < state.log.count; ++e) {
+    if (state.log.events[e].monitor == monitor) return &state.log.events[e];
+  }
+  return nullptr;
+}
+
+bool AnyFaultLogged(const MotionControllerState& state) {
+  for (std::size_t e = 0; e < state.log.count; ++e) {
+    if (state.log.events[e].fault) return true;
+  }
+  return false;
+}
+
+// The robot measured at the reference's speed at the start (standing), then 12 m/s: once the
+// filtered speeds differ by more than max_velocity_deviation_error (5 m/s, Tab. B.1) the speed
+// monitor faults. A jump to 4.5 m/s stays below the bound: no event.
+TEST(MotionControllerTest, SpeedDeviationBeyondItsLimitIsAFault) {
+  const ReferenceTable table = StraightTable();
+  const MotionControllerModel model = DefaultModel();
+  const double r = model.params.layout.wheel_radius;
+  const double step_fraction = 1.0 - std::exp(-0.005 / model.params.twist.speed.t_pt2_v);
+  for (const double jump : {12.0, 4.5}) {
+    MotionControllerState state;
+    RobotMeasurement m = AtStart(0.0);
+    for (int k = 0; k < 200; ++k) {
+      m.time = 0.005 * k;
+      const double v = k < 100 ? 0.0 : jump;
+      m.velocity_W = Vector2(v, 0.0);
+      for (std::size_t i = 0; i < 4; ++i) m.wheel_speed[i] = v / r;
+      (void)Step(model, table, m, &state);
+    }
+    const MonitorEvent* e = FirstEvent(state, Monitor::kSpeedDeviation);
+    if (jump == 12.0) {
+      ASSERT_NE(e, nullptr);
+      EXPECT_TRUE(e->fault);
+      EXPECT_EQ(e->wheel, -1);
+      EXPECT_GE(e->time, 0.5);
+      // the filtered reference minus the filtered measurement, just past −5 m/s: the PT1 of
+      // the measurement moves by at most jump·(1 − e^(−dt/T)) per step
+      EXPECT_LT(e->value, -5.0);
+      EXPECT_GT(e->value, -5.0 - jump * step_fraction);
+      EXPECT_NE(state.mode, ControlMode::kTracking);
+    } else {
+      EXPECT_EQ(e, nullptr) << e->value;
+      EXPECT_EQ(state.mode, ControlMode::kTracking);
+    }
+  }
+}
+
+// A wheel held at 0 asked for 60°, with the angle monitor's bound out of the way: the
+// steering torque saturates at once, falls back below the limit as the observer takes the
+// blocked wheel for a restoring torque, and saturates again. The fault comes when one run of
+// saturated periods has lasted steering_saturation_time (0.3 s), not on the shorter first run.
+TEST(MotionControllerTest, SteeringTorqueSaturationFaultsAfterItsPersistenceTime) {
+  MotionControllerParams params;
+  params.steering.p = 20.0;
+  params.steering.U_s = 100.0;
+  params.steering.max_angle_error = 3.0;  // [rad]: the angle-error monitor stays quiet
+  const MotionControllerModel model = MakeMotionController(params);
+  const double heading = DegToRad(60.0);
+  const Twist2 twist{std::cos(heading), std::sin(heading), 0.0};
+  const double dt = params.period;
+  const long long periods = std::llround(params.monitors.steering_saturation_time / dt);
+  MotionControllerState state;
+  RobotMeasurement m = AtStart(0.0);  // the wheels stand at 0 and stay there
+  long long run = 0;
+  double expected_fault = -1.0;
+  for (int k = 0; k < 200; ++k) {
+    m.time = dt * k;
+    const MotionControllerOutput out = StepTwist(model, twist, m, &state);
+    run = out.wheels[0].steer_saturated ? run + 1 : 0;
+    if (expected_fault < 0.0) {
+      if (run == periods) expected_fault = m.time;  // the run's 60th period
+      // no fault while no run has lasted 0.3 s
+      if (expected_fault < 0.0) {
+        EXPECT_FALSE(out.fault) << m.time;
+      }
+    }
+  }
+  ASSERT_GT(expected_fault, 0.0);
+  const MonitorEvent* e = FirstEvent(state, Monitor::kSteeringTorqueSaturation);
+  ASSERT_NE(e, nullptr);
+  EXPECT_TRUE(e->fault);
+  EXPECT_EQ(e->time, expected_fault);
+  EXPECT_GT(std::abs(e->value), params.steering.max_torque);  // the unsaturated demand
+  EXPECT_EQ(FirstEvent(state, Monitor::kSteeringAngleError), nullptr);
+  EXPECT_NE(state.mode, ControlMode::kTracking);
+  // the first run was saturated too, and shorter: it did not fault
+  EXPECT_GT(e->time, static_cast<double>(periods) * dt);
+}
+
+// Stops at ±30°: a crab at 60° is outside them, and so is its flipped angle (−120°), so every
+// wheel reports a steering-range fault at once; a crab at 20° is within and reports none.
+TEST(MotionControllerTest, ATargetOutsideTheSteeringStopsIsARangeFault) {
+  MotionControllerParams params;
+  params.layout.min_steer_angle = DegToRad(-30.0);
+  params.layout.max_steer_angle = DegToRad(30.0);
+  const MotionControllerModel model = MakeMotionController(params);
+  for (const double degrees : {60.0, 20.0}) {
+    const double heading = DegToRad(degrees);
+    const Twist2 twist{std::cos(heading), std::sin(heading), 0.0};
+    MotionControllerState state;
+    RobotMeasurement m = AtStart(0.0);
+    const MotionControllerOutput out = StepTwist(model, twist, m, &state);
+    std::size_t range_faults = 0;
+    for (std::size_t e = 0; e < state.log.count; ++e) {
+      if (state.log.events[e].monitor == Monitor::kSteeringRange) {
+        EXPECT_TRUE(state.log.events[e].fault);
+        EXPECT_EQ(state.log.events[e].time, 0.0);
+        ++range_faults;
+      }
+    }
+    if (degrees == 60.0) {
+      EXPECT_TRUE(out.fault);
+      EXPECT_EQ(range_faults, 4u);
+    } else {
+      EXPECT_FALSE(out.fault);
+      EXPECT_EQ(range_faults, 0u);
+    }
+  }
+}
+
+// Wheels held at standstill under a 3 m/s command: the PI drives the motors to their limit, and
+// after warning_delay (0.2 s) the drive-torque monitor warns; a warning does not stop the robot
+// (§4.3.5.3).
+TEST(MotionControllerTest, DriveTorqueSaturationWarnsWithoutStopping) {
+  const MotionControllerModel model = DefaultModel();
+  const Twist2 twist{3.0, 0.0, 0.0};
+  MotionControllerState state;
+  RobotMeasurement m = AtStart(0.0);
+  MotionControllerOutput out;
+  for (int k = 0; k < 200; ++k) {
+    m.time = 0.005 * k;
+    out = StepTwist(model, twist, m, &state);
+  }
+  const MonitorEvent* e = FirstEvent(state, Monitor::kDriveTorqueSaturation);
+  ASSERT_NE(e, nullptr);
+  EXPECT_FALSE(e->fault);
+  EXPECT_GE(e->time, model.params.wheel.warning_delay - 0.005 - 1e-9);
+  EXPECT_GT(std::abs(e->value),
+            model.params.wheel.gear_ratio * model.params.wheel.motor_max_torque);
+  EXPECT_TRUE(out.warning);
+  EXPECT_FALSE(out.fault);
+  EXPECT_FALSE(AnyFaultLogged(state));
+  EXPECT_EQ(state.mode, ControlMode::kTracking);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(out.commands.drive_torque[i],
+              model.params.wheel.gear_ratio * model.params.wheel.motor_max_torque);
+    EXPECT_EQ(out.commands.brake_torque[i], 0.0);
+  }
+}
+
+// A yaw that jumps between on and 1 rad off the reference every step, with the stop switched
+// off: every second step is a rising edge of the body-angle monitor. The log keeps the first
+// kCapacity events and counts the rest.
+TEST(MotionControllerTest, TheEventLogKeepsItsCapacityAndCountsWhatItDrops) {
+  MotionControllerParams params;
+  params.monitors.stop_on_fault = false;
+  const MotionControllerModel model = MakeMotionController(params);
+  const ReferenceTable table = StraightTable();
+  MotionControllerState state;
+  constexpr int kSteps = 300;
+  for (int k = 0; k < kSteps; ++k) {
+    RobotMeasurement m = AtStart(k % 2 == 1 ? 1.0 : 0.0);
+    m.time = 0.005 * k;
+    (void)Step(model, table, m, &state);
+  }
+  EXPECT_EQ(state.mode, ControlMode::kTracking);
+  EXPECT_EQ(state.log.count, MonitorLog::kCapacity);
+  std::size_t body = 0;
+  for (std::size_t e = 0; e < state.log.count; ++e) {
+    if (state.log.events[e].monitor != Monitor::kBodyAngleError) continue;
+    // at the odd steps, one per edge
+    EXPECT_EQ(std::lround(state.log.events[e].time / 0.005) % 2, 1) << e;
+    ++body;
+  }
+  // kSteps/2 edges of the body-angle monitor alone; the log holds or counts every one
+  EXPECT_GE(static_cast<long long>(state.log.count) + state.log.dropped, kSteps / 2);
+  EXPECT_GT(state.log.dropped, 0);
+  EXPECT_GT(body, 0u);
+}
+
 TEST(MotionControllerTest, SameInputsGiveIdenticalOutputs) {
   const ReferenceTable table = StraightTable();
   const MotionControllerModel model = DefaultModel();
