@@ -4,6 +4,9 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace omnisteer {
 
@@ -105,8 +108,21 @@ bool YamlReader::ExpectSequence(const YAML::Node& node, const std::string& path)
 void YamlReader::CheckKeys(const YAML::Node& node, const std::string& path,
                            std::initializer_list<std::string_view> allowed) {
   if (!node.IsMap()) return;
+  // the keys met so far with their lines: YAML keeps the first of a repeated key and drops the
+  // rest without a word, so a repeat is an error here
+  std::vector<std::pair<std::string, int>> seen;
   for (const auto& item : node) {
     const std::string key = item.first.Scalar();
+    const int line = item.first.Mark().line + 1;
+    for (const auto& [earlier, earlier_line] : seen) {
+      if (earlier == key) {
+        Report(item.first, Join(path, key),
+               "duplicate key (first at line " + std::to_string(earlier_line) +
+                   "), expected each key once");
+        break;
+      }
+    }
+    seen.emplace_back(key, line);
     bool known = false;
     for (std::string_view a : allowed) known = known || key == a;
     if (!known) {

@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/units.h"
 #include "omnisteer/sim/closed_loop_run.h"
 #include "omnisteer/sim/scenario_file.h"
 
@@ -99,6 +102,130 @@ controller:
   // the wheels need ~0.6 s to turn by 90° at the 60 N m limit, 0.9 m of travel at 1.5 m/s
   EXPECT_LT(s.max_abs_cross_track_error_m, 0.8);
   EXPECT_FALSE(AnyFault(s));
+}
+
+// The noise of docs/closed_loop.md ("With sensor noise on the lane change"), read from a
+// `sensors:` section: the lane change still hits no cone, stays within the noiseless band and
+// holds at the goal within the goal tolerance plus three standard deviations of the position
+// noise (the controller's arrival judges the noisy position, the run's goal the true one); the
+// same seed repeats the run to the bit, another seed does not.
+TEST(ClosedLoopTest, NoisySensorsFromTheFileStillChangeLanesWithoutHittingACone) {
+  std::ifstream in("scenarios/thesis/iso3888_2_robot.yaml");
+  ASSERT_TRUE(in.good());
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto with_seed = [&text](int seed) {
+    return text.str() + R"(
+sensors:
+  position: {noise_m: 0.01}
+  yaw: {noise_deg: 0.1}
+  velocity: {noise_mps: 0.02}
+  steer_angle: {noise_deg: 0.1, quantum_deg: 0.01}
+  wheel_speed: {noise_rad_s: 0.1}
+  delay_periods: 1
+  seed: )" +
+           std::to_string(seed) + "\n";
+  };
+  const sim::ScenarioSpec spec =
+      sim::ReadScenarioYaml(with_seed(7), "iso_noisy.yaml", "scenarios/thesis");
+  const sim::SensorParams& sensors = spec.closed_loop->sensors;
+  EXPECT_DOUBLE_EQ(sensors.steer_angle.noise, 0.1 * kPi / 180.0);
+  EXPECT_DOUBLE_EQ(sensors.steer_angle.quantum, 0.01 * kPi / 180.0);
+  EXPECT_DOUBLE_EQ(sensors.yaw.noise, 0.1 * kPi / 180.0);
+  EXPECT_EQ(sensors.position.noise, 0.01);
+  EXPECT_EQ(sensors.wheel_speed.noise, 0.1);
+  EXPECT_EQ(sensors.delay_periods, 1);
+  EXPECT_EQ(sensors.seed, 7u);
+
+  const sim::ClosedLoopSummary noisy = RunScenario(spec);
+  EXPECT_NE(noisy.termination, sim::ClosedLoopTermination::kMonitorFault)
+      << noisy.termination_detail;
+  EXPECT_NE(noisy.termination, sim::ClosedLoopTermination::kNonFinite);
+  EXPECT_LT(noisy.final_position_error_m, spec.closed_loop->goal_tolerance + 3.0 * 0.01);
+  EXPECT_EQ(noisy.cones_hit, 0);
+  EXPECT_FALSE(AnyFault(noisy));
+  EXPECT_LT(noisy.max_abs_cross_track_error_m, 0.20);  // the noiseless test's band
+  const sim::ClosedLoopSummary again = RunScenario(spec);
+  EXPECT_EQ(again.max_abs_cross_track_error_m, noisy.max_abs_cross_track_error_m);
+  EXPECT_EQ(again.rms_cross_track_error_m, noisy.rms_cross_track_error_m);
+  const sim::ClosedLoopSummary other =
+      RunScenario(sim::ReadScenarioYaml(with_seed(8), "iso_noisy.yaml", "scenarios/thesis"));
+  EXPECT_NE(other.rms_cross_track_error_m, noisy.rms_cross_track_error_m);
+  const sim::ClosedLoopSummary clean =
+      RunScenario(sim::ReadScenarioFile("scenarios/thesis/iso3888_2_robot.yaml"));
+  EXPECT_NE(clean.rms_cross_track_error_m, noisy.rms_cross_track_error_m);
+}
+
+// Sensor settings and the controller period are checked in the file, each at its key and in
+// the file's unit, together with every other problem.
+TEST(ClosedLoopTest, BadSensorsAndAPeriodOffThePlantStepAreReportedAtTheirKeys) {
+  const std::string yaml = R"(duration: 10
+trajectory: {generator: straight, length: 20}
+controller:
+  period_s: 0.0033
+  look_ahead_points: 0
+sensors:
+  steer_angle: {noise_deg: -1}
+  position: {quantum_m: -0.5}
+)";
+  try {
+    (void)sim::ReadScenarioYaml(yaml, "bad.yaml", ".");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("bad.yaml:4:13: controller.period_s: must be a whole multiple of "
+                        "plant_step (0.001 s), found 0.0033 s"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("bad.yaml:7:28: sensors.steer_angle.noise_deg: must be >= 0, found -1"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("bad.yaml:8:25: sensors.position.quantum_m: must be >= 0, found -0.5"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("look_ahead_points"), std::string::npos) << what;
+  }
+}
+
+// The ends of a closed-loop run other than the goal: a fault (the body 60° off a robot-mode
+// path's constant yaw), a plant that blows up (0.5 kg on the robot's tyres at a 10 ms step),
+// and the wall-clock limit.
+TEST(ClosedLoopTest, AFaultANonFiniteStateAndTheWallClockLimitEndTheRunWithTheirReason) {
+  const sim::ClosedLoopSummary fault = RunScenario(sim::ReadScenarioYaml(R"(
+duration: 10
+initial: {yaw_deg: 60}
+trajectory: {generator: straight, length: 20, speed_kmh: 5, mode: robot}
+)",
+                                                                         "fault.yaml", "."));
+  EXPECT_EQ(fault.termination, sim::ClosedLoopTermination::kMonitorFault);
+  EXPECT_NE(fault.termination_detail.find("fault at t = 0.000 s"), std::string::npos)
+      << fault.termination_detail;
+  ASSERT_FALSE(fault.monitor_events.empty());
+  EXPECT_EQ(fault.monitor_events[0].monitor, control::Monitor::kBodyAngleError);
+  EXPECT_LT(fault.run.simulated_time_s, 1.0);  // standing: stopped at once
+
+  const sim::ClosedLoopSummary blown = RunScenario(sim::ReadScenarioYaml(R"(
+duration: 5
+plant_step: 0.01
+controller: {period_s: 0.01}
+vehicle:
+  mass: 0.5
+  inertia: {ixx: 0.01, iyy: 0.01, izz: 0.01, ixz: 0}
+trajectory: {generator: straight, length: 20, speed_kmh: 5}
+)",
+                                                                         "blown.yaml", "."));
+  EXPECT_EQ(blown.termination, sim::ClosedLoopTermination::kNonFinite);
+  EXPECT_NE(blown.termination_detail.find("plant state non-finite at t = "), std::string::npos)
+      << blown.termination_detail;
+  EXPECT_LT(blown.run.simulated_time_s, 5.0);
+
+  sim::ClosedLoopSetup setup =
+      sim::MakeClosedLoopScenario(sim::ReadScenarioFile("scenarios/thesis/iso3888_2_robot.yaml"));
+  setup.wall_time_limit = 1e-9;  // [s]: over at the first check, after 1000 plant steps
+  const sim::ClosedLoopSummary limited = sim::RunClosedLoop(setup, nullptr);
+  EXPECT_EQ(limited.termination, sim::ClosedLoopTermination::kWallTimeLimit);
+  EXPECT_EQ(limited.run.step_count, 1000);
+  EXPECT_NE(limited.termination_detail.find("wall-clock limit"), std::string::npos);
 }
 
 TEST(ClosedLoopTest, BadControllerParametersAreInputErrorsListingEveryProblem) {

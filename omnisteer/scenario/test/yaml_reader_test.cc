@@ -31,6 +31,27 @@ TEST(YamlReaderTest, ReadsNumbersAndReportsEveryProblemWithLine) {
   EXPECT_THROW(r.diagnostics().ThrowIfAny(), InputError);
 }
 
+// YAML keeps the first of a repeated key and drops the others silently: each repeat is an
+// error naming the first's line, at every level CheckKeys looks at.
+TEST(YamlReaderTest, ARepeatedKeyIsAnErrorNamingTheFirst) {
+  YamlReader r = YamlReader::FromString(
+      "a: 1\n"
+      "b: {x: 1, x: 2}\n"
+      "a: 2\n"
+      "a: 3\n",
+      "dup.yaml");
+  r.CheckKeys(r.root(), "", {"a", "b"});
+  r.CheckKeys(r.root()["b"], "b", {"x"});
+  const auto& p = r.diagnostics().problems();
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0].ToString(),
+            "dup.yaml:3:1: a: duplicate key (first at line 1), expected each key once");
+  EXPECT_EQ(p[1].ToString(),
+            "dup.yaml:4:1: a: duplicate key (first at line 1), expected each key once");
+  EXPECT_EQ(p[2].ToString(),
+            "dup.yaml:2:11: b.x: duplicate key (first at line 2), expected each key once");
+}
+
 TEST(YamlReaderTest, MalformedYamlNamesFileAndLine) {
   try {
     YamlReader::FromString("a: [1, 2\nb: 3\n", "bad.yaml");
