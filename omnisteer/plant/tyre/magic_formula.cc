@@ -87,6 +87,23 @@ MagicFormulaConstants MakeMagicFormulaConstants(const MagicFormulaParams& params
   c.dr_scale = c.r0;
   c.inv_longvl = 1.0 / params.model.longvl;
   c.inv_vxlow = 1.0 / params.model.vxlow;
+  c.mf61 = IsMf61(params);
+  if (c.mf61) {
+    const double dpi = PressureIncrement(params.operating);
+    const TyreLongitudinalParams& lon = params.longitudinal;
+    const TyreLateralParams& lat = params.lateral;
+    c.kx_pressure = 1.0 + lon.ppx1 * dpi + lon.ppx2 * dpi * dpi;
+    c.mux_pressure = 1.0 + lon.ppx3 * dpi + lon.ppx4 * dpi * dpi;
+    c.muy_pressure = 1.0 + lat.ppy3 * dpi + lat.ppy4 * dpi * dpi;
+    c.kya_pressure = 1.0 + lat.ppy1 * dpi;
+    c.kya_load_scale_61 = c.kya_load_scale / (1.0 + lat.ppy2 * dpi);
+    c.pky5_over_pky2 = lat.pky5 / lat.pky2;
+    c.kyg_pressure = 1.0 + lat.ppy5 * dpi;
+    c.dt_scale *= 1.0 - params.aligning.ppz1 * dpi;
+    c.dr_pressure = 1.0 + params.aligning.ppz2 * dpi;
+    c.rbx3 = lon.rbx3;
+    c.rby4 = lat.rby4;
+  }
   return c;
 }
 
@@ -128,38 +145,62 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
   // --- load terms, pure longitudinal slip
   const Lanes gamma_x = gamma * ls.lgax;
   const Lanes shx = (lon.phx1 + lon.phx2 * dfz) * ls.lhx;
-  const Lanes mu_x =
-      lanes::Max((lon.pdx1 + lon.pdx2 * dfz) * (1.0 - lon.pdx3 * gamma_x * gamma_x) * lmux, 0.0);
+  const Lanes mu_x = lanes::Max(
+      (lon.pdx1 + lon.pdx2 * dfz) * (1.0 - lon.pdx3 * gamma_x * gamma_x) * lmux * c.mux_pressure,
+      0.0);
   const Lanes dx = mu_x * fz;
   const Lanes ex_base = lon.pex1 + lon.pex2 * dfz + lon.pex3 * dfz * dfz;
-  const Lanes kx = fz * (lon.pkx1 + lon.pkx2 * dfz) * lanes::Exp(lon.pkx3 * dfz) * ls.lkx;
+  const Lanes kx =
+      fz * (lon.pkx1 + lon.pkx2 * dfz) * lanes::Exp(lon.pkx3 * dfz) * ls.lkx * c.kx_pressure;
   const Lanes bx = kx / AtLeastEpsilon(c.cx * dx);
   const Lanes svx = fz * (lon.pvx1 + lon.pvx2 * dfz) * ls.lvx * lmux;
 
   // --- load terms, pure lateral slip
   const Lanes gamma_y = gamma * ls.lgay;
-  const Lanes shy = (lat.phy1 + lat.phy2 * dfz) * ls.lhy + lat.phy3 * gamma_y;
-  const Lanes mu_y =
-      lanes::Max((lat.pdy1 + lat.pdy2 * dfz) * (1.0 - lat.pdy3 * gamma_y * gamma_y) * lmuy, 0.0);
+  const Lanes mu_y = lanes::Max(
+      (lat.pdy1 + lat.pdy2 * dfz) * (1.0 - lat.pdy3 * gamma_y * gamma_y) * lmuy * c.muy_pressure,
+      0.0);
   const Lanes dy = mu_y * fz;
   const Lanes ey_base = lat.pey1 + lat.pey2 * dfz;
   const Lanes ey_gamma = lat.pey3 + lat.pey4 * gamma_y;
-  // sin(PKY4·atan(x)); the PAC2002 case PKY4 = 2 is 2x/(1 + x²)
-  const Lanes x = fz * c.kya_load_scale;
+  // sin(PKY4·atan(x)); the PAC2002 case PKY4 = 2 is 2x/(1 + x²); MF 6.1 moves the load of the
+  // peak with camber² and pressure: x = Fz/((PKY2 + PKY5·γ²)·(1 + PPY2·dpi)·Fz0')
+  const Lanes x = c.mf61 ? fz * c.kya_load_scale_61 / (1.0 + c.pky5_over_pky2 * gamma_y * gamma_y)
+                         : fz * c.kya_load_scale;
   const Lanes sin_pky =
       c.pky4_is_two ? 2.0 * x / (1.0 + x * x) : lanes::Sin(lat.pky4 * lanes::Atan(x));
-  const Lanes kya = c.kya_peak * sin_pky * (1.0 - lat.pky3 * Abs(gamma_y)) * ls.lky;
+  const Lanes kya =
+      c.kya_peak * sin_pky * (1.0 - lat.pky3 * Abs(gamma_y)) * ls.lky * c.kya_pressure;
   // kya keeps its (negative) sign away from zero
   const Lanes kya_safe = lanes::WithSignOf(AtLeastEpsilon(kya), kya);
   const Lanes by = kya / AtLeastEpsilon(c.cy * dy);
-  const Lanes svy =
-      fz * ((lat.pvy1 + lat.pvy2 * dfz) * ls.lvy + (lat.pvy3 + lat.pvy4 * dfz) * gamma_y) * lmuy;
+  Lanes shy;
+  Lanes svy;
+  if (c.mf61) {
+    // the camber force SVyγ and the camber stiffness Kyγ0 = Fz·(PKY6 + PKY7·dfz)·(1 + PPY5·dpi)
+    // shift the curve: SHy = (PHY1 + PHY2·dfz)·λHy + (Kyγ0·γ − SVyγ)/Kyα, so that the camber
+    // stiffness at α = 0 is Kyγ0
+    // (the products are grouped apart from the PAC2002 forms below: shared with them, the
+    // compiler would round those differently, and PAC2002 results would change in their last
+    // bits)
+    const Lanes svy_gamma = fz * (lat.pvy3 + lat.pvy4 * dfz) * gamma_y * ls.lkyc * lmuy;
+    const Lanes kyg0 = fz * (lat.pky6 + lat.pky7 * dfz) * ls.lkyc * c.kyg_pressure;
+    svy = fz * lmuy * (ls.lvy * lat.pvy1 + ls.lvy * lat.pvy2 * dfz) + svy_gamma;
+    shy = ls.lhy * lat.phy1 + ls.lhy * lat.phy2 * dfz + (kyg0 * gamma_y - svy_gamma) / kya_safe;
+  } else {
+    shy = (lat.phy1 + lat.phy2 * dfz) * ls.lhy + lat.phy3 * gamma_y;
+    svy = fz * ((lat.pvy1 + lat.pvy2 * dfz) * ls.lvy + (lat.pvy3 + lat.pvy4 * dfz) * gamma_y) *
+          lmuy;
+  }
 
   // --- pure slip forces
   const Lanes kappa_x = kappa + shx;
   const Lanes ex = lanes::Min(ex_base * (1.0 - lon.pex4 * SignOf(kappa_x)) * ls.lex, 1.0);
   const Lanes alpha_y = alpha + shy;
-  const Lanes ey = lanes::Min(ey_base * (1.0 - ey_gamma * SignOf(alpha_y)) * ls.ley, 1.0);
+  const Lanes ey_direction =
+      c.mf61 ? (1.0 + lat.pey5 * gamma_y * gamma_y) - ey_gamma * SignOf(alpha_y)
+             : 1.0 - ey_gamma * SignOf(alpha_y);
+  const Lanes ey = lanes::Min(ey_base * ey_direction * ls.ley, 1.0);
   // D·sin(C·atan(B·x − E·(B·x − atan(B·x)))) of both
   Lanes sin_x;
   Lanes sin_y;
@@ -175,13 +216,16 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
     // Gxa: reduction of Fx by slip angle (= 1 at alpha = 0)
     const Lanes exa = lanes::Min(lon.rex1 + lon.rex2 * dfz, 1.0);
     const double shxa = lon.rhx1;
-    const Lanes bxa = lon.rbx1 * CosAtan(lon.rbx2 * kappa) * ls.lxal;
+    const Lanes bxa = c.mf61 ? (lon.rbx1 + c.rbx3 * gamma * gamma) * CosAtan(lon.rbx2 * kappa) * ls.lxal
+                             : lon.rbx1 * CosAtan(lon.rbx2 * kappa) * ls.lxal;
     const double cxa = lon.rcx1;
 
     // Gyk: reduction of Fy by slip ratio (= 1 at kappa = 0), plus kappa-induced side force
     const Lanes shyk = lat.rhy1 + lat.rhy2 * dfz;
     const Lanes eyk = lanes::Min(lat.rey1 + lat.rey2 * dfz, 1.0);
-    const Lanes byk = lat.rby1 * CosAtan(lat.rby2 * (alpha - lat.rby3)) * ls.lyka;
+    const Lanes byk =
+        c.mf61 ? (lat.rby1 + c.rby4 * gamma * gamma) * CosAtan(lat.rby2 * (alpha - lat.rby3)) * ls.lyka
+               : lat.rby1 * CosAtan(lat.rby2 * (alpha - lat.rby3)) * ls.lyka;
     const double cyk = lat.rcy1;
     const LaneMask no_shyk = shyk == 0.0;
 
@@ -222,18 +266,35 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
   const Lanes gamma_z = gamma * ls.lgaz;
   const Lanes inv_lmuy_safe = 1.0 / lanes::Max(lmuy, kEpsilon);
   const Lanes sht = al.qhz1 + al.qhz2 * dfz + (al.qhz3 + al.qhz4 * dfz) * gamma_z;
+  // PAC2002: Bt ∝ 1 + QBZ4·γ + QBZ5·|γ|, Dt ∝ 1 + QDZ3·γ + QDZ4·γ²; MF 6.1: Bt ∝ 1 + QBZ6·γ² +
+  // QBZ5·|γ| (no QBZ4), Dt ∝ 1 + QDZ3·|γ| + QDZ4·γ² (PPZ1 is in dt_scale). One form for both,
+  // with the factors that differ chosen before it (the compiler keeps the PAC2002 numbers as
+  // they were only so)
+  Lanes bt_camber = Splat(al.qbz4);
+  Lanes dt_camber = gamma_z;
+  if (c.mf61) {
+    bt_camber = al.qbz6 * gamma_z;
+    dt_camber = Abs(gamma_z);
+  }
   const Lanes bt = (al.qbz1 + al.qbz2 * dfz + al.qbz3 * dfz * dfz) *
-                   (1.0 + al.qbz4 * gamma_z + al.qbz5 * Abs(gamma_z)) * ls.lky * inv_lmuy_safe;
+                   (1.0 + bt_camber * gamma_z + al.qbz5 * Abs(gamma_z)) * ls.lky * inv_lmuy_safe;
   const Lanes dt = fz * (al.qdz1 + al.qdz2 * dfz) *
-                   (1.0 + al.qdz3 * gamma_z + al.qdz4 * gamma_z * gamma_z) * c.dt_scale;
+                   (1.0 + al.qdz3 * dt_camber + al.qdz4 * gamma_z * gamma_z) * c.dt_scale;
   const Lanes et_base = al.qez1 + al.qez2 * dfz + al.qez3 * dfz * dfz;
   const Lanes et_sign = al.qez4 + al.qez5 * gamma_z;
   // residual torque: shifted to where the lateral force crosses zero
   const Lanes shf = shy + svy / kya_safe;
   const Lanes br = al.qbz9 * ls.lky * inv_lmuy_safe + al.qbz10 * by * c.cy;
-  const Lanes dr = fz * c.dr_scale *
-                   ((al.qdz6 + al.qdz7 * dfz) * ls.lres + (al.qdz8 + al.qdz9 * dfz) * gamma_z) *
-                   lmuy;
+  // the camber part (QDZ8 + QDZ9·dfz)·γ; MF 6.1 adds pressure and γ·|γ| (QDZ10, QDZ11) and
+  // scales it by LKZC
+  Lanes dr_camber = al.qdz8 + al.qdz9 * dfz;
+  Lanes dr_gamma = gamma_z;
+  if (c.mf61) {
+    dr_camber = (al.qdz8 + al.qdz9 * dfz) * c.dr_pressure + (al.qdz10 + al.qdz11 * dfz) * Abs(gamma);
+    dr_gamma = gamma * ls.lkzc;
+  }
+  const Lanes dr =
+      fz * c.dr_scale * ((al.qdz6 + al.qdz7 * dfz) * ls.lres + dr_camber * dr_gamma) * lmuy;
 
   // --- aligning moment
   const Lanes alpha_t = alpha + sht;

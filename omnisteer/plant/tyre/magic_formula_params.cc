@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <utility>
 #include <string_view>
 
 #include "omnisteer/core/diagnostics.h"
@@ -31,6 +32,9 @@ constexpr KeySpec kKeys[] = {
     {"MODEL", "VXLOW", Need::kOptional, Rule::kPositive, [](P& p) -> double& { return p.model.vxlow; }},
     {"MODEL", "LONGVL", Need::kOptional, Rule::kPositive, [](P& p) -> double& { return p.model.longvl; }},
 
+    {"OPERATING_CONDITIONS", "INFLPRES", Need::kOptional, Rule::kPositive, [](P& p) -> double& { return p.operating.inflation_pressure; }},
+    {"OPERATING_CONDITIONS", "NOMPRES", Need::kOptional, Rule::kPositive, [](P& p) -> double& { return p.operating.nominal_pressure; }},
+
     {"DIMENSION", "UNLOADED_RADIUS", Need::kRequired, Rule::kPositive, [](P& p) -> double& { return p.dimension.unloaded_radius; }},
     {"DIMENSION", "WIDTH", Need::kRequired, Rule::kPositive, [](P& p) -> double& { return p.dimension.width; }},
     {"DIMENSION", "ASPECT_RATIO", Need::kOptional, Rule::kNonNegative, [](P& p) -> double& { return p.dimension.aspect_ratio; }},
@@ -43,6 +47,7 @@ constexpr KeySpec kKeys[] = {
     {"VERTICAL", "BREFF", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.vertical.breff; }},
     {"VERTICAL", "DREFF", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.vertical.dreff; }},
     {"VERTICAL", "FREFF", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.vertical.freff; }},
+    {"VERTICAL", "PFZ1", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.vertical.pfz1; }},
 
     {"LONG_SLIP_RANGE", "KPUMIN", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.ranges.kpumin; }},
     {"LONG_SLIP_RANGE", "KPUMAX", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.ranges.kpumax; }},
@@ -81,6 +86,8 @@ constexpr KeySpec kKeys[] = {
     {"SCALING_COEFFICIENTS", "LMX", Need::kOptional, Rule::kNonNegative, [](P& p) -> double& { return p.scaling.lmx; }},
     {"SCALING_COEFFICIENTS", "LVMX", Need::kOptional, Rule::kNonNegative, [](P& p) -> double& { return p.scaling.lvmx; }},
     {"SCALING_COEFFICIENTS", "LMY", Need::kOptional, Rule::kNonNegative, [](P& p) -> double& { return p.scaling.lmy; }},
+    {"SCALING_COEFFICIENTS", "LKYC", Need::kOptional, Rule::kNonNegative, [](P& p) -> double& { return p.scaling.lkyc; }},
+    {"SCALING_COEFFICIENTS", "LKZC", Need::kOptional, Rule::kNonNegative, [](P& p) -> double& { return p.scaling.lkzc; }},
 
     {"LONGITUDINAL_COEFFICIENTS", "PCX1", Need::kRequired, Rule::kPositive, [](P& p) -> double& { return p.longitudinal.pcx1; }},
     {"LONGITUDINAL_COEFFICIENTS", "PDX1", Need::kRequired, Rule::kPositive, [](P& p) -> double& { return p.longitudinal.pdx1; }},
@@ -103,9 +110,14 @@ constexpr KeySpec kKeys[] = {
     {"LONGITUDINAL_COEFFICIENTS", "REX1", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.longitudinal.rex1; }},
     {"LONGITUDINAL_COEFFICIENTS", "REX2", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.longitudinal.rex2; }},
     {"LONGITUDINAL_COEFFICIENTS", "RHX1", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.longitudinal.rhx1; }},
+    {"LONGITUDINAL_COEFFICIENTS", "RBX3", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.longitudinal.rbx3; }},
     {"LONGITUDINAL_COEFFICIENTS", "PTX1", Need::kOptional, Rule::kNonNegative, [](P& p) -> double& { return p.longitudinal.ptx1; }},
     {"LONGITUDINAL_COEFFICIENTS", "PTX2", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.longitudinal.ptx2; }},
     {"LONGITUDINAL_COEFFICIENTS", "PTX3", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.longitudinal.ptx3; }},
+    {"LONGITUDINAL_COEFFICIENTS", "PPX1", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.longitudinal.ppx1; }},
+    {"LONGITUDINAL_COEFFICIENTS", "PPX2", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.longitudinal.ppx2; }},
+    {"LONGITUDINAL_COEFFICIENTS", "PPX3", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.longitudinal.ppx3; }},
+    {"LONGITUDINAL_COEFFICIENTS", "PPX4", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.longitudinal.ppx4; }},
 
     {"LATERAL_COEFFICIENTS", "PCY1", Need::kRequired, Rule::kPositive, [](P& p) -> double& { return p.lateral.pcy1; }},
     {"LATERAL_COEFFICIENTS", "PDY1", Need::kRequired, Rule::kPositive, [](P& p) -> double& { return p.lateral.pdy1; }},
@@ -119,6 +131,10 @@ constexpr KeySpec kKeys[] = {
     {"LATERAL_COEFFICIENTS", "PKY2", Need::kRequired, Rule::kPositive, [](P& p) -> double& { return p.lateral.pky2; }},
     {"LATERAL_COEFFICIENTS", "PKY3", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.pky3; }},
     {"LATERAL_COEFFICIENTS", "PKY4", Need::kOptional, Rule::kPositive, [](P& p) -> double& { return p.lateral.pky4; }},
+    {"LATERAL_COEFFICIENTS", "PKY5", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.pky5; }},
+    {"LATERAL_COEFFICIENTS", "PKY6", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.pky6; }},
+    {"LATERAL_COEFFICIENTS", "PKY7", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.pky7; }},
+    {"LATERAL_COEFFICIENTS", "PEY5", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.pey5; }},
     {"LATERAL_COEFFICIENTS", "PHY1", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.phy1; }},
     {"LATERAL_COEFFICIENTS", "PHY2", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.phy2; }},
     {"LATERAL_COEFFICIENTS", "PHY3", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.phy3; }},
@@ -142,6 +158,12 @@ constexpr KeySpec kKeys[] = {
     {"LATERAL_COEFFICIENTS", "RVY6", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.rvy6; }},
     {"LATERAL_COEFFICIENTS", "PTY1", Need::kOptional, Rule::kNonNegative, [](P& p) -> double& { return p.lateral.pty1; }},
     {"LATERAL_COEFFICIENTS", "PTY2", Need::kOptional, Rule::kNonNegative, [](P& p) -> double& { return p.lateral.pty2; }},
+    {"LATERAL_COEFFICIENTS", "RBY4", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.rby4; }},
+    {"LATERAL_COEFFICIENTS", "PPY1", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.ppy1; }},
+    {"LATERAL_COEFFICIENTS", "PPY2", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.ppy2; }},
+    {"LATERAL_COEFFICIENTS", "PPY3", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.ppy3; }},
+    {"LATERAL_COEFFICIENTS", "PPY4", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.ppy4; }},
+    {"LATERAL_COEFFICIENTS", "PPY5", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.lateral.ppy5; }},
 
     {"ROLLING_COEFFICIENTS", "QSY1", Need::kOptional, Rule::kNonNegative, [](P& p) -> double& { return p.rolling.qsy1; }},
     {"ROLLING_COEFFICIENTS", "QSY2", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.rolling.qsy2; }},
@@ -153,6 +175,7 @@ constexpr KeySpec kKeys[] = {
     {"ALIGNING_COEFFICIENTS", "QBZ3", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qbz3; }},
     {"ALIGNING_COEFFICIENTS", "QBZ4", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qbz4; }},
     {"ALIGNING_COEFFICIENTS", "QBZ5", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qbz5; }},
+    {"ALIGNING_COEFFICIENTS", "QBZ6", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qbz6; }},
     {"ALIGNING_COEFFICIENTS", "QBZ9", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qbz9; }},
     {"ALIGNING_COEFFICIENTS", "QBZ10", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qbz10; }},
     {"ALIGNING_COEFFICIENTS", "QCZ1", Need::kRequired, Rule::kPositive, [](P& p) -> double& { return p.aligning.qcz1; }},
@@ -164,6 +187,8 @@ constexpr KeySpec kKeys[] = {
     {"ALIGNING_COEFFICIENTS", "QDZ7", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qdz7; }},
     {"ALIGNING_COEFFICIENTS", "QDZ8", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qdz8; }},
     {"ALIGNING_COEFFICIENTS", "QDZ9", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qdz9; }},
+    {"ALIGNING_COEFFICIENTS", "QDZ10", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qdz10; }},
+    {"ALIGNING_COEFFICIENTS", "QDZ11", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qdz11; }},
     {"ALIGNING_COEFFICIENTS", "QEZ1", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qez1; }},
     {"ALIGNING_COEFFICIENTS", "QEZ2", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qez2; }},
     {"ALIGNING_COEFFICIENTS", "QEZ3", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qez3; }},
@@ -179,6 +204,8 @@ constexpr KeySpec kKeys[] = {
     {"ALIGNING_COEFFICIENTS", "SSZ4", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.ssz4; }},
     {"ALIGNING_COEFFICIENTS", "QTZ1", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.qtz1; }},
     {"ALIGNING_COEFFICIENTS", "MBELT", Need::kOptional, Rule::kNonNegative, [](P& p) -> double& { return p.aligning.mbelt; }},
+    {"ALIGNING_COEFFICIENTS", "PPZ1", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.ppz1; }},
+    {"ALIGNING_COEFFICIENTS", "PPZ2", Need::kOptional, Rule::kAny, [](P& p) -> double& { return p.aligning.ppz2; }},
 };
 // clang-format on
 
@@ -351,10 +378,26 @@ MagicFormulaParams ReadMagicFormulaParams(const TirFile& tir) {
     spec.field(p) = *value;
   }
   p.rolling.present = tir.Find("ROLLING_COEFFICIENTS", "QSY1") != nullptr;
+  p.vertical.file_vertical_stiffness = p.vertical.vertical_stiffness;
 
   CheckConsistency(tir, p, d);
   d.ThrowIfAny();
-  return p;
+  // an MF 6.1 file's stiffness at its INFLPRES
+  const double pressure = p.operating.inflation_pressure;
+  return WithInflationPressure(std::move(p), pressure);
+}
+
+bool IsMf61(const MagicFormulaParams& params) noexcept {
+  return params.model.fittyp == 61 || params.model.fittyp == 62;
+}
+
+MagicFormulaParams WithInflationPressure(MagicFormulaParams params, double pressure) {
+  params.operating.inflation_pressure = pressure;
+  const double dpi = IsMf61(params) ? PressureIncrement(params.operating) : 0.0;
+  params.vertical.vertical_stiffness =
+      dpi == 0.0 ? params.vertical.file_vertical_stiffness
+                 : params.vertical.file_vertical_stiffness * (1.0 + params.vertical.pfz1 * dpi);
+  return params;
 }
 
 MagicFormulaParams LoadMagicFormulaParams(const std::string& path) {

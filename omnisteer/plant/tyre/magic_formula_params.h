@@ -28,12 +28,26 @@ enum class TyreSide { kLeft, kRight };
 
 /// [MODEL]
 struct TyreModelParams {
-  int fittyp = 6;        ///< 6 or 21 = PAC2002 / MF 5.2, 61 or 62 = MF 6.1 (keys where present)
+  int fittyp = 6;        ///< 6 or 21 = PAC2002 / MF 5.2, 61 or 62 = MF 6.1 (docs/tyre_model.md)
   int use_mode = 4;      ///< USE_MODE as written (informative; the caller picks pure/combined)
   double vxlow = 1.0;    ///< VXLOW [m/s]: speed below which low-speed handling applies
   double longvl = 16.7;  ///< LONGVL [m/s]: measurement speed (reference for QSY3, QSY4)
   TyreSide tyre_side = TyreSide::kLeft;  ///< TYRESIDE
 };
+
+/// [OPERATING_CONDITIONS] (MF 6.1): the inflation pressure the pressure terms act on. Without
+/// NOMPRES (PAC2002 files) dpi = 0 and the pressure terms have no effect.
+struct TyreOperatingParams {
+  double inflation_pressure = 0.0;  ///< INFLPRES p_i [Pa] (0 when absent: NOMPRES is used)
+  double nominal_pressure = 0.0;    ///< NOMPRES p_i0 [Pa] (0 when absent: no pressure terms)
+};
+
+/// The MF 6.1 pressure increment dpi = (p_i − p_i0)/p_i0; 0 without NOMPRES or INFLPRES.
+[[nodiscard]] inline double PressureIncrement(const TyreOperatingParams& o) noexcept {
+  return o.nominal_pressure > 0.0 && o.inflation_pressure > 0.0
+             ? (o.inflation_pressure - o.nominal_pressure) / o.nominal_pressure
+             : 0.0;
+}
 
 /// [DIMENSION]
 struct TyreDimensionParams {
@@ -47,11 +61,13 @@ struct TyreDimensionParams {
 /// [VERTICAL]
 struct TyreVerticalParams {
   double fnomin = 0.0;              ///< FNOMIN Fz0: nominal wheel load [N]
-  double vertical_stiffness = 0.0;  ///< VERTICAL_STIFFNESS [N/m]
+  double vertical_stiffness = 0.0;  ///< radial stiffness Cz at INFLPRES [N/m] (MF 6.1: ·(1 + PFZ1·dpi))
+  double file_vertical_stiffness = 0.0;  ///< VERTICAL_STIFFNESS as the file gives it (at NOMPRES)
   double vertical_damping = 0.0;    ///< VERTICAL_DAMPING [N s/m] (0 when absent)
   double breff = 0.0;               ///< BREFF: low-load stiffness of the effective rolling radius
   double dreff = 0.0;               ///< DREFF: peak value of the effective rolling radius
   double freff = 0.0;               ///< FREFF: high-load stiffness of the effective rolling radius
+  double pfz1 = 0.0;                ///< PFZ1 (MF 6.1): vertical stiffness ·(1 + PFZ1·dpi)
 };
 
 /// [LONG_SLIP_RANGE], [SLIP_ANGLE_RANGE], [INCLINATION_ANGLE_RANGE], [VERTICAL_FORCE_RANGE]:
@@ -97,6 +113,8 @@ struct TyreScalingParams {
   double lmx = 1.0;    ///< LMX: overturning couple
   double lvmx = 1.0;   ///< LVMX: Mx vertical shift
   double lmy = 1.0;    ///< LMY: rolling resistance torque
+  double lkyc = 1.0;   ///< LKYC (MF 6.1): camber stiffness Kyγ0 and the camber force SVyγ
+  double lkzc = 1.0;   ///< LKZC (MF 6.1): camber part of the residual torque Mzr
 };
 
 /// [LONGITUDINAL_COEFFICIENTS]: PCX1, PDX1, PKX1 required; the others default to 0.
@@ -122,9 +140,14 @@ struct TyreLongitudinalParams {
   double rex1 = 0.0;  ///< combined slip: curvature of the Fx reduction
   double rex2 = 0.0;  ///< combined slip: variation of that curvature with load
   double rhx1 = 0.0;  ///< combined slip: shift of the Fx reduction
+  double rbx3 = 0.0;  ///< MF 6.1 combined slip: variation of the Fx reduction slope with camber²
   double ptx1 = 0.0;  ///< relaxation length SigKap0/R0 at Fz0 (sigma_kappa = Fz·(...)·R0/Fz0)
   double ptx2 = 0.0;  ///< variation of SigKap0/Fz with load
   double ptx3 = 0.0;  ///< variation of SigKap0/Fz with exponent of load
+  double ppx1 = 0.0;  ///< MF 6.1: linear pressure effect on the slip stiffness Kxκ
+  double ppx2 = 0.0;  ///< MF 6.1: quadratic pressure effect on Kxκ
+  double ppx3 = 0.0;  ///< MF 6.1: linear pressure effect on the friction μx
+  double ppx4 = 0.0;  ///< MF 6.1: quadratic pressure effect on μx
 };
 
 /// [LATERAL_COEFFICIENTS]: PCY1, PDY1, PKY1, PKY2 required; PKY4 (MF 6.1) defaults to 2,
@@ -142,6 +165,10 @@ struct TyreLateralParams {
   double pky2 = 0.0;  ///< load at which Kfy reaches its maximum, per Fz0
   double pky3 = 0.0;  ///< variation of Kfy/Fz0 with camber
   double pky4 = 2.0;  ///< MF 6.1 curvature of the stiffness–load curve (PAC2002 fixes it at 2)
+  double pky5 = 0.0;  ///< MF 6.1: load at the stiffness peak, variation with camber²
+  double pky6 = 0.0;  ///< MF 6.1: camber stiffness Kyγ0/Fz at Fz0
+  double pky7 = 0.0;  ///< MF 6.1: variation of Kyγ0/Fz with load
+  double pey5 = 0.0;  ///< MF 6.1: variation of Efy with camber²
   double phy1 = 0.0;  ///< horizontal shift SHy at Fz0
   double phy2 = 0.0;  ///< variation of SHy with load
   double phy3 = 0.0;  ///< variation of SHy with camber
@@ -165,6 +192,12 @@ struct TyreLateralParams {
   double rvy6 = 0.0;  ///< variation of SVyk/(Muy·Fz) with atan(kappa)
   double pty1 = 0.0;  ///< peak of the relaxation length SigAlp0/R0
   double pty2 = 0.0;  ///< Fz/Fz0 at which SigAlp0 is extreme
+  double rby4 = 0.0;  ///< MF 6.1 combined slip: variation of the Fy reduction slope with camber²
+  double ppy1 = 0.0;  ///< MF 6.1: pressure effect on the cornering stiffness peak
+  double ppy2 = 0.0;  ///< MF 6.1: pressure effect on the load at the stiffness peak
+  double ppy3 = 0.0;  ///< MF 6.1: linear pressure effect on the friction μy
+  double ppy4 = 0.0;  ///< MF 6.1: quadratic pressure effect on μy
+  double ppy5 = 0.0;  ///< MF 6.1: pressure effect on the camber stiffness Kyγ0
 };
 
 /// [ROLLING_COEFFICIENTS]: optional; rolling resistance My is zero without it.
@@ -183,6 +216,7 @@ struct TyreAligningParams {
   double qbz3 = 0.0;   ///< variation of Bpt with load squared
   double qbz4 = 0.0;   ///< variation of Bpt with camber
   double qbz5 = 0.0;   ///< variation of Bpt with absolute camber
+  double qbz6 = 0.0;   ///< MF 6.1: variation of Bpt with camber squared
   double qbz9 = 0.0;   ///< slope factor Br of the residual torque Mzr
   double qbz10 = 0.0;  ///< slope factor Br of Mzr relative to By·Cy
   double qcz1 = 0.0;   ///< shape factor Cpt of the pneumatic trail
@@ -194,6 +228,8 @@ struct TyreAligningParams {
   double qdz7 = 0.0;   ///< variation of Dmr/(Fz·R0) with load
   double qdz8 = 0.0;   ///< variation of Dmr/(Fz·R0) with camber
   double qdz9 = 0.0;   ///< variation of Dmr/(Fz·R0) with camber and load
+  double qdz10 = 0.0;  ///< MF 6.1: variation of Dmr/(Fz·R0) with camber·|camber|
+  double qdz11 = 0.0;  ///< MF 6.1: variation of that with load
   double qez1 = 0.0;   ///< trail curvature Ept at Fz0
   double qez2 = 0.0;   ///< variation of Ept with load
   double qez3 = 0.0;   ///< variation of Ept with load squared
@@ -209,12 +245,15 @@ struct TyreAligningParams {
   double ssz4 = 0.0;   ///< variation of s/R0 with load and camber
   double qtz1 = 0.0;   ///< gyroscopic torque constant (informative)
   double mbelt = 0.0;  ///< belt mass [kg] (informative)
+  double ppz1 = 0.0;   ///< MF 6.1: pressure effect on the pneumatic trail
+  double ppz2 = 0.0;   ///< MF 6.1: pressure effect on the camber part of the residual torque
 };
 
 /// All Magic Formula parameters of one tyre.
 struct MagicFormulaParams {
   std::string source;  ///< the file they were read from (for messages)
   TyreModelParams model;
+  TyreOperatingParams operating;
   TyreDimensionParams dimension;
   TyreVerticalParams vertical;
   TyreRangeParams ranges;
@@ -228,6 +267,15 @@ struct MagicFormulaParams {
 /// Interprets a parsed property file. Throws `InputError` listing every problem of the
 /// file (the parser's and the interpretation's) when there is any.
 [[nodiscard]] MagicFormulaParams ReadMagicFormulaParams(const TirFile& tir);
+
+/// Whether `params` are evaluated with the MF 6.1 equations (FITTYP 61 or 62, or
+/// PROPERTY_FILE_FORMAT 'MF_61'/'MF_62'); PAC2002 / MF 5.2 otherwise.
+[[nodiscard]] bool IsMf61(const MagicFormulaParams& params) noexcept;
+
+/// `params` at the inflation pressure `pressure` [Pa] (INFLPRES): the vertical stiffness
+/// follows PFZ1; the force terms follow through MakeMagicFormulaConstants. A PAC2002 file has
+/// no pressure terms: only INFLPRES changes.
+[[nodiscard]] MagicFormulaParams WithInflationPressure(MagicFormulaParams params, double pressure);
 
 /// `TirFile::FromFile(path)` then `ReadMagicFormulaParams`.
 [[nodiscard]] MagicFormulaParams LoadMagicFormulaParams(const std::string& path);
