@@ -32,6 +32,7 @@ struct TireOptions {
   std::string gamma = "0";           // inclination angle [rad]
   std::string vx;                    // wheel-centre speed [m/s]; empty for the file's LONGVL
   std::string friction_scale = "1";  // road mu / nominal mu
+  std::string pressure;              // inflation pressure [Pa]; empty for the file's INFLPRES
   std::string csv;                   // output file
   bool pure = false;                 // no combined-slip weighting (USE_MODE 3)
 };
@@ -141,6 +142,11 @@ int Run(const TireOptions& options) {
   }
   const std::optional<double> mu = ParseNumber("--friction-scale", options.friction_scale, 0.0,
                                                10.0, "a friction scale in [0, 10]", &diagnostics);
+  std::optional<double> pressure;
+  if (!options.pressure.empty()) {
+    pressure = ParseNumber("--pressure", options.pressure, 1e3, 1e7,
+                           "an inflation pressure in [1e3, 1e7] Pa", &diagnostics);
+  }
   if (kappa && alpha && kappa->values.size() * alpha->values.size() > kMaxRows) {
     diagnostics.Add("--kappa", fmt::format("{} x {} rows; expected at most {} rows in total",
                                            kappa->values.size(), alpha->values.size(), kMaxRows));
@@ -148,7 +154,16 @@ int Run(const TireOptions& options) {
   diagnostics.ThrowIfAny();
 
   // every problem of the tyre file at once (file, line, [SECTION].KEY)
-  const plant::MagicFormulaParams params = plant::LoadMagicFormulaParams(options.file);
+  plant::MagicFormulaParams params = plant::LoadMagicFormulaParams(options.file);
+  if (pressure) {
+    if (!plant::HasPressureTerms(params)) {
+      throw InputError("--pressure",
+                       fmt::format("{} has no pressure terms (FITTYP {}, no NOMPRES); expected "
+                                   "an MF 6.1 file (FITTYP 61 or 62) with NOMPRES",
+                                   options.file, params.model.fittyp));
+    }
+    params = plant::WithInflationPressure(std::move(params), *pressure);
+  }
 
   plant::MagicFormulaInput base;
   base.fz = *fz;
@@ -180,10 +195,15 @@ int Run(const TireOptions& options) {
   const auto mu_of = [&](double f) { return *fz > 0.0 ? std::abs(f) / *fz : 0.0; };
   std::printf(
       "tyre %s (FITTYP %d, FNOMIN %.6g N, R0 %.6g m), %s slip, Fz %.6g N, gamma %.6g rad, "
-      "vx %.6g m/s\n",
+      "vx %.6g m/s",
       options.file.c_str(), params.model.fittyp, params.vertical.fnomin,
       params.dimension.unloaded_radius, options.pure ? "pure" : "combined", base.fz, base.gamma,
       base.vx);
+  if (plant::HasPressureTerms(params)) {
+    std::printf(", pressure %.6g Pa (NOMPRES %.6g Pa)", params.operating.inflation_pressure,
+                params.operating.nominal_pressure);
+  }
+  std::printf("\n");
   std::printf("largest |Fx|: Fx = %.6g N (|Fx|/Fz %.4f) at kappa %.6g, alpha %.6g rad\n",
               peak_x->out.fx, mu_of(peak_x->out.fx), peak_x->kappa, peak_x->alpha);
   std::printf("largest |Fy|: Fy = %.6g N (|Fy|/Fz %.4f) at kappa %.6g, alpha %.6g rad\n",
@@ -198,7 +218,8 @@ int Run(const TireOptions& options) {
 CommandRunner RegisterTireCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "tire",
-      "Evaluate the steady-state Magic Formula tyre (PAC2002) of a .tir file over slip ratio and\n"
+      "Evaluate the steady-state Magic Formula tyre (PAC2002 or MF 6.1) of a .tir file over slip "
+      "ratio and\n"
       "slip angle and write fz,kappa,alpha,gamma,vx,fx,fy,mz as CSV (SI, radians, ISO axes).");
   auto options = std::make_shared<TireOptions>();
   sub->add_option("file", options->file, "tyre property file (.tir)")->required();
@@ -211,6 +232,9 @@ CommandRunner RegisterTireCommand(CLI::App& app) {
       ->required();
   sub->add_option("--gamma", options->gamma, "inclination angle [rad] (default 0)");
   sub->add_option("--vx", options->vx, "wheel-centre speed [m/s] (default: the file's LONGVL)");
+  sub->add_option("--pressure", options->pressure,
+                  "inflation pressure [Pa] (MF 6.1 files with NOMPRES; default the file's "
+                  "INFLPRES)");
   sub->add_option("--friction-scale", options->friction_scale,
                   "road friction / nominal friction, scales LMUX and LMUY (default 1)");
   sub->add_flag("--pure", options->pure, "pure slip: no combined-slip weighting (USE_MODE 3)");

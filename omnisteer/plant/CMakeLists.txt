@@ -18,6 +18,9 @@ omnisteer_add_test(tyre_magic_formula_params_test
 omnisteer_add_test(tyre_magic_formula_test
   SOURCES tyre/test/magic_formula_test.cc
   DEPS omnisteer::plant)
+omnisteer_add_test(tyre_magic_formula_61_test
+  SOURCES tyre/test/magic_formula_61_test.cc
+  DEPS omnisteer::plant)
 omnisteer_add_test(tyre_relaxation_test
   SOURCES tyre/test/relaxation_test.cc
   DEPS omnisteer::plant)

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <utility>
 
 #include "omnisteer/core/units.h"
 #include "omnisteer/scenario/data_dir.h"
@@ -250,8 +252,8 @@ VehicleParams ReadVehicleSection(YamlReader& r, const YAML::Node& node, const st
   if (present && !r.ExpectMap(node, path)) return VehicleParams{};
   if (present) {
     r.CheckKeys(node, path,
-                {"mass", "cog_height", "inertia", "tyre_file", "wheels", "motor", "brake",
-                 "air_drag_area"});
+                {"mass", "cog_height", "inertia", "tyre_file", "tyre_pressure_bar", "wheels",
+                 "motor", "brake", "air_drag_area"});
     tyre_file = r.String(node, "tyre_file", path).value_or("");
   }
   try {
@@ -265,6 +267,21 @@ VehicleParams ReadVehicleSection(YamlReader& r, const YAML::Node& node, const st
       } else {
         // the file could not be opened: say where the scenario asked for it
         r.Report(at, YamlReader::Join(path, "tyre_file"), p.file + ": " + p.message);
+      }
+    }
+  }
+  // the inflation pressure of an MF 6.1 tyre (its pressure terms and vertical stiffness)
+  if (present && YamlReader::Has(node, "tyre_pressure_bar")) {
+    const std::optional<double> bar =
+        r.Number(node, "tyre_pressure_bar", path, {.min_exclusive = 0.0, .max_inclusive = 100.0});
+    if (bar && tyre_ok) {
+      if (plant::HasPressureTerms(tyre)) {
+        tyre = plant::WithInflationPressure(std::move(tyre), *bar * 1e5);
+      } else {
+        r.Report(node["tyre_pressure_bar"], YamlReader::Join(path, "tyre_pressure_bar"),
+                 "the tyre file has no pressure terms (FITTYP " +
+                     std::to_string(tyre.model.fittyp) +
+                     ", no NOMPRES); expected an MF 6.1 tyre file (FITTYP 61 or 62) with NOMPRES");
       }
     }
   }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -90,6 +91,48 @@ TEST(TireCliTest, BadValuesAreNamedAtOnceAndTheEarlierFileStays) {
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   EXPECT_NE(missing.output.find("--csv"), std::string::npos) << missing.output;
   EXPECT_FALSE(fs::exists(dir / "no"));
+}
+
+// `--pressure` on an MF 6.1 file with NOMPRES (the shared file turned into one, PPX3 = −0.2):
+// 0.3 above NOMPRES the longitudinal friction falls by 6 %, at NOMPRES it is the file's; a
+// PAC2002 file has no pressure terms: exit 2 naming the option.
+TEST(TireCliTest, PressureActsOnAnMf61FileAndIsRefusedForAPac2002One) {
+  const fs::path dir = TempDir("tire_pressure");
+  {
+    std::ifstream in("../shared/data/tir/mf_185_80R14.tir");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string tir = text.str();
+    const std::string pac = "PROPERTY_FILE_FORMAT     ='PAC2002'";
+    tir.replace(tir.find(pac), pac.size(), "PROPERTY_FILE_FORMAT     ='MF_61'\nFITTYP = 61");
+    tir.insert(tir.find('\n', tir.find("[LONGITUDINAL_COEFFICIENTS]")) + 1, "PPX3 = -0.2\n");
+    tir += "[OPERATING_CONDITIONS]\nINFLPRES = 200000\nNOMPRES = 200000\n";
+    std::ofstream(dir / "mf61.tir") << tir;
+  }
+  const auto peak_fx = [&](const std::string& pressure) {
+    const std::string csv = (dir / ("fx" + pressure + ".csv")).string();
+    const Result r = RunCli("tire " + (dir / "mf61.tir").string() +
+                            " --fz 3800 --kappa 0:0.3:301 --alpha 0 --pure --pressure " + pressure +
+                            " --csv " + csv);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("pressure " + pressure + " Pa"), std::string::npos) << r.output;
+    double peak = 0.0;
+    const std::vector<std::string> lines = ReadLines(csv);
+    for (std::size_t i = 1; i < lines.size(); ++i) peak = std::max(peak, SplitNumbers(lines[i])[5]);
+    return peak;
+  };
+  const double nominal = peak_fx("200000");
+  const double pumped = peak_fx("260000");
+  // μx·(1 + PPX3·dpi) = μx·0.94 (the peak of a 0.001 grid, within 1e-4 of the curve's)
+  EXPECT_NEAR(pumped / nominal, 1.0 - 0.2 * 0.3, 1e-4);
+
+  const Result pac = RunCli(
+      "tire data/tyres/robot_10in.tir --fz 726 --kappa 0 --alpha 0 --pressure 220000 --csv " +
+      (dir / "pac.csv").string());
+  EXPECT_EQ(pac.exit_code, 2) << pac.output;
+  EXPECT_NE(pac.output.find("--pressure"), std::string::npos) << pac.output;
+  EXPECT_NE(pac.output.find("no pressure terms"), std::string::npos) << pac.output;
+  EXPECT_FALSE(fs::exists(dir / "pac.csv"));
 }
 
 TEST(KinematicsCliTest, StrafeJsonGivesNinetyDegreesOnEveryWheel) {

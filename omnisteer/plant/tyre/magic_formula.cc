@@ -189,17 +189,17 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
     shy = ls.lhy * lat.phy1 + ls.lhy * lat.phy2 * dfz + (kyg0 * gamma_y - svy_gamma) / kya_safe;
   } else {
     shy = (lat.phy1 + lat.phy2 * dfz) * ls.lhy + lat.phy3 * gamma_y;
-    svy = fz * ((lat.pvy1 + lat.pvy2 * dfz) * ls.lvy + (lat.pvy3 + lat.pvy4 * dfz) * gamma_y) *
-          lmuy;
+    svy =
+        fz * ((lat.pvy1 + lat.pvy2 * dfz) * ls.lvy + (lat.pvy3 + lat.pvy4 * dfz) * gamma_y) * lmuy;
   }
 
   // --- pure slip forces
   const Lanes kappa_x = kappa + shx;
   const Lanes ex = lanes::Min(ex_base * (1.0 - lon.pex4 * SignOf(kappa_x)) * ls.lex, 1.0);
   const Lanes alpha_y = alpha + shy;
-  const Lanes ey_direction =
-      c.mf61 ? (1.0 + lat.pey5 * gamma_y * gamma_y) - ey_gamma * SignOf(alpha_y)
-             : 1.0 - ey_gamma * SignOf(alpha_y);
+  const Lanes ey_direction = c.mf61
+                                 ? (1.0 + lat.pey5 * gamma_y * gamma_y) - ey_gamma * SignOf(alpha_y)
+                                 : 1.0 - ey_gamma * SignOf(alpha_y);
   const Lanes ey = lanes::Min(ey_base * ey_direction * ls.ley, 1.0);
   // D·sin(C·atan(B·x − E·(B·x − atan(B·x)))) of both
   Lanes sin_x;
@@ -216,16 +216,17 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
     // Gxa: reduction of Fx by slip angle (= 1 at alpha = 0)
     const Lanes exa = lanes::Min(lon.rex1 + lon.rex2 * dfz, 1.0);
     const double shxa = lon.rhx1;
-    const Lanes bxa = c.mf61 ? (lon.rbx1 + c.rbx3 * gamma * gamma) * CosAtan(lon.rbx2 * kappa) * ls.lxal
-                             : lon.rbx1 * CosAtan(lon.rbx2 * kappa) * ls.lxal;
+    const Lanes bxa =
+        c.mf61 ? (lon.rbx1 + c.rbx3 * gamma * gamma) * CosAtan(lon.rbx2 * kappa) * ls.lxal
+               : lon.rbx1 * CosAtan(lon.rbx2 * kappa) * ls.lxal;
     const double cxa = lon.rcx1;
 
     // Gyk: reduction of Fy by slip ratio (= 1 at kappa = 0), plus kappa-induced side force
     const Lanes shyk = lat.rhy1 + lat.rhy2 * dfz;
     const Lanes eyk = lanes::Min(lat.rey1 + lat.rey2 * dfz, 1.0);
-    const Lanes byk =
-        c.mf61 ? (lat.rby1 + c.rby4 * gamma * gamma) * CosAtan(lat.rby2 * (alpha - lat.rby3)) * ls.lyka
-               : lat.rby1 * CosAtan(lat.rby2 * (alpha - lat.rby3)) * ls.lyka;
+    const Lanes byk = c.mf61 ? (lat.rby1 + c.rby4 * gamma * gamma) *
+                                   CosAtan(lat.rby2 * (alpha - lat.rby3)) * ls.lyka
+                             : lat.rby1 * CosAtan(lat.rby2 * (alpha - lat.rby3)) * ls.lyka;
     const double cyk = lat.rcy1;
     const LaneMask no_shyk = shyk == 0.0;
 
@@ -290,7 +291,8 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
   Lanes dr_camber = al.qdz8 + al.qdz9 * dfz;
   Lanes dr_gamma = gamma_z;
   if (c.mf61) {
-    dr_camber = (al.qdz8 + al.qdz9 * dfz) * c.dr_pressure + (al.qdz10 + al.qdz11 * dfz) * Abs(gamma);
+    dr_camber =
+        (al.qdz8 + al.qdz9 * dfz) * c.dr_pressure + (al.qdz10 + al.qdz11 * dfz) * Abs(gamma);
     dr_gamma = gamma * ls.lkzc;
   }
   const Lanes dr =

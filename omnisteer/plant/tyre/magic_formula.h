@@ -101,17 +101,17 @@ struct MagicFormulaConstants {
   double inv_vxlow = 0.0;       ///< 1/VXLOW [s/m]
   // MF 6.1 (FITTYP 61, 62; docs/tyre_model.md): its camber forms, and the pressure factors at
   // dpi = (INFLPRES − NOMPRES)/NOMPRES, all exactly 1 for a PAC2002 file
-  bool mf61 = false;             ///< evaluate with the MF 6.1 forms
-  double kx_pressure = 1.0;      ///< 1 + PPX1·dpi + PPX2·dpi² on Kxκ
-  double mux_pressure = 1.0;     ///< 1 + PPX3·dpi + PPX4·dpi² on μx
-  double muy_pressure = 1.0;     ///< 1 + PPY3·dpi + PPY4·dpi² on μy
-  double kya_pressure = 1.0;     ///< 1 + PPY1·dpi on the peak of Kyα
+  bool mf61 = false;               ///< evaluate with the MF 6.1 forms
+  double kx_pressure = 1.0;        ///< 1 + PPX1·dpi + PPX2·dpi² on Kxκ
+  double mux_pressure = 1.0;       ///< 1 + PPX3·dpi + PPX4·dpi² on μx
+  double muy_pressure = 1.0;       ///< 1 + PPY3·dpi + PPY4·dpi² on μy
+  double kya_pressure = 1.0;       ///< 1 + PPY1·dpi on the peak of Kyα
   double kya_load_scale_61 = 0.0;  ///< 1/(PKY2·(1 + PPY2·dpi)·Fz0') [1/N]
-  double pky5_over_pky2 = 0.0;   ///< PKY5/PKY2: camber² moves the load of the Kyα peak
-  double kyg_pressure = 1.0;     ///< 1 + PPY5·dpi on Kyγ0
-  double dr_pressure = 1.0;      ///< 1 + PPZ2·dpi on the camber part of Dr
-  double rbx3 = 0.0;             ///< RBX3 (MF 6.1 files only)
-  double rby4 = 0.0;             ///< RBY4 (MF 6.1 files only)
+  double pky5_over_pky2 = 0.0;     ///< PKY5/PKY2: camber² moves the load of the Kyα peak
+  double kyg_pressure = 1.0;       ///< 1 + PPY5·dpi on Kyγ0
+  double dr_pressure = 1.0;        ///< 1 + PPZ2·dpi on the camber part of Dr
+  double rbx3 = 0.0;               ///< RBX3 (MF 6.1 files only)
+  double rby4 = 0.0;               ///< RBY4 (MF 6.1 files only)
 };
 
 /// The constants of `params`.

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
-#include <utility>
 #include <string_view>
+#include <utility>
 
 #include "omnisteer/core/diagnostics.h"
 

@@ -61,7 +61,8 @@ struct TyreDimensionParams {
 /// [VERTICAL]
 struct TyreVerticalParams {
   double fnomin = 0.0;              ///< FNOMIN Fz0: nominal wheel load [N]
-  double vertical_stiffness = 0.0;  ///< radial stiffness Cz at INFLPRES [N/m] (MF 6.1: ·(1 + PFZ1·dpi))
+  double vertical_stiffness =
+      0.0;  ///< radial stiffness Cz at INFLPRES [N/m] (MF 6.1: ·(1 + PFZ1·dpi))
   double file_vertical_stiffness = 0.0;  ///< VERTICAL_STIFFNESS as the file gives it (at NOMPRES)
   double vertical_damping = 0.0;    ///< VERTICAL_DAMPING [N s/m] (0 when absent)
   double breff = 0.0;               ///< BREFF: low-load stiffness of the effective rolling radius
@@ -271,6 +272,11 @@ struct MagicFormulaParams {
 /// Whether `params` are evaluated with the MF 6.1 equations (FITTYP 61 or 62, or
 /// PROPERTY_FILE_FORMAT 'MF_61'/'MF_62'); PAC2002 / MF 5.2 otherwise.
 [[nodiscard]] bool IsMf61(const MagicFormulaParams& params) noexcept;
+
+/// Whether the inflation pressure acts on `params`: an MF 6.1 file with NOMPRES.
+[[nodiscard]] inline bool HasPressureTerms(const MagicFormulaParams& params) noexcept {
+  return IsMf61(params) && params.operating.nominal_pressure > 0.0;
+}
 
 /// `params` at the inflation pressure `pressure` [Pa] (INFLPRES): the vertical stiffness
 /// follows PFZ1; the force terms follow through MakeMagicFormulaConstants. A PAC2002 file has

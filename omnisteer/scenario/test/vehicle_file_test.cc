@@ -1,13 +1,14 @@
 #include "omnisteer/scenario/vehicle_file.h"
-#include "omnisteer/core/test/temp_dir.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
+#include "omnisteer/core/test/temp_dir.h"
 #include "omnisteer/scenario/data_dir.h"
 
 namespace omnisteer {
@@ -245,6 +246,43 @@ TEST(VehicleFileTest, WithoutAVehicleSectionABadTyreGivesOnlyItsOwnProblems) {
   for (const Problem& p : r.problems) {
     EXPECT_NE((p.file + p.message).find("bad.tir"), std::string::npos) << Dump(r.problems);
   }
+}
+
+// The inflation pressure acts on an MF 6.1 tyre with NOMPRES (here the shared PAC2002 file
+// turned into one, PFZ1 = 0.6, NOMPRES 2 bar): 2.6 bar stiffen the tyre by 1 + 0.6·0.3. A
+// PAC2002 tyre has no pressure terms, which is an error at the key.
+TEST(VehicleFileTest, TyrePressureActsOnAnMf61TyreAndIsAnErrorForAPac2002One) {
+  const fs::path dir = TempDir("pressure");
+  {
+    std::ifstream in("../shared/data/tir/mf_185_80R14.tir");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string tir = text.str();
+    const std::string pac = "PROPERTY_FILE_FORMAT     ='PAC2002'";
+    tir.replace(tir.find(pac), pac.size(), "PROPERTY_FILE_FORMAT     ='MF_61'\nFITTYP = 61");
+    tir.insert(tir.find('\n', tir.find("[VERTICAL]")) + 1, "PFZ1 = 0.6\n");
+    tir += "[OPERATING_CONDITIONS]\nINFLPRES = 200000\nNOMPRES = 200000\n";
+    std::ofstream out(dir / "mf61.tir");
+    out << tir;
+  }
+  const Read nominal = ReadText("vehicle:\n  tyre_file: mf61.tir\n", dir);
+  ASSERT_TRUE(nominal.problems.empty()) << Dump(nominal.problems);
+  const Read pumped = ReadText("vehicle:\n  tyre_file: mf61.tir\n  tyre_pressure_bar: 2.6\n", dir);
+  ASSERT_TRUE(pumped.problems.empty()) << Dump(pumped.problems);
+  EXPECT_DOUBLE_EQ(pumped.vehicle.tyre.operating.inflation_pressure, 2.6e5);
+  EXPECT_DOUBLE_EQ(pumped.vehicle.derived.vertical_stiffness,
+                   nominal.vehicle.derived.vertical_stiffness * (1.0 + 0.6 * 0.3));
+  // stiffer tyres deflect less under the same robot
+  EXPECT_LT(pumped.vehicle.derived.static_deflection[0],
+            nominal.vehicle.derived.static_deflection[0]);
+
+  const Read pac = ReadText("vehicle:\n  mass: 250\n  tyre_pressure_bar: 2.2\n");
+  ASSERT_EQ(pac.problems.size(), 1u) << Dump(pac.problems);
+  EXPECT_TRUE(HasProblem(pac.problems, "vehicle.tyre_pressure_bar", "no pressure terms", 3))
+      << Dump(pac.problems);
+  const Read negative = ReadText("vehicle:\n  tyre_file: mf61.tir\n  tyre_pressure_bar: -1\n", dir);
+  EXPECT_TRUE(HasProblem(negative.problems, "vehicle.tyre_pressure_bar", "must be > 0", 3))
+      << Dump(negative.problems);
 }
 
 TEST(VehicleFileTest, RoughnessKeysOnAFlatRoadAreErrors) {
