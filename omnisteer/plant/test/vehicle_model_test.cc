@@ -320,6 +320,53 @@ TEST(VehicleModelTest, MotorTorqueLimitIsConstantTorqueThenConstantPower) {
   EXPECT_EQ(MotorTorqueLimit(m, std::nan("")), 0.0);
 }
 
+// The gear both ways: driving, the wheel gets ratio·η of the motor torque; regenerating
+// (torque against the rotation), the motor sees the wheel's torque times η/ratio, so the wheel
+// gets ratio/η of it, and the drive power is negative (returned). Without regeneration a
+// braking demand gives no motor torque at all.
+TEST(VehicleModelTest, RegenerativeBrakingReturnsPowerThroughTheGearAndIsOffWhenDisabled) {
+  const Road road;
+  VehicleParams p = Robot();
+  const double ratio = p.motor.gear_ratio;
+  const double eta = p.motor.gear_efficiency;
+  for (const double demand : {6.0, -6.0}) {
+    VehicleState s = InitialState(p, road, Pose2{}, 5.0);  // ≈ 24 rad/s, below base speed
+    VehicleInput in;
+    for (int i = 0; i < 4; ++i) in.motor_torque[i] = demand;
+    VehicleOutput out;
+    Step(p, road, in, kDt, &s, &out, Energies::kComputed);
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_EQ(out.wheels[i].motor_torque, demand) << i;
+      EXPECT_DOUBLE_EQ(out.wheels[i].drive_torque,
+                       demand > 0.0 ? demand * ratio * eta : demand * ratio / eta)
+          << i;
+    }
+    EXPECT_EQ(out.drive_power > 0.0, demand > 0.0) << out.drive_power;
+  }
+  // a second of regeneration slows the robot more than coasting does
+  const auto speed_after = [&](const VehicleParams& params, double demand) {
+    VehicleState s = InitialState(params, road, Pose2{}, 5.0);
+    VehicleInput in;
+    for (int i = 0; i < 4; ++i) in.motor_torque[i] = demand;
+    VehicleOutput out;
+    for (int k = 0; k < 1000; ++k) out = Step(params, road, in, kDt, &s);
+    return out.speed;
+  };
+  const double coasting = speed_after(p, 0.0);
+  EXPECT_LT(speed_after(p, -6.0), coasting - 0.5);
+  p.motor.regenerative = false;
+  p = MakeVehicleParams(p);
+  VehicleState s = InitialState(p, road, Pose2{}, 5.0);
+  VehicleInput in;
+  for (int i = 0; i < 4; ++i) in.motor_torque[i] = -6.0;
+  const VehicleOutput out = Step(p, road, in, kDt, &s);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(out.wheels[i].motor_torque, 0.0) << i;
+    EXPECT_EQ(out.wheels[i].drive_torque, 0.0) << i;
+  }
+  EXPECT_EQ(speed_after(p, -6.0), coasting);
+}
+
 TEST(VehicleModelTest, EffectiveRollingRadiusIsThePac2002Curve) {
   const VehicleParams& p = Robot();
   const TyreVerticalParams& v = p.tyre.vertical;
