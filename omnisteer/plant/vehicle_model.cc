@@ -362,7 +362,10 @@ void StepImpl(const VehicleParams& params, const Road& road, const VehicleInput&
 
     // --- 3. motor through the gear: losses both ways (regeneration needs ratio/η at the wheel)
     const Lanes demand = SelectOrZero(lanes::IsFinite(motor_in), motor_in);
-    const LaneMask regenerating = demand * omega < 0.0;
+    // regenerating: torque against the rotation; at a standstill (|Ω| below 1e-6 rad/s) no
+    // power flows and the gear passes the torque as when driving, so that rounding noise in a
+    // held wheel's Ω cannot switch the gear's efficiency between ratio·η and ratio/η every step
+    const LaneMask regenerating = (demand * omega < 0.0) & (lanes::Abs(omega) > 1e-6);
     Lanes motor_limit = MotorTorqueLimit(motor, omega);
     if (!motor.regenerative) motor_limit = Select(regenerating, Splat(0.0), motor_limit);
     const Lanes motor_torque = lanes::Clamp(demand, -motor_limit, motor_limit);

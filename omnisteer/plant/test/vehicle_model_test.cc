@@ -197,6 +197,54 @@ TEST(VehicleModelTest, StandstillSixtySecondsNoDriftNoNaN) {
   for (int i = 0; i < 4; ++i) EXPECT_LT(std::abs(out.wheels[i].spin_rate), 1e-5);
 }
 
+// No chatter at standstill: over the last of 60 s the tyre forces and torques of a standing,
+// steered robot settle to constants (step-to-step changes below 1e-6 N, N m) instead of
+// switching between the friction bounds of the discrete-time Coulomb terms. Steered 10° and
+// braked against a drive torque, so the bore torque, the brake and the joint friction are all in
+// their sticking branches, and the gear must not switch between its driving and regenerating
+// efficiency with the sign of the held wheel's rounding noise (it did: the drive torque jumped
+// between 6.65 and 7.37 N m every step).
+TEST(VehicleModelTest, StandstillHasNoChatterInTheStickingFrictions) {
+  const VehicleParams& p = Robot();
+  const Road road;
+  const double steer[4] = {0.17, 0.17, 0.17, 0.17};
+  VehicleState s = InitialState(p, road, Pose2{}, 0.0, steer);
+  VehicleInput in;
+  for (int i = 0; i < 4; ++i) {
+    in.brake_torque[i] = 50.0;
+    in.motor_torque[i] = 1.0;  // held by the brake
+    in.steer_torque[i] = 0.5;  // held by the joint friction (1 N m) and the bore torque
+  }
+  VehicleOutput previous = Step(p, road, in, kDt, &s);
+  double max_change = 0.0;
+  for (int k = 1; k < 60000; ++k) {
+    const VehicleOutput out = Step(p, road, in, kDt, &s);
+    if (k >= 59000) {
+      for (int i = 0; i < 4; ++i) {
+        const WheelOutput& a = out.wheels[i];
+        const WheelOutput& b = previous.wheels[i];
+        for (const double change :
+             {a.fx - b.fx, a.fy - b.fy, a.fz - b.fz, a.mz - b.mz, a.bore_torque - b.bore_torque,
+              a.brake_torque - b.brake_torque, a.drive_torque - b.drive_torque}) {
+          max_change = std::max(max_change, std::abs(change));
+        }
+      }
+    }
+    previous = out;
+  }
+  EXPECT_LT(max_change, 1e-6);
+  EXPECT_LT(previous.speed, 1e-6);
+  // the brake holds the drive torque (ratio·η of the motor's): it carries it, not its bound
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_DOUBLE_EQ(previous.wheels[i].drive_torque,
+                     p.motor.gear_ratio * p.motor.gear_efficiency * 1.0)
+        << i;
+    EXPECT_LT(std::abs(previous.wheels[i].spin_rate), 1e-6) << i;
+    EXPECT_LT(std::abs(previous.wheels[i].brake_torque), 50.0) << i;
+    EXPECT_GT(std::abs(previous.wheels[i].brake_torque), 0.0) << i;
+  }
+}
+
 TEST(VehicleModelTest, SpinInPlaceStanceAtZeroTorqueStaysPut) {
   const VehicleParams& p = Robot();
   const Road road;
