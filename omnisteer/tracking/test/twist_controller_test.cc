@@ -174,9 +174,10 @@ TEST(TwistControllerTest, ValidateRejectsEveryBadParameterWithItsKey) {
   p.locator.backward_window_rows = 0;
   const std::vector<std::string> problems = Validate(p);
   for (const char* key :
-       {"controller.max_velocity_deviation_error: found 0, expected", "controller.p_v: found nan",
-        "controller.k_v: found -1, expected a finite value > 0", "controller.t_pt1_v: found 0",
-        "controller.t_pt2_v: found -0.1", "controller.stop_distance: found -1",
+       {"controller.max_velocity_deviation_error: found 0 m/s, expected",
+        "controller.p_v: found nan", "controller.k_v: found -1 1/s, expected a finite value > 0",
+        "controller.t_pt1_v: found 0 s", "controller.t_pt2_v: found -0.1",
+        "controller.stop_distance: found -1",
         "controller.look_ahead_points: found 0, expected an integer ≥ 1",
         "controller.number_of_user_points_ahead: found 0",
         "controller.p_table.breakpoints[1]: found 0 after 2, expected strictly increasing",
