@@ -275,6 +275,17 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
   spec.file = r.file();
   const YAML::Node& root = r.root();
   if (!r.ExpectMap(root, "")) r.diagnostics().ThrowIfAny();
+  // another of the program's file kinds: say which, besides the keys a scenario does not know
+  if (YamlReader::Has(root, "waypoints") && !YamlReader::Has(root, "trajectory")) {
+    r.Report(root["waypoints"], "waypoints",
+             "a waypoint file, not a scenario: `omnisteer trajectory FILE` reads it; a scenario "
+             "takes waypoints under `trajectory:` and needs a `duration`");
+  }
+  if (YamlReader::Has(root, "variations") || YamlReader::Has(root, "base")) {
+    r.Report(root[YamlReader::Has(root, "variations") ? "variations" : "base"],
+             YamlReader::Has(root, "variations") ? "variations" : "base",
+             "a sweep file, not a scenario: `omnisteer sweep FILE -o DIR` runs it");
+  }
   r.CheckKeys(root, "",
               {"name", "description", "duration", "plant_step", "output_step", "seed", "vehicle",
                "road", "initial", "inputs", "trajectory", "command", "controller", "sensors",

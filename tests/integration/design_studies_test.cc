@@ -229,6 +229,20 @@ TEST(RunCliTest, ValidatePrintsTheFeasibilityReportWithoutRunning) {
   EXPECT_NE(bad.output.find("look_ahead_points"), std::string::npos) << bad.output;
 }
 
+// A waypoint file or a sweep file given to `run` or `validate`: exit 2, saying which kind of
+// file it is and which command reads it.
+TEST(RunCliTest, AWaypointOrSweepFileIsNamedForWhatItIs) {
+  const Result waypoints = RunCli("validate scenarios/examples/corner_robot.yaml");
+  EXPECT_EQ(waypoints.exit_code, 2) << waypoints.output;
+  EXPECT_NE(waypoints.output.find("a waypoint file, not a scenario: `omnisteer trajectory"),
+            std::string::npos)
+      << waypoints.output;
+  const Result sweep = RunCli("validate scenarios/sweeps/iso3888_2_speed_mass.yaml");
+  EXPECT_EQ(sweep.exit_code, 2) << sweep.output;
+  EXPECT_NE(sweep.output.find("a sweep file, not a scenario: `omnisteer sweep"), std::string::npos)
+      << sweep.output;
+}
+
 TEST(RunCliTest, BadScenarioGivesEveryProblemAndExitTwo) {
   const fs::path dir = TempDir("bad");
   {
