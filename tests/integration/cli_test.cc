@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "omnisteer/plant/tyre/test/mf61_text.h"
 #include "tests/integration/cli_runner.h"
 
 namespace {
@@ -99,14 +100,9 @@ TEST(TireCliTest, BadValuesAreNamedAtOnceAndTheEarlierFileStays) {
 TEST(TireCliTest, PressureActsOnAnMf61FileAndIsRefusedForAPac2002One) {
   const fs::path dir = TempDir("tire_pressure");
   {
-    std::ifstream in("../shared/data/tir/mf_185_80R14.tir");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string tir = text.str();
-    const std::string pac = "PROPERTY_FILE_FORMAT     ='PAC2002'";
-    tir.replace(tir.find(pac), pac.size(), "PROPERTY_FILE_FORMAT     ='MF_61'\nFITTYP = 61");
-    tir.insert(tir.find('\n', tir.find("[LONGITUDINAL_COEFFICIENTS]")) + 1, "PPX3 = -0.2\n");
-    tir += "[OPERATING_CONDITIONS]\nINFLPRES = 200000\nNOMPRES = 200000\n";
+    const std::string tir = omnisteer::test_support::Mf61Text(
+        2e5, 2e5, {{"LONGITUDINAL_COEFFICIENTS", "PPX3 = -0.2\n"}});
+    ASSERT_FALSE(tir.empty());
     std::ofstream(dir / "mf61.tir") << tir;
   }
   const auto peak_fx = [&](const std::string& pressure) {

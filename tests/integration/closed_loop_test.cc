@@ -30,6 +30,18 @@ sim::ClosedLoopSummary RunScenario(const sim::ScenarioSpec& spec) {
   return sim::RunClosedLoop(setup, nullptr);
 }
 
+// The message of the InputError that reading `yaml` (as file `name`) throws; a test failure
+// and "" when it reads without one.
+std::string ReadError(const std::string& yaml, const std::string& name) {
+  try {
+    (void)sim::ReadScenarioYaml(yaml, name, ".");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << name << ": expected an InputError";
+  return "";
+}
+
 bool AnyFault(const sim::ClosedLoopSummary& s) {
   for (const control::MonitorEvent& e : s.monitor_events) {
     if (e.fault) return true;
@@ -168,23 +180,18 @@ sensors:
   steer_angle: {noise_deg: -1}
   position: {quantum_m: -0.5}
 )";
-  try {
-    (void)sim::ReadScenarioYaml(yaml, "bad.yaml", ".");
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("bad.yaml:4:13: controller.period_s: must be a whole multiple of "
-                        "plant_step (0.001 s), found 0.0033 s"),
-              std::string::npos)
-        << what;
-    EXPECT_NE(what.find("bad.yaml:7:28: sensors.steer_angle.noise_deg: must be >= 0, found -1"),
-              std::string::npos)
-        << what;
-    EXPECT_NE(what.find("bad.yaml:8:25: sensors.position.quantum_m: must be >= 0, found -0.5"),
-              std::string::npos)
-        << what;
-    EXPECT_NE(what.find("look_ahead_points"), std::string::npos) << what;
-  }
+  const std::string what = ReadError(yaml, "bad.yaml");
+  EXPECT_NE(what.find("bad.yaml:4:13: controller.period_s: must be a whole multiple of "
+                      "plant_step (0.001 s), found 0.0033 s"),
+            std::string::npos)
+      << what;
+  EXPECT_NE(what.find("bad.yaml:7:28: sensors.steer_angle.noise_deg: must be >= 0, found -1"),
+            std::string::npos)
+      << what;
+  EXPECT_NE(what.find("bad.yaml:8:25: sensors.position.quantum_m: must be >= 0, found -0.5"),
+            std::string::npos)
+      << what;
+  EXPECT_NE(what.find("look_ahead_points"), std::string::npos) << what;
 }
 
 // The ends of a closed-loop run other than the goal: a fault (the body 60° off a robot-mode
@@ -237,15 +244,10 @@ controller:
   t_steering_angle_s: -0.05
   steering: {observer_poles: [-5, 3, -5]}
 )";
-  try {
-    (void)sim::ReadScenarioYaml(yaml, "bad.yaml", ".");
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("look_ahead_points"), std::string::npos) << what;
-    EXPECT_NE(what.find("t_steering_angle_s"), std::string::npos) << what;
-    EXPECT_NE(what.find("observer_poles[1]"), std::string::npos) << what;
-  }
+  const std::string what = ReadError(yaml, "bad.yaml");
+  EXPECT_NE(what.find("look_ahead_points"), std::string::npos) << what;
+  EXPECT_NE(what.find("t_steering_angle_s"), std::string::npos) << what;
+  EXPECT_NE(what.find("observer_poles[1]"), std::string::npos) << what;
 }
 
 TEST(ClosedLoopTest, Iso3888TrackIsLaidOutForTheScenariosVehicle) {
@@ -288,21 +290,16 @@ controller:
   flips: {staggered: true, first_angle_deg: 45, last_angle_deg: 125, early: 1}
   body_angle_feed_forward: maybe
 )";
-  try {
-    (void)sim::ReadScenarioYaml(yaml, "command.yaml", ".");
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    for (const char* key :
-         {"command.speed_kmh", "command.direction_deg.final_value", "command.speed_filter_s",
-          "command.yaw_rate", "either a `trajectory:` or a `command:`",
-          "controller.speed_reference_lead_s", "controller.stop_deceleration_mps2",
-          "controller.monitors.max_reorientation_time_s", "controller.flips.first_angle_deg",
-          "controller.flips.early", "controller.body_angle_feed_forward"}) {
-      EXPECT_NE(what.find(key), std::string::npos) << key << "\n" << what;
-    }
-    EXPECT_NE(what.find("command.yaml:"), std::string::npos) << what;
+  const std::string what = ReadError(yaml, "command.yaml");
+  for (const char* key :
+       {"command.speed_kmh", "command.direction_deg.final_value", "command.speed_filter_s",
+        "command.yaw_rate", "either a `trajectory:` or a `command:`",
+        "controller.speed_reference_lead_s", "controller.stop_deceleration_mps2",
+        "controller.monitors.max_reorientation_time_s", "controller.flips.first_angle_deg",
+        "controller.flips.early", "controller.body_angle_feed_forward"}) {
+    EXPECT_NE(what.find(key), std::string::npos) << key << "\n" << what;
   }
+  EXPECT_NE(what.find("command.yaml:"), std::string::npos) << what;
 }
 
 TEST(ClosedLoopTest, TrajectoryAndInputsTogetherAreAnError) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "omnisteer/core/test/temp_dir.h"
+#include "omnisteer/plant/tyre/test/mf61_text.h"
 #include "omnisteer/scenario/data_dir.h"
 
 namespace omnisteer {
@@ -254,16 +255,9 @@ TEST(VehicleFileTest, WithoutAVehicleSectionABadTyreGivesOnlyItsOwnProblems) {
 TEST(VehicleFileTest, TyrePressureActsOnAnMf61TyreAndIsAnErrorForAPac2002One) {
   const fs::path dir = TempDir("pressure");
   {
-    std::ifstream in("../shared/data/tir/mf_185_80R14.tir");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string tir = text.str();
-    const std::string pac = "PROPERTY_FILE_FORMAT     ='PAC2002'";
-    tir.replace(tir.find(pac), pac.size(), "PROPERTY_FILE_FORMAT     ='MF_61'\nFITTYP = 61");
-    tir.insert(tir.find('\n', tir.find("[VERTICAL]")) + 1, "PFZ1 = 0.6\n");
-    tir += "[OPERATING_CONDITIONS]\nINFLPRES = 200000\nNOMPRES = 200000\n";
-    std::ofstream out(dir / "mf61.tir");
-    out << tir;
+    const std::string tir = test_support::Mf61Text(2e5, 2e5, {{"VERTICAL", "PFZ1 = 0.6\n"}});
+    ASSERT_FALSE(tir.empty());
+    std::ofstream(dir / "mf61.tir") << tir;
   }
   const Read nominal = ReadText("vehicle:\n  tyre_file: mf61.tir\n", dir);
   ASSERT_TRUE(nominal.problems.empty()) << Dump(nominal.problems);

@@ -7,12 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "omnisteer/plant/tyre/magic_formula.h"
 #include "omnisteer/plant/tyre/magic_formula_params.h"
+#include "omnisteer/plant/tyre/test/mf61_text.h"
 
 namespace omnisteer::plant {
 namespace {
@@ -22,35 +21,12 @@ constexpr double kNominalPressure = 200000.0;  // [Pa]
 constexpr double kPressure = 260000.0;         // [Pa]: dpi = 0.3
 constexpr double kDpi = (kPressure - kNominalPressure) / kNominalPressure;
 
-std::string SharedText() {
-  std::ifstream in(kSharedFile);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-/// `text` with `lines` inserted after the header line of `section` (the shared file has CRLF
-/// line ends).
-std::string WithKeys(std::string text, const std::string& section, const std::string& lines) {
-  const std::size_t at = text.find("[" + section + "]");
-  EXPECT_NE(at, std::string::npos) << section;
-  if (at == std::string::npos) return text;
-  text.insert(text.find('\n', at) + 1, lines);
-  return text;
-}
-
 /// The shared tyre as an MF 6.1 file at `pressure` (NOMPRES 2 bar), with `keys` added
 /// ({section, "KEY = value\n…"}).
 MagicFormulaParams Mf61(std::initializer_list<std::pair<std::string, std::string>> keys,
                         double pressure = kPressure) {
-  std::string text = SharedText();
-  const std::string pac = "PROPERTY_FILE_FORMAT     ='PAC2002'";
-  const std::size_t at = text.find(pac);
-  EXPECT_NE(at, std::string::npos);
-  text.replace(at, pac.size(), "PROPERTY_FILE_FORMAT     ='MF_61'\nFITTYP = 61");
-  text += "[OPERATING_CONDITIONS]\nINFLPRES = " + std::to_string(pressure) +
-          "\nNOMPRES = " + std::to_string(kNominalPressure) + "\n";
-  for (const auto& [section, lines] : keys) text = WithKeys(text, section, lines);
+  const std::string text = test_support::Mf61Text(pressure, kNominalPressure, keys);
+  EXPECT_FALSE(text.empty());
   return ReadMagicFormulaParams(TirFile::FromString(text, "mf61.tir"));
 }
 
