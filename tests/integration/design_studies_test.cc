@@ -91,8 +91,11 @@ TEST(DesignStudiesTest, FullAccelerationIsBoundByMotorWheelInertiaAndFrontGrip) 
   EXPECT_LT(mean, upper);
   // the filtered peak stays below the no-inertia figure of the thesis
   EXPECT_LT(s.summary.max_longitudinal_acceleration_filtered_g, thesis);
-  // load transfer: the front wheels go past the friction peak (κ ≈ 0.1–0.2), the rear do not
+  // load transfer: the front wheels go past the friction peak (κ ≈ 0.1) and spin up, to
+  // κ ≈ 0.8 (docs/design_studies.md: 133 N m of drive against ≈ 0.9·Fz of grip on the unloaded
+  // front), while the rear stay below the peak
   EXPECT_GT(s.summary.max_abs_slip_ratio_front, 0.1);
+  EXPECT_LT(s.summary.max_abs_slip_ratio_front, 1.0);
   EXPECT_LT(s.summary.max_abs_slip_ratio_rear, 0.1);
   // the motor's top speed ends the acceleration
   EXPECT_NEAR(MpsToKmh(s.summary.final_speed_mps), 50.0, 1.5);
