@@ -1,7 +1,10 @@
 #pragma once
 /// @file
 /// Steady-state Magic Formula tyre forces (PAC2002 / MF-Tyre 5.2): pure and combined
-/// slip Fx, Fy, aligning moment Mz and rolling resistance My.
+/// slip Fx, Fy, aligning moment Mz and rolling resistance My. A FITTYP 61/62 file takes the
+/// MF 6.1 forms where they differ (inflation pressure, the camber stiffness Kyγ0 and its
+/// shift of the curve, PKY5, PEY5, QBZ6, |γ| in Dt, QDZ10/11 in Dr, RBX3, RBY4; the table is in
+/// docs/tyre_model.md, "MF 6.1 files").
 ///
 /// Block: inputs `MagicFormulaInput` (Fz, slip ratio, slip angle, camber, speed,
 /// road friction scale), parameters `MagicFormulaParams`, output `MagicFormulaOutput`;
