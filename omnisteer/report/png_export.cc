@@ -9,15 +9,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
 #include <thread>
+#include <utility>
 
 #include "omnisteer/core/atomic_file.h"
+#include "omnisteer/core/read_file.h"
 
 namespace omnisteer::report {
 
@@ -47,12 +48,8 @@ class TempFolder {
   fs::path path_;
 };
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+// what Chromium wrote ("" when it wrote nothing)
+std::string ReadText(const fs::path& p) { return ReadWholeFile(p).text; }
 
 // starts `args` (no shell) with stdout into `out` and stderr into `log`, in its own process
 // group

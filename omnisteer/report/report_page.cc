@@ -2,16 +2,14 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <memory>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <utility>
 
 #include "omnisteer/core/atomic_file.h"
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/read_file.h"
 #include "omnisteer/report/decimate.h"
 #include "omnisteer/scenario/data_dir.h"
 
@@ -31,11 +29,11 @@ std::string ReadAsset(const char* relative) {
                              "\n(in a source tree run `npm ci` in web/ — scripts/install-deps "
                              "does — or set OMNISTEER_DATA_DIR)");
   }
-  std::ifstream in(*found, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (!in && !in.eof()) throw std::runtime_error("cannot read " + found->string());
-  return ss.str();
+  FileContents file = ReadWholeFile(*found);
+  if (file.failure != ReadFailure::kNone) {
+    throw std::runtime_error("report asset " + found->string() + " " + file.reason);
+  }
+  return std::move(file.text);
 }
 
 // appends a number in JSON (null when not finite) with `digits` significant digits

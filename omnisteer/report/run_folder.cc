@@ -2,11 +2,11 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <memory>
 #include <system_error>
+#include <utility>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/read_file.h"
 
 namespace omnisteer::report {
 
@@ -24,21 +24,13 @@ namespace fs = std::filesystem;
 }
 
 std::string ReadFile(const fs::path& path, const std::string& what) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) {
+  FileContents file = ReadWholeFile(path);
+  if (file.failure == ReadFailure::kMissing) {
     Fail(path.string(), 0, 0,
          "missing: " + what + " (expected the folder to be written by `omnisteer run`)");
   }
-  if (fs::is_directory(path, ec)) Fail(path.string(), 0, 0, "is a directory, expected a file");
-  // one read of the whole file (timeseries.csv of a long run is ~100 MB)
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.string().c_str(), "rb"),
-                                                     &std::fclose);
-  if (!f) Fail(path.string(), 0, 0, "cannot be opened for reading");
-  std::string text(static_cast<std::size_t>(fs::file_size(path, ec)), '\0');
-  if (ec) Fail(path.string(), 0, 0, "cannot be read: " + ec.message());
-  const std::size_t got = std::fread(text.data(), 1, text.size(), f.get());
-  if (got != text.size()) Fail(path.string(), 0, 0, "cannot be read (short read)");
-  return text;
+  if (file.failure != ReadFailure::kNone) Fail(path.string(), 0, 0, file.reason);
+  return std::move(file.text);
 }
 
 std::string Shown(std::string_view cell) {

@@ -3,13 +3,12 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <system_error>
 #include <utility>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/read_file.h"
 
 namespace omnisteer::report {
 
@@ -26,17 +25,13 @@ namespace fs = std::filesystem;
 }
 
 std::string ReadWhole(const fs::path& path, const std::string& what) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) {
+  FileContents file = ReadWholeFile(path);
+  if (file.failure == ReadFailure::kMissing) {
     Fail(path.string(), 0,
          "missing: " + what + " (expected a sweep results folder written by `omnisteer sweep`)");
   }
-  if (fs::is_directory(path, ec)) Fail(path.string(), 0, "is a directory, expected a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) Fail(path.string(), 0, "cannot be opened for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  if (file.failure != ReadFailure::kNone) Fail(path.string(), 0, file.reason);
+  return std::move(file.text);
 }
 
 bool ParseNumber(const std::string& text, double* out) {
