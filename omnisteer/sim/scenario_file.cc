@@ -281,10 +281,10 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
              "a waypoint file, not a scenario: `omnisteer trajectory FILE` reads it; a scenario "
              "takes waypoints under `trajectory:` and needs a `duration`");
   }
-  if (YamlReader::Has(root, "variations") || YamlReader::Has(root, "base")) {
-    r.Report(root[YamlReader::Has(root, "variations") ? "variations" : "base"],
-             YamlReader::Has(root, "variations") ? "variations" : "base",
-             "a sweep file, not a scenario: `omnisteer sweep FILE -o DIR` runs it");
+  for (const char* key : {"variations", "base"}) {
+    if (!YamlReader::Has(root, key)) continue;
+    r.Report(root[key], key, "a sweep file, not a scenario: `omnisteer sweep FILE -o DIR` runs it");
+    break;
   }
   r.CheckKeys(root, "",
               {"name", "description", "duration", "plant_step", "output_step", "seed", "vehicle",
