@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "omnisteer/actuators/param_check.h"
+#include "omnisteer/core/param_check.h"
 #include "omnisteer/core/units.h"
 
 namespace omnisteer {
@@ -45,7 +45,7 @@ SteeringControllerOutput Step(const SteeringControllerParams& params,
 }
 
 std::vector<std::string> Validate(const SteeringControllerParams& params, std::string_view prefix) {
-  using namespace actuators_internal;
+  using namespace param_check;
   std::vector<std::string> problems;
   RequirePositive(&problems, prefix, "inertia_kgm2", params.inertia, "kg m^2");
   RequirePositive(&problems, prefix, "U_s", params.U_s, "");

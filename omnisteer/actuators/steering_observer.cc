@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "omnisteer/actuators/param_check.h"
+#include "omnisteer/core/param_check.h"
 
 namespace omnisteer {
 
@@ -83,7 +83,7 @@ SteeringObserverOutput Step(const SteeringObserverModel& model, const SteeringOb
 }
 
 std::vector<std::string> Validate(const SteeringObserverParams& params, std::string_view prefix) {
-  using namespace actuators_internal;
+  using namespace param_check;
   std::vector<std::string> problems;
   RequirePositive(&problems, prefix, "inertia_kgm2", params.inertia, "kg m^2");
   for (std::size_t i = 0; i < params.poles.size(); ++i) {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "omnisteer/actuators/param_check.h"
+#include "omnisteer/core/param_check.h"
 
 namespace omnisteer {
 
@@ -40,7 +40,7 @@ WheelSpeedControllerOutput Step(const WheelSpeedControllerParams& params,
 
 std::vector<std::string> Validate(const WheelSpeedControllerParams& params,
                                   std::string_view prefix) {
-  using namespace actuators_internal;
+  using namespace param_check;
   std::vector<std::string> problems;
   RequirePositive(&problems, prefix, "inertia_kgm2", params.inertia, "kg m^2");
   RequirePositive(&problems, prefix, "P_motion", params.P_motion, "1/s");

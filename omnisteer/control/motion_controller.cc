@@ -6,18 +6,12 @@
 #include <span>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/param_check.h"
 #include "omnisteer/core/units.h"
 
 namespace omnisteer::control {
 
 namespace {
-
-void RequirePositive(std::vector<std::string>* problems, const char* key, double value,
-                     const char* unit) {
-  if (std::isfinite(value) && value > 0.0) return;
-  problems->push_back(std::string(key) + ": found " + FormatSixDigits(value) + " " + unit +
-                      ", expected a finite value > 0");
-}
 
 void Append(std::vector<std::string>* problems, const std::vector<std::string>& more) {
   problems->insert(problems->end(), more.begin(), more.end());
@@ -125,7 +119,7 @@ const char* MonitorName(Monitor monitor) noexcept {
 
 std::vector<std::string> Validate(const MotionControllerParams& params) {
   std::vector<std::string> problems;
-  RequirePositive(&problems, "controller.period_s", params.period, "s");
+  param_check::RequirePositive(&problems, "controller", "period_s", params.period, "s");
   Append(&problems, omnisteer::Validate(params.twist));
   for (const std::string& p : ValidateLayout(params.layout)) {
     problems.push_back("vehicle: " + p);
@@ -134,12 +128,12 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
     problems.push_back("vehicle.wheels: found " + std::to_string(params.layout.positions_B.size()) +
                        " wheels, expected at most " + std::to_string(kMaxControlWheels));
   }
-  RequirePositive(&problems, "controller.t_steering_angle_s",
-                  params.steering_target_filter.time_constant, "s");
-  RequirePositive(&problems, "controller.t_current_angle_s",
-                  params.current_angle_filter.time_constant, "s");
-  RequirePositive(&problems, "controller.t_current_rotation_s",
-                  params.current_rotation_filter.time_constant, "s");
+  param_check::RequirePositive(&problems, "controller", "t_steering_angle_s",
+                               params.steering_target_filter.time_constant, "s");
+  param_check::RequirePositive(&problems, "controller", "t_current_angle_s",
+                               params.current_angle_filter.time_constant, "s");
+  param_check::RequirePositive(&problems, "controller", "t_current_rotation_s",
+                               params.current_rotation_filter.time_constant, "s");
   Append(&problems, omnisteer::Validate(params.steering));
   SteeringObserverParams so = params.steering_observer;
   so.period = params.period > 0.0 ? params.period : so.period;
@@ -149,14 +143,12 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
   wo.period = params.period > 0.0 ? params.period : wo.period;
   Append(&problems, omnisteer::Validate(wo));
   const MonitorParams& m = params.monitors;
-  if (!(std::isfinite(m.steering_saturation_time) && m.steering_saturation_time >= 0.0)) {
-    problems.push_back("controller.monitors.steering_saturation_time_s: found " +
-                       FormatSixDigits(m.steering_saturation_time) +
-                       " s, expected a finite value >= 0");
-  }
-  RequirePositive(&problems, "controller.monitors.stop_deceleration_mps2", m.stop_deceleration,
-                  "m/s^2");
-  RequirePositive(&problems, "controller.monitors.standstill_speed_mps", m.standstill_speed, "m/s");
+  param_check::RequireNonNegative(&problems, "controller.monitors", "steering_saturation_time_s",
+                                  m.steering_saturation_time, "s");
+  param_check::RequirePositive(&problems, "controller.monitors", "stop_deceleration_mps2",
+                               m.stop_deceleration, "m/s^2");
+  param_check::RequirePositive(&problems, "controller.monitors", "standstill_speed_mps",
+                               m.standstill_speed, "m/s");
   const FlipParams& f = params.flips;
   if (f.staggered) {
     const double stop = std::min(params.layout.max_steer_angle, -params.layout.min_steer_angle);
@@ -179,15 +171,10 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
                        FormatSixDigits(m.arrival_distance) +
                        " m, expected a finite value >= 0 (0: no hold at the goal)");
   }
-  if (!(std::isfinite(m.max_reorientation_time) && m.max_reorientation_time >= 0.0)) {
-    problems.push_back("controller.monitors.max_reorientation_time_s: found " +
-                       FormatSixDigits(m.max_reorientation_time) +
-                       " s, expected a finite value >= 0");
-  }
-  if (!(std::isfinite(m.stop_brake_torque) && m.stop_brake_torque >= 0.0)) {
-    problems.push_back("controller.monitors.stop_brake_torque_nm: found " +
-                       FormatSixDigits(m.stop_brake_torque) + " N m, expected a finite value >= 0");
-  }
+  param_check::RequireNonNegative(&problems, "controller.monitors", "max_reorientation_time_s",
+                                  m.max_reorientation_time, "s");
+  param_check::RequireNonNegative(&problems, "controller.monitors", "stop_brake_torque_nm",
+                                  m.stop_brake_torque, "N m");
   return problems;
 }
 

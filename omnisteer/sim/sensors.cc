@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 
-#include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/param_check.h"
 
 namespace omnisteer::sim {
 
@@ -42,11 +41,9 @@ double Apply(const SensorChannel& c, double x, SensorState* s) {
 }
 
 void CheckChannel(std::vector<std::string>* problems, const char* name, const SensorChannel& c) {
-  for (auto [key, v] : {std::pair{"noise", c.noise}, std::pair{"quantum", c.quantum}}) {
-    if (std::isfinite(v) && v >= 0.0) continue;
-    problems->push_back(std::string("sensors.") + name + "." + key + ": found " +
-                        FormatSixDigits(v) + ", expected a finite value >= 0");
-  }
+  const std::string prefix = std::string("sensors.") + name;
+  param_check::RequireNonNegative(problems, prefix, "noise", c.noise, "");
+  param_check::RequireNonNegative(problems, prefix, "quantum", c.quantum, "");
 }
 
 }  // namespace

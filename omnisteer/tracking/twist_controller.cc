@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "omnisteer/core/param_check.h"
+
 namespace omnisteer {
 
 TwistControllerOutput Step(const TwistControllerParams& params, const ReferenceTable& table,
@@ -54,15 +56,14 @@ class Checker {
  public:
   explicit Checker(std::vector<std::string>* problems) : problems_(problems) {}
 
-  // the unit goes with the value found, as in the motion controller's messages
   void Positive(const char* key, double value, const char* unit) {
-    if (!(std::isfinite(value) && value > 0.0)) Add(key, value, unit, "a finite value > 0");
+    param_check::RequirePositive(problems_, "", key, value, unit);
   }
   void Finite(const char* key, double value) {
     if (!std::isfinite(value)) Add(key, value, "a finite number");
   }
   void NonNegative(const char* key, double value, const char* unit) {
-    if (!(std::isfinite(value) && value >= 0.0)) Add(key, value, unit, "a finite value >= 0");
+    param_check::RequireNonNegative(problems_, "", key, value, unit);
   }
   void AtLeastOne(const char* key, int value) {
     if (value < 1) Add(key, value, "an integer ≥ 1");
@@ -71,12 +72,6 @@ class Checker {
   void Add(const char* key, T found, const std::string& expected) {
     std::ostringstream m;
     m << key << ": found " << found << ", expected " << expected;
-    problems_->push_back(m.str());
-  }
-  void Add(const char* key, double found, const char* unit, const std::string& expected) {
-    std::ostringstream m;
-    m << key << ": found " << found << (*unit != '\0' ? " " : "") << unit << ", expected "
-      << expected;
     problems_->push_back(m.str());
   }
   void Table(const InterpolationTable& table, const char* key, const char* value_name) {

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Message helpers shared by the `Validate` functions of the actuators module (internal).
-/// Every message reads "key: found <value>[ unit], expected <what>".
+/// The range checks of the `Validate` functions (actuators, controllers, sensors): each appends
+/// "key: found <value>[ unit], expected <what>" to a list of problems (`ThrowIfAnyText` turns
+/// the list into an InputError).
 
 #include <cmath>
 #include <string>
@@ -10,7 +11,7 @@
 
 #include "omnisteer/core/diagnostics.h"
 
-namespace omnisteer::actuators_internal {
+namespace omnisteer::param_check {
 
 /// `prefix.name`, or `name` alone for an empty prefix.
 inline std::string Key(std::string_view prefix, std::string_view name) {
@@ -57,4 +58,4 @@ inline void RequireStablePole(std::vector<std::string>* problems, std::string_vi
                       " 1/s, expected a finite pole < 0 (left half-plane, not at 0)");
 }
 
-}  // namespace omnisteer::actuators_internal
+}  // namespace omnisteer::param_check
