@@ -85,6 +85,12 @@ Footprint VehicleFootprint(const plant::VehicleParams& vehicle) {
   return f;
 }
 
+bool IsWholeMultiple(double step, double plant_step) noexcept {
+  if (!(step > 0.0) || !(plant_step > 0.0)) return false;
+  const double ratio = step / plant_step;
+  return std::abs(ratio - std::round(ratio)) <= 1e-6 * ratio && std::round(ratio) >= 1.0;
+}
+
 WheelLayout VehicleLayout(const plant::VehicleParams& vehicle, WheelLayout base) {
   base.positions_B.clear();
   base.names.clear();
@@ -227,9 +233,7 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
   setup.plant_step = plant_step;
   {
     Diagnostics problems;
-    const double ratio = controller_period / plant_step;
-    if (!(plant_step > 0.0) || !(controller_period > 0.0) ||
-        std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || std::round(ratio) < 1.0) {
+    if (!IsWholeMultiple(controller_period, plant_step)) {
       problems.Add("controller.period_s", "found " + FormatNumber(controller_period) +
                                               " s, expected a whole multiple of plant_step (" +
                                               FormatNumber(plant_step) + " s)");

@@ -148,6 +148,10 @@ struct ClosedLoopSetup {
   double wall_time_limit = 0.0;    ///< [s], 0: none
 };
 
+/// Whether `step` is a whole multiple (at least 1) of `plant_step` to a relative 1e-6 (the
+/// controller period and the output step are counted in plant ticks); false for a step ≤ 0.
+[[nodiscard]] bool IsWholeMultiple(double step, double plant_step) noexcept;
+
 /// Builds the setup; the controller's layout is taken from the vehicle (wheel positions, stops,
 /// the rolling radius at the static load). Throws InputError on bad input.
 [[nodiscard]] ClosedLoopSetup MakeClosedLoopSetup(

@@ -305,12 +305,7 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
                         .value_or(spec.plant_step);
   spec.output_step = r.Number(root, "output_step", "", {.min_exclusive = 0.0, .max_inclusive = 10.0})
                          .value_or(std::max(spec.output_step, spec.plant_step));
-  // a step that is a whole multiple (≥ 1) of the plant's, to a relative 1e-6
-  const auto whole_multiple = [&spec](double step) {
-    const double ratio = step / spec.plant_step;
-    return std::abs(ratio - std::round(ratio)) <= 1e-6 * ratio && std::round(ratio) >= 1.0;
-  };
-  if (!whole_multiple(spec.output_step)) {
+  if (!IsWholeMultiple(spec.output_step, spec.plant_step)) {
     r.Report(root["output_step"].IsDefined() ? root["output_step"] : root, "output_step",
              "must be a whole multiple of plant_step (" + FormatNumber(spec.plant_step) +
                  " s), found " + FormatNumber(spec.output_step));
@@ -363,7 +358,7 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
     spec.closed_loop = ReadClosedLoopSections(r, root, spec.vehicle);
     // the controller samples at plant steps (a period ≤ 0 is the controller check's)
     const double period = spec.closed_loop->controller.period;
-    if (period > 0.0 && std::isfinite(period) && !whole_multiple(period)) {
+    if (period > 0.0 && std::isfinite(period) && !IsWholeMultiple(period, spec.plant_step)) {
       const YAML::Node c = root["controller"];
       const bool at_period = c.IsMap() && YamlReader::Has(c, "period_s");
       r.Report(at_period ? c["period_s"]

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "omnisteer/core/units.h"
@@ -24,6 +25,17 @@ Iso3888Track OneLane() {
 
 // a 1.4 m × 1.0 m footprint centred on the CoG
 constexpr Footprint kBox{0.7, -0.7, 0.5, -0.5};
+
+TEST(IsWholeMultipleTest, CountsInPlantTicksWithinRounding) {
+  EXPECT_TRUE(IsWholeMultiple(0.005, 0.001));
+  EXPECT_TRUE(IsWholeMultiple(0.001, 0.001));
+  EXPECT_TRUE(IsWholeMultiple(0.3, 0.1));  // 2.9999999999999996 ticks in doubles
+  EXPECT_FALSE(IsWholeMultiple(0.0033, 0.001));
+  EXPECT_FALSE(IsWholeMultiple(0.0005, 0.001));  // less than one tick
+  EXPECT_FALSE(IsWholeMultiple(0.0, 0.001));
+  EXPECT_FALSE(IsWholeMultiple(0.005, 0.0));
+  EXPECT_FALSE(IsWholeMultiple(std::nan(""), 0.001));
+}
 
 TEST(VehicleLayoutTest, TakesTheWheelsAndTheirStopsAndKeepsTheRest) {
   plant::VehicleParams vehicle;
