@@ -805,7 +805,6 @@
       }
       target.remove();
     }
-    out.appendChild(el('pre', {id: 'png-done'}, String(pngBatch.length)));
     finish(started);
   }
 

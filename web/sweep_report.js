@@ -310,7 +310,6 @@
         id === 'scatter' ? 'no numeric column to plot' : 'no figure "' + id + '" in this report'));
       console.error('omnisteer report: no figure ' + id);
     }
-    out.appendChild(el('pre', {id: 'png-done'}, String(pngBatch.length)));
   }
 
   function main() {

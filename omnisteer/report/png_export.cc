@@ -48,9 +48,6 @@ class TempFolder {
   fs::path path_;
 };
 
-// what Chromium wrote ("" when it wrote nothing)
-std::string ReadText(const fs::path& p) { return ReadWholeFile(p).text; }
-
 // starts `args` (no shell) with stdout into `out` and stderr into `log`, in its own process
 // group
 pid_t StartProcess(const std::vector<std::string>& args, const fs::path& out, const fs::path& log) {
@@ -255,10 +252,10 @@ std::vector<fs::path> RenderPngs(const fs::path& html, const std::vector<std::st
   }
   // what Chromium said, for the message of a figure it gave no image for
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  std::string printed = ReadText(log_file);
+  std::string printed = ReadWholeFile(log_file).text;  // "": it wrote nothing
   if (printed.size() > 2000) printed = "…" + printed.substr(printed.size() - 2000);
   const std::string chromium_said = "(exit status " + std::to_string(code) + ")\n" + printed;
-  const std::string dom = ReadText(dom_file);
+  const std::string dom = ReadWholeFile(dom_file).text;
   // every image first, then the files: a figure that fails leaves every earlier file as it was
   std::vector<std::string> pngs;
   for (const std::string& f : figures) pngs.push_back(FigurePng(dom, f, chromium_said));

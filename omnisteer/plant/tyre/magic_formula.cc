@@ -101,8 +101,6 @@ MagicFormulaConstants MakeMagicFormulaConstants(const MagicFormulaParams& params
     c.kyg_pressure = 1.0 + lat.ppy5 * dpi;
     c.dt_scale *= 1.0 - params.aligning.ppz1 * dpi;
     c.dr_pressure = 1.0 + params.aligning.ppz2 * dpi;
-    c.rbx3 = lon.rbx3;
-    c.rby4 = lat.rby4;
   }
   return c;
 }
@@ -217,14 +215,14 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
     const Lanes exa = lanes::Min(lon.rex1 + lon.rex2 * dfz, 1.0);
     const double shxa = lon.rhx1;
     const Lanes bxa =
-        c.mf61 ? (lon.rbx1 + c.rbx3 * gamma * gamma) * CosAtan(lon.rbx2 * kappa) * ls.lxal
+        c.mf61 ? (lon.rbx1 + lon.rbx3 * gamma * gamma) * CosAtan(lon.rbx2 * kappa) * ls.lxal
                : lon.rbx1 * CosAtan(lon.rbx2 * kappa) * ls.lxal;
     const double cxa = lon.rcx1;
 
     // Gyk: reduction of Fy by slip ratio (= 1 at kappa = 0), plus kappa-induced side force
     const Lanes shyk = lat.rhy1 + lat.rhy2 * dfz;
     const Lanes eyk = lanes::Min(lat.rey1 + lat.rey2 * dfz, 1.0);
-    const Lanes byk = c.mf61 ? (lat.rby1 + c.rby4 * gamma * gamma) *
+    const Lanes byk = c.mf61 ? (lat.rby1 + lat.rby4 * gamma * gamma) *
                                    CosAtan(lat.rby2 * (alpha - lat.rby3)) * ls.lyka
                              : lat.rby1 * CosAtan(lat.rby2 * (alpha - lat.rby3)) * ls.lyka;
     const double cyk = lat.rcy1;

@@ -113,8 +113,6 @@ struct MagicFormulaConstants {
   double pky5_over_pky2 = 0.0;     ///< PKY5/PKY2: camber² moves the load of the Kyα peak
   double kyg_pressure = 1.0;       ///< 1 + PPY5·dpi on Kyγ0
   double dr_pressure = 1.0;        ///< 1 + PPZ2·dpi on the camber part of Dr
-  double rbx3 = 0.0;               ///< RBX3 (MF 6.1 files only)
-  double rby4 = 0.0;               ///< RBY4 (MF 6.1 files only)
 };
 
 /// The constants of `params`.
