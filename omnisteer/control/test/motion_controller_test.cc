@@ -467,10 +467,14 @@ TEST(MotionControllerTest, SteeringTorqueSaturationFaultsAfterItsPersistenceTime
   MotionControllerState state;
   RobotMeasurement m = AtStart(0.0);  // the wheels stand at 0 and stay there
   long long run = 0;
+  long long longest_earlier_run = 0;  // of the runs that ended before the faulting one
   double expected_fault = -1.0;
   for (int k = 0; k < 200; ++k) {
     m.time = dt * k;
     const MotionControllerOutput out = StepTwist(model, twist, m, &state);
+    if (!out.wheels[0].steer_saturated && expected_fault < 0.0) {
+      longest_earlier_run = std::max(longest_earlier_run, run);
+    }
     run = out.wheels[0].steer_saturated ? run + 1 : 0;
     if (expected_fault < 0.0) {
       if (run == periods) expected_fault = m.time;  // the run's 60th period
@@ -490,6 +494,8 @@ TEST(MotionControllerTest, SteeringTorqueSaturationFaultsAfterItsPersistenceTime
   EXPECT_NE(state.mode, ControlMode::kTracking);
   // the first run was saturated too, and shorter: it did not fault
   EXPECT_GT(e->time, static_cast<double>(periods) * dt);
+  EXPECT_GT(longest_earlier_run, 0);
+  EXPECT_LT(longest_earlier_run, periods);
 }
 
 // Stops at ±30°: a crab at 60° is outside them, and so is its flipped angle (−120°), so every
