@@ -31,7 +31,7 @@ struct WheelLayout {
   double hold_speed = 1e-6;
 };
 
-/// The thesis robot (Tab. B.4 translated to ISO axes, SPEC.md): wheels fl, fr, rl, rr at
+/// The thesis robot (thesis Tab. B.4 translated to ISO axes, docs/conventions.md): wheels fl, fr, rl, rr at
 /// x = +0.5021 (front) / −0.4979 (rear), y = ±0.5, radius 0.215 m, ±135° steering range.
 [[nodiscard]] WheelLayout ThesisRobotLayout();
 

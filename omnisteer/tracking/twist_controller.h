@@ -75,7 +75,7 @@ struct TwistControllerState {
   BodyAngleControllerState body_angle;
 };
 
-/// What the robot measures (SPEC.md "The control stack").
+/// What the robot measures (thesis Sec. 4; docs/closed_loop.md).
 struct TwistControllerInput {
   Pose2 pose_W;                          ///< CoG position [m] and yaw φ [rad] in W
   Vector2 velocity_W = Vector2::Zero();  ///< CoG velocity in W [m/s]

@@ -98,7 +98,7 @@ struct PieceStart {
 /// Which form a TrajectorySpec uses.
 enum class TrajectoryForm { kWaypoints, kPieces };
 
-/// How the body angle β of the table is obtained (SPEC.md "Conventions").
+/// How the body angle β of the table is obtained (docs/conventions.md, docs/trajectory.md).
 enum class BodyMode {
   kWaypoints,  ///< β per user point, linear in time between them (the default)
   kCar,        ///< "car mode": β ≡ 0, the body turns with the path (φ = ψ)

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Roads: height profile and friction, queried at each contact patch (SPEC.md "The vehicle
-/// model", issue "vehicle model": flat, ISO 8608 random roughness, friction zones).
+/// Roads: height profile and friction, queried at each contact patch (docs/road_model.md: flat,
+/// ISO 8608 random roughness, friction zones).
 ///
 /// A `Road` is built once from a `RoadSpec` (it allocates its profile tables then) and is
 /// immutable afterwards; its queries are `noexcept`, allocation-free and deterministic.

@@ -20,7 +20,7 @@ namespace {
 using testing::Robot;
 
 constexpr double kDt = 1e-3;
-// Tab. B.4 / SPEC.md in ISO axes
+// thesis Tab. B.4 in ISO axes (docs/conventions.md)
 constexpr double kFrontX = 0.5021;
 constexpr double kRearX = -0.4979;
 constexpr double kWheelbase = kFrontX - kRearX;

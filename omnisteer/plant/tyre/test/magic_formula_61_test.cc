@@ -16,7 +16,7 @@
 namespace omnisteer::plant {
 namespace {
 
-constexpr char kSharedFile[] = "../shared/data/tir/mf_185_80R14.tir";
+constexpr char kChronoFile[] = "tests/data/tir/mf_185_80R14.tir";
 constexpr double kNominalPressure = 200000.0;  // [Pa]
 constexpr double kPressure = 260000.0;         // [Pa]: dpi = 0.3
 constexpr double kDpi = (kPressure - kNominalPressure) / kNominalPressure;
@@ -85,14 +85,14 @@ TEST(MagicFormula61Test, TheReaderTakesTheMf61KeysAndThePressure) {
   EXPECT_EQ(WithInflationPressure(p, kNominalPressure).vertical.vertical_stiffness,
             p.vertical.file_vertical_stiffness);
   // a PAC2002 file has no pressure terms: the same stiffness at any pressure
-  const MagicFormulaParams pac = LoadMagicFormulaParams(kSharedFile);
+  const MagicFormulaParams pac = LoadMagicFormulaParams(kChronoFile);
   EXPECT_FALSE(IsMf61(pac));
   EXPECT_EQ(WithInflationPressure(pac, 3e5).vertical.vertical_stiffness,
             pac.vertical.vertical_stiffness);
 }
 
 TEST(MagicFormula61Test, WithoutItsExtensionsAtNominalPressureAndNoCamberItIsThePac2002Tyre) {
-  const MagicFormulaParams pac = LoadMagicFormulaParams(kSharedFile);
+  const MagicFormulaParams pac = LoadMagicFormulaParams(kChronoFile);
   const MagicFormulaParams mf61 = Mf61({}, kNominalPressure);
   for (const double fz : {1500.0, 3800.0, 6000.0}) {
     for (const double kappa : {-0.2, 0.0, 0.05, 0.3}) {

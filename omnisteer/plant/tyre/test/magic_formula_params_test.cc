@@ -9,7 +9,7 @@
 namespace omnisteer::plant {
 namespace {
 
-constexpr char kSharedFile[] = "../shared/data/tir/mf_185_80R14.tir";
+constexpr char kChronoFile[] = "tests/data/tir/mf_185_80R14.tir";
 constexpr char kDefaultFile[] = "data/tyres/robot_10in.tir";
 
 /// A small valid property file, kept as sections of lines so a test can break one thing.
@@ -86,7 +86,7 @@ const Problem* FindProblem(const std::vector<Problem>& problems, const std::stri
 }
 
 TEST(MagicFormulaParamsTest, ReadsTheSharedFile) {
-  const MagicFormulaParams p = LoadMagicFormulaParams(kSharedFile);
+  const MagicFormulaParams p = LoadMagicFormulaParams(kChronoFile);
   EXPECT_EQ(p.model.fittyp, 6);  // from PROPERTY_FILE_FORMAT = 'PAC2002'
   EXPECT_EQ(p.model.use_mode, 4);
   EXPECT_EQ(p.model.tyre_side, TyreSide::kLeft);

@@ -18,11 +18,11 @@
 namespace omnisteer::plant {
 namespace {
 
-constexpr char kSharedFile[] = "../shared/data/tir/mf_185_80R14.tir";
+constexpr char kChronoFile[] = "tests/data/tir/mf_185_80R14.tir";
 constexpr char kDefaultFile[] = "data/tyres/robot_10in.tir";
 
 const MagicFormulaParams& Shared() {
-  static const MagicFormulaParams params = LoadMagicFormulaParams(kSharedFile);
+  static const MagicFormulaParams params = LoadMagicFormulaParams(kChronoFile);
   return params;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Test support: the shared PAC2002 property file (`../shared/data/tir/mf_185_80R14.tir`, read
+/// Test support: the Project Chrono PAC2002 property file (`tests/data/tir/mf_185_80R14.tir`, read
 /// from the project root) turned into an MF 6.1 file — FITTYP 61, an
 /// `[OPERATING_CONDITIONS]` section with INFLPRES and NOMPRES, and further keys inserted after
 /// their sections' headers — for tests of the MF 6.1 forms and of the pressure options.
@@ -19,7 +19,7 @@ namespace omnisteer::test_support {
 /// or a section is not found.
 inline std::string Mf61Text(double inflation_pressure, double nominal_pressure,
                             std::initializer_list<std::pair<std::string, std::string>> keys = {}) {
-  std::ifstream in("../shared/data/tir/mf_185_80R14.tir");
+  std::ifstream in("tests/data/tir/mf_185_80R14.tir");
   std::stringstream buffer;
   buffer << in.rdbuf();
   std::string text = buffer.str();

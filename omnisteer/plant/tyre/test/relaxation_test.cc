@@ -8,7 +8,7 @@
 namespace omnisteer::plant {
 namespace {
 
-constexpr char kSharedFile[] = "../shared/data/tir/mf_185_80R14.tir";
+constexpr char kChronoFile[] = "tests/data/tir/mf_185_80R14.tir";
 
 RelaxationInput Rolling(double vx, double vsx, double vsy, double sigma_kappa, double sigma_alpha) {
   RelaxationInput in;
@@ -108,7 +108,7 @@ TEST(RelaxationTest, NonFiniteInputsKeepTheStateFinite) {
 }
 
 TEST(RelaxationTest, LengthsOfTheSharedFileAtNominalLoad) {
-  const MagicFormulaParams p = LoadMagicFormulaParams(kSharedFile);
+  const MagicFormulaParams p = LoadMagicFormulaParams(kChronoFile);
   const RelaxationLengths at_nominal = ComputeRelaxationLengths(p, 3800.0, 0.0);
   // dfz = 0: sigma_kappa = PTX1·R0, sigma_alpha = PTY1·sin(2·atan(1/PTY2))·R0
   EXPECT_NEAR(at_nominal.sigma_kappa, 1.9021 * 0.376, 1e-12);

@@ -7,7 +7,7 @@
 namespace omnisteer::plant {
 namespace {
 
-constexpr char kSharedFile[] = "../shared/data/tir/mf_185_80R14.tir";
+constexpr char kChronoFile[] = "tests/data/tir/mf_185_80R14.tir";
 
 TEST(TirFileTest, ReadsCommentsQuotesAndAnyCase) {
   const std::string text =
@@ -88,7 +88,7 @@ TEST(TirFileTest, ReportsEveryMalformedLineWithItsLine) {
 }
 
 TEST(TirFileTest, ReadsTheSharedFile) {
-  const TirFile tir = TirFile::FromFile(kSharedFile);
+  const TirFile tir = TirFile::FromFile(kChronoFile);
   EXPECT_TRUE(tir.problems().empty());
   const TirEntry* pky1 = tir.Find("LATERAL_COEFFICIENTS", "PKY1");
   ASSERT_NE(pky1, nullptr);
