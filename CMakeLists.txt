@@ -14,10 +14,25 @@ option(OMNISTEER_WERROR "Treat compiler warnings as errors" OFF)
 option(OMNISTEER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OMNISTEER_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(BUILD_TESTING "Build the tests" ON)
+option(OMNISTEER_UNIT_TESTS "Build the unit tests (with BUILD_TESTING)" ON)
+set(OMNISTEER_REFERENCE_PROGRAM "" CACHE FILEPATH
+    "An omnisteer program built with the x86 lane path: tests/portable compares this build's summaries with it")
 option(OMNISTEER_INTEGRATION_TESTS "Build the end-to-end tests of tests/integration (with BUILD_TESTING)" ON)
 option(OMNISTEER_BUILD_PROGRAMS "Build the programs omnisteer and omnisteer-mpi (apps/); the end-to-end,
   browser and benchmark targets need them" ON)
 option(OMNISTEER_MPI "Build the MPI distribution of `omnisteer sweep` when MPI is found" ON)
+# The robot side alone: the controller's libraries (core, geometry, kinematics, trajectory,
+# tracking, actuators, control) and the vehicle model (plant) with their unit tests, and
+# nothing that needs yaml-cpp, fmt, CLI11, nlohmann-json, MPI or the report: what a robot's
+# computer builds, and what the `aarch64` preset cross-compiles and tests under qemu.
+option(OMNISTEER_ROBOT_SIDE_ONLY "Build only the robot-side libraries and the plant, with their unit tests" OFF)
+if(OMNISTEER_ROBOT_SIDE_ONLY)
+  set(OMNISTEER_BUILD_PROGRAMS OFF)
+  set(OMNISTEER_INTEGRATION_TESTS OFF)
+  set(OMNISTEER_BUILD_BENCH OFF)
+  set(OMNISTEER_BROWSER_TESTS OFF)
+  set(OMNISTEER_MPI OFF)
+endif()
 option(OMNISTEER_BROWSER_TESTS "Register the report's browser test (needs node, web/node_modules, chromium)" OFF)
 # Unity build: each target's sources compiled in batches of up to eight files as one translation
 # unit, so that Eigen, GoogleTest, nlohmann-json and fmt are parsed once a batch instead of once
@@ -33,15 +48,19 @@ endif()
 include(GNUInstallDirs)
 include(cmake/OmnisteerHelpers.cmake)
 
-# Instruction set. The plant evaluates the tyres of four wheels at once (omnisteer/core/lanes.h);
-# with AVX2 and FMA one register holds the four lanes, and the vehicle step is about 2.5x faster
-# than on the x86-64 baseline; with AVX-512 (x86-64-v4: 32 vector registers, so fewer values
-# spilled to the stack) another 5 %. Default: -march=x86-64-v4 when the compiler and this
-# machine have it, else -march=x86-64-v3 when they have that. Set OMNISTEER_ARCH to another
-# -march value, or to "" for the compiler's baseline.
-# The flag is a usage requirement of omnisteer::core, so every target and every project that
-# links omnisteer is built for the same instruction set. A given build gives bit-identical
-# results run after run; builds for different instruction sets differ in the last bits.
+# Instruction set. The plant evaluates the tyres of four wheels at once (omnisteer/core/internal/
+# lanes.h); with AVX2 and FMA one register holds the four lanes, and the vehicle step is about
+# 2.5x faster than on the x86-64 baseline; with AVX-512 (x86-64-v4: 32 vector registers, so fewer
+# values spilled to the stack) another 5 %. Default: -march=x86-64-v4 when the compiler and this
+# machine have it, else -march=x86-64-v3 when they have that; on other targets (aarch64) the
+# compiler's default. Set OMNISTEER_ARCH to another -march value, or to "" for the compiler's
+# baseline (a library to be installed on other machines than this one).
+# The flag is PRIVATE to this project's targets (omnisteer_target_options): the installed headers
+# hold no instruction-set-specific code (that is in the libraries' sources and in the uninstalled
+# internal/ headers), so a project using installed omnisteer libraries compiles for whatever
+# instruction set it chooses. A given build gives bit-identical results run after run; builds
+# for different instruction sets differ in the last bits.
+option(OMNISTEER_PORTABLE_LANES "Lane arithmetic in plain C++ even where x86 intrinsics are available (as on aarch64)" OFF)
 if(NOT DEFINED OMNISTEER_ARCH)
   set(_omnisteer_arch "")
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
@@ -76,42 +95,44 @@ endif()
 message(STATUS "omnisteer: instruction set ${OMNISTEER_ARCH}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
-find_package(fmt REQUIRED)  # used header-only (fmt::fmt-header-only): no libfmt to load or link
-find_package(CLI11 REQUIRED)
+if(NOT OMNISTEER_ROBOT_SIDE_ONLY)
+  find_package(yaml-cpp REQUIRED)
+  find_package(fmt REQUIRED)  # used header-only (fmt::fmt-header-only): no libfmt to load or link
+  find_package(CLI11 REQUIRED)
 
-# The program `omnisteer` is linked statically where the static libraries are installed (glibc,
-# libstdc++ and yaml-cpp; Debian ships them with the -dev packages). A run of the default
-# manoeuvre takes about 20 ms; loading and relocating five shared libraries, each page of them
-# a page fault, cost it 2–3 ms of that (docs/closed_loop.md, "Speed"). The libraries and every
-# other program link yaml-cpp's archive too then; a project that links installed omnisteer
-# libraries finds yaml-cpp on its own.
-option(OMNISTEER_STATIC_PROGRAM "Link the omnisteer program statically when the static libraries are there" ON)
-set(OMNISTEER_WITH_STATIC_PROGRAM OFF)
-if(OMNISTEER_STATIC_PROGRAM AND NOT OMNISTEER_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
-  find_library(OMNISTEER_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
-  include(CheckCXXSourceCompiles)
-  set(CMAKE_REQUIRED_LINK_OPTIONS "-static")
-  check_cxx_source_compiles([[
-    #include <cmath>
-    #include <string>
-    #include <thread>
-    int main(int argc, char**) {
-      std::thread t([] {});
-      t.join();
-      return static_cast<int>(std::string(static_cast<std::size_t>(argc), 'x').size() +
-                              std::lround(std::atan2(1.0, argc)));
-    }]] OMNISTEER_CAN_LINK_STATICALLY)
-  unset(CMAKE_REQUIRED_LINK_OPTIONS)
-  if(OMNISTEER_YAML_CPP_ARCHIVE AND OMNISTEER_CAN_LINK_STATICALLY)
-    set_target_properties(yaml-cpp PROPERTIES IMPORTED_LOCATION "${OMNISTEER_YAML_CPP_ARCHIVE}"
-                          IMPORTED_LOCATION_NONE "${OMNISTEER_YAML_CPP_ARCHIVE}")
-    set_property(TARGET yaml-cpp PROPERTY IMPORTED_SONAME_NONE)
-    set(OMNISTEER_WITH_STATIC_PROGRAM ON)
+  # The program `omnisteer` is linked statically where the static libraries are installed (glibc,
+  # libstdc++ and yaml-cpp; Debian ships them with the -dev packages). A run of the default
+  # manoeuvre takes about 20 ms; loading and relocating five shared libraries, each page of them
+  # a page fault, cost it 2–3 ms of that (docs/closed_loop.md, "Speed"). The libraries and every
+  # other program link yaml-cpp's archive too then; a project that links installed omnisteer
+  # libraries finds yaml-cpp on its own.
+  option(OMNISTEER_STATIC_PROGRAM "Link the omnisteer program statically when the static libraries are there" ON)
+  set(OMNISTEER_WITH_STATIC_PROGRAM OFF)
+  if(OMNISTEER_STATIC_PROGRAM AND NOT OMNISTEER_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+    find_library(OMNISTEER_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
+    include(CheckCXXSourceCompiles)
+    set(CMAKE_REQUIRED_LINK_OPTIONS "-static")
+    check_cxx_source_compiles([[
+      #include <cmath>
+      #include <string>
+      #include <thread>
+      int main(int argc, char**) {
+        std::thread t([] {});
+        t.join();
+        return static_cast<int>(std::string(static_cast<std::size_t>(argc), 'x').size() +
+                                std::lround(std::atan2(1.0, argc)));
+      }]] OMNISTEER_CAN_LINK_STATICALLY)
+    unset(CMAKE_REQUIRED_LINK_OPTIONS)
+    if(OMNISTEER_YAML_CPP_ARCHIVE AND OMNISTEER_CAN_LINK_STATICALLY)
+      set_target_properties(yaml-cpp PROPERTIES IMPORTED_LOCATION "${OMNISTEER_YAML_CPP_ARCHIVE}"
+                            IMPORTED_LOCATION_NONE "${OMNISTEER_YAML_CPP_ARCHIVE}")
+      set_property(TARGET yaml-cpp PROPERTY IMPORTED_SONAME_NONE)
+      set(OMNISTEER_WITH_STATIC_PROGRAM ON)
+    endif()
   endif()
+  message(STATUS "omnisteer: static program ${OMNISTEER_WITH_STATIC_PROGRAM}")
+  find_package(nlohmann_json 3 REQUIRED)
 endif()
-message(STATUS "omnisteer: static program ${OMNISTEER_WITH_STATIC_PROGRAM}")
-find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 # MPI (OpenMPI from Debian: libopenmpi-dev) is optional: without it `omnisteer sweep` uses the
 # threads of one machine. Only MPI's C API is used, from C++ (no C++ bindings, no C compiler).
@@ -127,11 +148,26 @@ message(STATUS "omnisteer: MPI sweeps ${OMNISTEER_WITH_MPI}")
 
 if(BUILD_TESTING)
   enable_testing()
-  find_package(GTest REQUIRED)
+  if(CMAKE_CROSSCOMPILING)
+    # GoogleTest for the target, from Debian's sources (package googletest); the test programs
+    # run under CMAKE_CROSSCOMPILING_EMULATOR (qemu-user), also for gtest_discover_tests.
+    set(OMNISTEER_GTEST_SOURCE_DIR /usr/src/googletest CACHE PATH "GoogleTest sources to build for the target")
+    if(NOT EXISTS ${OMNISTEER_GTEST_SOURCE_DIR}/CMakeLists.txt)
+      message(FATAL_ERROR "cross-compiling the tests needs GoogleTest's sources in "
+                          "${OMNISTEER_GTEST_SOURCE_DIR} (Debian package googletest)")
+    endif()
+    set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+    # (its CMakeLists defines the GTest::gtest, GTest::gtest_main and GTest::gmock aliases)
+    add_subdirectory(${OMNISTEER_GTEST_SOURCE_DIR} ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL SYSTEM)
+  else()
+    find_package(GTest REQUIRED)
+  endif()
   include(GoogleTest)
+endif()
+if(BUILD_TESTING AND OMNISTEER_UNIT_TESTS)
   # The test programs' precompiled header: GoogleTest and Eigen, which every test file would
   # otherwise parse again (2–3.5 s of each one's compile); built once, reused by every test
-  # target (omnisteer_add_test). Linking omnisteer::core gives it the tests' -march.
+  # target (omnisteer_add_test); omnisteer_target_options gives it the tests' -march.
   add_library(omnisteer_test_pch OBJECT tests/test_pch.cc)
   target_link_libraries(omnisteer_test_pch PRIVATE omnisteer::core GTest::gtest Eigen3::Eigen)
   omnisteer_target_options(omnisteer_test_pch)
@@ -155,6 +191,9 @@ if(BUILD_TESTING)
   if(OMNISTEER_BROWSER_TESTS)
     add_subdirectory(tests/browser)
   endif()
+  if(OMNISTEER_REFERENCE_PROGRAM)
+    add_subdirectory(tests/portable)
+  endif()
 endif()
 if(OMNISTEER_BUILD_BENCH)
   find_package(benchmark REQUIRED)
@@ -173,17 +212,19 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/omnisteerConfigVers
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/omnisteerConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/omnisteerConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/omnisteer)
-install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer/scenarios)
-install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer)
-# the report's page assets (omnisteer/report/report_page.h), found through data_dir.h like the
-# scenarios; the plotly.js bundle comes from `npm ci` in web/ (scripts/install-deps)
-install(FILES web/report.html web/report.css web/report.js web/sweep_report.html web/sweep_report.js
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer/web)
-set(OMNISTEER_PLOTLY_DIR ${PROJECT_SOURCE_DIR}/web/node_modules/plotly.js-basic-dist-min)
-if(EXISTS ${OMNISTEER_PLOTLY_DIR}/plotly-basic.min.js)
-  install(FILES ${OMNISTEER_PLOTLY_DIR}/plotly-basic.min.js ${OMNISTEER_PLOTLY_DIR}/LICENSE
-          DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer/web/node_modules/plotly.js-basic-dist-min)
-else()
-  message(WARNING "web/node_modules/plotly.js-basic-dist-min is missing: `omnisteer report` needs it "
-                  "(run `npm ci` in web/, as scripts/install-deps does, then configure again)")
+if(NOT OMNISTEER_ROBOT_SIDE_ONLY)
+  install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer/scenarios)
+  install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer)
+  # the report's page assets (omnisteer/report/report_page.h), found through data_dir.h like the
+  # scenarios; the plotly.js bundle comes from `npm ci` in web/ (scripts/install-deps)
+  install(FILES web/report.html web/report.css web/report.js web/sweep_report.html web/sweep_report.js
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer/web)
+  set(OMNISTEER_PLOTLY_DIR ${PROJECT_SOURCE_DIR}/web/node_modules/plotly.js-basic-dist-min)
+  if(EXISTS ${OMNISTEER_PLOTLY_DIR}/plotly-basic.min.js)
+    install(FILES ${OMNISTEER_PLOTLY_DIR}/plotly-basic.min.js ${OMNISTEER_PLOTLY_DIR}/LICENSE
+            DESTINATION ${CMAKE_INSTALL_DATADIR}/omnisteer/web/node_modules/plotly.js-basic-dist-min)
+  else()
+    message(WARNING "web/node_modules/plotly.js-basic-dist-min is missing: `omnisteer report` needs it "
+                    "(run `npm ci` in web/, as scripts/install-deps does, then configure again)")
+  endif()
 endif()

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "omnisteer/plant/tyre/magic_formula.h"
+#include "omnisteer/plant/tyre/internal/magic_formula_lanes.h"
 #include "omnisteer/plant/tyre/relaxation.h"
 
 namespace {

@@ -1,11 +1,29 @@
 # Helpers shared by every module: one library target per module, unit tests, benchmarks.
 
-# Warnings (and -Werror when OMNISTEER_WERROR) and sanitizers for a target of this project.
+# The instruction set, warnings (and -Werror when OMNISTEER_WERROR) and sanitizers of a target
+# of this project. All of them are PRIVATE: they build this project's own targets and travel
+# with none of them, so the installed package config adds no -march, -m<isa> or -W switch to
+# the projects that use it (scripts/test checks the installed omnisteerTargets.cmake).
 function(omnisteer_target_options target)
+  if(OMNISTEER_ARCH)
+    target_compile_options(${target} PRIVATE -march=${OMNISTEER_ARCH})
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13 AND
+       OMNISTEER_ARCH MATCHES "v4|avx512")
+      # GCC 12 warns of an uninitialised value inside its own AVX-512 intrinsics (the purposely
+      # undefined _mm512_undefined_pd and _mm256_undefined_pd; GCC bug 105593, fixed in GCC 13)
+      # wherever Eigen's AVX-512 kernels are inlined; it comes with the instruction set. Builds
+      # for x86-64-v3 keep both warnings.
+      target_compile_options(${target} PRIVATE -Wno-uninitialized -Wno-maybe-uninitialized)
+    endif()
+  endif()
+  if(OMNISTEER_PORTABLE_LANES)
+    target_compile_definitions(${target} PRIVATE OMNISTEER_PORTABLE_LANES=1)
+  endif()
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                          -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast
-                         # omnisteer/core/lanes.h passes 32-byte vectors between functions of
-                         # one build; GCC notes that their ABI differs with and without AVX
+                         # omnisteer/core/internal/lanes.h passes 32-byte vectors between
+                         # functions of one build; GCC notes that their ABI differs with and
+                         # without AVX
                          -Wno-psabi)
   if(OMNISTEER_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
@@ -35,12 +53,12 @@ function(omnisteer_add_module name)
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/omnisteer/${name}
-          FILES_MATCHING PATTERN "*.h" PATTERN "test" EXCLUDE)
+          FILES_MATCHING PATTERN "*.h" PATTERN "test" EXCLUDE PATTERN "internal" EXCLUDE)
 endfunction()
 
 # omnisteer_add_unit_test(<name> SOURCES ... DEPS ... [LABELS ...])
 function(omnisteer_add_test name)
-  if(NOT BUILD_TESTING)
+  if(NOT BUILD_TESTING OR NOT OMNISTEER_UNIT_TESTS)
     return()
   endif()
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "apps/omnisteer/command.h"
-#include "omnisteer/core/atomic_file.h"
+#include "omnisteer/files/atomic_file.h"
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/sweep/condition.h"
 #include "omnisteer/sweep/limit_search.h"

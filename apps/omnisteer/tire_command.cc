@@ -14,7 +14,7 @@
 
 #include "apps/omnisteer/command.h"
 #include "apps/omnisteer/number_argument.h"
-#include "omnisteer/core/atomic_file.h"
+#include "omnisteer/files/atomic_file.h"
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/core/units.h"
 #include "omnisteer/plant/tyre/magic_formula.h"

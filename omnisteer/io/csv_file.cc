@@ -12,7 +12,7 @@
 #include <system_error>
 #include <thread>
 
-#include "omnisteer/core/atomic_file.h"
+#include "omnisteer/files/atomic_file.h"
 #include "omnisteer/io/number_text.h"
 
 namespace omnisteer::io {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "omnisteer/core/atomic_file.h"
+#include "omnisteer/files/atomic_file.h"
 
 namespace omnisteer::io {
 

@@ -9,7 +9,7 @@
 #include <system_error>
 #include <vector>
 
-#include "omnisteer/core/atomic_file.h"
+#include "omnisteer/files/atomic_file.h"
 #include "omnisteer/io/json_summary.h"
 #include "omnisteer/io/csv_file.h"
 #include "omnisteer/sim/closed_loop.h"

@@ -1,5 +1,5 @@
 // The vehicle step: chassis Newton–Euler; per wheel, four wheels per lane-parallel pass
-// (omnisteer/core/lanes.h): contact kinematics, vertical tyre, relaxed Magic Formula forces,
+// (omnisteer/core/internal/lanes.h): contact kinematics, vertical tyre, relaxed Magic Formula forces,
 // bore torque, steering and spin DOF (docs/vehicle_model.md).
 
 #include "omnisteer/plant/vehicle_model.h"
@@ -9,7 +9,10 @@
 #include <cmath>
 #include <cstddef>
 
-#include "omnisteer/core/lanes.h"
+#include "omnisteer/core/internal/lanes.h"
+#include "omnisteer/plant/internal/vehicle_lanes.h"
+#include "omnisteer/plant/tyre/internal/magic_formula_lanes.h"
+#include "omnisteer/plant/tyre/internal/relaxation_lanes.h"
 #include "omnisteer/plant/tyre/magic_formula.h"
 
 namespace omnisteer::plant {

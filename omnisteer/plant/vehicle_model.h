@@ -38,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "omnisteer/core/lane_types.h"
 #include "omnisteer/core/units.h"
 #include "omnisteer/geometry/pose.h"
 #include "omnisteer/plant/road/road.h"
@@ -85,16 +86,18 @@ struct WheelParams {
 inline constexpr std::size_t kWheelBatches = (kMaxVehicleWheels + kLaneWidth - 1) / kLaneWidth;
 
 /// The per-wheel constants of kLaneWidth wheels, one per lane (lane k of batch b is wheel
-/// kLaneWidth·b + k; lanes past the last wheel are inactive and hold harmless values).
-struct WheelLanes {
+/// kLaneWidth·b + k; lanes past the last wheel are inactive and hold harmless values). Aligned
+/// to kLanesAlignment whatever the instruction set, so that its layout is the same in every
+/// build (omnisteer/core/lane_types.h).
+struct alignas(kLanesAlignment) WheelLanes {
   LaneMask active{};                 ///< the lane is a wheel
   Lanes x{}, y{};                    ///< wheel centre in B [m]
-  Lanes mirror = lanes::Splat(1.0);  ///< −1: mirrored tyre
-  Lanes steer_inertia = lanes::Splat(1.0), inv_steer_inertia = lanes::Splat(1.0);
+  Lanes mirror = {1.0, 1.0, 1.0, 1.0};  ///< −1: mirrored tyre
+  Lanes steer_inertia = {1.0, 1.0, 1.0, 1.0}, inv_steer_inertia = {1.0, 1.0, 1.0, 1.0};
   Lanes steer_damping{}, steer_friction{};     ///< [N m s/rad], [N m]
   Lanes min_steer_angle{}, max_steer_angle{};  ///< [rad]
   LaneMask steer_free{};                       ///< joint not locked
-  Lanes spin_inertia = lanes::Splat(1.0), inv_spin_inertia = lanes::Splat(1.0);
+  Lanes spin_inertia = {1.0, 1.0, 1.0, 1.0}, inv_spin_inertia = {1.0, 1.0, 1.0, 1.0};
 };
 
 /// Per-step constants derived from `VehicleParams` by `MakeVehicleParams` (do not fill by
@@ -201,7 +204,10 @@ struct WheelState {
 /// Full state. Positions in W, velocities in B.
 struct VehicleState {
   Eigen::Vector3d position_W = Eigen::Vector3d::Zero();  ///< CoG [m]
-  Eigen::Quaterniond orientation_WB = Eigen::Quaterniond::Identity();
+  /// Aligned to 32 bytes whatever the instruction set: Eigen aligns a quaternion to 32 with
+  /// AVX and to 16 without, which would give this struct another alignment in a user's build
+  /// than in the library's.
+  alignas(32) Eigen::Quaterniond orientation_WB = Eigen::Quaterniond::Identity();
   Eigen::Vector3d velocity_B = Eigen::Vector3d::Zero();          ///< CoG velocity in B [m/s]
   Eigen::Vector3d angular_velocity_B = Eigen::Vector3d::Zero();  ///< in B [rad/s]
   std::array<WheelState, kMaxVehicleWheels> wheels{};
@@ -292,45 +298,6 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
   const TyreVerticalParams& v = params.tyre.vertical;
   return v.breff != 0.0 || v.dreff != 0.0 || v.freff != 0.0;
 }
-/// The argument BREFF·ρd of that atan, per lane.
-[[nodiscard]] inline Lanes EffectiveRollingRadiusAtanArgument(const VehicleParams& params,
-                                                              Lanes deflection) noexcept {
-  const TyreVerticalParams& v = params.tyre.vertical;
-  return v.breff * (lanes::Max(deflection, 0.0) * (v.vertical_stiffness / v.fnomin));
-}
-/// The radius per lane given `atan_of_argument` = atan(BREFF·ρd) (unused without the terms),
-/// for a caller that evaluates that atan together with another.
-[[nodiscard]] inline Lanes EffectiveRollingRadius(const VehicleParams& params, Lanes deflection,
-                                                  Lanes atan_of_argument) noexcept {
-  const double r0 = params.tyre.dimension.unloaded_radius;
-  const Lanes rho = lanes::Max(deflection, 0.0);
-  if (!EffectiveRollingRadiusHasAtan(params)) return r0 - rho * (1.0 / 3.0);
-  const TyreVerticalParams& v = params.tyre.vertical;
-  const double scale = v.fnomin / v.vertical_stiffness;
-  const Lanes rho_d = rho * (v.vertical_stiffness / v.fnomin);
-  return r0 - scale * (v.dreff * atan_of_argument + v.freff * rho_d);
-}
-/// The same per lane (lane k: deflection[k]); the single-wheel function is lane 0 of this
-/// (inline: it runs in the step).
-[[nodiscard]] inline Lanes EffectiveRollingRadius(const VehicleParams& params,
-                                                  Lanes deflection) noexcept {
-  const Lanes atan_of_argument =
-      EffectiveRollingRadiusHasAtan(params)
-          ? lanes::Atan(EffectiveRollingRadiusAtanArgument(params, deflection))
-          : lanes::Splat(0.0);
-  return EffectiveRollingRadius(params, deflection, atan_of_argument);
-}
-
 /// Largest motor-side torque the motor can give at wheel rate `wheel_rate` [rad/s] (≥ 0).
 [[nodiscard]] double MotorTorqueLimit(const MotorParams& motor, double wheel_rate) noexcept;
-/// The same per lane; the single-wheel function is lane 0 of this (inline: it runs in the step).
-[[nodiscard]] inline Lanes MotorTorqueLimit(const MotorParams& motor, Lanes wheel_rate) noexcept {
-  const Lanes w = lanes::Abs(wheel_rate);
-  // beyond the top speed (and NaN) no torque; constant power above the base speed
-  return lanes::Select(w <= motor.max_wheel_speed,
-                       lanes::Select(w <= motor.base_wheel_speed, lanes::Splat(motor.peak_torque),
-                                     motor.peak_torque * motor.base_wheel_speed / w),
-                       lanes::Splat(0.0));
-}
-
 }  // namespace omnisteer::plant

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/internal/lanes.h"
+#include "omnisteer/plant/internal/vehicle_lanes.h"
 #include "omnisteer/plant/tyre/magic_formula.h"
 #include "omnisteer/plant/vehicle_model.h"
 

@@ -1,7 +1,7 @@
 # report: run folders → one self-contained HTML report (and PNG figures through Chromium).
 omnisteer_add_module(report
   SOURCES run_folder.cc decimate.cc report_page.cc png_export.cc sweep_folder.cc sweep_page.cc
-  DEPS omnisteer::core nlohmann_json::nlohmann_json
+  DEPS omnisteer::core omnisteer::files nlohmann_json::nlohmann_json
   PRIVATE_DEPS omnisteer::scenario)
 
 omnisteer_add_test(report_test

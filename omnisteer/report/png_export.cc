@@ -17,8 +17,8 @@
 #include <thread>
 #include <utility>
 
-#include "omnisteer/core/atomic_file.h"
-#include "omnisteer/core/read_file.h"
+#include "omnisteer/files/atomic_file.h"
+#include "omnisteer/files/read_file.h"
 
 namespace omnisteer::report {
 

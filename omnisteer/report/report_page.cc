@@ -7,9 +7,9 @@
 #include <system_error>
 #include <utility>
 
-#include "omnisteer/core/atomic_file.h"
+#include "omnisteer/files/atomic_file.h"
 #include "omnisteer/core/diagnostics.h"
-#include "omnisteer/core/read_file.h"
+#include "omnisteer/files/read_file.h"
 #include "omnisteer/report/decimate.h"
 #include "omnisteer/scenario/data_dir.h"
 

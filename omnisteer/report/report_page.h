@@ -82,7 +82,7 @@ struct ReportResult {
 };
 
 /// Reads the run folders `dirs` (ReadRunFolder; InputError on bad input), loads the assets
-/// (LoadReportAssets) and writes the page to `out` atomically (WriteTextAtomically, core/atomic_file.h): on any
+/// (LoadReportAssets) and writes the page to `out` atomically (WriteTextAtomically, files/atomic_file.h): on any
 /// error an existing `out` is left as it was.
 ReportResult WriteReport(const std::vector<std::filesystem::path>& dirs,
                          const std::filesystem::path& out, const ReportOptions& options = {});

@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "omnisteer/core/diagnostics.h"
-#include "omnisteer/core/read_file.h"
+#include "omnisteer/files/read_file.h"
 
 namespace omnisteer::report {
 

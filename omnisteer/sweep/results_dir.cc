@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "omnisteer/core/atomic_file.h"
+#include "omnisteer/files/atomic_file.h"
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/sweep/variant_run.h"
 

@@ -1,4 +1,4 @@
-#include "omnisteer/core/lanes.h"
+#include "omnisteer/core/internal/lanes.h"
 
 #include <gtest/gtest.h>
 

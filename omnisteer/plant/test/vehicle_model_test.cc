@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/internal/lanes.h"
 #include "omnisteer/core/units.h"
+#include "omnisteer/plant/internal/vehicle_lanes.h"
 #include "omnisteer/plant/test/vehicle_test_util.h"
 
 namespace omnisteer::plant {

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "omnisteer/core/units.h"
+#include "omnisteer/core/internal/lanes.h"
+#include "omnisteer/plant/tyre/internal/magic_formula_lanes.h"
 
 namespace omnisteer::plant {
 

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "omnisteer/core/internal/lanes.h"
+#include "omnisteer/plant/tyre/internal/relaxation_lanes.h"
+
 namespace omnisteer::plant {
 
 using lanes::Splat;

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "omnisteer/core/atomic_file.h"
+#include "omnisteer/files/atomic_file.h"
 #include "omnisteer/core/diagnostics.h"
 
 namespace omnisteer::report {

@@ -11,6 +11,9 @@
 #include <new>
 
 #include "omnisteer/plant/tyre/relaxation.h"
+#include "omnisteer/core/internal/lanes.h"
+#include "omnisteer/plant/tyre/internal/magic_formula_lanes.h"
+#include "omnisteer/plant/tyre/internal/relaxation_lanes.h"
 #include "omnisteer/core/test/allocation_counter.h"
 
 // count every heap allocation of the test program (the evaluation must not make any)

@@ -1,4 +1,4 @@
-#include "omnisteer/core/read_file.h"
+#include "omnisteer/files/read_file.h"
 
 #include <cstdio>
 #include <memory>

@@ -24,12 +24,20 @@
 ///  - `ExpDecay`: e^−z − 1 and (1 − e^−z)/z of a lag's step, the second without a division for
 ///    z < ln2/2.
 
-#include <immintrin.h>
-
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+
+#include "omnisteer/core/lane_types.h"
+
+// The x86 intrinsics where the target has them; elsewhere (aarch64, or any target with
+// OMNISTEER_PORTABLE_LANES defined) plain per-lane C++ with the same results to the bit
+// (√ is correctly rounded either way; the masks are all-ones or all-zero per lane).
+#if (defined(__x86_64__) || defined(__i386__)) && !defined(OMNISTEER_PORTABLE_LANES)
+#define OMNISTEER_LANES_X86 1
+#include <immintrin.h>
+#endif
 
 // Lanes are passed by value between inline functions of one build; without AVX GCC notes
 // that 32-byte vectors cross a function boundary differently than with it.
@@ -38,30 +46,15 @@
 
 namespace omnisteer {
 
-/// Wheels evaluated together (a vehicle of up to 2·kLaneWidth wheels takes two passes).
-inline constexpr int kLaneWidth = 4;
-
-/// One double per lane.
-using Lanes = double __attribute__((vector_size(kLaneWidth * sizeof(double))));
-/// The result of a comparison of `Lanes`: all bits set (true) or clear (false) per lane.
-using LaneMask = std::int64_t __attribute__((vector_size(kLaneWidth * sizeof(std::int64_t))));
-
-/// Eight lanes: two sets of four side by side, for two independent evaluations of one
-/// function at once (Atan, SinCos, Sqrt): one register with AVX-512, two otherwise. Lane k of
-/// the result is what the four-lane function gives for lane k, to the bit.
-using Lanes8 = double __attribute__((vector_size(2 * kLaneWidth * sizeof(double))));
 /// Whether one register holds eight lanes (AVX-512). Without it a Lanes8 operation is two of
 /// four lanes, and GCC compiles the eight-lane functions poorly: callers then use the
 /// four-lane ones twice (the same bits).
 inline constexpr bool kEightLanesInOneRegister =
-#if defined(__AVX512F__)
+#if defined(OMNISTEER_LANES_X86) && defined(__AVX512F__)
     true;
 #else
     false;
 #endif
-/// A per-lane condition of Lanes8.
-using LaneMask8 = std::int64_t __attribute__((vector_size(2 * kLaneWidth * sizeof(std::int64_t))));
-
 namespace lanes {
 
 /// Every lane = `x`.
@@ -116,17 +109,19 @@ template <typename V>
 /// √x per lane (correctly rounded, as std::sqrt).
 [[nodiscard]] inline Lanes Sqrt(Lanes x) noexcept {
   static_assert(kLaneWidth == 4, "the SIMD mapping below is written for four lanes");
-#if defined(__AVX__)
+#if defined(OMNISTEER_LANES_X86) && defined(__AVX__)
   return _mm256_sqrt_pd(x);
-#else
+#elif defined(OMNISTEER_LANES_X86)
   const __m128d low = _mm_sqrt_pd(_mm_set_pd(x[1], x[0]));
   const __m128d high = _mm_sqrt_pd(_mm_set_pd(x[3], x[2]));
   return Lanes{low[0], low[1], high[0], high[1]};
+#else
+  return Lanes{std::sqrt(x[0]), std::sqrt(x[1]), std::sqrt(x[2]), std::sqrt(x[3])};
 #endif
 }
 /// Whether any lane of `mask` is set.
 [[nodiscard]] inline bool Any(LaneMask mask) noexcept {
-#if defined(__AVX__)
+#if defined(OMNISTEER_LANES_X86) && defined(__AVX__)
   return _mm256_movemask_pd(std::bit_cast<__m256d>(mask)) != 0;
 #else
   return ((mask[0] | mask[1]) | (mask[2] | mask[3])) != 0;
@@ -147,7 +142,7 @@ template <typename V>
 }
 /// Whether any lane of `mask` is set.
 [[nodiscard]] inline bool Any(LaneMask8 mask) noexcept {
-#if defined(__AVX512F__)
+#if defined(OMNISTEER_LANES_X86) && defined(__AVX512F__)
   return _mm512_test_epi64_mask(std::bit_cast<__m512i>(mask), std::bit_cast<__m512i>(mask)) != 0;
 #else
   return Any(__builtin_shufflevector(mask, mask, 0, 1, 2, 3)) ||
@@ -156,7 +151,7 @@ template <typename V>
 }
 /// √x per lane (correctly rounded, as std::sqrt).
 [[nodiscard]] inline Lanes8 Sqrt(Lanes8 x) noexcept {
-#if defined(__AVX512F__)
+#if defined(OMNISTEER_LANES_X86) && defined(__AVX512F__)
   return _mm512_sqrt_pd(x);
 #else
   return Join(Sqrt(Low(x)), Sqrt(High(x)));

@@ -1,4 +1,4 @@
-#include "omnisteer/core/atomic_file.h"
+#include "omnisteer/files/atomic_file.h"
 
 #include <cerrno>
 #include <cstdio>
