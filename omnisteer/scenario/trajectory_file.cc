@@ -183,6 +183,12 @@ void ReadPieces(YamlReader& r, const YAML::Node& root, const std::string& prefix
         piece.curvature = (piece.angle < 0.0 ? -1.0 : 1.0) / radius;
       }
     }
+    if (kinds == 1 && YamlReader::Has(p, "radius") &&
+        (YamlReader::Has(p, "line") || YamlReader::Has(p, "clothoid"))) {
+      r.Report(p["radius"], YamlReader::Join(path, "radius"),
+               "applies to an arc_deg piece only (a line has no curvature, a clothoid ends at "
+               "curvature_end)");
+    }
     if (YamlReader::Has(p, "curvature_end") && piece.kind != PieceSpecKind::kClothoid) {
       r.Report(p["curvature_end"], YamlReader::Join(path, "curvature_end"),
                "applies to a clothoid piece only");

@@ -99,4 +99,19 @@ std::optional<Circle> CircleThroughPoints(const Vector2& p0, const Vector2& p1, 
   return c;
 }
 
+PathPiece ArcOnCircle(const Circle& circle, const Vector2& from_W, const Vector2& to_W,
+                      double sense) {
+  OMNISTEER_CHECK(circle.radius > 0.0 && (sense == 1.0 || sense == -1.0));
+  const Vector2 from = from_W - circle.centre_W;
+  const Vector2 to = to_W - circle.centre_W;
+  // angle swept in the direction of travel, in (0, 2π)
+  double alpha = std::atan2(sense * Cross(from, to), from.dot(to));
+  if (alpha <= 0.0) alpha += 2.0 * kPi;
+  const Vector2 tangent = sense * Vector2(-from.y(), from.x()) / circle.radius;
+  PathPiece piece = MakeArc(from_W, std::atan2(tangent.y(), tangent.x()), sense / circle.radius,
+                            circle.radius * alpha);  // b = r·α (eq. 4.4)
+  piece.centre_W = circle.centre_W;
+  return piece;
+}
+
 }  // namespace omnisteer

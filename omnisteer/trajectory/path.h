@@ -72,4 +72,13 @@ struct Circle {
 [[nodiscard]] std::optional<Circle> CircleThroughPoints(const Vector2& p0, const Vector2& p1,
                                                         const Vector2& p2);
 
+/// The arc of `circle` from `from_W` to `to_W` (both on the circle), travelled counter-clockwise
+/// (`sense` = +1, turning left) or clockwise (`sense` = −1). The angle α is swept in the direction
+/// of travel, α ∈ (0, 2π), and the length is b = r·α (eq. 4.4; α = 2·asin(chord/2r), eq. 4.3,
+/// whenever α ≤ π). The piece starts exactly at `from_W`, its tangent is the radius vector
+/// turned by 90° towards the travel (§4.3.2), κ = sense/r, and its centre is `circle.centre_W`.
+/// Requires r > 0 and sense = ±1.
+[[nodiscard]] PathPiece ArcOnCircle(const Circle& circle, const Vector2& from_W,
+                                    const Vector2& to_W, double sense);
+
 }  // namespace omnisteer

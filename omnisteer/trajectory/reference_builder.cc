@@ -35,19 +35,28 @@ void AddProblem(Diagnostics& diagnostics, const std::string& file, const SourceL
   diagnostics.Add(std::move(p));
 }
 
-// the arc from p1 to p2 on the circle through p0, p1, p2, travelled p0 → p1 → p2
-PathPiece ArcThrough(const Vector2& p0, const Vector2& p1, const Vector2& p2, const Circle& c) {
-  const double sense = Cross(p1 - p0, p2 - p1) > 0.0 ? 1.0 : -1.0;  // +1 turns left
-  const Vector2 from = p1 - c.centre_W;
-  const Vector2 to = p2 - c.centre_W;
-  // angle swept in the direction of travel, in (0, 2π)
-  double alpha = std::atan2(sense * Cross(from, to), from.dot(to));
-  if (alpha <= 0.0) alpha += 2.0 * kPi;
-  const Vector2 tangent = sense * Vector2(-from.y(), from.x()) / c.radius;
-  PathPiece piece = MakeArc(p1, std::atan2(tangent.y(), tangent.x()), sense / c.radius,
-                            c.radius * alpha);  // b = r·α (eq. 4.4)
-  piece.centre_W = c.centre_W;
-  return piece;
+// +1 when p0 → p1 → p2 turns left, −1 when it turns right (the orientation of the triangle)
+double TurnSense(const Vector2& p0, const Vector2& p1, const Vector2& p2) {
+  return Cross(p1 - p0, p2 - p1) > 0.0 ? 1.0 : -1.0;
+}
+
+// true when the directions p0 → p1 and p1 → p2 differ (the auto rule's comparison, §4.3.2)
+bool DirectionChanges(const Vector2& p0, const Vector2& p1, const Vector2& p2) {
+  const Vector2 d0 = p1 - p0;
+  const Vector2 d = p2 - p1;
+  const double n = d0.norm() * d.norm();
+  return n > 0.0 && std::abs(Cross(d0, d)) > kParallel * n;
+}
+
+// the first segment P0 → P1 under `auto`: the thesis compares the direction of a segment with the
+// previous one, and the first has none. It is the arc of the circle through P0, P1, P2 when the
+// second segment is the arc of that same circle (shape arc, or auto with a change of direction),
+// so the path is tangent-continuous at P1; else straight (two points, collinear P0, P1, P2, or a
+// line into P2). Only the first segment is open: the last one, P_{N−2} → P_{N−1}, is already the
+// arc of the circle through its own three points P_{N−3}, P_{N−2}, P_{N−1}.
+bool FirstSegmentIsArc(const std::vector<Waypoint>& w) {
+  return w.size() >= 3 && w[2].shape != SegmentShape::kLine &&
+         DirectionChanges(w[0].position_W, w[1].position_W, w[2].position_W);
 }
 
 std::vector<PathPiece> WaypointPieces(const TrajectorySpec& spec, Diagnostics& diagnostics) {
@@ -66,41 +75,43 @@ std::vector<PathPiece> WaypointPieces(const TrajectorySpec& spec, Diagnostics& d
     SegmentShape shape = w[j].shape;
     if (shape == SegmentShape::kAuto) {
       shape = SegmentShape::kLine;
-      if (j >= 2) {
-        const Vector2 d0 = p1 - w[j - 2].position_W;
-        const double n = d0.norm() * d.norm();
-        if (n > 0.0 && std::abs(Cross(d0, d)) > kParallel * n) {
-          shape = SegmentShape::kArc;
-        } else if (n > 0.0 && d0.dot(d) < 0.0) {
-          AddProblem(diagnostics, spec.file, w[j].source, "",
-                     "reverses the direction of the previous segment at waypoint " +
-                         std::to_string(j - 1) +
-                         "; no circle passes through three collinear points (use shape: line "
-                         "for a turn on the spot)");
-          continue;
-        }
+      if (j == 1) {
+        if (FirstSegmentIsArc(w)) shape = SegmentShape::kArc;
+      } else if (DirectionChanges(w[j - 2].position_W, p1, p2)) {
+        shape = SegmentShape::kArc;
+      } else if ((p1 - w[j - 2].position_W).dot(d) < 0.0) {
+        AddProblem(diagnostics, spec.file, w[j].source, "",
+                   "reverses the direction of the previous segment at waypoint " +
+                       std::to_string(j - 1) +
+                       "; no circle passes through three collinear points (use shape: line "
+                       "for a turn on the spot)");
+        continue;
       }
     }
     if (shape == SegmentShape::kLine) {
       pieces.push_back(MakeLine(p1, std::atan2(d.y(), d.x()), d.norm()));
       continue;
     }
-    if (j < 2) {
+    if (j == 1 && w.size() < 3) {
       AddProblem(diagnostics, spec.file, w[j].source, ".shape",
-                 "'arc' needs two waypoints before this one (the circle passes through waypoints " +
-                     std::string("j-2, j-1 and j); use 'line' or 'auto' for waypoint 1"));
+                 "'arc' into waypoint 1 needs a waypoint 2 (the first segment is the arc of the "
+                 "circle through waypoints 0, 1 and 2); found 2 waypoints; use 'line' or 'auto'");
       continue;
     }
-    const Vector2& p0 = w[j - 2].position_W;
-    const std::optional<Circle> circle = CircleThroughPoints(p0, p1, p2);
+    // the circle through P_{j−2}, P_{j−1}, P_j; for the first segment through P0, P1, P2
+    const std::size_t first = j == 1 ? 0 : j - 2;
+    const Vector2& q0 = w[first].position_W;
+    const Vector2& q1 = w[first + 1].position_W;
+    const Vector2& q2 = w[first + 2].position_W;
+    const std::optional<Circle> circle = CircleThroughPoints(q0, q1, q2);
     if (!circle) {
       AddProblem(diagnostics, spec.file, w[j].source, ".shape",
-                 "'arc': waypoints " + std::to_string(j - 2) + ", " + std::to_string(j - 1) +
-                     " and " + std::to_string(j) +
+                 "'arc': waypoints " + std::to_string(first) + ", " + std::to_string(first + 1) +
+                     " and " + std::to_string(first + 2) +
                      " are collinear (or coincide), so no circle passes through them");
       continue;
     }
-    pieces.push_back(ArcThrough(p0, p1, p2, *circle));
+    pieces.push_back(ArcOnCircle(*circle, p1, p2, TurnSense(q0, q1, q2)));
   }
   return pieces;
 }

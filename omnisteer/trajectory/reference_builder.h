@@ -33,9 +33,9 @@ namespace omnisteer {
 
 /// The path pieces of `spec`, one per segment. Appends a problem (with the spec's file and the
 /// entry's line and key path) for each geometric defect: coincident consecutive points, an `arc`
-/// without two points before it or through collinear points, an `auto` segment that reverses the
-/// previous direction, an arc piece with zero curvature or a turning angle against its curvature.
-/// Defective segments are left out of the result.
+/// into waypoint 1 of a two-point path or an `arc` through collinear points, an `auto` segment that
+/// reverses the previous direction, an arc piece with zero curvature or a turning angle against its
+/// curvature. Defective segments are left out of the result.
 [[nodiscard]] std::vector<PathPiece> BuildPieces(const TrajectorySpec& spec,
                                                  Diagnostics& diagnostics);
 

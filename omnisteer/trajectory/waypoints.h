@@ -7,14 +7,19 @@
 ///   * `kLine`: a straight P_{j−1} → P_j; a kink at P_{j−1} is allowed (the corner manoeuvre,
 ///     §4.4.3);
 ///   * `kArc`: the arc from P_{j−1} to P_j of the circle through P_{j−2}, P_{j−1}, P_j (App. B.1);
-///     needs j ≥ 2 and non-collinear points;
+///     into P_1 the circle through P_0, P_1, P_2. Needs non-collinear points (and j ≥ 2 or a
+///     third point);
 ///   * `kAuto` (default), the rule of §4.3.2: the segment is straight when its direction equals
-///     the direction of the previous segment (or it is the first segment), else it is the arc of
-///     the circle through P_{j−2}, P_{j−1}, P_j, i.e. the three points whose two directions were
-///     compared. The thesis leaves open which three points define the circle; this choice makes a
-///     segment depend only on points already given, and the circle passes through both ends
-///     of the segment, so the path is continuous but may have a kink or a curvature jump at a
-///     user point.
+///     the direction of the previous segment, else it is the arc of the circle through P_{j−2},
+///     P_{j−1}, P_j, i.e. the three points whose two directions were compared. The thesis leaves
+///     open which three points define the circle; this choice makes a segment depend only on
+///     points already given, and the circle passes through both ends of the segment, so the path
+///     is continuous but may have a kink or a curvature jump at a user point. The first segment,
+///     which has no previous direction, is the arc of the circle through P_0, P_1, P_2 when the
+///     segment into P_2 is the arc of that circle (auto with a change of direction, or `kArc`),
+///     else straight: both share one circle, so there is no kink at P_1, and points sampled from
+///     one circle reproduce it. The last segment needs no rule of its own (its circle is the one
+///     through its own three points).
 /// - Polar form (eq. 4.2): a start point, then P_{i+1} = P_i + r·(cos φ, sin φ) per point;
 ///   converted to Cartesian waypoints by PolarToCartesian.
 /// - Pieces (for clothoids, §4.4.5): a start pose, then line / clothoid / arc pieces placed end to

@@ -212,6 +212,140 @@ TEST(TrajectoryCliTest, BadFileReportsEveryProblemAndKeepsExistingOutput) {
   EXPECT_EQ(lines[0], "previous results");
 }
 
+// the rows of a --csv table (without the header) whose user_point or padding state does not
+// matter here: every row with |curvature| > 0, i.e. all but the four padding rows on a circle
+std::vector<std::vector<double>> CurvedRows(const fs::path& csv) {
+  const auto lines = ReadLines(csv);
+  std::vector<std::vector<double>> rows;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    std::vector<double> v = SplitNumbers(lines[i]);
+    if (v.size() == 13u && v[8] != 0.0) rows.push_back(std::move(v));
+  }
+  return rows;
+}
+
+// three points on the circle r = 10 about the origin: two quarter circles, no kink at waypoint 1
+// (the first segment is fitted to the circle through the first three points, docs/trajectory.md)
+TEST(TrajectoryCliTest, ThreePointsOnACircleGiveThatCircleWithoutAWarning) {
+  const fs::path dir = TempDir("circle3");
+  const fs::path yaml = dir / "circle3.yaml";
+  std::ofstream(yaml) << "waypoints:\n"
+                         "  - {x: 10,  y: 0,  v: 2.0}\n"
+                         "  - {x: 0,   y: 10, v: 2.0}\n"
+                         "  - {x: -10, y: 0,  v: 2.0}\n";
+  const fs::path csv = dir / "circle3.csv";
+  const Result r = RunCli("trajectory " + yaml.string() + " --csv " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // length 2·5π = 31.416 m at 2 m/s: 15.708 s, per segment 7.854 s: the user point and 1570
+  // rows at 5 ms, twice, the goal and four padding rows
+  EXPECT_NE(r.output.find("3 user points, 3147 rows, length 31.416 m, duration 15.708 s"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("verdict: feasible"), std::string::npos) << r.output;
+  const auto rows = CurvedRows(csv);
+  ASSERT_EQ(rows.size(), 3147u - 4u);
+  for (const auto& v : rows) {
+    EXPECT_NEAR(std::hypot(v[0], v[1]), 10.0, 1e-9);
+    EXPECT_NEAR(v[8], 0.1, 1e-10);
+    EXPECT_NEAR(v[0] * v[6] + v[1] * v[7], 0.0, 1e-9);  // tangent ⟂ radius
+  }
+}
+
+// the polar form of the same: four chords of 45° on the circle r = 10 about (0, 10), a half
+// circle to the left; chord 2·10·sin(22.5°), directions 22.5°, 67.5°, 112.5°, 157.5°
+TEST(TrajectoryCliTest, PolarChordsOfAHalfCircleGiveTheHalfCircle) {
+  const fs::path dir = TempDir("polar_half_circle");
+  const fs::path yaml = dir / "half.yaml";
+  std::ofstream(yaml) << "polar:\n"
+                         "  start: {x: 0, y: 0, v: 2.0}\n"
+                         "  points:\n"
+                         "    - {distance: 7.653668647301796, direction_deg: 22.5,  v: 2.0}\n"
+                         "    - {distance: 7.653668647301796, direction_deg: 67.5,  v: 2.0}\n"
+                         "    - {distance: 7.653668647301796, direction_deg: 112.5, v: 2.0}\n"
+                         "    - {distance: 7.653668647301796, direction_deg: 157.5, v: 2.0}\n";
+  const fs::path csv = dir / "half.csv";
+  const Result r = RunCli("trajectory " + yaml.string() + " --csv " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("length 31.416 m"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  const auto rows = CurvedRows(csv);
+  ASSERT_GT(rows.size(), 3000u);
+  for (const auto& v : rows) {
+    EXPECT_NEAR(std::hypot(v[0], v[1] - 10.0), 10.0, 1e-9);
+    EXPECT_NEAR(v[8], 0.1, 1e-10);
+  }
+}
+
+// 'arc' into waypoint 1 of a two-point file: no third point for the circle, exit 2 naming the
+// line and key
+TEST(TrajectoryCliTest, ArcIntoTheFirstWaypointOfTwoIsExitTwo) {
+  const fs::path dir = TempDir("arc_two_points");
+  const fs::path yaml = dir / "two.yaml";
+  std::ofstream(yaml) << "waypoints:\n"
+                         "  - {x: 0, y: 0, v: 1}\n"
+                         "  - {x: 5, y: 0, v: 1, shape: arc}\n";
+  const Result r = RunCli("trajectory " + yaml.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("two.yaml:3:5: waypoints[1].shape: 'arc' into waypoint 1 needs a "
+                          "waypoint 2 (the first segment is the arc of the circle through "
+                          "waypoints 0, 1 and 2); found 2 waypoints; use 'line' or 'auto'"),
+            std::string::npos)
+      << r.output;
+}
+
+// the `radius:` example of docs/scenario_files.md as written: a quarter circle of 8 m between two
+// straights reaches its goal (18, 18); the reference holds κ = 1/8 on the arc and is
+// 10 + 4π + 10 m long
+TEST(RunCliTest, PiecesWithARadiusAsInTheScenarioDocs) {
+  const fs::path dir = TempDir("quarter_turn_r8");
+  const fs::path yaml = dir / "quarter_turn_r8.yaml";
+  std::ofstream(yaml) << "name: quarter_turn_r8\n"
+                         "duration: 40\n"
+                         "trajectory:\n"
+                         "  mode: car\n"
+                         "  start: {x: 0, y: 0, heading_deg: 0, v: 0.5}\n"
+                         "  pieces:\n"
+                         "    - {line: 10, v: 2.0}\n"
+                         "    - {arc_deg: 90, radius: 8, v: 2.0}   # κ = 1/8 1/m\n"
+                         "    - {line: 10, v: 0.0}\n"
+                         "controller:\n"
+                         "  period_s: 0.005\n"
+                         "  look_ahead_points: 80\n"
+                         "  epsilon: 0.1\n"
+                         "  steering: {p: 20, U_s: 100}\n"
+                         "  wheel: {P_motion: 10, I_motion: 25}\n";
+  const Result v = RunCli("validate " + yaml.string());
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("32.57 m"), std::string::npos) << v.output;
+  const fs::path out = dir / "out";
+  const Result r = RunCli("run " + yaml.string() + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["termination"], "goal_reached");
+  const auto lines = ReadLines(out / "reference.csv");
+  ASSERT_GT(lines.size(), 100u);
+  int arc_rows = 0;
+  std::vector<double> goal;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto row = SplitNumbers(lines[i]);
+    ASSERT_EQ(row.size(), 13u);
+    if (row[8] != 0.0) {
+      EXPECT_EQ(row[8], 0.125) << "row " << i;
+      // (reference.csv has 9 significant digits)
+      EXPECT_NEAR(std::hypot(row[0] - 10.0, row[1] - 8.0), 8.0, 1e-7) << "row " << i;
+      ++arc_rows;
+    }
+    if (row[12] == 1.0) goal = row;
+  }
+  EXPECT_GT(arc_rows, 1000);  // 4π m at 2 m/s in 5 ms steps: 1257
+  ASSERT_EQ(goal.size(), 13u);
+  EXPECT_NEAR(goal[0], 18.0, 1e-7);
+  EXPECT_NEAR(goal[1], 18.0, 1e-7);
+  EXPECT_NEAR(goal[2], 20.0 + 4.0 * std::acos(-1.0), 1e-7);
+}
+
 TEST(TrajectoryCliTest, MissingFileIsExitTwo) {
   const Result r = RunCli("trajectory no/such/file.yaml");
   EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -183,9 +183,18 @@ TEST(TrajectoryFileTest, FewerThanTwoWaypoints) {
   ExpectOneProblem("waypoints:\n  - {x: 0, y: 0, v: 1}\n", 0, "waypoints", "at least 2");
 }
 
-TEST(TrajectoryFileTest, ArcNeedsTwoPointsBefore) {
+TEST(TrajectoryFileTest, ArcIntoWaypointOneNeedsAThirdPoint) {
   ExpectOneProblem("waypoints:\n  - {x: 0, y: 0, v: 1}\n  - {x: 5, y: 0, v: 1, shape: arc}\n", 3,
-                   "waypoints[1].shape", "two waypoints before");
+                   "waypoints[1].shape",
+                   "'arc' into waypoint 1 needs a waypoint 2 (the first segment is the arc of the "
+                   "circle through waypoints 0, 1 and 2); found 2 waypoints");
+}
+
+TEST(TrajectoryFileTest, ArcIntoWaypointOneThroughCollinearPoints) {
+  ExpectOneProblem(
+      "waypoints:\n  - {x: 0, y: 0, v: 1}\n  - {x: 5, y: 0, v: 1, shape: arc}\n"
+      "  - {x: 9, y: 0, v: 1}\n",
+      3, "waypoints[1].shape", "waypoints 0, 1 and 2 are collinear");
 }
 
 TEST(TrajectoryFileTest, CollinearArcNamesTheIndices) {
@@ -227,6 +236,67 @@ TEST(TrajectoryFileTest, PieceProblems) {
   EXPECT_EQ(p[3].key_path, "pieces[3]");
   EXPECT_EQ(p[3].line, 6);
   EXPECT_NE(p[3].message.find("zero curvature"), std::string::npos);
+}
+
+TEST(TrajectoryFileTest, RadiusOfAnArcPiece) {
+  // {arc_deg: 90, radius: 8} after a line is a quarter circle to the left, κ = 1/8, b = 4π; the
+  // sign of arc_deg turns it right: from (10, 0) heading 0 the left turn ends at (18, 8) heading
+  // 90°, the right turn at (18, −8) heading −90°
+  for (const double sign : {1.0, -1.0}) {
+    const TrajectorySpec spec =
+        ReadTrajectoryYaml(std::string("start: {x: 0, y: 0, heading_deg: 0, v: 2}\n"
+                                       "pieces:\n"
+                                       "  - {line: 10, v: 2}\n"
+                                       "  - {arc_deg: ") +
+                               (sign > 0.0 ? "90" : "-90") + ", radius: 8, v: 2}\n",
+                           "route.yaml");
+    ASSERT_EQ(spec.pieces.size(), 2u);
+    EXPECT_TRUE(spec.pieces[1].has_curvature);
+    EXPECT_EQ(spec.pieces[1].curvature, sign * 0.125);
+    const ReferenceTable table = BuildReference(spec);
+    EXPECT_NEAR(table.segments()[1].piece.length, 4.0 * kPi, 1e-14);
+    const ReferenceRow& end = table.rows()[table.user_rows()[2]];
+    EXPECT_NEAR(end.x, 18.0, 1e-12);
+    EXPECT_NEAR(end.y, sign * 8.0, 1e-12);
+    EXPECT_NEAR(end.ty, sign, 1e-15);
+  }
+}
+
+TEST(TrajectoryFileTest, RadiusProblems) {
+  // a radius with a length-given arc, a radius of 0 or below, a radius on a line or a clothoid
+  const std::vector<Problem> p = Problems(
+      "start: {x: 0, y: 0, v: 1}\n"
+      "pieces:\n"
+      "  - {arc_deg: 90, radius: 0, v: 1}\n"
+      "  - {arc_deg: 90, radius: -8, v: 1}\n"
+      "  - {arc: 12, radius: 8, v: 1}\n"
+      "  - {line: 5, radius: 8, v: 1}\n"
+      "  - {clothoid: 5, curvature_end: 0.1, radius: 8, v: 1}\n");
+  const auto find = [&p](const std::string& key) -> const Problem* {
+    for (const Problem& q : p) {
+      if (q.key_path == key) return &q;
+    }
+    return nullptr;
+  };
+  const Problem* zero = find("pieces[0].radius");
+  ASSERT_NE(zero, nullptr);
+  EXPECT_EQ(zero->line, 3);
+  EXPECT_NE(zero->message.find("found 0"), std::string::npos) << zero->ToString();
+  const Problem* negative = find("pieces[1].radius");
+  ASSERT_NE(negative, nullptr);
+  EXPECT_NE(negative->message.find("found -8"), std::string::npos) << negative->ToString();
+  const Problem* with_arc = find("pieces[2].radius");
+  ASSERT_NE(with_arc, nullptr);
+  EXPECT_EQ(with_arc->line, 5);
+  EXPECT_EQ(with_arc->message, "a radius needs arc_deg (its sign gives the direction), not arc");
+  for (const char* key : {"pieces[3].radius", "pieces[4].radius"}) {
+    const Problem* q = find(key);
+    ASSERT_NE(q, nullptr) << key;
+    EXPECT_EQ(q->message,
+              "applies to an arc_deg piece only (a line has no curvature, a clothoid ends at "
+              "curvature_end)")
+        << key;
+  }
 }
 
 TEST(TrajectoryFileTest, AllProblemsOfAFileAtOnce) {

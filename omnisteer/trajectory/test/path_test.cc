@@ -41,6 +41,45 @@ TEST(PathTest, CircleThroughCollinearOrCoincidentPointsDoesNotExist) {
   EXPECT_FALSE(CircleThroughPoints({0.0, 0.0}, {2.0, 1.0}, {0.0, 0.0}).has_value());
 }
 
+TEST(PathTest, ArcOnCircleLeftQuarter) {
+  // circle r = 2 about (1, 1): from (3, 1) counter-clockwise to (1, 3) is a quarter, b = π
+  const PathPiece arc = ArcOnCircle({{1.0, 1.0}, 2.0}, {3.0, 1.0}, {1.0, 3.0}, 1.0);
+  ASSERT_EQ(arc.kind, PieceKind::kArc);
+  EXPECT_EQ(arc.start_W, Vector2(3.0, 1.0));
+  EXPECT_EQ(arc.centre_W, Vector2(1.0, 1.0));
+  EXPECT_NEAR(arc.start_heading, kPi / 2.0, 1e-15);
+  EXPECT_EQ(arc.curvature_start, 0.5);
+  EXPECT_NEAR(arc.length, kPi, 1e-15);
+  const PathSample end = EndOf(arc);
+  EXPECT_NEAR(end.position_W.x(), 1.0, 1e-15);
+  EXPECT_NEAR(end.position_W.y(), 3.0, 1e-15);
+  EXPECT_NEAR(end.heading, kPi, 1e-15);
+}
+
+TEST(PathTest, ArcOnCircleRightTakesTheOtherWayRound) {
+  // the same two points clockwise: three quarters, b = 3π, κ = −1/2, heading −90° at the start
+  const PathPiece arc = ArcOnCircle({{1.0, 1.0}, 2.0}, {3.0, 1.0}, {1.0, 3.0}, -1.0);
+  EXPECT_NEAR(arc.start_heading, -kPi / 2.0, 1e-15);
+  EXPECT_EQ(arc.curvature_start, -0.5);
+  EXPECT_NEAR(arc.length, 3.0 * kPi, 1e-14);
+  const PathSample end = EndOf(arc);
+  EXPECT_NEAR(end.position_W.x(), 1.0, 1e-14);
+  EXPECT_NEAR(end.position_W.y(), 3.0, 1e-14);
+  // passes (1, −1), a quarter turn clockwise from the start, at s = r·π/2 = π
+  const PathSample quarter = Evaluate(arc, kPi);
+  EXPECT_NEAR(quarter.position_W.x(), 1.0, 1e-14);
+  EXPECT_NEAR(quarter.position_W.y(), -1.0, 1e-14);
+  EXPECT_NEAR(quarter.heading, -kPi, 1e-15);
+}
+
+TEST(PathTest, ArcOnCircleNearlyAFullTurn) {
+  // from 0° to −1° counter-clockwise on the unit circle: α = 359° = 2π − π/180
+  const Vector2 to = UnitVector(-kPi / 180.0);
+  const PathPiece arc = ArcOnCircle({{0.0, 0.0}, 1.0}, {1.0, 0.0}, to, 1.0);
+  EXPECT_NEAR(arc.length, 2.0 * kPi - kPi / 180.0, 1e-14);
+  EXPECT_NEAR((EndOf(arc).position_W - to).norm(), 0.0, 1e-14);
+}
+
 TEST(PathTest, LineEvaluation) {
   const PathPiece line = MakeLine({1.0, 2.0}, kPi / 2.0, 4.0);
   const PathSample p = Evaluate(line, 3.0);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace omnisteer {
 namespace {
@@ -38,24 +39,30 @@ std::vector<ReferenceRow> RowsOfSegment(const ReferenceTable& table, int segment
 
 TEST(ReferenceBuilderTest, QuarterCircleArcLengthAndTiming) {
   // P0 on the circle r = 10 about the origin at −45°, then (10, 0) and (0, 10): the segment
-  // P1 → P2 is the quarter circle of the circle through the three points (auto rule)
+  // P1 → P2 is the quarter circle of the circle through the three points (auto rule), and the
+  // first segment the eighth of the same circle from −45° to 0°
   const double h = 10.0 / std::sqrt(2.0);
   const ReferenceTable table =
       BuildReference(Waypoints({Point(h, -h, 2.0), Point(10.0, 0.0, 2.0), Point(0.0, 10.0, 4.0)}));
   ASSERT_EQ(table.segments().size(), 2u);
+  const ReferenceSegment& first = table.segments()[0];
   const ReferenceSegment& arc = table.segments()[1];
-  EXPECT_EQ(table.segments()[0].piece.kind, PieceKind::kLine);
+  ASSERT_EQ(first.piece.kind, PieceKind::kArc);
   ASSERT_EQ(arc.piece.kind, PieceKind::kArc);
   // b = r·α with α = 2·asin(chord/2r) = 2·asin(√2/2) = π/2 (eq. 4.3–4.4)
   const double b = 5.0 * kPi;
   EXPECT_NEAR(arc.piece.length, b, 1e-12);
   EXPECT_NEAR(arc.piece.curvature_start, 0.1, 1e-14);
   EXPECT_NEAR(arc.piece.centre_W.norm(), 0.0, 1e-12);
+  EXPECT_NEAR(first.piece.length, 2.5 * kPi, 1e-12);
+  EXPECT_NEAR(first.piece.curvature_start, 0.1, 1e-14);
+  EXPECT_NEAR(first.piece.centre_W.norm(), 0.0, 1e-12);
+  EXPECT_NEAR(first.piece.start_heading, kPi / 4.0, 1e-14);  // the tangent at −45°
   // Δt = 2b/(v1 + v2) (eq. 4.6), a = Δv/Δt (eq. 4.7)
   const double dt = 2.0 * b / 6.0;
   EXPECT_NEAR(arc.duration, dt, 1e-12);
   EXPECT_NEAR(arc.acceleration, 2.0 / dt, 1e-12);
-  EXPECT_NEAR(table.duration(), 2.0 * 10.0 * std::sin(kPi / 8.0) / 2.0 + dt, 1e-12);
+  EXPECT_NEAR(table.duration(), 2.5 * kPi / 2.0 + dt, 1e-12);
   EXPECT_NEAR(table.rows()[table.user_rows()[2]].t, table.duration(), 1e-12);
 }
 
@@ -63,21 +70,177 @@ TEST(ReferenceBuilderTest, PointsLieOnTheArc) {
   const double h = 10.0 / std::sqrt(2.0);
   const ReferenceTable table =
       BuildReference(Waypoints({Point(h, -h, 2.0), Point(10.0, 0.0, 2.0), Point(0.0, 10.0, 4.0)}));
-  const std::vector<ReferenceRow> rows = RowsOfSegment(table, 1);
-  ASSERT_GT(rows.size(), 100u);
-  for (const ReferenceRow& r : rows) {
-    EXPECT_NEAR(std::hypot(r.x, r.y), 10.0, 1e-12);
-    EXPECT_NEAR(r.curvature, 0.1, 1e-14);
-    EXPECT_NEAR(r.cx, 0.0, 1e-12);
-    EXPECT_NEAR(r.cy, 0.0, 1e-12);
-    // tangent ⟂ radius, turning left
-    EXPECT_NEAR(r.tx * r.x + r.ty * r.y, 0.0, 1e-11);
-    EXPECT_GT(r.x * r.ty - r.y * r.tx, 0.0);
+  for (int segment : {0, 1}) {
+    const std::vector<ReferenceRow> rows = RowsOfSegment(table, segment);
+    ASSERT_GT(rows.size(), 100u);
+    for (const ReferenceRow& r : rows) {
+      EXPECT_NEAR(std::hypot(r.x, r.y), 10.0, 1e-12);
+      EXPECT_NEAR(r.curvature, 0.1, 1e-14);
+      EXPECT_NEAR(r.cx, 0.0, 1e-12);
+      EXPECT_NEAR(r.cy, 0.0, 1e-12);
+      // tangent ⟂ radius, turning left
+      EXPECT_NEAR(r.tx * r.x + r.ty * r.y, 0.0, 1e-11);
+      EXPECT_GT(r.x * r.ty - r.y * r.tx, 0.0);
+    }
   }
   // the arc ends exactly at the user point
   const ReferenceRow& goal = table.rows()[table.user_rows()[2]];
   EXPECT_EQ(goal.x, 0.0);
   EXPECT_EQ(goal.y, 10.0);
+}
+
+// N user points on the circle about `centre` with `radius`, from angle θ0 over `span` (signed:
+// positive counter-clockwise, a left turn), equally spaced in angle
+TrajectorySpec PointsOnACircle(const Vector2& centre, double radius, double theta0, double span,
+                               int count) {
+  std::vector<Waypoint> w;
+  // speed so that the route takes about 10 s; rows every 10 ms
+  const double v = radius * std::abs(span) / 10.0;
+  for (int k = 0; k < count; ++k) {
+    const double theta = theta0 + span * k / (count - 1);
+    const Vector2 p = centre + radius * UnitVector(theta);
+    w.push_back(Point(p.x(), p.y(), v));
+  }
+  return Waypoints(std::move(w), 0.01);
+}
+
+TEST(ReferenceBuilderTest, PointsSampledFromAnArcReproduceTheArc) {
+  // every segment an arc of that circle (κ = ±1/R to 1e-9 relative, the same centre), no kink at
+  // any user point, every row on the circle, and the total length R·|span|
+  struct Case {
+    Vector2 centre;
+    double radius;
+    double theta0_deg;
+    double span_deg;
+  };
+  const Case cases[] = {
+      {{0.0, 0.0}, 10.0, -90.0, 90.0},      {{3.0, -2.0}, 0.5, 10.0, -180.0},
+      {{-250.0, 40.0}, 25.0, 200.0, 300.0}, {{1e3, -3e2}, 4000.0, 80.0, -30.0},
+      {{0.0, 5.0}, 7.0, 45.0, 355.0},       {{12.0, 12.0}, 150.0, -30.0, -350.0},
+      {{-1.0, 2.0}, 2.0, 0.0, 359.0},
+  };
+  for (const Case& c : cases) {
+    for (int count : {3, 4, 5, 8}) {
+      const double span = DegToRad(c.span_deg);
+      const double sense = span > 0.0 ? 1.0 : -1.0;
+      const ReferenceTable table =
+          BuildReference(PointsOnACircle(c.centre, c.radius, DegToRad(c.theta0_deg), span, count));
+      const std::string what = "R = " + std::to_string(c.radius) +
+                               ", span = " + std::to_string(c.span_deg) +
+                               " deg, N = " + std::to_string(count);
+      const std::vector<ReferenceSegment>& seg = table.segments();
+      ASSERT_EQ(seg.size(), static_cast<std::size_t>(count - 1)) << what;
+      double length = 0.0;
+      for (std::size_t i = 0; i < seg.size(); ++i) {
+        const PathPiece& p = seg[i].piece;
+        ASSERT_EQ(p.kind, PieceKind::kArc) << what << ", segment " << i;
+        EXPECT_NEAR(p.curvature_start * c.radius * sense, 1.0, 1e-9) << what << ", segment " << i;
+        EXPECT_LE((p.centre_W - c.centre).norm(), 1e-9 * c.radius) << what << ", segment " << i;
+        length += p.length;
+        if (i + 1 < seg.size()) {
+          const PathSample end = EndOf(p);
+          EXPECT_LE(std::abs(AngleDifference(seg[i + 1].piece.start_heading, end.heading)), 1e-9)
+              << what << ", kink at waypoint " << i + 1;
+          EXPECT_LE((end.position_W - seg[i + 1].piece.start_W).norm(), 1e-9 * c.radius)
+              << what << ", gap at waypoint " << i + 1;
+        }
+      }
+      EXPECT_NEAR(length, c.radius * std::abs(span), 1e-9 * c.radius * std::abs(span)) << what;
+      // the start tangent is the circle's: the radius vector turned by 90° towards the travel
+      EXPECT_LE(std::abs(AngleDifference(seg[0].piece.start_heading,
+                                         DegToRad(c.theta0_deg) + sense * kPi / 2.0)),
+                1e-9)
+          << what;
+      for (const ReferenceRow& r : table.rows()) {
+        if (r.padding) continue;
+        EXPECT_NEAR((Vector2(r.x, r.y) - c.centre).norm(), c.radius, 1e-9 * c.radius) << what;
+        EXPECT_NEAR(r.curvature * c.radius * sense, 1.0, 1e-9) << what;
+      }
+    }
+  }
+}
+
+TEST(ReferenceBuilderTest, FirstSegmentSharesTheCircleOfTheSecond) {
+  // P0 … P2 on the circle r = 10 about the origin, P3 off it: the first two segments are arcs of
+  // that circle (tangent-continuous at P1); the third is the arc through P1, P2, P3, centre
+  // (10, −10) (the bisectors x + y = 0 of P1P2 and y = −10 of P2P3), r = √500. At P2 the inner
+  // rule's two circles meet with a kink: the tangent −90° of the first circle against the
+  // tangent of the second, (−10, −20)/√500, i.e. by −atan(1/2).
+  const ReferenceTable table = BuildReference(
+      Waypoints({Point(10, 0, 2.0), Point(0, 10, 2.0), Point(-10, 0, 2.0), Point(-10, -20, 2.0)}));
+  const std::vector<ReferenceSegment>& seg = table.segments();
+  ASSERT_EQ(seg.size(), 3u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(seg[i].piece.kind, PieceKind::kArc) << i;
+    EXPECT_NEAR(seg[i].piece.curvature_start, 0.1, 1e-15) << i;
+    EXPECT_NEAR(seg[i].piece.centre_W.norm(), 0.0, 1e-13) << i;
+    EXPECT_NEAR(seg[i].piece.length, 5.0 * kPi, 1e-12) << i;
+  }
+  EXPECT_NEAR(seg[0].piece.start_heading, kPi / 2.0, 1e-15);
+  EXPECT_NEAR(AngleDifference(seg[1].piece.start_heading, EndOf(seg[0].piece).heading), 0.0, 1e-13);
+  ASSERT_EQ(seg[2].piece.kind, PieceKind::kArc);
+  EXPECT_NEAR(seg[2].piece.curvature_start, 1.0 / std::sqrt(500.0), 1e-15);
+  EXPECT_NEAR((seg[2].piece.centre_W - Vector2(10.0, -10.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(AngleDifference(seg[2].piece.start_heading, EndOf(seg[1].piece).heading),
+              -std::atan(0.5), 1e-13);
+}
+
+TEST(ReferenceBuilderTest, FirstSegmentStaysStraightBeforeALineOrCollinearPoints) {
+  // collinear P0, P1, P2: straight (the second segment is straight too)
+  const ReferenceTable collinear =
+      BuildReference(Waypoints({Point(0, 0, 1.0), Point(5, 5, 1.0), Point(7, 7, 1.0)}));
+  EXPECT_EQ(collinear.segments()[0].piece.kind, PieceKind::kLine);
+  EXPECT_EQ(collinear.segments()[1].piece.kind, PieceKind::kLine);
+  // an explicit line into P2 is the thesis's corner: the kink at P1 stays
+  const ReferenceTable corner = BuildReference(Waypoints(
+      {Point(0, 0, 1.0), Point(15, 0, 1.0), Point(15, 15, 1.0, 0.0, SegmentShape::kLine)}));
+  EXPECT_EQ(corner.segments()[0].piece.kind, PieceKind::kLine);
+  // two points: straight
+  const ReferenceTable two = BuildReference(Waypoints({Point(0, 0, 1.0), Point(3, 4, 1.0)}));
+  ASSERT_EQ(two.segments().size(), 1u);
+  EXPECT_EQ(two.segments()[0].piece.kind, PieceKind::kLine);
+  EXPECT_NEAR(two.segments()[0].piece.length, 5.0, 1e-15);
+  // an explicit line into P1 stays straight even on a circle
+  const ReferenceTable line_first = BuildReference(Waypoints(
+      {Point(10, 0, 1.0), Point(0, 10, 1.0, 0.0, SegmentShape::kLine), Point(-10, 0, 1.0)}));
+  EXPECT_EQ(line_first.segments()[0].piece.kind, PieceKind::kLine);
+  EXPECT_EQ(line_first.segments()[1].piece.kind, PieceKind::kArc);
+}
+
+TEST(ReferenceBuilderTest, ExplicitArcIntoTheFirstWaypoint) {
+  // 'arc' into waypoint 1 is the arc of the circle through waypoints 0, 1, 2, also before a line
+  const ReferenceTable table =
+      BuildReference(Waypoints({Point(10, 0, 1.0), Point(0, 10, 1.0, 0.0, SegmentShape::kArc),
+                                Point(-10, 0, 1.0, 0.0, SegmentShape::kLine)}));
+  ASSERT_EQ(table.segments()[0].piece.kind, PieceKind::kArc);
+  EXPECT_NEAR(table.segments()[0].piece.curvature_start, 0.1, 1e-15);
+  EXPECT_NEAR(table.segments()[0].piece.length, 5.0 * kPi, 1e-12);
+  EXPECT_EQ(table.segments()[1].piece.kind, PieceKind::kLine);
+  // with only two waypoints there is no circle: an error naming the key
+  TrajectorySpec spec = Waypoints({Point(0, 0, 1.0), Point(5, 0, 1.0, 0.0, SegmentShape::kArc)});
+  spec.file = "route.yaml";
+  try {
+    (void)BuildReference(spec);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0].key_path, "waypoints[1].shape");
+    EXPECT_EQ(e.problems()[0].message,
+              "'arc' into waypoint 1 needs a waypoint 2 (the first segment is the arc of the "
+              "circle through waypoints 0, 1 and 2); found 2 waypoints; use 'line' or 'auto'");
+  }
+  // through collinear waypoints 0, 1, 2: the error names them
+  TrajectorySpec collinear =
+      Waypoints({Point(0, 0, 1.0), Point(5, 0, 1.0, 0.0, SegmentShape::kArc), Point(9, 0, 1.0)});
+  try {
+    (void)BuildReference(collinear);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0].key_path, "waypoints[1].shape");
+    EXPECT_NE(e.problems()[0].message.find("waypoints 0, 1 and 2 are collinear"), std::string::npos)
+        << e.problems()[0].message;
+  }
 }
 
 TEST(ReferenceBuilderTest, IntermediatePointCountAndSpacing) {
@@ -173,12 +336,6 @@ TEST(ReferenceBuilderTest, CornerKeepsTheBodyYawContinuous) {
     if (r.padding) continue;
     EXPECT_NEAR(std::atan2(r.ty, r.tx) - r.beta, 0.0, 1e-12) << r.t;
   }
-}
-
-TEST(ReferenceBuilderTest, StraightWhenDirectionsAreEqual) {
-  const ReferenceTable table =
-      BuildReference(Waypoints({Point(0, 0, 1.0), Point(5, 5, 1.0), Point(7, 7, 1.0)}));
-  EXPECT_EQ(table.segments()[1].piece.kind, PieceKind::kLine);
 }
 
 TEST(ReferenceBuilderTest, CollinearArcIsAnErrorNamingTheIndex) {
