@@ -6,19 +6,33 @@
 /// Field names are the property-file key names in lower case (`pky1` is the file's
 /// `PKY1`): they are the names every tyre engineer and every Magic Formula
 /// reference uses, so they are kept instead of invented long names. Each field's
-/// doc line says what the coefficient is. All values are SI (N, m, rad, s) as the
-/// `[UNITS]` section of a conforming file demands.
+/// doc line says what the coefficient is. All values are SI (N, m, rad, kg, s): the
+/// reader converts every key with a dimension from the units of the file's `[UNITS]`
+/// section (LENGTH, FORCE, ANGLE, MASS, TIME; SI when the section or a key is absent), by
+/// the key's dimension (UNLOADED_RADIUS a length, VERTICAL_STIFFNESS a force per length,
+/// PKY1 per angle, PHY1 an angle, …; the table is in docs/tyre_model.md, "Units"). A
+/// file in SI is read without any arithmetic, so its numbers are the file's.
 ///
 /// `ReadMagicFormulaParams` checks the whole file and reports every problem at once
 /// (file, line, `[SECTION].KEY`, found and expected): a missing section or required
-/// key, a non-numeric value, an unknown FITTYP / PROPERTY_FILE_FORMAT, a
-/// non-physical value (e.g. negative vertical stiffness, non-negative PKY1, which
-/// would be a file in another sign convention). Optional coefficients default to
-/// the values that switch their effect off (0 for shifts and variations, 1 for
-/// scaling factors), documented per field.
+/// key, a non-numeric value, an unknown FITTYP / PROPERTY_FILE_FORMAT, a unit it does
+/// not convert, a non-physical value (e.g. negative vertical stiffness, non-negative
+/// PKY1, which would be a file in another sign convention) and an implausible one (a
+/// radius, load, stiffness, width or pressure outside what any tyre from a small robot
+/// wheel to a mining-truck tyre has, e.g. UNLOADED_RADIUS = 215 in a file in metres).
+/// Optional coefficients default to the values that switch their effect off (0 for
+/// shifts and variations, 1 for scaling factors), documented per field.
+///
+/// A key the reader does not know (a typo such as PDXX3) is a warning naming the nearest
+/// known key, not an error; keys that real files carry and this model does not use
+/// (MF 6.2 vertical, structural and turn-slip keys, Adams solver switches) and the
+/// free-form sections ([MDI_HEADER], [SHAPE], [INERTIA], …) are known and pass silently.
 
+#include <optional>
 #include <string>
+#include <string_view>
 
+#include "omnisteer/core/diagnostics.h"
 #include "omnisteer/plant/tyre/tir_file.h"
 
 namespace omnisteer::plant {
@@ -266,8 +280,11 @@ struct MagicFormulaParams {
 };
 
 /// Interprets a parsed property file. Throws `InputError` listing every problem of the
-/// file (the parser's and the interpretation's) when there is any.
-[[nodiscard]] MagicFormulaParams ReadMagicFormulaParams(const TirFile& tir);
+/// file (the parser's and the interpretation's) when there is any. Unknown keys and
+/// sections are added to `warnings` (file, line, `[SECTION].KEY`, the nearest known key)
+/// when it is given, and do not stop the reading.
+[[nodiscard]] MagicFormulaParams ReadMagicFormulaParams(const TirFile& tir,
+                                                        Diagnostics* warnings = nullptr);
 
 /// Whether `params` are evaluated with the MF 6.1 equations (FITTYP 61 or 62, or
 /// PROPERTY_FILE_FORMAT 'MF_61'/'MF_62'); PAC2002 / MF 5.2 otherwise.
@@ -284,6 +301,17 @@ struct MagicFormulaParams {
 [[nodiscard]] MagicFormulaParams WithInflationPressure(MagicFormulaParams params, double pressure);
 
 /// `TirFile::FromFile(path)` then `ReadMagicFormulaParams`.
-[[nodiscard]] MagicFormulaParams LoadMagicFormulaParams(const std::string& path);
+[[nodiscard]] MagicFormulaParams LoadMagicFormulaParams(const std::string& path,
+                                                        Diagnostics* warnings = nullptr);
+
+/// The SI value of one unit a `.tir` file's [UNITS] section may name for `quantity`
+/// ("LENGTH", "FORCE", "ANGLE", "MASS" or "TIME"; any case): 'mm' is 0.001 (m), 'kN' 1000
+/// (N), 'degree' π/180 (rad). Names are matched in any case, without quotes; nullopt for a
+/// name (or quantity) the reader does not convert. The accepted names are listed by
+/// `TirUnitNames`.
+[[nodiscard]] std::optional<double> TirUnitFactor(std::string_view quantity, std::string_view name);
+
+/// The unit names `TirUnitFactor` accepts for `quantity`, for a message ("'meter', 'mm', …").
+[[nodiscard]] std::string TirUnitNames(std::string_view quantity);
 
 }  // namespace omnisteer::plant

@@ -35,10 +35,12 @@ std::string_view StripComment(std::string_view line) {
   return line;
 }
 
+// a row of a free-form table: a `{column names}` header, numbers, a quoted string (the
+// `{comment_string}` table of an [MDI_HEADER]) or a `(SUB_BLOCK)` header
 bool IsTableRow(std::string_view s) {
   const char c = s.front();
-  return c == '{' || c == '+' || c == '-' || c == '.' ||
-         std::isdigit(static_cast<unsigned char>(c)) != 0;
+  return c == '{' || c == '+' || c == '-' || c == '.' || c == '\'' || c == '"' ||
+         std::isdigit(static_cast<unsigned char>(c)) != 0 || (c == '(' && s.back() == ')');
 }
 
 bool IsKeyName(std::string_view s) {
@@ -126,7 +128,9 @@ TirFile TirFile::FromString(std::string_view text, std::string name) {
       continue;
     }
 
-    const std::size_t equals = line.find('=');
+    // a quoted row is a table row whatever it holds
+    const std::size_t equals =
+        line.front() == '\'' || line.front() == '"' ? std::string_view::npos : line.find('=');
     if (equals == std::string_view::npos) {
       if (!tir.sections_.empty() && IsTableRow(line)) {
         tir.sections_.back().table_rows.emplace_back(line);

@@ -6,7 +6,8 @@
 /// with `$` anywhere outside a quoted string, whole-line comments that start
 /// with `!`, values that are numbers or quoted strings (`'PAC2002'`), and
 /// free-form table rows (e.g. the `[SHAPE]` table, `{radial width}` and number
-/// pairs). Keys and sections are matched in any case. Every entry remembers its
+/// pairs; the quoted rows of a `{comment_string}` table; `(SUB_BLOCK)` headers, kept as
+/// rows). Keys and sections are matched in any case. Every entry remembers its
 /// line so that later checks can point at it.
 ///
 /// Reading never throws on bad content: problems (a malformed line, a

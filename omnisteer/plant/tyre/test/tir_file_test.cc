@@ -51,6 +51,26 @@ TEST(TirFileTest, KeepsTableRows) {
   EXPECT_EQ(tir.FindSection("shape")->table_rows.size(), 3u);
 }
 
+// the [MDI_HEADER] of an Adams file: a (COMMENTS) sub-block with a {comment_string} table of
+// quoted lines, which hold `$` and `=` of their own
+TEST(TirFileTest, KeepsSubBlocksAndQuotedTableRows) {
+  const TirFile tir = TirFile::FromString(
+      "[MDI_HEADER]\n"
+      "FILE_TYPE = 'tir'\n"
+      "(COMMENTS)\n"
+      "{comment_string}\n"
+      "'Tire - 205/60 R15 $ not a comment'\n"
+      "'Pressure = 2.2 bar'\n",
+      "header.tir");
+  EXPECT_TRUE(tir.problems().empty()) << tir.problems().front().ToString();
+  const TirSection* header = tir.FindSection("MDI_HEADER");
+  ASSERT_NE(header, nullptr);
+  ASSERT_EQ(header->entries.size(), 1u);
+  ASSERT_EQ(header->table_rows.size(), 4u);
+  EXPECT_EQ(header->table_rows[0], "(COMMENTS)");
+  EXPECT_EQ(header->table_rows[2], "'Tire - 205/60 R15 $ not a comment'");
+}
+
 TEST(TirFileTest, ParsesNumbersAsPropertyFilesWriteThem) {
   EXPECT_EQ(TirFile::ParseNumber("1.75e+005"), 175000.0);
   EXPECT_EQ(TirFile::ParseNumber(" +3 "), 3.0);
