@@ -2,9 +2,11 @@
 /// @file
 /// A number given on the command line, in an option's value or a part of one.
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <system_error>
 
@@ -34,6 +36,42 @@ namespace omnisteer::cli {
   const std::optional<double> value = ParseDouble(token);
   if (!value || !std::isfinite(*value)) return std::nullopt;
   return value;
+}
+
+/// A unit an option's value may carry as a suffix (`3deg`, `2.2bar`) and the value of one of
+/// it in the option's own unit (the unit of a bare number).
+struct UnitSuffix {
+  std::string_view suffix;  ///< matched in any case, e.g. "deg"
+  double factor;            ///< e.g. π/180 for degrees where a bare number is radians
+};
+
+/// The finite number `token` spells, bare (in the option's unit, returned as it is) or followed
+/// by one of `units` (spaces allowed between; the longest suffix that matches wins), times that
+/// unit's factor; nullopt for anything else (an unknown suffix, no number, inf, nan).
+[[nodiscard]] inline std::optional<double> ParseFiniteQuantity(std::string_view token,
+                                                               std::span<const UnitSuffix> units) {
+  token = Trim(token);
+  const UnitSuffix* unit = nullptr;
+  for (const UnitSuffix& u : units) {
+    if (u.suffix.size() >= token.size() ||
+        (unit != nullptr && u.suffix.size() <= unit->suffix.size())) {
+      continue;
+    }
+    const std::string_view tail = token.substr(token.size() - u.suffix.size());
+    bool same = true;
+    for (std::size_t i = 0; i < tail.size(); ++i) {
+      same = same && std::tolower(static_cast<unsigned char>(tail[i])) ==
+                         std::tolower(static_cast<unsigned char>(u.suffix[i]));
+    }
+    if (same) unit = &u;
+  }
+  if (unit == nullptr) return ParseFiniteDouble(token);
+  const std::optional<double> value =
+      ParseFiniteDouble(token.substr(0, token.size() - unit->suffix.size()));
+  if (!value) return std::nullopt;
+  const double scaled = unit->factor == 1.0 ? *value : *value * unit->factor;
+  if (!std::isfinite(scaled)) return std::nullopt;
+  return scaled;
 }
 
 }  // namespace omnisteer::cli

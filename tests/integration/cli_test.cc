@@ -131,6 +131,181 @@ TEST(TireCliTest, PressureActsOnAnMf61FileAndIsRefusedForAPac2002One) {
   EXPECT_FALSE(fs::exists(dir / "pac.csv"));
 }
 
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// The shipped robot tyre with `edit` applied to its text: each {from, to} replaced once.
+std::string RobotTyreWith(const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string text = ReadText("data/tyres/robot_10in.tir");
+  for (const auto& [from, to] : edits) {
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos) return "";
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+// The line of `text` (1-based) on which `what` starts.
+int LineOf(const std::string& text, const std::string& what) {
+  const std::size_t at = text.find(what);
+  return at == std::string::npos
+             ? -1
+             : 1 + static_cast<int>(
+                       std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+// the robot tyre written in millimetres (radius 215 mm, stiffness in N/mm, damping in N s/mm,
+// speeds in mm/s) gives the SI file's R0 and its forces, to the 10 digits of the CSV
+TEST(TireCliTest, AFileInMillimetresGivesTheSameTyreAsTheFileInMetres) {
+  const fs::path dir = TempDir("tire_mm");
+  const std::string mm = RobotTyreWith({
+      {"LENGTH                   ='meter'", "LENGTH                   ='mm'"},
+      {"VXLOW                    = 0.1 ", "VXLOW                    = 100 "},
+      {"LONGVL                   = 16.7 ", "LONGVL                   = 16700 "},
+      {"UNLOADED_RADIUS          = 0.215 ", "UNLOADED_RADIUS          = 215 "},
+      {"WIDTH                    = 0.105 ", "WIDTH                    = 105 "},
+      {"RIM_RADIUS               = 0.127 ", "RIM_RADIUS               = 127 "},
+      {"RIM_WIDTH                = 0.0762 ", "RIM_WIDTH                = 76.2 "},
+      {"VERTICAL_STIFFNESS       = 1.0e+005 ", "VERTICAL_STIFFNESS       = 100 "},
+      {"VERTICAL_DAMPING         = 300 ", "VERTICAL_DAMPING         = 0.3 "},
+  });
+  ASSERT_FALSE(mm.empty());
+  std::ofstream(dir / "robot_mm.tir") << mm;
+  const std::string sweep = " --fz 726 --kappa -0.3:0.3:13 --alpha -0.2:0.2:5 --gamma 0.02 --csv ";
+  const Result si = RunCli("tire data/tyres/robot_10in.tir" + sweep + (dir / "si.csv").string());
+  const Result r =
+      RunCli("tire " + (dir / "robot_mm.tir").string() + sweep + (dir / "mm.csv").string());
+  ASSERT_EQ(si.exit_code, 0) << si.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("R0 0.215 m"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  const std::vector<std::string> a = ReadLines(dir / "si.csv");
+  const std::vector<std::string> b = ReadLines(dir / "mm.csv");
+  ASSERT_EQ(a.size(), 66u);
+  EXPECT_EQ(a, b);
+}
+
+// the same 215 in a file in metres: exit 2, naming the file, line, key, value, unit and range
+TEST(TireCliTest, ARadiusOf215MetresIsRefused) {
+  const fs::path dir = TempDir("tire_215");
+  const std::string text =
+      RobotTyreWith({{"UNLOADED_RADIUS          = 0.215 ", "UNLOADED_RADIUS          = 215 "}});
+  ASSERT_FALSE(text.empty());
+  const fs::path tir = dir / "robot_215.tir";
+  std::ofstream(tir) << text;
+  const Result r = RunCli("tire " + tir.string() + " --fz 726 --kappa 0 --alpha 0 --csv " +
+                          (dir / "out.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(tir.string() + ":" + std::to_string(LineOf(text, "UNLOADED_RADIUS")) +
+                          ": [DIMENSION].UNLOADED_RADIUS: found 215 m (`215` with [UNITS] LENGTH "
+                          "= 'meter'), expected 0.02 m to 2.5 m"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out.csv"));
+}
+
+TEST(TireCliTest, AnUnknownUnitIsRefusedNamingTheUnitsItTakes) {
+  const fs::path dir = TempDir("tire_furlong");
+  const std::string text =
+      RobotTyreWith({{"LENGTH                   ='meter'", "LENGTH                   ='furlong'"}});
+  ASSERT_FALSE(text.empty());
+  const fs::path tir = dir / "robot.tir";
+  std::ofstream(tir) << text;
+  const Result r = RunCli("tire " + tir.string() + " --fz 726 --kappa 0 --alpha 0 --csv " +
+                          (dir / "out.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(tir.string() + ":" + std::to_string(LineOf(text, "LENGTH")) +
+                          ": [UNITS].LENGTH: unknown length unit 'furlong', expected one of "
+                          "'meter'"),
+            std::string::npos)
+      << r.output;
+}
+
+// a typo is a warning on stderr naming file, line, key and the nearest known key; the run goes on
+TEST(TireCliTest, ATypoInAKeyIsAWarningAndTheRunGoesOn) {
+  const fs::path dir = TempDir("tire_typo");
+  const std::string text = RobotTyreWith({{"PDX3 ", "PDXX3"}});
+  ASSERT_FALSE(text.empty());
+  const fs::path tir = dir / "robot.tir";
+  std::ofstream(tir) << text;
+  const Result r = RunCli("tire " + tir.string() + " --fz 726 --kappa 0 --alpha 0 --csv " +
+                          (dir / "out.csv").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: " + tir.string() + ":" + std::to_string(LineOf(text, "PDXX3")) +
+                          ": [LONGITUDINAL_COEFFICIENTS].PDXX3: unknown key, ignored; the nearest "
+                          "known key of [LONGITUDINAL_COEFFICIENTS] is PDX3"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out.csv"));
+  // the shipped file gives no warning
+  const Result clean = RunCli("tire data/tyres/robot_10in.tir --fz 726 --kappa 0 --alpha 0 --csv " +
+                              (dir / "clean.csv").string());
+  EXPECT_EQ(clean.exit_code, 0) << clean.output;
+  EXPECT_EQ(clean.output.find("warning"), std::string::npos) << clean.output;
+}
+
+// `--alpha 3deg` is 3·π/180 rad, a range takes a unit on each end, `--gamma` and `--fz` too:
+// the same CSV as the bare SI numbers
+TEST(TireCliTest, UnitSuffixesGiveTheSameRowsAsBareSiNumbers) {
+  const fs::path dir = TempDir("tire_units");
+  const auto csv_of = [&](const std::string& name, const std::string& options) {
+    const std::string csv = (dir / (name + ".csv")).string();
+    const Result r =
+        RunCli("tire data/tyres/robot_10in.tir --kappa 0:0.1:3 " + options + " --csv " + csv);
+    EXPECT_EQ(r.exit_code, 0) << options << "\n" << r.output;
+    return ReadLines(csv);
+  };
+  char alpha[64];
+  std::snprintf(alpha, sizeof alpha, "%.17g:%.17g:5", -4.0 * (M_PI / 180.0), 4.0 * (M_PI / 180.0));
+  char gamma[64];
+  std::snprintf(gamma, sizeof gamma, "%.17g", -1.5 * (M_PI / 180.0));
+  const std::vector<std::string> bare =
+      csv_of("bare", std::string("--fz 726 --alpha ") + alpha + " --gamma " + gamma + " --vx 10");
+  const std::vector<std::string> units =
+      csv_of("units", "--fz 0.726kN --alpha -4deg:4deg:5 --gamma \"-1.5 deg\" --vx 36km/h");
+  ASSERT_EQ(bare.size(), 16u);
+  EXPECT_EQ(units, bare);
+  EXPECT_EQ(SplitNumbers(bare[2])[2], -0.03490658504);  // −2° in radians, 10 digits
+  EXPECT_EQ(csv_of("rad", "--fz 726N --alpha 0.05rad --gamma 0"),
+            csv_of("plain", "--fz 726 --alpha 0.05 --gamma 0"));
+}
+
+TEST(TireCliTest, AnUnknownUnitSuffixIsBadInputNamingTheOption) {
+  const fs::path dir = TempDir("tire_suffix");
+  const Result r =
+      RunCli("tire data/tyres/robot_10in.tir --fz 3kg --kappa 0 --alpha 3dgr --gamma 1grad --csv " +
+             (dir / "out.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  for (const std::string expected :
+       {"--fz: found \"3kg\"; expected a vertical load in [0, 1e7] N; a bare number is N, or "
+        "give a unit: N, kN (e.g. 3kN)",
+        "--alpha: found \"3dgr\"", "a bare number is rad, or give a unit: rad, deg (e.g. 3deg)",
+        "--gamma: found \"1grad\""}) {
+    EXPECT_NE(r.output.find(expected), std::string::npos) << expected << "\n" << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out.csv"));
+  const Result pressure = RunCli(
+      "tire data/tyres/robot_10in.tir --fz 726 --kappa 0 --alpha 0 "
+      "--pressure 2.2atm --csv " +
+      (dir / "out.csv").string());
+  EXPECT_EQ(pressure.exit_code, 2) << pressure.output;
+  EXPECT_NE(pressure.output.find("--pressure: found \"2.2atm\""), std::string::npos)
+      << pressure.output;
+  EXPECT_NE(pressure.output.find("Pa, kPa, bar, psi"), std::string::npos) << pressure.output;
+}
+
+TEST(TireCliTest, HelpNamesTheUnits) {
+  const Result r = RunCli("tire --help");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* expected : {"3deg", "2.2bar", "rad, deg", "Pa, kPa, bar, psi", "[UNITS]"}) {
+    EXPECT_NE(r.output.find(expected), std::string::npos) << expected << "\n" << r.output;
+  }
+}
+
 TEST(KinematicsCliTest, StrafeJsonGivesNinetyDegreesOnEveryWheel) {
   const Result r = RunCli("kinematics --twist 0,1.5,0 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
