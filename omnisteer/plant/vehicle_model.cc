@@ -549,4 +549,29 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
   }
 }
 
+VehicleOutput OutputAtState(const VehicleParams& params, const Road& road,
+                            const VehicleInput& input, double dt,
+                            const VehicleState& state) noexcept {
+  VehicleState next = state;
+  VehicleOutput out;
+  Step(params, road, input, dt, &next, &out, Energies::kSkipped);
+  // the kinematics of the instant itself, not of the step's end
+  const Eigen::Matrix3d r = state.orientation_WB.toRotationMatrix();
+  out.pose.x = state.position_W.x();
+  out.pose.y = state.position_W.y();
+  out.pose.theta = std::atan2(r(1, 0), r(0, 0));
+  out.z = state.position_W.z();
+  out.roll = std::atan2(r(2, 1), r(2, 2));
+  out.pitch = std::atan2(-r(2, 0), std::sqrt(r(2, 1) * r(2, 1) + r(2, 2) * r(2, 2)));
+  out.twist_B = Twist2{state.velocity_B.x(), state.velocity_B.y(), state.angular_velocity_B.z()};
+  out.speed = std::sqrt(state.velocity_B.x() * state.velocity_B.x() +
+                        state.velocity_B.y() * state.velocity_B.y());
+  for (int i = 0; i < out.wheel_count; ++i) {
+    out.wheels[i].steer_angle = state.wheels[i].steer_angle;
+    out.wheels[i].steer_rate = state.wheels[i].steer_rate;
+    out.wheels[i].spin_rate = state.wheels[i].spin_rate;
+  }
+  return out;
+}
+
 }  // namespace omnisteer::plant

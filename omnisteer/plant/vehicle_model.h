@@ -282,6 +282,16 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
           VehicleState* state, VehicleOutput* out,
           Energies energies = Energies::kComputed) noexcept;
 
+/// The output of `state` itself, as the row of a time series at its instant (t = 0 of a run):
+/// the chassis pose, height, roll, pitch, twist and speed and every wheel's steering angle,
+/// steering rate and spin rate are those of `state`; the loads, tyre forces and moments, slips,
+/// applied torques, contact points and the CoG acceleration are those the step from `state`
+/// with `input` computes (its forces act at the instant of `state`; the relaxed slips are the
+/// step's). `state` is not changed; a copy of it is stepped. `dt` as for `Step`.
+[[nodiscard]] VehicleOutput OutputAtState(const VehicleParams& params, const Road& road,
+                                          const VehicleInput& input, double dt,
+                                          const VehicleState& state) noexcept;
+
 /// Effective rolling radius at tyre deflection `deflection` [m] (PAC2002 with BREFF, DREFF,
 /// FREFF: Re = R0 − (Fz0/Cz)·(DREFF·atan(BREFF·ρd) + FREFF·ρd), ρd = ρ·Cz/Fz0; without them
 /// Re = R0 − ρ/3).

@@ -391,6 +391,18 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
             std::max(result.max_abs_body_angle_error_rad, std::abs(command.twist.body_angle.error));
       }
     }
+    if (k == 0 && recorder != nullptr) {
+      // the first row: the initial state at t = 0 with the controller's first command
+      const plant::VehicleOutput initial = plant::OutputAtState(vehicle, *setup.road, input, dt,
+                                                                state);
+      ClosedLoopSample sample;
+      sample.t = 0.0;
+      sample.plant = &initial;
+      sample.controller = &command;
+      sample.reference = tracking ? table.AtTime(0.0) : commanded_reference;
+      sample.cross_track_error = cross_track;
+      recorder->Record(sample);
+    }
     plant::Step(vehicle, *setup.road, input, dt, &state, &output, plant::Energies::kSkipped);
     const double t_end = t + dt;
     AccumulateSummary(summary_params, vehicle, rig, output, rig_out, t_end, &summary_state);

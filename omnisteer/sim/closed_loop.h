@@ -10,6 +10,8 @@
 ///                    input ← cmd (held for the next m plant steps)
 ///   output = plant::Step(vehicle, road, input, plant_step)
 ///   metrics(output, cmd) every plant step; recorder every output_step
+/// The recorder's first sample is the initial state at t = 0 (plant::OutputAtState) with the
+/// controller's first command, taken before the first plant step; the metrics never see it.
 ///
 /// A run ends with one of (ClosedLoopTermination):
 ///   goal_reached     the CoG is within goal_tolerance of the goal and slower than the

@@ -106,6 +106,10 @@ RunSummary RunScenario(const ScenarioSetup& setup, const RunOptions& options, Re
   for (; tick < setup.tick_count; ++tick) {
     const double t = static_cast<double>(tick) * dt;
     const OpenLoopOutput rig = StepOpenLoop(setup.rig, t, state, dt, &rig_state);
+    if (tick == 0 && recorder != nullptr) {
+      // the first row: the initial state at t = 0, with the targets held over the first step
+      recorder->Record(0.0, plant::OutputAtState(vehicle, road, rig.input, dt, state), rig);
+    }
     plant::Step(vehicle, road, rig.input, dt, &state, &output, plant::Energies::kSkipped);
     const double t_end = static_cast<double>(tick + 1) * dt;
     if (!output.finite) {

@@ -5,9 +5,13 @@
 ///
 /// Per tick k (t = k·plant_step):
 ///   rig    = StepOpenLoop(rig_params, t, state)          // torques held over the step
+///   k = 0: recorder->Record(0, OutputAtState(…, state), rig)  // the initial state at t = 0
 ///   output = plant::Step(vehicle, road, rig.input, dt, &state)
 ///   AccumulateSummary(…, output, rig, t + dt)            // every step, never decimated
 ///   every output_step/plant_step ticks (and at the last tick): recorder->Record(t + dt, …)
+/// So the time series starts at t = 0 with the initial state and a run of duration T at output
+/// step h has T/h + 1 rows. The summary is accumulated over the steps' outputs (t = dt … T),
+/// not over the rows: the first row counts in none of its figures.
 /// The run ends when the duration is reached (`kCompleted`), when the plant reports a
 /// non-finite state (`kNonFinite`: that step is recorded too, so the time series ends with it),
 /// or when the wall-clock limit is exceeded (`kWallTimeLimit`, checked every 1000 ticks).
@@ -29,7 +33,8 @@ class Recorder {
   virtual ~Recorder() = default;
   /// Called before the first sample with the vehicle of the run.
   virtual void Begin(const plant::VehicleParams& vehicle) = 0;
-  /// One sample at time `t` [s] (the end of a plant step).
+  /// One sample at time `t` [s]: the initial state at t = 0 (plant::OutputAtState), then the
+  /// end of a plant step.
   virtual void Record(double t, const plant::VehicleOutput& output,
                       const OpenLoopOutput& rig_output) = 0;
   /// Called once after the last sample (also after a non-finite step).

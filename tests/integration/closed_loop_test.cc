@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/core/units.h"
@@ -41,6 +42,25 @@ std::string ReadError(const std::string& yaml, const std::string& name) {
   ADD_FAILURE() << name << ": expected an InputError";
   return "";
 }
+
+// the recorded samples' times and the first sample's state and reference
+class FirstRow final : public sim::ClosedLoopRecorder {
+ public:
+  void Begin(const plant::VehicleParams&) override {}
+  void Record(const sim::ClosedLoopSample& s) override {
+    if (times.empty()) {
+      plant = *s.plant;
+      reference = s.reference;
+      cross_track = s.cross_track_error;
+    }
+    times.push_back(s.t);
+  }
+  void End() override {}
+  std::vector<double> times;
+  plant::VehicleOutput plant;
+  ReferenceSample reference;
+  double cross_track = -1.0;
+};
 
 bool AnyFault(const sim::ClosedLoopSummary& s) {
   for (const control::MonitorEvent& e : s.monitor_events) {
@@ -309,6 +329,42 @@ trajectory: {generator: straight, length: 20}
 inputs: {drive: {type: torque, motor_torque_nm: 5}}
 )";
   EXPECT_THROW((void)sim::ReadScenarioYaml(yaml, "both.yaml", "."), InputError);
+}
+
+TEST(ClosedLoopTest, TheFirstRowIsTheInitialStateAtTimeZero) {
+  // tracking: the robot starts on the table's first user point at its speed
+  const sim::ScenarioSpec spec = sim::ReadScenarioFile("scenarios/thesis/iso3888_2_robot.yaml");
+  const sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
+  FirstRow rec;
+  const sim::ClosedLoopSummary s = sim::RunClosedLoop(setup, &rec);
+  ASSERT_GE(rec.times.size(), 3u);
+  EXPECT_EQ(rec.times[0], 0.0);
+  EXPECT_NEAR(rec.times[1], 0.01, 1e-12);  // then every output_step
+  EXPECT_NEAR(rec.times.back(), s.run.simulated_time_s, 1e-9);
+  const ReferenceRow& start = setup.spec.table.rows()[setup.spec.table.user_rows().front()];
+  EXPECT_EQ(rec.plant.pose.x, start.x);
+  EXPECT_EQ(rec.plant.pose.y, start.y);
+  EXPECT_NEAR(rec.plant.speed, 30.0 / 3.6, 1e-12);
+  EXPECT_EQ(rec.plant.pose.x, setup.initial_state.position_W.x());
+  EXPECT_EQ(rec.reference.t, 0.0);
+  EXPECT_NEAR(rec.reference.x, start.x, 1e-12);
+  EXPECT_NEAR(rec.cross_track, 0.0, 1e-9);  // on the path
+  double load = 0.0;
+  for (int i = 0; i < 4; ++i) load += rec.plant.wheels[i].fz;
+  EXPECT_NEAR(load, setup.vehicle.mass * kGravity, 1e-3 * setup.vehicle.mass * kGravity);
+
+  // a commanded twist from rest at the origin: the duration in output steps, + 1 row
+  const sim::ScenarioSpec step = sim::ReadScenarioFile("scenarios/thesis/steering_step.yaml");
+  FirstRow twist;
+  const sim::ClosedLoopSummary t = sim::RunClosedLoop(sim::MakeClosedLoopScenario(step), &twist);
+  ASSERT_EQ(t.termination, sim::ClosedLoopTermination::kDuration) << t.termination_detail;
+  EXPECT_EQ(twist.times.size(), 8u * 200u + 1u);  // 8 s at 5 ms
+  EXPECT_EQ(twist.times[0], 0.0);
+  EXPECT_NEAR(twist.times.back(), 8.0, 1e-9);
+  EXPECT_EQ(twist.plant.pose.x, 0.0);
+  EXPECT_EQ(twist.plant.pose.y, 0.0);
+  EXPECT_EQ(twist.plant.speed, 0.0);
+  EXPECT_EQ(twist.reference.v, 0.0);
 }
 
 }  // namespace

@@ -329,7 +329,8 @@ TEST(RunCliTest, ANonFiniteStateEndsTheRunWithItsReasonAndKeepsTheTimeSeries) {
     const double end = j["simulated_time_s"];
     EXPECT_GT(end, 0.0) << name;
     EXPECT_LT(end, 5.0) << name;
-    // one row per output step up to the end, the last one with the non-finite values
+    // the initial state at t = 0, then one row per output step up to the end, the last one
+    // with the non-finite values
     std::ifstream csv(out / "timeseries.csv");
     std::string line, last;
     int rows = -1;  // the header
@@ -337,7 +338,7 @@ TEST(RunCliTest, ANonFiniteStateEndsTheRunWithItsReasonAndKeepsTheTimeSeries) {
       if (!line.empty()) last = line;
       ++rows;
     }
-    EXPECT_EQ(rows, static_cast<int>(std::lround(end / 0.01))) << name;
+    EXPECT_EQ(rows, static_cast<int>(std::lround(end / 0.01)) + 1) << name;
     EXPECT_NE(last.find("nan"), std::string::npos) << name << ": " << last;
     EXPECT_EQ(std::stod(last.substr(0, last.find(','))), end) << name;
   }

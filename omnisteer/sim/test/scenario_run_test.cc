@@ -15,14 +15,20 @@ ScenarioSpec Spec(const std::string& text) { return ReadScenarioYaml(text, "s.ya
 class CountingRecorder final : public Recorder {
  public:
   void Begin(const plant::VehicleParams& vehicle) override { wheels = vehicle.wheels.size(); }
-  void Record(double t, const plant::VehicleOutput&, const OpenLoopOutput&) override {
+  void Record(double t, const plant::VehicleOutput& o, const OpenLoopOutput&) override {
+    if (rows == 0) {
+      first_t = t;
+      first = o;
+    }
     last_t = t;
     ++rows;
   }
   void End() override { ended = true; }
   std::size_t wheels = 0;
   int rows = 0;
+  double first_t = -1.0;
   double last_t = -1.0;
+  plant::VehicleOutput first;
   bool ended = false;
 };
 
@@ -33,7 +39,9 @@ TEST(ScenarioRunTest, StandingStillCompletesWithStaticLoadsAndDecimatedOutput) {
   EXPECT_EQ(s.termination, Termination::kCompleted);
   EXPECT_EQ(s.step_count, 1000);
   EXPECT_DOUBLE_EQ(s.simulated_time_s, 1.0);
-  EXPECT_EQ(rec.rows, 100);
+  // t = 0 (the initial state), then every 10 ms up to 1 s
+  EXPECT_EQ(rec.rows, 101);
+  EXPECT_EQ(rec.first_t, 0.0);
   EXPECT_DOUBLE_EQ(rec.last_t, 1.0);
   EXPECT_TRUE(rec.ended);
   EXPECT_EQ(rec.wheels, 4u);
@@ -42,6 +50,35 @@ TEST(ScenarioRunTest, StandingStillCompletesWithStaticLoadsAndDecimatedOutput) {
   EXPECT_EQ(s.wheel_lift_time_s, 0.0);
   EXPECT_LT(s.max_speed_mps, 1e-3);
   EXPECT_GT(s.real_time_factor, 0.0);
+}
+
+TEST(ScenarioRunTest, TheFirstRowIsTheInitialStateAtTimeZero) {
+  const ScenarioSpec spec = Spec(
+      "duration: 0.5\noutput_step: 0.1\ninitial: {x: 3, y: -2, yaw_deg: 30, speed_kmh: 36}\n"
+      "inputs: {drive: {type: speed_servo, speed_kmh: 36}}\n");
+  const ScenarioSetup setup = MakeScenarioSetup(spec);
+  CountingRecorder rec;
+  const RunSummary s = RunScenario(setup, {}, &rec);
+  EXPECT_EQ(rec.rows, 6);  // 0, 0.1, …, 0.5: duration/output_step + 1
+  EXPECT_EQ(rec.first_t, 0.0);
+  // the scenario's initial conditions, exactly
+  EXPECT_EQ(rec.first.pose.x, 3.0);
+  EXPECT_EQ(rec.first.pose.y, -2.0);
+  EXPECT_NEAR(rec.first.pose.theta, DegToRad(30.0), 1e-15);
+  EXPECT_NEAR(rec.first.speed, 10.0, 1e-12);
+  EXPECT_NEAR(rec.first.twist_B.vx, 10.0, 1e-12);
+  EXPECT_EQ(rec.first.twist_B.omega, 0.0);
+  EXPECT_EQ(rec.first.z, setup.initial_state.position_W.z());
+  // settled: the loads carry the weight (m·g within the vertical damping of the first step)
+  double load = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(rec.first.wheels[i].spin_rate, setup.initial_state.wheels[i].spin_rate);
+    load += rec.first.wheels[i].fz;
+  }
+  EXPECT_NEAR(load, setup.vehicle.mass * kGravity, 1e-3 * setup.vehicle.mass * kGravity);
+  EXPECT_EQ(rec.first.wheels_lifted, 0);
+  // the row is not a step: the summary still counts 500 steps from t = 1 ms
+  EXPECT_EQ(s.step_count, 500);
 }
 
 TEST(ScenarioRunTest, SameSpecGivesTheSameSummary) {
