@@ -1,8 +1,10 @@
 // `omnisteer run [SCENARIO.yaml] [-o DIR]`: one scenario through the vehicle model — open loop
 // (`inputs:`, a design study of §3.2) or closed loop (`trajectory:`, the control stack of §4.3);
 // writes DIR/timeseries.csv, DIR/summary.json, DIR/run.json (and DIR/reference.csv in closed
-// loop; io/run_description.h), with --report DIR/report.html, and prints a short summary table
-// (docs/scenario_files.md, docs/design_studies.md, docs/closed_loop.md).
+// loop; io/run_description.h) into a fresh folder that replaces DIR as a whole once every file
+// is written (io/output_folder.h: never a mix with an earlier run, nothing left on failure, a
+// folder that is not a run folder refused), with --report DIR/report.html, and prints a short
+// summary table (docs/scenario_files.md, docs/design_studies.md, docs/closed_loop.md).
 
 #include <fmt/format.h>
 
@@ -12,7 +14,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <thread>
 
 #include "apps/omnisteer/command.h"
@@ -20,6 +21,7 @@
 #include "omnisteer/io/closed_loop_output.h"
 #include "omnisteer/io/csv_writer.h"
 #include "omnisteer/io/json_summary.h"
+#include "omnisteer/io/output_folder.h"
 #include "omnisteer/io/run_description.h"
 #include "omnisteer/report/report_page.h"
 #include "omnisteer/scenario/data_dir.h"
@@ -60,7 +62,9 @@ std::launch BesideTheRun() {
   return std::thread::hardware_concurrency() > 1 ? std::launch::async : std::launch::deferred;
 }
 
-int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec, const fs::path& dir) {
+int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
+                  io::RunOutputFolder& folder) {
+  const fs::path& dir = folder.path();
   sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
   setup.wall_time_limit = o.time_limit;
   // run.json and reference.csv describe the setup, which the run only reads: written while the
@@ -75,11 +79,12 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec, con
   io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle),
                           dir / "summary.json");
   description.get();  // its failure, if any, is thrown here
+  folder.Commit();
   if (!o.quiet) {
     std::fputs(io::FormatClosedLoopSummary(summary).c_str(), stdout);
-    std::printf("  %-34s %s\n", "output", dir.string().c_str());
+    std::printf("  %-34s %s\n", "output", folder.target().string().c_str());
   }
-  if (!o.no_time_series) WriteRunReport(o, dir);
+  if (!o.no_time_series) WriteRunReport(o, folder.target());
   switch (summary.termination) {
     case sim::ClosedLoopTermination::kGoalReached:
     case sim::ClosedLoopTermination::kDuration:
@@ -105,15 +110,11 @@ int Run(const RunCommandOptions& o) {
     file = found->string();
   }
   const sim::ScenarioSpec spec = sim::ReadScenarioFile(file);
-  const fs::path dir = o.output_dir.empty() ? fs::path("out") / spec.name : fs::path(o.output_dir);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    throw InputError("-o", "cannot create the output directory " + dir.string() +
-                               (ec ? ": " + ec.message() : std::string()));
-  }
-
-  if (spec.closed_loop) return RunClosedLoop(o, spec, dir);
+  // the run's files go into a folder of their own, which replaces DIR when they are complete
+  io::RunOutputFolder folder(
+      o.output_dir.empty() ? fs::path("out") / spec.name : fs::path(o.output_dir), "-o");
+  if (spec.closed_loop) return RunClosedLoop(o, spec, folder);
+  const fs::path& dir = folder.path();
 
   const sim::ScenarioSetup setup = sim::MakeScenarioSetup(spec);
   sim::RunOptions options;
@@ -128,12 +129,13 @@ int Run(const RunCommandOptions& o) {
   description.scenario = spec.name;
   description.vehicle = &setup.vehicle;
   io::WriteRunDescription(description, dir);
+  folder.Commit();
 
   if (!o.quiet) {
     std::fputs(sim::FormatSummaryTable(summary).c_str(), stdout);
-    std::printf("  %-34s %s\n", "output", dir.string().c_str());
+    std::printf("  %-34s %s\n", "output", folder.target().string().c_str());
   }
-  if (!o.no_time_series) WriteRunReport(o, dir);
+  if (!o.no_time_series) WriteRunReport(o, folder.target());
   if (summary.termination != sim::Termination::kCompleted) {
     std::fprintf(stderr, "run ended early: %s (%s)\n", sim::TerminationName(summary.termination),
                  summary.termination_detail.c_str());
@@ -157,7 +159,8 @@ CommandRunner RegisterRunCommand(CLI::App& app) {
       "scenario", options->scenario,
       std::string("scenario file (YAML, docs/scenario_files.md); default: ") + kDefaultScenario);
   sub->add_option("-o,--output", options->output_dir,
-                  "output directory (created); default: out/<scenario name>");
+                  "output directory, replaced as a whole by the run's files (created; refused "
+                  "when it holds files that are not a run's); default: out/<scenario name>");
   sub->add_flag("--no-time-series", options->no_time_series,
                 "write only summary.json (no timeseries.csv)");
   sub->add_option("--time-limit", options->time_limit,

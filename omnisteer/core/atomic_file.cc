@@ -31,6 +31,40 @@ void ReplaceFile(const std::filesystem::path& from, const std::filesystem::path&
   std::filesystem::rename(from, to, ec);
 }
 
+void ReplaceFolder(const std::filesystem::path& from, const std::filesystem::path& to,
+                   std::error_code& ec) noexcept {
+  namespace fs = std::filesystem;
+  ec.clear();
+  std::error_code status_ec;
+  const fs::file_type existing = fs::symlink_status(to, status_ec).type();
+  if (existing == fs::file_type::not_found) {
+    fs::rename(from, to, ec);
+    return;
+  }
+  if (existing != fs::file_type::directory) {
+    ec = std::make_error_code(std::errc::not_a_directory);
+    return;
+  }
+  std::error_code ignored;  // a left-over old folder loses nothing of the new one
+#if defined(__linux__) && defined(RENAME_EXCHANGE)
+  if (::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_EXCHANGE) == 0) {
+    fs::remove_all(from, ignored);
+    return;
+  }
+#endif
+  // no exchange: the old folder aside, the new one in, the old one removed (or back on failure)
+  fs::path old = from;
+  old += ".old";
+  fs::rename(to, old, ec);
+  if (ec) return;
+  fs::rename(from, to, ec);
+  if (ec) {
+    fs::rename(old, to, ignored);
+    return;
+  }
+  fs::remove_all(old, ignored);
+}
+
 void WriteTextAtomically(const std::string& text, const std::filesystem::path& path) {
   std::filesystem::path tmp = path;
   tmp += ".tmp";

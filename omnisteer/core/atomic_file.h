@@ -19,6 +19,15 @@ namespace omnisteer {
 void ReplaceFile(const std::filesystem::path& from, const std::filesystem::path& to,
                  std::error_code& ec) noexcept;
 
+/// Moves the complete folder `from` to `to`, replacing a folder `to` that exists as a whole, so
+/// that `to` holds either the old or the new files, never a mix of both. Where the system can,
+/// the two are exchanged in one step and the old folder (now under `from`) is then removed;
+/// elsewhere the old folder is renamed to `from` + ".old" first, the new one moved in, and the
+/// old removed (a reader may then find no `to` for that moment). On failure `to` stays as it
+/// was, `from` keeps the new files and `ec` says why.
+void ReplaceFolder(const std::filesystem::path& from, const std::filesystem::path& to,
+                   std::error_code& ec) noexcept;
+
 /// Writes `text` to `path` atomically (see the file comment); throws std::runtime_error naming
 /// the file when it cannot be created, written or renamed (e.g. a missing folder).
 void WriteTextAtomically(const std::string& text, const std::filesystem::path& path);

@@ -271,6 +271,14 @@ RunFolder ReadRunFolder(const fs::path& dir) {
       Fail(description_path.string(), 0, 0,
            "expected an object with vehicle.wheels (io/run_description.h)");
     }
+    // both files describe one run: a folder mixing two runs' files is refused
+    const std::string described = run.description.value("scenario", std::string());
+    const std::string summarised = run.summary.value("scenario", std::string());
+    if (!described.empty() && !summarised.empty() && described != summarised) {
+      Fail(description_path.string(), 0, 0,
+           "describes the run of scenario '" + described + "', but summary.json is of '" +
+               summarised + "': files of two runs, expected one run's folder (run it again)");
+    }
     if (run.description.value("kind", std::string()) == "closed_loop") run.kind = "closed_loop";
   } else {
     run.notes.push_back(
@@ -278,10 +286,39 @@ RunFolder ReadRunFolder(const fs::path& dir) {
         "shown");
   }
 
-  const fs::path reference_path = dir / "reference.csv";
-  if (fs::exists(reference_path, ec)) {
+  // the reference is the file run.json names (required then); null there: the run has none,
+  // and a reference.csv in the folder is not its own; no run.json or no reference_file key:
+  // reference.csv when there is one
+  std::string reference_name = "reference.csv";
+  bool reference_required = false;
+  if (run.description.is_object() && run.description.contains("reference_file")) {
+    const nlohmann::json& named = run.description["reference_file"];
+    if (named.is_null()) {
+      reference_name.clear();
+    } else if (named.is_string() && !named.get<std::string>().empty() &&
+               fs::path(named.get<std::string>()).filename() ==
+                   fs::path(named.get<std::string>())) {
+      reference_name = named.get<std::string>();
+      reference_required = true;
+    } else {
+      Fail(description_path.string(), 0, 0,
+           "reference_file is " + named.dump() + ", expected null or a file name in the folder");
+    }
+  }
+  const fs::path reference_path =
+      dir / (reference_name.empty() ? std::string("reference.csv") : reference_name);
+  const bool reference_there = fs::exists(reference_path, ec);
+  if (!reference_name.empty() && reference_there) {
     run.reference =
-        ParseReferenceCsv(ReadFile(reference_path, "reference.csv"), reference_path.string());
+        ParseReferenceCsv(ReadFile(reference_path, reference_name), reference_path.string());
+  } else if (reference_required) {
+    Fail(reference_path.string(), 0, 0,
+         "missing: run.json names it as the run's reference (expected the folder to be written "
+         "by `omnisteer run`)");
+  } else if (reference_name.empty() && reference_there) {
+    run.notes.push_back(
+        "reference.csv is not shown: run.json says this run has no reference (the file is not "
+        "this run's)");
   } else if (run.kind == "closed_loop") {
     run.notes.push_back("no reference.csv: the user and intermediate points are not shown");
   }

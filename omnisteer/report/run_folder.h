@@ -6,7 +6,11 @@
 ///   timeseries.csv required — one header row `name[unit],…` whose first column is `t[s]`, then
 ///                  one row of numbers per sample (io/csv_writer.h, io/closed_loop_output.h);
 ///   run.json       optional — the vehicle's geometry, cones and lanes (io/run_description.h);
-///   reference.csv  optional — the reference table `x,y,s,beta,v,t,…,user_point`.
+///   reference.csv  the reference table `x,y,s,beta,v,t,…,user_point`: required when run.json
+///                  names it (`reference_file`), ignored with a note when run.json says the run
+///                  has none (null), optional without run.json or without that key.
+/// summary.json and run.json must be of the same scenario (a folder mixing two runs' files is
+/// refused).
 ///
 /// Every problem is an InputError naming the file, the line and column where it is known, what
 /// was found and what was expected: a missing file, a number that does not parse, a row with

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "omnisteer/core/test/file_text.h"
 #include "tests/integration/cli_runner.h"
@@ -100,6 +101,89 @@ TEST(ReportCliTest, RunWithReportWritesItNextToTheResults) {
   const nlohmann::json data = EmbeddedData(ReadText(dir / "report.html"));
   EXPECT_EQ(data["runs"][0]["kind"], "open_loop");
   EXPECT_TRUE(data["runs"][0]["reference"].is_null());
+}
+
+// the names in `dir`, sorted
+std::vector<std::string> Names(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// A run owns its folder: an open-loop study run into the folder of a closed-loop run leaves
+// only its own files (no reference.csv of the lane change), and the report draws the study
+TEST(ReportCliTest, ARunIntoAnEarlierRunsFolderLeavesOnlyItsOwnFiles) {
+  const fs::path base = TempDir("replaced");
+  const fs::path dir = base / "run";
+  Result r = RunCli("run -q --report -o " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(Names(dir), (std::vector<std::string>{"reference.csv", "report.html", "run.json",
+                                                  "summary.json", "timeseries.csv"}));
+  r = RunCli("run scenarios/design/full_acceleration.yaml -q -o " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(Names(dir), (std::vector<std::string>{"run.json", "summary.json", "timeseries.csv"}));
+  EXPECT_EQ(Names(base), (std::vector<std::string>{"run"}));  // no partial folder left
+  r = RunCli("report " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json data = EmbeddedData(ReadText(dir / "report.html"));
+  ASSERT_EQ(data["runs"].size(), 1u);
+  const nlohmann::json& run = data["runs"][0];
+  EXPECT_EQ(run["name"], "full_acceleration");
+  EXPECT_EQ(run["kind"], "open_loop");
+  EXPECT_TRUE(run["reference"].is_null());
+  // the time series from t = 0: the 20 s study is 20 s long, 20 s / 5 ms + 1 rows
+  EXPECT_EQ(run["duration_s"].get<double>(), 20.0);
+  EXPECT_EQ(run["rows"], 4001);
+  EXPECT_EQ(run["series"]["t"][0].get<double>(), 0.0);
+
+  // a run that fails (a scenario the vehicle model refuses) leaves the earlier run as it was
+  const std::string summary = ReadText(dir / "summary.json");
+  std::ofstream(base / "bad.yaml") << "duration: 1\nvehicle: {mass: -1}\n";
+  r = RunCli("run " + (base / "bad.yaml").string() + " -q -o " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(Names(dir), (std::vector<std::string>{"report.html", "run.json", "summary.json",
+                                                  "timeseries.csv"}));
+  EXPECT_EQ(ReadText(dir / "summary.json"), summary);
+  EXPECT_EQ(Names(base), (std::vector<std::string>{"bad.yaml", "run"}));
+}
+
+// `-o` on a folder of the user's: refused with exit 2 naming it, nothing touched or left
+TEST(ReportCliTest, ARunRefusesAFolderThatIsNotARunFolder) {
+  const fs::path base = TempDir("foreign");
+  const fs::path home = base / "home";
+  fs::create_directories(home / "src");
+  std::ofstream(home / "src" / "main.cc") << "int main() {}\n";
+  std::ofstream(home / "summary.json") << "{\"mine\": 1}\n";
+  Result r = RunCli("run scenarios/design/full_acceleration.yaml -q -o " + home.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("error: -o: " + home.string() +
+                          " is not empty and not a run folder: it holds 'src', which omnisteer "
+                          "run does not write; nothing was changed"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(Names(home), (std::vector<std::string>{"src", "summary.json"}));
+  EXPECT_EQ(ReadText(home / "src" / "main.cc"), "int main() {}\n");
+  EXPECT_EQ(ReadText(home / "summary.json"), "{\"mine\": 1}\n");
+  EXPECT_EQ(Names(base), (std::vector<std::string>{"home"}));
+  // a plain file where the folder should be, and a parent that is a file
+  std::ofstream(base / "file") << "x";
+  r = RunCli("run scenarios/design/full_acceleration.yaml -q -o " + (base / "file").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((base / "file").string() + " exists and is not a folder"),
+            std::string::npos)
+      << r.output;
+  r = RunCli("run scenarios/design/full_acceleration.yaml -q -o " +
+             (base / "file" / "run").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("error: -o: cannot create the output directory " +
+                          (base / "file" / "run").string()),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(Names(base), (std::vector<std::string>{"file", "home"}));
+  EXPECT_EQ(ReadText(base / "file"), "x");
 }
 
 TEST(ReportCliTest, SeveralFoldersAreOverlaidAndNeedAnOutputFile) {

@@ -155,5 +155,50 @@ TEST(RunFolderTest, ReferenceAndDescriptionAreRead) {
   EXPECT_NE(ErrorOf([&] { (void)ReadRunFolder(dir); }).find("run.json"), std::string::npos);
 }
 
+TEST(RunFolderTest, AReferenceRunJsonDoesNotNameIsNotDrawn) {
+  // what an earlier version left: an open-loop run written over a closed-loop one's folder,
+  // whose reference.csv stayed
+  const fs::path dir = Folder("stale_reference");
+  WriteText(dir / "summary.json", kSummary);
+  WriteText(dir / "timeseries.csv", kCsv);
+  WriteText(dir / "run.json",
+            R"({"kind": "open_loop", "scenario": "study", "reference_file": null,
+                "vehicle": {"wheels": []}})");
+  WriteText(dir / "reference.csv", "x,y,t,user_point\n5,5,0,1\n6,6,1,1\n");
+  const RunFolder run = ReadRunFolder(dir);
+  EXPECT_FALSE(run.reference.has_value());
+  ASSERT_EQ(run.notes.size(), 1u);
+  EXPECT_NE(run.notes[0].find("reference.csv is not shown: run.json says this run has no "
+                              "reference"),
+            std::string::npos)
+      << run.notes[0];
+  // named but missing: the folder is incomplete
+  WriteText(dir / "run.json",
+            R"({"kind": "closed_loop", "scenario": "study", "reference_file": "reference.csv",
+                "vehicle": {"wheels": []}})");
+  fs::remove(dir / "reference.csv");
+  const std::string e = ErrorOf([&] { (void)ReadRunFolder(dir); });
+  EXPECT_NE(e.find("reference.csv: missing: run.json names it as the run's reference"),
+            std::string::npos)
+      << e;
+  WriteText(dir / "run.json",
+            R"({"scenario": "study", "reference_file": "../x.csv", "vehicle": {"wheels": []}})");
+  EXPECT_NE(ErrorOf([&] { (void)ReadRunFolder(dir); })
+                .find("reference_file is \"../x.csv\", expected null or a file name"),
+            std::string::npos);
+}
+
+TEST(RunFolderTest, SummaryAndRunJsonOfTwoScenariosAreRefused) {
+  const fs::path dir = Folder("two_runs");
+  WriteText(dir / "summary.json", kSummary);  // scenario "study"
+  WriteText(dir / "timeseries.csv", kCsv);
+  WriteText(dir / "run.json", R"({"scenario": "iso", "vehicle": {"wheels": []}})");
+  const std::string e = ErrorOf([&] { (void)ReadRunFolder(dir); });
+  EXPECT_NE(e.find("run.json: describes the run of scenario 'iso', but summary.json is of "
+                   "'study': files of two runs"),
+            std::string::npos)
+      << e;
+}
+
 }  // namespace
 }  // namespace omnisteer::report
