@@ -344,7 +344,8 @@ TEST(ClosedLoopTest, TheFirstRowIsTheInitialStateAtTimeZero) {
   const ReferenceRow& start = setup.spec.table.rows()[setup.spec.table.user_rows().front()];
   EXPECT_EQ(rec.plant.pose.x, start.x);
   EXPECT_EQ(rec.plant.pose.y, start.y);
-  EXPECT_NEAR(rec.plant.speed, 30.0 / 3.6, 1e-12);
+  EXPECT_EQ(rec.plant.twist_B.vx, setup.initial_state.velocity_B.x());
+  EXPECT_NEAR(rec.plant.speed, 30.0 / 3.6, 1e-6);
   EXPECT_EQ(rec.plant.pose.x, setup.initial_state.position_W.x());
   EXPECT_EQ(rec.reference.t, 0.0);
   EXPECT_NEAR(rec.reference.x, start.x, 1e-12);

@@ -74,5 +74,33 @@ TEST(AtomicFileTest, ReplaceFileReplacesCreatesAndRefusesAFolder) {
   EXPECT_EQ(ReadText(dir / "a.csv"), "two, longer");
 }
 
+TEST(AtomicFileTest, ReplaceFolderSwapsWholeFoldersAndRefusesAFile) {
+  const fs::path dir = test_support::FreshTempDir("atomic_file_replace_folder");
+  std::error_code ec;
+  // no folder there yet: moved into place
+  fs::create_directories(dir / "new");
+  WriteText(dir / "new" / "a.csv", "one");
+  ReplaceFolder(dir / "new", dir / "run", ec);
+  EXPECT_FALSE(ec) << ec.message();
+  EXPECT_EQ(ReadText(dir / "run" / "a.csv"), "one");
+  EXPECT_FALSE(fs::exists(dir / "new"));
+  // a folder there: replaced as a whole, its files that the new one lacks are gone
+  fs::create_directories(dir / "new");
+  WriteText(dir / "new" / "b.csv", "two");
+  ReplaceFolder(dir / "new", dir / "run", ec);
+  EXPECT_FALSE(ec) << ec.message();
+  EXPECT_FALSE(fs::exists(dir / "run" / "a.csv"));
+  EXPECT_EQ(ReadText(dir / "run" / "b.csv"), "two");
+  EXPECT_FALSE(fs::exists(dir / "new"));
+  EXPECT_FALSE(fs::exists(dir / "new.old"));
+  // a file where the folder should be: refused, both stay
+  fs::create_directories(dir / "new");
+  WriteText(dir / "file", "x");
+  ReplaceFolder(dir / "new", dir / "file", ec);
+  EXPECT_TRUE(ec);
+  EXPECT_EQ(ReadText(dir / "file"), "x");
+  EXPECT_TRUE(fs::is_directory(dir / "new"));
+}
+
 }  // namespace
 }  // namespace omnisteer

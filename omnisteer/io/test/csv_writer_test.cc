@@ -44,11 +44,11 @@ TEST(CsvWriterTest, HeaderHasUnitsAndEveryRowEveryChannel) {
     CsvWriter csv(dir / "timeseries.csv");
     const sim::RunSummary s = sim::RunScenario(spec, {}, &csv);
     EXPECT_EQ(s.termination, sim::Termination::kCompleted);
-    EXPECT_EQ(csv.rows(), 100);
+    EXPECT_EQ(csv.rows(), 101);  // t = 0, then every 5 ms
   }
   EXPECT_FALSE(fs::exists(dir / "timeseries.csv.tmp"));
   const std::vector<std::string> lines = Lines(dir / "timeseries.csv");
-  ASSERT_EQ(lines.size(), 101u);
+  ASSERT_EQ(lines.size(), 102u);
   const std::vector<std::string> header = Cells(lines[0]);
   EXPECT_EQ(header[0], "t[s]");
   EXPECT_EQ(header[1], "x[m]");
@@ -56,8 +56,13 @@ TEST(CsvWriterTest, HeaderHasUnitsAndEveryRowEveryChannel) {
   EXPECT_NE(std::find(header.begin(), header.end(), "fz_fl[N]"), header.end());
   EXPECT_NE(std::find(header.begin(), header.end(), "steer_torque_rr[Nm]"), header.end());
   for (std::size_t i = 1; i < lines.size(); ++i) ASSERT_EQ(Cells(lines[i]).size(), header.size());
-  // time column: 5 ms decimation, last row at the duration
-  EXPECT_DOUBLE_EQ(std::stod(Cells(lines[1])[0]), 0.005);
+  // time column: the initial state at t = 0 (x = 0, 10 km/h), 5 ms decimation, last row at the
+  // duration
+  EXPECT_EQ(Cells(lines[1])[0], "0");
+  EXPECT_EQ(Cells(lines[1])[1], "0");
+  EXPECT_NEAR(std::stod(Cells(lines[1])[13]), 10.0 / 3.6, 1e-6);  // speed[m/s]
+  EXPECT_EQ(header[13], "speed[m/s]");
+  EXPECT_DOUBLE_EQ(std::stod(Cells(lines[2])[0]), 0.005);
   EXPECT_DOUBLE_EQ(std::stod(Cells(lines.back())[0]), 0.5);
   // x grows at ≈ 10 km/h
   EXPECT_NEAR(std::stod(Cells(lines.back())[1]), 0.5 * 10.0 / 3.6, 0.01);

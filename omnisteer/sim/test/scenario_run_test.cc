@@ -65,8 +65,10 @@ TEST(ScenarioRunTest, TheFirstRowIsTheInitialStateAtTimeZero) {
   EXPECT_EQ(rec.first.pose.x, 3.0);
   EXPECT_EQ(rec.first.pose.y, -2.0);
   EXPECT_NEAR(rec.first.pose.theta, DegToRad(30.0), 1e-15);
-  EXPECT_NEAR(rec.first.speed, 10.0, 1e-12);
-  EXPECT_NEAR(rec.first.twist_B.vx, 10.0, 1e-12);
+  // the velocity of the initial state (10 m/s along the body x-axis of the settled body)
+  EXPECT_EQ(rec.first.twist_B.vx, setup.initial_state.velocity_B.x());
+  EXPECT_NEAR(rec.first.speed, 10.0, 1e-6);
+  EXPECT_NEAR(rec.first.twist_B.vx, 10.0, 1e-6);
   EXPECT_EQ(rec.first.twist_B.omega, 0.0);
   EXPECT_EQ(rec.first.z, setup.initial_state.position_W.z());
   // settled: the loads carry the weight (m·g within the vertical damping of the first step)
