@@ -118,8 +118,8 @@ RunOutputFolder::RunOutputFolder(fs::path target, std::string option)
   resolved_ = fs::weakly_canonical(absolute, ec);
   if (ec) resolved_ = absolute;
   if (resolved_.filename().empty() || resolved_ == resolved_.root_path()) {
-    throw InputError(option_, target_.string() +
-                                  " is the root folder, expected a folder of the run's own");
+    throw InputError(option_,
+                     target_.string() + " is the root folder, expected a folder of the run's own");
   }
   if (const std::string why = WhyNotARunFolder(resolved_); !why.empty()) {
     throw InputError(option_, why);
@@ -127,13 +127,12 @@ RunOutputFolder::RunOutputFolder(fs::path target, std::string option)
   const fs::path parent = resolved_.parent_path();
   fs::create_directories(parent, ec);
   if (ec || !fs::is_directory(parent)) {
-    throw InputError(option_, "cannot create the output directory " + target_.string() +
-                                  (ec ? ": " + ec.message()
-                                      : ": " + parent.string() + " is not a folder"));
+    throw InputError(option_,
+                     "cannot create the output directory " + target_.string() +
+                         (ec ? ": " + ec.message() : ": " + parent.string() + " is not a folder"));
   }
   // debris of runs into the same folder that were killed before they could clean up
-  const std::string prefix =
-      "." + resolved_.filename().string() + ".partial-" + HostTag() + "-";
+  const std::string prefix = "." + resolved_.filename().string() + ".partial-" + HostTag() + "-";
   for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
     if (LeftByAGoneProcess(it->path().filename().string(), prefix)) {
       std::error_code ignored;

@@ -58,8 +58,8 @@ class RunOutputFolder {
   void Commit();
 
  private:
-  std::filesystem::path target_;   // as given, for messages
-  std::filesystem::path resolved_; // absolute, symbolic links resolved: what is replaced
+  std::filesystem::path target_;    // as given, for messages
+  std::filesystem::path resolved_;  // absolute, symbolic links resolved: what is replaced
   std::filesystem::path partial_;
   std::string option_;
   bool committed_ = false;

@@ -393,8 +393,8 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
     }
     if (k == 0 && recorder != nullptr) {
       // the first row: the initial state at t = 0 with the controller's first command
-      const plant::VehicleOutput initial = plant::OutputAtState(vehicle, *setup.road, input, dt,
-                                                                state);
+      const plant::VehicleOutput initial =
+          plant::OutputAtState(vehicle, *setup.road, input, dt, state);
       ClosedLoopSample sample;
       sample.t = 0.0;
       sample.plant = &initial;

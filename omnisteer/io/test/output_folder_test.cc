@@ -55,8 +55,7 @@ TEST(OutputFolderTest, AnEarlierRunsFolderIsReplacedAsAWholeNeverMixed) {
     RunOutputFolder folder(target, "-o");
     // the files go to a hidden sibling, the earlier run stays whole until the commit
     EXPECT_EQ(folder.path().parent_path(), fs::weakly_canonical(base));
-    EXPECT_EQ(folder.path().filename().string().rfind(".run.partial-", 0), 0u)
-        << folder.path();
+    EXPECT_EQ(folder.path().filename().string().rfind(".run.partial-", 0), 0u) << folder.path();
     WriteText(folder.path() / "run.json", R"({"format": "omnisteer-run", "scenario": "new"})");
     WriteText(folder.path() / "summary.json", "{}");
     EXPECT_EQ(Names(target).size(), 4u);
