@@ -60,9 +60,25 @@ std::launch BesideTheRun() {
   return std::thread::hardware_concurrency() > 1 ? std::launch::async : std::launch::deferred;
 }
 
+// A reference the vehicle cannot drive is still run (a study may ask for more than the motors
+// give, acceleration_braking.yaml), but the run says so first, on stderr: each infeasible finding
+// of the report `validate` prints.
+void WarnIfInfeasible(const sim::ScenarioSpec& spec, const sim::ClosedLoopSetup& setup) {
+  if (setup.spec.command) return;
+  const FeasibilityReport report = sim::CheckScenarioFeasibility(spec, setup.spec.table);
+  if (report.feasible()) return;
+  std::fprintf(stderr,
+               "warning: the reference is infeasible for this vehicle (omnisteer validate prints "
+               "the whole report); running it anyway:\n");
+  for (const Finding& f : report.findings) {
+    if (f.severity == Severity::kInfeasible) std::fprintf(stderr, "  %s\n", f.message.c_str());
+  }
+}
+
 int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec, const fs::path& dir) {
   sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
   setup.wall_time_limit = o.time_limit;
+  WarnIfInfeasible(spec, setup);
   // run.json and reference.csv describe the setup, which the run only reads: written while the
   // loop runs
   std::future<void> description = std::async(BesideTheRun(), [&setup, &spec, &dir] {

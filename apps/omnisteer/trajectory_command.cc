@@ -1,7 +1,8 @@
 // `omnisteer trajectory FILE.yaml [--csv OUT.csv] [--cones OUT.csv]`: builds the reference
 // trajectory (matrix M, §4.3.2) of a waypoint file or of a file with a `trajectory:` section
 // (waypoint forms or a manoeuvre generator, §4.4), writes it as CSV and prints the feasibility
-// report; `--cones` writes the ISO 3888-2 cone layout of an `iso3888_2` generator.
+// report for the thesis robot (a file without a vehicle; `validate` checks a scenario's own);
+// `--cones` writes the ISO 3888-2 cone layout of an `iso3888_2` generator.
 
 #include <fmt/format.h>
 
@@ -122,6 +123,10 @@ CommandRunner RegisterTrajectoryCommand(CLI::App& app) {
           t.lane_width[0], t.lane_width[1], t.lane_width[2], t.lane_centre_y[0], t.lane_centre_y[1],
           t.lane_centre_y[2], t.cones.size());
     }
+    fmt::print(
+        "vehicle: the thesis robot (top speed {:.3f} m/s; `omnisteer validate` checks a "
+        "scenario's own vehicle)\n",
+        options.vehicle.max_wheel_speed * options.vehicle.wheel_radius);
     fmt::print("{}", report.ToString());
     return report.feasible() ? kExitOk : kExitLimitExceeded;
   };

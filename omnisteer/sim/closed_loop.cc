@@ -105,6 +105,44 @@ WheelLayout VehicleLayout(const plant::VehicleParams& vehicle, WheelLayout base)
   return base;
 }
 
+VehicleLimits VehicleLimitsOf(const plant::VehicleParams& vehicle,
+                              std::shared_ptr<const plant::Road> road) {
+  VehicleLimits limits;
+  limits.mass = vehicle.mass;
+  limits.cog_height = vehicle.cog_height;
+  limits.gravity = vehicle.gravity;
+  const std::size_t n = vehicle.wheels.size();
+  double deflection = 0.0;
+  double spin_inertia = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    deflection += vehicle.derived.static_deflection[i];
+    spin_inertia += vehicle.derived.spin_inertia[i];
+  }
+  deflection /= static_cast<double>(std::max<std::size_t>(1, n));
+  limits.wheel_radius = plant::EffectiveRollingRadius(vehicle, deflection);
+  limits.spin_inertia = spin_inertia;
+  const plant::MotorParams& m = vehicle.motor;
+  limits.motor_peak_torque = m.peak_torque;
+  limits.gear_ratio = m.gear_ratio;
+  limits.gear_efficiency = m.gear_efficiency;
+  limits.base_wheel_speed = m.base_wheel_speed;
+  limits.max_wheel_speed = m.max_wheel_speed;
+  limits.regenerative = m.regenerative;
+  limits.brake_torque = vehicle.brake.max_torque;
+  limits.rolling_resistance_arm = vehicle.derived.rolling_resistance_arm;
+  limits.air_drag_area = vehicle.air_drag_area;
+  limits.air_density = vehicle.air_density;
+  limits.tyre_friction_x = vehicle.derived.peak_friction_x;
+  limits.tyre_friction_y = vehicle.derived.peak_friction_y;
+  if (road) {
+    limits.road_mu = road->UniformSample().mu;
+    if (!road->IsUniform()) {
+      limits.road_mu_at = [road](double x, double y) { return road->At(x, y).mu; };
+    }
+  }
+  return limits;
+}
+
 std::vector<ConeWindow> MakeConeWindows(const Iso3888Track& track) {
   std::vector<ConeWindow> windows(track.cones.size());
   for (std::size_t i = 0; i < track.cones.size(); ++i) {

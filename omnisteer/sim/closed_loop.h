@@ -37,6 +37,7 @@
 #include "omnisteer/sim/open_loop.h"
 #include "omnisteer/sim/sensors.h"
 #include "omnisteer/sim/summary.h"
+#include "omnisteer/trajectory/feasibility.h"
 #include "omnisteer/trajectory/generators.h"
 #include "omnisteer/trajectory/reference_table.h"
 
@@ -70,6 +71,16 @@ struct Footprint {
 /// the first wheel (the layout has one range for all); the rest of `base` (wheel radius, hold
 /// speed) as it is. The controller and the feasibility check see the vehicle through this.
 [[nodiscard]] WheelLayout VehicleLayout(const plant::VehicleParams& vehicle, WheelLayout base);
+
+/// The vehicle as the feasibility check sees it (VehicleLimits), from a made `vehicle`
+/// (MakeVehicleParams) on `road`: its mass, CoG height, gravity, motor (torque–speed curve, gear,
+/// efficiency, regeneration), brake and air drag; the wheel radius Re of the tyre at the mean
+/// static deflection (as the motion controller's layout has it); Σ over the wheels of the spin
+/// inertia with the reflected rotor; the tyre's rolling-resistance arm R0·QSY1·LMY and peak
+/// friction PDX1·LMUX, PDY1·LMUY; the road's μ, read at each contact point unless the road is
+/// uniform (Road::IsUniform). `road` is kept by the result.
+[[nodiscard]] VehicleLimits VehicleLimitsOf(const plant::VehicleParams& vehicle,
+                                            std::shared_ptr<const plant::Road> road);
 
 /// A commanded body twist instead of a reference (the thesis's steering-angle and wheel-speed
 /// tests, §4.4.1–4.4.2): the motion controller alone (control::StepTwist). The CoG velocity has

@@ -20,6 +20,8 @@ FeasibilityReport CheckScenarioFeasibility(const ScenarioSpec& spec, const Refer
         spec.closed_loop->trajectory.lateral_acceleration_limit_g * kGravity;
   }
   options.layout = VehicleLayout(spec.vehicle, options.layout);
+  options.vehicle = VehicleLimitsOf(plant::MakeVehicleParams(spec.vehicle),
+                                    std::make_shared<const plant::Road>(spec.road));
   return CheckFeasibility(table, options);
 }
 

@@ -16,7 +16,8 @@ namespace omnisteer::sim {
 [[nodiscard]] ClosedLoopSetup MakeClosedLoopScenario(const ScenarioSpec& spec);
 
 /// The feasibility report of a closed-loop scenario's reference for its vehicle (wheel positions,
-/// stops, the trajectory's lateral-acceleration limit).
+/// stops, the trajectory's lateral-acceleration limit; mass, motors, brakes, tyre and the road's
+/// friction through VehicleLimitsOf). Throws InputError when the vehicle or road is invalid.
 [[nodiscard]] FeasibilityReport CheckScenarioFeasibility(const ScenarioSpec& spec,
                                                          const ReferenceTable& table);
 

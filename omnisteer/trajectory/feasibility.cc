@@ -1,5 +1,6 @@
 #include "omnisteer/trajectory/feasibility.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,7 +13,7 @@ namespace omnisteer {
 namespace {
 
 std::string Format(const char* format, auto... args) {
-  char buf[512];
+  char buf[1024];
   std::snprintf(buf, sizeof buf, format, args...);
   return buf;
 }
@@ -300,7 +301,367 @@ void CheckBodyYaw(const ReferenceTable& table, FeasibilityReport& report) {
   }
 }
 
+
+// --- the vehicle checks ----------------------------------------------------------------------
+
+// one wheel of one row
+struct WheelLoad {
+  double fz = 0.0;      // load [N]
+  double f_long = 0.0;  // its share of the body force along its rolling direction [N]
+  double f_lat = 0.0;   // … across it [N]
+  double rate = 0.0;    // |v_i|/Re [rad/s]
+  double mu = 0.0;      // road friction at its contact point
+  double use = 0.0;     // share of its friction ellipse used
+};
+
+// what the vehicle checks see of one row
+struct VehicleRow {
+  double v = 0.0;             // speed along the path [m/s]
+  double a = 0.0;             // acceleration along the path [m/s²]
+  Vector2 a_B{0.0, 0.0};      // CoG acceleration in B [m/s²]
+  double resistance = 0.0;    // rolling resistance + drag along the path [N]
+  double tractive = 0.0;      // force the wheels must drive (> 0) or brake (< 0) [N]
+  double drive_limit = 0.0;   // the motors' Σ drive force at the wheel rates [N]
+  double brake_limit = 0.0;   // the brakes' and regenerating motors' Σ braking force [N]
+  double mean_motor = 0.0;    // mean motor-side torque limit over the wheels [N m]
+  int fastest = 0;            // wheel with the highest rate
+  int lightest = 0;           // wheel with the lowest load
+  int most_used = -1;         // wheel using the most of its ellipse (−1: a wheel lifts)
+  std::vector<WheelLoad> wheels;
+};
+
+// per-vehicle constants of the checks
+struct VehicleContext {
+  const VehicleLimits* vehicle = nullptr;
+  const WheelLayout* layout = nullptr;
+  Eigen::Matrix3d statics_inverse = Eigen::Matrix3d::Identity();  // of Σ (1, x, y)ᵀ(1, x, y)
+  std::vector<double> static_load;                                // Fz_i at rest [N]
+  double effective_mass = 0.0;  // m + ΣJ/Re² [kg]
+  double rolling_force = 0.0;   // Σ arm·Fz_i/Re = arm·m·g/Re [N]
+};
+
+// the rigid-plane statics of the plant: Fz_i = a + b·x_i + c·y_i with ΣFz = m·g,
+// Σx_i·Fz_i = −h·F_x, Σy_i·Fz_i = −h·F_y (moments about the CoG of the tyre forces at the road)
+Eigen::Vector3d LoadPlane(const VehicleContext& c, const Vector2& force_B) {
+  const VehicleLimits& veh = *c.vehicle;
+  const Eigen::Vector3d rhs(veh.mass * veh.gravity, -veh.cog_height * force_B.x(),
+                            -veh.cog_height * force_B.y());
+  return c.statics_inverse * rhs;
+}
+
+VehicleContext MakeVehicleContext(const VehicleLimits& vehicle, const WheelLayout& layout) {
+  VehicleContext c;
+  c.vehicle = &vehicle;
+  c.layout = &layout;
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  for (const Vector2& p : layout.positions_B) {
+    const Eigen::Vector3d row(1.0, p.x(), p.y());
+    a += row * row.transpose();
+  }
+  c.statics_inverse = a.inverse();
+  const Eigen::Vector3d plane = LoadPlane(c, Vector2(0.0, 0.0));
+  for (const Vector2& p : layout.positions_B) {
+    c.static_load.push_back(plane(0) + plane(1) * p.x() + plane(2) * p.y());
+  }
+  const double r = vehicle.wheel_radius;
+  c.effective_mass = vehicle.mass + vehicle.spin_inertia / (r * r);
+  c.rolling_force = vehicle.rolling_resistance_arm * vehicle.mass * vehicle.gravity / r;
+  return c;
+}
+
+void EvaluateVehicleRow(const VehicleContext& c, const ReferenceTable& table,
+                        const ReferenceRow& row, VehicleRow* out) {
+  const VehicleLimits& veh = *c.vehicle;
+  const WheelLayout& layout = *c.layout;
+  const std::size_t n = layout.positions_B.size();
+  const double r = veh.wheel_radius;
+  out->wheels.resize(n);
+  out->v = row.v;
+  out->a = row.a;
+  // a along the path, v²κ across it; the path tangent is at β from body x
+  const double cb = std::cos(row.beta);
+  const double sb = std::sin(row.beta);
+  const double a_n = row.v * row.v * row.curvature;
+  out->a_B = Vector2(row.a * cb - a_n * sb, row.a * sb + a_n * cb);
+  const double drag = 0.5 * veh.air_density * veh.air_drag_area * row.v * row.v;
+  out->resistance = c.rolling_force + drag;
+  out->tractive = c.effective_mass * row.a + out->resistance;
+  // the tyres carry the body's inertia force and the drag (the rolling resistance is a moment)
+  const Vector2 force_B = veh.mass * out->a_B + drag * Vector2(cb, sb);
+  const Eigen::Vector3d plane = LoadPlane(c, force_B);
+  const double weight = veh.mass * veh.gravity;
+  const Twist2 twist = BodyTwist(table, row);
+  const double yaw = std::atan2(row.ty, row.tx) - row.beta;
+  const double cy = std::cos(yaw);
+  const double sy = std::sin(yaw);
+  const double motor_gain = veh.gear_ratio * veh.gear_efficiency / r;
+  const double regen_gain = veh.regenerative ? veh.gear_ratio / veh.gear_efficiency / r : 0.0;
+  out->drive_limit = 0.0;
+  out->brake_limit = 0.0;
+  out->mean_motor = 0.0;
+  out->fastest = 0;
+  out->lightest = 0;
+  out->most_used = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector2& p = layout.positions_B[i];
+    WheelLoad& w = out->wheels[i];
+    w.fz = plane(0) + plane(1) * p.x() + plane(2) * p.y();
+    // the wheel centre's velocity in B: v_B + ω × r_i
+    const Vector2 v_i(twist.vx - twist.omega * p.y(), twist.vy + twist.omega * p.x());
+    const double speed = v_i.norm();
+    w.rate = speed / r;
+    const double torque = MotorTorqueAt(veh, w.rate);
+    out->mean_motor += torque / static_cast<double>(n);
+    out->drive_limit += torque * motor_gain;
+    out->brake_limit += veh.brake_torque / r + torque * regen_gain;
+    // the share of the body force in proportion to the load, in the wheel's rolling direction
+    // (at a standstill: along the force, the wheel steers into it)
+    const Vector2 share = w.fz > 0.0 ? Vector2(force_B * (w.fz / weight)) : Vector2(0.0, 0.0);
+    Vector2 e(1.0, 0.0);
+    if (speed > 1e-9) {
+      e = v_i / speed;
+    } else if (share.norm() > 0.0) {
+      e = share / share.norm();
+    }
+    w.f_long = share.dot(e);
+    w.f_lat = e.x() * share.y() - e.y() * share.x();
+    w.mu = veh.road_mu_at ? veh.road_mu_at(row.x + cy * p.x() - sy * p.y(),
+                                           row.y + sy * p.x() + cy * p.y())
+                          : veh.road_mu;
+    const double demand =
+        std::hypot(w.f_long / veh.tyre_friction_x, w.f_lat / veh.tyre_friction_y);
+    const double capacity = w.mu * w.fz;
+    w.use = demand == 0.0 ? 0.0 : (capacity > 0.0 ? demand / capacity : HUGE_VAL);
+    const WheelLoad& fastest = out->wheels[static_cast<std::size_t>(out->fastest)];
+    if (w.rate > fastest.rate) out->fastest = static_cast<int>(i);
+    if (w.fz < out->wheels[static_cast<std::size_t>(out->lightest)].fz) {
+      out->lightest = static_cast<int>(i);
+    }
+    if (w.use > out->wheels[static_cast<std::size_t>(out->most_used)].use) {
+      out->most_used = static_cast<int>(i);
+    }
+  }
+  if (out->wheels[static_cast<std::size_t>(out->lightest)].fz <= 0.0) out->most_used = -1;
+}
+
+// the statics Σ (1, x, y)ᵀ(1, x, y) are regular: three wheels not on one line
+bool WheelsCarryTheBody(const WheelLayout& layout) {
+  const std::vector<Vector2>& p = layout.positions_B;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      for (std::size_t k = j + 1; k < p.size(); ++k) {
+        const Vector2 a = p[j] - p[i];
+        const Vector2 b = p[k] - p[i];
+        if (std::abs(a.x() * b.y() - a.y() * b.x()) > 1e-6) return true;  // area [m²]
+      }
+    }
+  }
+  return false;
+}
+
+std::string WheelName(const WheelLayout& layout, int wheel) {
+  return layout.names.size() > static_cast<std::size_t>(wheel)
+             ? layout.names[static_cast<std::size_t>(wheel)]
+             : std::to_string(wheel);
+}
+
+// "waypoint 0 -> 1 (s = 1.800 m, t = 0.400 s)"
+std::string RowName(const ReferenceRow& row, int segment) {
+  return Format("%s (s = %.3f m, t = %.3f s)", SegmentName(segment).c_str(), row.s, row.t);
+}
+
+void CheckVehicle(const ReferenceTable& table, const FeasibilityOptions& options,
+                  FeasibilityReport& report) {
+  const VehicleLimits& veh = options.vehicle;
+  const WheelLayout& layout = options.layout;
+  const VehicleContext context = MakeVehicleContext(veh, layout);
+  const std::size_t segments = table.segments().size();
+  const std::vector<ReferenceRow>& rows = table.rows();
+  // the worst row of each check in each segment, as a row index and its ranking value
+  struct WorstRow {
+    bool set = false;
+    double rank = 0.0;
+    std::size_t row = 0;
+    void Offer(double value, std::size_t k) {
+      if (!set || value > rank) *this = {true, value, k};
+    }
+  };
+  std::vector<WorstRow> top(segments), wheel_top(segments), drive(segments), brake(segments),
+      lift(segments), friction(segments);
+  VehicleRow v;
+  bool first = true;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const ReferenceRow& row = rows[k];
+    if (row.padding || row.segment < 0) continue;
+    const std::size_t seg = std::min(static_cast<std::size_t>(row.segment), segments - 1);
+    EvaluateVehicleRow(context, table, row, &v);
+    const WheelLoad& fastest = v.wheels[static_cast<std::size_t>(v.fastest)];
+    const WheelLoad& lightest = v.wheels[static_cast<std::size_t>(v.lightest)];
+    report.peak_wheel_speed = std::max(report.peak_wheel_speed, fastest.rate);
+    report.min_wheel_load = first ? lightest.fz : std::min(report.min_wheel_load, lightest.fz);
+    first = false;
+    const double body_rate = std::abs(v.v) / veh.wheel_radius;
+    if (body_rate > veh.max_wheel_speed) {
+      top[seg].Offer(body_rate, k);
+    } else if (fastest.rate > veh.max_wheel_speed) {
+      wheel_top[seg].Offer(fastest.rate, k);
+    }
+    if (body_rate <= veh.max_wheel_speed && v.tractive > 0.0) {
+      // above the top speed the motors give nothing: the top-speed finding says it
+      const double use = v.drive_limit > 0.0 ? v.tractive / v.drive_limit : HUGE_VAL;
+      report.peak_drive_use = std::max(report.peak_drive_use, use);
+      if (use > 1.0) drive[seg].Offer(use, k);
+    }
+    if (v.tractive < 0.0) {
+      const double use = v.brake_limit > 0.0 ? -v.tractive / v.brake_limit : HUGE_VAL;
+      report.peak_brake_use = std::max(report.peak_brake_use, use);
+      if (use > 1.0) brake[seg].Offer(use, k);
+    }
+    if (v.most_used < 0) {
+      lift[seg].Offer(-lightest.fz, k);
+      continue;
+    }
+    const double use = v.wheels[static_cast<std::size_t>(v.most_used)].use;
+    report.peak_friction_use = std::max(report.peak_friction_use, use);
+    if (use > 1.0) friction[seg].Offer(use, k);
+  }
+  report.vehicle_checked = !first;
+
+  const double r = veh.wheel_radius;
+  const int n = static_cast<int>(layout.positions_B.size());
+  for (std::size_t i = 0; i < segments; ++i) {
+    const int wp = static_cast<int>(i);
+    auto add = [&](FindingKind kind, const WorstRow& w, double value, double limit, int wheel,
+                   std::string message) {
+      Finding f{Severity::kInfeasible, kind, wp, value, limit, rows[w.row].t, wheel,
+                std::move(message), rows[w.row].s};
+      report.findings.push_back(std::move(f));
+    };
+    if (top[i].set) {
+      const ReferenceRow& row = rows[top[i].row];
+      add(FindingKind::kTopSpeed, top[i], top[i].rank, veh.max_wheel_speed, -1,
+          Format("%s: speed %.3f m/s needs a wheel speed of %.2f rad/s; the motors reach at most "
+                 "%.3f m/s (wheel speed limit %.2f rad/s x %.4f m)",
+                 RowName(row, wp).c_str(), row.v, top[i].rank, veh.max_wheel_speed * r,
+                 veh.max_wheel_speed, r));
+    }
+    if (wheel_top[i].set) {
+      const ReferenceRow& row = rows[wheel_top[i].row];
+      EvaluateVehicleRow(context, table, row, &v);
+      const WheelLoad& w = v.wheels[static_cast<std::size_t>(v.fastest)];
+      add(FindingKind::kWheelTopSpeed, wheel_top[i], w.rate, veh.max_wheel_speed, v.fastest,
+          Format("%s: at %.3f m/s wheel %s rolls at %.3f m/s (%.2f rad/s), beyond the motors' "
+                 "top wheel speed %.2f rad/s: its motor gives no torque there, the others drive",
+                 RowName(row, wp).c_str(), row.v, WheelName(layout, v.fastest).c_str(),
+                 w.rate * r, w.rate, veh.max_wheel_speed));
+      report.findings.back().severity = Severity::kWarning;
+    }
+    if (drive[i].set) {
+      const ReferenceRow& row = rows[drive[i].row];
+      EvaluateVehicleRow(context, table, row, &v);
+      add(FindingKind::kDriveForce, drive[i], v.tractive, v.drive_limit, -1,
+          Format("%s: longitudinal acceleration %.3f m/s^2 at %.3f m/s needs %.4g N of drive "
+                 "force (%.1f kg with the wheels' spin inertia x %.3f m/s^2 + %.1f N rolling "
+                 "and air resistance); the motors give at most %.4g N at %.3f m/s (%d x %.2f N m "
+                 "x gear %.2f x efficiency %.2f / %.4f m)",
+                 RowName(row, wp).c_str(), row.a, row.v, v.tractive, context.effective_mass,
+                 row.a, v.resistance, v.drive_limit, row.v, n, v.mean_motor, veh.gear_ratio,
+                 veh.gear_efficiency, r));
+    }
+    if (brake[i].set) {
+      const ReferenceRow& row = rows[brake[i].row];
+      EvaluateVehicleRow(context, table, row, &v);
+      const std::string parts =
+          veh.regenerative
+              ? Format("%d x (%.1f N m brake + %.2f N m x gear %.2f / efficiency %.2f "
+                       "regenerating) / %.4f m",
+                       n, veh.brake_torque, v.mean_motor, veh.gear_ratio, veh.gear_efficiency, r)
+              : Format("%d x %.1f N m brake / %.4f m; the motors do not regenerate", n,
+                       veh.brake_torque, r);
+      add(FindingKind::kBrakeForce, brake[i], -v.tractive, v.brake_limit, -1,
+          Format("%s: deceleration %.3f m/s^2 at %.3f m/s needs %.4g N of braking force "
+                 "(%.1f kg with the wheels' spin inertia x %.3f m/s^2 - %.1f N rolling and air "
+                 "resistance); the brakes and motors give at most %.4g N (%s)",
+                 RowName(row, wp).c_str(), -row.a, row.v, -v.tractive, context.effective_mass,
+                 -row.a, v.resistance, v.brake_limit, parts.c_str()));
+    }
+    if (lift[i].set) {
+      const ReferenceRow& row = rows[lift[i].row];
+      EvaluateVehicleRow(context, table, row, &v);
+      const WheelLoad& w = v.wheels[static_cast<std::size_t>(v.lightest)];
+      add(FindingKind::kWheelLift, lift[i], w.fz, 0.0, v.lightest,
+          Format("%s: wheel %s lifts off: its load would be %.4g N (%.1f N at rest) under the "
+                 "load transfer of %.3f m/s^2 along and %.3f m/s^2 across the body at a CoG "
+                 "height of %.4f m",
+                 RowName(row, wp).c_str(), WheelName(layout, v.lightest).c_str(), w.fz,
+                 context.static_load[static_cast<std::size_t>(v.lightest)], v.a_B.x(),
+                 v.a_B.y(), veh.cog_height));
+    }
+    if (friction[i].set) {
+      const ReferenceRow& row = rows[friction[i].row];
+      EvaluateVehicleRow(context, table, row, &v);
+      const WheelLoad& w = v.wheels[static_cast<std::size_t>(v.most_used)];
+      add(FindingKind::kFriction, friction[i], w.use, 1.0, v.most_used,
+          Format("%s: wheel %s needs %.1f N of tyre force (%.1f N along, %.1f N across its "
+                 "rolling direction) at a load of %.1f N: %.0f %% of its friction (road mu "
+                 "%.3f x tyre %.3f along / %.3f across); body acceleration %.3f m/s^2 along and "
+                 "%.3f m/s^2 across the path at %.3f m/s",
+                 RowName(row, wp).c_str(), WheelName(layout, v.most_used).c_str(),
+                 std::hypot(w.f_long, w.f_lat), w.f_long, w.f_lat, w.fz, 100.0 * w.use, w.mu,
+                 veh.tyre_friction_x, veh.tyre_friction_y, row.a,
+                 row.v * row.v * row.curvature, row.v));
+    }
+  }
+}
+
 }  // namespace
+
+double MotorTorqueAt(const VehicleLimits& vehicle, double wheel_rate) noexcept {
+  const double w = std::abs(wheel_rate);
+  // beyond the top speed (and NaN) no torque; constant power above the base speed
+  if (!(w <= vehicle.max_wheel_speed)) return 0.0;
+  if (w <= vehicle.base_wheel_speed) return vehicle.motor_peak_torque;
+  return vehicle.motor_peak_torque * vehicle.base_wheel_speed / w;
+}
+
+std::vector<std::string> ValidateVehicleLimits(const VehicleLimits& vehicle) {
+  std::vector<std::string> problems;
+  auto expect = [&problems](bool ok, const char* key, double found, const char* expected) {
+    if (!ok) problems.push_back(Format("vehicle.%s: found %g, expected %s", key, found, expected));
+  };
+  auto finite = [](double x) { return std::isfinite(x); };
+  const VehicleLimits& v = vehicle;
+  expect(finite(v.mass) && v.mass > 0.0, "mass", v.mass, "> 0 [kg]");
+  expect(finite(v.cog_height) && v.cog_height >= 0.0, "cog_height", v.cog_height, ">= 0 [m]");
+  expect(finite(v.gravity) && v.gravity > 0.0, "gravity", v.gravity, "> 0 [m/s^2]");
+  expect(finite(v.wheel_radius) && v.wheel_radius > 0.0, "wheel_radius", v.wheel_radius,
+         "> 0 [m]");
+  expect(finite(v.spin_inertia) && v.spin_inertia >= 0.0, "spin_inertia", v.spin_inertia,
+         ">= 0 [kg m^2]");
+  expect(finite(v.motor_peak_torque) && v.motor_peak_torque >= 0.0, "motor_peak_torque",
+         v.motor_peak_torque, ">= 0 [N m]");
+  expect(finite(v.gear_ratio) && v.gear_ratio > 0.0, "gear_ratio", v.gear_ratio, "> 0");
+  expect(finite(v.gear_efficiency) && v.gear_efficiency > 0.0 && v.gear_efficiency <= 1.0,
+         "gear_efficiency", v.gear_efficiency, "in (0, 1]");
+  expect(finite(v.base_wheel_speed) && v.base_wheel_speed > 0.0, "base_wheel_speed",
+         v.base_wheel_speed, "> 0 [rad/s]");
+  expect(finite(v.max_wheel_speed) && v.max_wheel_speed >= v.base_wheel_speed, "max_wheel_speed",
+         v.max_wheel_speed, ">= base_wheel_speed [rad/s]");
+  expect(finite(v.brake_torque) && v.brake_torque >= 0.0, "brake_torque", v.brake_torque,
+         ">= 0 [N m]");
+  expect(finite(v.rolling_resistance_arm) && v.rolling_resistance_arm >= 0.0,
+         "rolling_resistance_arm", v.rolling_resistance_arm, ">= 0 [m]");
+  expect(finite(v.air_drag_area) && v.air_drag_area >= 0.0, "air_drag_area", v.air_drag_area,
+         ">= 0 [m^2]");
+  expect(finite(v.air_density) && v.air_density >= 0.0, "air_density", v.air_density,
+         ">= 0 [kg/m^3]");
+  expect(finite(v.tyre_friction_x) && v.tyre_friction_x > 0.0, "tyre_friction_x",
+         v.tyre_friction_x, "> 0");
+  expect(finite(v.tyre_friction_y) && v.tyre_friction_y > 0.0, "tyre_friction_y",
+         v.tyre_friction_y, "> 0");
+  expect(finite(v.road_mu) && v.road_mu >= 0.0, "road_mu", v.road_mu, ">= 0");
+  return problems;
+}
 
 bool FeasibilityReport::feasible() const {
   return std::none_of(findings.begin(), findings.end(),
@@ -321,6 +682,14 @@ std::string FeasibilityReport::ToString() const {
       peak_lateral_waypoint >= 0 ? SegmentName(peak_lateral_waypoint).c_str() : "-",
       RadToDeg(max_abs_steer_angle), max_steering_rate,
       min_icr_distance < 0.0 ? "- (no rotation)" : Format("%.3f m", min_icr_distance).c_str());
+  if (vehicle_checked) {
+    out += Format(
+        "vehicle: wheel speed up to %.2f rad/s, drive force up to %.0f %% of the motors', "
+        "braking up to %.0f %% of the brakes' and motors', friction up to %.0f %%, lowest wheel "
+        "load %.1f N\n",
+        peak_wheel_speed, 100.0 * peak_drive_use, 100.0 * peak_brake_use,
+        100.0 * peak_friction_use, min_wheel_load);
+  }
   out += feasible() ? "verdict: feasible\n" : "verdict: infeasible (a limit is exceeded)\n";
   return out;
 }
@@ -328,17 +697,27 @@ std::string FeasibilityReport::ToString() const {
 FeasibilityReport CheckFeasibility(const ReferenceTable& table, const FeasibilityOptions& options) {
   FeasibilityReport report;
   if (table.segments().empty()) return report;
-  if (options.check_kinematics) {
-    const std::vector<std::string> problems = ValidateLayout(options.layout);
-    if (!problems.empty()) {
-      std::vector<Problem> list;
-      for (const std::string& p : problems) list.push_back(Problem{"", 0, 0, "layout", p});
-      throw InputError(std::move(list));
+  std::vector<Problem> list;
+  if (options.check_kinematics || options.check_vehicle) {
+    for (const std::string& p : ValidateLayout(options.layout)) {
+      list.push_back(Problem{"", 0, 0, "layout", p});
     }
   }
+  if (options.check_vehicle) {
+    for (const std::string& p : ValidateVehicleLimits(options.vehicle)) {
+      list.push_back(Problem{"", 0, 0, "vehicle", p});
+    }
+    if (list.empty() && !WheelsCarryTheBody(options.layout)) {
+      list.push_back(Problem{"", 0, 0, "layout",
+                             "positions: found every wheel on one line, expected 3 or more "
+                             "wheels around the CoG to carry the body"});
+    }
+  }
+  if (!list.empty()) throw InputError(std::move(list));
   CheckLateral(table, options, report);
   CheckBodyYaw(table, report);
   if (options.check_kinematics) CheckKinematics(table, options, report);
+  if (options.check_vehicle) CheckVehicle(table, options, report);
   // order by segment, then by severity
   std::stable_sort(report.findings.begin(), report.findings.end(),
                    [](const Finding& a, const Finding& b) { return a.waypoint < b.waypoint; });

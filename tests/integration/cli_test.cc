@@ -218,4 +218,95 @@ TEST(TrajectoryCliTest, MissingFileIsExitTwo) {
   EXPECT_NE(r.output.find("no/such/file.yaml"), std::string::npos) << r.output;
 }
 
+// The vehicle in the feasibility check: 0 → 90 m/s within 2 m (2025 m/s²) and a 40 m/s cruise
+// are beyond the thesis robot (top speed 66 rad/s × 0.2123 m = 14.0 m/s, 2.5 kN of drive force);
+// `trajectory` checks the thesis robot, `validate` the scenario's vehicle.
+constexpr char kZeroToNinety[] =
+    "waypoints:\n"
+    "  - {x: 0, y: 0, v: 0}\n"
+    "  - {x: 2, y: 0, v: 90}\n";
+constexpr char kCruiseForty[] =
+    "waypoints:\n"
+    "  - {x: 0, y: 0, v: 40}\n"
+    "  - {x: 100, y: 0, v: 40}\n";
+
+// a closed-loop scenario around a waypoint list (indented under `trajectory:`) and a vehicle
+std::string Scenario(const std::string& waypoints, const std::string& vehicle = "") {
+  std::string out = "name: feasibility\nduration: 10\n" + vehicle + "trajectory:\n";
+  std::istringstream in(waypoints);
+  for (std::string line; std::getline(in, line);) out += "  " + line + "\n";
+  return out;
+}
+
+void ExpectAccelerationMessages(const Result& r) {
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  // the worst row of the drive check is just below the top speed, where the motors give least
+  EXPECT_NE(r.output.find("infeasible: waypoint 0 -> 1 (s = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("longitudinal acceleration 2025.000 m/s^2 at "), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("N of drive force (412.8 kg with the wheels' spin inertia x 2025.000 "
+                          "m/s^2 + 38.2 N rolling and air resistance); the motors give at most "),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("x gear 7.00 x efficiency 0.95 / 0.2123 m)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("(s = 2.000 m, t = 0.044 s): speed 90.000 m/s needs a wheel speed of "
+                          "423.86 rad/s; the motors reach at most 14.014 m/s (wheel speed limit "
+                          "66.00 rad/s x 0.2123 m)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("lifts off"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("verdict: infeasible"), std::string::npos) << r.output;
+}
+
+void ExpectCruiseMessage(const Result& r) {
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("infeasible: waypoint 0 -> 1 (s = 0.000 m, t = 0.000 s): speed 40.000 "
+                          "m/s needs a wheel speed of 188.38 rad/s; the motors reach at most "
+                          "14.014 m/s (wheel speed limit 66.00 rad/s x 0.2123 m)"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(FeasibilityCliTest, TrajectoryZeroToNinetyWithinTwoMetresIsExitThree) {
+  const fs::path file = TempDir("zero_to_ninety") / "zero_to_ninety.yaml";
+  std::ofstream(file) << kZeroToNinety;
+  const Result r = RunCli("trajectory " + file.string());
+  ExpectAccelerationMessages(r);
+  EXPECT_NE(r.output.find("vehicle: the thesis robot (top speed 14.014 m/s"), std::string::npos)
+      << r.output;
+}
+
+TEST(FeasibilityCliTest, TrajectoryFortyMetresPerSecondIsExitThree) {
+  const fs::path file = TempDir("cruise_forty") / "cruise_forty.yaml";
+  std::ofstream(file) << kCruiseForty;
+  ExpectCruiseMessage(RunCli("trajectory " + file.string()));
+}
+
+TEST(FeasibilityCliTest, ValidateZeroToNinetyWithinTwoMetresIsExitThree) {
+  const fs::path file = TempDir("validate_zero_to_ninety") / "scenario.yaml";
+  std::ofstream(file) << Scenario(kZeroToNinety);
+  ExpectAccelerationMessages(RunCli("validate " + file.string()));
+}
+
+TEST(FeasibilityCliTest, ValidateFortyMetresPerSecondChecksTheScenariosVehicle) {
+  const fs::path dir = TempDir("validate_cruise_forty");
+  std::ofstream(dir / "robot.yaml") << Scenario(kCruiseForty);
+  ExpectCruiseMessage(RunCli("validate " + (dir / "robot.yaml").string()));
+  // a motor geared for 200 km/h: 40 m/s at 188.4 rad/s with 800 W left per motor, 533 N at the
+  // wheels against 38 N of rolling resistance
+  std::ofstream(dir / "fast.yaml") << Scenario(
+      kCruiseForty, "vehicle:\n  motor: {top_speed_kmh: 200}\n");
+  const Result fast = RunCli("validate " + (dir / "fast.yaml").string());
+  EXPECT_EQ(fast.exit_code, 0) << fast.output;
+  EXPECT_NE(fast.output.find("verdict: feasible"), std::string::npos) << fast.output;
+  // the same with 1 N m of peak torque: 0.21 N m at 188.4 rad/s, 27 N at the wheels, less than
+  // the rolling resistance
+  std::ofstream(dir / "weak.yaml") << Scenario(
+      kCruiseForty, "vehicle:\n  motor: {top_speed_kmh: 200, peak_torque_nm: 1}\n");
+  const Result weak = RunCli("validate " + (dir / "weak.yaml").string());
+  EXPECT_EQ(weak.exit_code, 3) << weak.output;
+  EXPECT_NE(weak.output.find("N of drive force"), std::string::npos) << weak.output;
+}
+
 }  // namespace

@@ -1,4 +1,5 @@
-// The cone check of the ISO 3888-2 track (closed_loop.h) on hand-built tracks and poses.
+// The cone check of the ISO 3888-2 track (closed_loop.h) on hand-built tracks and poses; the
+// vehicle as the controller's layout and the feasibility check see it.
 
 #include "omnisteer/sim/closed_loop.h"
 
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "omnisteer/core/units.h"
+#include "omnisteer/scenario/vehicle_file.h"
 
 namespace omnisteer::sim {
 namespace {
@@ -61,6 +63,63 @@ TEST(VehicleLayoutTest, TakesTheWheelsAndTheirStopsAndKeepsTheRest) {
   EXPECT_EQ(layout.max_steer_angle, DegToRad(80.0));
   EXPECT_EQ(layout.wheel_radius, 0.3);
   EXPECT_EQ(layout.hold_speed, 0.01);
+}
+
+TEST(VehicleLimitsOfTest, TheThesisRobotIsTheDefaultOfTheFeasibilityCheck) {
+  // VehicleLimits' defaults are literals (the trajectory library knows no plant): they must be
+  // what the plant makes of the thesis robot on the shipped tyre
+  const plant::VehicleParams robot = plant::ThesisRobotParams(LoadScenarioTyre("", "."));
+  const VehicleLimits made =
+      VehicleLimitsOf(robot, std::make_shared<const plant::Road>(plant::RoadSpec{}));
+  const VehicleLimits defaults;
+  EXPECT_EQ(made.mass, defaults.mass);
+  EXPECT_EQ(made.cog_height, defaults.cog_height);
+  EXPECT_EQ(made.gravity, defaults.gravity);
+  EXPECT_NEAR(made.wheel_radius, defaults.wheel_radius, 1e-15);
+  EXPECT_NEAR(made.spin_inertia, defaults.spin_inertia, 1e-12);
+  EXPECT_EQ(made.motor_peak_torque, defaults.motor_peak_torque);
+  EXPECT_EQ(made.gear_ratio, defaults.gear_ratio);
+  EXPECT_EQ(made.gear_efficiency, defaults.gear_efficiency);
+  EXPECT_EQ(made.base_wheel_speed, defaults.base_wheel_speed);
+  EXPECT_EQ(made.max_wheel_speed, defaults.max_wheel_speed);
+  EXPECT_EQ(made.regenerative, defaults.regenerative);
+  EXPECT_EQ(made.brake_torque, defaults.brake_torque);
+  EXPECT_NEAR(made.rolling_resistance_arm, defaults.rolling_resistance_arm, 1e-15);
+  EXPECT_EQ(made.air_drag_area, defaults.air_drag_area);
+  EXPECT_EQ(made.air_density, defaults.air_density);
+  EXPECT_EQ(made.tyre_friction_x, defaults.tyre_friction_x);
+  EXPECT_EQ(made.tyre_friction_y, defaults.tyre_friction_y);
+  EXPECT_EQ(made.road_mu, 1.0);
+  EXPECT_FALSE(made.road_mu_at);  // a uniform road: one μ
+  // the motor curve is the plant's
+  for (double w : {0.0, 20.0, 40.0, 40.5, 55.0, 66.0, 66.1, 100.0, -50.0}) {
+    EXPECT_EQ(MotorTorqueAt(made, w), plant::MotorTorqueLimit(robot.motor, w)) << w;
+  }
+}
+
+TEST(VehicleLimitsOfTest, TakesTheScenariosVehicleAndReadsAMuSplitAtTheWheels) {
+  plant::VehicleParams v = plant::ThesisRobotDefinition(LoadScenarioTyre("", "."));
+  v.mass = 150.0;
+  v.motor.peak_torque = 30.0;
+  v.motor.regenerative = false;
+  v.motor.rotor_inertia = 0.001;
+  v.brake.max_torque = 100.0;
+  v.air_drag_area = 0.4;
+  plant::RoadSpec road;
+  road.friction.split = true;
+  road.friction.mu_left = 1.0;
+  road.friction.mu_right = 0.5;
+  const VehicleLimits limits =
+      VehicleLimitsOf(plant::MakeVehicleParams(v), std::make_shared<const plant::Road>(road));
+  EXPECT_EQ(limits.mass, 150.0);
+  EXPECT_EQ(limits.motor_peak_torque, 30.0);
+  EXPECT_FALSE(limits.regenerative);
+  EXPECT_NEAR(limits.spin_inertia, 4.0 * (1.3154 + 49.0 * 0.001), 1e-12);
+  EXPECT_EQ(limits.brake_torque, 100.0);
+  EXPECT_EQ(limits.air_drag_area, 0.4);
+  ASSERT_TRUE(limits.road_mu_at);
+  EXPECT_EQ(limits.road_mu_at(3.0, 1.0), 1.0);
+  EXPECT_EQ(limits.road_mu_at(3.0, -1.0), 0.5);
 }
 
 TEST(ConeCheckTest, WindowsAreHalfTheSpacingClippedToTheLane) {

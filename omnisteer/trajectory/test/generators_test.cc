@@ -216,7 +216,8 @@ TEST(CornerTest, QuarterCircleMatchesTheThesis) {
   EXPECT_NEAR(last.x, 15.0, 1e-9);
   EXPECT_NEAR(last.y, -15.0, 1e-9);
   EXPECT_NEAR(table.length(), 10.0 + 5.0 * kPi / 2.0 + 10.0, 1e-9);
-  EXPECT_TRUE(CheckFeasibility(table).feasible());
+  const FeasibilityReport report = CheckFeasibility(table);
+  EXPECT_TRUE(report.feasible()) << report.ToString();
 }
 
 TEST(CornerTest, LeftTurnMirrorsTheCentre) {
