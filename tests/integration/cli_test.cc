@@ -289,6 +289,25 @@ TEST(FeasibilityCliTest, ValidateZeroToNinetyWithinTwoMetresIsExitThree) {
   ExpectAccelerationMessages(RunCli("validate " + file.string()));
 }
 
+TEST(FeasibilityCliTest, RunWarnsOfAnInfeasibleReferenceOnStderrAndRunsIt) {
+  const fs::path dir = TempDir("run_cruise_forty");
+  std::ofstream(dir / "robot.yaml") << Scenario(kCruiseForty);
+  const Result r = RunCli("run " + (dir / "robot.yaml").string() + " -q --no-time-series -o " +
+                          (dir / "out").string());
+  EXPECT_NE(r.output.find("warning: the reference is infeasible for this vehicle (omnisteer "
+                          "validate prints the whole report); running it anyway:\n  waypoint 0 "
+                          "-> 1 (s = 0.000 m, t = 0.000 s): speed 40.000 m/s needs a wheel speed "
+                          "of 188.38 rad/s"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out" / "summary.json")) << r.output;
+  // a feasible reference runs without it
+  const Result ok = RunCli("run scenarios/thesis/corner_car.yaml -q --no-time-series -o " +
+                           (dir / "corner").string());
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_EQ(ok.output.find("infeasible"), std::string::npos) << ok.output;
+}
+
 TEST(FeasibilityCliTest, ValidateFortyMetresPerSecondChecksTheScenariosVehicle) {
   const fs::path dir = TempDir("validate_cruise_forty");
   std::ofstream(dir / "robot.yaml") << Scenario(kCruiseForty);
