@@ -1,5 +1,6 @@
 #include "omnisteer/scenario/yaml_reader.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -43,7 +44,135 @@ std::optional<double> ParseDouble(const std::string& s) {
   return value;
 }
 
+// "0xE4"
+std::string Hex(unsigned char byte) {
+  constexpr char kDigits[] = "0123456789ABCDEF";
+  return std::string("0x") + kDigits[byte >> 4] + kDigits[byte & 0xF];
+}
+
+// the UTF-16 or UTF-32 text the NUL pattern of the first bytes shows, or nullptr: YAML is
+// mostly ASCII, whose characters have NUL high bytes (UTF-16LE "a:" = 61 00 3A 00)
+const char* WideEncodingByNulPattern(std::string_view text) {
+  const std::size_t n = std::min<std::size_t>(text.size(), 4096);
+  const auto byte = [&text](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  // UTF-32: the two high bytes of every character NUL (the BMP), the low byte mostly not
+  const std::size_t groups = n / 4;
+  if (groups > 0) {
+    std::size_t le = 0;
+    std::size_t be = 0;
+    std::size_t le_low = 0;
+    std::size_t be_low = 0;
+    for (std::size_t g = 0; g < groups; ++g) {
+      const std::size_t i = 4 * g;
+      le += byte(i + 2) == 0 && byte(i + 3) == 0 ? 1 : 0;
+      be += byte(i) == 0 && byte(i + 1) == 0 ? 1 : 0;
+      le_low += byte(i) != 0 ? 1 : 0;
+      be_low += byte(i + 3) != 0 ? 1 : 0;
+    }
+    if (le == groups && 2 * le_low >= groups) return "UTF-32 text (little-endian)";
+    if (be == groups && 2 * be_low >= groups) return "UTF-32 text (big-endian)";
+  }
+  // UTF-16: no NUL in one half of the pairs, NULs in at least half of the other
+  const std::size_t pairs = n / 2;
+  if (pairs == 0) return nullptr;
+  std::size_t even = 0;
+  std::size_t odd = 0;
+  for (std::size_t k = 0; k < pairs; ++k) {
+    even += byte(2 * k) == 0 ? 1 : 0;
+    odd += byte(2 * k + 1) == 0 ? 1 : 0;
+  }
+  if (even == 0 && 2 * odd >= pairs) return "UTF-16 text (little-endian)";
+  if (odd == 0 && 2 * even >= pairs) return "UTF-16 text (big-endian)";
+  return nullptr;
+}
+
+// the length of the UTF-8 character at text[i], 0 when the bytes there are not UTF-8
+// (overlong forms, surrogates and code points above U+10FFFF are not)
+std::size_t Utf8Length(std::string_view text, std::size_t i) {
+  const auto byte = [&text](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b = byte(i);
+  if (b < 0x80) return 1;
+  std::size_t length = 0;
+  unsigned char lo = 0x80;  // the range of the second byte
+  unsigned char hi = 0xBF;
+  if (b >= 0xC2 && b <= 0xDF) {
+    length = 2;
+  } else if (b >= 0xE0 && b <= 0xEF) {
+    length = 3;
+    if (b == 0xE0) lo = 0xA0;
+    if (b == 0xED) hi = 0x9F;
+  } else if (b >= 0xF0 && b <= 0xF4) {
+    length = 4;
+    if (b == 0xF0) lo = 0x90;
+    if (b == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + length > text.size()) return 0;
+  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < length; ++k) {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  }
+  return length;
+}
+
+constexpr const char* kExpectUtf8 = ", expected UTF-8 YAML";
+
 }  // namespace
+
+std::optional<Problem> CheckUtf8Text(std::string_view text, const std::string& name) {
+  const auto whole_file = [&name](std::string message) {
+    return Problem{name, 0, 0, "", std::move(message)};
+  };
+  const auto starts = [&text](std::string_view prefix) {
+    return text.substr(0, prefix.size()) == prefix;
+  };
+  // byte-order marks: UTF-32 before UTF-16, whose little-endian mark begins UTF-32's
+  using namespace std::string_view_literals;
+  const char* wide = nullptr;
+  if (starts("\xFF\xFE\x00\x00"sv)) {
+    wide = "UTF-32 text (little-endian, by its byte-order mark)";
+  } else if (starts("\x00\x00\xFE\xFF"sv)) {
+    wide = "UTF-32 text (big-endian, by its byte-order mark)";
+  } else if (starts("\xFF\xFE"sv)) {
+    wide = "UTF-16 text (little-endian, by its byte-order mark)";
+  } else if (starts("\xFE\xFF"sv)) {
+    wide = "UTF-16 text (big-endian, by its byte-order mark)";
+  } else if (text.find('\0') != std::string_view::npos) {
+    wide = WideEncodingByNulPattern(text);
+  }
+  if (wide != nullptr) {
+    return whole_file("is " + std::string(wide) + kExpectUtf8 + " (save it as UTF-8)");
+  }
+  // line and column (in characters) of the byte looked at, for a text in another encoding
+  int line = 1;
+  int column = 1;
+  for (std::size_t i = starts("\xEF\xBB\xBF"sv) ? 3 : 0; i < text.size(); ++column) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    if (b == 0) {
+      return whole_file("is a binary file (a NUL byte at offset " + std::to_string(i) + ")" +
+                        kExpectUtf8);
+    }
+    if (b < 0x20 && b != '\t' && b != '\n' && b != '\r') {
+      return whole_file("is a binary file (control byte " + Hex(b) + " at offset " +
+                        std::to_string(i) + ")" + kExpectUtf8);
+    }
+    const std::size_t length = Utf8Length(text, i);
+    if (length == 0) {
+      return Problem{name, line, column, "",
+                     "is not UTF-8 text: byte " + Hex(b) +
+                         " does not begin or continue a UTF-8 character here (a binary file, "
+                         "or text saved as Latin-1 or Windows-1252?)" +
+                         kExpectUtf8};
+    }
+    if (b == '\n') {
+      ++line;
+      column = 0;
+    }
+    i += length;
+  }
+  return std::nullopt;
+}
 
 YamlReader YamlReader::FromFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -56,6 +185,9 @@ YamlReader YamlReader::FromFile(const std::string& path) {
 }
 
 YamlReader YamlReader::FromString(const std::string& text, const std::string& name) {
+  if (std::optional<Problem> problem = CheckUtf8Text(text, name)) {
+    throw InputError({std::move(*problem)});
+  }
   try {
     YAML::Node root = YAML::Load(text);
     return YamlReader(root, name);

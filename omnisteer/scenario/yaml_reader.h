@@ -37,12 +37,25 @@ struct NumberRule {
 /// A position coordinate in the plane [m]: within ±10 000 km.
 inline constexpr NumberRule kCoordinate{.min_inclusive = -1e7, .max_inclusive = 1e7};
 
+/// Why `text` cannot be YAML for this reader, or nullopt when it is UTF-8 text (a UTF-8
+/// byte-order mark is allowed). Checked before parsing, so a binary file or a file in another
+/// encoding gets one clear problem instead of a parser message with raw bytes in it:
+///   - a UTF-16 or UTF-32 byte-order mark, or the NUL pattern of UTF-16/UTF-32 text without one
+///     (every 2nd / 4th..., byte NUL): "is UTF-16 text (little-endian), expected UTF-8 YAML";
+///   - any other NUL byte or a control byte other than tab, line feed and carriage return:
+///     "is a binary file (a NUL byte at offset N), expected UTF-8 YAML";
+///   - a byte sequence that is not UTF-8 (e.g. Latin-1 text): the problem gives its line and
+///     column and the byte in hex.
+/// `name` is the file name of the problem.
+[[nodiscard]] std::optional<Problem> CheckUtf8Text(std::string_view text, const std::string& name);
+
 class YamlReader {
  public:
   /// Parses `path`; throws `InputError` naming the file (and line) when it cannot be
-  /// opened or is not valid YAML.
+  /// opened, is not UTF-8 text (`CheckUtf8Text`) or is not valid YAML.
   static YamlReader FromFile(const std::string& path);
-  /// Parses YAML text; `name` is used as the file name in messages.
+  /// Parses YAML text (checked by `CheckUtf8Text` first); `name` is used as the file name in
+  /// messages.
   static YamlReader FromString(const std::string& text, const std::string& name);
 
   [[nodiscard]] const YAML::Node& root() const { return root_; }
