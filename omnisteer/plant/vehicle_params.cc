@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "omnisteer/core/diagnostics.h"
@@ -62,6 +63,81 @@ Eigen::Vector3d StaticPlane(const VehicleParams& p) {
   }
   const Eigen::Vector3d rhs(p.mass * p.gravity / p.tyre.vertical.vertical_stiffness, 0.0, 0.0);
   return normal.fullPivLu().solve(rhs);
+}
+
+// `x` with `decimals` digits after the point ("85.8")
+std::string Fixed(double x, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  return buf;
+}
+
+// " (fl)" for a named wheel
+std::string WheelName(const WheelParams& w) { return w.name.empty() ? "" : " (" + w.name + ")"; }
+
+/// The static deflections ρ_i of the rigid plane must lie in (0, R0/2): every wheel loaded, no
+/// tyre compressed by more than half its radius. Mass, wheel positions (relative to the CoG) and
+/// the tyre's VERTICAL_STIFFNESS combine in ρ_i; each problem names the key most likely wrong and
+/// the others: the mass when the mean deflection m·g/(N·kz) alone is too large, else the wheel.
+void AddStaticLoadProblems(const VehicleParams& p, std::vector<std::string>* problems) {
+  const std::size_t n = p.wheels.size();
+  const double count = static_cast<double>(n);
+  const double kz = p.tyre.vertical.vertical_stiffness;
+  const double limit = 0.5 * p.tyre.dimension.unloaded_radius;
+  const double weight = p.mass * p.gravity;
+  // kz·Σρ_i = m·g: the mean deflection depends on the mass and the tyre only
+  const double mean_rho = weight / (count * kz);
+  const std::string tyre_limit =
+      "R0/2 = " + Fixed(1e3 * limit, 1) + " mm at VERTICAL_STIFFNESS " + Num(kz * 1e-3) + " kN/m";
+  const std::string stiffer_tyre = "a stiffer tyre (vehicle.tyre_file, vehicle.tyre_pressure_bar)";
+  const Eigen::Vector3d plane = StaticPlane(p);
+  std::vector<double> rho(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    rho[i] =
+        plane(0) + plane(1) * p.wheels[i].position_B.x() + plane(2) * p.wheels[i].position_B.y();
+  }
+  const auto most =
+      static_cast<std::size_t>(std::max_element(rho.begin(), rho.end()) - rho.begin());
+  if (!(mean_rho < limit)) {
+    // the mass: m·g/N on each tyre even when the wheels share it evenly
+    const double max_mass = limit * count * kz / p.gravity;
+    const bool even = rho[most] - *std::min_element(rho.begin(), rho.end()) <= 0.01 * mean_rho;
+    std::string text = "vehicle.mass: " + Num(p.mass) + " kg puts " +
+                       Fixed(weight / count * 1e-3, 1) + " kN on each of the " + std::to_string(n) +
+                       " tyres" + (even ? "" : " on average") + ", a static deflection of " +
+                       Fixed(1e3 * mean_rho, 1) + " mm";
+    if (!even) {
+      text += " (" + Fixed(1e3 * rho[most], 1) + " mm at vehicle.wheels[" + std::to_string(most) +
+              "]" + WheelName(p.wheels[most]) + ")";
+    }
+    text += ", more than the tyre allows; expected a mass below " + Fixed(max_mass, 1) +
+            " kg (a deflection below " + tyre_limit + "), or " + stiffer_tyre;
+    problems->push_back(text);
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const WheelParams& w = p.wheels[i];
+    const std::string key = "vehicle.wheels[" + std::to_string(i) + "]";
+    const std::string at = "x " + Num(w.position_B.x()) + " m, y " + Num(w.position_B.y()) + " m";
+    if (!(rho[i] < limit)) {
+      // the mass is fine on average: the wheels share it unevenly, the CoG is near this one
+      problems->push_back(
+          key + ": found " + Fixed(kz * rho[i] * 1e-3, 2) + " kN at rest on this wheel" +
+          WheelName(w) + ", a static deflection of " + Fixed(1e3 * rho[i], 1) +
+          " mm, more than the tyre allows; expected below " + tyre_limit +
+          ": the CoG is too close to this wheel (at " + at + " from the CoG), or vehicle.mass (" +
+          Num(p.mass) + " kg, " + Fixed(1e3 * mean_rho, 1) +
+          " mm on each tyre when shared evenly) is too large for " + "the tyre, or " +
+          stiffer_tyre);
+    } else if (!(rho[i] > 0.0)) {
+      // a wheel that would have to pull the body down: the CoG is near the opposite edge
+      problems->push_back(key + ": found " + Fixed(kz * rho[i], 1) + " N at rest on this wheel" +
+                          WheelName(w) + ", at " + at +
+                          " from the CoG: it would lift off; expected every wheel loaded: the "
+                          "CoG is too close to the edge of the wheel base away from this wheel "
+                          "(x, y of every wheel are relative to the CoG)");
+    }
+  }
 }
 
 }  // namespace
@@ -195,15 +271,7 @@ std::vector<std::string> ValidateVehicleParams(const VehicleParams& p, VehicleCh
          "vehicle.tyre.FNOMIN", p.tyre.vertical.fnomin, "> 0 [N]");
 
   // the statics must leave every wheel loaded and the tyres not bottomed out
-  if (problems.empty()) {
-    const Eigen::Vector3d plane = StaticPlane(p);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double rho =
-          plane(0) + plane(1) * p.wheels[i].position_B.x() + plane(2) * p.wheels[i].position_B.y();
-      Expect(&problems, rho > 0.0 && rho < 0.5 * r0, WheelKey(i, "x"), rho,
-             "a static tyre deflection in (0, R0/2) [m]");
-    }
-  }
+  if (problems.empty()) AddStaticLoadProblems(p, &problems);
   return problems;
 }
 

@@ -300,5 +300,61 @@ TEST(VehicleFileTest, ValidationMessagesLandOnTheLineOfTheirKey) {
   EXPECT_EQ(p[2].message, "no key here");
 }
 
+// A mass the tyres cannot carry is reported at `vehicle.mass`, the key the user wrote, with the
+// static deflection it causes and the largest mass the tyre allows. By hand: m·g/4 =
+// 35000·9.80665/4 = 85808 N on each tyre, ρ = 85808/1e5 N/m = 858.1 mm against R0/2 =
+// 107.5 mm; the largest mass 0.1075·4·1e5/9.80665 = 4384.8 kg. (The robot's wheels share the load
+// within 0.5 %: one mean.)
+TEST(VehicleFileTest, AMassTheTyresCannotCarryIsReportedAtTheMass) {
+  const Read r = ReadText("duration: 1\nvehicle:\n  mass: 35000\n");
+  ASSERT_EQ(r.problems.size(), 1u) << Dump(r.problems);
+  EXPECT_EQ(r.problems[0].ToString(),
+            "scenario.yaml:3:9: vehicle.mass: 35000 kg puts 85.8 kN on each of the 4 tyres, a "
+            "static deflection of 858.1 mm, more than the tyre allows; expected a mass below "
+            "4384.8 kg (a deflection below R0/2 = 107.5 mm at VERTICAL_STIFFNESS 100 kN/m), or a "
+            "stiffer tyre (vehicle.tyre_file, vehicle.tyre_pressure_bar)");
+}
+
+// A mass the tyres carry on average, on wheels that share it unevenly: the wheel near the CoG
+// is named, the mass mentioned. Three wheels, a at x = 0.05 m, b and c at x = −1 m: the moment
+// about the line bc gives a m·g·1/1.05 = 2000·9.80665/1.05 = 18679 N, ρ = 186.8 mm; the mean
+// is m·g/3/kz = 65.4 mm.
+TEST(VehicleFileTest, AWheelCarryingMoreThanItsTyreAllowsIsNamedWithTheMass) {
+  const Read r = ReadText(
+      "vehicle:\n"
+      "  mass: 2000\n"
+      "  wheels:\n"
+      "    - {name: a, x: 0.05, y: 0}\n"
+      "    - {name: b, x: -1, y: 0.5}\n"
+      "    - {name: c, x: -1, y: -0.5}\n");
+  ASSERT_EQ(r.problems.size(), 1u) << Dump(r.problems);
+  EXPECT_EQ(r.problems[0].ToString(),
+            "scenario.yaml:4:7: vehicle.wheels[0]: found 18.68 kN at rest on this wheel (a), a "
+            "static deflection of 186.8 mm, more than the tyre allows; expected below R0/2 = "
+            "107.5 mm at VERTICAL_STIFFNESS 100 kN/m: the CoG is too close to this wheel (at x "
+            "0.05 m, y 0 m from the CoG), or vehicle.mass (2000 kg, 65.4 mm on each tyre when "
+            "shared evenly) is too large for the tyre, or a stiffer tyre (vehicle.tyre_file, "
+            "vehicle.tyre_pressure_bar)");
+}
+
+// A wheel the rigid-plane statics unload. Four wheels on a 1 m square whose centre is
+// (−0.35, −0.35) m from the CoG: ρ_i = S·(1/4 + 0.35·(u_i + v_i)) with u, v = ±0.5 and
+// S = m·g/kz, so the wheel at (−0.85, −0.85) carries −0.1·m·g = −290.4 N.
+TEST(VehicleFileTest, AWheelTheStaticsUnloadIsNamedWithItsLoad) {
+  const Read r = ReadText(
+      "vehicle:\n"
+      "  wheels:\n"
+      "    - {name: fl, x: 0.15, y: 0.15}\n"
+      "    - {name: fr, x: 0.15, y: -0.85}\n"
+      "    - {name: rl, x: -0.85, y: 0.15}\n"
+      "    - {name: rr, x: -0.85, y: -0.85}\n");
+  ASSERT_EQ(r.problems.size(), 1u) << Dump(r.problems);
+  EXPECT_EQ(r.problems[0].ToString(),
+            "scenario.yaml:6:7: vehicle.wheels[3]: found -290.4 N at rest on this wheel (rr), at "
+            "x -0.85 m, y -0.85 m from the CoG: it would lift off; expected every wheel loaded: "
+            "the CoG is too close to the edge of the wheel base away from this wheel (x, y of "
+            "every wheel are relative to the CoG)");
+}
+
 }  // namespace
 }  // namespace omnisteer
