@@ -76,7 +76,7 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec, con
                           dir / "summary.json");
   description.get();  // its failure, if any, is thrown here
   if (!o.quiet) {
-    std::fputs(io::FormatClosedLoopSummary(summary).c_str(), stdout);
+    std::fputs(io::FormatClosedLoopSummary(summary, setup.vehicle).c_str(), stdout);
     std::printf("  %-34s %s\n", "output", dir.string().c_str());
   }
   if (!o.no_time_series) WriteRunReport(o, dir);

@@ -6,4 +6,5 @@ omnisteer_add_module(io
 
 omnisteer_add_test(io_test
   SOURCES test/number_text_test.cc test/csv_file_test.cc test/csv_writer_test.cc test/json_summary_test.cc test/run_description_test.cc
+          test/closed_loop_output_test.cc
   DEPS omnisteer::io)

@@ -151,7 +151,17 @@ nlohmann::json ClosedLoopSummaryToJson(const sim::ClosedLoopSummary& s,
   return j;
 }
 
-std::string FormatClosedLoopSummary(const sim::ClosedLoopSummary& s) {
+std::string MonitorEventPlace(const control::MonitorEvent& event,
+                              const plant::VehicleParams& vehicle) {
+  if (event.wheel < 0) return "vehicle";
+  const auto i = static_cast<std::size_t>(event.wheel);
+  return "wheel " + (i < vehicle.wheels.size() && !vehicle.wheels[i].name.empty()
+                         ? vehicle.wheels[i].name
+                         : std::to_string(event.wheel));
+}
+
+std::string FormatClosedLoopSummary(const sim::ClosedLoopSummary& s,
+                                    const plant::VehicleParams& vehicle) {
   std::string out;
   auto row = [&](const char* name, const std::string& value) {
     out += fmt::format("  {:<34} {}\n", name, value);
@@ -184,8 +194,8 @@ std::string FormatClosedLoopSummary(const sim::ClosedLoopSummary& s) {
   row("wheel lift time [s]", fmt::format("{:.3f}", s.run.wheel_lift_time_s));
   row("monitor events", fmt::format("{}", s.monitor_events.size()));
   for (const control::MonitorEvent& e : s.monitor_events) {
-    out += fmt::format("    t = {:.3f} s  {:<28} wheel {:>2}  value {:.4g}  {}\n", e.time,
-                       control::MonitorName(e.monitor), e.wheel, e.value,
+    out += fmt::format("    t = {:.3f} s  {:<28} {:<9} value {:.4g}  {}\n", e.time,
+                       control::MonitorName(e.monitor), MonitorEventPlace(e, vehicle), e.value,
                        e.fault ? "fault" : "warning");
   }
   return out;

@@ -54,7 +54,13 @@ class ClosedLoopCsvWriter final : public sim::ClosedLoopRecorder {
                                                      const sim::ScenarioSpec& spec,
                                                      const plant::VehicleParams& vehicle);
 
-/// A short table for the terminal.
-[[nodiscard]] std::string FormatClosedLoopSummary(const sim::ClosedLoopSummary& summary);
+/// Where a monitor event happened, for a message: "wheel fl" (its index when the wheel has no
+/// name or is not one of `vehicle`'s), "vehicle" for a vehicle-level monitor (wheel −1).
+[[nodiscard]] std::string MonitorEventPlace(const control::MonitorEvent& event,
+                                            const plant::VehicleParams& vehicle);
+
+/// A short table for the terminal; each monitor event with its place (MonitorEventPlace).
+[[nodiscard]] std::string FormatClosedLoopSummary(const sim::ClosedLoopSummary& summary,
+                                                  const plant::VehicleParams& vehicle);
 
 }  // namespace omnisteer::io
