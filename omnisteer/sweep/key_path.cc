@@ -22,6 +22,13 @@ std::string Spell(const std::vector<PathStep>& path, std::size_t count) {
 
 }  // namespace
 
+bool IsAtOrBelow(const std::string& path, const std::string& ancestor) {
+  if (ancestor.empty()) return false;
+  if (path == ancestor) return true;
+  return path.size() > ancestor.size() && path.compare(0, ancestor.size(), ancestor) == 0 &&
+         (path[ancestor.size()] == '.' || path[ancestor.size()] == '[');
+}
+
 std::optional<std::vector<PathStep>> ParseKeyPath(const std::string& path, std::string* error) {
   std::vector<PathStep> steps;
   std::size_t i = 0;

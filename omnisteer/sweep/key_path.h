@@ -30,6 +30,10 @@ struct PathStep {
 [[nodiscard]] std::string SetByPath(YAML::Node root, const std::vector<PathStep>& path,
                                     const YAML::Node& value);
 
+/// Whether key path `path` is `ancestor` or lies below it: `vehicle.wheels[2].x` is at or below
+/// `vehicle.wheels`, `vehicle.wheels[2]` and itself, not below `vehicle.wheel` or `""`.
+[[nodiscard]] bool IsAtOrBelow(const std::string& path, const std::string& ancestor);
+
 /// The node at `path` when it exists (nothing is created).
 [[nodiscard]] std::optional<YAML::Node> GetByPath(const YAML::Node& root,
                                                   const std::vector<PathStep>& path);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "omnisteer/scenario/yaml_reader.h"
+#include "omnisteer/sim/scenario_file.h"
 #include "omnisteer/sweep/key_path.h"
 #include "omnisteer/sweep/variants.h"
 
@@ -167,6 +168,40 @@ void ReadRandom(YamlReader& r, const YAML::Node& node, const std::string& path,
   }
 }
 
+// The base scenario read on its own, its problems added to the sweep file's: those no variant
+// can mend (a file that is not YAML, an unknown key) always; the others only when the sweep file
+// has problems of its own (run 0 is then not built: CheckVariationKeys does not run). A problem
+// at, above or below a varied key is left out: the variants set that key.
+void AddBaseScenarioProblems(YamlReader& r, const SweepSpec& spec) {
+  const bool sweep_has_problems = !r.diagnostics().empty();
+  std::vector<Problem> problems;
+  try {
+    (void)sim::ReadScenarioYaml(spec.base_text, spec.base_file.string(),
+                                spec.base_file.parent_path());
+  } catch (const InputError& e) {
+    problems = e.problems();
+  }
+  if (problems.empty()) return;
+  bool readable = CheckUtf8Text(spec.base_text, spec.base_file.string()) == std::nullopt;
+  if (readable) {
+    try {
+      (void)YAML::Load(spec.base_text);
+    } catch (const YAML::Exception&) {
+      readable = false;
+    }
+  }
+  for (Problem p : problems) {
+    bool varied = false;
+    for (const Variation& v : spec.variations) {
+      varied = varied || IsAtOrBelow(p.key_path, v.key) || IsAtOrBelow(v.key, p.key_path);
+    }
+    const bool unknown_key = p.message.rfind("unknown key", 0) == 0;
+    if (readable && (varied || !(unknown_key || sweep_has_problems))) continue;
+    p.message = "in the base scenario: " + p.message;
+    r.diagnostics().Add(std::move(p));
+  }
+}
+
 SweepSpec Read(YamlReader& r, const fs::path& base_dir) {
   SweepSpec spec;
   spec.file = r.file();
@@ -181,6 +216,7 @@ SweepSpec Read(YamlReader& r, const fs::path& base_dir) {
                    ? SeedMode::kPerRun
                    : SeedMode::kBase;
 
+  bool base_read = false;
   if (auto base = r.String(root, "base", "", {}, true)) {
     spec.base_file = fs::path(*base).is_absolute() ? fs::path(*base) : base_dir / *base;
     std::ifstream in(spec.base_file, std::ios::binary);
@@ -192,6 +228,7 @@ SweepSpec Read(YamlReader& r, const fs::path& base_dir) {
       std::stringstream buffer;
       buffer << in.rdbuf();
       spec.base_text = buffer.str();
+      base_read = true;
     }
   }
 
@@ -253,6 +290,7 @@ SweepSpec Read(YamlReader& r, const fs::path& base_dir) {
       }
     }
   }
+  if (base_read) AddBaseScenarioProblems(r, spec);
   r.diagnostics().ThrowIfAny();
   (void)RunCount(spec);  // throws beyond the limit
   return spec;

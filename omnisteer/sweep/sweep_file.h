@@ -22,8 +22,11 @@
 /// Variations combine as a cartesian product, in the order listed (the first one varies
 /// slowest); a group is one dimension, at the place of its first member, and its members must
 /// have the same number of values. Every problem of the file is reported at once with
-/// file:line:column and key path. Whether a key exists in the scenario is checked by the sweep
-/// itself (VariantBuilder), not here.
+/// file:line:column and key path, together with the base scenario's own problems (at its
+/// lines, "in the base scenario: …") that no variant can mend: a base that is not UTF-8 YAML,
+/// an unknown key; and, when the sweep file has problems of its own, every other problem of the
+/// base that is not at, above or below a varied key. Whether a varied key exists in the
+/// scenario is checked by the sweep itself (CheckVariationKeys), not here.
 
 #include <cstdint>
 #include <filesystem>
@@ -65,7 +68,8 @@ struct SweepSpec {
   std::vector<std::vector<std::size_t>> dimensions;
 };
 
-/// Reads a sweep file and its base scenario's text; throws InputError listing every problem.
+/// Reads a sweep file and its base scenario's text; throws InputError listing every problem of
+/// both (see above).
 [[nodiscard]] SweepSpec ReadSweepFile(const std::string& path);
 
 /// Reads sweep YAML text; `name` stands for the file in messages and `base_dir` resolves `base:`.

@@ -56,13 +56,6 @@ std::string ReasonOf(const InputError& e) {
   return out.empty() ? std::string(e.what()) : out;
 }
 
-bool IsBelowOrAt(const std::string& key, const std::string& problem_path) {
-  if (problem_path.empty()) return false;
-  if (key == problem_path) return true;
-  return key.size() > problem_path.size() && key.compare(0, problem_path.size(), problem_path) == 0 &&
-         (key[problem_path.size()] == '.' || key[problem_path.size()] == '[');
-}
-
 const char* StatusOfClosedLoop(sim::ClosedLoopTermination t) {
   switch (t) {
     case sim::ClosedLoopTermination::kGoalReached:
@@ -195,7 +188,7 @@ std::vector<Problem> CheckVariationKeys(const SweepSpec& spec) {
   const std::string text = builder.ScenarioText(0, &error);
   if (!error.empty()) {
     for (const Variation& v : spec.variations) {
-      if (error.rfind(v.key, 0) == 0 || IsBelowOrAt(v.key, error.substr(0, error.find(':')))) {
+      if (error.rfind(v.key, 0) == 0 || IsAtOrBelow(v.key, error.substr(0, error.find(':')))) {
         report(v, "cannot be set in the base scenario " + spec.base_file.string() + ": " + error);
         return problems;
       }
@@ -209,7 +202,7 @@ std::vector<Problem> CheckVariationKeys(const SweepSpec& spec) {
     for (const Problem& p : e.problems()) {
       if (p.message.rfind("unknown key", 0) != 0) continue;
       for (const Variation& v : spec.variations) {
-        if (IsBelowOrAt(v.key, p.key_path)) {
+        if (IsAtOrBelow(v.key, p.key_path)) {
           report(v, "is not a key of the scenario (" + p.key_path + ": " + p.message + ")");
         }
       }

@@ -159,6 +159,33 @@ TEST(SweepCliTest, AKeyOutsideTheScenarioIsExitTwoNamingTheLine) {
   EXPECT_FALSE(fs::exists(dir / "results.csv"));
 }
 
+// The sweep file's own mistakes do not hide the base scenario's unknown key: both at once,
+// each at its file and line, exit 2.
+TEST(SweepCliTest, TheSweepFilesAndTheBaseScenariosProblemsComeAtOnce) {
+  const fs::path dir = TempDir("file_and_base");
+  std::ofstream(dir / "base.yaml") << "duration: 1\nvehicle:\n  mas: 300\n"
+                                      "trajectory: {generator: straight, length: 5, speed_kmh: 6}\n";
+  std::ofstream(dir / "sweep.yaml") << "base: base.yaml\n"
+                                       "variations:\n"
+                                       "  - key: duration\n"
+                                       "    values: [1, 2]\n"
+                                       "    colour: red\n";
+  const Result r =
+      RunCli("sweep " + (dir / "sweep.yaml").string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((dir / "sweep.yaml").string() +
+                          ":5:5: variations[0].colour: unknown key; expected one of: key, values, "
+                          "grid, random, group"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find((dir / "base.yaml").string() +
+                          ":3:3: vehicle.mas: in the base scenario: unknown key; expected one of: "
+                          "mass, "),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "results.csv"));
+}
+
 TEST(SweepCliTest, ResumesAfterAKillWithoutDuplicateOrMissingRows) {
   const fs::path dir = TempDir("resume");
   const std::string out = dir.string();

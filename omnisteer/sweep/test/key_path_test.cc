@@ -62,5 +62,15 @@ TEST(KeyPathTest, GetsWithoutCreating) {
   EXPECT_FALSE(GetByPath(root, Path("a.b[2]")).has_value());
 }
 
+TEST(KeyPathTest, AtOrBelowFollowsWholeKeysAndIndices) {
+  EXPECT_TRUE(IsAtOrBelow("vehicle.wheels[2].x", "vehicle.wheels"));
+  EXPECT_TRUE(IsAtOrBelow("vehicle.wheels[2].x", "vehicle.wheels[2]"));
+  EXPECT_TRUE(IsAtOrBelow("vehicle.wheels[2].x", "vehicle.wheels[2].x"));
+  EXPECT_FALSE(IsAtOrBelow("vehicle.wheels[2].x", "vehicle.wheel"));
+  EXPECT_FALSE(IsAtOrBelow("vehicle.wheels[2].x", "vehicle.wheels[2].x.y"));
+  EXPECT_FALSE(IsAtOrBelow("vehicle.mass", ""));
+  EXPECT_FALSE(IsAtOrBelow("", "vehicle"));
+}
+
 }  // namespace
 }  // namespace omnisteer::sweep

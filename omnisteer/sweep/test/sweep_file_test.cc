@@ -95,6 +95,62 @@ variations:
   EXPECT_TRUE(HasProblem(p, "variations[7].values", "empty list")) << Dump(p);
 }
 
+// The sweep file's own problems and its base scenario's come at once: the base's unknown key
+// always (no variant mends it), its other problems as well when the sweep file is bad anyway,
+// except at a varied key (the variants set it: duration here).
+TEST(SweepFileTest, TheBaseScenariosProblemsComeWithTheSweepFilesOwn) {
+  const auto dir =
+      TempDirWithBase("file_and_base", "duration: -1\nplant_step: 0.5\nvehicle: {mas: 300}\n");
+  const std::vector<Problem> p = Problems(R"(base: base.yaml
+seeds: per_runn
+variations:
+  - key: duration
+    values: [1, 2]
+    colour: red
+)",
+                                          dir);
+  EXPECT_TRUE(HasProblem(p, "seeds", "found 'per_runn', expected one of: base, per_run", 2))
+      << Dump(p);
+  EXPECT_TRUE(HasProblem(p, "variations[0].colour", "unknown key", 6)) << Dump(p);
+  const std::string base = (dir / "base.yaml").string();
+  EXPECT_TRUE(
+      HasProblem(p, "vehicle.mas", "in the base scenario: unknown key; expected one of: mass", 3))
+      << Dump(p);
+  EXPECT_TRUE(HasProblem(p, "plant_step", "in the base scenario: must be <= 0.01, found 0.5", 2))
+      << Dump(p);
+  for (const Problem& q : p) {
+    EXPECT_NE(q.key_path, "duration") << Dump(p);
+    if (q.message.rfind("in the base scenario: ", 0) == 0) {
+      EXPECT_EQ(q.file, base) << Dump(p);
+    }
+  }
+  EXPECT_EQ(p.size(), 4u) << Dump(p);
+}
+
+// A sound sweep file: only what no variant can mend is reported with it, the base's unknown
+// key; its out-of-range plant_step is the varied key's, and the variants set it.
+TEST(SweepFileTest, AnUnknownKeyOfTheBaseIsReportedWithASoundSweepFile) {
+  const auto dir =
+      TempDirWithBase("base_unknown_key", "duration: 0.2\nplant_step: 0.5\nvehicle: {mas: 300}\n");
+  const std::vector<Problem> p =
+      Problems("base: base.yaml\nvariations:\n  - {key: plant_step, values: [0.001]}\n", dir);
+  ASSERT_EQ(p.size(), 1u) << Dump(p);
+  EXPECT_TRUE(HasProblem(p, "vehicle.mas", "in the base scenario: unknown key", 3)) << Dump(p);
+}
+
+// A base scenario that is not UTF-8 YAML is named as such, with the sweep file's problems.
+TEST(SweepFileTest, ABaseThatIsNotUtf8IsNamedForWhatItIs) {
+  const auto dir = TempDirWithBase("base_binary", std::string("du\0ration: 1\n", 13));
+  const std::vector<Problem> p = Problems(
+      "base: base.yaml\ncolour: red\nvariations:\n  - {key: duration, values: [1]}\n", dir);
+  EXPECT_TRUE(HasProblem(p, "colour", "unknown key", 2)) << Dump(p);
+  EXPECT_TRUE(HasProblem(p, "",
+                         "in the base scenario: is a binary file (a NUL byte at offset 2), "
+                         "expected UTF-8 YAML"))
+      << Dump(p);
+  EXPECT_EQ(p.size(), 2u) << Dump(p);
+}
+
 TEST(SweepFileTest, GridIsLinearOrLogarithmicWithExactEnds) {
   const std::vector<double> lin = GridValues(10.0, 60.0, 6, false);
   ASSERT_EQ(lin.size(), 6u);
