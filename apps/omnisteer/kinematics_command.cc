@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -50,12 +49,46 @@ std::vector<std::string_view> Split(std::string_view s, char separator) {
   }
 }
 
-// a comma-separated list of exactly names.size() finite numbers; problems go to `diagnostics`
+// One number of an option's comma-separated tuple, with the magnitude it may have: beyond it the
+// value is a typo or a unit mix-up (and products of such values overflow to inf, which the
+// inverse kinematics would answer with "held" wheels).
+struct Component {
+  std::string name;  // "vx"
+  std::string unit;  // "m/s"
+  double max_abs;    // |value| <= max_abs
+};
+
+// The limits of the options (README.md "omnisteer kinematics"): a speed of 1000 m/s
+// (3600 km/h), a yaw rate of 1000 rad/s (~9500 rpm) and a position 1 km from the CoG are beyond
+// any wheeled vehicle, yet leave every product of the kinematics far from overflow.
+constexpr double kMaxSpeed = 1e3;     // |vx|, |vy| [m/s]
+constexpr double kMaxYawRate = 1e3;   // |omega| [rad/s]
+constexpr double kMaxPosition = 1e3;  // |x|, |y| of a wheel and of --cor [m]
+constexpr double kMinRadius = 1e-3;   // --radius [m]
+constexpr double kMaxRadius = 10.0;   // --radius [m]
+
+std::vector<Component> TwistComponents() {
+  return {{"vx", "m/s", kMaxSpeed}, {"vy", "m/s", kMaxSpeed}, {"omega", "rad/s", kMaxYawRate}};
+}
+
+std::vector<Component> PointComponents() {
+  return {{"x", "m", kMaxPosition}, {"y", "m", kMaxPosition}};
+}
+
+// a comma-separated list of exactly components.size() finite numbers, each within its
+// magnitude; problems go to `diagnostics`
 std::optional<std::vector<double>> ParseTuple(std::string_view option, std::string_view text,
-                                              const std::vector<std::string>& names,
-                                              std::string_view unit, Diagnostics* diagnostics) {
-  const std::string expected = fmt::format("expected {} comma-separated finite numbers {} [{}]",
-                                           names.size(), fmt::join(names, ","), unit);
+                                              const std::vector<Component>& components,
+                                              Diagnostics* diagnostics) {
+  std::vector<std::string> names;
+  std::vector<std::string> ranges;
+  for (const Component& c : components) {
+    names.push_back(c.name);
+    ranges.push_back(fmt::format("|{}| <= {:g} {}", c.name, c.max_abs, c.unit));
+  }
+  const std::string expected =
+      fmt::format("expected {} comma-separated finite numbers {} with {}", names.size(),
+                  fmt::join(names, ","), fmt::join(ranges, ", "));
   if (Trim(text).empty()) {
     diagnostics->Add(std::string(option), "found an empty value; " + expected);
     return std::nullopt;
@@ -70,15 +103,22 @@ std::optional<std::vector<double>> ParseTuple(std::string_view option, std::stri
   std::vector<double> values;
   bool ok = true;
   for (std::size_t k = 0; k < parts.size(); ++k) {
+    const Component& c = components[k];
     const std::optional<double> value = ParseDouble(parts[k]);
     if (!value) {
       diagnostics->Add(std::string(option), fmt::format("found \"{}\" with {} = \"{}\", not a "
                                                         "number; {}",
-                                                        text, names[k], Trim(parts[k]), expected));
+                                                        text, c.name, Trim(parts[k]), expected));
       ok = false;
     } else if (!std::isfinite(*value)) {
       diagnostics->Add(std::string(option), fmt::format("found \"{}\" with {} = {}; {}", text,
-                                                        names[k], *value, expected));
+                                                        c.name, *value, expected));
+      ok = false;
+    } else if (!(std::abs(*value) <= c.max_abs)) {
+      diagnostics->Add(std::string(option),
+                       fmt::format("found \"{}\" with {} = {:g} {}, more than {:g} {} in "
+                                   "magnitude; {}",
+                                   text, c.name, *value, c.unit, c.max_abs, c.unit, expected));
       ok = false;
     } else {
       values.push_back(*value);
@@ -88,11 +128,13 @@ std::optional<std::vector<double>> ParseTuple(std::string_view option, std::stri
   return values;
 }
 
-// a single finite number within (lo, hi]
+// a single finite number within [lo, hi] (lo_open: (lo, hi])
 std::optional<double> ParseBounded(std::string_view option, std::string_view text, double lo,
-                                   double hi, std::string_view expected, Diagnostics* diagnostics) {
+                                   bool lo_open, double hi, std::string_view expected,
+                                   Diagnostics* diagnostics) {
   const std::optional<double> value = ParseDouble(text);
-  if (!value || !std::isfinite(*value) || !(*value > lo) || !(*value <= hi)) {
+  if (!value || !std::isfinite(*value) || !(lo_open ? *value > lo : *value >= lo) ||
+      !(*value <= hi)) {
     diagnostics->Add(std::string(option), fmt::format("found \"{}\"; expected {}", text, expected));
     return std::nullopt;
   }
@@ -107,7 +149,7 @@ WheelLayout BuildLayout(const KinematicsOptions& options, Diagnostics* diagnosti
     const std::vector<std::string_view> wheels = Split(options.wheels, ';');
     for (std::size_t i = 0; i < wheels.size(); ++i) {
       const std::string option = fmt::format("--wheels (wheel {})", i);
-      const auto xy = ParseTuple(option, Trim(wheels[i]), {"x", "y"}, "m", diagnostics);
+      const auto xy = ParseTuple(option, Trim(wheels[i]), PointComponents(), diagnostics);
       if (xy) {
         layout.positions_B.emplace_back((*xy)[0], (*xy)[1]);
         layout.names.push_back(fmt::format("w{}", i));
@@ -116,14 +158,15 @@ WheelLayout BuildLayout(const KinematicsOptions& options, Diagnostics* diagnosti
     if (!diagnostics->empty()) return layout;
   }
   if (options.radius_given) {
-    if (const auto r =
-            ParseBounded("--radius", options.radius, 0.0, std::numeric_limits<double>::infinity(),
-                         "a finite wheel radius > 0 [m]", diagnostics)) {
+    if (const auto r = ParseBounded(
+            "--radius", options.radius, kMinRadius, false, kMaxRadius,
+            fmt::format("a wheel radius within [{:g}, {:g}] m", kMinRadius, kMaxRadius),
+            diagnostics)) {
       layout.wheel_radius = *r;
     }
   }
   if (options.steer_limit_given) {
-    if (const auto limit = ParseBounded("--steer-limit", options.steer_limit, 0.0, 180.0,
+    if (const auto limit = ParseBounded("--steer-limit", options.steer_limit, 0.0, true, 180.0,
                                         "a steering stop in (0, 180] [deg]", diagnostics)) {
       layout.min_steer_angle = -DegToRad(*limit);
       layout.max_steer_angle = DegToRad(*limit);
@@ -153,11 +196,10 @@ nlohmann::json Point(const Vector2& p) { return {{"x", p.x()}, {"y", p.y()}}; }
 int Run(const KinematicsOptions& options) {
   Diagnostics diagnostics;
   const WheelLayout layout = BuildLayout(options, &diagnostics);
-  const auto twist_values =
-      ParseTuple("--twist", options.twist, {"vx", "vy", "omega"}, "m/s,m/s,rad/s", &diagnostics);
+  const auto twist_values = ParseTuple("--twist", options.twist, TwistComponents(), &diagnostics);
   std::optional<std::vector<double>> cor_values;
   if (options.cor_given) {
-    cor_values = ParseTuple("--cor", options.cor, {"x", "y"}, "m", &diagnostics);
+    cor_values = ParseTuple("--cor", options.cor, PointComponents(), &diagnostics);
   }
   diagnostics.ThrowIfAny();
 
@@ -282,17 +324,20 @@ CommandRunner RegisterKinematicsCommand(CLI::App& app) {
       "angles are taken as 0.");
   CLI::Option* wheels =
       sub->add_option("--wheels", options->wheels,
-                      "wheel centres from the CoG \"x1,y1;x2,y2;...\" [m] (default: the thesis "
-                      "robot fl, fr, rl, rr)")
+                      "wheel centres from the CoG \"x1,y1;x2,y2;...\" [m], each within 1000 m "
+                      "(default: the thesis robot fl, fr, rl, rr)")
           ->type_name("X,Y;X,Y;...");
-  sub->add_option("--twist", options->twist, "body twist vx,vy,omega [m/s, m/s, rad/s]")
+  sub->add_option("--twist", options->twist,
+                  "body twist vx,vy,omega [m/s, m/s, rad/s], |vx|, |vy| <= 1000 m/s, "
+                  "|omega| <= 1000 rad/s")
       ->type_name("VX,VY,OMEGA")
       ->required();
-  CLI::Option* cor = sub->add_option("--cor", options->cor,
-                                     "point x,y [m] the twist is given about (default: the CoG)")
-                         ->type_name("X,Y");
+  CLI::Option* cor =
+      sub->add_option("--cor", options->cor,
+                      "point x,y [m] the twist is given about, within 1000 m (default: the CoG)")
+          ->type_name("X,Y");
   CLI::Option* radius =
-      sub->add_option("--radius", options->radius, "wheel radius [m] (default 0.215)")
+      sub->add_option("--radius", options->radius, "wheel radius [m], 0.001 ... 10 (default 0.215)")
           ->type_name("R");
   CLI::Option* steer_limit = sub->add_option("--steer-limit", options->steer_limit,
                                              "symmetric steering stop [deg] (default 135)")

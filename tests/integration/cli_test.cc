@@ -163,6 +163,144 @@ TEST(KinematicsCliTest, BadTwistIsExitTwoWithMessage) {
   EXPECT_NE(r.output.find("--twist"), std::string::npos) << r.output;
 }
 
+// A twist, a wheel position or a centre of rotation beyond what a wheeled vehicle can have is
+// bad input naming the option and the component: 1e200 rad/s used to overflow the wheel speeds to
+// inf and answer every wheel "held" with exit 0.
+TEST(KinematicsCliTest, ATwistOrAPositionBeyondItsRangeIsExitTwoNamingTheOption) {
+  const std::string twist_expected =
+      "; expected 3 comma-separated finite numbers vx,vy,omega with |vx| <= 1000 m/s, |vy| <= "
+      "1000 m/s, |omega| <= 1000 rad/s";
+  const std::string point_expected =
+      "; expected 2 comma-separated finite numbers x,y with |x| <= 1000 m, |y| <= 1000 m";
+  Result r = RunCli("kinematics --twist 1,0,1e200");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--twist: found \"1,0,1e200\" with omega = 1e+200 rad/s, more than "
+                          "1000 rad/s in magnitude" +
+                          twist_expected),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("held"), std::string::npos) << r.output;
+
+  r = RunCli("kinematics --twist 1e300,1e300,0");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  for (const char* name : {"vx", "vy"}) {
+    EXPECT_NE(r.output.find("--twist: found \"1e300,1e300,0\" with " + std::string(name) +
+                            " = 1e+300 m/s, more than 1000 m/s in magnitude" + twist_expected),
+              std::string::npos)
+        << r.output;
+  }
+
+  r = RunCli("kinematics --wheels \"1e300,0;0,1;-1,0\" --twist 1,0,0");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--wheels (wheel 0): found \"1e300,0\" with x = 1e+300 m, more than "
+                          "1000 m in magnitude" +
+                          point_expected),
+            std::string::npos)
+      << r.output;
+
+  r = RunCli("kinematics --twist 1,0,0 --cor 0,-1001");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--cor: found \"0,-1001\" with y = -1001 m, more than 1000 m in "
+                          "magnitude" +
+                          point_expected),
+            std::string::npos)
+      << r.output;
+
+  for (const char* radius : {"1e300", "0", "0.0009"}) {
+    r = RunCli("kinematics --twist 1,0,0 --radius " + std::string(radius));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("--radius: found \"" + std::string(radius) +
+                            "\"; expected a wheel radius within [0.001, 10] m"),
+              std::string::npos)
+        << r.output;
+  }
+}
+
+// Every option at its limit is accepted and the speeds stay finite: wheel 0 at (1000, 0) m,
+// the twist (1000, −1000) m/s, 1000 rad/s about (1000, −1000) m moves it at
+// v + ω × (r − c) = (1000, −1000) + 1000·(−1000, 0) = (−999000, −1000) m/s.
+TEST(KinematicsCliTest, EveryOptionAtItsLimitIsAccepted) {
+  const Result r = RunCli(
+      "kinematics --wheels \"1000,0;0,1000;-1000,-1000\" --twist 1000,-1000,1000 "
+      "--cor 1000,-1000 --radius 0.001 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  const double speed = j.at("wheels").at(0).at("speed").get<double>();
+  EXPECT_NEAR(std::abs(speed), std::hypot(999000.0, 1000.0), 1e-6) << r.output;
+  EXPECT_NEAR(j["wheels"][0]["wheel_rate"].get<double>(), speed / 0.001, 1e-3) << r.output;
+}
+
+// `omnisteer validate` on a vehicle its tyres cannot carry: the message names vehicle.mass
+// (the key in the file) with the static deflection; 35000·9.80665/4 N on a 1e5 N/m tyre is
+// 858.1 mm against R0/2 = 107.5 mm (docs/scenario_files.md).
+TEST(ValidateCliTest, AMassTheTyresCannotCarryIsNamedAtItsKey) {
+  const fs::path file = TempDir("heavy") / "heavy.yaml";
+  std::ofstream(file) << "duration: 1\nvehicle:\n  mass: 35000\n";
+  const Result r = RunCli("validate " + file.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(file.string() +
+                          ":3:9: vehicle.mass: 35000 kg puts 85.8 kN on each of the 4 tyres, a "
+                          "static deflection of 858.1 mm, more than the tyre allows; expected a "
+                          "mass below 4384.8 kg (a deflection below R0/2 = 107.5 mm at "
+                          "VERTICAL_STIFFNESS 100 kN/m), or a stiffer tyre (vehicle.tyre_file, "
+                          "vehicle.tyre_pressure_bar)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("wheels[0]"), std::string::npos) << r.output;
+}
+
+// A binary file and a UTF-16 file given as a scenario: what the file is, exit 2, and no raw byte
+// of the file in the message.
+TEST(ValidateCliTest, ABinaryOrUtf16FileIsNamedForWhatItIs) {
+  const fs::path dir = TempDir("encodings");
+  const fs::path binary = dir / "binary.yaml";
+  std::ofstream(binary, std::ios::binary) << std::string(
+      "\x7F"
+      "ELF\x02\x01\x01\0\0\0\"\\\xE9\xFF",
+      14);
+  Result r = RunCli("validate " + binary.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(binary.string() + ": is a binary file (control byte 0x02 at offset 4), "
+                                            "expected UTF-8 YAML"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find('\xE9'), std::string::npos) << r.output;
+
+  const fs::path utf16 = dir / "utf16.yaml";
+  std::string text = "\xFF\xFE";
+  for (char c : std::string("duration: 1\n")) text += std::string{c, '\0'};
+  std::ofstream(utf16, std::ios::binary) << text;
+  r = RunCli("validate " + utf16.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(utf16.string() + ": is UTF-16 text (little-endian, by its byte-order "
+                                           "mark), expected UTF-8 YAML (save it as UTF-8)"),
+            std::string::npos)
+      << r.output;
+}
+
+// A monitor of the whole vehicle (the body 60° off a robot-mode path's constant yaw: the
+// body-angle monitor at t = 0) is printed at "vehicle", not at "wheel -1", and its wheel in
+// summary.json is null.
+TEST(RunCliTest, AVehicleMonitorEventIsPrintedWithoutAWheel) {
+  const fs::path dir = TempDir("vehicle_event");
+  const fs::path file = dir / "fault.yaml";
+  std::ofstream(file)
+      << "duration: 10\ninitial: {yaw_deg: 60}\n"
+         "trajectory: {generator: straight, length: 20, speed_kmh: 5, mode: robot}\n";
+  const Result r =
+      RunCli("run " + file.string() + " -o " + (dir / "out").string() + " --no-time-series");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("    t = 0.000 s  body_angle_error             vehicle   value "),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("wheel -1"), std::string::npos) << r.output;
+  std::ifstream in(dir / "out" / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_FALSE(j.at("monitor_events").empty());
+  EXPECT_EQ(j["monitor_events"][0].at("monitor"), "body_angle_error");
+  EXPECT_TRUE(j["monitor_events"][0].at("wheel").is_null());
+}
+
 TEST(TrajectoryCliTest, WritesTableWithExactHeaderAndReportsFeasible) {
   const fs::path dir = TempDir("corner");
   const fs::path csv = dir / "corner.csv";
