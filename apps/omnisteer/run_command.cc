@@ -97,8 +97,9 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
   description.get();  // its failure, if any, is thrown here
   folder.Commit();
   if (!o.quiet) {
-    std::fputs(io::FormatClosedLoopSummary(summary).c_str(), stdout);
-    std::printf("  %-34s %s\n", "output", folder.target().string().c_str());
+    std::fputs(io::FormatClosedLoopSummary(summary, setup.vehicle).c_str(), stdout);
+    std::printf("  %-34s %s
+", "output", folder.target().string().c_str());
   }
   if (!o.no_time_series) WriteRunReport(o, folder.target());
   switch (summary.termination) {
