@@ -98,8 +98,7 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
   folder.Commit();
   if (!o.quiet) {
     std::fputs(io::FormatClosedLoopSummary(summary, setup.vehicle).c_str(), stdout);
-    std::printf("  %-34s %s
-", "output", folder.target().string().c_str());
+    std::printf("  %-34s %s\n", "output", folder.target().string().c_str());
   }
   if (!o.no_time_series) WriteRunReport(o, folder.target());
   switch (summary.termination) {

@@ -238,7 +238,7 @@ FeasibilityOptions VehicleOnly() {
 }
 
 // a straight from v0 to v1 over `length` (constant a = (v1² − v0²)/(2·length), eq. 4.7)
-ReferenceTable Straight(double v0, double v1, double length, double beta_deg = 0.0) {
+ReferenceTable StraightTable(double v0, double v1, double length, double beta_deg = 0.0) {
   return BuildReference(Pieces({Line(length, v1, beta_deg)}, v0, beta_deg));
 }
 
@@ -269,10 +269,10 @@ TEST(FeasibilityVehicleTest, TheThesisRobotsFiguresByHand) {
 
 TEST(FeasibilityVehicleTest, TopSpeedIsTheWheelSpeedLimitTimesTheRadius) {
   const double top = 66.0 * kRe;
-  const FeasibilityReport inside = CheckFeasibility(Straight(top - 0.001, top - 0.001, 50), VehicleOnly());
+  const FeasibilityReport inside = CheckFeasibility(StraightTable(top - 0.001, top - 0.001, 50), VehicleOnly());
   EXPECT_TRUE(inside.feasible()) << inside.ToString();
   EXPECT_NEAR(inside.peak_wheel_speed, (top - 0.001) / kRe, 1e-9);
-  const FeasibilityReport outside = CheckFeasibility(Straight(top + 0.001, top + 0.001, 50), VehicleOnly());
+  const FeasibilityReport outside = CheckFeasibility(StraightTable(top + 0.001, top + 0.001, 50), VehicleOnly());
   EXPECT_FALSE(outside.feasible());
   const Finding* f = Find(outside, FindingKind::kTopSpeed);
   ASSERT_NE(f, nullptr) << outside.ToString();
@@ -283,7 +283,7 @@ TEST(FeasibilityVehicleTest, TopSpeedIsTheWheelSpeedLimitTimesTheRadius) {
 }
 
 TEST(FeasibilityVehicleTest, FortyMetresPerSecondNamesTheSpeedAndTheLimit) {
-  const FeasibilityReport r = CheckFeasibility(Straight(40, 40, 100), VehicleOnly());
+  const FeasibilityReport r = CheckFeasibility(StraightTable(40, 40, 100), VehicleOnly());
   const Finding* f = Find(r, FindingKind::kTopSpeed);
   ASSERT_NE(f, nullptr) << r.ToString();
   EXPECT_EQ(f->waypoint, 0);
@@ -316,12 +316,12 @@ TEST(FeasibilityVehicleTest, DriveForceBelowTheBaseSpeedJustInsideAndJustOutside
   const double a_max = (kDriveForce - kRolling) / kEffectiveMass;
   const double dv2 = 25.0 - 1.0;
   const FeasibilityReport inside =
-      CheckFeasibility(Straight(1, 5, dv2 / (2.0 * a_max * 0.999)), VehicleOnly());
+      CheckFeasibility(StraightTable(1, 5, dv2 / (2.0 * a_max * 0.999)), VehicleOnly());
   EXPECT_TRUE(inside.feasible()) << inside.ToString();
   // (m_eff·a + rolling)/F with m_eff·a = 0.999·(F − rolling)
   EXPECT_NEAR(inside.peak_drive_use, 0.999 + 0.001 * kRolling / kDriveForce, 1e-12);
   const FeasibilityReport outside =
-      CheckFeasibility(Straight(1, 5, dv2 / (2.0 * a_max * 1.001)), VehicleOnly());
+      CheckFeasibility(StraightTable(1, 5, dv2 / (2.0 * a_max * 1.001)), VehicleOnly());
   const Finding* f = Find(outside, FindingKind::kDriveForce);
   ASSERT_NE(f, nullptr) << outside.ToString();
   EXPECT_NEAR(f->value, kEffectiveMass * a_max * 1.001 + kRolling, 1e-6);
@@ -336,10 +336,10 @@ TEST(FeasibilityVehicleTest, DriveForceOnTheConstantPowerPartIsWorstAtTheTopOfTh
   const double limit_13 = 4.0 * 800.0 * 7.0 * 0.95 / 13.0;
   const double a_max = (limit_13 - kRolling) / kEffectiveMass;
   const double dv2 = 169.0 - 100.0;
-  EXPECT_TRUE(CheckFeasibility(Straight(10, 13, dv2 / (2.0 * a_max * 0.999)), VehicleOnly())
+  EXPECT_TRUE(CheckFeasibility(StraightTable(10, 13, dv2 / (2.0 * a_max * 0.999)), VehicleOnly())
                   .feasible());
   const FeasibilityReport outside =
-      CheckFeasibility(Straight(10, 13, dv2 / (2.0 * a_max * 1.001)), VehicleOnly());
+      CheckFeasibility(StraightTable(10, 13, dv2 / (2.0 * a_max * 1.001)), VehicleOnly());
   const Finding* f = Find(outside, FindingKind::kDriveForce);
   ASSERT_NE(f, nullptr) << outside.ToString();
   EXPECT_NEAR(f->limit, limit_13, 1e-9);
@@ -348,7 +348,7 @@ TEST(FeasibilityVehicleTest, DriveForceOnTheConstantPowerPartIsWorstAtTheTopOfTh
 
 TEST(FeasibilityVehicleTest, ZeroToNinetyWithinTwoMetres) {
   // a = 90²/(2·2) = 2025 m/s²
-  const FeasibilityReport r = CheckFeasibility(Straight(0, 90, 2), VehicleOnly());
+  const FeasibilityReport r = CheckFeasibility(StraightTable(0, 90, 2), VehicleOnly());
   EXPECT_FALSE(r.feasible());
   const Finding* drive = Find(r, FindingKind::kDriveForce);
   ASSERT_NE(drive, nullptr) << r.ToString();
@@ -370,7 +370,7 @@ TEST(FeasibilityVehicleTest, StraightBrakingIsLimitedByTheTyresPeakFriction) {
   const double a_max = 1.09 * 9.80665;
   const double dv2 = 100.0 - 1.0;  // 10 → 1 m/s
   const FeasibilityReport inside =
-      CheckFeasibility(Straight(10, 1, dv2 / (2.0 * a_max * 0.999)), VehicleOnly());
+      CheckFeasibility(StraightTable(10, 1, dv2 / (2.0 * a_max * 0.999)), VehicleOnly());
   EXPECT_TRUE(inside.feasible()) << inside.ToString();
   EXPECT_NEAR(inside.peak_friction_use, 0.999, 1e-9);
   // the most at 10 m/s, 47.1 rad/s, where each motor regenerates at most 800 W / 47.1 rad/s
@@ -379,7 +379,7 @@ TEST(FeasibilityVehicleTest, StraightBrakingIsLimitedByTheTyresPeakFriction) {
                   (4.0 * (400.0 + 800.0 / (10.0 / kRe) * 7.0 / 0.95) / kRe),
               1e-9);
   const FeasibilityReport outside =
-      CheckFeasibility(Straight(10, 1, dv2 / (2.0 * a_max * 1.001)), VehicleOnly());
+      CheckFeasibility(StraightTable(10, 1, dv2 / (2.0 * a_max * 1.001)), VehicleOnly());
   const Finding* f = Find(outside, FindingKind::kFriction);
   ASSERT_NE(f, nullptr) << outside.ToString();
   EXPECT_NEAR(f->value, 1.001, 1e-9);
@@ -388,7 +388,7 @@ TEST(FeasibilityVehicleTest, StraightBrakingIsLimitedByTheTyresPeakFriction) {
   FeasibilityOptions wet = VehicleOnly();
   wet.vehicle.road_mu = 0.5;
   EXPECT_NEAR(
-      CheckFeasibility(Straight(10, 1, dv2 / (2.0 * a_max * 0.999)), wet).peak_friction_use,
+      CheckFeasibility(StraightTable(10, 1, dv2 / (2.0 * a_max * 0.999)), wet).peak_friction_use,
       2.0 * 0.999, 1e-9);
 }
 
@@ -401,15 +401,15 @@ TEST(FeasibilityVehicleTest, BrakingForceOfTheBrakesAndTheRegeneratingMotors) {
   const double limit = 4.0 * 10.0 / kRe;
   const double a_max = (limit + kRolling) / kEffectiveMass;
   const double dv2 = 25.0 - 1.0;  // 5 → 1 m/s
-  EXPECT_TRUE(CheckFeasibility(Straight(5, 1, dv2 / (2.0 * a_max * 0.999)), o).feasible());
-  const FeasibilityReport outside = CheckFeasibility(Straight(5, 1, dv2 / (2.0 * a_max * 1.001)), o);
+  EXPECT_TRUE(CheckFeasibility(StraightTable(5, 1, dv2 / (2.0 * a_max * 0.999)), o).feasible());
+  const FeasibilityReport outside = CheckFeasibility(StraightTable(5, 1, dv2 / (2.0 * a_max * 1.001)), o);
   const Finding* f = Find(outside, FindingKind::kBrakeForce);
   ASSERT_NE(f, nullptr) << outside.ToString();
   EXPECT_NEAR(f->limit, limit, 1e-9);
   EXPECT_NE(f->message.find("the motors do not regenerate"), std::string::npos) << f->message;
   // regenerating, the motors add 20 N m·7/0.95 at each wheel
   o.vehicle.regenerative = true;
-  const FeasibilityReport regen = CheckFeasibility(Straight(5, 1, dv2 / (2.0 * a_max * 1.001)), o);
+  const FeasibilityReport regen = CheckFeasibility(StraightTable(5, 1, dv2 / (2.0 * a_max * 1.001)), o);
   EXPECT_TRUE(regen.feasible()) << regen.ToString();
   EXPECT_NEAR(regen.peak_brake_use,
               (kEffectiveMass * a_max * 1.001 - kRolling) /
@@ -423,10 +423,10 @@ TEST(FeasibilityVehicleTest, RearWheelsLiftWhenTheLoadTransferExceedsTheirStatic
   o.vehicle.road_mu = 3.0;  // friction aside
   const double a_lift = 9.80665 * 0.5021 / 0.2536;
   const double dv2 = 100.0 - 1.0;
-  const FeasibilityReport inside = CheckFeasibility(Straight(10, 1, dv2 / (2.0 * a_lift * 0.999)), o);
+  const FeasibilityReport inside = CheckFeasibility(StraightTable(10, 1, dv2 / (2.0 * a_lift * 0.999)), o);
   EXPECT_TRUE(inside.feasible()) << inside.ToString();
   EXPECT_NEAR(inside.min_wheel_load, 296.09 * 9.80665 * 0.5021 * 0.001 / 2.0, 1e-6);
-  const FeasibilityReport outside = CheckFeasibility(Straight(10, 1, dv2 / (2.0 * a_lift * 1.001)), o);
+  const FeasibilityReport outside = CheckFeasibility(StraightTable(10, 1, dv2 / (2.0 * a_lift * 1.001)), o);
   const Finding* f = Find(outside, FindingKind::kWheelLift);
   ASSERT_NE(f, nullptr) << outside.ToString();
   EXPECT_NEAR(f->value, -296.09 * 9.80665 * 0.5021 * 0.001 / 2.0, 1e-6);
@@ -480,7 +480,7 @@ TEST(FeasibilityVehicleTest, FrictionIsReadAtEachContactPoint) {
   FeasibilityOptions o = VehicleOnly();
   o.vehicle.road_mu_at = [](double, double y) { return y < 0.0 ? 0.5 : 1.0; };
   const double a = 0.6 * 9.80665;
-  const FeasibilityReport r = CheckFeasibility(Straight(10, 1, 99.0 / (2.0 * a)), o);
+  const FeasibilityReport r = CheckFeasibility(StraightTable(10, 1, 99.0 / (2.0 * a)), o);
   const Finding* f = Find(r, FindingKind::kFriction);
   ASSERT_NE(f, nullptr) << r.ToString();
   EXPECT_NEAR(f->value, 0.6 / (0.5 * 1.09), 1e-9);
@@ -493,7 +493,7 @@ TEST(FeasibilityVehicleTest, InvalidVehicleIsRejectedWithTheField) {
   o.vehicle.mass = -1.0;
   o.vehicle.gear_efficiency = 1.5;
   try {
-    (void)CheckFeasibility(Straight(1, 1, 10), o);
+    (void)CheckFeasibility(StraightTable(1, 1, 10), o);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     const std::string what = e.what();
@@ -504,7 +504,7 @@ TEST(FeasibilityVehicleTest, InvalidVehicleIsRejectedWithTheField) {
   }
   // switched off, the vehicle is not looked at
   o.check_vehicle = false;
-  EXPECT_TRUE(CheckFeasibility(Straight(1, 1, 10), o).feasible());
+  EXPECT_TRUE(CheckFeasibility(StraightTable(1, 1, 10), o).feasible());
 }
 
 }  // namespace omnisteer
