@@ -126,6 +126,7 @@ int Run(const RunCommandOptions& o) {
     file = found->string();
   }
   const sim::ScenarioSpec spec = sim::ReadScenarioFile(file);
+  for (const Problem& w : spec.warnings) std::fprintf(stderr, "warning: %s\n", w.ToString().c_str());
   // the run's files go into a folder of their own, which replaces DIR when they are complete
   io::RunOutputFolder folder(
       o.output_dir.empty() ? fs::path("out") / spec.name : fs::path(o.output_dir), "-o");

@@ -17,6 +17,7 @@ namespace {
 
 int Validate(const std::string& file) {
   const sim::ScenarioSpec spec = sim::ReadScenarioFile(file);
+  for (const Problem& w : spec.warnings) std::fprintf(stderr, "warning: %s\n", w.ToString().c_str());
   if (!spec.closed_loop) {
     (void)sim::MakeScenarioSetup(spec);  // the checks of an open-loop run
     std::printf("%s: valid open-loop scenario '%s' (%g s)\n", file.c_str(), spec.name.c_str(),

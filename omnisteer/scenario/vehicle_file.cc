@@ -202,7 +202,7 @@ void ReadFriction(YamlReader& r, const YAML::Node& node, const std::string& path
 }  // namespace
 
 plant::MagicFormulaParams LoadScenarioTyre(const std::string& tyre_file,
-                                           const fs::path& base_dir) {
+                                           const fs::path& base_dir, Diagnostics* warnings) {
   fs::path path;
   if (tyre_file.empty()) {
     const std::optional<fs::path> found = FindDataFile(kDefaultTyreFile);
@@ -220,7 +220,7 @@ plant::MagicFormulaParams LoadScenarioTyre(const std::string& tyre_file,
     path = fs::path(tyre_file);
     if (path.is_relative()) path = base_dir / path;
   }
-  return plant::LoadMagicFormulaParams(path.string());
+  return plant::LoadMagicFormulaParams(path.string(), warnings);
 }
 
 double StaticLoadedRadius(const VehicleParams& params) {
@@ -257,7 +257,7 @@ VehicleParams ReadVehicleSection(YamlReader& r, const YAML::Node& node, const st
     tyre_file = r.String(node, "tyre_file", path).value_or("");
   }
   try {
-    tyre = LoadScenarioTyre(tyre_file, base_dir);
+    tyre = LoadScenarioTyre(tyre_file, base_dir, &r.warnings());
   } catch (const InputError& e) {
     tyre_ok = false;
     const YAML::Node at = present && YamlReader::Has(node, "tyre_file") ? node["tyre_file"] : node;

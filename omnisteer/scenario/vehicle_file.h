@@ -59,9 +59,11 @@ inline constexpr char kDefaultTyreFile[] = "tyres/robot_10in.tir";
 
 /// Loads a tyre for a scenario: `tyre_file` relative to `base_dir` when not absolute, or the
 /// default tyre (kDefaultTyreFile via FindDataFile) when `tyre_file` is empty. Throws InputError
-/// (every problem of the .tir file, or "not found" with the places searched).
+/// (every problem of the .tir file, or "not found" with the places searched). The file's
+/// warnings (an unknown key, with the nearest known one) go to `warnings` when given.
 [[nodiscard]] plant::MagicFormulaParams LoadScenarioTyre(const std::string& tyre_file,
-                                                         const std::filesystem::path& base_dir);
+                                                         const std::filesystem::path& base_dir,
+                                                         Diagnostics* warnings = nullptr);
 
 /// Reads the `vehicle` section `node` (an undefined node: all defaults) found at key path
 /// `path`. Problems go to the reader's diagnostics (nothing is thrown for bad content); the

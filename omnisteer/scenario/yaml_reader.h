@@ -62,6 +62,10 @@ class YamlReader {
   [[nodiscard]] const std::string& file() const { return file_; }
   [[nodiscard]] Diagnostics& diagnostics() { return diagnostics_; }
   [[nodiscard]] const Diagnostics& diagnostics() const { return diagnostics_; }
+  /// What the file's reading accepted but a user should hear of (an unknown key of a tyre
+  /// file it names): not errors, the commands print them as warnings.
+  [[nodiscard]] Diagnostics& warnings() { return warnings_; }
+  [[nodiscard]] const Diagnostics& warnings() const { return warnings_; }
 
   /// Key path of a child: `Join("a.b", "c")` = `a.b.c`, `Join("", "c")` = `c`.
   [[nodiscard]] static std::string Join(std::string_view path, std::string_view key);
@@ -113,6 +117,7 @@ class YamlReader {
   YAML::Node root_;
   std::string file_;
   Diagnostics diagnostics_;
+  Diagnostics warnings_;
 };
 
 }  // namespace omnisteer

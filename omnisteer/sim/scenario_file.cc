@@ -380,6 +380,7 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
     AddValidationProblems(r, ValidateOpenLoopSpec(spec.inputs, spec.vehicle));
   }
   r.diagnostics().ThrowIfAny();
+  spec.warnings = r.warnings().problems();
   return spec;
 }
 

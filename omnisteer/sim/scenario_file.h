@@ -43,7 +43,9 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "omnisteer/core/diagnostics.h"
 #include "omnisteer/plant/road/road.h"
 #include "omnisteer/plant/vehicle_model.h"
 #include "omnisteer/sim/closed_loop_file.h"
@@ -63,6 +65,9 @@ struct ScenarioSpec {
   std::string file;         ///< where it was read from ("" for a spec built in code)
   std::string name = "scenario";
   std::string description;
+  /// What the reader accepted but a user should hear of (an unknown key of the tyre file, with
+  /// the nearest known key): `run` and `validate` print them as warnings.
+  std::vector<Problem> warnings;
   double duration = 10.0;   ///< [s]
   double plant_step = 0.001;   ///< [s]
   double output_step = 0.005;  ///< [s]

@@ -248,6 +248,29 @@ TEST(TireCliTest, ATypoInAKeyIsAWarningAndTheRunGoesOn) {
   EXPECT_EQ(clean.output.find("warning"), std::string::npos) << clean.output;
 }
 
+// the same warning from a scenario that names the tyre file: validate and run print it and go on
+TEST(TireCliTest, ATypoInAScenariosTyreFileIsAWarningOfValidateAndRun) {
+  const fs::path dir = TempDir("scenario_tyre_typo");
+  const std::string text = RobotTyreWith({{"PDX3 ", "PDXX3"}});
+  ASSERT_FALSE(text.empty());
+  std::ofstream(dir / "robot.tir") << text;
+  std::ofstream(dir / "typo.yaml")
+      << "name: typo\nduration: 0.2\nvehicle: {tyre_file: robot.tir}\n"
+         "inputs:\n  drive: {type: torque, motor_torque_nm: 5}\n"
+         "  steer: {layout: front_ackermann, angle_deg: 0}\n";
+  const std::string expected = "warning: " + (dir / "robot.tir").string() + ":" +
+                               std::to_string(LineOf(text, "PDXX3")) +
+                               ": [LONGITUDINAL_COEFFICIENTS].PDXX3: unknown key, ignored; the "
+                               "nearest known key of [LONGITUDINAL_COEFFICIENTS] is PDX3";
+  const Result v = RunCli("validate " + (dir / "typo.yaml").string());
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find(expected), std::string::npos) << v.output;
+  const Result r = RunCli("run -q " + (dir / "typo.yaml").string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out" / "summary.json"));
+}
+
 // `--alpha 3deg` is 3·π/180 rad, a range takes a unit on each end, `--gamma` and `--fz` too:
 // the same CSV as the bare SI numbers
 TEST(TireCliTest, UnitSuffixesGiveTheSameRowsAsBareSiNumbers) {
