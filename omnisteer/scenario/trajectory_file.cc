@@ -245,7 +245,7 @@ TrajectorySpec ReadTrajectoryNode(YamlReader& r, const YAML::Node& root, const s
     complete = root["waypoints"].IsSequence();
   } else if (has_polar) {
     ReadPolar(r, root["polar"], key("polar"), spec);
-    complete = root["polar"].IsMap() && root["polar"]["points"].IsSequence();
+    complete = YamlReader::Has(root["polar"], "points") && root["polar"]["points"].IsSequence();
   } else {
     ReadPieces(r, root, prefix, spec);
     complete = root["pieces"].IsSequence();

@@ -301,8 +301,15 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
   spec.duration =
       r.RequiredNumber(root, "duration", "", {.min_exclusive = 0.0, .max_inclusive = 1e5})
           .value_or(spec.duration);
-  spec.plant_step = r.Number(root, "plant_step", "", {.min_exclusive = 0.0, .max_inclusive = 0.01})
+  // 1 µs resolves the fastest mode of any vehicle this model is meant for (docs/scenario_files.md);
+  // a smaller step only multiplies the steps (1e-300 overflowed the step count: no step ran)
+  spec.plant_step = r.Number(root, "plant_step", "", {.min_inclusive = 1e-6, .max_inclusive = 0.01})
                         .value_or(spec.plant_step);
+  if (const double steps = spec.duration / spec.plant_step; steps > kMaxPlantSteps) {
+    r.Report(YamlReader::Has(root, "plant_step") ? root["plant_step"] : root, "plant_step",
+             "duration / plant_step = " + FormatNumber(steps) + " steps, more than " +
+                 FormatNumber(kMaxPlantSteps) + " (a longer plant_step or a shorter duration)");
+  }
   spec.output_step = r.Number(root, "output_step", "", {.min_exclusive = 0.0, .max_inclusive = 10.0})
                          .value_or(std::max(spec.output_step, spec.plant_step));
   if (!IsWholeMultiple(spec.output_step, spec.plant_step)) {
@@ -359,13 +366,15 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
     // the controller samples at plant steps (a period ≤ 0 is the controller check's)
     const double period = spec.closed_loop->controller.period;
     if (period > 0.0 && std::isfinite(period) && !IsWholeMultiple(period, spec.plant_step)) {
-      const YAML::Node c = root["controller"];
-      const bool at_period = c.IsMap() && YamlReader::Has(c, "period_s");
-      r.Report(at_period ? c["period_s"]
+      // (a missing `controller:` is yaml-cpp's invalid node, which must not be asked IsMap)
+      const bool at_period = YamlReader::Has(root, "controller") &&
+                             YamlReader::Has(root["controller"], "period_s");
+      r.Report(at_period ? root["controller"]["period_s"]
                          : (YamlReader::Has(root, "plant_step") ? root["plant_step"] : root),
                "controller.period_s",
                "must be a whole multiple of plant_step (" + FormatNumber(spec.plant_step) +
-                   " s), found " + FormatNumber(period) + " s");
+                   " s), found " + FormatNumber(period) + " s" +
+                   (at_period ? "" : " (the default; set controller.period_s or plant_step)"));
     }
     if (has_command) spec.closed_loop->command = ReadCommand(r, root["command"]);
   } else {

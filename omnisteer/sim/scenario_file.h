@@ -61,6 +61,10 @@ struct InitialSpec {
 };
 
 /// One scenario, SI.
+/// The most plant steps one run may take (duration / plant_step): about ten minutes of computing
+/// at half a microsecond a step. A scenario asking more is an input error at `plant_step`.
+inline constexpr double kMaxPlantSteps = 1e9;
+
 struct ScenarioSpec {
   std::string file;         ///< where it was read from ("" for a spec built in code)
   std::string name = "scenario";

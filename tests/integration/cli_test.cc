@@ -248,6 +248,40 @@ TEST(TireCliTest, ATypoInAKeyIsAWarningAndTheRunGoesOn) {
   EXPECT_EQ(clean.output.find("warning"), std::string::npos) << clean.output;
 }
 
+// Inputs that ended in yaml-cpp's "invalid node" (exit 1, no line) or in an int conversion of a
+// huge tyre code: each is exit 2 with the file, line and key.
+TEST(InputEdgeCliTest, MissingSectionsAndHugeCodesAreExitTwoAtTheirKeys) {
+  const fs::path dir = TempDir("input_edges");
+  std::ofstream(dir / "d1.yaml") << "duration: 5\nplant_step: 0.01\ntrajectory: {generator: straight}\n";
+  for (const std::string& args : {"validate " + (dir / "d1.yaml").string(),
+                                  "run -q " + (dir / "d1.yaml").string() + " -o " + (dir / "d1").string()}) {
+    const Result r = RunCli(args);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find((dir / "d1.yaml").string() +
+                            ":2:13: controller.period_s: must be a whole multiple of plant_step "
+                            "(0.01 s), found 0.005 s (the default"),
+              std::string::npos)
+        << r.output;
+  }
+  std::ofstream(dir / "d3.yaml") << "polar:\n  start: {x: 0, y: 0, v: 1}\n";
+  const Result d3 = RunCli("trajectory " + (dir / "d3.yaml").string());
+  EXPECT_EQ(d3.exit_code, 2) << d3.output;
+  EXPECT_NE(d3.output.find(":2:3: polar.points: required key is missing"), std::string::npos)
+      << d3.output;
+  const Result d3v = RunCli("validate " + (dir / "d3.yaml").string());
+  EXPECT_EQ(d3v.exit_code, 2) << d3v.output;
+  EXPECT_EQ(d3v.output.find("invalid node"), std::string::npos) << d3v.output;
+  const std::string tyre = RobotTyreWith({{"USE_MODE                 = 4", "USE_MODE                 = 1e308"}});
+  ASSERT_FALSE(tyre.empty());
+  std::ofstream(dir / "d2.tir") << tyre;
+  const Result t = RunCli("tire " + (dir / "d2.tir").string() + " --fz 726 --kappa 0 --alpha 0 --csv " +
+                          (dir / "d2.csv").string());
+  EXPECT_EQ(t.exit_code, 2) << t.output;
+  EXPECT_NE(t.output.find("[MODEL].USE_MODE: found `1e308`, expected an integer 0 to 4"),
+            std::string::npos)
+      << t.output;
+}
+
 // the same warning from a scenario that names the tyre file: validate and run print it and go on
 TEST(TireCliTest, ATypoInAScenariosTyreFileIsAWarningOfValidateAndRun) {
   const fs::path dir = TempDir("scenario_tyre_typo");

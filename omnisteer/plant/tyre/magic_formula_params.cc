@@ -590,9 +590,10 @@ void ReadModelKind(const TirFile& tir, MagicFormulaParams& p, Diagnostics& d) {
   if (model == nullptr) return;  // reported as a missing section
   if (const TirEntry* e = tir.Find("MODEL", "FITTYP")) {
     const std::optional<double> v = TirFile::ParseNumber(e->value);
-    const int code = v ? static_cast<int>(*v) : -1;
-    if (!v || static_cast<double>(code) != *v ||
-        (code != 6 && code != 21 && code != 61 && code != 62)) {
+    // compared as a double before any conversion: 1e60 does not fit an int
+    const bool known = v && (*v == 6.0 || *v == 21.0 || *v == 61.0 || *v == 62.0);
+    const int code = known ? static_cast<int>(*v) : -1;
+    if (!known) {
       d.Add(Problem{tir.file(), e->line, 0, KeyPath(model->name, e->key),
                     "unknown FITTYP `" + e->value +
                         "`, expected 6 or 21 (PAC2002 / MF 5.2) or 61 or 62 (MF 6.1)"});
@@ -615,10 +616,16 @@ void ReadModelKind(const TirFile& tir, MagicFormulaParams& p, Diagnostics& d) {
                   "PROPERTY_FILE_FORMAT ('PAC2002')"});
   }
   if (const TirEntry* e = tir.Find("MODEL", "USE_MODE")) {
+    // 0–4 (Fz only, Fx, Fy, uncombined, combined), +10 with relaxation, negative mirrored;
+    // checked as a double before any conversion (1e308 does not fit an int, 2.5 is no mode)
     const std::optional<double> v = TirFile::ParseNumber(e->value);
-    if (!v) {
+    const double m = v ? std::abs(*v) : -1.0;
+    const bool known = v && m == std::floor(m) && (m <= 4.0 || (m >= 10.0 && m <= 14.0));
+    if (!known) {
       d.Add(Problem{tir.file(), e->line, 0, KeyPath(model->name, e->key),
-                    "found `" + e->value + "`, expected an integer"});
+                    "found `" + e->value +
+                        "`, expected an integer 0 to 4, or 10 to 14 (with relaxation), or "
+                        "their negatives (mirrored)"});
     } else {
       p.model.use_mode = static_cast<int>(*v);
     }

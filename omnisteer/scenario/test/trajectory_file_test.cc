@@ -32,6 +32,18 @@ void ExpectOneProblem(const std::string& yaml, int line, const std::string& key_
   EXPECT_NE(p[0].message.find(text), std::string::npos) << p[0].ToString();
 }
 
+// `polar:` without `points:` is a problem at the key (it used to be yaml-cpp's "invalid node",
+// exit 1 and no line).
+TEST(TrajectoryFileTest, PolarWithoutPointsNamesTheMissingKey) {
+  const std::vector<Problem> p = Problems("polar:\n  start: {x: 0, y: 0, v: 1}\n");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].line, 2) << p[0].ToString();
+  EXPECT_EQ(p[0].key_path, "polar.points") << p[0].ToString();
+  EXPECT_NE(p[0].message.find("required key is missing (expected a list of points)"),
+            std::string::npos)
+      << p[0].ToString();
+}
+
 TEST(TrajectoryFileTest, ReadsTheCartesianForm) {
   const TrajectorySpec spec = ReadTrajectoryYaml(
       "waypoints:\n"

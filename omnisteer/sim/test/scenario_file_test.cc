@@ -80,6 +80,35 @@ TEST(ScenarioFileTest, DefaultsAndTheNameFromTheFile) {
   EXPECT_EQ(s.vehicle.wheels.size(), 4u);
 }
 
+// A plant step that does not divide the default controller period, with no `controller:` section:
+// a problem at plant_step's line naming controller.period_s (it used to be yaml-cpp's "invalid
+// node" from asking a missing node whether it is a map, exit 1 and no line).
+TEST(ScenarioFileTest, APlantStepOffTheDefaultControllerPeriodNamesBothKeys) {
+  const std::vector<Problem> p = Problems(
+      "duration: 5\n"
+      "plant_step: 0.01\n"
+      "trajectory: {generator: straight}\n");
+  ASSERT_EQ(p.size(), 1u) << Dump(p);
+  EXPECT_TRUE(Has(p, "controller.period_s",
+                  "must be a whole multiple of plant_step (0.01 s), found 0.005 s (the default; "
+                  "set controller.period_s or plant_step)",
+                  2))
+      << Dump(p);
+}
+
+// A plant step of 1e-300 s overflowed the step count and ran no step ("completed", exit 0); the
+// step is bounded to [1 µs, 10 ms] and the steps of a run to kMaxPlantSteps.
+TEST(ScenarioFileTest, AbsurdPlantStepsAreProblemsAtTheKey) {
+  const std::vector<Problem> tiny = Problems("duration: 5\nplant_step: 1e-300\noutput_step: 0.01\n");
+  EXPECT_TRUE(Has(tiny, "plant_step", "1e-300", 2)) << Dump(tiny);
+  const std::vector<Problem> many =
+      Problems("duration: 100000\nplant_step: 0.00001\noutput_step: 0.01\n");
+  EXPECT_TRUE(Has(many, "plant_step", "duration / plant_step = 1e+10 steps, more than 1e+09", 2))
+      << Dump(many);
+  EXPECT_NO_THROW((void)ReadScenarioYaml("duration: 1000\nplant_step: 0.000001\noutput_step: 0.01\n",
+                                          "ok.yaml", "."));
+}
+
 TEST(ScenarioFileTest, EveryProblemOfTheFileAtOnce) {
   const std::vector<Problem> p = Problems(
       "name: bad/name\n"                                       // 1

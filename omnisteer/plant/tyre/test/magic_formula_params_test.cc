@@ -185,6 +185,37 @@ TEST(MagicFormulaParamsTest, UnknownFittypIsAnError) {
   EXPECT_NE(problems[0].message.find("unknown FITTYP `5`"), std::string::npos);
 }
 
+// A huge FITTYP or USE_MODE is compared before any conversion to int (which would be undefined
+// behaviour), and a fractional USE_MODE is no mode.
+TEST(MagicFormulaParamsTest, HugeOrFractionalModelCodesAreErrorsNotConversions) {
+  for (const char* fittyp : {"1e60", "-1e300", "6.5", "2147483654"}) {
+    const TirText text = TirText{}.Set("MODEL", "FITTYP", std::string("FITTYP = ") + fittyp);
+    const std::vector<Problem> problems = ProblemsOf(text);
+    ASSERT_EQ(problems.size(), 1u) << fittyp;
+    EXPECT_EQ(problems[0].key_path, "[MODEL].FITTYP") << fittyp;
+    EXPECT_NE(problems[0].message.find(std::string("unknown FITTYP `") + fittyp + "`"),
+              std::string::npos)
+        << problems[0].message;
+  }
+  for (const char* mode : {"1e308", "-1e308", "2.5", "5", "9", "15", "2147483652"}) {
+    TirText text;
+    text.sections[0].second.push_back(std::string("USE_MODE = ") + mode);
+    const std::vector<Problem> problems = ProblemsOf(text);
+    ASSERT_EQ(problems.size(), 1u) << mode;
+    EXPECT_EQ(problems[0].key_path, "[MODEL].USE_MODE") << mode;
+    EXPECT_EQ(problems[0].line, text.LineOf("USE_MODE")) << mode;
+    EXPECT_NE(problems[0].message.find(std::string("found `") + mode +
+                                       "`, expected an integer 0 to 4, or 10 to 14"),
+              std::string::npos)
+        << problems[0].message;
+  }
+  for (const char* mode : {"0", "4", "-4", "12", "-14"}) {
+    TirText text;
+    text.sections[0].second.push_back(std::string("USE_MODE = ") + mode);
+    EXPECT_TRUE(ProblemsOf(text).empty()) << mode;
+  }
+}
+
 TEST(MagicFormulaParamsTest, UnknownPropertyFileFormatIsAnError) {
   const TirText text = TirText{}
                            .Set("MODEL", "FITTYP", "")
