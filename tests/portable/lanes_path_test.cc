@@ -114,7 +114,7 @@ TEST(LanesPathTest, EveryShippedScenarioSummaryAgreesWithTheX86Path) {
     }
     ExpectAgree(summary_a, summary_b, scenario.stem().string(), &compared);
   }
-  EXPECT_GT(compared, 800);
+  EXPECT_GT(compared, 600);  // 17 runs without lift-off, about 45 numbers each
   std::printf("compared %d summary numbers of %zu scenarios\n", compared, scenarios.size());
   fs::remove_all(out);
 }
