@@ -186,12 +186,27 @@ SweepSession::SweepSession(const SweepSpec& spec, fs::path dir, const SweepOptio
   OpenResultsDir(dir_, SweepFingerprint(spec), total_, header_, "-o", spec.name);
   std::map<long long, nlohmann::json> done = LoadRunRecords(dir_, total_);
   for (auto it = done.begin(); it != done.end();) {
-    const bool again = options.retry.count(it->second.value("status", std::string())) > 0;
-    it = again ? done.erase(it) : std::next(it);
-  }
-  for (const auto& [id, record] : done) {
-    rows_[id] = CsvLine(RecordCells(record, spec, columns_));
-    ++by_status_[record.value("status", std::string("error"))];
+    // A record this program did not write as it stands (edited or damaged, such as
+    // {"run_id": 5, "status": 7}) is run again, as a record cut short is, instead of ending the
+    // resume on a JSON type error.
+    const nlohmann::json& record = it->second;
+    const auto status = record.find("status");
+    std::string row;
+    bool usable = status != record.end() && status->is_string();
+    if (usable) {
+      try {
+        row = CsvLine(RecordCells(record, spec, columns_));
+      } catch (const nlohmann::json::exception&) {
+        usable = false;
+      }
+    }
+    if (!usable || options.retry.count(status->get<std::string>()) > 0) {
+      it = done.erase(it);
+      continue;
+    }
+    rows_[it->first] = std::move(row);
+    ++by_status_[status->get<std::string>()];
+    ++it;
   }
   skipped_ = static_cast<long long>(done.size());
   todo_.reserve(static_cast<std::size_t>(total_ - skipped_));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 
 #include "omnisteer/core/test/file_text.h"
@@ -64,6 +65,28 @@ TEST(SweepRunnerTest, ThreadsGiveTheTableOfOneThreadAndResumeSkipsFinishedRuns) 
   EXPECT_EQ(retried.ran, 2);
   EXPECT_EQ(retried.by_status.at("bad_variant"), 2);
   EXPECT_EQ(ReadText(dir / "three" / "results.csv"), table);
+}
+
+// A damaged record ({"run_id": 5, "status": 7}, or one without a field of its row) used to end the
+// resume with a raw JSON type error, exit 1; it is run again like a record cut short, and the
+// table comes out as the first run's.
+TEST(SweepRunnerTest, ADamagedRecordIsRunAgainOnResume) {
+  const fs::path dir = test::TempDirWithBase("damaged");
+  const SweepSpec spec = Spec(dir);
+  SweepOptions options;
+  options.progress = false;
+  options.jobs = 1;
+  (void)RunSweep(spec, dir / "out", options);
+  const std::string table = ReadText(dir / "out" / "results.csv");
+  std::ofstream(RunRecordPath(dir / "out", 5)) << R"({"run_id": 5, "status": 7})";
+  nlohmann::json other = nlohmann::json::parse(ReadText(RunRecordPath(dir / "out", 2)));
+  other.erase("seed");
+  std::ofstream(RunRecordPath(dir / "out", 2)) << other.dump();
+  SweepStats resumed;
+  ASSERT_NO_THROW(resumed = RunSweep(spec, dir / "out", options));
+  EXPECT_EQ(resumed.skipped, 4);
+  EXPECT_EQ(resumed.ran, 2);
+  EXPECT_EQ(ReadText(dir / "out" / "results.csv"), table);
 }
 
 TEST(SweepRunnerTest, PlainProgressLinesSayDoneRateAndTimeLeft) {
