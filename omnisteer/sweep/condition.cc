@@ -3,8 +3,11 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <string>
+#include <string_view>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/sweep/variant_run.h"
 
 namespace omnisteer::sweep {
 
@@ -176,6 +179,13 @@ class Parser {
       Fail(value, "a number (" + field.text + " is a number)");
     }
     if (string_field) n->is_number = false;
+    // a status is one of the words a run record has: "status != pased" would fail every run
+    if (field.text == "status" &&
+        std::find(kRunStatuses.begin(), kRunStatuses.end(), value.text) == kRunStatuses.end()) {
+      std::string list;
+      for (std::string_view s : kRunStatuses) list += (list.empty() ? "" : ", ") + std::string(s);
+      Fail(value, "a status: one of " + list);
+    }
     if (std::find(names_->begin(), names_->end(), field.text) == names_->end()) {
       names_->push_back(field.text);
     }

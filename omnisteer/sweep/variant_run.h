@@ -26,9 +26,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "omnisteer/core/diagnostics.h"
@@ -37,6 +39,10 @@
 #include "omnisteer/sweep/sweep_file.h"
 
 namespace omnisteer::sweep {
+
+/// Every status a run record can have (`status` of the record and of the results table).
+inline constexpr std::array<std::string_view, 6> kRunStatuses = {
+    "passed", "monitor_fault", "non_finite", "time_limit", "bad_variant", "error"};
 
 /// Builds the scenario of any run id of a sweep.
 class VariantBuilder {

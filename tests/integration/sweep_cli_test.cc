@@ -281,6 +281,12 @@ TEST(LimitCliTest, BadConditionsAndKeysAreExitTwo) {
   EXPECT_NE(r.output.find("is not a key of the scenario"), std::string::npos) << r.output;
   r = RunCli(base + "--range 3:1 --until \"status != passed\"");
   EXPECT_EQ(r.exit_code, 2) << r.output;
+  // a status word no run has would fail every run
+  r = RunCli(base + "--until \"status != pased\"");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("found 'pased', expected a status: one of passed, monitor_fault"),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace

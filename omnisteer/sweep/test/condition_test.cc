@@ -41,6 +41,24 @@ TEST(ConditionTest, ComparesText) {
   EXPECT_TRUE(Eval("status == 'passed'"));
 }
 
+// A status word no run has ("pased") would fail every run: exit 2 with the words a status can be.
+TEST(ConditionTest, AStatusIsOneOfTheRunStatuses) {
+  for (std::string_view s : kRunStatuses) {
+    EXPECT_NO_THROW((void)Condition::Parse("status != " + std::string(s))) << s;
+  }
+  try {
+    (void)Condition::Parse("cones_hit > 0 or status != pased");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "at character 28: found 'pased', expected a status: one of passed, "
+                  "monitor_fault, non_finite, time_limit, bad_variant, error"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW((void)Condition::Parse("status == 'Passed'"), InputError);
+}
+
 TEST(ConditionTest, AndBindsTighterThanOrAndParenthesesGroup) {
   // false and false or true = true;  false and (false or true) = false
   EXPECT_TRUE(Eval("cones_hit > 0 and cones_hit > 1 or cones_hit == 0"));
