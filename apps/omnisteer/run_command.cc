@@ -67,7 +67,7 @@ std::launch BesideTheRun() {
 // of the report `validate` prints.
 void WarnIfInfeasible(const sim::ScenarioSpec& spec, const sim::ClosedLoopSetup& setup) {
   if (setup.spec.command) return;
-  const FeasibilityReport report = sim::CheckScenarioFeasibility(spec, setup.spec.table);
+  const FeasibilityReport report = sim::CheckScenarioFeasibility(spec, setup);
   if (report.feasible()) return;
   std::fprintf(stderr,
                "warning: the reference is infeasible for this vehicle (omnisteer validate prints "

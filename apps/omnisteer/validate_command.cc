@@ -32,7 +32,7 @@ int Validate(const std::string& file) {
                 file.c_str(), spec.name.c_str(), spec.duration);
     return kExitOk;
   }
-  const FeasibilityReport report = sim::CheckScenarioFeasibility(spec, setup.spec.table);
+  const FeasibilityReport report = sim::CheckScenarioFeasibility(spec, setup);
   std::printf("%s: closed-loop scenario '%s' (%g s), reference of %zu rows, %.2f m, %.2f s\n",
               file.c_str(), spec.name.c_str(), spec.duration, setup.spec.table.size(),
               setup.spec.table.length(), setup.spec.table.duration());

@@ -13,16 +13,15 @@ ReferenceTable BuildScenarioReference(const ScenarioSpec& spec) {
   return BuildReference(trajectory);
 }
 
-FeasibilityReport CheckScenarioFeasibility(const ScenarioSpec& spec, const ReferenceTable& table) {
+FeasibilityReport CheckScenarioFeasibility(const ScenarioSpec& spec, const ClosedLoopSetup& setup) {
   FeasibilityOptions options;
   if (spec.closed_loop) {
     options.lateral_acceleration_limit =
         spec.closed_loop->trajectory.lateral_acceleration_limit_g * kGravity;
   }
   options.layout = VehicleLayout(spec.vehicle, options.layout);
-  options.vehicle = VehicleLimitsOf(plant::MakeVehicleParams(spec.vehicle),
-                                    std::make_shared<const plant::Road>(spec.road));
-  return CheckFeasibility(table, options);
+  options.vehicle = VehicleLimitsOf(setup.vehicle, setup.road);
+  return CheckFeasibility(setup.spec.table, options);
 }
 
 ClosedLoopSetup MakeClosedLoopScenario(const ScenarioSpec& spec) {

@@ -17,9 +17,10 @@ namespace omnisteer::sim {
 
 /// The feasibility report of a closed-loop scenario's reference for its vehicle (wheel positions,
 /// stops, the trajectory's lateral-acceleration limit; mass, motors, brakes, tyre and the road's
-/// friction through VehicleLimitsOf). Throws InputError when the vehicle or road is invalid.
+/// friction through VehicleLimitsOf), from the vehicle, road and reference `setup` was made with
+/// (MakeClosedLoopScenario of `spec`), so nothing is built twice.
 [[nodiscard]] FeasibilityReport CheckScenarioFeasibility(const ScenarioSpec& spec,
-                                                         const ReferenceTable& table);
+                                                         const ClosedLoopSetup& setup);
 
 /// The reference table of a closed-loop scenario (throws InputError).
 [[nodiscard]] ReferenceTable BuildScenarioReference(const ScenarioSpec& spec);
