@@ -56,7 +56,9 @@
     const statuses = Object.entries(s.by_status).map(([k, n]) => k + ' ' + n).join(', ');
     const facts = [
       ['runs', String(s.run_count), 'run-count'],
-      ['finished (rows of results.csv)', String(s.finished), 'finished'],
+      ['finished', String(s.finished), 'finished'],
+      ...(s.from_records > 0 ? [['of them from their run records (not yet in results.csv: ' +
+        'the sweep was killed or is still running)', String(s.from_records), 'from-records']] : []),
       ['failed (status other than passed)', String(s.failed), 'failed'],
       ['not run yet', String(s.missing), 'missing'],
       ['rows by status', statuses || '–', 'by-status'],

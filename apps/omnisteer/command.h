@@ -7,7 +7,8 @@
 /// the command after parsing and returns the process exit code:
 ///   0 success (and, where a verdict applies, feasible / passed),
 ///   2 bad input (the message names file, key or line, found and expected),
-///   3 a limit was exceeded (infeasible trajectory, failed verdict).
+///   3 a limit was exceeded (infeasible trajectory, failed verdict),
+///   4 the output cannot be written (OutputError: no permission, a full disk; the path named).
 /// Commands write results to files they are given and a report to stdout; errors go to stderr.
 
 #include <CLI/CLI.hpp>
@@ -19,6 +20,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitLimitExceeded = 3;
+inline constexpr int kExitCannotWrite = 4;
 
 using CommandRunner = std::function<int()>;
 

@@ -214,11 +214,7 @@ int Run(const LimitCommandOptions& o) {
   }
   if (!o.output_dir.empty()) {
     const fs::path dir(o.output_dir);
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir)) {
-      throw InputError("-o", "cannot create the output directory " + dir.string());
-    }
+    CreateOutputFolder(dir, "-o");
     nlohmann::json j;
     j["scenario"] = o.scenario;
     j["keys"] = o.keys;

@@ -85,6 +85,9 @@ int main(int argc, char** argv) {
   } catch (const omnisteer::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
+  } catch (const omnisteer::OutputError& e) {
+    std::fprintf(stderr, "error: cannot write the output: %s\n", e.what());
+    return kExitCannotWrite;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitFailure;

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <future>
 #include <memory>
@@ -88,13 +89,28 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
   std::future<void> description = std::async(BesideTheRun(), [&setup, &spec, &dir] {
     io::WriteRunDescription(io::ClosedLoopRunDescription(spec.name, setup), dir);
   });
-  std::unique_ptr<io::ClosedLoopCsvWriter> csv;
-  if (!o.no_time_series) csv = std::make_unique<io::ClosedLoopCsvWriter>(dir / "timeseries.csv");
-  const sim::ClosedLoopSummary summary = sim::RunClosedLoop(setup, csv.get());
-  csv.reset();
+  // run.json is written first, while the loop runs: when it failed, that is the failure to
+  // report, not one of the files after it
+  std::exception_ptr failure;
+  sim::ClosedLoopSummary summary;
+  try {
+    std::unique_ptr<io::ClosedLoopCsvWriter> csv;
+    if (!o.no_time_series) {
+      csv = std::make_unique<io::ClosedLoopCsvWriter>(dir / "timeseries.csv");
+    }
+    summary = sim::RunClosedLoop(setup, csv.get());
+    csv.reset();
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  try {
+    description.get();
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  if (failure) std::rethrow_exception(failure);
   io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle),
                           dir / "summary.json");
-  description.get();  // its failure, if any, is thrown here
   folder.Commit();
   if (!o.quiet) {
     std::fputs(io::FormatClosedLoopSummary(summary, setup.vehicle).c_str(), stdout);

@@ -48,11 +48,11 @@ void PrintReport(const sweep::SweepSpec& spec, const fs::path& dir, const sweep:
                 s.simulation_s / static_cast<double>(s.ran));
     std::printf("  outside the simulation             %.1f %% of the worker time\n",
                 100.0 * s.Overhead());
+    const std::string cause = s.CoreShareCause();
     std::printf("  CPU time per run                   %.4f s (the workers had %.0f %% of their "
-                "cores%s)\n",
+                "cores%s%s)\n",
                 s.cpu_s / static_cast<double>(s.ran), 100.0 * s.CpuShare(),
-                s.CpuShare() < 0.8 ? ": other programs took the rest, the figures above are low"
-                                   : "");
+                cause.empty() ? "" : ": ", cause.c_str());
   }
   std::string statuses;
   for (const auto& [status, count] : s.by_status) {

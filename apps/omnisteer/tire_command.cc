@@ -151,11 +151,7 @@ void WriteCsv(const std::string& path, const plant::MagicFormulaInput& base,
         fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", base.fz,
                     r.kappa, r.alpha, base.gamma, base.vx, r.out.fx, r.out.fy, r.out.mz);
   }
-  try {
-    WriteTextAtomically(text, path);
-  } catch (const std::runtime_error& e) {
-    throw InputError("--csv", fmt::format("{}; expected a writable path", e.what()));
-  }
+  WriteTextAtomically(text, path);  // OutputError (exit 4) naming the file
 }
 
 int Run(const TireOptions& options) {

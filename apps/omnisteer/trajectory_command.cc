@@ -14,6 +14,7 @@
 
 #include "apps/omnisteer/command.h"
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/files/atomic_file.h"
 #include "omnisteer/io/run_description.h"
 #include "omnisteer/scenario/trajectory_file.h"
 #include "omnisteer/scenario/trajectory_generator_file.h"
@@ -24,36 +25,13 @@ namespace omnisteer::cli {
 
 namespace {
 
-struct FileCloser {
-  void operator()(std::FILE* f) const {
-    if (f != nullptr) std::fclose(f);
-  }
-};
-
 // writes `out` next to `path` and renames it into place, so that a failed run neither leaves
 // half a file nor destroys an existing one; `option` names the command-line option in messages
 void WriteFile(const std::string& out, const std::string& path, const std::string& option) {
-  const std::filesystem::path target(path);
-  std::filesystem::path temp = target;
-  temp += ".tmp";
-  {
-    std::unique_ptr<std::FILE, FileCloser> f(std::fopen(temp.string().c_str(), "wb"));
-    if (!f)
-      throw InputError(option, "cannot write '" + temp.string() + "' (does the directory exist?)");
-    const bool ok =
-        std::fwrite(out.data(), 1, out.size(), f.get()) == out.size() && std::fflush(f.get()) == 0;
-    if (!ok || std::fclose(f.release()) != 0) {
-      std::error_code ignored;
-      std::filesystem::remove(temp, ignored);
-      throw InputError(option, "writing '" + temp.string() + "' failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw InputError(option, "cannot replace '" + path + "': " + ec.message());
+  try {
+    WriteTextAtomically(out, path);
+  } catch (const OutputError& e) {
+    throw OutputError(e.path(), option + ": " + e.what());
   }
 }
 

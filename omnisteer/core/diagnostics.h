@@ -9,6 +9,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace omnisteer {
@@ -74,6 +75,20 @@ class InputError : public std::runtime_error {
 
  private:
   std::vector<Problem> problems_;
+};
+
+/// Thrown when an output file or folder cannot be created, written or moved into place (no
+/// permission, a full disk, a missing folder); `what()` names the path and the system's reason.
+/// The tool exits 4 for it, whichever command wrote (docs/conventions.md).
+class OutputError : public std::runtime_error {
+ public:
+  OutputError(std::string path, const std::string& message)
+      : std::runtime_error(message), path_(std::move(path)) {}
+  /// The file or folder that could not be written.
+  [[nodiscard]] const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
 };
 
 }  // namespace omnisteer

@@ -10,6 +10,8 @@
 #include <stdio.h>  // renameat2, RENAME_EXCHANGE (glibc 2.28)
 #endif
 
+#include "omnisteer/core/diagnostics.h"
+
 namespace omnisteer {
 
 void ReplaceFile(const std::filesystem::path& from, const std::filesystem::path& to,
@@ -65,28 +67,54 @@ void ReplaceFolder(const std::filesystem::path& from, const std::filesystem::pat
   fs::remove_all(old, ignored);
 }
 
+void CreateOutputFolder(const std::filesystem::path& dir, const std::string& option) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  // the nearest part of the path that exists must be a folder
+  for (fs::path p = dir; !p.empty(); p = p.parent_path()) {
+    const fs::file_status status = fs::status(p, ec);
+    if (fs::exists(status)) {
+      if (!fs::is_directory(status)) {
+        throw InputError(option, "cannot create the output directory " + dir.string() + ": " +
+                                     (p == dir ? dir.string() + " exists and" : p.string()) +
+                                     " is not a folder");
+      }
+      break;
+    }
+    if (p == p.root_path() || p.parent_path() == p) break;
+  }
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw OutputError(dir.string(), "cannot create the output directory " + dir.string() + ": " +
+                                        (ec ? ec.message() : "it is not there after creating it"));
+  }
+}
+
 void WriteTextAtomically(const std::string& text, const std::filesystem::path& path) {
   std::filesystem::path tmp = path;
   tmp += ".tmp";
   std::FILE* f = std::fopen(tmp.string().c_str(), "wb");
   if (f == nullptr) {
-    throw std::runtime_error("cannot create " + tmp.string() + ": " +
-                             std::error_code(errno, std::generic_category()).message());
+    throw OutputError(path.string(), "cannot create " + tmp.string() + ": " +
+                                         std::error_code(errno, std::generic_category()).message());
   }
   const bool written =
       std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  const int write_errno = errno;
   const bool closed = std::fclose(f) == 0;
+  const int error = written ? errno : write_errno;
   std::error_code ignored;
   if (!written || !closed) {
     std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error("cannot write " + tmp.string());
+    throw OutputError(path.string(), "cannot write " + tmp.string() + ": " +
+                                         std::error_code(error, std::generic_category()).message());
   }
   std::error_code ec;
   ReplaceFile(tmp, path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
-                             ec.message());
+    throw OutputError(path.string(),
+                      "cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
   }
 }
 

@@ -28,8 +28,14 @@ void ReplaceFile(const std::filesystem::path& from, const std::filesystem::path&
 void ReplaceFolder(const std::filesystem::path& from, const std::filesystem::path& to,
                    std::error_code& ec) noexcept;
 
-/// Writes `text` to `path` atomically (see the file comment); throws std::runtime_error naming
-/// the file when it cannot be created, written or renamed (e.g. a missing folder).
+/// Creates the folder `dir` and its parents for output. A path through something that is not a
+/// folder (a file where a folder should be) is bad input: InputError at `option`, naming it. A
+/// folder the system refuses (no permission, a full disk) is OutputError naming the folder.
+void CreateOutputFolder(const std::filesystem::path& dir, const std::string& option);
+
+/// Writes `text` to `path` atomically (see the file comment); throws OutputError
+/// (core/diagnostics.h) naming the file and the system's reason when it cannot be created,
+/// written or renamed (a missing folder, no permission, a full disk).
 void WriteTextAtomically(const std::string& text, const std::filesystem::path& path);
 
 }  // namespace omnisteer

@@ -12,6 +12,7 @@
 #include <system_error>
 #include <thread>
 
+#include "omnisteer/core/diagnostics.h"
 #include "omnisteer/files/atomic_file.h"
 #include "omnisteer/io/number_text.h"
 
@@ -39,8 +40,9 @@ class CsvFile::Writer {
       : tmp_path_(tmp_path) {
     file_ = std::fopen(tmp_path_.string().c_str(), "wb");
     if (file_ == nullptr) {
-      throw std::runtime_error("cannot create " + tmp_path_.string() + ": " +
-                               std::error_code(errno, std::generic_category()).message());
+      throw OutputError(tmp_path_.string(),
+                        "cannot create " + tmp_path_.string() + ": " +
+                            std::error_code(errno, std::generic_category()).message());
     }
     // the text is written in large pieces of its own: no second buffer
     std::setvbuf(file_, nullptr, _IONBF, 0);
@@ -75,7 +77,7 @@ class CsvFile::Writer {
     }
     std::unique_lock<std::mutex> lock(mutex_);
     room_.wait(lock, [this] { return queue_.size() < kMaxQueuedBlocks || !error_.empty(); });
-    if (!error_.empty()) throw std::runtime_error(error_);
+    if (!error_.empty()) throw OutputError(tmp_path_.string(), error_);
     queue_.push_back(std::move(*block));
     if (spare_.empty()) {
       *block = Block{};
@@ -101,15 +103,20 @@ class CsvFile::Writer {
     }
     const bool closed = std::fclose(file_) == 0;
     file_ = nullptr;
-    if (!error_.empty()) throw std::runtime_error(error_);
-    if (!closed) throw std::runtime_error("cannot write " + tmp_path_.string());
+    if (!error_.empty()) throw OutputError(tmp_path_.string(), error_);
+    if (!closed) {
+      throw OutputError(tmp_path_.string(),
+                        "cannot write " + tmp_path_.string() + ": " +
+                            std::error_code(errno, std::generic_category()).message());
+    }
   }
 
  private:
   void Write(const char* data, std::size_t size) {
     if (size > 0 && std::fwrite(data, 1, size, file_) != size) {
-      throw std::runtime_error("cannot write " + tmp_path_.string() + ": " +
-                               std::error_code(errno, std::generic_category()).message());
+      throw OutputError(tmp_path_.string(),
+                        "cannot write " + tmp_path_.string() + ": " +
+                            std::error_code(errno, std::generic_category()).message());
     }
   }
 
@@ -284,8 +291,8 @@ void CsvFile::Close() {
   std::error_code ec;
   ReplaceFile(tmp_path_, path_, ec);
   if (ec) {
-    throw std::runtime_error("cannot rename " + tmp_path_.string() + " to " + path_.string() +
-                             ": " + ec.message());
+    throw OutputError(path_.string(), "cannot rename " + tmp_path_.string() + " to " +
+                                          path_.string() + ": " + ec.message());
   }
 }
 

@@ -61,7 +61,9 @@ nlohmann::json SummaryToJson(const sim::RunSummary& s, const sim::ScenarioSpec& 
 #undef OMNISTEER_FIELD
   j["min_wheel_load_wheel"] = s.min_wheel_load_wheel;
   j["wheel_lift_events"] = s.wheel_lift_events;
-  j["first_lift_wheel"] = s.first_lift_wheel;
+  // no wheel lifted: null, as first_lift_time_s
+  j["first_lift_wheel"] =
+      s.first_lift_wheel.empty() ? nlohmann::json() : nlohmann::json(s.first_lift_wheel);
   return j;
 }
 

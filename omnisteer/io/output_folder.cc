@@ -125,11 +125,11 @@ RunOutputFolder::RunOutputFolder(fs::path target, std::string option)
     throw InputError(option_, why);
   }
   const fs::path parent = resolved_.parent_path();
-  fs::create_directories(parent, ec);
-  if (ec || !fs::is_directory(parent)) {
-    throw InputError(option_,
-                     "cannot create the output directory " + target_.string() +
-                         (ec ? ": " + ec.message() : ": " + parent.string() + " is not a folder"));
+  try {
+    CreateOutputFolder(parent, option_);
+  } catch (const InputError&) {
+    throw InputError(option_, "cannot create the output directory " + target_.string() + ": " +
+                                  parent.string() + " is not a folder");
   }
   // debris of runs into the same folder that were killed before they could clean up
   const std::string prefix = "." + resolved_.filename().string() + ".partial-" + HostTag() + "-";
@@ -144,9 +144,9 @@ RunOutputFolder::RunOutputFolder(fs::path target, std::string option)
     partial_ = parent / (own + std::to_string(n));
     if (fs::create_directory(partial_, ec)) break;
     if (ec || n >= 1000) {
-      throw InputError(option_, "cannot create a folder for the run's files next to " +
-                                    target_.string() + " (" + partial_.string() + ")" +
-                                    (ec ? ": " + ec.message() : std::string()));
+      throw OutputError(partial_.string(), "cannot create a folder for the run's files next to " +
+                                               target_.string() + " (" + partial_.string() + ")" +
+                                               (ec ? ": " + ec.message() : std::string()));
     }
   }
 }
@@ -165,8 +165,8 @@ void RunOutputFolder::Commit() {
   std::error_code ec;
   ReplaceFolder(partial_, resolved_, ec);
   if (ec) {
-    throw std::runtime_error("cannot move the run's files from " + partial_.string() + " to " +
-                             target_.string() + ": " + ec.message());
+    throw OutputError(target_.string(), "cannot move the run's files from " + partial_.string() +
+                                            " to " + target_.string() + ": " + ec.message());
   }
   committed_ = true;
 }

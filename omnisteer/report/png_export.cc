@@ -197,12 +197,7 @@ std::optional<fs::path> FindChromium() {
 
 std::vector<fs::path> RenderPngs(const fs::path& html, const std::vector<std::string>& figures,
                                  const fs::path& out_dir, const PngOptions& o) {
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec || !fs::is_directory(out_dir)) {
-    throw std::runtime_error("cannot create the PNG folder " + out_dir.string() +
-                             (ec ? ": " + ec.message() : std::string()));
-  }
+  CreateOutputFolder(out_dir, "--png");
   std::vector<fs::path> written;
   if (figures.empty()) return written;
   // one Chromium for every figure: the page draws them one after the other and puts each as a

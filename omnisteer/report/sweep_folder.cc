@@ -1,5 +1,6 @@
 #include "omnisteer/report/sweep_folder.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -9,6 +10,8 @@
 
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/files/read_file.h"
+#include "omnisteer/sweep/results_dir.h"
+#include "omnisteer/sweep/variant_run.h"
 
 namespace omnisteer::report {
 
@@ -238,11 +241,16 @@ SweepFolder ReadSweepFolder(const fs::path& dir) {
   }
 
   // the table
+  // (a sweep killed in its first seconds has none yet: its rows are in the records)
   const fs::path table_path = dir / "results.csv";
   const std::string table_file = table_path.string();
-  const std::string table_text = ReadWhole(table_path, "the sweep's results table");
-  std::vector<int> lines;
-  std::vector<std::vector<std::string>> rows = ParseCsvRows(table_text, table_file, &lines);
+  std::vector<int> lines{1};
+  std::vector<std::vector<std::string>> rows{header};
+  if (fs::exists(table_path, ec)) {
+    const std::string table_text = ReadWhole(table_path, "the sweep's results table");
+    lines.clear();
+    rows = ParseCsvRows(table_text, table_file, &lines);
+  }
   if (rows.empty()) {
     Fail(table_file, 1,
          "empty, expected the header line " + nlohmann::json(header).dump() + " of sweep.json");
@@ -291,6 +299,30 @@ SweepFolder ReadSweepFolder(const fs::path& dir) {
       Fail(table_file, lines[r], "run_id " + row[0] + " appears twice, expected one row per run");
     }
     sweep.rows.push_back(std::move(row));
+  }
+  // the runs finished since the table was last written (every 10 s or so): from their records,
+  // as the sweep would write their rows; a damaged record is left out (a resume runs it again)
+  for (const auto& [id, record] : sweep::LoadRunRecords(dir, sweep.run_count, false)) {
+    if (ids.count(id) != 0) continue;
+    std::vector<std::string> cells;
+    try {
+      cells = sweep::RecordCellsForHeader(record, header);
+    } catch (const nlohmann::json::exception&) {
+      continue;
+    }
+    ids.insert(id);
+    sweep.rows.push_back(std::move(cells));
+    ++sweep.rows_from_records;
+  }
+  if (sweep.rows_from_records > 0) {
+    std::sort(sweep.rows.begin(), sweep.rows.end(),
+              [](const std::vector<std::string>& a, const std::vector<std::string>& b) {
+                double x = 0.0;
+                double y = 0.0;
+                ParseNumber(a[0], &x);
+                ParseNumber(b[0], &y);
+                return x < y;
+              });
   }
   for (std::size_t c = 0; c < sweep.columns.size(); ++c) {
     SweepColumn& col = sweep.columns[c];

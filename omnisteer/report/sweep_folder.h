@@ -4,9 +4,12 @@
 /// in docs/report.md):
 ///   sweep.json    required — the manifest: `fingerprint`, `run_count`, `header` (the columns
 ///                 of results.csv), `name` (optional: the sweep's name);
-///   results.csv   required — the header line, then one row per finished run (RFC 4180 cells:
-///                 run_id, the varied keys, status, reason, seed, the summary fields).
-/// The per-run records under runs/ are not read: the table holds everything the report shows.
+///   results.csv   the header line, then one row per finished run (RFC 4180 cells: run_id, the
+///                 varied keys, status, reason, seed, the summary fields); absent in a sweep
+///                 killed before it first wrote it;
+///   runs/         the per-run records: a run finished after the table was last written (it is
+///                 rewritten every 10 s or so) has its row built from its record, as the sweep
+///                 would write it. A damaged record is left out (a resume runs it again).
 ///
 /// Every problem is an InputError naming the file, the line where it is known, what was found
 /// and what was expected: a missing file, a manifest that is not JSON or lacks its keys, a
@@ -46,7 +49,8 @@ struct SweepFolder {
   nlohmann::json manifest;                     ///< sweep.json as read
   long long run_count = 0;                     ///< runs of the sweep (manifest)
   std::vector<SweepColumn> columns;            ///< in the order of results.csv
-  std::vector<std::vector<std::string>> rows;  ///< the cells of every row, as written
+  std::vector<std::vector<std::string>> rows;  ///< the cells of every row, by run id
+  long long rows_from_records = 0;  ///< rows built from runs/ (not yet in results.csv)
   [[nodiscard]] std::size_t Column(std::string_view name) const;  ///< index, kNoColumn when absent
   [[nodiscard]] std::vector<std::string> VariedKeys() const;
   [[nodiscard]] std::size_t Failed() const;  ///< rows whose status is not `passed`

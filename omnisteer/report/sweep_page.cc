@@ -62,6 +62,7 @@ std::string SweepDataJson(const SweepFolder& sweep, const std::string& title) {
   facts["finished"] = sweep.rows.size();
   facts["failed"] = sweep.Failed();
   facts["missing"] = sweep.run_count - static_cast<long long>(sweep.rows.size());
+  facts["from_records"] = sweep.rows_from_records;
   std::map<std::string, std::size_t> by_status;
   const std::size_t status = sweep.Column("status");
   for (const auto& row : sweep.rows) ++by_status[row[status]];

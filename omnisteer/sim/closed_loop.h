@@ -28,6 +28,7 @@
 ///   final position error: |CoG − goal| at the end; cones_hit (ISO 3888-2 only): see
 ///   CountConesHit.
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -120,7 +121,8 @@ struct ClosedLoopSummary {
   double max_abs_body_angle_error_rad = 0.0;
   double max_abs_drive_torque_command_nm = 0.0;  ///< at the wheel [N m]
   int cones_hit = -1;                            ///< −1 when the scenario has no cone track
-  double time_to_goal_s = -1.0;                  ///< −1 when the goal was not reached
+  /// [s], NaN (JSON null) when the goal was not reached
+  double time_to_goal_s = std::numeric_limits<double>::quiet_NaN();
   std::vector<control::MonitorEvent> monitor_events;
   long long monitor_events_dropped = 0;
 };

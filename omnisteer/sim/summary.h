@@ -14,6 +14,7 @@
 /// Front wheels are those ahead of the CoG (x > 0 in B), rear the others.
 
 #include <array>
+#include <limits>
 #include <string>
 
 #include "omnisteer/plant/vehicle_model.h"
@@ -61,8 +62,8 @@ struct RunSummary {
   double max_wheel_load_n = 0.0;       ///< max Fz [N]
   double wheel_lift_time_s = 0.0;      ///< time with any wheel at Fz = 0 [s]
   int wheel_lift_events = 0;           ///< lift-offs (a wheel leaving the ground)
-  std::string first_lift_wheel;        ///< the first wheel to lift ("" if none)
-  double first_lift_time_s = -1.0;     ///< [s], −1 if none
+  std::string first_lift_wheel;        ///< the first wheel to lift ("" if none: JSON null)
+  double first_lift_time_s = std::numeric_limits<double>::quiet_NaN();  ///< [s], NaN if none
 
   double max_abs_slip_ratio = 0.0;        ///< all wheels [-]
   double max_abs_slip_ratio_front = 0.0;  ///< [-]

@@ -2,7 +2,8 @@
 omnisteer_add_module(sweep
   SOURCES sweep_file.cc key_path.cc variants.cc variant_run.cc results_dir.cc sweep_runner.cc
           condition.cc limit_search.cc
-  DEPS omnisteer::io omnisteer::scenario nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
+  DEPS omnisteer::io omnisteer::scenario nlohmann_json::nlohmann_json yaml-cpp Threads::Threads
+  PRIVATE_DEPS fmt::fmt-header-only)
 
 # the MPI distribution, for the tool only (not installed: a user's project need not have MPI)
 if(OMNISTEER_WITH_MPI)

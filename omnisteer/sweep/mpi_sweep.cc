@@ -259,6 +259,8 @@ MpiSweepResult RunSweepOverMpi(const SweepSpec& spec, const fs::path& dir,
       session = std::make_unique<SweepSession>(spec, dir, root_options);
     } catch (const InputError& e) {
       error = e.what();
+    } catch (const OutputError& e) {
+      error = std::string("cannot write the output: ") + e.what();
     }
   }
   int failed = error.empty() ? 0 : 1;

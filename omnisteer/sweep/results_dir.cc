@@ -26,11 +26,11 @@ fs::path RunRecordPath(const fs::path& dir, long long run_id) {
 void OpenResultsDir(const fs::path& dir, const std::string& fingerprint, long long run_count,
                     const std::vector<std::string>& header, const std::string& option,
                     const std::string& name) {
-  std::error_code ec;
-  fs::create_directories(dir / "runs", ec);
-  if (ec || !fs::is_directory(dir / "runs")) {
-    throw InputError(option, "cannot create the output directory " + dir.string() +
-                                 (ec ? ": " + ec.message() : std::string()));
+  CreateOutputFolder(dir / "runs", option);
+  // the manifest or the table of a sweep killed while writing them
+  for (const char* debris : {"sweep.json.tmp", "results.csv.tmp"}) {
+    std::error_code ignored;
+    fs::remove(dir / debris, ignored);
   }
   const fs::path manifest = dir / "sweep.json";
   if (fs::exists(manifest)) {
@@ -68,7 +68,8 @@ void WriteRunRecord(const fs::path& dir, const nlohmann::json& record) {
   WriteTextAtomically(record.dump(1) + "\n", path);
 }
 
-std::map<long long, nlohmann::json> LoadRunRecords(const fs::path& dir, long long run_count) {
+std::map<long long, nlohmann::json> LoadRunRecords(const fs::path& dir, long long run_count,
+                                                   bool remove_partial) {
   std::map<long long, nlohmann::json> records;
   const fs::path runs = dir / "runs";
   std::error_code ec;
@@ -78,7 +79,7 @@ std::map<long long, nlohmann::json> LoadRunRecords(const fs::path& dir, long lon
     for (const fs::directory_entry& e : fs::directory_iterator(shard.path(), ec)) {
       const fs::path p = e.path();
       if (p.extension() == ".tmp") {
-        fs::remove(p, ec);  // a run killed while being written: redone
+        if (remove_partial) fs::remove(p, ec);  // a run killed while being written: redone
         continue;
       }
       if (p.extension() != ".json") continue;

@@ -33,10 +33,13 @@ void OpenResultsDir(const std::filesystem::path& dir, const std::string& fingerp
 /// Writes a run's record atomically (creating its folder).
 void WriteRunRecord(const std::filesystem::path& dir, const nlohmann::json& record);
 
-/// Every complete record under DIR/runs with a run id below `run_count`, by run id (leftover
-/// .tmp files are removed). A record that does not parse is skipped (its run is redone).
+/// Every complete record under DIR/runs with a run id below `run_count`, by run id. Leftover
+/// .tmp files (runs killed while their record was written) are removed when `remove_partial`
+/// (a sweep resuming); a reader of a folder that may still be written (the report) keeps them.
+/// A record that does not parse is skipped (its run is redone).
 [[nodiscard]] std::map<long long, nlohmann::json> LoadRunRecords(const std::filesystem::path& dir,
-                                                                 long long run_count);
+                                                                 long long run_count,
+                                                                 bool remove_partial = true);
 
 /// Writes DIR/results.csv atomically: the header line, then `rows` (one CSV line each, no
 /// newline) in run-id order.

@@ -7,6 +7,8 @@
 #include <initializer_list>
 #include <iterator>
 
+#include <fmt/format.h>
+
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/sweep/results_dir.h"
 #include "omnisteer/sweep/variants.h"
@@ -57,6 +59,35 @@ double SweepStats::Overhead() const {
 double SweepStats::CpuShare() const {
   if (wall_s <= 0.0 || workers <= 0 || ran == 0) return 0.0;
   return cpu_s / (workers * wall_s);
+}
+
+double SweepStats::BusyShare() const {
+  if (wall_s <= 0.0 || workers <= 0 || ran == 0) return 0.0;
+  return run_s / (workers * wall_s);
+}
+
+double SweepStats::CpuWhileRunning() const {
+  if (run_s <= 0.0 || ran == 0) return 0.0;
+  return cpu_s / run_s;
+}
+
+std::string SweepStats::CoreShareCause() const {
+  constexpr double kLow = 0.8;
+  if (ran == 0 || CpuShare() >= kLow) return {};
+  if (CpuWhileRunning() < kLow) {
+    return fmt::format(
+        "the runs had {:.0f} % of a core while running: other programs, or more workers than "
+        "cores, took the rest; the figures above are low",
+        100.0 * CpuWhileRunning());
+  }
+  if (ran < workers) {
+    return fmt::format("the workers waited for work {:.0f} % of the time: {} run{} for {} workers",
+                       100.0 * (1.0 - BusyShare()), ran, ran == 1 ? "" : "s", workers);
+  }
+  return fmt::format(
+      "the workers waited for work {:.0f} % of the time (for the last runs of the sweep, or for "
+      "the table to be written)",
+      100.0 * (1.0 - BusyShare()));
 }
 
 // --- RunWorker ---

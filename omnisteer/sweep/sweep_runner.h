@@ -68,6 +68,14 @@ struct SweepStats {
   /// CPU time of the runs / (workers × wall time): well below 1 when other programs took the
   /// cores, and then the wall-clock figures say little about the sweep.
   [[nodiscard]] double CpuShare() const;
+  /// Time the workers had a run / (workers × wall time): below 1 when they waited for work.
+  [[nodiscard]] double BusyShare() const;
+  /// CPU time of the runs / their wall time: below 1 when the runs waited for a core.
+  [[nodiscard]] double CpuWhileRunning() const;
+  /// Why the workers had less than 80 % of their cores (empty when they had more): the runs
+  /// waited for a core (other programs, or more workers than cores), or the workers waited for
+  /// work (fewer runs than workers, the last runs of the sweep).
+  [[nodiscard]] std::string CoreShareCause() const;
 };
 
 /// Builds, runs and records runs; one per worker thread.

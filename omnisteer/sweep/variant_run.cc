@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <ctime>
 #include <exception>
+#include <limits>
+#include <string_view>
 
 #include "omnisteer/io/closed_loop_output.h"
 #include "omnisteer/io/json_summary.h"
@@ -364,7 +366,8 @@ std::vector<std::string> StringSummaryColumns(bool closed_loop) {
   std::vector<std::string> out;
   const nlohmann::json flat = TemplateFields(closed_loop, nullptr);
   for (const auto& [key, value] : flat.items()) {
-    if (value.is_string()) out.push_back(key);
+    // first_lift_wheel: a wheel's name, null when none lifted
+    if (value.is_string() || key == "first_lift_wheel") out.push_back(key);
   }
   return out;
 }
@@ -396,9 +399,51 @@ std::vector<std::string> RecordCells(const nlohmann::json& record, const SweepSp
   return cells;
 }
 
-nlohmann::json RecordFields(const nlohmann::json& record) {
+std::vector<std::string> RecordCellsForHeader(const nlohmann::json& record,
+                                              const std::vector<std::string>& header) {
   nlohmann::json flat = nlohmann::json::object();
   if (record.at("summary").is_object()) Flatten(record.at("summary"), "", flat, nullptr);
+  const nlohmann::json& variant = record.at("variant");
+  // a damaged record (a status that is not text) throws here
+  const std::string& status = record.at("status").get_ref<const std::string&>();
+  std::vector<std::string> cells;
+  cells.reserve(header.size());
+  bool before_status = true;  // the varied keys stand between run_id and status
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    const std::string& c = header[i];
+    if (i == 0) {
+      cells.push_back(CellOf(record.at("run_id")));
+    } else if (before_status && c != "status") {
+      cells.push_back(variant.contains(c) ? CellOf(variant[c]) : std::string());
+    } else if (before_status) {
+      before_status = false;
+      cells.push_back(status);
+    } else if (c == "reason" || c == "seed") {
+      cells.push_back(CellOf(record.at(c)));
+    } else {
+      cells.push_back(flat.contains(c) ? CellOf(flat[c]) : std::string());
+    }
+  }
+  return cells;
+}
+
+nlohmann::json RecordFields(const nlohmann::json& record) {
+  nlohmann::json flat = nlohmann::json::object();
+  if (record.at("summary").is_object()) {
+    Flatten(record.at("summary"), "", flat, nullptr);
+    // an event that never happened (null in the summary) compares as happening never: at +inf,
+    // its wheel as "none"; a field that does not apply (time_to_goal_s of a commanded twist)
+    // stays null
+    const bool tracking = !flat.contains("control") || flat["control"] == "trajectory";
+    for (const char* time_field : {"first_lift_time_s", "time_to_goal_s"}) {
+      if (!flat.contains(time_field) || !flat[time_field].is_null()) continue;
+      if (std::string_view(time_field) == "time_to_goal_s" && !tracking) continue;
+      flat[time_field] = std::numeric_limits<double>::infinity();
+    }
+    if (flat.contains("first_lift_wheel") && flat["first_lift_wheel"].is_null()) {
+      flat["first_lift_wheel"] = "none";
+    }
+  }
   flat["status"] = record.at("status");
   flat["reason"] = record.at("reason");
   flat["seed"] = record.at("seed");

@@ -109,8 +109,19 @@ struct VariantRunOptions {
                                                    const SweepSpec& spec,
                                                    const std::vector<std::string>& summary_columns);
 
+/// The cells of a record in the order of a results.csv `header` (TableHeader: run_id, the
+/// varied keys, status, reason, seed, the summary columns), as RecordCells gives them, without
+/// the sweep file: the manifest's header is enough (a report of a sweep killed before its first
+/// table). Throws nlohmann::json::exception for a damaged record (a field missing, a status that
+/// is not text).
+[[nodiscard]] std::vector<std::string> RecordCellsForHeader(
+    const nlohmann::json& record, const std::vector<std::string>& header);
+
 /// The flattened summary of a record with status, reason, seed and the varied keys: the fields a
-/// condition (condition.h) can name. Numbers as numbers, null where the summary has none.
+/// condition (condition.h) can name. Numbers as numbers, null where the summary has none. An
+/// event that never happened (first_lift_time_s, time_to_goal_s: null in the summary) is +inf
+/// here, "never", and first_lift_wheel "none", so `first_lift_time_s < 10` is false for a run
+/// without a lift; time_to_goal_s of a commanded twist (no goal) stays null.
 [[nodiscard]] nlohmann::json RecordFields(const nlohmann::json& record);
 
 /// One CSV line (no newline) of cells, quoted where needed (RFC 4180).

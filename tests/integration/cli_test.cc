@@ -2,6 +2,7 @@
 // Run from the project root (CTest sets the working directory).
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <array>
@@ -84,13 +85,17 @@ TEST(TireCliTest, BadValuesAreNamedAtOnceAndTheEarlierFileStays) {
   EXPECT_NE(r.output.find("--kappa"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--alpha"), std::string::npos) << r.output;
   EXPECT_EQ(ReadLines(csv), std::vector<std::string>{"kept"});
-  // a folder that does not exist: the --csv option is named
+  // a folder that does not exist: the output cannot be written (exit 4), the file named
   const Result missing = RunCli(
       "tire data/tyres/robot_10in.tir --fz 726 --kappa 0 --alpha 0 "
       "--csv " +
       (dir / "no" / "tyre.csv").string());
-  EXPECT_EQ(missing.exit_code, 2) << missing.output;
-  EXPECT_NE(missing.output.find("--csv"), std::string::npos) << missing.output;
+  EXPECT_EQ(missing.exit_code, 4) << missing.output;
+  EXPECT_NE(missing.output.find("error: cannot write the output: cannot create " +
+                                (dir / "no" / "tyre.csv.tmp").string() +
+                                ": No such file or directory"),
+            std::string::npos)
+      << missing.output;
   EXPECT_FALSE(fs::exists(dir / "no"));
 }
 
@@ -830,6 +835,71 @@ TEST(FeasibilityCliTest, ValidateFortyMetresPerSecondChecksTheScenariosVehicle) 
   const Result weak = RunCli("validate " + (dir / "weak.yaml").string());
   EXPECT_EQ(weak.exit_code, 3) << weak.output;
   EXPECT_NE(weak.output.find("N of drive force"), std::string::npos) << weak.output;
+}
+
+// The tool under a file-size limit of 16 KiB (RLIMIT_FSIZE; SIGXFSZ ignored, so a write past it
+// fails with EFBIG as on a full disk): a file beyond 16 KiB cannot be written.
+Result RunCliWithSmallFiles(const std::string& args) {
+  const std::string cmd = "trap '' XFSZ; ulimit -f 32; exec " + std::string(OMNISTEER_CLI) + " " +
+                          args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// Output that cannot be written is exit 4 from every command, with the first failure's file
+// named; the earlier results stay as they were.
+TEST(OutputFailureTest, EveryCommandExitsFourNamingTheFile) {
+  const fs::path dir = TempDir("cannot_write");
+  const fs::path run = dir / "run";
+  // a good run first
+  Result r = RunCli("run -q scenarios/thesis/iso3888_2_robot.yaml -o " + run.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string summary_before = [&] {
+    std::ifstream in(run / "summary.json");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  // an open-loop run: the time series (megabytes) fails first
+  r = RunCliWithSmallFiles("run -q scenarios/design/full_acceleration.yaml -o " + run.string());
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find("error: cannot write the output: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("timeseries.csv.tmp: File too large"), std::string::npos) << r.output;
+  // without the time series the first file to fail is the reference table (run.json and
+  // reference.csv are written first, while the loop runs), not summary.json after it
+  r = RunCliWithSmallFiles("run -q --no-time-series scenarios/thesis/s_curve_robot.yaml -o " +
+                           run.string());
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find("reference.csv"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("summary.json"), std::string::npos) << r.output;
+  // the earlier run is intact, and no debris is left beside it
+  {
+    std::ifstream in(run / "summary.json");
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), summary_before);
+  }
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"run"});
+  // trajectory --csv and tire --csv: the same exit code
+  r = RunCliWithSmallFiles("trajectory scenarios/examples/generator_s_curve.yaml --csv " +
+                           (dir / "ref.csv").string());
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find("--csv: cannot write " + (dir / "ref.csv.tmp").string()),
+            std::string::npos)
+      << r.output;
+  r = RunCliWithSmallFiles("tire data/tyres/robot_10in.tir --fz 726 --kappa -1:1:4001 "
+                           "--alpha 0 --csv " + (dir / "tyre.csv").string());
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find((dir / "tyre.csv.tmp").string() + ": File too large"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "ref.csv"));
+  EXPECT_FALSE(fs::exists(dir / "tyre.csv"));
 }
 
 }  // namespace

@@ -435,17 +435,36 @@ TEST(ReportCliTest, ASweepFolderWithRunFoldersOrAnotherSweepIsExitTwo) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// a sweep killed before it first wrote results.csv: the report's rows come from the run
+// records, the same as the table's
+TEST(ReportCliTest, ASweepWithoutItsTableIsReportedFromItsRecords) {
+  const fs::path dir = TempDir("sweep_no_table");
+  fs::copy(SmallSweep(), dir, fs::copy_options::recursive);
+  fs::remove(dir / "sweep_report.html");
+  Result r = RunCli("report " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string with_table = ReadText(dir / "sweep_report.html");
+  fs::remove(dir / "results.csv");
+  r = RunCli("report " + dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("(12 of 12 runs, 3 failed"), std::string::npos) << r.output;
+  const std::string from_records = ReadText(dir / "sweep_report.html");
+  // the rows handed to the page are the table's, cell for cell
+  auto rows = [](const std::string& html) {
+    const std::size_t at = html.find("\"rows\":");
+    return at == std::string::npos ? std::string() : html.substr(at, html.find("]]", at) - at);
+  };
+  EXPECT_FALSE(rows(with_table).empty());
+  EXPECT_EQ(rows(from_records), rows(with_table));
+  EXPECT_NE(from_records.find("\"from_records\":12"), std::string::npos);
+}
+
 TEST(ReportCliTest, ASweepFolderWithAMissingOrCorruptFileIsExitTwoWithTheFileNamed) {
   const fs::path bad = TempDir("sweep_bad");
   fs::copy(SmallSweep(), bad, fs::copy_options::recursive);
   std::ofstream(bad / "sweep_report.html") << "previous report";
   fs::rename(bad / "results.csv", bad / "results.csv.saved");
-  Result r = RunCli("report " + bad.string());
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find((bad / "results.csv").string() + ": missing: the sweep's results table"),
-            std::string::npos)
-      << r.output;
-  EXPECT_EQ(ReadText(bad / "sweep_report.html"), "previous report");
+  Result r;
 
   // a row cut short names its line
   {

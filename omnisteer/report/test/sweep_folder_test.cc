@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -195,19 +196,75 @@ TEST(SweepFolderTest, TheShippedSweepPageHasEveryMarkerAndSharesTheStyleAndPlotl
   EXPECT_EQ(sweep.plotly, runs.plotly);
 }
 
+// a run record as the sweep writes it (sweep/variant_run.h)
+void WriteRecord(const fs::path& dir, long long id, const nlohmann::json& record) {
+  char name[64];
+  std::snprintf(name, sizeof name, "runs/%04lld/%06lld.json", id / 1000, id);
+  fs::create_directories((dir / name).parent_path());
+  WriteText(dir / name, record.dump(1));
+}
+
+nlohmann::json Record(long long id, double speed, const std::string& status, double error) {
+  return {{"run_id", id},
+          {"variant", {{"trajectory.speed_kmh", speed}, {"vehicle.mass", 300}}},
+          {"status", status},
+          {"reason", status == "passed" ? "" : "cones hit"},
+          {"seed", 1},
+          {"summary",
+           {{"cones_hit", status == "passed" ? 0 : 3},
+            {"max_abs_cross_track_error_m", error},
+            {"termination", "goal_reached"},
+            {"time_to_goal_s", nullptr},
+            {"wall_time_s", 0.25}}}};
+}
+
+TEST(SweepFolderTest, RunsNotYetInTheTableComeFromTheirRecords) {
+  // killed in its first seconds: a manifest and two records, no results.csv yet
+  {
+    const fs::path dir = SmallSweep("records_only");
+    fs::remove(dir / "results.csv");
+    WriteRecord(dir, 2, Record(2, 30, "passed", 0.05));
+    WriteRecord(dir, 1, Record(1, 25, "monitor_fault", 0.5));
+    WriteText(dir / "runs/0000/000003.json.tmp", "{\"run_id\": 3, \"sta");  // killed mid-write
+    const SweepFolder s = ReadSweepFolder(dir);
+    ASSERT_EQ(s.rows.size(), 2U);
+    EXPECT_EQ(s.rows_from_records, 2);
+    EXPECT_EQ(s.rows[0], (std::vector<std::string>{"1", "25", "300", "monitor_fault", "cones hit",
+                                                   "1", "3", "0.5", "goal_reached", ""}));
+    EXPECT_EQ(s.rows[1][0], "2");
+    EXPECT_EQ(s.rows[1][3], "passed");
+    EXPECT_EQ(s.Failed(), 1U);
+    EXPECT_TRUE(s.columns[s.Column("max_abs_cross_track_error_m")].numeric);
+    // a reader leaves a record being written alone
+    EXPECT_TRUE(fs::exists(dir / "runs/0000/000003.json.tmp"));
+  }
+  // a table of three rows and records of runs finished after it: merged in run-id order; a
+  // damaged record is left out
+  {
+    const fs::path dir = SmallSweep("records_after_table");
+    WriteRecord(dir, 0, Record(0, 99, "passed", 9.0));  // in the table already: the table's row
+    WriteRecord(dir, 2, Record(2, 30, "passed", 0.05));
+    nlohmann::json damaged = Record(3, 45, "passed", 0.1);
+    damaged["status"] = 7;
+    WriteRecord(dir, 3, damaged);
+    const SweepFolder s = ReadSweepFolder(dir);
+    ASSERT_EQ(s.rows.size(), 4U);
+    EXPECT_EQ(s.rows_from_records, 1);
+    std::vector<std::string> ids;
+    for (const auto& row : s.rows) ids.push_back(row[0]);
+    EXPECT_EQ(ids, (std::vector<std::string>{"0", "1", "2", "3"}));
+    EXPECT_EQ(s.rows[0][1], "20");             // the table's row, not the record's
+    EXPECT_EQ(s.rows[3][3], "monitor_fault");  // the table's run 3, not the damaged record
+    EXPECT_EQ(nlohmann::json::parse(SweepDataJson(s))["sweep"]["from_records"], 1);
+  }
+}
+
 TEST(SweepFolderTest, MissingOrCorruptFilesNameTheFile) {
   {
     const fs::path dir = SmallSweep("no_manifest");
     fs::remove(dir / "sweep.json");
     EXPECT_TRUE(IsSweepFolder(dir));
     EXPECT_NE(SweepFolderError(dir).find((dir / "sweep.json").string() + ": missing"),
-              std::string::npos)
-        << SweepFolderError(dir);
-  }
-  {
-    const fs::path dir = SmallSweep("no_table");
-    fs::remove(dir / "results.csv");
-    EXPECT_NE(SweepFolderError(dir).find((dir / "results.csv").string() + ": missing"),
               std::string::npos)
         << SweepFolderError(dir);
   }
@@ -276,7 +333,7 @@ TEST(SweepFolderTest, MissingOrCorruptFilesNameTheFile) {
 
 TEST(SweepFolderTest, AFailedReportLeavesAnExistingFileAsItWas) {
   const fs::path dir = SmallSweep("atomic");
-  fs::remove(dir / "results.csv");
+  WriteText(dir / "results.csv", std::string(kHeader) + "\n0,20\n");  // a row cut short
   WriteText(dir / "sweep_report.html", "previous");
   EXPECT_THROW((void)WriteSweepReport(dir, dir / "sweep_report.html"), InputError);
   std::ifstream in(dir / "sweep_report.html");

@@ -113,5 +113,35 @@ TEST(SweepRunnerTest, DefaultJobsShareTheCoresBetweenLocalRanks) {
   EXPECT_EQ(DefaultJobs(0, 100000), 1);
 }
 
+TEST(SweepStatsTest, LowCoreShareNamesItsCause) {
+  SweepStats s;
+  s.ran = 40;
+  s.workers = 2;
+  s.wall_s = 10.0;
+  s.run_s = 19.5;  // the workers had a run 97.5 % of the time
+  s.cpu_s = 19.0;
+  EXPECT_NEAR(s.CpuShare(), 0.95, 1e-12);
+  EXPECT_EQ(s.CoreShareCause(), "");
+  // runs that had a core half of their time: something else took it
+  s.cpu_s = 9.75;
+  EXPECT_NEAR(s.CpuWhileRunning(), 0.5, 1e-12);
+  EXPECT_NE(s.CoreShareCause().find("50 % of a core while running: other programs"),
+            std::string::npos)
+      << s.CoreShareCause();
+  // an idle machine: the runs had their core, the workers waited for work
+  s.run_s = 10.0;
+  s.cpu_s = 9.9;
+  EXPECT_NEAR(s.BusyShare(), 0.5, 1e-12);
+  EXPECT_EQ(s.CoreShareCause().find("other programs"), std::string::npos) << s.CoreShareCause();
+  EXPECT_NE(s.CoreShareCause().find("waited for work 50 % of the time"), std::string::npos)
+      << s.CoreShareCause();
+  // one run for two workers
+  s.ran = 1;
+  s.run_s = 5.0;
+  s.cpu_s = 5.0;
+  EXPECT_NE(s.CoreShareCause().find("1 run for 2 workers"), std::string::npos)
+      << s.CoreShareCause();
+}
+
 }  // namespace
 }  // namespace omnisteer::sweep

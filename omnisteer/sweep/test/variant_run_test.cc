@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <thread>
 
+#include "omnisteer/sweep/condition.h"
 #include "omnisteer/sweep/test/test_support.h"
 
 namespace omnisteer::sweep {
@@ -133,6 +136,48 @@ TEST(VariantRunTest, FingerprintChangesWithTheRunsOnly) {
   const SweepSpec c = Sweep("run_fp_c", "  - {key: vehicle.mass, values: [250, 351]}\n");
   EXPECT_EQ(SweepFingerprint(a), SweepFingerprint(b));
   EXPECT_NE(SweepFingerprint(a), SweepFingerprint(c));
+}
+
+TEST(VariantRunTest, AnEventThatNeverHappenedComparesAsNever) {
+  // a run without a lift-off and without reaching its goal: null in the summary
+  nlohmann::json record = {{"run_id", 3},      {"status", "time_limit"}, {"reason", ""},
+                           {"seed", nullptr},  {"variant", nlohmann::json::object()},
+                           {"summary",
+                            {{"control", "trajectory"},
+                             {"first_lift_time_s", nullptr},
+                             {"first_lift_wheel", nullptr},
+                             {"time_to_goal_s", nullptr}}}};
+  const Condition lifts_early =
+      Condition::Parse("first_lift_time_s < 10", {}, {"first_lift_wheel"});
+  const Condition slow = Condition::Parse("time_to_goal_s > 20");
+  const Condition any_lift = Condition::Parse("first_lift_wheel != none");
+  nlohmann::json f = RecordFields(record);
+  EXPECT_EQ(f["first_lift_time_s"].get<double>(), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(f["first_lift_wheel"], "none");
+  EXPECT_FALSE(lifts_early.Evaluate(f));  // never lifted: not "before 10 s"
+  EXPECT_TRUE(slow.Evaluate(f));          // never arrived: slower than 20 s
+  EXPECT_FALSE(any_lift.Evaluate(f));
+  // a lift at 3 s, the goal at 12 s
+  record["summary"]["first_lift_time_s"] = 3.0;
+  record["summary"]["first_lift_wheel"] = "front_left";
+  record["summary"]["time_to_goal_s"] = 12.0;
+  f = RecordFields(record);
+  EXPECT_TRUE(lifts_early.Evaluate(f));
+  EXPECT_FALSE(slow.Evaluate(f));
+  EXPECT_TRUE(any_lift.Evaluate(f));
+  // a commanded twist has no goal: the field does not apply and cannot be judged (true)
+  record["summary"]["control"] = "commanded_twist";
+  record["summary"]["time_to_goal_s"] = nullptr;
+  EXPECT_TRUE(Condition::Parse("time_to_goal_s < 20").Evaluate(RecordFields(record)));
+  // a bad variant has no summary: every comparison counts as failing
+  record["summary"] = nullptr;
+  EXPECT_TRUE(lifts_early.Evaluate(RecordFields(record)));
+}
+
+TEST(VariantRunTest, FirstLiftWheelIsATextColumn) {
+  const std::vector<std::string> text = StringSummaryColumns(false);
+  EXPECT_NE(std::find(text.begin(), text.end(), "first_lift_wheel"), text.end());
+  EXPECT_EQ(std::find(text.begin(), text.end(), "first_lift_time_s"), text.end());
 }
 
 }  // namespace
