@@ -8,7 +8,11 @@ omnisteer_add_module(plant
     road/road.cc
     vehicle_params.cc
     vehicle_model.cc
+    step_stability.cc
   DEPS omnisteer::core omnisteer::geometry)
+omnisteer_add_test(plant_step_stability_test
+  SOURCES test/step_stability_test.cc
+  DEPS omnisteer::plant)
 omnisteer_add_test(tyre_tir_file_test
   SOURCES tyre/test/tir_file_test.cc
   DEPS omnisteer::plant)

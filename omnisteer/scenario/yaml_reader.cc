@@ -210,7 +210,7 @@ std::string YamlReader::Index(std::string_view path, std::size_t i) {
   return std::string(path) + '[' + std::to_string(i) + ']';
 }
 
-void YamlReader::Report(const YAML::Node& node, std::string key_path, std::string message) {
+Problem YamlReader::At(const YAML::Node& node, std::string key_path, std::string message) const {
   Problem p;
   p.file = file_;
   if (node.IsDefined()) {
@@ -222,7 +222,15 @@ void YamlReader::Report(const YAML::Node& node, std::string key_path, std::strin
   }
   p.key_path = std::move(key_path);
   p.message = std::move(message);
-  diagnostics_.Add(std::move(p));
+  return p;
+}
+
+void YamlReader::Report(const YAML::Node& node, std::string key_path, std::string message) {
+  diagnostics_.Add(At(node, std::move(key_path), std::move(message)));
+}
+
+void YamlReader::Warn(const YAML::Node& node, std::string key_path, std::string message) {
+  warnings_.Add(At(node, std::move(key_path), std::move(message)));
 }
 
 bool YamlReader::ExpectMap(const YAML::Node& node, const std::string& path) {

@@ -74,6 +74,8 @@ class YamlReader {
 
   /// Records a problem located at `node` (its line and column when known).
   void Report(const YAML::Node& node, std::string key_path, std::string message);
+  /// Records a warning located at `node` (warnings()).
+  void Warn(const YAML::Node& node, std::string key_path, std::string message);
 
   /// Requires `node` to be a map; records a problem (and returns false) otherwise.
   bool ExpectMap(const YAML::Node& node, const std::string& path);
@@ -114,6 +116,7 @@ class YamlReader {
 
  private:
   YamlReader(YAML::Node root, std::string file) : root_(std::move(root)), file_(std::move(file)) {}
+  [[nodiscard]] Problem At(const YAML::Node& node, std::string key_path, std::string message) const;
   YAML::Node root_;
   std::string file_;
   Diagnostics diagnostics_;

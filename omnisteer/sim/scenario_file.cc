@@ -2,8 +2,11 @@
 
 #include <cmath>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "omnisteer/core/units.h"
+#include "omnisteer/plant/step_stability.h"
 #include "omnisteer/scenario/vehicle_file.h"
 #include "omnisteer/scenario/yaml_reader.h"
 
@@ -270,6 +273,35 @@ TwistCommandSpec ReadCommand(YamlReader& r, const YAML::Node& node) {
   return c;
 }
 
+// plant_step against the largest stable step of the vehicle's fastest mode
+// (plant/step_stability.h): beyond it an input error, near it a warning, each naming the mode
+void CheckPlantStep(YamlReader& r, const YAML::Node& root, const ScenarioSpec& spec) {
+  const std::vector<plant::PlantMode> modes = plant::PlantModes(spec.vehicle);
+  if (modes.empty()) return;
+  const plant::PlantMode& fastest = modes.front();
+  const double h = spec.plant_step;
+  const double bound = fastest.max_stable_step;
+  if (h <= plant::kNearStableStepShare * bound) return;
+  const std::string wheel =
+      fastest.wheel >= 0 ? " of wheel " + spec.vehicle.wheels[fastest.wheel].name : "";
+  const std::string mode = "the vehicle's fastest mode, " + fastest.name + wheel + " (omega = " +
+                           FormatSixDigits(fastest.omega) + " rad/s, zeta = " +
+                           FormatSixDigits(fastest.damping_ratio) + "; " + fastest.detail +
+                           "; set by " + fastest.keys + ")";
+  const YAML::Node& at = YamlReader::Has(root, "plant_step") ? root["plant_step"] : root;
+  if (h > bound) {
+    r.Report(at, "plant_step",
+             "found " + FormatSixDigits(h) + " s, expected at most " + FormatSixDigits(bound) +
+                 " s: the semi-implicit Euler step is unstable beyond it for " + mode);
+  } else {
+    r.Warn(at, "plant_step",
+           FormatSixDigits(h) + " s is " + std::to_string(std::lround(100.0 * h / bound)) +
+               " % of the largest stable step " + FormatSixDigits(bound) + " s of " + mode +
+               ": stable, but that mode is integrated coarsely (a step below " +
+               FormatSixDigits(plant::kNearStableStepShare * bound) + " s resolves it)");
+  }
+}
+
 ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
   ScenarioSpec spec;
   spec.file = r.file();
@@ -320,6 +352,7 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
   if (auto s = r.Integer(root, "seed", "", 0, (1LL << 53))) spec.seed = static_cast<std::uint64_t>(*s);
 
   spec.vehicle = ReadVehicleSection(r, root["vehicle"], "vehicle", base_dir);
+  if (r.diagnostics().empty() && spec.vehicle.derived.ready) CheckPlantStep(r, root, spec);
   spec.road = ReadRoadSection(r, root["road"], "road");
   if (!(YamlReader::Has(root, "road") && YamlReader::Has(root["road"], "seed"))) {
     spec.road.roughness.seed = spec.seed;

@@ -902,4 +902,31 @@ TEST(OutputFailureTest, EveryCommandExitsFourNamingTheFile) {
   EXPECT_FALSE(fs::exists(dir / "tyre.csv"));
 }
 
+// D8 of the reliability issue: 1 g·m² wheels at plant_step 0.01 ran "completed" at 0.38 km/h
+// with 135° of steering error; now `validate` and `run` refuse the step, naming the mode and
+// the largest stable step, and write nothing
+TEST(ValidateCliTest, AnUnstablePlantStepIsBadInputNamingTheFastestMode) {
+  const fs::path dir = TempDir("unstable_step");
+  std::string wheels;
+  for (const char* w : {"{name: fl, x: 0.5021, y: 0.5", "{name: fr, x: 0.5021, y: -0.5",
+                        "{name: rl, x: -0.4979, y: 0.5", "{name: rr, x: -0.4979, y: -0.5"}) {
+    wheels += std::string("    - ") + w + ", spin_inertia: 0.001, steer_inertia: 0.001}\n";
+  }
+  const fs::path scenario = dir / "light_wheels.yaml";
+  std::ofstream(scenario) << "duration: 5\nplant_step: 0.01\ntrajectory: {generator: straight}\n"
+                             "controller: {period_s: 0.01}\nvehicle:\n  wheels:\n"
+                          << wheels;
+  for (const std::string& command :
+       {std::string("validate "), "run -q -o " + (dir / "out").string() + " "}) {
+    const Result r = RunCli(command + scenario.string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(scenario.string() + ":2:13: plant_step: found 0.01 s, expected at "
+                                                "most 0.00098368 s"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("wheel spin on the longitudinal tyre patch"), std::string::npos);
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 }  // namespace

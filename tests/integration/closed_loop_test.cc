@@ -231,16 +231,22 @@ trajectory: {generator: straight, length: 20, speed_kmh: 5, mode: robot}
   EXPECT_EQ(fault.monitor_events[0].monitor, control::Monitor::kBodyAngleError);
   EXPECT_LT(fault.run.simulated_time_s, 1.0);  // standing: stopped at once
 
-  const sim::ClosedLoopSummary blown = RunScenario(sim::ReadScenarioYaml(R"(
+  // a 0.5 kg vehicle, whose pitch on its tyres is stable up to 66 µs, stepped at 10 ms: a
+  // scenario file cannot ask for it (plant_step beyond the bound is bad input), a spec made in
+  // code can
+  sim::ScenarioSpec tiny = sim::ReadScenarioYaml(R"(
 duration: 5
-plant_step: 0.01
+plant_step: 0.00001
+output_step: 0.01
 controller: {period_s: 0.01}
 vehicle:
   mass: 0.5
   inertia: {ixx: 0.01, iyy: 0.01, izz: 0.01, ixz: 0}
 trajectory: {generator: straight, length: 20, speed_kmh: 5}
 )",
-                                                                         "blown.yaml", "."));
+                                                 "blown.yaml", ".");
+  tiny.plant_step = 0.01;
+  const sim::ClosedLoopSummary blown = RunScenario(tiny);
   EXPECT_EQ(blown.termination, sim::ClosedLoopTermination::kNonFinite);
   EXPECT_NE(blown.termination_detail.find("plant state non-finite at t = "), std::string::npos)
       << blown.termination_detail;

@@ -296,7 +296,11 @@ TEST(RunCliTest, NonPositiveDefiniteInertiaAndAMissingTyreFileExitTwo) {
 // A plant that blows up (0.5 kg on the robot's tyres at a 10 ms step), open and closed loop:
 // exit 3, the reason in summary.json, and the time series kept up to the step that went
 // non-finite (its row included, so the blow-up can be seen).
-TEST(RunCliTest, ANonFiniteStateEndsTheRunWithItsReasonAndKeepsTheTimeSeries) {
+// A 0.5 kg vehicle on the robot's tyres: its pitch on the tyres is stable up to 66 µs. At
+// plant_step 0.01 its state became non-finite; a scenario file cannot ask for that step any
+// more (bad input naming the mode), a spec made in code still ends non-finite with its reason
+// (the time series kept: ClosedLoopTest and the recorder tests).
+TEST(RunCliTest, AStepTheVehicleCannotTakeIsRefusedAndOneMadeInCodeEndsNonFinite) {
   const fs::path dir = TempDir("non_finite");
   const std::string tiny =
       "duration: 5\n"
@@ -305,12 +309,13 @@ TEST(RunCliTest, ANonFiniteStateEndsTheRunWithItsReasonAndKeepsTheTimeSeries) {
       "vehicle:\n"
       "  mass: 0.5\n"
       "  inertia: {ixx: 0.01, iyy: 0.01, izz: 0.01, ixz: 0}\n";
+  const std::string open_inputs =
+      "initial: {speed_kmh: 30}\n"
+      "inputs:\n  drive: {type: torque, motor_torque_nm: 20}\n"
+      "  steer: {layout: all_wheels, angle_deg: {type: sine, amplitude: 60, period: 0.5}}\n";
   {
     std::ofstream open_loop(dir / "open.yaml");
-    open_loop << tiny << "initial: {speed_kmh: 30}\n"
-              << "inputs:\n  drive: {type: torque, motor_torque_nm: 20}\n"
-              << "  steer: {layout: all_wheels, angle_deg: {type: sine, amplitude: 60, "
-                 "period: 0.5}}\n";
+    open_loop << tiny << open_inputs;
     std::ofstream closed_loop(dir / "closed.yaml");
     closed_loop << tiny << "controller: {period_s: 0.01}\n"
                 << "trajectory: {generator: straight, length: 20, speed_kmh: 5}\n";
@@ -319,29 +324,23 @@ TEST(RunCliTest, ANonFiniteStateEndsTheRunWithItsReasonAndKeepsTheTimeSeries) {
     const fs::path out = dir / (std::string(name) + "_out");
     const Result r =
         RunCli("run " + (dir / (std::string(name) + ".yaml")).string() + " -o " + out.string());
-    EXPECT_EQ(r.exit_code, 3) << name << ": " << r.output;
-    EXPECT_NE(r.output.find("non_finite_state"), std::string::npos) << r.output;
-    std::ifstream in(out / "summary.json");
-    const nlohmann::json j = nlohmann::json::parse(in);
-    EXPECT_EQ(j["termination"], "non_finite_state") << name;
-    const std::string detail = j["termination_detail"];
-    EXPECT_NE(detail.find("non-finite at t = "), std::string::npos) << detail;
-    const double end = j["simulated_time_s"];
-    EXPECT_GT(end, 0.0) << name;
-    EXPECT_LT(end, 5.0) << name;
-    // the initial state at t = 0, then one row per output step up to the end, the last one
-    // with the non-finite values
-    std::ifstream csv(out / "timeseries.csv");
-    std::string line, last;
-    int rows = -1;  // the header
-    while (std::getline(csv, line)) {
-      if (!line.empty()) last = line;
-      ++rows;
-    }
-    EXPECT_EQ(rows, static_cast<int>(std::lround(end / 0.01)) + 1) << name;
-    EXPECT_NE(last.find("nan"), std::string::npos) << name << ": " << last;
-    EXPECT_EQ(std::stod(last.substr(0, last.find(','))), end) << name;
+    EXPECT_EQ(r.exit_code, 2) << name << ": " << r.output;
+    EXPECT_NE(r.output.find(":2:13: plant_step: found 0.01 s, expected at most 6.594"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("chassis pitch on the tyres"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
   }
+  std::string at_a_fine_step = tiny + open_inputs;
+  at_a_fine_step.replace(at_a_fine_step.find("0.01\n"), 5, "0.00001\n");
+  sim::ScenarioSpec spec = sim::ReadScenarioYaml(at_a_fine_step, "open.yaml", dir);
+  spec.plant_step = 0.01;
+  const sim::RunSummary s = sim::RunScenario(spec);
+  EXPECT_EQ(s.termination, sim::Termination::kNonFinite);
+  EXPECT_NE(s.termination_detail.find("non-finite at t = "), std::string::npos)
+      << s.termination_detail;
+  EXPECT_GT(s.simulated_time_s, 0.0);
+  EXPECT_LT(s.simulated_time_s, 5.0);
 }
 
 TEST(RunCliTest, ATimeLimitExitsThree) {

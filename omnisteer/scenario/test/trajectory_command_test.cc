@@ -42,6 +42,8 @@ class TrajectoryCommandTest : public ::testing::Test {
       return runner();
     } catch (const InputError&) {
       return kExitBadInput;
+    } catch (const OutputError&) {
+      return kExitCannotWrite;
     }
   }
 
@@ -101,9 +103,9 @@ TEST_F(TrajectoryCommandTest, BadInputKeepsAnExistingCsv) {
   EXPECT_FALSE(fs::exists(csv + ".tmp"));
 }
 
-TEST_F(TrajectoryCommandTest, UnwritableCsvIsBadInput) {
+TEST_F(TrajectoryCommandTest, AnUnwritableCsvIsAnOutputFailure) {
   const std::string in = Write("ok.yaml", kFeasible);
-  EXPECT_EQ(Run({in, "--csv", (dir_ / "no_such_dir" / "out.csv").string()}), kExitBadInput);
+  EXPECT_EQ(Run({in, "--csv", (dir_ / "no_such_dir" / "out.csv").string()}), kExitCannotWrite);
 }
 
 TEST_F(TrajectoryCommandTest, GeneratorSectionWritesPathAndCones) {

@@ -109,6 +109,40 @@ TEST(ScenarioFileTest, AbsurdPlantStepsAreProblemsAtTheKey) {
                                           "ok.yaml", "."));
 }
 
+// A vehicle with 1 g·m² wheels (spin and steering): its fastest mode, the wheel spin on the
+// longitudinal tyre patch, is unstable beyond 0.98 ms (plant/step_stability.h)
+std::string LightWheels(const std::string& step) {
+  std::string wheels;
+  for (const char* w : {"{name: fl, x: 0.5021, y: 0.5", "{name: fr, x: 0.5021, y: -0.5",
+                        "{name: rl, x: -0.4979, y: 0.5", "{name: rr, x: -0.4979, y: -0.5"}) {
+    wheels += std::string("    - ") + w + ", spin_inertia: 0.001, steer_inertia: 0.001}\n";
+  }
+  return "duration: 2\nplant_step: " + step + "\noutput_step: 0.01\nvehicle:\n  wheels:\n" + wheels;
+}
+
+TEST(ScenarioFileTest, APlantStepBeyondTheFastestModesBoundIsAProblemNearItAWarning) {
+  const std::vector<Problem> beyond = Problems(LightWheels("0.002"));
+  ASSERT_EQ(beyond.size(), 1U) << Dump(beyond);
+  EXPECT_TRUE(Has(beyond, "plant_step", "found 0.002 s, expected at most 0.00098", 2))
+      << Dump(beyond);
+  EXPECT_NE(beyond[0].message.find("wheel spin on the longitudinal tyre patch"),
+            std::string::npos);
+  EXPECT_NE(beyond[0].message.find("vehicle.wheels[2].spin_inertia"), std::string::npos)
+      << beyond[0].message;
+  // 0.5 ms: stable, half of the bound: a warning at the key
+  const ScenarioSpec near = ReadScenarioYaml(LightWheels("0.0005"), "s.yaml", ".");
+  ASSERT_EQ(near.warnings.size(), 1U);
+  EXPECT_EQ(near.warnings[0].key_path, "plant_step");
+  EXPECT_EQ(near.warnings[0].line, 2);
+  EXPECT_NE(near.warnings[0].message.find("0.0005 s is 51 % of the largest stable step 0.00098"), std::string::npos)
+      << near.warnings[0].message;
+  EXPECT_TRUE(ReadScenarioYaml(LightWheels("0.0002"), "s.yaml", ".").warnings.empty());
+  // the thesis robot at the longest step the file allows (10 ms): far inside its 28 ms bound
+  EXPECT_TRUE(
+      ReadScenarioYaml("duration: 2\nplant_step: 0.01\noutput_step: 0.01\n", "s.yaml", ".")
+          .warnings.empty());
+}
+
 TEST(ScenarioFileTest, EveryProblemOfTheFileAtOnce) {
   const std::vector<Problem> p = Problems(
       "name: bad/name\n"                                       // 1
