@@ -24,6 +24,7 @@
 #include "omnisteer/io/json_summary.h"
 #include "omnisteer/io/output_folder.h"
 #include "omnisteer/io/run_description.h"
+#include "omnisteer/io/run_files.h"
 #include "omnisteer/report/report_page.h"
 #include "omnisteer/scenario/data_dir.h"
 #include "omnisteer/sim/closed_loop_run.h"
@@ -78,6 +79,14 @@ void WarnIfInfeasible(const sim::ScenarioSpec& spec, const sim::ClosedLoopSetup&
   }
 }
 
+// summary.json, written last, names the run and lists the size and hash of its other files
+// (io/run_files.h): the report refuses a folder whose files are not all of this run
+nlohmann::json Stamped(nlohmann::json summary, const std::string& run_id, const fs::path& dir) {
+  summary["run_id"] = run_id;
+  summary["files"] = io::StampFiles(dir, {"run.json", "reference.csv", "timeseries.csv"});
+  return summary;
+}
+
 int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
                   io::RunOutputFolder& folder) {
   const fs::path& dir = folder.path();
@@ -86,8 +95,11 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
   WarnIfInfeasible(spec, setup);
   // run.json and reference.csv describe the setup, which the run only reads: written while the
   // loop runs
-  std::future<void> description = std::async(BesideTheRun(), [&setup, &spec, &dir] {
-    io::WriteRunDescription(io::ClosedLoopRunDescription(spec.name, setup), dir);
+  const std::string run_id = io::NewRunId();
+  std::future<void> description = std::async(BesideTheRun(), [&setup, &spec, &dir, &run_id] {
+    io::RunDescription d = io::ClosedLoopRunDescription(spec.name, setup);
+    d.run_id = run_id;
+    io::WriteRunDescription(d, dir);
   });
   // run.json is written first, while the loop runs: when it failed, that is the failure to
   // report, not one of the files after it
@@ -109,7 +121,8 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
     failure = std::current_exception();
   }
   if (failure) std::rethrow_exception(failure);
-  io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle),
+  io::WriteJsonAtomically(Stamped(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle),
+                                  run_id, dir),
                           dir / "summary.json");
   folder.Commit();
   if (!o.quiet) {
@@ -152,16 +165,19 @@ int Run(const RunCommandOptions& o) {
   const sim::ScenarioSetup setup = sim::MakeScenarioSetup(spec);
   sim::RunOptions options;
   options.wall_time_limit = o.time_limit;
+  const std::string run_id = io::NewRunId();
   std::unique_ptr<io::CsvWriter> csv;
   if (!o.no_time_series) csv = std::make_unique<io::CsvWriter>(dir / "timeseries.csv");
   const sim::RunSummary summary = sim::RunScenario(setup, options, csv.get());
   csv.reset();
-  io::WriteJsonAtomically(io::SummaryToJson(summary, spec), dir / "summary.json");
   io::RunDescription description;
   description.kind = "open_loop";
   description.scenario = spec.name;
+  description.run_id = run_id;
   description.vehicle = &setup.vehicle;
   io::WriteRunDescription(description, dir);
+  io::WriteJsonAtomically(Stamped(io::SummaryToJson(summary, spec), run_id, dir),
+                          dir / "summary.json");
   folder.Commit();
 
   if (!o.quiet) {

@@ -24,6 +24,7 @@ nlohmann::json RunDescriptionToJson(const RunDescription& d) {
   j["format_version"] = 1;
   j["kind"] = d.kind;
   j["scenario"] = d.scenario;
+  if (!d.run_id.empty()) j["run_id"] = d.run_id;
   nlohmann::json wheels = nlohmann::json::array();
   for (const plant::WheelParams& w : v.wheels) {
     wheels.push_back({{"name", w.name},

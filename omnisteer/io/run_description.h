@@ -35,6 +35,7 @@ namespace omnisteer::io {
 struct RunDescription {
   std::string kind = "open_loop";  ///< "closed_loop" or "open_loop"
   std::string scenario;            ///< the scenario's name
+  std::string run_id;              ///< the run's id (run_files.h); empty: none written
   const plant::VehicleParams* vehicle = nullptr;
   const ReferenceTable* reference = nullptr;
   const Iso3888Track* track = nullptr;

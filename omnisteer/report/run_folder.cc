@@ -7,6 +7,7 @@
 
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/files/read_file.h"
+#include "omnisteer/io/run_files.h"
 
 namespace omnisteer::report {
 
@@ -248,8 +249,36 @@ RunFolder ReadRunFolder(const fs::path& dir) {
   run.kind =
       run.summary.value("mode", std::string()) == "closed_loop" ? "closed_loop" : "open_loop";
 
+  // a summary.json that names its run lists the size and hash of the run's other files
+  // (io/run_files.h): each one read must be the one listed, or the folder mixes two runs
+  const nlohmann::json* listed = nullptr;
+  std::string run_id;
+  if (run.summary.contains("run_id") && run.summary["run_id"].is_string() &&
+      run.summary.contains("files") && run.summary["files"].is_object()) {
+    run_id = run.summary["run_id"].get<std::string>();
+    listed = &run.summary["files"];
+  }
+  auto check_stamp = [&](const std::string& name, const fs::path& path, const std::string& text) {
+    if (listed == nullptr) return;
+    const nlohmann::json stamp = io::FileStamp(text);
+    if (!listed->contains(name)) {
+      Fail(path.string(), 0, 0,
+           "is not a file of run " + run_id + " (summary.json does not list it): files of two "
+           "runs, expected one run's folder (run it again)");
+    }
+    if ((*listed)[name] != stamp) {
+      Fail(path.string(), 0, 0,
+           stamp["bytes"].dump() + " bytes (fnv1a64 " + stamp["fnv1a64"].get<std::string>() +
+               "), but summary.json of run " + run_id + " lists " +
+               (*listed)[name].value("bytes", nlohmann::json()).dump() + " bytes (fnv1a64 " +
+               (*listed)[name].value("fnv1a64", std::string("?")) +
+               "): files of two runs, expected one run's folder (run it again)");
+    }
+  };
+
   const fs::path csv_path = dir / "timeseries.csv";
   const std::string csv_text = ReadFile(csv_path, "timeseries.csv");
+  check_stamp("timeseries.csv", csv_path, csv_text);
   const bool ended_non_finite = run.summary["termination"] == "non_finite_state";
   std::size_t cut_row = 0;
   run.series = ParseTimeSeriesCsv(csv_text, csv_path.string(), ended_non_finite, &cut_row);
@@ -260,8 +289,10 @@ RunFolder ReadRunFolder(const fs::path& dir) {
 
   const fs::path description_path = dir / "run.json";
   if (fs::exists(description_path, ec)) {
+    const std::string description_text = ReadFile(description_path, "run.json");
+    check_stamp("run.json", description_path, description_text);
     try {
-      run.description = nlohmann::json::parse(ReadFile(description_path, "run.json"));
+      run.description = nlohmann::json::parse(description_text);
     } catch (const nlohmann::json::parse_error& e) {
       Fail(description_path.string(), 0, 0, std::string("not valid JSON: ") + e.what());
     }
@@ -309,8 +340,9 @@ RunFolder ReadRunFolder(const fs::path& dir) {
       dir / (reference_name.empty() ? std::string("reference.csv") : reference_name);
   const bool reference_there = fs::exists(reference_path, ec);
   if (!reference_name.empty() && reference_there) {
-    run.reference =
-        ParseReferenceCsv(ReadFile(reference_path, reference_name), reference_path.string());
+    const std::string reference_text = ReadFile(reference_path, reference_name);
+    check_stamp(reference_name, reference_path, reference_text);
+    run.reference = ParseReferenceCsv(reference_text, reference_path.string());
   } else if (reference_required) {
     Fail(reference_path.string(), 0, 0,
          "missing: run.json names it as the run's reference (expected the folder to be written "
@@ -321,6 +353,17 @@ RunFolder ReadRunFolder(const fs::path& dir) {
         "this run's)");
   } else if (run.kind == "closed_loop") {
     run.notes.push_back("no reference.csv: the user and intermediate points are not shown");
+  }
+  // a listed file the folder lacks
+  if (listed != nullptr) {
+    for (const auto& [name, stamp] : listed->items()) {
+      if (!fs::exists(dir / name, ec)) {
+        Fail((dir / name).string(), 0, 0,
+             "missing, but summary.json of run " + run_id + " lists it (" +
+                 stamp.value("bytes", nlohmann::json()).dump() +
+                 " bytes): expected the run's whole folder");
+      }
+    }
   }
   return run;
 }

@@ -210,8 +210,13 @@ TEST(ReportCliTest, BadOrMissingFilesAreExitTwoWithTheFileNamed) {
 
   // a broken number in a copy of a real run: file, line and column
   const fs::path bad = TempDir("bad");
-  for (const char* f : {"summary.json", "run.json", "reference.csv"}) {
-    fs::copy_file(DefaultRun() / f, bad / f);
+  for (const char* f : {"run.json", "reference.csv"}) fs::copy_file(DefaultRun() / f, bad / f);
+  {
+    // without the run's file list (a folder written by hand, or by an earlier version): the
+    // edited file is read, not refused as another run's
+    nlohmann::json summary = nlohmann::json::parse(ReadText(DefaultRun() / "summary.json"));
+    summary.erase("files");
+    std::ofstream(bad / "summary.json") << summary.dump(2);
   }
   std::ifstream in(DefaultRun() / "timeseries.csv");
   std::ofstream outcsv(bad / "timeseries.csv");
@@ -243,6 +248,60 @@ int ReportWithChromium(const fs::path& chromium, const std::string& args, std::s
   char buf[4096];
   for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) output->append(buf, n);
   return WEXITSTATUS(pclose(pipe));
+}
+
+// D4 of the reliability issue: files of two runs in one folder (each copied in by hand; a
+// failed run leaves none: its folder is replaced only when complete) are refused, each named
+TEST(ReportCliTest, AFolderMixingTheFilesOfTwoRunsIsRefused) {
+  const fs::path base = TempDir("two_runs");
+  const fs::path iso = base / "iso";
+  const fs::path iso_again = base / "iso_again";
+  const fs::path s_curve = base / "s_curve";
+  ASSERT_EQ(RunCli("run -q scenarios/thesis/iso3888_2_robot.yaml -o " + iso.string()).exit_code, 0);
+  ASSERT_EQ(
+      RunCli("run -q scenarios/thesis/iso3888_2_robot.yaml -o " + iso_again.string()).exit_code,
+      0);
+  ASSERT_EQ(RunCli("run -q scenarios/thesis/s_curve_robot.yaml -o " + s_curve.string()).exit_code,
+            0);
+  const nlohmann::json summary = nlohmann::json::parse(ReadText(iso / "summary.json"));
+  const std::string id = summary["run_id"];
+  EXPECT_EQ(id.size(), std::string("20261224T041900Z-5f3a9c1e").size()) << id;
+  EXPECT_EQ(nlohmann::json::parse(ReadText(iso / "run.json"))["run_id"], id);
+  EXPECT_NE(nlohmann::json::parse(ReadText(iso_again / "summary.json"))["run_id"], id);
+  for (const char* f : {"run.json", "reference.csv", "timeseries.csv"}) {
+    EXPECT_EQ(summary["files"][f]["bytes"], fs::file_size(iso / f)) << f;
+  }
+  EXPECT_EQ(RunCli("report " + iso.string()).exit_code, 0);
+
+  // the S-curve's time series in the ISO run's folder
+  const fs::path mixed = base / "mixed";
+  fs::copy(iso, mixed, fs::copy_options::recursive);
+  fs::remove(mixed / "report.html");
+  fs::copy_file(s_curve / "timeseries.csv", mixed / "timeseries.csv",
+                fs::copy_options::overwrite_existing);
+  Result r = RunCli("report " + mixed.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((mixed / "timeseries.csv").string() + ": " +
+                          std::to_string(fs::file_size(s_curve / "timeseries.csv")) + " bytes"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("but summary.json of run " + id + " lists"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(mixed / "report.html"));
+  // run.json of another run of the same scenario (the same bytes but for its id)
+  fs::copy_file(iso / "timeseries.csv", mixed / "timeseries.csv",
+                fs::copy_options::overwrite_existing);
+  fs::copy_file(iso_again / "run.json", mixed / "run.json", fs::copy_options::overwrite_existing);
+  r = RunCli("report " + mixed.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((mixed / "run.json").string() + ": "), std::string::npos) << r.output;
+  // a listed file removed
+  fs::copy_file(iso / "run.json", mixed / "run.json", fs::copy_options::overwrite_existing);
+  fs::remove(mixed / "reference.csv");
+  r = RunCli("report " + mixed.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((mixed / "reference.csv").string() + ": missing"), std::string::npos)
+      << r.output;
 }
 
 TEST(ReportCliTest, PngWithoutChromiumIsAClearFailure) {
