@@ -40,9 +40,10 @@ nlohmann::json ReadJson(const fs::path& path) {
   return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
 }
 
-// Timing of the run itself, which differs from run to run.
+// What differs from run to run of the same scenario: the timing, the run's id and its files'
+// hashes (io/run_files.h; the files' last bits differ between the paths).
 bool IsTiming(const std::string& key) {
-  return key == "wall_time_s" || key == "real_time_factor";
+  return key == "wall_time_s" || key == "real_time_factor" || key == "run_id" || key == "files";
 }
 
 // Every number of `a` and `b` (recursively) within 1e-6 relative; strings and the structure equal.
