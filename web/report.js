@@ -203,6 +203,13 @@
       ['min_wheel_load_n', 'min wheel load [N]', (s) => fmt(s.min_wheel_load_n) +
         (s.min_wheel_load_wheel ? ' (' + s.min_wheel_load_wheel + ')' : ''),
       (s) => (s.min_wheel_load_n > 0 ? 'good' : 'bad')],
+      ['drive_energy_wh', 'motor energy in [Wh]'],
+      ['regenerated_energy_wh', 'motor energy back (regenerated) [Wh]'],
+      ['circulating_energy_share', 'energy circulating between the wheels [% of the energy in]',
+        (s) => (s.circulating_energy_share === null ? '–' :
+          fmt(100 * s.circulating_energy_share)),
+        (s) => (s.circulating_energy_share === null || s.circulating_energy_share <= 0.03 ?
+          'good' : 'warn')],
       ['wheel_lift_time_s', 'wheel lift time [s]', null,
         (s) => (s.wheel_lift_time_s > 0 ? 'warn' : 'good')],
       ['final_speed_mps', 'final speed [m/s]'],

@@ -192,6 +192,13 @@ std::string FormatClosedLoopSummary(const sim::ClosedLoopSummary& s,
   row("max |drive torque| [N m]", fmt::format("{:.2f}", s.run.max_abs_drive_torque_nm));
   row("min wheel load [N]", fmt::format("{:.1f}", s.run.min_wheel_load_n));
   row("wheel lift time [s]", fmt::format("{:.3f}", s.run.wheel_lift_time_s));
+  row("motor energy in / back [Wh]",
+      fmt::format("{:.3f} / {:.3f}", s.run.drive_energy_wh, s.run.regenerated_energy_wh));
+  row("circulating between wheels [Wh]",
+      std::isfinite(s.run.circulating_energy_share)
+          ? fmt::format("{:.3f} ({:.1f} % of the energy in)", s.run.circulating_energy_wh,
+                        100.0 * s.run.circulating_energy_share)
+          : fmt::format("{:.3f}", s.run.circulating_energy_wh));
   row("monitor events", fmt::format("{}", s.monitor_events.size()));
   for (const control::MonitorEvent& e : s.monitor_events) {
     out += fmt::format("    t = {:.3f} s  {:<28} {:<9} value {:.4g}  {}\n", e.time,

@@ -58,6 +58,10 @@ nlohmann::json SummaryToJson(const sim::RunSummary& s, const sim::ScenarioSpec& 
   OMNISTEER_FIELD(max_abs_yaw_rate_deg_s);
   OMNISTEER_FIELD(max_abs_roll_deg);
   OMNISTEER_FIELD(max_abs_pitch_deg);
+  OMNISTEER_FIELD(drive_energy_wh);
+  OMNISTEER_FIELD(regenerated_energy_wh);
+  OMNISTEER_FIELD(circulating_energy_wh);
+  OMNISTEER_FIELD(circulating_energy_share);
 #undef OMNISTEER_FIELD
   j["min_wheel_load_wheel"] = s.min_wheel_load_wheel;
   j["wheel_lift_events"] = s.wheel_lift_events;

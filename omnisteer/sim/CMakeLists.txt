@@ -14,6 +14,9 @@ omnisteer_add_test(sim_scenario_file_test
 omnisteer_add_test(sim_scenario_run_test
   SOURCES test/scenario_run_test.cc
   DEPS omnisteer::sim)
+omnisteer_add_test(sim_summary_test
+  SOURCES test/summary_test.cc
+  DEPS omnisteer::sim)
 omnisteer_add_test(sim_sensors_test
   SOURCES test/sensors_test.cc
   DEPS omnisteer::sim)

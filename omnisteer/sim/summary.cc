@@ -106,6 +106,21 @@ void AccumulateSummary(const SummaryParams& params, const plant::VehicleParams& 
       steer_saturated = steer_saturated || r.steer_saturated;
     }
   }
+  // motor energy at the wheels: in, back, and what flows from wheel to wheel
+  double power_in = 0.0;
+  double power_back = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double p = out.wheels[i].drive_torque * out.wheels[i].spin_rate;
+    if (p > 0.0) {
+      power_in += p;
+    } else {
+      power_back -= p;
+    }
+  }
+  constexpr double kJoulePerWh = 3600.0;
+  s.drive_energy_wh += power_in * dt / kJoulePerWh;
+  s.regenerated_energy_wh += power_back * dt / kJoulePerWh;
+  s.circulating_energy_wh += std::min(power_in, power_back) * dt / kJoulePerWh;
   if (lifted != 0) s.wheel_lift_time_s += dt;
   if (steer_saturated) s.steering_saturation_time_s += dt;
   if (motor_saturated) s.motor_saturation_time_s += dt;
@@ -128,6 +143,7 @@ void AccumulateSummary(const SummaryParams& params, const plant::VehicleParams& 
 
 RunSummary FinishSummary(const plant::VehicleParams& vehicle, const SummaryState& state) {
   RunSummary s = state.summary;
+  if (s.drive_energy_wh > 0.0) s.circulating_energy_share = s.circulating_energy_wh / s.drive_energy_wh;
   // the extremes were taken in m/s² and rad: dividing by g and multiplying by 180/π are
   // monotonic in their rounding too, so the extreme of the converted values is the converted
   // extreme, to the bit

@@ -85,6 +85,18 @@ struct RunSummary {
   double final_x_m = 0.0, final_y_m = 0.0, final_yaw_deg = 0.0;
   double max_abs_yaw_rate_deg_s = 0.0;  ///< [deg/s]
   double max_abs_roll_deg = 0.0, max_abs_pitch_deg = 0.0;
+
+  /// Mechanical energy of the drive motors at the wheels, Σ_i T_i·Ω_i (drive torque at the wheel
+  /// times its spin rate) integrated over the plant steps: what the motors put in where positive,
+  /// what they took back where negative (regenerative braking, or a wheel braking against the
+  /// others) [Wh]. The friction brakes are not motors and count in neither.
+  double drive_energy_wh = 0.0;
+  double regenerated_energy_wh = 0.0;
+  /// ∫ min(P₊, P₋) dt with P₊ = Σ positive T_i·Ω_i and P₋ = −Σ negative T_i·Ω_i: power that
+  /// flows from the driving wheels' motors through the road into the braking ones [Wh] ...
+  double circulating_energy_wh = 0.0;
+  /// ... and its share of drive_energy_wh [-] (NaN, JSON null, when no energy was put in)
+  double circulating_energy_share = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Running state of the metrics (no allocation after construction).
