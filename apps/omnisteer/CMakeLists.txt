@@ -3,7 +3,7 @@
 add_library(omnisteer_cli_commands OBJECT trajectory_command.cc kinematics_command.cc
             tire_command.cc run_command.cc validate_command.cc limit_command.cc report_command.cc)
 target_include_directories(omnisteer_cli_commands PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(omnisteer_cli_commands PUBLIC omnisteer::omnisteer CLI11::CLI11 fmt::fmt-header-only
+target_link_libraries(omnisteer_cli_commands PUBLIC omnisteer::tooling CLI11::CLI11 fmt::fmt-header-only
                       nlohmann_json::nlohmann_json)
 omnisteer_target_options(omnisteer_cli_commands)
 

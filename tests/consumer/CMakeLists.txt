@@ -14,6 +14,13 @@ target_link_libraries(omnisteer_consumer PRIVATE omnisteer::omnisteer)
 target_compile_features(omnisteer_consumer PRIVATE cxx_std_20)
 target_compile_options(omnisteer_consumer PRIVATE ${warnings})
 
+# A robot's program: the controller and the vehicle model through omnisteer::robot alone, whose
+# link interface holds none of the workstation libraries
+add_executable(omnisteer_robot_consumer robot.cc)
+target_link_libraries(omnisteer_robot_consumer PRIVATE omnisteer::robot)
+target_compile_features(omnisteer_robot_consumer PRIVATE cxx_std_20)
+target_compile_options(omnisteer_robot_consumer PRIVATE ${warnings})
+
 # Every installed header compiles on its own (so none includes a header that is not installed,
 # such as the library's internal/ ones), and the layout probe: sizeof and alignof of every
 # struct and class an installed header defines at namespace level.
@@ -44,18 +51,18 @@ foreach(header IN LISTS headers)
   endforeach()
 endforeach()
 add_library(omnisteer_each_header OBJECT ${header_sources})
-target_link_libraries(omnisteer_each_header PRIVATE omnisteer::omnisteer)
+target_link_libraries(omnisteer_each_header PRIVATE omnisteer::tooling)
 target_compile_features(omnisteer_each_header PRIVATE cxx_std_20)
 target_compile_options(omnisteer_each_header PRIVATE ${warnings})
 
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/layout_probe.cc CONTENT
      "${probe_includes}#include <cstdio>\nint main() {\n${probe_lines}  return 0;\n}\n")
 add_executable(omnisteer_layout ${CMAKE_CURRENT_BINARY_DIR}/layout_probe.cc)
-target_link_libraries(omnisteer_layout PRIVATE omnisteer::omnisteer)
+target_link_libraries(omnisteer_layout PRIVATE omnisteer::tooling)
 target_compile_features(omnisteer_layout PRIVATE cxx_std_20)
 if(OMNISTEER_LIBRARY_ARCH)
   add_executable(omnisteer_layout_library_arch ${CMAKE_CURRENT_BINARY_DIR}/layout_probe.cc)
-  target_link_libraries(omnisteer_layout_library_arch PRIVATE omnisteer::omnisteer)
+  target_link_libraries(omnisteer_layout_library_arch PRIVATE omnisteer::tooling)
   target_compile_features(omnisteer_layout_library_arch PRIVATE cxx_std_20)
   target_compile_options(omnisteer_layout_library_arch PRIVATE -march=${OMNISTEER_LIBRARY_ARCH})
 endif()
