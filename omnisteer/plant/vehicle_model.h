@@ -124,7 +124,6 @@ struct VehicleDerived {
   double patch_damping_y = 0.0;         ///< c_y: carcass damping of the lateral patch [N s/m]
   double peak_friction_x = 0.0;         ///< PDX1·LMUX: limit of |Fx|/(μ·Fz) with patch damping
   double peak_friction_y = 0.0;         ///< PDY1·LMUY: limit of |Fy|/(μ·Fz) with patch damping
-  bool has_effective_radius = false;    ///< BREFF/DREFF/FREFF present (else Re = R0 − ρ/3)
   /// R0·QSY1·LMY [m]: below VXLOW the part of the rolling resistance that the Magic Formula
   /// fades out acts as Coulomb friction of up to this·Fz·(1 − |Vx|/VXLOW) on the spin DOF
   double rolling_resistance_arm = 0.0;

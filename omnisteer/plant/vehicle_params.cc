@@ -286,8 +286,6 @@ VehicleParams MakeVehicleParams(VehicleParams p) {
   d.unloaded_radius = tyre.dimension.unloaded_radius;
   d.vertical_stiffness = tyre.vertical.vertical_stiffness;
   d.vertical_damping = tyre.vertical.vertical_damping;
-  d.has_effective_radius =
-      tyre.vertical.breff != 0.0 || tyre.vertical.dreff != 0.0 || tyre.vertical.freff != 0.0;
   d.inertia_inverse_B = p.inertia_B.inverse();
 
   // statics: rigid plane of deflections; the body tilts by the plane's slopes

@@ -331,11 +331,6 @@ TrajectorySection ReadTrajectorySection(YamlReader& r) {
   return section;
 }
 
-TrajectorySection ReadTrajectorySectionFile(const std::string& path) {
-  YamlReader r = YamlReader::FromFile(path);
-  return ReadTrajectorySection(r);
-}
-
 TrajectorySection ReadTrajectorySectionYaml(const std::string& text, const std::string& name) {
   YamlReader r = YamlReader::FromString(text, name);
   return ReadTrajectorySection(r);

@@ -59,10 +59,9 @@ struct TrajectorySection {
 /// True when the top level of the parsed file is a map with a `trajectory` key.
 [[nodiscard]] bool HasTrajectorySection(const YamlReader& reader);
 
-/// Reads the `trajectory:` section of a file (other top-level keys are left to their readers).
-/// Throws InputError listing every problem of the section.
-[[nodiscard]] TrajectorySection ReadTrajectorySectionFile(const std::string& path);
-/// The same for YAML text; `name` stands for the file name in messages.
+/// Reads the `trajectory:` section of YAML text (other top-level keys are left to their
+/// readers); `name` stands for the file name in messages. Throws InputError listing every
+/// problem of the section.
 [[nodiscard]] TrajectorySection ReadTrajectorySectionYaml(const std::string& text,
                                                           const std::string& name);
 /// The same for a parsed file.
