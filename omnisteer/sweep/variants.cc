@@ -3,15 +3,9 @@
 #include <cmath>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/random.h"
 
 namespace omnisteer::sweep {
-
-std::uint64_t SplitMix64(std::uint64_t x) noexcept {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 namespace {
 
@@ -22,15 +16,14 @@ std::uint64_t Mix(std::uint64_t seed, std::uint64_t stream, std::uint64_t index)
 }  // namespace
 
 double UniformUnit(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) noexcept {
-  // the top 53 bits as a fraction of 2^53
-  return static_cast<double>(Mix(seed, stream, index) >> 11) * 0x1.0p-53;
+  return UnitInterval(Mix(seed, stream, index));
 }
 
 double StandardNormal(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) noexcept {
   // two uniforms from sub-indices 2i and 2i+1; u1 in (0, 1] so the log is finite
   const double u1 = 1.0 - UniformUnit(seed, stream, 2 * index);
   const double u2 = UniformUnit(seed, stream, 2 * index + 1);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.141592653589793 * u2);
+  return BoxMuller(u1, u2).first;
 }
 
 std::uint64_t RunSeed(std::uint64_t sweep_seed, long long run_id) noexcept {

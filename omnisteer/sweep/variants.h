@@ -15,12 +15,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "omnisteer/core/random.h"
 #include "omnisteer/sweep/sweep_file.h"
 
 namespace omnisteer::sweep {
-
-/// One step of SplitMix64: a bijective 64-bit mix.
-[[nodiscard]] std::uint64_t SplitMix64(std::uint64_t x) noexcept;
 
 /// A uniform double in [0, 1) from (seed, stream, index), 53 random bits.
 [[nodiscard]] double UniformUnit(std::uint64_t seed, std::uint64_t stream,

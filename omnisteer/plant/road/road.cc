@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/random.h"
 #include "omnisteer/core/units.h"
 
 namespace omnisteer::plant {
@@ -125,17 +126,6 @@ std::vector<Problem> CollectProblems(const RoadSpec& spec) {
   }
   return problems;
 }
-
-/// SplitMix64 finaliser (Steele, Lea, Flood 2014): spreads a seed over all 64 bits.
-std::uint64_t SplitMix64(std::uint64_t z) {
-  z += 0x9E3779B97F4A7C15ULL;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
-/// A double uniform in [0, 1) from the top 53 bits (exact, the same on every platform).
-double UnitInterval(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
 /// ∫_a^b Gd(n0)·(n/n0)^(−w) dn.
 double PsdIntegral(double gd0, double w, double a, double b) {
