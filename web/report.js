@@ -225,6 +225,8 @@
     const parts = runs.map((r) => r.name + ' (' + r.kind.replace('_', ' ') + ', ' +
       fmt(r.duration_s, 5) + ' s, ' + r.rows + ' rows' +
       (r.series.thinned ? ', plots show ' + r.series.points + ' points per trace (min/max)' : '') +
+      (r.description && r.description.overrides && r.description.overrides.length ?
+        ', with --set ' + r.description.overrides.join(' --set ') : '') +
       ', folder ' + r.folder + ')');
     document.getElementById('report-meta').textContent = parts.join(' · ');
     document.getElementById('report-footer').textContent =

@@ -30,6 +30,7 @@
 #include "omnisteer/sim/closed_loop_run.h"
 #include "omnisteer/sim/scenario_file.h"
 #include "omnisteer/sim/scenario_run.h"
+#include "omnisteer/sweep/overrides.h"
 
 namespace omnisteer::cli {
 
@@ -47,6 +48,7 @@ struct RunCommandOptions {
   double time_limit = 0.0;  // wall-clock limit [s], 0: none
   bool quiet = false;
   bool report = false;  // also write DIR/report.html
+  std::vector<std::string> overrides;  // --set KEY=VALUE, in order
 };
 
 // `--report`: DIR/report.html of the run just written (also after a run that ended early)
@@ -96,9 +98,10 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
   // run.json and reference.csv describe the setup, which the run only reads: written while the
   // loop runs
   const std::string run_id = io::NewRunId();
-  std::future<void> description = std::async(BesideTheRun(), [&setup, &spec, &dir, &run_id] {
+  std::future<void> description = std::async(BesideTheRun(), [&setup, &spec, &dir, &run_id, &o] {
     io::RunDescription d = io::ClosedLoopRunDescription(spec.name, setup);
     d.run_id = run_id;
+    d.overrides = o.overrides;
     io::WriteRunDescription(d, dir);
   });
   // run.json is written first, while the loop runs: when it failed, that is the failure to
@@ -154,7 +157,8 @@ int Run(const RunCommandOptions& o) {
     }
     file = found->string();
   }
-  const sim::ScenarioSpec spec = sim::ReadScenarioFile(file);
+  const sim::ScenarioSpec spec =
+      sweep::ReadScenarioWithOverrides(file, sweep::ParseOverrides(o.overrides));
   for (const Problem& w : spec.warnings) std::fprintf(stderr, "warning: %s\n", w.ToString().c_str());
   // the run's files go into a folder of their own, which replaces DIR when they are complete
   io::RunOutputFolder folder(
@@ -174,6 +178,7 @@ int Run(const RunCommandOptions& o) {
   description.kind = "open_loop";
   description.scenario = spec.name;
   description.run_id = run_id;
+  description.overrides = o.overrides;
   description.vehicle = &setup.vehicle;
   io::WriteRunDescription(description, dir);
   io::WriteJsonAtomically(Stamped(io::SummaryToJson(summary, spec), run_id, dir),
@@ -212,6 +217,10 @@ CommandRunner RegisterRunCommand(CLI::App& app) {
                   "when it holds files that are not a run's); default: out/<scenario name>");
   sub->add_flag("--no-time-series", options->no_time_series,
                 "write only summary.json (no timeseries.csv)");
+  sub->add_option("--set", options->overrides,
+                  "KEY=VALUE: change one scenario key (the key paths of sweeps, e.g. "
+                  "vehicle.mass=350, trajectory.speed_kmh=35); repeatable, applied in order, "
+                  "recorded in run.json");
   sub->add_option("--time-limit", options->time_limit,
                   "wall-clock limit of the run [s] (0: none); reaching it exits with 3")
       ->check(CLI::NonNegativeNumber);

@@ -5,18 +5,21 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "apps/omnisteer/command.h"
 #include "omnisteer/sim/closed_loop_run.h"
 #include "omnisteer/sim/scenario_file.h"
 #include "omnisteer/sim/scenario_run.h"
+#include "omnisteer/sweep/overrides.h"
 
 namespace omnisteer::cli {
 
 namespace {
 
-int Validate(const std::string& file) {
-  const sim::ScenarioSpec spec = sim::ReadScenarioFile(file);
+int Validate(const std::string& file, const std::vector<std::string>& overrides) {
+  const sim::ScenarioSpec spec =
+      sweep::ReadScenarioWithOverrides(file, sweep::ParseOverrides(overrides));
   for (const Problem& w : spec.warnings) std::fprintf(stderr, "warning: %s\n", w.ToString().c_str());
   if (!spec.closed_loop) {
     (void)sim::MakeScenarioSetup(spec);  // the checks of an open-loop run
@@ -49,12 +52,15 @@ int Validate(const std::string& file) {
 
 CommandRunner RegisterValidateCommand(CLI::App& app) {
   auto file = std::make_shared<std::string>();
+  auto overrides = std::make_shared<std::vector<std::string>>();
   CLI::App* sub = app.add_subcommand(
       "validate",
       "Check a scenario file and print the feasibility report of its trajectory without "
       "running. Exit 0: valid and feasible, 3: infeasible, 2: bad input.");
   sub->add_option("scenario", *file, "scenario file (YAML)")->required();
-  return [file] { return Validate(*file); };
+  sub->add_option("--set", *overrides,
+                  "KEY=VALUE: change one scenario key, as for run (repeatable)");
+  return [file, overrides] { return Validate(*file, *overrides); };
 }
 
 }  // namespace omnisteer::cli

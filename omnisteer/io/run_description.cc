@@ -25,6 +25,7 @@ nlohmann::json RunDescriptionToJson(const RunDescription& d) {
   j["kind"] = d.kind;
   j["scenario"] = d.scenario;
   if (!d.run_id.empty()) j["run_id"] = d.run_id;
+  if (!d.overrides.empty()) j["overrides"] = d.overrides;
   nlohmann::json wheels = nlohmann::json::array();
   for (const plant::WheelParams& w : v.wheels) {
     wheels.push_back({{"name", w.name},

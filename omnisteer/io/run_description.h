@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "omnisteer/plant/vehicle_model.h"
 #include "omnisteer/sim/closed_loop.h"
@@ -36,6 +37,7 @@ struct RunDescription {
   std::string kind = "open_loop";  ///< "closed_loop" or "open_loop"
   std::string scenario;            ///< the scenario's name
   std::string run_id;              ///< the run's id (run_files.h); empty: none written
+  std::vector<std::string> overrides;  ///< the `--set KEY=VALUE` of the run, in order
   const plant::VehicleParams* vehicle = nullptr;
   const ReferenceTable* reference = nullptr;
   const Iso3888Track* track = nullptr;

@@ -929,4 +929,34 @@ TEST(ValidateCliTest, AnUnstablePlantStepIsBadInputNamingTheFastestMode) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+// `--set KEY=VALUE` on run and validate: the run is the file's with the key changed, recorded in
+// run.json; a bad value is exit 2 naming the --set
+TEST(RunCliTest, SetChangesAKeyAndIsRecorded) {
+  const fs::path dir = TempDir("set");
+  Result r = RunCli("run -q scenarios/design/full_acceleration.yaml --set duration=2 "
+                    "--set vehicle.mass=350 -o " + (dir / "heavy").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = RunCli("run -q scenarios/design/full_acceleration.yaml --set duration=2 -o " +
+             (dir / "plain").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto json = [](const fs::path& p) {
+    std::ifstream in(p);
+    return nlohmann::json::parse(in);
+  };
+  const nlohmann::json heavy = json(dir / "heavy" / "summary.json");
+  const nlohmann::json plain = json(dir / "plain" / "summary.json");
+  EXPECT_DOUBLE_EQ(heavy["simulated_time_s"].get<double>(), 2.0);
+  // the same motors on 350 instead of 296 kg: a lower peak acceleration
+  EXPECT_LT(heavy["max_longitudinal_acceleration_g"].get<double>(),
+            plain["max_longitudinal_acceleration_g"].get<double>());
+  EXPECT_EQ(json(dir / "heavy" / "run.json")["overrides"],
+            nlohmann::json({"duration=2", "vehicle.mass=350"}));
+  EXPECT_EQ(json(dir / "plain" / "run.json")["overrides"], nlohmann::json({"duration=2"}));
+  r = RunCli("validate scenarios/thesis/iso3888_2_robot.yaml --set vehicle.mass=-5");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--set vehicle.mass=-5: vehicle.mass: must be > 0, found -5"),
+            std::string::npos)
+      << r.output;
+}
+
 }  // namespace
