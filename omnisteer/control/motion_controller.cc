@@ -113,6 +113,16 @@ const char* MonitorName(Monitor monitor) noexcept {
       return "drive_torque_saturation";
     case Monitor::kWheelSpeedError:
       return "wheel_speed_error";
+    case Monitor::kPoseTimeout:
+      return "pose_timeout";
+    case Monitor::kSteeringResponse:
+      return "steering_response";
+    case Monitor::kWheelSpeedStale:
+      return "wheel_speed_stale";
+    case Monitor::kSteeringTorqueLoss:
+      return "steering_torque_loss";
+    case Monitor::kDriveTorqueLoss:
+      return "drive_torque_loss";
   }
   return "unknown";
 }
@@ -175,6 +185,25 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
                                   m.max_reorientation_time, "s");
   param_check::RequireNonNegative(&problems, "controller.monitors", "stop_brake_torque_nm",
                                   m.stop_brake_torque, "N m");
+  param_check::RequireNonNegative(&problems, "controller.monitors", "pose_timeout_s",
+                                  m.pose_timeout, "s");
+  param_check::RequireNonNegative(&problems, "controller.monitors", "steering_response_time_s",
+                                  m.steering_response_time, "s");
+  param_check::RequireNonNegative(&problems, "controller.monitors", "steering_response_error_deg",
+                                  m.steering_response_error, "rad");
+  param_check::RequireNonNegative(&problems, "controller.monitors",
+                                  "steering_response_torque_nm", m.steering_response_torque,
+                                  "N m");
+  param_check::RequireNonNegative(&problems, "controller.monitors", "wheel_speed_stale_time_s",
+                                  m.wheel_speed_stale_time, "s");
+  param_check::RequireNonNegative(&problems, "controller.monitors", "stale_wheel_speed_rad_s",
+                                  m.stale_wheel_speed, "rad/s");
+  param_check::RequireNonNegative(&problems, "controller.monitors", "torque_loss_time_s",
+                                  m.torque_loss_time, "s");
+  param_check::RequireNonNegative(&problems, "controller.monitors", "torque_loss_fraction",
+                                  m.torque_loss_fraction, "");
+  param_check::RequireNonNegative(&problems, "controller.monitors", "torque_loss_min_torque_nm",
+                                  m.torque_loss_min_torque, "N m");
   return problems;
 }
 
@@ -249,8 +278,20 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
       state->wheels[i].steer_target = delta;
       state->wheels[i].target_filter = Pt1State{delta, true};
       state->wheels[i].speed_target = measurement.wheel_speed[i];
+      state->wheels[i].last_steer_angle = measurement.steer_angle[i];
+      state->wheels[i].last_wheel_speed = measurement.wheel_speed[i];
     }
     state->initialised = true;
+  }
+
+  // pose timeout: the localisation's stamp has not moved on for pose_timeout (an unstamped
+  // measurement is not judged)
+  if (!std::isnan(measurement.pose_time)) {
+    state->pose_age = measurement.pose_time == state->last_pose_time ? state->pose_age + dt : 0.0;
+    state->last_pose_time = measurement.pose_time;
+    Monitor1(state, t, Monitor::kPoseTimeout, -1,
+             p.monitors.pose_timeout > 0.0 && state->pose_age >= p.monitors.pose_timeout - 1e-12,
+             state->pose_age, true, &out);
   }
 
   const double speed = measurement.velocity_W.norm();
@@ -397,6 +438,45 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
         Step(p.current_rotation_filter, wc.speed_error, dt, &w.rotation_monitor_filter);
     Monitor1(state, t, Monitor::kWheelSpeedError, static_cast<int>(i),
              std::abs(speed_error) > p.wheel.max_speed_error, speed_error, false, &out);
+
+    // monitors of faults the thesis does not watch for (docs/closed_loop.md, "Fault injection"),
+    // judged on the measurements and on the commands of the last period (w.*_torque)
+    const MonitorParams& mp = p.monitors;
+    auto held = [dt](bool condition, double* time) {
+      *time = condition ? *time + dt : 0.0;
+      return *time;
+    };
+    const bool steer_still = delta == w.last_steer_angle &&
+                             std::abs(w.steer_target - delta) > mp.steering_response_error &&
+                             std::abs(w.steer_torque) > mp.steering_response_torque;
+    const double still = held(steer_still, &w.steer_still_time);
+    Monitor1(state, t, Monitor::kSteeringResponse, static_cast<int>(i),
+             mp.steering_response_time > 0.0 && still >= mp.steering_response_time - 1e-12,
+             w.steer_target - delta, true, &out);
+    const bool wheel_still = omega == w.last_wheel_speed && std::abs(omega) > mp.stale_wheel_speed;
+    const double stale = held(wheel_still, &w.wheel_still_time);
+    Monitor1(state, t, Monitor::kWheelSpeedStale, static_cast<int>(i),
+             mp.wheel_speed_stale_time > 0.0 && stale >= mp.wheel_speed_stale_time - 1e-12, omega,
+             true, &out);
+    w.last_steer_angle = delta;
+    w.last_wheel_speed = omega;
+    auto lost = [&mp](double effort, double demand) {
+      return !std::isnan(effort) && std::abs(demand) >= mp.torque_loss_min_torque &&
+             std::abs(effort) < mp.torque_loss_fraction * std::abs(demand);
+    };
+    const double steer_lost =
+        held(lost(measurement.steer_effort[i], w.steer_torque), &w.steer_loss_time);
+    Monitor1(state, t, Monitor::kSteeringTorqueLoss, static_cast<int>(i),
+             mp.torque_loss_time > 0.0 && steer_lost >= mp.torque_loss_time - 1e-12,
+             measurement.steer_effort[i], true, &out);
+    const bool motor_can = std::abs(omega) < 0.99 * mp.motor_top_wheel_speed &&
+                           (mp.motor_regenerative || w.drive_torque * omega >= 0.0);
+    const double drive_lost =
+        held(motor_can && lost(measurement.drive_effort[i], w.drive_torque / p.wheel.gear_ratio),
+             &w.drive_loss_time);
+    Monitor1(state, t, Monitor::kDriveTorqueLoss, static_cast<int>(i),
+             mp.torque_loss_time > 0.0 && drive_lost >= mp.torque_loss_time - 1e-12,
+             measurement.drive_effort[i], true, &out);
 
     w.steer_torque = steer_torque;
     w.drive_torque = drive_torque;

@@ -78,6 +78,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,20 @@ struct RobotMeasurement {
   Vector2 velocity_W = Vector2::Zero();                 ///< CoG velocity in W [m/s]
   std::array<double, kMaxControlWheels> steer_angle{};  ///< δ_i from body x, CCW [rad]
   std::array<double, kMaxControlWheels> wheel_speed{};  ///< Ω_i, positive rolls forward [rad/s]
+  /// the stamp of the pose and velocity (when the localisation took them) [s]; NaN: unstamped
+  /// (the pose-timeout monitor then does not judge)
+  double pose_time = std::numeric_limits<double>::quiet_NaN();
+  /// the torque each steering motor reports it applies (JointState effort, from its current)
+  /// [N m]; NaN: not measured (the steering-torque-loss monitor then does not judge)
+  std::array<double, kMaxControlWheels> steer_effort = Unmeasured();
+  /// the motor-side torque each drive motor reports it applies [N m]; NaN: not measured
+  std::array<double, kMaxControlWheels> drive_effort = Unmeasured();
+
+  [[nodiscard]] static constexpr std::array<double, kMaxControlWheels> Unmeasured() {
+    std::array<double, kMaxControlWheels> a{};
+    for (double& x : a) x = std::numeric_limits<double>::quiet_NaN();
+    return a;
+  }
 };
 
 /// Per-wheel commands, held by the caller over the period.
@@ -130,8 +145,13 @@ enum class Monitor {
   kNonFinite,                 ///< non-finite measurement or command (fault)
   kDriveTorqueSaturation,     ///< drive torque at its limit (warning)
   kWheelSpeedError,           ///< wheel speed error above its bound (warning)
+  kPoseTimeout,               ///< no new pose stamp for pose_timeout_s (fault)
+  kSteeringResponse,          ///< steering angle unchanged while steered away from it (fault)
+  kWheelSpeedStale,           ///< wheel speed unchanged bit for bit while it turns (fault)
+  kSteeringTorqueLoss,        ///< the steering motor reports no torque while commanded (fault)
+  kDriveTorqueLoss,           ///< the drive motor reports no torque while commanded (fault)
 };
-inline constexpr int kMonitorCount = 8;
+inline constexpr int kMonitorCount = 13;
 
 /// Snake-case name of a monitor, e.g. "steering_angle_error".
 [[nodiscard]] const char* MonitorName(Monitor monitor) noexcept;
@@ -165,6 +185,28 @@ struct MonitorParams {
   /// arrival: within this distance of the goal along the path and standing, the robot holds
   /// (see the file comment) [m]; 0 switches the hold off
   double arrival_distance = 0.1;
+  // The monitors of faults the thesis does not watch for (docs/closed_loop.md, "Fault
+  // injection"); a time of 0 switches its monitor off.
+  double pose_timeout = 0.1;  ///< no new pose stamp for this long [s]
+  /// the steering angle identical, bit for bit, for this long [s] while the filtered target is
+  /// more than steering_response_error away and the commanded torque above
+  /// steering_response_torque: the joint does not move (blocked) or its sensor does not
+  double steering_response_time = 0.1;
+  double steering_response_error = 1.0 * 3.14159265358979323846 / 180.0;  ///< [rad]
+  double steering_response_torque = 2.0;                                  ///< [N m]
+  /// the wheel speed identical, bit for bit, for this long [s] while |Ω| > stale_wheel_speed
+  double wheel_speed_stale_time = 0.05;
+  double stale_wheel_speed = 1.0;  ///< [rad/s]
+  /// a motor reports less than torque_loss_fraction of the torque commanded over the last
+  /// period, with the command at least torque_loss_min_torque, for this long [s]
+  double torque_loss_time = 0.05;
+  double torque_loss_fraction = 0.1;   ///< [-]
+  double torque_loss_min_torque = 0.1;  ///< steering axis / drive motor side [N m]
+  /// what the drive-torque-loss monitor knows of the drive motor (the closed loop sets both from
+  /// the vehicle): beyond 99 % of its top wheel speed, or braking a motor without
+  /// regeneration, a motor gives no torque and is not judged
+  double motor_top_wheel_speed = std::numeric_limits<double>::infinity();  ///< [rad/s]
+  bool motor_regenerative = true;
 };
 
 /// Staggered early flips of wheels turning towards a steering stop (see the file comment).
@@ -230,6 +272,12 @@ struct WheelControlState {
   double steer_target = 0.0;     ///< last filtered steering target [rad]
   double saturation_time = 0.0;  ///< steering torque saturated for this long [s]
   double reorientation_time = -1.0;  ///< time since an IK flip while re-orienting [s]; −1: not
+  double last_steer_angle = 0.0;     ///< δ measured at the last step [rad]
+  double last_wheel_speed = 0.0;     ///< Ω measured at the last step [rad/s]
+  double steer_still_time = 0.0;     ///< steering-response condition held for this long [s]
+  double wheel_still_time = 0.0;     ///< wheel-speed-stale condition held for this long [s]
+  double steer_loss_time = 0.0;      ///< steering-torque-loss condition held this long [s]
+  double drive_loss_time = 0.0;      ///< drive-torque-loss condition held this long [s]
 };
 
 /// Full state of the controller (one per run).
@@ -239,6 +287,8 @@ struct MotionControllerState {
   ControlMode mode = ControlMode::kTracking;
   bool initialised = false;
   double fault_time = -1.0;  ///< first fault [s], −1 if none
+  double last_pose_time = std::numeric_limits<double>::quiet_NaN();  ///< pose stamp last seen
+  double pose_age = 0.0;  ///< time since the pose stamp last changed [s]
   /// active monitors, one bit per (monitor, wheel + 1) for edge detection
   std::array<unsigned, kMonitorCount> active{};
   MonitorLog log;

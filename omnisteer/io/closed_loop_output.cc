@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -148,6 +149,45 @@ nlohmann::json ClosedLoopSummaryToJson(const sim::ClosedLoopSummary& s,
   }
   j["monitor_events"] = events;
   j["monitor_events_dropped"] = s.monitor_events_dropped;
+  // the faults the simulation injected (sim/faults.h) and which monitor caught each, when
+  nlohmann::json faults = nlohmann::json::array();
+  int undetected = 0;
+  double max_latency = -1.0;
+  nlohmann::json first_monitor;
+  for (const sim::InjectedFault& f : s.injected_faults) {
+    nlohmann::json fj;
+    fj["type"] = sim::FaultTypeName(f.fault.type);
+    fj["wheel"] = f.fault.wheel >= 0 && static_cast<std::size_t>(f.fault.wheel) < vehicle.wheels.size()
+                      ? nlohmann::json(vehicle.wheels[static_cast<std::size_t>(f.fault.wheel)].name)
+                      : nlohmann::json();
+    fj["at_s"] = JsonNumber(f.fault.at_s);
+    fj["duration_s"] =
+        std::isfinite(f.fault.duration_s) ? JsonNumber(f.fault.duration_s) : nlohmann::json();
+    if (f.fault.type == sim::FaultType::kMuDrop) fj["value"] = JsonNumber(f.fault.value);
+    fj["applied"] = f.applied;
+    const bool detected = f.detected_at_s >= 0.0;
+    fj["detected_at_s"] = detected ? JsonNumber(f.detected_at_s) : nlohmann::json();
+    fj["monitor"] = detected ? nlohmann::json(control::MonitorName(
+                                   static_cast<control::Monitor>(f.monitor)))
+                             : nlohmann::json();
+    fj["monitor_wheel"] =
+        detected && f.monitor_wheel >= 0 &&
+                static_cast<std::size_t>(f.monitor_wheel) < vehicle.wheels.size()
+            ? nlohmann::json(vehicle.wheels[static_cast<std::size_t>(f.monitor_wheel)].name)
+            : nlohmann::json();
+    fj["latency_s"] = detected ? JsonNumber(f.detected_at_s - f.fault.at_s) : nlohmann::json();
+    if (f.applied && !detected) ++undetected;
+    if (detected) max_latency = std::max(max_latency, f.detected_at_s - f.fault.at_s);
+    if (detected && first_monitor.is_null()) first_monitor = fj["monitor"];
+    faults.push_back(fj);
+  }
+  j["injected_faults"] = faults;
+  // one row of a sweep's table per run: how many applied faults went unseen, the slowest
+  // detection, the monitor that caught the first fault
+  j["fault_detection"] = {
+      {"undetected", undetected},
+      {"max_latency_s", max_latency >= 0.0 ? JsonNumber(max_latency) : nlohmann::json()},
+      {"first_monitor", first_monitor}};
   return j;
 }
 
@@ -192,6 +232,22 @@ std::string FormatClosedLoopSummary(const sim::ClosedLoopSummary& s,
   row("max |drive torque| [N m]", fmt::format("{:.2f}", s.run.max_abs_drive_torque_nm));
   row("min wheel load [N]", fmt::format("{:.1f}", s.run.min_wheel_load_n));
   row("wheel lift time [s]", fmt::format("{:.3f}", s.run.wheel_lift_time_s));
+  for (const sim::InjectedFault& f : s.injected_faults) {
+    const std::string where =
+        f.fault.wheel >= 0 && static_cast<std::size_t>(f.fault.wheel) < vehicle.wheels.size()
+            ? " wheel " + vehicle.wheels[static_cast<std::size_t>(f.fault.wheel)].name
+            : std::string();
+    std::string seen = "not detected";
+    if (!f.applied) {
+      seen = "not reached (the run ended before)";
+    } else if (f.detected_at_s >= 0.0) {
+      seen = fmt::format("detected at {:.3f} s by {} ({:.3f} s)", f.detected_at_s,
+                         control::MonitorName(static_cast<control::Monitor>(f.monitor)),
+                         f.detected_at_s - f.fault.at_s);
+    }
+    row("injected fault", fmt::format("{}{} at {:.3f} s: {}", sim::FaultTypeName(f.fault.type),
+                                      where, f.fault.at_s, seen));
+  }
   row("monitor events", fmt::format("{}", s.monitor_events.size()));
   for (const control::MonitorEvent& e : s.monitor_events) {
     out += fmt::format("    t = {:.3f} s  {:<28} {:<9} value {:.4g}  {}\n", e.time,

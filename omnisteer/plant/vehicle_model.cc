@@ -262,6 +262,11 @@ void StepImpl(const VehicleParams& params, const Road& road, const VehicleInput&
         mu[k] = std::max(road.Friction(x, y), 0.0);
       }
     }
+    {
+      // an injected friction (NaN, the default, keeps the road's)
+      const Lanes mu_override = lanes::Load(&input.friction_override[first]);
+      mu = Select(lanes::IsFinite(mu_override), lanes::Max(mu_override, 0.0), mu);
+    }
     const Lanes height_rate = (height - road_height0) * inv_dt;
 
     // vertical tyre: radial deflection along the wheel plane, unilateral spring-damper

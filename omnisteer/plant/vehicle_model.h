@@ -34,6 +34,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -226,6 +227,15 @@ struct VehicleInput {
   std::array<double, kMaxVehicleWheels> steer_torque{};  ///< at the steering axis [N m]
   std::array<double, kMaxVehicleWheels> motor_torque{};  ///< motor side demand [N m], limited
   std::array<double, kMaxVehicleWheels> brake_torque{};  ///< demand ≥ 0 [N m], limited
+  /// the friction coefficient at a wheel's patch instead of the road's (a fault injected by
+  /// the simulation, sim/faults.h mu_drop); NaN (the default): the road's
+  std::array<double, kMaxVehicleWheels> friction_override = NoFrictionOverride();
+
+  [[nodiscard]] static constexpr std::array<double, kMaxVehicleWheels> NoFrictionOverride() {
+    std::array<double, kMaxVehicleWheels> a{};
+    for (double& x : a) x = std::numeric_limits<double>::quiet_NaN();
+    return a;
+  }
 };
 
 /// Per-wheel outputs of one step.

@@ -68,6 +68,8 @@ const char* TerminationName(ClosedLoopTermination termination) noexcept {
       return "non_finite_state";
     case ClosedLoopTermination::kWallTimeLimit:
       return "wall_time_limit";
+    case ClosedLoopTermination::kFaultUndetected:
+      return "fault_undetected";
   }
   return "unknown";
 }
@@ -277,6 +279,8 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
                                               FormatNumber(plant_step) + " s)");
     }
     problems.AddTexts(Validate(spec.sensors));
+    problems.AddTexts(
+        ValidateFaults(spec.faults, duration, static_cast<int>(setup.vehicle.wheels.size())));
     if (!spec.command && spec.table.size() < 4) {
       problems.Add("trajectory", "the reference has fewer than 4 rows");
     }
@@ -303,6 +307,8 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
   deflection /= static_cast<double>(std::max<std::size_t>(1, setup.vehicle.wheels.size()));
   c.layout.wheel_radius = plant::EffectiveRollingRadius(setup.vehicle, deflection);
   c.wheel.gear_ratio = setup.vehicle.motor.gear_ratio;
+  c.monitors.motor_top_wheel_speed = setup.vehicle.motor.max_wheel_speed;
+  c.monitors.motor_regenerative = setup.vehicle.motor.regenerative;
   setup.controller = control::MakeMotionController(c);
   setup.spec = std::move(spec);
   return setup;
@@ -356,6 +362,16 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   Pose2 ideal = output.pose;
   ReferenceSample commanded_reference;
   const double controller_dt = static_cast<double>(setup.controller_every) * setup.plant_step;
+  // fault injection (see the file comment): the plant steps a copy of the vehicle whose steering
+  // lanes a blocked joint locks, and a copy of the held input that the plant-side faults change
+  const std::vector<FaultSpec>& faults = setup.spec.faults;
+  const bool have_faults = !faults.empty();
+  plant::VehicleParams faulted_vehicle;
+  if (have_faults) faulted_vehicle = vehicle;
+  const plant::VehicleParams& plant_vehicle = have_faults ? faulted_vehicle : vehicle;
+  plant::VehicleInput faulted_input;
+  SensorFaults sensor_faults;
+  constexpr auto kLanes = static_cast<std::size_t>(kLaneWidth);
 
   double cross_track = 0.0, sum_sq = 0.0;
   long long samples = 0;
@@ -368,7 +384,18 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   for (; k < setup.tick_count && !ended; ++k) {
     const double t = static_cast<double>(k) * dt;
     if (k % setup.controller_every == 0) {
-      const control::RobotMeasurement m = Measure(setup.spec.sensors, output, t, &sensor_state);
+      if (have_faults) {
+        sensor_faults = SensorFaults{};
+        for (const FaultSpec& f : faults) {
+          if (!FaultActive(f, t)) continue;
+          const auto w = static_cast<std::size_t>(std::max(f.wheel, 0));
+          if (f.type == FaultType::kSteeringAngleSensorFrozen) sensor_faults.steer_angle_frozen[w] = true;
+          if (f.type == FaultType::kWheelSpeedSensorFrozen) sensor_faults.wheel_speed_frozen[w] = true;
+          if (f.type == FaultType::kPoseDropout) sensor_faults.pose_dropout = true;
+        }
+      }
+      const control::RobotMeasurement m = Measure(setup.spec.sensors, output, t, &sensor_state,
+                                                  have_faults ? &sensor_faults : nullptr);
       const bool controller_locates = controller_state.mode == control::ControlMode::kTracking;
       if (tracking) {
         command = control::Step(setup.controller, table, m, &controller_state);
@@ -441,7 +468,40 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
       sample.cross_track_error = cross_track;
       recorder->Record(sample);
     }
-    plant::Step(vehicle, *setup.road, input, dt, &state, &output, plant::Energies::kSkipped);
+    const plant::VehicleInput* step_input = &input;
+    if (have_faults) {
+      faulted_input = input;
+      for (std::size_t i = 0; i < n; ++i) {
+        const LaneMask& free = vehicle.derived.wheel_lanes[i / kLanes].steer_free;
+        faulted_vehicle.derived.wheel_lanes[i / kLanes].steer_free[i % kLanes] =
+            free[i % kLanes];
+      }
+      for (const FaultSpec& f : faults) {
+        if (!FaultActive(f, t)) continue;
+        const auto w = static_cast<std::size_t>(std::max(f.wheel, 0));
+        switch (f.type) {
+          case FaultType::kSteeringMotorBlocked:
+            faulted_vehicle.derived.wheel_lanes[w / kLanes].steer_free[w % kLanes] = 0;
+            break;
+          case FaultType::kSteeringMotorLost:
+            faulted_input.steer_torque[w] = 0.0;
+            break;
+          case FaultType::kDriveMotorLost:
+            faulted_input.motor_torque[w] = 0.0;
+            break;
+          case FaultType::kMuDrop:
+            for (std::size_t i = 0; i < n; ++i) {
+              if (f.wheel < 0 || i == w) faulted_input.friction_override[i] = f.value;
+            }
+            break;
+          default:
+            break;  // the sensor faults act at the controller samples
+        }
+      }
+      step_input = &faulted_input;
+    }
+    plant::Step(plant_vehicle, *setup.road, *step_input, dt, &state, &output,
+                plant::Energies::kSkipped);
     const double t_end = t + dt;
     AccumulateSummary(summary_params, vehicle, rig, output, rig_out, t_end, &summary_state);
     CountConesHit(cone_windows, footprint, output.pose, &cone_hit);
@@ -513,6 +573,32 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   const control::MonitorLog& log = controller_state.log;
   result.monitor_events.assign(log.events.begin(), log.events.begin() + log.count);
   result.monitor_events_dropped = log.dropped;
+  // what became of each injected fault: the first fault event at or after its start
+  int undetected = -1;
+  for (std::size_t f = 0; f < faults.size(); ++f) {
+    InjectedFault injected;
+    injected.fault = faults[f];
+    injected.applied = faults[f].at_s < result.run.simulated_time_s;
+    for (const control::MonitorEvent& e : result.monitor_events) {
+      if (!e.fault || e.time < faults[f].at_s) continue;
+      injected.detected_at_s = e.time;
+      injected.monitor = static_cast<int>(e.monitor);
+      injected.monitor_wheel = e.wheel;
+      break;
+    }
+    if (injected.applied && injected.detected_at_s < 0.0 && undetected < 0) {
+      undetected = static_cast<int>(f);
+    }
+    result.injected_faults.push_back(injected);
+  }
+  if (undetected >= 0 && (result.termination == ClosedLoopTermination::kGoalReached ||
+                          result.termination == ClosedLoopTermination::kDuration)) {
+    const FaultSpec& f = faults[static_cast<std::size_t>(undetected)];
+    result.termination_detail =
+        fmt::format("faults[{}] {} at t = {:.3f} s was not detected; {} ({})", undetected,
+                    FaultTypeName(f.type), f.at_s, TerminationName(result.termination), detail);
+    result.termination = ClosedLoopTermination::kFaultUndetected;
+  }
   return result;
 }
 

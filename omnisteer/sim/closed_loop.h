@@ -20,7 +20,18 @@
 ///                    the robot stands (or the duration ends);
 ///   duration         the scenario's duration was reached first;
 ///   non_finite_state the plant state became non-finite;
-///   wall_time_limit  the wall-clock limit was exceeded.
+///   wall_time_limit  the wall-clock limit was exceeded;
+///   fault_undetected the run would have ended goal_reached or duration, but a fault injected
+///                    into it (ClosedLoopSpec::faults) was never followed by a fault monitor
+///                    event: the run is not a success (`omnisteer run` exits 3).
+///
+/// Fault injection (faults.h), applied by this loop and never seen by the controller: sensor
+/// faults at each controller sample (SensorFaults of sensors.h, at controller time t), plant
+/// faults at each plant step (at its start time): a blocked steering joint is locked in a copy of
+/// the vehicle's wheel lanes (VehicleLanes::steer_free), a lost motor's torque is 0 in the plant's
+/// input (the controller's command is not changed), a friction drop sets the wheel's
+/// VehicleInput::friction_override. A fault counts as detected at the first fault event of the
+/// controller's monitor log at or after its at_s (ClosedLoopSummary::injected_faults).
 ///
 /// Metrics (ClosedLoopSummary, on top of the open-loop RunSummary of summary.h):
 ///   cross-track error: the locator (eq. 4.15–4.20) on the TRUE CoG position, at every controller
@@ -36,6 +47,7 @@
 #include "omnisteer/control/motion_controller.h"
 #include "omnisteer/plant/road/road.h"
 #include "omnisteer/plant/vehicle_model.h"
+#include "omnisteer/sim/faults.h"
 #include "omnisteer/sim/open_loop.h"
 #include "omnisteer/sim/sensors.h"
 #include "omnisteer/sim/summary.h"
@@ -52,9 +64,11 @@ enum class ClosedLoopTermination {
   kDuration,
   kNonFinite,
   kWallTimeLimit,
+  kFaultUndetected,
 };
 
-/// "goal_reached", "monitor_fault", "duration", "non_finite_state", "wall_time_limit".
+/// "goal_reached", "monitor_fault", "duration", "non_finite_state", "wall_time_limit",
+/// "fault_undetected".
 [[nodiscard]] const char* TerminationName(ClosedLoopTermination termination) noexcept;
 
 /// The vehicle's footprint for the cone check: a rectangle in B around the CoG.
@@ -104,6 +118,7 @@ struct ClosedLoopSpec {
   SensorParams sensors;
   double goal_tolerance = 0.1;        ///< [m], see the file comment
   std::optional<Iso3888Track> track;  ///< ISO 3888-2 cone track (cones_hit)
+  std::vector<FaultSpec> faults;      ///< injected by the loop (faults.h), at most kMaxFaults
 };
 
 /// Summary of a closed-loop run.
@@ -123,6 +138,7 @@ struct ClosedLoopSummary {
   double time_to_goal_s = -1.0;                  ///< −1 when the goal was not reached
   std::vector<control::MonitorEvent> monitor_events;
   long long monitor_events_dropped = 0;
+  std::vector<InjectedFault> injected_faults;  ///< one per ClosedLoopSpec::faults, in its order
 };
 
 /// One recorded sample of a closed-loop run. With a commanded twist, `reference` is the pose the

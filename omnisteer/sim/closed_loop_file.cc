@@ -1,5 +1,6 @@
 #include "omnisteer/sim/closed_loop_file.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "omnisteer/core/units.h"
@@ -185,7 +186,10 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
       r.CheckKeys(m, p,
                   {"stop_on_fault", "steering_saturation_time_s", "stop_deceleration_mps2",
                    "standstill_speed_mps", "stop_brake_torque_nm", "max_reorientation_time_s",
-                   "arrival_distance_m"});
+                   "arrival_distance_m", "pose_timeout_s", "steering_response_time_s",
+                   "steering_response_error_deg", "steering_response_torque_nm",
+                   "wheel_speed_stale_time_s", "stale_wheel_speed_rad_s", "torque_loss_time_s",
+                   "torque_loss_fraction", "torque_loss_min_torque_nm"});
       if (auto v = r.Bool(m, "stop_on_fault", p)) c->monitors.stop_on_fault = *v;
       Set(r, m, "steering_saturation_time_s", p, &c->monitors.steering_saturation_time);
       Set(r, m, "stop_deceleration_mps2", p, &c->monitors.stop_deceleration);
@@ -193,6 +197,16 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
       Set(r, m, "stop_brake_torque_nm", p, &c->monitors.stop_brake_torque);
       Set(r, m, "max_reorientation_time_s", p, &c->monitors.max_reorientation_time);
       Set(r, m, "arrival_distance_m", p, &c->monitors.arrival_distance);
+      Set(r, m, "pose_timeout_s", p, &c->monitors.pose_timeout);
+      Set(r, m, "steering_response_time_s", p, &c->monitors.steering_response_time);
+      Set(r, m, "steering_response_error_deg", p, &c->monitors.steering_response_error,
+          kPi / 180.0);
+      Set(r, m, "steering_response_torque_nm", p, &c->monitors.steering_response_torque);
+      Set(r, m, "wheel_speed_stale_time_s", p, &c->monitors.wheel_speed_stale_time);
+      Set(r, m, "stale_wheel_speed_rad_s", p, &c->monitors.stale_wheel_speed);
+      Set(r, m, "torque_loss_time_s", p, &c->monitors.torque_loss_time);
+      Set(r, m, "torque_loss_fraction", p, &c->monitors.torque_loss_fraction);
+      Set(r, m, "torque_loss_min_torque_nm", p, &c->monitors.torque_loss_min_torque);
     }
   }
   if (const YAML::Node f = node["flips"]; f.IsDefined()) {
@@ -241,6 +255,79 @@ void ReadSensors(YamlReader& r, const YAML::Node& node, SensorParams* s) {
 }
 
 }  // namespace
+
+std::vector<FaultSpec> ReadFaults(YamlReader& r, const YAML::Node& node, double duration,
+                                  int wheel_count) {
+  std::vector<FaultSpec> faults;
+  const std::string path = "faults";
+  if (!r.ExpectSequence(node, path)) return faults;
+  if (node.size() > kMaxFaults) {
+    r.Report(node, path,
+             "found " + std::to_string(node.size()) + " faults, expected at most " +
+                 std::to_string(kMaxFaults));
+    return faults;
+  }
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node f = node[i];
+    const std::string p = YamlReader::Index(path, i);
+    if (!r.ExpectMap(f, p)) continue;
+    r.CheckKeys(f, p, {"type", "wheel", "at_s", "duration_s", "value"});
+    FaultSpec fault;
+    const std::optional<std::string> type =
+        r.String(f, "type", p,
+                 {"steering_motor_blocked", "steering_motor_lost", "drive_motor_lost",
+                  "wheel_speed_sensor_frozen", "steering_angle_sensor_frozen", "pose_dropout",
+                  "mu_drop"},
+                 true);
+    if (type) {
+      for (int k = 0; k < kFaultTypeCount; ++k) {
+        if (*type == FaultTypeNames()[static_cast<std::size_t>(k)]) {
+          fault.type = static_cast<FaultType>(k);
+        }
+      }
+    }
+    if (auto at = r.RequiredNumber(f, "at_s", p,
+                                   {.min_inclusive = 0.0, .max_exclusive = duration})) {
+      fault.at_s = *at;
+    }
+    if (auto d = r.Number(f, "duration_s", p, {.min_exclusive = 0.0, .max_inclusive = 1e5})) {
+      fault.duration_s = *d;
+    }
+    if (!type) continue;  // the rules below depend on the type
+    const std::string name = *type;
+    switch (WheelRuleOf(fault.type)) {
+      case FaultWheel::kNone:
+        if (YamlReader::Has(f, "wheel")) {
+          r.Report(f["wheel"], YamlReader::Join(p, "wheel"),
+                   "found a wheel, expected none: " + name + " acts on the whole vehicle");
+        }
+        break;
+      case FaultWheel::kRequired:
+      case FaultWheel::kOptional: {
+        const bool required = WheelRuleOf(fault.type) == FaultWheel::kRequired;
+        if (auto w = r.Integer(f, "wheel", p, 0, std::max(0, wheel_count - 1), required)) {
+          fault.wheel = static_cast<int>(*w);
+        }
+        break;
+      }
+    }
+    if (fault.type == FaultType::kMuDrop) {
+      if (auto v = r.RequiredNumber(f, "value", p,
+                                    {.min_inclusive = 0.0, .max_inclusive = kMaxFaultMu})) {
+        fault.value = *v;
+      }
+    } else if (YamlReader::Has(f, "value")) {
+      r.Report(f["value"], YamlReader::Join(p, "value"),
+               "found a value, expected none: only mu_drop takes one (the friction coefficient)");
+    }
+    if (fault.type == FaultType::kPoseDropout && !YamlReader::Has(f, "duration_s")) {
+      r.Report(f, YamlReader::Join(p, "duration_s"),
+               "required key is missing: pose_dropout lasts duration_s [s]");
+    }
+    faults.push_back(fault);
+  }
+  return faults;
+}
 
 ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& r, const YAML::Node& root,
                                               const plant::VehicleParams& vehicle) {

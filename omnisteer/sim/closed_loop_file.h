@@ -30,6 +30,10 @@
 ///     delay_periods: 1
 ///     seed: 7
 ///   goal_tolerance: 0.1         # [m] goal reached within this distance, standing
+///   faults:                     # injected by the simulation (faults.h), none by default
+///     - {type: steering_motor_blocked, wheel: 0, at_s: 4.0}
+///     - {type: pose_dropout, at_s: 3.0, duration_s: 0.5}
+///     - {type: mu_drop, at_s: 2.0, value: 0.2}          # wheel optional: all wheels
 /// @endcode
 /// Controller values are read as given and checked by the blocks' own Validate functions, so a
 /// non-positive time constant, a right-half-plane observer pole or a look-ahead of zero points is
@@ -40,6 +44,7 @@
 #include "omnisteer/control/motion_controller.h"
 #include "omnisteer/plant/vehicle_model.h"
 #include "omnisteer/sim/closed_loop.h"
+#include "omnisteer/sim/faults.h"
 #include "omnisteer/scenario/yaml_reader.h"
 #include "omnisteer/sim/sensors.h"
 #include "omnisteer/trajectory/generators.h"
@@ -63,7 +68,16 @@ struct ClosedLoopScenarioSpec {
   control::MotionControllerParams controller;
   SensorParams sensors;
   double goal_tolerance = 0.1;  ///< [m]
+  std::vector<FaultSpec> faults;  ///< `faults:` (ReadFaults)
 };
+
+/// Reads the list `faults:` (faults.h) of a scenario of `duration` [s] on `wheel_count` wheels:
+/// each element a map {type, wheel, at_s, duration_s, value}; every problem (an unknown type, a
+/// wheel outside [0, wheel_count − 1] or where the type takes none, at_s outside [0, duration), a
+/// value outside [0, 2] or where the type takes none, a missing key) goes to the reader's
+/// diagnostics at its key and line.
+[[nodiscard]] std::vector<FaultSpec> ReadFaults(YamlReader& reader, const YAML::Node& node,
+                                                double duration, int wheel_count);
 
 /// Reads `trajectory`, `controller`, `sensors` and `goal_tolerance` of the scenario map `root`;
 /// problems go to the reader's diagnostics.

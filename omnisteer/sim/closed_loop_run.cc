@@ -36,6 +36,7 @@ ClosedLoopSetup MakeClosedLoopScenario(const ScenarioSpec& spec) {
   loop.sensors = cl.sensors;
   loop.goal_tolerance = cl.goal_tolerance;
   loop.track = cl.track;
+  loop.faults = cl.faults;
   const plant::VehicleState initial =
       spec.has_initial
           ? plant::InitialState(vehicle, *road,

@@ -289,7 +289,7 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
   r.CheckKeys(root, "",
               {"name", "description", "duration", "plant_step", "output_step", "seed", "vehicle",
                "road", "initial", "inputs", "trajectory", "command", "controller", "sensors",
-               "goal_tolerance"});
+               "goal_tolerance", "faults"});
   const std::string stem = fs::path(r.file()).stem().string();
   spec.name = r.String(root, "name", "").value_or(stem.empty() ? "scenario" : stem);
   if (!ValidName(spec.name)) {
@@ -377,8 +377,12 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
                    (at_period ? "" : " (the default; set controller.period_s or plant_step)"));
     }
     if (has_command) spec.closed_loop->command = ReadCommand(r, root["command"]);
+    if (YamlReader::Has(root, "faults")) {
+      spec.closed_loop->faults = ReadFaults(r, root["faults"], spec.duration,
+                                            static_cast<int>(spec.vehicle.wheels.size()));
+    }
   } else {
-    for (const char* key : {"controller", "sensors", "goal_tolerance"}) {
+    for (const char* key : {"controller", "sensors", "goal_tolerance", "faults"}) {
       if (YamlReader::Has(root, key)) {
         r.Report(root[key], key,
                  "applies to a closed-loop scenario only (add `trajectory:` or `command:`)");

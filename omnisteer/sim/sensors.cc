@@ -62,14 +62,41 @@ std::vector<std::string> Validate(const SensorParams& params) {
   return problems;
 }
 
+namespace {
+
+// the measurement as delivered: frozen channels and a pose dropout hold the last delivered value
+control::RobotMeasurement Deliver(const control::RobotMeasurement& m, const SensorFaults* faults,
+                                  SensorState* state) noexcept {
+  control::RobotMeasurement out = m;
+  if (faults != nullptr && state->delivered) {
+    const control::RobotMeasurement& last = state->last;
+    for (std::size_t i = 0; i < control::kMaxControlWheels; ++i) {
+      if (faults->steer_angle_frozen[i]) out.steer_angle[i] = last.steer_angle[i];
+      if (faults->wheel_speed_frozen[i]) out.wheel_speed[i] = last.wheel_speed[i];
+    }
+    if (faults->pose_dropout) {
+      out.pose_W = last.pose_W;
+      out.velocity_W = last.velocity_W;
+      out.pose_time = last.pose_time;
+    }
+  }
+  state->last = out;
+  state->delivered = true;
+  return out;
+}
+
+}  // namespace
+
 control::RobotMeasurement Measure(const SensorParams& params, const plant::VehicleOutput& output,
-                                  double time, SensorState* state) noexcept {
+                                  double time, SensorState* state,
+                                  const SensorFaults* faults) noexcept {
   if (!state->seeded) {
     state->rng = params.seed;
     state->seeded = true;
   }
   control::RobotMeasurement m;
   m.time = time;
+  m.pose_time = time;
   m.pose_W.x = Apply(params.position, output.pose.x, state);
   m.pose_W.y = Apply(params.position, output.pose.y, state);
   m.pose_W.theta = Apply(params.yaw, output.pose.theta, state);
@@ -82,8 +109,11 @@ control::RobotMeasurement Measure(const SensorParams& params, const plant::Vehic
   for (int i = 0; i < n; ++i) {
     m.steer_angle[i] = Apply(params.steer_angle, output.wheels[i].steer_angle, state);
     m.wheel_speed[i] = Apply(params.wheel_speed, output.wheels[i].spin_rate, state);
+    // the motors' current feedback: the torque each applied over the last plant step
+    m.steer_effort[i] = output.wheels[i].steer_torque;
+    m.drive_effort[i] = output.wheels[i].motor_torque;
   }
-  if (params.delay_periods <= 0) return m;
+  if (params.delay_periods <= 0) return Deliver(m, faults, state);
 
   // delay line: write the new sample, return the one delay_periods back (or the oldest)
   const int size = kMaxSensorDelay + 1;
@@ -93,8 +123,8 @@ control::RobotMeasurement Measure(const SensorParams& params, const plant::Vehic
   const int back = std::min(params.delay_periods, state->filled - 1);
   const int index = ((state->head - 1 - back) % size + size) % size;
   control::RobotMeasurement delayed = state->line[index];
-  delayed.time = time;  // the controller's clock runs on
-  return delayed;
+  delayed.time = time;  // the controller's clock runs on (the pose keeps its stamp)
+  return Deliver(delayed, faults, state);
 }
 
 }  // namespace omnisteer::sim

@@ -45,6 +45,21 @@ struct SensorParams {
   std::uint64_t seed = 1;     ///< seed of the noise
 };
 
+/// Sensor faults at one controller sample (the fault injection of sim/faults.h): a frozen
+/// channel delivers the value it delivered last; a pose dropout delivers the last pose and
+/// velocity with their old stamp (`pose_time`).
+struct SensorFaults {
+  std::array<bool, control::kMaxControlWheels> steer_angle_frozen{};
+  std::array<bool, control::kMaxControlWheels> wheel_speed_frozen{};
+  bool pose_dropout = false;
+  [[nodiscard]] bool Any() const noexcept {
+    for (std::size_t i = 0; i < control::kMaxControlWheels; ++i) {
+      if (steer_angle_frozen[i] || wheel_speed_frozen[i]) return true;
+    }
+    return pose_dropout;
+  }
+};
+
 /// State of the sensor stage.
 struct SensorState {
   std::uint64_t rng = 0;
@@ -54,14 +69,20 @@ struct SensorState {
   std::array<control::RobotMeasurement, kMaxSensorDelay + 1> line{};
   int head = 0;    ///< next slot to write
   int filled = 0;  ///< valid entries in the line
+  control::RobotMeasurement last{};  ///< the measurement delivered last (frozen channels)
+  bool delivered = false;            ///< `last` holds one
 };
 
 /// Problems of `params` ("sensors.key: found …, expected …").
 [[nodiscard]] std::vector<std::string> Validate(const SensorParams& params);
 
-/// The measurement at controller time `time` from the plant output. noexcept, allocation-free.
+/// The measurement at controller time `time` from the plant output, its pose stamped with the
+/// time it was taken (`pose_time`; a delayed sample keeps its stamp). With `faults`, the frozen
+/// channels and a pose dropout act on the delivered measurement (after noise and delay; the
+/// noise generator advances as without them). noexcept, allocation-free.
 [[nodiscard]] control::RobotMeasurement Measure(const SensorParams& params,
                                                 const plant::VehicleOutput& output, double time,
-                                                SensorState* state) noexcept;
+                                                SensorState* state,
+                                                const SensorFaults* faults = nullptr) noexcept;
 
 }  // namespace omnisteer::sim

@@ -67,6 +67,8 @@ const char* StatusOfClosedLoop(sim::ClosedLoopTermination t) {
       return "non_finite";
     case sim::ClosedLoopTermination::kWallTimeLimit:
       return "time_limit";
+    case sim::ClosedLoopTermination::kFaultUndetected:
+      return "fault_undetected";
   }
   return "error";
 }

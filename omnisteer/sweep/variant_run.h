@@ -41,8 +41,9 @@
 namespace omnisteer::sweep {
 
 /// Every status a run record can have (`status` of the record and of the results table).
-inline constexpr std::array<std::string_view, 6> kRunStatuses = {
-    "passed", "monitor_fault", "non_finite", "time_limit", "bad_variant", "error"};
+inline constexpr std::array<std::string_view, 7> kRunStatuses = {
+    "passed",     "monitor_fault", "non_finite", "time_limit", "fault_undetected",
+    "bad_variant", "error"};
 
 /// Builds the scenario of any run id of a sweep.
 class VariantBuilder {

@@ -52,7 +52,7 @@ TEST(ConditionTest, AStatusIsOneOfTheRunStatuses) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(
                   "at character 28: found 'pased', expected a status: one of passed, "
-                  "monitor_fault, non_finite, time_limit, bad_variant, error"),
+                  "monitor_fault, non_finite, time_limit, fault_undetected, bad_variant, error"),
               std::string::npos)
         << e.what();
   }
