@@ -288,6 +288,29 @@
       }
       events.appendChild(t);
     }
+    // the injected faults: when each began, which monitor caught it and how late
+    const faults = runs.flatMap((r) => (r.summary.injected_faults || []).map((f) => [r, f]));
+    if (faults.length > 0) {
+      const t = el('table', {id: 'faults-table'});
+      const h = el('tr');
+      for (const c of (multi ? ['run'] : []).concat(['injected fault', 'wheel', 'at [s]',
+        'detected at [s]', 'monitor', 'latency [s]'])) h.appendChild(el('th', {}, c));
+      t.appendChild(h);
+      for (const [r, f] of faults) {
+        const tr = el('tr');
+        if (multi) tr.appendChild(el('td', {}, r.name));
+        tr.appendChild(el('td', {}, f.type));
+        tr.appendChild(el('td', {}, f.wheel === null ? '–' : f.wheel));
+        tr.appendChild(el('td', {class: 'num'}, fmt(f.at_s, 5)));
+        const seen = f.detected_at_s !== null;
+        tr.appendChild(el('td', {class: 'num ' + (seen || !f.applied ? '' : 'bad')},
+          seen ? fmt(f.detected_at_s, 5) : (f.applied ? 'not detected' : 'not reached')));
+        tr.appendChild(el('td', {}, seen ? f.monitor : '–'));
+        tr.appendChild(el('td', {class: 'num'}, seen ? fmt(f.latency_s, 3) : '–'));
+        t.appendChild(tr);
+      }
+      events.appendChild(t);
+    }
     const notes = runs.flatMap((r) => r.notes.map((n) => r.name + ': ' + n));
     if (notes.length > 0) {
       const ul = el('ul', {class: 'notes'});
@@ -403,6 +426,25 @@
         }
       });
     }
+    // injected faults (summary.json injected_faults): a solid red line where each began, a
+    // dashed one where a monitor caught it, each named at the top of the figure
+    layout.annotations = [];
+    runs.forEach((run) => {
+      for (const f of run.summary.injected_faults || []) {
+        const label = f.type + (f.wheel === null ? '' : ' ' + f.wheel);
+        const marks = [[f.at_s, label, 'solid', 'fault']];
+        if (f.detected_at_s !== null) {
+          marks.push([f.detected_at_s, f.monitor + ' (+' + fmt(f.latency_s, 3) + ' s)', 'dash',
+            'detected']);
+        }
+        for (const [t, text, dash, name] of marks) {
+          layout.shapes.push({type: 'line', xref: 'x', yref: 'paper', x0: t, x1: t, y0: 0, y1: 1,
+            line: {color: '#d62728', width: 1.5, dash}, name});
+          layout.annotations.push({x: t, xref: 'x', y: 1, yref: 'paper', yanchor: 'top', xanchor: 'left',
+            text, showarrow: false, font: {size: 10, color: '#d62728'}, name});
+        }
+      }
+    });
     layout.xaxis.domain = [0, 1];
     const div = el('div', {id: 'fig-' + fig.id, class: 'figure', 'data-kind': 'time'});
     if (!pngFigure) {
