@@ -278,8 +278,9 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
       state->wheels[i].steer_target = delta;
       state->wheels[i].target_filter = Pt1State{delta, true};
       state->wheels[i].speed_target = measurement.wheel_speed[i];
-      state->wheels[i].last_steer_angle = measurement.steer_angle[i];
-      state->wheels[i].last_wheel_speed = measurement.wheel_speed[i];
+      // no earlier measurement: the first step does not count as a repeated value
+      state->wheels[i].last_steer_angle = std::numeric_limits<double>::quiet_NaN();
+      state->wheels[i].last_wheel_speed = std::numeric_limits<double>::quiet_NaN();
     }
     state->initialised = true;
   }

@@ -65,3 +65,10 @@ target_include_directories(report_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
 omnisteer_target_options(report_cli_test)
 gtest_discover_tests(report_cli_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+# faults injected into the ISO 3888-2 lane change: the monitor, the latency and the outcome
+add_executable(fault_injection_test fault_injection_test.cc)
+target_link_libraries(fault_injection_test PRIVATE omnisteer::sim GTest::gtest GTest::gtest_main)
+omnisteer_target_options(fault_injection_test)
+gtest_discover_tests(fault_injection_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)

@@ -533,6 +533,63 @@ TEST(RunCliTest, AVehicleMonitorEventIsPrintedWithoutAWheel) {
   EXPECT_TRUE(j["monitor_events"][0].at("wheel").is_null());
 }
 
+// A scenario's faults: the run prints each injected fault with its monitor and latency, writes
+// them to summary.json's injected_faults, and exits 3 whether a monitor caught the fault (a
+// controlled stop) or none did (fault_undetected: the robot reached its goal, but not
+// unscathed); a bad fault is exit 2 at its key and line.
+TEST(RunCliTest, InjectedFaultsAreInTheSummaryAndAnUnseenOneIsNotASuccess) {
+  const fs::path dir = TempDir("faults");
+  std::ifstream iso("scenarios/thesis/iso3888_2_robot.yaml");
+  ASSERT_TRUE(iso.good());
+  const std::string base((std::istreambuf_iterator<char>(iso)), std::istreambuf_iterator<char>());
+  const auto run = [&](const std::string& name, const std::string& faults) {
+    std::ofstream(dir / (name + ".yaml")) << base << "faults:\n" << faults;
+    return RunCli("run " + (dir / (name + ".yaml")).string() + " -o " + (dir / name).string() +
+                  " --no-time-series");
+  };
+  const Result caught = run("caught", "  - {type: drive_motor_lost, wheel: 1, at_s: 5.0}\n");
+  EXPECT_EQ(caught.exit_code, 3) << caught.output;
+  EXPECT_NE(caught.output.find("injected fault                     drive_motor_lost wheel fr at "
+                               "5.000 s: detected at 5."),
+            std::string::npos)
+      << caught.output;
+  std::ifstream in(dir / "caught" / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("termination"), "monitor_fault");
+  ASSERT_EQ(j.at("injected_faults").size(), 1u);
+  const auto& f = j["injected_faults"][0];
+  EXPECT_EQ(f.at("type"), "drive_motor_lost");
+  EXPECT_EQ(f.at("wheel"), "fr");
+  EXPECT_EQ(f.at("at_s"), 5.0);
+  EXPECT_EQ(f.at("monitor"), "drive_torque_loss");
+  EXPECT_LE(f.at("latency_s").get<double>(), 0.5);
+  EXPECT_NEAR(f.at("detected_at_s").get<double>() - 5.0, f.at("latency_s").get<double>(), 1e-12);
+  EXPECT_EQ(j.at("fault_detection").at("undetected"), 0);
+
+  const Result unseen = run("unseen", "  - {type: mu_drop, wheel: 0, at_s: 5.0, value: 0.3}\n");
+  EXPECT_EQ(unseen.exit_code, 3) << unseen.output;
+  EXPECT_NE(unseen.output.find("run ended early: fault_undetected (faults[0] mu_drop at t = "
+                               "5.000 s was not detected; goal_reached"),
+            std::string::npos)
+      << unseen.output;
+  std::ifstream in2(dir / "unseen" / "summary.json");
+  const auto u = nlohmann::json::parse(in2);
+  EXPECT_EQ(u.at("termination"), "fault_undetected");
+  EXPECT_TRUE(u["injected_faults"][0].at("detected_at_s").is_null());
+  EXPECT_TRUE(u["injected_faults"][0].at("monitor").is_null());
+  EXPECT_TRUE(u["injected_faults"][0].at("latency_s").is_null());
+  EXPECT_EQ(u.at("fault_detection").at("undetected"), 1);
+
+  const Result bad = run("bad", "  - {type: drive_motor_lost, wheel: 4, at_s: 5.0}\n");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("bad.yaml:" + std::to_string(std::count(base.begin(), base.end(),
+                                                                       '\n') + 2) +
+                            ":"),
+            std::string::npos)
+      << bad.output;
+  EXPECT_NE(bad.output.find("faults[0].wheel"), std::string::npos) << bad.output;
+}
+
 TEST(TrajectoryCliTest, WritesTableWithExactHeaderAndReportsFeasible) {
   const fs::path dir = TempDir("corner");
   const fs::path csv = dir / "corner.csv";

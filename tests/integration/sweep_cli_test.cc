@@ -289,4 +289,51 @@ TEST(LimitCliTest, BadConditionsAndKeysAreExitTwo) {
       << r.output;
 }
 
+// The shipped fault sweep (docs/closed_loop.md, "Fault injection"): 7 faults × 6 times into the
+// ISO 3888-2 lane change, every run a row; each motor and sensor fault injected in the lane change
+// (4–8 s) is caught within 0.5 s by its monitor and the robot stops (monitor_fault); a friction
+// drop to 0.1 is caught only later, when the robot needs the friction.
+TEST(SweepCliTest, TheShippedFaultSweepCatchesEachFaultWithinItsBound) {
+  const fs::path dir = TempDir("faults");
+  const Result r =
+      RunCli("sweep scenarios/sweeps/iso3888_2_faults.yaml -o " + dir.string() + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<std::string> lines = Lines(dir / "results.csv");
+  ASSERT_EQ(lines.size(), 43u) << r.output;
+  const std::vector<std::string> header = Cells(lines[0]);
+  const std::size_t faults = Column(header, "faults"), at = Column(header, "faults[0].at_s"),
+                    status = Column(header, "status"),
+                    monitor = Column(header, "fault_detection.first_monitor"),
+                    latency = Column(header, "fault_detection.max_latency_s"),
+                    speed = Column(header, "final_speed_mps");
+  const std::map<std::string, std::string> expected = {
+      {"steering_motor_blocked", "steering_response"},
+      {"steering_motor_lost", "steering_torque_loss"},
+      {"drive_motor_lost", "drive_torque_loss"},
+      {"wheel_speed_sensor_frozen", "wheel_speed_stale"},
+      {"steering_angle_sensor_frozen", "steering_response"},
+      {"pose_dropout", "pose_timeout"}};
+  int checked = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string> c = Cells(lines[i]);
+    ASSERT_EQ(c.size(), header.size()) << lines[i];
+    SCOPED_TRACE(c[faults] + " at " + c[at]);
+    EXPECT_EQ(c[status], "monitor_fault");
+    EXPECT_LT(std::stod(c[speed]), 0.05);  // standing after the controlled stop
+    const std::string type = c[faults].substr(c[faults].find("type: ") + 6,
+                                              c[faults].find(',') - c[faults].find("type: ") - 6);
+    if (type == "mu_drop") {
+      EXPECT_GT(std::stod(c[latency]), 0.5);
+      continue;
+    }
+    ASSERT_TRUE(expected.count(type)) << type;
+    EXPECT_EQ(c[monitor], expected.at(type));
+    if (std::stod(c[at]) >= 4.0) {
+      EXPECT_LE(std::stod(c[latency]), 0.5);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 6 * 5);
+}
+
 }  // namespace

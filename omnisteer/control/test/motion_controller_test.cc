@@ -91,6 +91,16 @@ TEST(MotionControllerTest, SteeringLawFromLargeErrorWithUnknownRestoringTorque) 
 
 MotionControllerModel DefaultModel() { return MakeMotionController({}); }
 
+// The synthetic measurements of some tests stand still (a wheel that never moves, a speed that
+// jumps once): the monitors of blocked joints and frozen channels (steering_response,
+// wheel_speed_stale) would take them for the faults they are and stop the robot first, so the
+// tests of the other monitors switch them off.
+MotionControllerParams WithoutStaleMonitors(MotionControllerParams params = {}) {
+  params.monitors.steering_response_time = 0.0;
+  params.monitors.wheel_speed_stale_time = 0.0;
+  return params;
+}
+
 RobotMeasurement AtStart(double yaw_offset) {
   RobotMeasurement m;
   m.pose_W = Pose2{0.0, 0.0, yaw_offset};
@@ -201,7 +211,7 @@ TEST(MotionControllerTest, NonFiniteMeasurementIsAFaultWithZeroTorques) {
 }
 
 TEST(MotionControllerTest, CommandedTwistGivesTheInverseKinematicsTargets) {
-  const MotionControllerModel model = DefaultModel();
+  const MotionControllerModel model = MakeMotionController(WithoutStaleMonitors());
   const double r = model.params.layout.wheel_radius;
   MotionControllerState state;
   RobotMeasurement m = AtStart(0.0);
@@ -231,7 +241,7 @@ TEST(MotionControllerTest, CommandedTwistGivesTheInverseKinematicsTargets) {
 // backwards: a 170° re-orientation. The steering-angle monitor holds while it lasts and judges
 // again after max_reorientation_time (the wheel here never moves: the measurement is fixed).
 TEST(MotionControllerTest, IkFlipIsAReorientationNotAFaultUntilItTakesTooLong) {
-  MotionControllerParams params;
+  MotionControllerParams params = WithoutStaleMonitors();
   params.monitors.max_reorientation_time = 1.0;
   const MotionControllerModel model = MakeMotionController(params);
   RobotMeasurement m = AtStart(0.0);
@@ -419,7 +429,7 @@ bool AnyFaultLogged(const MotionControllerState& state) {
 // monitor faults. A jump to 4.5 m/s stays below the bound: no event.
 TEST(MotionControllerTest, SpeedDeviationBeyondItsLimitIsAFault) {
   const ReferenceTable table = StraightTable();
-  const MotionControllerModel model = DefaultModel();
+  const MotionControllerModel model = MakeMotionController(WithoutStaleMonitors());
   const double r = model.params.layout.wheel_radius;
   const double step_fraction = 1.0 - std::exp(-0.005 / model.params.twist.speed.t_pt2_v);
   for (const double jump : {12.0, 4.5}) {
@@ -455,7 +465,7 @@ TEST(MotionControllerTest, SpeedDeviationBeyondItsLimitIsAFault) {
 // blocked wheel for a restoring torque, and saturates again. The fault comes when one run of
 // saturated periods has lasted steering_saturation_time (0.3 s), not on the shorter first run.
 TEST(MotionControllerTest, SteeringTorqueSaturationFaultsAfterItsPersistenceTime) {
-  MotionControllerParams params;
+  MotionControllerParams params = WithoutStaleMonitors();
   params.steering.p = 20.0;
   params.steering.U_s = 100.0;
   params.steering.max_angle_error = 3.0;  // [rad]: the angle-error monitor stays quiet
@@ -610,6 +620,83 @@ TEST(MotionControllerTest, SameInputsGiveIdenticalOutputs) {
       ASSERT_EQ(x.commands.drive_torque[i], y.commands.drive_torque[i]);
     }
   }
+}
+
+// The monitors of injected faults (docs/closed_loop.md, "Fault injection") judge only the
+// measurement: the first step that sees `monitor` fire, or -1 when none does in `steps`.
+template <typename Measurement>
+int FirstEvent(Monitor monitor, int steps, Measurement measurement) {
+  const ReferenceTable table = StraightTable();
+  const MotionControllerModel model = DefaultModel();
+  MotionControllerState state;
+  MotionControllerOutput out;
+  for (int k = 0; k < steps; ++k) {
+    out = Step(model, table, measurement(k, out), &state);
+    for (std::size_t e = 0; e < state.log.count; ++e) {
+      if (state.log.events[e].monitor == monitor) return k;
+    }
+  }
+  return -1;
+}
+
+TEST(MotionControllerTest, APoseStampThatStopsIsAPoseTimeoutAfterItsTime) {
+  const auto stamped = [](bool stops) {
+    return [stops](int k, const MotionControllerOutput&) {
+      RobotMeasurement m = AtStart(0.0);
+      m.time = 0.005 * k;
+      m.pose_time = stops && k >= 10 ? 0.05 : m.time;
+      return m;
+    };
+  };
+  // the stamp stands from step 10: 0.1 s (20 periods) later
+  EXPECT_EQ(FirstEvent(Monitor::kPoseTimeout, 100, stamped(true)), 30);
+  EXPECT_EQ(FirstEvent(Monitor::kPoseTimeout, 100, stamped(false)), -1);
+  // an unstamped measurement (NaN, the default) is not judged
+  EXPECT_EQ(FirstEvent(Monitor::kPoseTimeout, 100,
+                       [](int k, const MotionControllerOutput&) {
+                         RobotMeasurement m = AtStart(0.0);
+                         m.time = 0.005 * k;
+                         return m;
+                       }),
+            -1);
+}
+
+TEST(MotionControllerTest, AWheelSpeedThatDoesNotChangeWhileTheWheelTurnsIsStale) {
+  const auto speeds = [](bool frozen, double omega) {
+    return [frozen, omega](int k, const MotionControllerOutput&) {
+      RobotMeasurement m = AtStart(0.0);
+      m.time = 0.005 * k;
+      m.pose_time = m.time;
+      for (std::size_t i = 0; i < 4; ++i) m.wheel_speed[i] = omega + (frozen ? 0.0 : 1e-9 * k);
+      return m;
+    };
+  };
+  // 0.05 s (10 periods) of the same value
+  EXPECT_EQ(FirstEvent(Monitor::kWheelSpeedStale, 50, speeds(true, 5.0)), 10);
+  EXPECT_EQ(FirstEvent(Monitor::kWheelSpeedStale, 50, speeds(false, 5.0)), -1);
+  // a standing wheel (|Ω| ≤ 1 rad/s) reads the same value without a fault
+  EXPECT_EQ(FirstEvent(Monitor::kWheelSpeedStale, 50, speeds(true, 0.0)), -1);
+}
+
+TEST(MotionControllerTest, AMotorThatReportsNoTorqueWhileCommandedHasLostItsTorque) {
+  // the drive motors report what was commanded over the last period, or nothing
+  const auto efforts = [](bool lost) {
+    return [lost](int k, const MotionControllerOutput& last) {
+      RobotMeasurement m = AtStart(0.0);
+      m.time = 0.005 * k;
+      m.pose_time = m.time;
+      for (std::size_t i = 0; i < 4; ++i) {
+        m.drive_effort[i] = lost && i == 1 ? 0.0 : last.commands.motor_torque[i];
+        m.steer_effort[i] = last.commands.steer_torque[i];
+      }
+      return m;
+    };
+  };
+  const int k = FirstEvent(Monitor::kDriveTorqueLoss, 200, efforts(true));
+  EXPECT_GT(k, 0);
+  EXPECT_LT(k, 40);
+  EXPECT_EQ(FirstEvent(Monitor::kDriveTorqueLoss, 200, efforts(false)), -1);
+  EXPECT_EQ(FirstEvent(Monitor::kSteeringTorqueLoss, 200, efforts(false)), -1);
 }
 
 }  // namespace

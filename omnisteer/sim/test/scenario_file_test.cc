@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "omnisteer/core/units.h"
@@ -147,6 +148,78 @@ TEST(ScenarioFileTest, ProfilesNeedTheirKeys) {
   EXPECT_TRUE(Has(p, "inputs.steer.angle_deg.period", "must be > 0", 3)) << Dump(p);
   EXPECT_TRUE(Has(p, "inputs.drive.speed_kmh", "required key is missing", 4)) << Dump(p);
   EXPECT_EQ(p.size(), 2u) << Dump(p);
+}
+
+// faults: (sim/faults.h): every problem of the list at once, each at its key and line, with
+// what was found and what was expected
+TEST(ScenarioFileTest, AFaultListsProblemsAreNamedAtTheirKeysAndLines) {
+  const std::vector<Problem> p = Problems(
+      "duration: 10\n"                                                  // 1
+      "trajectory: {generator: straight}\n"                             // 2
+      "faults:\n"                                                       // 3
+      "  - {type: steering_motor_jammed, wheel: 0, at_s: 1}\n"          // 4: unknown type
+      "  - {type: drive_motor_lost, wheel: 4, at_s: 1}\n"               // 5: wheel 4 of 4
+      "  - {type: drive_motor_lost, wheel: 0, at_s: -1}\n"              // 6: negative
+      "  - {type: drive_motor_lost, wheel: 0, at_s: 12}\n"              // 7: after the end
+      "  - {type: mu_drop, at_s: 1, value: 3}\n"                        // 8: μ out of range
+      "  - {type: steering_motor_lost, at_s: 1}\n"                      // 9: no wheel
+      "  - {type: pose_dropout, wheel: 1, at_s: 1}\n"                   // 10: wheel, no duration
+      "  - {type: wheel_speed_sensor_frozen, wheel: 0, at_s: 1, value: 2}\n"  // 11: a value
+      "  - {type: mu_drop, wheel: 0}\n"                                 // 12: at_s, value missing
+      "  - {type: drive_motor_lost, wheel: 0, at_s: 1, duration_s: 0, colour: red}\n");  // 13
+  EXPECT_TRUE(Has(p, "faults[0].type",
+                  "found 'steering_motor_jammed', expected one of: steering_motor_blocked, "
+                  "steering_motor_lost, drive_motor_lost, wheel_speed_sensor_frozen, "
+                  "steering_angle_sensor_frozen, pose_dropout, mu_drop",
+                  4))
+      << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[1].wheel", "4", 5)) << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[1].wheel", "3", 5)) << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[2].at_s", "-1", 6)) << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[3].at_s", "12", 7)) << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[3].at_s", "10", 7)) << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[4].value", "3", 8)) << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[5].wheel", "required key is missing", 9)) << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[6].wheel", "expected none: pose_dropout acts on the whole vehicle",
+                  10))
+      << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[6].duration_s", "required key is missing", 10)) << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[7].value", "expected none: only mu_drop takes one", 11)) << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[8].at_s", "required key is missing", 12)) << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[8].value", "required key is missing", 12)) << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[9].duration_s", "0", 13)) << Dump(p);
+  EXPECT_TRUE(Has(p, "faults[9].colour", "unknown key", 13)) << Dump(p);
+  EXPECT_EQ(p.size(), 13u) << Dump(p);
+  for (const Problem& q : p) EXPECT_EQ(q.file, "s.yaml");
+}
+
+TEST(ScenarioFileTest, AFaultListIsReadWithItsDefaults) {
+  const ScenarioSpec spec = ReadScenarioYaml(
+      "duration: 10\n"
+      "trajectory: {generator: straight}\n"
+      "faults:\n"
+      "  - {type: steering_motor_blocked, wheel: 2, at_s: 1.5}\n"
+      "  - {type: pose_dropout, at_s: 3, duration_s: 0.25}\n"
+      "  - {type: mu_drop, at_s: 4, value: 0.2}\n",
+      "s.yaml", ".");
+  ASSERT_TRUE(spec.closed_loop.has_value());
+  const std::vector<FaultSpec>& f = spec.closed_loop->faults;
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_EQ(f[0].type, FaultType::kSteeringMotorBlocked);
+  EXPECT_EQ(f[0].wheel, 2);
+  EXPECT_DOUBLE_EQ(f[0].at_s, 1.5);
+  EXPECT_TRUE(std::isinf(f[0].duration_s));
+  EXPECT_EQ(f[1].type, FaultType::kPoseDropout);
+  EXPECT_EQ(f[1].wheel, -1);
+  EXPECT_DOUBLE_EQ(f[1].duration_s, 0.25);
+  EXPECT_EQ(f[2].type, FaultType::kMuDrop);
+  EXPECT_EQ(f[2].wheel, -1);  // every wheel
+  EXPECT_DOUBLE_EQ(f[2].value, 0.2);
+  // an open-loop scenario has no controller to catch a fault
+  const std::vector<Problem> open = Problems(
+      "duration: 1\ninputs: {drive: {type: none}}\nfaults: [{type: pose_dropout, at_s: 0, "
+      "duration_s: 1}]\n");
+  EXPECT_TRUE(Has(open, "faults", "applies to a closed-loop scenario only", 3)) << Dump(open);
 }
 
 }  // namespace

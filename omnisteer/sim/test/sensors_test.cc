@@ -81,5 +81,50 @@ TEST(SensorsTest, ValidateRejectsNegativeNoiseAndTooLongDelay) {
   EXPECT_EQ(Validate(params).size(), 2u);
 }
 
+// Sensor faults (faults.h): a frozen channel delivers the value it delivered last, a pose
+// dropout the last pose, velocity and stamp; the other channels, and the noise of every
+// channel, run on as without the fault.
+TEST(SensorsTest, AFrozenChannelAndAPoseDropoutHoldTheLastDeliveredValue) {
+  SensorParams params;
+  params.steer_angle.noise = 0.01;
+  SensorState plain, faulted;
+  SensorFaults none;
+  (void)Measure(params, Output(1.0), 0.0, &plain);
+  (void)Measure(params, Output(1.0), 0.0, &faulted, &none);
+  plant::VehicleOutput moved = Output(2.0);
+  for (int i = 0; i < 4; ++i) {
+    moved.wheels[i].steer_angle += 0.5;
+    moved.wheels[i].spin_rate += 5.0;
+    moved.wheels[i].steer_torque = 7.0;
+    moved.wheels[i].motor_torque = 3.0;
+  }
+  SensorFaults faults;
+  faults.steer_angle_frozen[1] = true;
+  faults.wheel_speed_frozen[2] = true;
+  faults.pose_dropout = true;
+  const control::RobotMeasurement a = Measure(params, moved, 0.005, &plain);
+  const control::RobotMeasurement b = Measure(params, moved, 0.005, &faulted, &faults);
+  EXPECT_EQ(b.time, 0.005);
+  EXPECT_EQ(a.pose_time, 0.005);
+  EXPECT_EQ(b.pose_time, 0.0);  // the old stamp
+  EXPECT_EQ(b.pose_W.x, 1.0);
+  EXPECT_EQ(a.pose_W.x, 2.0);
+  EXPECT_NE(b.steer_angle[1], a.steer_angle[1]);
+  EXPECT_NEAR(b.steer_angle[1], 0.1, 0.05);  // the first sample's, with its noise
+  EXPECT_EQ(b.steer_angle[0], a.steer_angle[0]);  // the same noise as without faults
+  EXPECT_EQ(b.steer_angle[3], a.steer_angle[3]);
+  EXPECT_EQ(b.wheel_speed[2], 12.0);
+  EXPECT_EQ(a.wheel_speed[2], 17.0);
+  EXPECT_EQ(b.wheel_speed[1], 16.0);
+  // the motors' reported torques are not faulted by a sensor fault
+  EXPECT_EQ(b.steer_effort[1], 7.0);
+  EXPECT_EQ(b.drive_effort[2], 3.0);
+  // once the fault is over, the channels follow the plant again
+  const control::RobotMeasurement c = Measure(params, moved, 0.01, &faulted, &none);
+  EXPECT_EQ(c.wheel_speed[2], 17.0);
+  EXPECT_EQ(c.pose_W.x, 2.0);
+  EXPECT_EQ(c.pose_time, 0.01);
+}
+
 }  // namespace
 }  // namespace omnisteer::sim
