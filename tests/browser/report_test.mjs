@@ -99,6 +99,14 @@ omnisteer(['run', '-q', 'scenarios/design/full_acceleration.yaml', '-o', design,
 const overlay = path.join(work, 'overlay.html');
 omnisteer(['report', iso, design, '-o', overlay]);
 
+// the lane change with a drive motor lost at 5 s: caught, a controlled stop (exit 3)
+const faultYaml = path.join(work, 'iso3888_2_drive_lost.yaml');
+fs.writeFileSync(faultYaml, fs.readFileSync(path.join(root, 'scenarios/thesis/iso3888_2_robot.yaml'),
+  'utf8').replace(/^name: .*$/m, 'name: iso3888_2_drive_lost') +
+  'faults:\n  - {type: drive_motor_lost, wheel: 1, at_s: 5.0}\n');
+const faulted = path.join(work, 'drive_lost');
+omnisteer(['run', '-q', faultYaml, '-o', faulted, '--report'], 3);
+
 // a 60 s run at 1 kHz: the design study's vehicle on a constant steer, every plant step written
 const largeYaml = path.join(work, 'large_60s_1khz.yaml');
 fs.writeFileSync(largeYaml, [
@@ -321,6 +329,29 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
   check(ranges.every((r) => Math.abs(r[0] - 2) < 1e-9 && Math.abs(r[1] - 5) < 1e-9),
     'zooming one time axis zooms the others: ' + JSON.stringify(ranges));
   check(problems.length === 0, 'default run: no console errors or requests: ' + problems.join('; '));
+  await page.close();
+}
+
+// ---- an injected fault: marked at its start and its detection in every time figure, and listed
+{
+  const {page, problems} = await openReport(path.join(faulted, 'report.html'));
+  const summary = JSON.parse(fs.readFileSync(path.join(faulted, 'summary.json'), 'utf8'));
+  const f = summary.injected_faults[0];
+  const marks = await page.evaluate(() => [...document.querySelectorAll('[data-kind=time]')].map(
+    (d) => ({fault: (d.layout.shapes || []).filter((s) => s.name === 'fault').map((s) => s.x0),
+      detected: (d.layout.shapes || []).filter((s) => s.name === 'detected').map((s) => s.x0),
+      labels: (d.layout.annotations || []).map((a) => a.text)})));
+  check(marks.length > 0 && marks.every((m) => m.fault.length === 1 && m.fault[0] === f.at_s &&
+    m.detected.length === 1 && m.detected[0] === f.detected_at_s),
+    'every time figure marks the fault at ' + f.at_s + ' s and its detection at ' +
+    f.detected_at_s + ' s: ' + JSON.stringify(marks[0]));
+  check(marks.every((m) => m.labels.includes('drive_motor_lost fr') &&
+    m.labels.some((l) => l.startsWith('drive_torque_loss (+'))), 'the marks are named');
+  const row = await page.evaluate(() => [...document.querySelectorAll('#faults-table tr')]
+    .map((tr) => [...tr.children].map((c) => c.textContent)));
+  check(row.length === 2 && row[1][0] === 'drive_motor_lost' && row[1][1] === 'fr' &&
+    row[1][4] === 'drive_torque_loss', 'the faults table lists the fault: ' + JSON.stringify(row));
+  check(problems.length === 0, 'fault report: no console errors: ' + problems.join('; '));
   await page.close();
 }
 
