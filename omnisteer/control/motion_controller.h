@@ -38,6 +38,17 @@
 /// wheel-speed error (held for controller.wheel.warning_delay_s). Each rising edge of a monitor
 /// (per wheel) is written to a fixed-capacity log with time, monitor, wheel and value.
 ///
+/// Monitors of faults the thesis does not watch for (docs/closed_loop.md, "Fault injection"),
+/// faults all, judged on the measurement alone: pose timeout (the pose's stamp has not moved on
+/// for monitors.pose_timeout), steering response (the steering angle identical, bit for bit, for
+/// monitors.steering_response_time while the target is more than steering_response_error away
+/// and the last command above steering_response_torque: a blocked joint or a frozen sensor),
+/// stale wheel speed (identical for monitors.wheel_speed_stale_time while |Ω| >
+/// stale_wheel_speed), steering and drive torque loss (a motor reports, as its JointState
+/// effort, less than torque_loss_fraction of the torque commanded over the last period, for
+/// torque_loss_time). A measurement without a pose stamp or without motor efforts (NaN) is not
+/// judged by the monitors that need them.
+///
 /// Re-orientation after an IK flip: where the short-way rule or a steering stop makes the IK
 /// target jump by more than 90° in one step (a wheel reverses its drive direction, e.g. at the
 /// stops of a body that turns all the way round, §4.4.5.2), the wheel has to slew through up to
