@@ -20,3 +20,6 @@ omnisteer_add_test(sim_sensors_test
 omnisteer_add_test(sim_closed_loop_test
   SOURCES test/closed_loop_test.cc
   DEPS omnisteer::sim)
+omnisteer_add_test(sim_closed_loop_allocation_test
+  SOURCES test/closed_loop_allocation_test.cc
+  DEPS omnisteer::sim)
