@@ -204,7 +204,7 @@ struct MonitorParams {
   /// steering_response_torque: the joint does not move (blocked) or its sensor does not
   double steering_response_time = 0.1;
   double steering_response_error = 1.0 * 3.14159265358979323846 / 180.0;  ///< [rad]
-  double steering_response_torque = 2.0;                                  ///< [N m]
+  double steering_response_torque = 5.0;                                  ///< [N m]
   /// the wheel speed identical, bit for bit, for this long [s] while |Ω| > stale_wheel_speed
   double wheel_speed_stale_time = 0.05;
   double stale_wheel_speed = 1.0;  ///< [rad/s]

@@ -176,6 +176,23 @@ TEST(FaultInjectionTest, APoseDropoutShorterThanTheTimeoutEndsFaultUndetected) {
   EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kFaultUndetected) << s.termination_detail;
 }
 
+// The heaviest robot of the shipped speed-mass sweep at 35 km/h: its rear-right wheel stands
+// still, held by the tyre, for 0.2 s with the target 1.6° away and 2–4 N m commanded. That is a
+// healthy wheel: no fault monitor fires (a 2 N m threshold of steering_response did).
+TEST(FaultInjectionTest, ATyreThatHoldsAHealthyWheelIsNoSteeringResponseFault) {
+  std::string text = IsoText();
+  const std::string speeds = "speed_kmh: 30\n  start_speed_kmh: 30";
+  ASSERT_NE(text.find(speeds), std::string::npos);
+  text.replace(text.find(speeds), speeds.size(), "speed_kmh: 35\n  start_speed_kmh: 35");
+  text += "vehicle: {mass: 350}\n";
+  const sim::ScenarioSpec spec = sim::ReadScenarioYaml(text, "iso_35_kmh_350_kg.yaml", ".");
+  const sim::ClosedLoopSummary s = sim::RunClosedLoop(sim::MakeClosedLoopScenario(spec), nullptr);
+  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
+  for (const control::MonitorEvent& e : s.monitor_events) {
+    EXPECT_FALSE(e.fault) << control::MonitorName(e.monitor) << " at " << e.time;
+  }
+}
+
 // An empty faults: list changes nothing: every recorded sample is the same, bit for bit, as the
 // run without the section.
 TEST(FaultInjectionTest, WithoutFaultsEverySampleIsTheSameBitForBit) {
