@@ -436,20 +436,23 @@
       });
     }
     // injected faults (summary.json injected_faults): a solid red line where each began, a
-    // dashed one where a monitor caught it, each named at the top of the figure
+    // dashed one where a monitor caught it, each named at the top of the figure (the detection
+    // one line lower, so that the two names do not overlap); a fault the run ended before is
+    // not drawn (the faults table lists it)
     layout.annotations = [];
     runs.forEach((run) => {
       for (const f of run.summary.injected_faults || []) {
+        if (f.applied === false) continue;
         const label = f.type + (f.wheel === null ? '' : ' ' + f.wheel);
-        const marks = [[f.at_s, label, 'solid', 'fault']];
+        const marks = [[f.at_s, label, 'solid', 'fault', 1]];
         if (f.detected_at_s !== null) {
           marks.push([f.detected_at_s, f.monitor + ' (+' + fmt(f.latency_s, 3) + ' s)', 'dash',
-            'detected']);
+            'detected', 0.93]);
         }
-        for (const [t, text, dash, name] of marks) {
+        for (const [t, text, dash, name, y] of marks) {
           layout.shapes.push({type: 'line', xref: 'x', yref: 'paper', x0: t, x1: t, y0: 0, y1: 1,
             line: {color: '#d62728', width: 1.5, dash}, name});
-          layout.annotations.push({x: t, xref: 'x', y: 1, yref: 'paper', yanchor: 'top', xanchor: 'left',
+          layout.annotations.push({x: t, xref: 'x', y, yref: 'paper', yanchor: 'top', xanchor: 'left',
             text, showarrow: false, font: {size: 10, color: '#d62728'}, name});
         }
       }
