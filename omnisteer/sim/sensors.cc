@@ -4,21 +4,17 @@
 #include <cmath>
 
 #include "omnisteer/core/param_check.h"
+#include "omnisteer/core/random.h"
 
 namespace omnisteer::sim {
 
 namespace {
 
-std::uint64_t SplitMix64(std::uint64_t* x) {
-  std::uint64_t z = (*x += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-// uniform in (0, 1)
+// uniform in (0, 1): SplitMix64 of the state, which then advances by its increment
 double Uniform(SensorState* s) {
-  return (static_cast<double>(SplitMix64(&s->rng) >> 11) + 0.5) * 0x1.0p-53;
+  const std::uint64_t bits = SplitMix64(s->rng);
+  s->rng += 0x9e3779b97f4a7c15ULL;
+  return OpenUnitInterval(bits);
 }
 
 double Gaussian(SensorState* s) {
@@ -27,11 +23,10 @@ double Gaussian(SensorState* s) {
     return s->spare;
   }
   const double u1 = Uniform(s), u2 = Uniform(s);
-  const double r = std::sqrt(-2.0 * std::log(u1));
-  constexpr double kTwoPi = 6.283185307179586;
-  s->spare = r * std::sin(kTwoPi * u2);
+  const NormalPair pair = BoxMuller(u1, u2);
+  s->spare = pair.second;
   s->have_spare = true;
-  return r * std::cos(kTwoPi * u2);
+  return pair.first;
 }
 
 double Apply(const SensorChannel& c, double x, SensorState* s) {
