@@ -123,6 +123,8 @@ const char* MonitorName(Monitor monitor) noexcept {
       return "steering_torque_loss";
     case Monitor::kDriveTorqueLoss:
       return "drive_torque_loss";
+    case Monitor::kCirculatingEnergy:
+      return "circulating_energy";
   }
   return "unknown";
 }
@@ -187,6 +189,16 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
                                   m.stop_brake_torque, "N m");
   param_check::RequireNonNegative(&problems, "controller.monitors", "pose_timeout_s",
                                   m.pose_timeout, "s");
+  param_check::RequireNonNegative(&problems, "controller.monitors", "circulating_energy_window_s",
+                                  m.circulating_energy_window, "s");
+  param_check::RequireNonNegative(&problems, "controller.monitors",
+                                  "circulating_energy_min_power_w",
+                                  m.circulating_energy_min_power, "W");
+  if (!(m.circulating_energy_share >= 0.0 && m.circulating_energy_share <= 1.0)) {
+    problems.push_back("controller.monitors.circulating_energy_share: found " +
+                       FormatSixDigits(m.circulating_energy_share) +
+                       ", expected a share in [0, 1]");
+  }
   param_check::RequireNonNegative(&problems, "controller.monitors", "steering_response_time_s",
                                   m.steering_response_time, "s");
   param_check::RequireNonNegative(&problems, "controller.monitors", "steering_response_error_deg",
@@ -293,6 +305,28 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     Monitor1(state, t, Monitor::kPoseTimeout, -1,
              p.monitors.pose_timeout > 0.0 && state->pose_age >= p.monitors.pose_timeout - 1e-12,
              state->pose_age, true, &out);
+  }
+
+  // wheels fighting each other: the motors' power in and what flows from wheel to wheel, by
+  // the commands of the last period and the measured wheel speeds
+  if (p.monitors.circulating_energy_window > 0.0) {
+    double power_in = 0.0;
+    double power_back = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double power = state->wheels[i].drive_torque * measurement.wheel_speed[i];
+      if (power > 0.0) {
+        power_in += power;
+      } else {
+        power_back -= power;
+      }
+    }
+    const double k = -std::expm1(-dt / p.monitors.circulating_energy_window);
+    state->drive_power_in += k * (power_in - state->drive_power_in);
+    state->circulating_power += k * (std::min(power_in, power_back) - state->circulating_power);
+    const bool judged = state->drive_power_in > p.monitors.circulating_energy_min_power;
+    const double share = judged ? state->circulating_power / state->drive_power_in : 0.0;
+    Monitor1(state, t, Monitor::kCirculatingEnergy, -1,
+             judged && share > p.monitors.circulating_energy_share, share, false, &out);
   }
 
   const double speed = measurement.velocity_W.norm();

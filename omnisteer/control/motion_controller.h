@@ -161,8 +161,11 @@ enum class Monitor {
   kWheelSpeedStale,           ///< wheel speed unchanged bit for bit while it turns (fault)
   kSteeringTorqueLoss,        ///< the steering motor reports no torque while commanded (fault)
   kDriveTorqueLoss,           ///< the drive motor reports no torque while commanded (fault)
+  /// energy flowing from the driving wheels' motors into the braking ones above a share of the
+  /// energy put in, over a window (warning)
+  kCirculatingEnergy,
 };
-inline constexpr int kMonitorCount = 13;
+inline constexpr int kMonitorCount = 14;
 
 /// Snake-case name of a monitor, e.g. "steering_angle_error".
 [[nodiscard]] const char* MonitorName(Monitor monitor) noexcept;
@@ -218,6 +221,14 @@ struct MonitorParams {
   /// regeneration, a motor gives no torque and is not judged
   double motor_top_wheel_speed = std::numeric_limits<double>::infinity();  ///< [rad/s]
   bool motor_regenerative = true;
+  /// Wheels fighting each other (warning): with P_i = commanded drive torque of the last period
+  /// × measured wheel speed, P₊ = Σ positive P_i and P₋ = −Σ negative P_i, both through a
+  /// first-order filter of time constant circulating_energy_window (an exponential sliding
+  /// window); the share min(P₊, P₋)/P₊ above circulating_energy_share while P₊ is above
+  /// circulating_energy_min_power. A window of 0 switches it off.
+  double circulating_energy_window = 1.0;    ///< [s]
+  double circulating_energy_share = 0.1;     ///< [-], in [0, 1]
+  double circulating_energy_min_power = 20.0;  ///< [W]
 };
 
 /// Staggered early flips of wheels turning towards a steering stop (see the file comment).
@@ -300,6 +311,8 @@ struct MotionControllerState {
   double fault_time = -1.0;  ///< first fault [s], −1 if none
   double last_pose_time = std::numeric_limits<double>::quiet_NaN();  ///< pose stamp last seen
   double pose_age = 0.0;  ///< time since the pose stamp last changed [s]
+  double drive_power_in = 0.0;      ///< P₊ through the circulating-energy window [W]
+  double circulating_power = 0.0;   ///< min(P₊, P₋) through the same window [W]
   /// active monitors, one bit per (monitor, wheel + 1) for edge detection
   std::array<unsigned, kMonitorCount> active{};
   MonitorLog log;

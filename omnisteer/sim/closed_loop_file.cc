@@ -189,7 +189,9 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                    "arrival_distance_m", "pose_timeout_s", "steering_response_time_s",
                    "steering_response_error_deg", "steering_response_torque_nm",
                    "wheel_speed_stale_time_s", "stale_wheel_speed_rad_s", "torque_loss_time_s",
-                   "torque_loss_fraction", "torque_loss_min_torque_nm"});
+                   "torque_loss_fraction", "torque_loss_min_torque_nm",
+                   "circulating_energy_window_s", "circulating_energy_share",
+                   "circulating_energy_min_power_w"});
       if (auto v = r.Bool(m, "stop_on_fault", p)) c->monitors.stop_on_fault = *v;
       Set(r, m, "steering_saturation_time_s", p, &c->monitors.steering_saturation_time);
       Set(r, m, "stop_deceleration_mps2", p, &c->monitors.stop_deceleration);
@@ -207,6 +209,10 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
       Set(r, m, "torque_loss_time_s", p, &c->monitors.torque_loss_time);
       Set(r, m, "torque_loss_fraction", p, &c->monitors.torque_loss_fraction);
       Set(r, m, "torque_loss_min_torque_nm", p, &c->monitors.torque_loss_min_torque);
+      Set(r, m, "circulating_energy_window_s", p, &c->monitors.circulating_energy_window);
+      Set(r, m, "circulating_energy_share", p, &c->monitors.circulating_energy_share);
+      Set(r, m, "circulating_energy_min_power_w", p,
+          &c->monitors.circulating_energy_min_power);
     }
   }
   if (const YAML::Node f = node["flips"]; f.IsDefined()) {

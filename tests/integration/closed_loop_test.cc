@@ -374,5 +374,32 @@ TEST(ClosedLoopTest, TheFirstRowIsTheInitialStateAtTimeZero) {
   EXPECT_EQ(twist.reference.v, 0.0);
 }
 
+// The circulating-energy warning, on the robot's own measurements: acceleration_braking, whose
+// front wheels brake against the driving rear from about t = 2 s on (52 % of its motor energy
+// circulates), warns then; the S-curve in robot mode (1.3 %) does not; a bound above what the
+// run reaches silences it.
+std::vector<double> CirculatingWarnings(const std::string& file, const std::string& extra = "") {
+  sim::ScenarioSpec spec = sim::ReadScenarioFile(file);
+  if (!extra.empty()) spec.closed_loop->controller.monitors.circulating_energy_share = std::stod(extra);
+  std::vector<double> times;
+  for (const control::MonitorEvent& e : RunScenario(spec).monitor_events) {
+    if (e.monitor == control::Monitor::kCirculatingEnergy) {
+      EXPECT_FALSE(e.fault);
+      EXPECT_GT(e.value, spec.closed_loop->controller.monitors.circulating_energy_share);
+      times.push_back(e.time);
+    }
+  }
+  return times;
+}
+
+TEST(ClosedLoopTest, WheelsFightingEachOtherRaiseTheCirculatingEnergyWarning) {
+  const std::vector<double> fight = CirculatingWarnings("scenarios/thesis/acceleration_braking.yaml");
+  ASSERT_EQ(fight.size(), 1U);
+  EXPECT_GT(fight[0], 1.5);
+  EXPECT_LT(fight[0], 3.0);
+  EXPECT_TRUE(CirculatingWarnings("scenarios/thesis/s_curve_robot.yaml").empty());
+  EXPECT_TRUE(CirculatingWarnings("scenarios/thesis/acceleration_braking.yaml", "0.99").empty());
+}
+
 }  // namespace
 }  // namespace omnisteer
