@@ -327,7 +327,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   rig.wheel_count = static_cast<int>(n);
   for (std::size_t i = 0; i < n; ++i) rig.wheels[i].steered = true;
   OpenLoopOutput rig_out;
-  SummaryState summary_state = StartSummary(setup.name, vehicle);
+  SummaryState summary_state = StartSummary(setup.name);
   SummaryParams summary_params;
   summary_params.plant_step = dt;
 

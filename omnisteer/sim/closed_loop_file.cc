@@ -59,9 +59,7 @@ void ReadTable(YamlReader& r, const YAML::Node& node, const char* key, const std
   }
 }
 
-void ReadController(YamlReader& r, const YAML::Node& node, control::MotionControllerParams* c,
-                    double* goal_tolerance) {
-  (void)goal_tolerance;
+void ReadController(YamlReader& r, const YAML::Node& node, control::MotionControllerParams* c) {
   const std::string path = "controller";
   if (!r.ExpectMap(node, path)) return;
   r.CheckKeys(node, path,
@@ -352,7 +350,7 @@ ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& r, const YAML::Node& r
     spec.track = std::move(section.iso3888_track);
   }
   if (const YAML::Node c = root["controller"]; c.IsDefined()) {
-    ReadController(r, c, &spec.controller, &spec.goal_tolerance);
+    ReadController(r, c, &spec.controller);
   }
   if (const YAML::Node s = root["sensors"]; s.IsDefined()) ReadSensors(r, s, &spec.sensors);
   if (auto v =

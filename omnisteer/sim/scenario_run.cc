@@ -95,7 +95,7 @@ RunSummary RunScenario(const ScenarioSetup& setup, const RunOptions& options, Re
 
   plant::VehicleState state = setup.initial_state;
   OpenLoopState rig_state;
-  SummaryState metrics = StartSummary(setup.spec.name, vehicle);
+  SummaryState metrics = StartSummary(setup.spec.name);
   Termination termination = Termination::kCompleted;
   std::string detail;
 

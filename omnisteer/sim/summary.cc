@@ -21,11 +21,10 @@ const char* TerminationName(Termination termination) noexcept {
   return "unknown";
 }
 
-SummaryState StartSummary(const std::string& scenario, const plant::VehicleParams& vehicle) {
+SummaryState StartSummary(const std::string& scenario) {
   SummaryState s;
   s.summary.scenario = scenario;
   s.summary.min_wheel_load_n = 0.0;
-  (void)vehicle;
   return s;
 }
 

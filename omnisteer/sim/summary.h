@@ -112,9 +112,8 @@ struct SummaryState {
   bool first = true;
 };
 
-/// Starts the metrics of a run of `vehicle`.
-[[nodiscard]] SummaryState StartSummary(const std::string& scenario,
-                                        const plant::VehicleParams& vehicle);
+/// Starts the metrics of a run of scenario `scenario`.
+[[nodiscard]] SummaryState StartSummary(const std::string& scenario);
 
 /// Folds one plant step into the metrics (`t` the time at the end of the step).
 void AccumulateSummary(const SummaryParams& params, const plant::VehicleParams& vehicle,

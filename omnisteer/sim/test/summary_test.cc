@@ -38,7 +38,7 @@ TEST(SummaryTest, MotorEnergyInBackAndCirculatingBetweenTheWheels) {
   const plant::VehicleParams vehicle = Robot();
   OpenLoopParams rig;
   rig.wheel_count = 4;
-  SummaryState state = StartSummary("energy", vehicle);
+  SummaryState state = StartSummary("energy");
   Fold(vehicle, rig, {10.0, 5.0, -3.0, 1.0}, {10.0, 10.0, 10.0, -10.0}, 0.5, &state);
   Fold(vehicle, rig, {4.0, 4.0, -4.0, -4.0}, {10.0, 10.0, -10.0, -10.0}, 1.0, &state);
   const RunSummary s = FinishSummary(vehicle, state);
@@ -53,7 +53,7 @@ TEST(SummaryTest, WithoutEnergyInTheShareIsUndefined) {
   const plant::VehicleParams vehicle = Robot();
   OpenLoopParams rig;
   rig.wheel_count = 4;
-  SummaryState state = StartSummary("coast", vehicle);
+  SummaryState state = StartSummary("coast");
   Fold(vehicle, rig, {0.0, 0.0, 0.0, 0.0}, {10.0, 10.0, 10.0, 10.0}, 0.5, &state);
   const RunSummary s = FinishSummary(vehicle, state);
   EXPECT_EQ(s.drive_energy_wh, 0.0);
