@@ -203,7 +203,11 @@ TEST(FaultInjectionTest, WithoutFaultsEverySampleIsTheSameBitForBit) {
   EXPECT_EQ(b.termination, a.termination);
   EXPECT_TRUE(a.injected_faults.empty());
   EXPECT_TRUE(b.injected_faults.empty());
-  EXPECT_TRUE(a.monitor_events.empty());
+  // no fault monitor fires (the circulating-energy warning of the braking to the goal may)
+  for (const control::MonitorEvent& e : a.monitor_events) {
+    EXPECT_FALSE(e.fault) << control::MonitorName(e.monitor) << " at " << e.time;
+  }
+  EXPECT_EQ(a.monitor_events.size(), b.monitor_events.size());
   ASSERT_EQ(plain.times.size(), empty.times.size());
   for (std::size_t i = 0; i < plain.times.size(); ++i) {
     ASSERT_TRUE(Same(plain.plants[i], empty.plants[i])) << "sample " << i;
