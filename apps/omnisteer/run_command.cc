@@ -220,7 +220,8 @@ CommandRunner RegisterRunCommand(CLI::App& app) {
   sub->add_option("--set", options->overrides,
                   "KEY=VALUE: change one scenario key (the key paths of sweeps, e.g. "
                   "vehicle.mass=350, trajectory.speed_kmh=35); repeatable, applied in order, "
-                  "recorded in run.json");
+                  "recorded in run.json")
+      ->allow_extra_args(false);
   sub->add_option("--time-limit", options->time_limit,
                   "wall-clock limit of the run [s] (0: none); reaching it exits with 3")
       ->check(CLI::NonNegativeNumber);

@@ -59,7 +59,8 @@ CommandRunner RegisterValidateCommand(CLI::App& app) {
       "running. Exit 0: valid and feasible, 3: infeasible, 2: bad input.");
   sub->add_option("scenario", *file, "scenario file (YAML)")->required();
   sub->add_option("--set", *overrides,
-                  "KEY=VALUE: change one scenario key, as for run (repeatable)");
+                  "KEY=VALUE: change one scenario key, as for run (repeatable)")
+      ->allow_extra_args(false);
   return [file, overrides] { return Validate(*file, *overrides); };
 }
 

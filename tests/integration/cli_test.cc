@@ -990,7 +990,8 @@ TEST(ValidateCliTest, AnUnstablePlantStepIsBadInputNamingTheFastestMode) {
 // run.json; a bad value is exit 2 naming the --set
 TEST(RunCliTest, SetChangesAKeyAndIsRecorded) {
   const fs::path dir = TempDir("set");
-  Result r = RunCli("run -q scenarios/design/full_acceleration.yaml --set duration=2 "
+  // one --set takes one KEY=VALUE: the scenario after it is not taken for a second one
+  Result r = RunCli("run -q --set duration=2 scenarios/design/full_acceleration.yaml "
                     "--set vehicle.mass=350 -o " + (dir / "heavy").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = RunCli("run -q scenarios/design/full_acceleration.yaml --set duration=2 -o " +
