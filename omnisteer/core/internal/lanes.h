@@ -196,40 +196,37 @@ template <typename V>
 
 }  // namespace internal
 
-namespace internal {
-
 static_assert(kLaneWidth == 4, "the transpose and the sums are written for four lanes");
-/// Lane indices of __builtin_shuffle over two `Lanes` (0–3 the first, 4–7 the second).
-using ShuffleIndex = LaneMask;
-inline constexpr ShuffleIndex kEvenPairs{0, 4, 2, 6};   ///< a0 b0 a2 b2
-inline constexpr ShuffleIndex kOddPairs{1, 5, 3, 7};    ///< a1 b1 a3 b3
-inline constexpr ShuffleIndex kLowHalves{0, 1, 4, 5};   ///< a0 a1 b0 b1
-inline constexpr ShuffleIndex kHighHalves{2, 3, 6, 7};  ///< a2 a3 b2 b3
 
-}  // namespace internal
+// The shuffles below are __builtin_shufflevector over two `Lanes` with constant lane indices
+// (0–3 the first vector, 4–7 the second), which GCC (12 and later) and Clang both take:
+//   even pairs   0 4 2 6   a0 b0 a2 b2
+//   odd pairs    1 5 3 7   a1 b1 a3 b3
+//   low halves   0 1 4 5   a0 a1 b0 b1
+//   high halves  2 3 6 7   a2 a3 b2 b3
 
 /// The 4×4 transpose of the rows a, b, c, d: lane k of `r[j]` is lane j of the k-th row
 /// (r[0] = a0 b0 c0 d0, …), e.g. four fields of four wheels into the four fields of each wheel.
 inline void Transpose(Lanes a, Lanes b, Lanes c, Lanes d, Lanes r[4]) noexcept {
-  using namespace internal;
-  const Lanes ab_even = __builtin_shuffle(a, b, kEvenPairs);
-  const Lanes ab_odd = __builtin_shuffle(a, b, kOddPairs);
-  const Lanes cd_even = __builtin_shuffle(c, d, kEvenPairs);
-  const Lanes cd_odd = __builtin_shuffle(c, d, kOddPairs);
-  r[0] = __builtin_shuffle(ab_even, cd_even, kLowHalves);
-  r[1] = __builtin_shuffle(ab_odd, cd_odd, kLowHalves);
-  r[2] = __builtin_shuffle(ab_even, cd_even, kHighHalves);
-  r[3] = __builtin_shuffle(ab_odd, cd_odd, kHighHalves);
+  const Lanes ab_even = __builtin_shufflevector(a, b, 0, 4, 2, 6);
+  const Lanes ab_odd = __builtin_shufflevector(a, b, 1, 5, 3, 7);
+  const Lanes cd_even = __builtin_shufflevector(c, d, 0, 4, 2, 6);
+  const Lanes cd_odd = __builtin_shufflevector(c, d, 1, 5, 3, 7);
+  r[0] = __builtin_shufflevector(ab_even, cd_even, 0, 1, 4, 5);
+  r[1] = __builtin_shufflevector(ab_odd, cd_odd, 0, 1, 4, 5);
+  r[2] = __builtin_shufflevector(ab_even, cd_even, 2, 3, 6, 7);
+  r[3] = __builtin_shufflevector(ab_odd, cd_odd, 2, 3, 6, 7);
 }
 
 /// The sums of the lanes of four vectors at once: lane j is (x0 + x1) + (x2 + x3) of the j-th
 /// argument x (the order of the transpose's columns added pairwise, in two shuffle stages).
 [[nodiscard]] inline Lanes Sums(Lanes a, Lanes b, Lanes c, Lanes d) noexcept {
-  using namespace internal;
   // a0+a1 b0+b1 a2+a3 b2+b3, and the same of c, d
-  const Lanes ab = __builtin_shuffle(a, b, kEvenPairs) + __builtin_shuffle(a, b, kOddPairs);
-  const Lanes cd = __builtin_shuffle(c, d, kEvenPairs) + __builtin_shuffle(c, d, kOddPairs);
-  return __builtin_shuffle(ab, cd, kLowHalves) + __builtin_shuffle(ab, cd, kHighHalves);
+  const Lanes ab =
+      __builtin_shufflevector(a, b, 0, 4, 2, 6) + __builtin_shufflevector(a, b, 1, 5, 3, 7);
+  const Lanes cd =
+      __builtin_shufflevector(c, d, 0, 4, 2, 6) + __builtin_shufflevector(c, d, 1, 5, 3, 7);
+  return __builtin_shufflevector(ab, cd, 0, 1, 4, 5) + __builtin_shufflevector(ab, cd, 2, 3, 6, 7);
 }
 
 /// kLaneWidth consecutive doubles from `p` (no alignment needed).
