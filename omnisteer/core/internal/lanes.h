@@ -384,7 +384,7 @@ template <typename V>
   const V sin_value = odd ? c : s;
   const V cos_value = odd ? s : c;
   *sin_x = q >= 2 ? -sin_value : sin_value;
-  *cos_x = (q == 1) | (q == 2) ? -cos_value : cos_value;
+  *cos_x = ((q == 1) | (q == 2)) ? -cos_value : cos_value;
   if (Any(~in_range)) {
     for (int i = 0; i < kCount<V>; ++i) {
       if (!in_range[i]) {
