@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/sweep/variant_run.h"
 
 namespace omnisteer::sweep {
 namespace {
