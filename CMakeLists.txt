@@ -34,6 +34,17 @@ if(OMNISTEER_ROBOT_SIDE_ONLY)
   set(OMNISTEER_MPI OFF)
 endif()
 option(OMNISTEER_BROWSER_TESTS "Register the report's browser test (needs node, web/node_modules, chromium)" OFF)
+# The fuzz targets of fuzz/ (docs/fuzzing.md) as libFuzzer programs: Clang only, every target
+# compiled for coverage (-fsanitize=fuzzer-no-link), with OMNISTEER_SANITIZE; the `fuzz` preset.
+# Without it, a build with unit tests still replays the kept fuzz inputs through plain programs.
+option(OMNISTEER_FUZZ "Build the libFuzzer targets of fuzz/ (Clang)" OFF)
+if(OMNISTEER_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "OMNISTEER_FUZZ needs Clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                      "configure with the `fuzz` preset")
+endif()
+if(OMNISTEER_FUZZ AND OMNISTEER_ROBOT_SIDE_ONLY)
+  message(FATAL_ERROR "OMNISTEER_FUZZ needs the readers, which OMNISTEER_ROBOT_SIDE_ONLY leaves out")
+endif()
 # Unity build: each target's sources compiled in batches of up to eight files as one translation
 # unit, so that Eigen, GoogleTest, nlohmann-json and fmt are parsed once a batch instead of once
 # a file (each costs a file 2–4 s; CLI11 2.1, header-only, about 8 s in each command file). The
@@ -186,6 +197,9 @@ if(OMNISTEER_BUILD_PROGRAMS)
 endif()
 if(BUILD_TESTING AND OMNISTEER_INTEGRATION_TESTS)
   add_subdirectory(tests/integration)
+endif()
+if(OMNISTEER_FUZZ OR (BUILD_TESTING AND OMNISTEER_UNIT_TESTS AND NOT OMNISTEER_ROBOT_SIDE_ONLY))
+  add_subdirectory(fuzz)
 endif()
 if(BUILD_TESTING)
   if(OMNISTEER_BROWSER_TESTS)
