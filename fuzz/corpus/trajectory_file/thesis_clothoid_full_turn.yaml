@@ -1,0 +1,25 @@
+# Clothoid half circle with a special body rotation (thesis §4.4.5.2, Fig. 4.71-4.76): the path
+# of clothoid.yaml, with β per user point so that the body makes a full turn about its own
+# axis while it drives the curve (neither car nor robot mode).
+name: clothoid_full_turn
+description: "clothoid half circle, the body makes a full turn (thesis 4.4.5.2)"
+duration: 60
+plant_step: 0.001
+output_step: 0.005
+trajectory:
+  generator: clothoid_half_circle
+  speed_kmh: 30
+  radius: 40
+  clothoid_length: 20
+  body_turn: full
+controller:
+  period_s: 0.005
+  look_ahead_points: 80      # thesis 250 (docs/closed_loop.md, "Tuning")
+  epsilon: 0.1               # thesis 0.01
+  # the wheels flip at the ±135° stops: diagonal pairs one after the other (their yaw moments
+  # cancel), and the body-angle target's own rate fed forward (docs/closed_loop.md)
+  flips: {staggered: true, first_angle_deg: 100, last_angle_deg: 125}
+  body_angle_feed_forward: true
+  steering: {p: 20, U_s: 100}          # thesis 1, 0.409
+  wheel: {P_motion: 10, I_motion: 25}  # thesis 2, 0.5
+goal_tolerance: 0.1
