@@ -65,6 +65,8 @@ std::vector<PathPiece> WaypointPieces(const TrajectorySpec& spec, Diagnostics& d
   for (std::size_t j = 1; j < w.size(); ++j) {
     const Vector2& p1 = w[j - 1].position_W;
     const Vector2& p2 = w[j].position_W;
+    // (a NaN coordinate comes from a reader that has reported it already: no segment, silently)
+    if (!p1.allFinite() || !p2.allFinite()) continue;
     const Vector2 d = p2 - p1;
     if (d.norm() <= kCoincident) {
       AddProblem(diagnostics, spec.file, w[j].source, "",
@@ -103,6 +105,7 @@ std::vector<PathPiece> WaypointPieces(const TrajectorySpec& spec, Diagnostics& d
     const Vector2& q0 = w[first].position_W;
     const Vector2& q1 = w[first + 1].position_W;
     const Vector2& q2 = w[first + 2].position_W;
+    if (!q0.allFinite() || !q1.allFinite() || !q2.allFinite()) continue;  // reported (above)
     const std::optional<Circle> circle = CircleThroughPoints(q0, q1, q2);
     if (!circle) {
       AddProblem(diagnostics, spec.file, w[j].source, ".shape",

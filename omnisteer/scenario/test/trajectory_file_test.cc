@@ -209,6 +209,20 @@ TEST(TrajectoryFileTest, ArcIntoWaypointOneThroughCollinearPoints) {
       3, "waypoints[1].shape", "waypoints 0, 1 and 2 are collinear");
 }
 
+// A waypoint without a coordinate on an arc is the one problem of its missing key: the arc's
+// circle is not built through the unknown point (the internal check of ArcOnCircle aborted the
+// program on its NaN radius; a fuzzing finding, fuzz/regressions/trajectory_file/).
+TEST(TrajectoryFileTest, ArcThroughAWaypointWithoutACoordinate) {
+  ExpectOneProblem(
+      "waypoints:\n  - {x: 0, y: 0, v: 2}\n  - {x: 10, y: 10, v: 2}\n  - {x: 30, v: 2, shape: "
+      "arc}\n",
+      4, "waypoints[2].y", "missing");
+  ExpectOneProblem(
+      "waypoints:\n  - {x: 0, y: 0, v: 2}\n  - {x: 10, y: 10, v: 2, shape: arc}\n  - {y: 0, v: "
+      "2}\n",
+      4, "waypoints[2].x", "missing");
+}
+
 TEST(TrajectoryFileTest, CollinearArcNamesTheIndices) {
   ExpectOneProblem(
       "waypoints:\n  - {x: 0, y: 0, v: 1}\n  - {x: 5, y: 0, v: 1}\n"
