@@ -27,6 +27,9 @@ namespace {
 
 using NodePtr = std::shared_ptr<const Condition::Node>;
 
+// the deepest nesting of parentheses a condition may have
+constexpr int kMaxNesting = 100;
+
 struct Token {
   enum class Kind { kWord, kString, kOp, kOpen, kClose, kEnd } kind = Kind::kEnd;
   std::string text;
@@ -131,8 +134,17 @@ class Parser {
 
   NodePtr Comparison() {
     if (Peek().kind == Token::Kind::kOpen) {
+      // each level is a recursion of the parser: a bound instead of the end of the stack
+      if (depth_ == kMaxNesting) {
+        throw InputError("--until",
+                         "in \"" + text_ + "\" at character " + std::to_string(Peek().pos + 1) +
+                             ": found parentheses nested " + std::to_string(kMaxNesting + 1) +
+                             " deep, expected at most " + std::to_string(kMaxNesting));
+      }
       Take();
+      ++depth_;
       NodePtr n = Or();
+      --depth_;
       if (Peek().kind != Token::Kind::kClose) Fail(Peek(), "')'");
       Take();
       return n;
@@ -198,6 +210,7 @@ class Parser {
   std::vector<std::string>* names_;
   std::vector<Token> tokens_;
   std::size_t at_ = 0;
+  int depth_ = 0;  // parentheses open at the current token
 };
 
 bool Compare(double a, Op op, double b) {

@@ -95,5 +95,19 @@ TEST(ConditionTest, BadExpressionsAreClearInputErrors) {
   EXPECT_NE(ErrorOf("a > 1 # b").find("unexpected character '#'"), std::string::npos);
 }
 
+// Parentheses nest up to 100 deep; deeper is an input error at the 101st '(' (each level was a
+// recursion of the parser, and 100 000 of them overflowed the stack).
+TEST(ConditionTest, ParenthesesNestAtMostAHundredDeep) {
+  const auto nested = [](int depth) {
+    return std::string(static_cast<std::size_t>(depth), '(') + "cones_hit > 0" +
+           std::string(static_cast<std::size_t>(depth), ')');
+  };
+  EXPECT_FALSE(Condition::Parse(nested(100)).Evaluate(kRun));
+  EXPECT_NE(ErrorOf(nested(101))
+                .find("at character 101: found parentheses nested 101 deep, expected at most 100"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(nested(100000)).find("expected at most 100"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace omnisteer::sweep
