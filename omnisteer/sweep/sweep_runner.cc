@@ -174,7 +174,7 @@ void Progress::End(long long done_now, long long failed) {
 // --- SweepSession ---
 
 SweepSession::SweepSession(const SweepSpec& spec, fs::path dir, const SweepOptions& options)
-    : spec_(spec), dir_(std::move(dir)), options_(options) {
+    : dir_(std::move(dir)), options_(options) {
   if (!spec.variations.empty()) {
     std::vector<Problem> problems = CheckVariationKeys(spec);
     if (!problems.empty()) throw InputError(std::move(problems));

@@ -151,7 +151,6 @@ class SweepSession {
 
  private:
   void WriteTableLocked();
-  const SweepSpec& spec_;
   std::filesystem::path dir_;
   SweepOptions options_;
   std::vector<std::string> columns_;
