@@ -12,7 +12,8 @@
 ///     lateral_acceleration_limit_g: 0.5   # optional, default 0.5
 ///     speed_kmh: 30            # …and the generator's keys below, each optional
 /// @endcode
-/// Generator keys (defaults in generators.h; lengths in m, speeds in km/h, angles in degrees):
+/// Generator keys (defaults in generators.h; lengths in m, speeds in km/h (at most 360, i.e.
+/// 100 m/s), angles in degrees):
 /// - straight: length, speed_kmh, start_speed_kmh, end_speed_kmh, accelerate_distance,
 ///   brake_distance, heading_deg
 /// - acceleration_braking: speed_kmh, acceleration_g, deceleration_g, cruise_length

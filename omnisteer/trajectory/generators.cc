@@ -11,7 +11,8 @@ namespace omnisteer {
 
 namespace {
 
-constexpr double kKmh = 3.6;  // m/s → km/h
+constexpr double kKmh = 3.6;         // m/s → km/h
+constexpr double kMaxSpeed = 100.0;  // [m/s], as a user point's v (trajectory_file.h)
 
 // collects "trajectory.KEY: found …, expected …"
 class Checker {
@@ -26,6 +27,14 @@ class Checker {
   }
   void NonNegative(const std::string& key, double value, double scale = 1.0) {
     Require(std::isfinite(value) && value >= 0.0, key, value * scale, ">= 0");
+  }
+  // a speed [m/s], given in km/h: at most 100 m/s (360 km/h), the bound of a user point's v in
+  // a trajectory file (a generator at 78746 km/h made a 162 633 km straight of 3 million rows)
+  void Speed(const std::string& key, double value, bool zero_allowed) {
+    const bool low = zero_allowed ? value >= 0.0 : value > 0.0;
+    Require(std::isfinite(value) && low && value <= kMaxSpeed, key, value * kKmh,
+            std::string(zero_allowed ? ">= 0" : "> 0") + " and <= " +
+                FormatNumber(kMaxSpeed * kKmh) + " (" + FormatNumber(kMaxSpeed) + " m/s)");
   }
   void Text(const std::string& key, const std::string& message) {
     problems_.push_back("trajectory." + key + ": " + message);
@@ -142,9 +151,9 @@ UnitLaneChange UnitShape(double theta, double q) {
 std::vector<std::string> Validate(const StraightSpec& spec) {
   Checker c;
   c.Positive("length", spec.length);
-  c.Positive("speed_kmh", spec.speed, kKmh);
-  c.NonNegative("start_speed_kmh", spec.start_speed, kKmh);
-  c.NonNegative("end_speed_kmh", spec.end_speed, kKmh);
+  c.Speed("speed_kmh", spec.speed, false);
+  c.Speed("start_speed_kmh", spec.start_speed, true);
+  c.Speed("end_speed_kmh", spec.end_speed, true);
   c.NonNegative("accelerate_distance", spec.accelerate_distance);
   c.NonNegative("brake_distance", spec.brake_distance);
   c.Require(std::isfinite(spec.heading), "heading_deg", RadToDeg(spec.heading), "a finite angle");
@@ -168,7 +177,7 @@ TrajectorySpec GenerateStraight(const StraightSpec& spec) {
 
 std::vector<std::string> Validate(const AccelerationBrakingSpec& spec) {
   Checker c;
-  c.Positive("speed_kmh", spec.speed, kKmh);
+  c.Speed("speed_kmh", spec.speed, false);
   c.Positive("acceleration_g", spec.acceleration, 1.0 / kGravity);
   c.Positive("deceleration_g", spec.deceleration, 1.0 / kGravity);
   c.NonNegative("cruise_length", spec.cruise_length);
@@ -192,7 +201,7 @@ TrajectorySpec GenerateAccelerationBraking(const AccelerationBrakingSpec& spec) 
 
 std::vector<std::string> Validate(const MuSplitBrakingSpec& spec) {
   Checker c;
-  c.Positive("speed_kmh", spec.speed, kKmh);
+  c.Speed("speed_kmh", spec.speed, false);
   c.Positive("acceleration_g", spec.acceleration, 1.0 / kGravity);
   c.Positive("deceleration_g", spec.deceleration, 1.0 / kGravity);
   c.NonNegative("cruise_length", spec.cruise_length);
@@ -224,7 +233,7 @@ std::vector<std::string> Validate(const CornerSpec& spec) {
   Checker c;
   c.Positive("leg_length", spec.leg_length);
   c.Positive("second_leg_length", spec.second_leg_length);
-  c.Positive("speed_kmh", spec.speed, kKmh);
+  c.Speed("speed_kmh", spec.speed, false);
   c.Positive("accelerate_distance", spec.accelerate_distance);
   c.Positive("brake_distance", spec.brake_distance);
   const bool cut = spec.replacement != CornerReplacement::kNone;
@@ -298,7 +307,7 @@ TrajectorySpec GenerateCorner(const CornerSpec& spec) {
 
 std::vector<std::string> Validate(const ClothoidHalfCircleSpec& spec) {
   Checker c;
-  c.Positive("speed_kmh", spec.speed, kKmh);
+  c.Speed("speed_kmh", spec.speed, false);
   c.Positive("radius", spec.radius);
   c.NonNegative("clothoid_length", spec.clothoid_length);
   if (std::isfinite(spec.radius) && spec.radius > 0.0 &&
@@ -310,8 +319,8 @@ std::vector<std::string> Validate(const ClothoidHalfCircleSpec& spec) {
   }
   c.NonNegative("entry_length", spec.entry_length);
   c.NonNegative("exit_length", spec.exit_length);
-  c.NonNegative("start_speed_kmh", spec.start_speed, kKmh);
-  c.NonNegative("end_speed_kmh", spec.end_speed, kKmh);
+  c.Speed("start_speed_kmh", spec.start_speed, true);
+  c.Speed("end_speed_kmh", spec.end_speed, true);
   if (spec.speed_change != CurveSpeedChange::kConstant) {
     c.Require(std::isfinite(spec.speed_change_amount) && spec.speed_change_amount > 0.0 &&
                   spec.speed_change_amount < spec.speed,
@@ -373,9 +382,9 @@ TrajectorySpec GenerateClothoidHalfCircle(const ClothoidHalfCircleSpec& spec) {
 
 std::vector<std::string> Validate(const SCurveSpec& spec) {
   Checker c;
-  c.Positive("speed_kmh", spec.speed, kKmh);
-  c.NonNegative("start_speed_kmh", spec.start_speed, kKmh);
-  c.NonNegative("end_speed_kmh", spec.end_speed, kKmh);
+  c.Speed("speed_kmh", spec.speed, false);
+  c.Speed("start_speed_kmh", spec.start_speed, true);
+  c.Speed("end_speed_kmh", spec.end_speed, true);
   c.NonNegative("entry_length", spec.entry_length);
   c.NonNegative("between_length", spec.between_length);
   c.NonNegative("exit_length", spec.exit_length);
@@ -433,9 +442,9 @@ std::vector<PieceSpec> LaneChangePieces(double dx, double dy, double transition_
 std::vector<std::string> Validate(const Iso3888Spec& spec) {
   Checker c;
   c.Positive("vehicle_width", spec.vehicle_width);
-  c.Positive("speed_kmh", spec.speed, kKmh);
-  c.NonNegative("start_speed_kmh", spec.start_speed, kKmh);
-  c.NonNegative("end_speed_kmh", spec.end_speed, kKmh);
+  c.Speed("speed_kmh", spec.speed, false);
+  c.Speed("start_speed_kmh", spec.start_speed, true);
+  c.Speed("end_speed_kmh", spec.end_speed, true);
   c.NonNegative("entry_length", spec.entry_length);
   c.NonNegative("exit_length", spec.exit_length);
   for (std::size_t i = 0; i < spec.section_lengths.size(); ++i) {

@@ -132,7 +132,7 @@ TEST(TrajectoryGeneratorFileTest, ReportsEveryProblemOfAGeneratorAtOnce) {
   const Problem* speed = Find(p, "trajectory.speed_kmh");
   ASSERT_NE(speed, nullptr);
   EXPECT_EQ(speed->line, 3);
-  EXPECT_EQ(speed->message, "found -50, expected > 0");
+  EXPECT_EQ(speed->message, "found -50, expected > 0 and <= 360 (100 m/s)");
   const Problem* radius = Find(p, "trajectory.radius");
   ASSERT_NE(radius, nullptr);
   EXPECT_EQ(radius->line, 4);

@@ -448,5 +448,22 @@ TEST(GeneratorStraightTest, ValidateNamesTheKeys) {
   EXPECT_TRUE(Contains(Validate(a), "trajectory.deceleration_g: found 0, expected > 0"));
 }
 
+// A generator's speeds are at most 100 m/s (360 km/h), as a user point's v in a trajectory file
+// (a fuzzing input: mu_split_braking at 78746 km/h built a 162 633 km straight of 3 million rows).
+TEST(GeneratorStraightTest, SpeedsAreAtMostAHundredMetresASecond) {
+  MuSplitBrakingSpec mu;
+  mu.speed = 78746.0 / 3.6;
+  EXPECT_TRUE(Contains(Validate(mu),
+                       "trajectory.speed_kmh: found 78746, expected > 0 and <= 360 "
+                       "(100 m/s)"));
+  EXPECT_THROW((void)GenerateMuSplitBraking(mu), InputError);
+  StraightSpec straight;
+  straight.speed = 100.0;
+  straight.end_speed = 100.5;
+  const std::vector<std::string> p = Validate(straight);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_TRUE(Contains(p, "trajectory.end_speed_kmh: found 361.8, expected >= 0 and <= 360"));
+}
+
 }  // namespace
 }  // namespace omnisteer
