@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Always-on internal invariant checks (STYLE.md "Errors", first level).
+/// Always-on internal invariant checks (docs/conventions.md, "Errors and exit codes": the
+/// internal invariants).
 ///
 /// `OMNISTEER_CHECK(cond)` aborts with the condition text, file and line when an
 /// internal invariant is broken. It is never used on user input: user input is

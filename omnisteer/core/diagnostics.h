@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Problems found in user input, collected all at once (STYLE.md "Errors").
+/// Problems found in user input, collected all at once (docs/conventions.md, "Errors and
+/// exit codes").
 ///
 /// A `Validate`/`Read` function appends one `Problem` per defect to a
 /// `Diagnostics` and throws `InputError` at the end when any was found, so the

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Reading YAML input with every problem collected (STYLE.md "Errors").
+/// Reading YAML input with every problem collected (docs/conventions.md, "Errors
+/// and exit codes").
 ///
 /// A `YamlReader` wraps one parsed file. Its getters never throw on bad
 /// content: they record a `Problem` (file, line, column, key path, what was found

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The run loop of an open-loop scenario: a plain fixed-step loop in integer ticks of the plant
-/// period (STYLE.md "A plain fixed-step loop").
+/// period.
 ///
 /// Per tick k (t = k·plant_step):
 ///   rig    = StepOpenLoop(rig_params, t, state)          // torques held over the step
