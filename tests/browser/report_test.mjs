@@ -162,6 +162,15 @@ function readResults(file) {
   const lines = fs.readFileSync(path.join(bad, 'timeseries.csv'), 'utf8').split('\n');
   lines[5] = lines[5].replace(/^([^,]*),([^,]*)/, '$1,12..5');
   fs.writeFileSync(path.join(bad, 'timeseries.csv'), lines.join('\n'));
+  // an edited file is not the run's any more: summary.json lists its size and hash
+  const edited = omnisteer(['report', bad], 2);
+  check(/timeseries\.csv: \d+ bytes .*but summary\.json of run \S+ lists/.test(edited.output),
+    'an edited time series is refused as another run\'s: ' + edited.output);
+  // without the list (a folder written by hand or by an earlier version) the reader says where
+  const summaryPath = path.join(bad, 'summary.json');
+  const summary = JSON.parse(fs.readFileSync(summaryPath, 'utf8'));
+  delete summary.files;
+  fs.writeFileSync(summaryPath, JSON.stringify(summary, null, 2));
   const b = omnisteer(['report', bad], 2);
   check(/timeseries\.csv:6:\d+: .*'12\.\.5' is not a number/.test(b.output),
     'a bad number names file, line and column: ' + b.output);
