@@ -385,20 +385,7 @@ std::vector<std::string> TableHeader(const SweepSpec& spec,
 
 std::vector<std::string> RecordCells(const nlohmann::json& record, const SweepSpec& spec,
                                      const std::vector<std::string>& summary_columns) {
-  std::vector<std::string> cells{CellOf(record.at("run_id"))};
-  const nlohmann::json& variant = record.at("variant");
-  for (const Variation& v : spec.variations) {
-    cells.push_back(variant.contains(v.key) ? CellOf(variant[v.key]) : std::string());
-  }
-  cells.push_back(CellOf(record.at("status")));
-  cells.push_back(CellOf(record.at("reason")));
-  cells.push_back(CellOf(record.at("seed")));
-  nlohmann::json flat = nlohmann::json::object();
-  if (record.at("summary").is_object()) Flatten(record.at("summary"), "", flat, nullptr);
-  for (const std::string& c : summary_columns) {
-    cells.push_back(flat.contains(c) ? CellOf(flat[c]) : std::string());
-  }
-  return cells;
+  return RecordCellsForHeader(record, TableHeader(spec, summary_columns));
 }
 
 std::vector<std::string> RecordCellsForHeader(const nlohmann::json& record,

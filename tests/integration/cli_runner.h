@@ -19,8 +19,9 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-inline Result RunCli(const std::string& args) {
-  const std::string cmd = std::string(OMNISTEER_CLI) + " " + args + " 2>&1";
+// `shell` runs before the tool in the same shell (e.g. limits: "ulimit -f 32; exec ").
+inline Result RunCli(const std::string& args, const std::string& shell = "") {
+  const std::string cmd = shell + std::string(OMNISTEER_CLI) + " " + args + " 2>&1";
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;

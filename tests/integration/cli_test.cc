@@ -897,17 +897,7 @@ TEST(FeasibilityCliTest, ValidateFortyMetresPerSecondChecksTheScenariosVehicle) 
 // The tool under a file-size limit of 16 KiB (RLIMIT_FSIZE; SIGXFSZ ignored, so a write past it
 // fails with EFBIG as on a full disk): a file beyond 16 KiB cannot be written.
 Result RunCliWithSmallFiles(const std::string& args) {
-  const std::string cmd = "trap '' XFSZ; ulimit -f 32; exec " + std::string(OMNISTEER_CLI) + " " +
-                          args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return RunCli(args, "trap '' XFSZ; ulimit -f 32; exec ");
 }
 
 // Output that cannot be written is exit 4 from every command, with the first failure's file
