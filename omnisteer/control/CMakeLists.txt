@@ -2,7 +2,7 @@
 # monitors). It runs on a robot: it depends on tracking, actuators, kinematics and trajectory,
 # never on plant or sim.
 omnisteer_add_module(control
-  SOURCES motion_controller.cc
+  SOURCES motion_controller.cc drive_allocation.cc
   DEPS omnisteer::tracking omnisteer::actuators omnisteer::kinematics omnisteer::trajectory
        omnisteer::core)
 omnisteer_add_test(control_test

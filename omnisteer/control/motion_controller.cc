@@ -93,6 +93,20 @@ void StaggerFlips(const MotionControllerModel& model, const MotionControllerStat
   }
 }
 
+// the CoG acceleration in B: the measured velocity's rate through the first-order filter
+// drive.acceleration_filter (zero on the first step)
+Vector2 EstimateAcceleration(const MotionControllerParams& p, const RobotMeasurement& m,
+                             double dt, MotionControllerState* state) noexcept {
+  Vector2 rate = Vector2::Zero();
+  if (state->has_last_velocity && dt > 0.0) rate = (m.velocity_W - state->last_velocity_W) / dt;
+  state->last_velocity_W = m.velocity_W;
+  state->has_last_velocity = true;
+  const Pt1Params filter{p.drive.acceleration_filter};
+  const double ax = Step(filter, rate.x(), dt, &state->acceleration_filter[0]);
+  const double ay = Step(filter, rate.y(), dt, &state->acceleration_filter[1]);
+  return Rotate(Vector2(ax, ay), -m.pose_W.theta);
+}
+
 }  // namespace
 
 const char* MonitorName(Monitor monitor) noexcept {
@@ -151,6 +165,7 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
   so.period = params.period > 0.0 ? params.period : so.period;
   Append(&problems, omnisteer::Validate(so));
   Append(&problems, omnisteer::Validate(params.wheel));
+  Append(&problems, Validate(params.drive));
   WheelObserverParams wo = params.wheel_observer;
   wo.period = params.period > 0.0 ? params.period : wo.period;
   Append(&problems, omnisteer::Validate(wo));
@@ -368,14 +383,16 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     state->mode = ControlMode::kStopped;
   }
 
+  // the targets of every wheel first: the drive allocation needs them all
+  std::array<double, kMaxControlWheels> target_rate_of{};
+  std::array<bool, kMaxControlWheels> out_of_range_of{};
   for (std::size_t i = 0; i < n; ++i) {
     WheelControlState& w = state->wheels[i];
     WheelDiagnostics& d = out.wheels[i];
     const double delta = measurement.steer_angle[i];
-    const double omega = measurement.wheel_speed[i];
 
     // targets: PT1 on the IK angle while tracking; frozen angle and a speed ramp while stopping
-    double target_rate = 0.0;
+    double& target_rate = target_rate_of[i];
     if (state->mode == ControlMode::kTracking) {
       // an IK flip (a jump of the target by more than 90°) starts a re-orientation
       if (IsFlip(ik[i])) {
@@ -390,8 +407,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
       }
       const bool out_of_range = ik[i].unreachable || ik[i].steer_angle < p.layout.min_steer_angle ||
                                 ik[i].steer_angle > p.layout.max_steer_angle;
-      Monitor1(state, t, Monitor::kSteeringRange, static_cast<int>(i), out_of_range,
-               ik[i].steer_angle, true, &out);
+      out_of_range_of[i] = out_of_range;
     } else if (state->mode == ControlMode::kStopping) {
       w.speed_target =
           TowardsZero(w.speed_target, p.monitors.stop_deceleration / p.layout.wheel_radius * dt);
@@ -401,6 +417,61 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     d.steer_target = w.steer_target;
     d.steer_target_rate = target_rate;
     d.speed_target = w.speed_target;
+
+  }
+
+  // wheel speed: observers, then the PI loops, each on its own or allocated by load
+  std::array<WheelObserverOutput, kMaxControlWheels> wo{};
+  std::array<WheelSpeedControllerOutput, kMaxControlWheels> wc{};
+  for (std::size_t i = 0; i < n; ++i) {
+    WheelControlState& w = state->wheels[i];
+    wo[i] = Step(model.wheel_observer, {measurement.wheel_speed[i], w.drive_torque}, dt,
+                 &w.wheel_observer);
+  }
+  if (p.drive.mode == DriveAllocation::kPerWheel) {
+    for (std::size_t i = 0; i < n; ++i) {
+      WheelControlState& w = state->wheels[i];
+      wc[i] = Step(p.wheel, {w.speed_target, measurement.wheel_speed[i], wo[i].restoring_torque},
+                   dt, &w.wheel);
+    }
+  } else {
+    const Vector2 acceleration_B = EstimateAcceleration(p, measurement, dt, state);
+    std::array<double, kMaxControlWheels> loads{};
+    std::array<WheelSpeedControllerInput, kMaxControlWheels> inputs{};
+    std::array<WheelSpeedControllerState, kMaxControlWheels> states{};
+    const std::span<const Vector2> positions(p.layout.positions_B.data(), n);
+    EstimateWheelLoads(p.drive, positions, acceleration_B, std::span<double>(loads.data(), n));
+    for (std::size_t i = 0; i < n; ++i) {
+      inputs[i] = {state->wheels[i].speed_target, measurement.wheel_speed[i],
+                   wo[i].restoring_torque};
+      states[i] = state->wheels[i].wheel;
+      out.wheels[i].load_estimate = loads[i];
+    }
+    // the motion asked for (the last one while stopping)
+    const Twist2& twist = out.twist_B;
+    const Eigen::Vector3d asked(twist.vx, twist.vy, twist.omega * DriveLength(positions));
+    if (state->mode == ControlMode::kTracking && asked.norm() > 1e-3) {
+      state->drive_direction = asked.normalized();
+    }
+    StepAllocatedWheels(p.wheel, positions,
+                        std::span<const double>(measurement.steer_angle.data(), n),
+                        std::span<const double>(loads.data(), n), state->drive_direction, p.drive.slip,
+                        std::span<const WheelSpeedControllerInput>(inputs.data(), n), dt,
+                        std::span<WheelSpeedControllerState>(states.data(), n),
+                        std::span<WheelSpeedControllerOutput>(wc.data(), n));
+    for (std::size_t i = 0; i < n; ++i) state->wheels[i].wheel = states[i];
+  }
+
+  for (std::size_t i = 0; i < n; ++i) {
+    WheelControlState& w = state->wheels[i];
+    WheelDiagnostics& d = out.wheels[i];
+    const double delta = measurement.steer_angle[i];
+    const double omega = measurement.wheel_speed[i];
+    const double target_rate = target_rate_of[i];
+    if (state->mode == ControlMode::kTracking) {
+      Monitor1(state, t, Monitor::kSteeringRange, static_cast<int>(i), out_of_range_of[i],
+               ik[i].steer_angle, true, &out);
+    }
 
     // steering: observer on the torque held over the last period, then the sliding mode
     const SteeringObserverOutput so =
@@ -419,16 +490,11 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     d.sigma = sc.sigma;
     d.steer_saturated = sc.saturated;
 
-    // wheel speed: observer, then the PI
-    const WheelObserverOutput wo =
-        Step(model.wheel_observer, {omega, w.drive_torque}, dt, &w.wheel_observer);
-    const WheelSpeedControllerOutput wc =
-        Step(p.wheel, {w.speed_target, omega, wo.restoring_torque}, dt, &w.wheel);
-    d.drive_restoring_torque = wo.restoring_torque;
-    d.drive_saturated = wc.saturated;
+    d.drive_restoring_torque = wo[i].restoring_torque;
+    d.drive_saturated = wc[i].saturated;
 
     double steer_torque = sc.torque;
-    double drive_torque = wc.torque;
+    double drive_torque = wc[i].torque;
     double brake_torque = 0.0;
     if (state->mode == ControlMode::kStopped || state->mode == ControlMode::kArrived) {
       drive_torque = 0.0;
@@ -467,10 +533,10 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     Monitor1(state, t, Monitor::kSteeringTorqueSaturation, static_cast<int>(i),
              sc.saturated && w.saturation_time >= p.monitors.steering_saturation_time - 1e-12,
              sc.unsaturated_torque, true, &out);
-    Monitor1(state, t, Monitor::kDriveTorqueSaturation, static_cast<int>(i), wc.saturation_warning,
-             wc.unsaturated_torque, false, &out);
+    Monitor1(state, t, Monitor::kDriveTorqueSaturation, static_cast<int>(i), wc[i].saturation_warning,
+             wc[i].unsaturated_torque, false, &out);
     const double speed_error =
-        Step(p.current_rotation_filter, wc.speed_error, dt, &w.rotation_monitor_filter);
+        Step(p.current_rotation_filter, wc[i].speed_error, dt, &w.rotation_monitor_filter);
     Monitor1(state, t, Monitor::kWheelSpeedError, static_cast<int>(i),
              std::abs(speed_error) > p.wheel.max_speed_error, speed_error, false, &out);
 

@@ -97,6 +97,7 @@
 #include "omnisteer/actuators/steering_observer.h"
 #include "omnisteer/actuators/wheel_observer.h"
 #include "omnisteer/actuators/wheel_speed_controller.h"
+#include "omnisteer/control/drive_allocation.h"
 #include "omnisteer/core/pt1.h"
 #include "omnisteer/geometry/pose.h"
 #include "omnisteer/kinematics/inverse_kinematics.h"
@@ -254,6 +255,7 @@ struct MotionControllerParams {
   SteeringObserverParams steering_observer;
   WheelSpeedControllerParams wheel;
   WheelObserverParams wheel_observer;
+  DriveAllocationParams drive;  ///< how the drive torques are split (drive_allocation.h)
   MonitorParams monitors;
   FlipParams flips;
 };
@@ -313,6 +315,12 @@ struct MotionControllerState {
   double pose_age = 0.0;  ///< time since the pose stamp last changed [s]
   double drive_power_in = 0.0;      ///< P₊ through the circulating-energy window [W]
   double circulating_power = 0.0;   ///< min(P₊, P₋) through the same window [W]
+  /// the drive allocation's acceleration estimate: the last measured velocity and the filters
+  Vector2 last_velocity_W = Vector2::Zero();
+  bool has_last_velocity = false;
+  std::array<Pt1State, 2> acceleration_filter{};
+  /// the direction of the last motion asked, (v_x, v_y, Ω·ℓ) in B, normalised; 0: none yet
+  Eigen::Vector3d drive_direction = Eigen::Vector3d::Zero();
   /// active monitors, one bit per (monitor, wheel + 1) for edge detection
   std::array<unsigned, kMonitorCount> active{};
   MonitorLog log;
@@ -325,6 +333,7 @@ struct WheelDiagnostics {
   double speed_target = 0.0;            ///< wheel-rate target [rad/s]
   double steer_restoring_torque = 0.0;  ///< M̂_r,δ [N m]
   double drive_restoring_torque = 0.0;  ///< M̂_r,ω [N m]
+  double load_estimate = 0.0;           ///< the drive allocation's normal load F̂_z [N]
   double sigma = 0.0;                   ///< σ of the steering law [rad/s]
   bool steer_saturated = false;
   bool drive_saturated = false;

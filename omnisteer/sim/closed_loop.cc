@@ -307,6 +307,9 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
   deflection /= static_cast<double>(std::max<std::size_t>(1, setup.vehicle.wheels.size()));
   c.layout.wheel_radius = plant::EffectiveRollingRadius(setup.vehicle, deflection);
   c.wheel.gear_ratio = setup.vehicle.motor.gear_ratio;
+  c.drive.mass = setup.vehicle.mass;
+  c.drive.cog_height = setup.vehicle.cog_height;
+  c.drive.gravity = setup.vehicle.gravity;
   c.monitors.motor_top_wheel_speed = setup.vehicle.motor.max_wheel_speed;
   c.monitors.motor_regenerative = setup.vehicle.motor.regenerative;
   setup.controller = control::MakeMotionController(c);

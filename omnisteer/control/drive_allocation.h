@@ -1,0 +1,125 @@
+#pragma once
+/// @file
+/// Drive-torque allocation: how the body's drive-force demand is split among the wheels
+/// (docs/closed_loop.md, "How the drive torques are split"). Not in the thesis, whose four
+/// wheel-speed loops (§4.3.5.3) each hold their own speed.
+///
+/// Why. Four wheels on one rigid body show in their speeds only the wrench their tyre forces
+/// make together. A torque pattern that makes no body wrench — the front wheels braking while
+/// the rear ones drive, or the diagonal pattern — changes no wheel speed beyond the slip it
+/// costs, so four per-wheel PI loops with observer feed-forward (eq. 4.42–4.45) neither see nor
+/// control it: each observer estimates its own tyre's torque, the commands follow the
+/// estimates, and the split drifts wherever the spin-up left it. Energy then flows from the
+/// driving motors into the braking ones.
+///
+/// What. Per wheel i with heading δ_i (the measured steering angle; positive Ω rolls along
+/// u_i = (cos δ_i, sin δ_i)) at r_i = (x_i, y_i) from the CoG, a drive torque τ_i makes the
+/// force τ_i/R along u_i. The body wrench of the torques is, up to 1/R,
+///   G·τ,   G = [cos δ_i; sin δ_i; (x_i·sin δ_i − y_i·cos δ_i)/ℓ]  (3 × n),
+/// with ℓ the RMS wheel distance from the CoG, so that the three rows are alike in size. With
+/// weights W = diag(w_i), w_i the wheel's estimated normal load, the projection
+///   Π·τ = W·Gᵀ·(G·W·Gᵀ)⁺·G·τ
+/// is the torque vector of least Σ τ_i²/w_i that makes the same wrench as τ: Π keeps what τ
+/// asks of the body and splits it by load, and it drops every pattern that makes no wrench.
+/// (G·W·Gᵀ)⁺ is taken on the eigen-directions of G·W·Gᵀ: a direction whose eigenvalue is above
+/// 0.2 of the largest is kept, one below 0.05 is dropped, and one in between is kept in part,
+/// smoothly (a wrench the wheels' headings can make only by fighting — the lateral force of
+/// four almost parallel wheels — is left to the steering).
+///
+/// The wheel-speed loops (eq. 4.43–4.45) then read, per wheel,
+///   τ_i = sat(J·P·e_i + [Π·(J·u + M̂_r)]_i),   e_i = ω_t,i − ω_i,
+///   u ← Π·(u + dt·(I·e + a_w·ΔM)),            ΔM = Π·(τ − τ_unsat),
+/// so the proportional part still holds each wheel's speed and limits its slip, while the
+/// integral parts and the observers' restoring torques — the common, steady drive force — are
+/// split by load; the integral parts keep no pattern that makes no wrench. A torque beyond a
+/// motor's limit is given, in the same way, to the wheels below theirs (one pass).
+///
+/// Loads. The quasi-static loads are the least-norm solution of Σ F_z,i = m·g,
+/// Σ F_z,i·x_i = −m·h·a_x, Σ F_z,i·y_i = −m·h·a_y (load transfer by the body acceleration a_B,
+/// CoG height h), each at least min_load_share of the static m·g/n. a_B is the measured CoG
+/// velocity's rate through a first-order filter (acceleration_filter_s), rotated into B.
+///
+/// Scenario keys (prefix `controller.drive`): allocation (`load`, default, or `per_wheel`: the
+/// thesis's four independent loops), acceleration_filter_s, min_load_share. Mass and CoG height
+/// come from the vehicle.
+///
+/// Every function here is `noexcept`, allocation-free and deterministic.
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "omnisteer/actuators/wheel_speed_controller.h"
+#include "omnisteer/geometry/pose.h"
+
+namespace omnisteer::control {
+
+/// How the drive torques are split (see the file comment).
+enum class DriveAllocation {
+  kPerWheel,  ///< the thesis: four independent speed loops
+  kLoad,      ///< the body's demand split by load (default)
+};
+
+/// The slip band of a wheel's own speed loop: a wheel's speed error beyond what the body's
+/// motion explains is corrected by its own proportional part only beyond
+/// band·|ω_t| + band_min (a wheel spinning or locking); inside it the wheel rolls freely.
+struct SlipBand {
+  double band = 0.05;     ///< share of the target wheel speed [-]
+  double band_min = 1.0;  ///< at standstill [rad/s]
+};
+
+/// Parameters of the allocation.
+struct DriveAllocationParams {
+  DriveAllocation mode = DriveAllocation::kLoad;
+  double mass = 296.09;              ///< m [kg]; the closed loop takes the vehicle's
+  double cog_height = 0.2536;        ///< h [m]; the closed loop takes the vehicle's
+  double gravity = 9.80665;          ///< g [m/s²]
+  double acceleration_filter = 0.05;  ///< time constant on the measured acceleration [s]
+  double min_load_share = 0.05;      ///< floor of a load estimate, share of m·g/n [-]
+  SlipBand slip;
+};
+
+/// Least-norm quasi-static wheel loads [N] for the body acceleration a_B [m/s², B] (see the
+/// file comment); `loads` has one entry per position.
+void EstimateWheelLoads(const DriveAllocationParams& params, std::span<const Vector2> positions_B,
+                        const Vector2& acceleration_B, std::span<double> loads) noexcept;
+
+/// ℓ: the RMS distance of the wheels from the CoG [m] (1 without wheels).
+[[nodiscard]] double DriveLength(std::span<const Vector2> positions_B) noexcept;
+
+/// The projection Π of the file comment for the given headings and weights (n ≤ 16).
+class DriveProjection {
+ public:
+  /// With a non-zero `direction` d (a twist (v_x, v_y, Ω·ℓ) in B), Π keeps only the wrench
+  /// component along d: Π·x = W·Gᵀ·d·(dᵀ·G·W·Gᵀ·d)⁻¹·dᵀ·G·x.
+  DriveProjection(std::span<const Vector2> positions_B, std::span<const double> headings,
+                  std::span<const double> weights,
+                  const Eigen::Vector3d& direction = Eigen::Vector3d::Zero()) noexcept;
+  /// x ← Π·x (x has one entry per wheel).
+  void Apply(std::span<double> x) const noexcept;
+  /// The body wrench G·x: force along B x and y, and the yaw moment over ℓ (see above).
+  [[nodiscard]] Eigen::Vector3d Wrench(std::span<const double> x) const noexcept;
+
+ private:
+  static constexpr std::size_t kMax = 16;
+  std::size_t n_ = 0;
+  double g_[3][kMax] = {};
+  double w_[kMax] = {};
+  Eigen::Matrix3d pinv_ = Eigen::Matrix3d::Zero();  ///< (G·W·Gᵀ)⁺, smoothly truncated
+};
+
+/// One step of the n wheel-speed loops with load allocation (see the file comment): the same
+/// inputs, outputs and flags as n calls of the wheel-speed controller's Step.
+void StepAllocatedWheels(const WheelSpeedControllerParams& params,
+                         std::span<const Vector2> positions_B, std::span<const double> headings,
+                         std::span<const double> loads, const Eigen::Vector3d& direction,
+                         const SlipBand& slip,
+                         std::span<const WheelSpeedControllerInput> inputs, double dt,
+                         std::span<WheelSpeedControllerState> states,
+                         std::span<WheelSpeedControllerOutput> outputs) noexcept;
+
+/// Problems of `params`, each "controller.drive.key: found …, expected …".
+[[nodiscard]] std::vector<std::string> Validate(const DriveAllocationParams& params);
+
+}  // namespace omnisteer::control
