@@ -110,7 +110,7 @@ void DriveProjection::Apply(std::span<double> x) const noexcept {
 void StepAllocatedWheels(const WheelSpeedControllerParams& params,
                          std::span<const Vector2> positions_B, std::span<const double> headings,
                          std::span<const double> loads, const Eigen::Vector3d& direction,
-                         const SlipBand& slip,
+                         const SlipBand& slip, std::span<const bool> own,
                          std::span<const WheelSpeedControllerInput> inputs, double dt,
                          std::span<WheelSpeedControllerState> states,
                          std::span<WheelSpeedControllerOutput> outputs) noexcept {
@@ -119,11 +119,16 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
   const double max_torque = params.gear_ratio * params.motor_max_torque;
   const double min_torque = params.gear_ratio * params.motor_min_torque;
   const double j = params.inertia;
-  const DriveProjection projection(positions_B.first(n), headings.first(n), loads.first(n),
-                                   direction);
+  // a wheel on its own loop takes no part in the allocation
+  double weights[kMax] = {};
+  double ones[kMax] = {};
+  for (std::size_t i = 0; i < n; ++i) {
+    weights[i] = own[i] ? 0.0 : loads[i];
+    ones[i] = own[i] ? 0.0 : 1.0;
+  }
+  const DriveProjection projection(positions_B.first(n), headings.first(n),
+                                   std::span<const double>(weights, n), direction);
   // the speed errors a rigid body motion along the same wrench explains (equal weights)
-  double ones[kMax];
-  std::fill(ones, ones + kMax, 1.0);
   const DriveProjection rigid(positions_B.first(n), headings.first(n),
                               std::span<const double>(ones, n), direction);
 
@@ -134,6 +139,7 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
   double unsaturated[kMax] = {};
   double torque[kMax] = {};
   for (std::size_t i = 0; i < n; ++i) {
+    if (own[i]) continue;
     error[i] = inputs[i].target_speed - inputs[i].speed;
     demand[i] = j * (params.P_motion * error[i] + states[i].integral) + inputs[i].restoring_torque;
   }
@@ -143,11 +149,13 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
   rigid.Apply(std::span<double>(body_error, n));
   bool any_clipped = false;
   for (std::size_t i = 0; i < n; ++i) {
+    if (own[i]) continue;
     WheelSpeedControllerOutput& o = outputs[i];
     o.speed_error = error[i];
-    const double own = error[i] - body_error[i];
+    const double own_error = error[i] - body_error[i];
     const double band = slip.band * std::fabs(inputs[i].target_speed) + slip.band_min;
-    const double beyond = own > band ? own - band : (own < -band ? own + band : 0.0);
+    const double beyond =
+        own_error > band ? own_error - band : (own_error < -band ? own_error + band : 0.0);
     unsaturated[i] = demand[i] + j * params.P_motion * beyond;
     o.unsaturated_torque = unsaturated[i];
     o.resultant_torque = unsaturated[i] - inputs[i].restoring_torque;
@@ -161,7 +169,7 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
     bool any_free = false;
     for (std::size_t i = 0; i < n; ++i) {
       excess[i] = unsaturated[i] - torque[i];
-      const bool at_limit = excess[i] != 0.0;
+      const bool at_limit = excess[i] != 0.0 || own[i];
       free_weights[i] = at_limit ? 0.0 : loads[i];
       any_free = any_free || !at_limit;
     }
@@ -178,10 +186,11 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
   // the integral parts, with the back-calculation of the wrench not delivered (eq. 4.45), keep
   // no pattern that makes no wrench
   double shortfall[kMax] = {};
-  for (std::size_t i = 0; i < n; ++i) shortfall[i] = torque[i] - unsaturated[i];
+  for (std::size_t i = 0; i < n; ++i) shortfall[i] = own[i] ? 0.0 : torque[i] - unsaturated[i];
   projection.Apply(std::span<double>(shortfall, n));
   double integral[kMax] = {};
   for (std::size_t i = 0; i < n; ++i) {
+    if (own[i]) continue;
     integral[i] = states[i].integral;
     if (dt > 0.0) {
       integral[i] +=
@@ -191,6 +200,12 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
   if (dt > 0.0) projection.Apply(std::span<double>(integral, n));
 
   for (std::size_t i = 0; i < n; ++i) {
+    if (own[i]) {  // rolls freely: no torque, the integral part cleared
+      outputs[i] = WheelSpeedControllerOutput{};
+      outputs[i].speed_error = inputs[i].target_speed - inputs[i].speed;
+      states[i] = WheelSpeedControllerState{};
+      continue;
+    }
     WheelSpeedControllerOutput& o = outputs[i];
     WheelSpeedControllerState& s = states[i];
     o.torque = torque[i];

@@ -110,11 +110,13 @@ class DriveProjection {
 };
 
 /// One step of the n wheel-speed loops with load allocation (see the file comment): the same
-/// inputs, outputs and flags as n calls of the wheel-speed controller's Step.
+/// inputs, outputs and flags as n calls of the wheel-speed controller's Step. A wheel with
+/// `free[i]` (re-orienting after a flip) rolls freely — no torque, its integral part cleared —
+/// and takes no part in the allocation: the others carry the body.
 void StepAllocatedWheels(const WheelSpeedControllerParams& params,
                          std::span<const Vector2> positions_B, std::span<const double> headings,
                          std::span<const double> loads, const Eigen::Vector3d& direction,
-                         const SlipBand& slip,
+                         const SlipBand& slip, std::span<const bool> free,
                          std::span<const WheelSpeedControllerInput> inputs, double dt,
                          std::span<WheelSpeedControllerState> states,
                          std::span<WheelSpeedControllerOutput> outputs) noexcept;

@@ -439,12 +439,14 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     std::array<double, kMaxControlWheels> loads{};
     std::array<WheelSpeedControllerInput, kMaxControlWheels> inputs{};
     std::array<WheelSpeedControllerState, kMaxControlWheels> states{};
+    std::array<bool, kMaxControlWheels> own{};
     const std::span<const Vector2> positions(p.layout.positions_B.data(), n);
     EstimateWheelLoads(p.drive, positions, acceleration_B, std::span<double>(loads.data(), n));
     for (std::size_t i = 0; i < n; ++i) {
       inputs[i] = {state->wheels[i].speed_target, measurement.wheel_speed[i],
                    wo[i].restoring_torque};
       states[i] = state->wheels[i].wheel;
+      own[i] = state->wheels[i].reorientation_time >= 0.0;
       out.wheels[i].load_estimate = loads[i];
     }
     // the motion asked for (the last one while stopping)
@@ -456,6 +458,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     StepAllocatedWheels(p.wheel, positions,
                         std::span<const double>(measurement.steer_angle.data(), n),
                         std::span<const double>(loads.data(), n), state->drive_direction, p.drive.slip,
+                        std::span<const bool>(own.data(), n),
                         std::span<const WheelSpeedControllerInput>(inputs.data(), n), dt,
                         std::span<WheelSpeedControllerState>(states.data(), n),
                         std::span<WheelSpeedControllerOutput>(wc.data(), n));
@@ -538,7 +541,8 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     const double speed_error =
         Step(p.current_rotation_filter, wc[i].speed_error, dt, &w.rotation_monitor_filter);
     Monitor1(state, t, Monitor::kWheelSpeedError, static_cast<int>(i),
-             std::abs(speed_error) > p.wheel.max_speed_error, speed_error, false, &out);
+             !reorienting && std::abs(speed_error) > p.wheel.max_speed_error, speed_error, false,
+             &out);
 
     // monitors of faults the thesis does not watch for (docs/closed_loop.md, "Fault injection"),
     // judged on the measurements and on the commands of the last period (w.*_torque)

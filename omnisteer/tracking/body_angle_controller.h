@@ -52,7 +52,7 @@ struct BodyAngleControllerParams {
   double epsilon = 0.01;       ///< ε, boundary layer [rad], > 0
   double max_phi_error = 0.5;  ///< bound on |e| [rad]
   double t_csim = 0.005;       ///< PT1 time constant on both angles [s] (= Δt_step, Tab. B.3)
-  bool feed_forward = false;   ///< add the target's rate ω_traj − ω_c (see the file comment)
+  bool feed_forward = true;    ///< add the target's rate ω_traj − ω_c (see the file comment)
 };
 
 /// State of the body angle controller.
