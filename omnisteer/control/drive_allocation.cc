@@ -110,7 +110,8 @@ void DriveProjection::Apply(std::span<double> x) const noexcept {
 void StepAllocatedWheels(const WheelSpeedControllerParams& params,
                          std::span<const Vector2> positions_B, std::span<const double> headings,
                          std::span<const double> loads, const Eigen::Vector3d& direction,
-                         const SlipBand& slip, std::span<const bool> own,
+                         const SlipBand& slip, std::span<const double> ground_rates,
+                         std::span<const bool> own,
                          std::span<const WheelSpeedControllerInput> inputs, double dt,
                          std::span<WheelSpeedControllerState> states,
                          std::span<WheelSpeedControllerOutput> outputs) noexcept {
@@ -121,19 +122,14 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
   const double j = params.inertia;
   // a wheel on its own loop takes no part in the allocation
   double weights[kMax] = {};
-  double ones[kMax] = {};
   for (std::size_t i = 0; i < n; ++i) {
     weights[i] = own[i] ? 0.0 : loads[i];
-    ones[i] = own[i] ? 0.0 : 1.0;
   }
   const DriveProjection projection(positions_B.first(n), headings.first(n),
                                    std::span<const double>(weights, n), direction);
-  // the speed errors a rigid body motion along the same wrench explains (equal weights)
-  const DriveProjection rigid(positions_B.first(n), headings.first(n),
-                              std::span<const double>(ones, n), direction);
 
   // the loops' demand J·(P·e + u) + M̂_r, split by load; per wheel only the part of its speed
-  // error beyond the slip band that no body motion explains (a wheel spinning or locking)
+  // beyond the slip band about its ground speed (a wheel spinning or locking)
   double demand[kMax] = {};
   double error[kMax] = {};
   double unsaturated[kMax] = {};
@@ -144,18 +140,17 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
     demand[i] = j * (params.P_motion * error[i] + states[i].integral) + inputs[i].restoring_torque;
   }
   projection.Apply(std::span<double>(demand, n));
-  double body_error[kMax] = {};
-  std::copy(error, error + n, body_error);
-  rigid.Apply(std::span<double>(body_error, n));
   bool any_clipped = false;
   for (std::size_t i = 0; i < n; ++i) {
     if (own[i]) continue;
     WheelSpeedControllerOutput& o = outputs[i];
     o.speed_error = error[i];
-    const double own_error = error[i] - body_error[i];
-    const double band = slip.band * std::fabs(inputs[i].target_speed) + slip.band_min;
-    const double beyond =
-        own_error > band ? own_error - band : (own_error < -band ? own_error + band : 0.0);
+    // slip of the wheel over the ground, beyond the band (ground_rates NaN: not judged)
+    const double slip_rate = inputs[i].speed - ground_rates[i];
+    const double band = slip.band * std::fabs(ground_rates[i]) + slip.band_min;
+    double beyond = 0.0;
+    if (slip_rate > band) beyond = band - slip_rate;  // spinning: take torque away
+    if (slip_rate < -band) beyond = -band - slip_rate;  // locking: give torque back
     unsaturated[i] = demand[i] + j * params.P_motion * beyond;
     o.unsaturated_torque = unsaturated[i];
     o.resultant_torque = unsaturated[i] - inputs[i].restoring_torque;
@@ -192,9 +187,12 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
   for (std::size_t i = 0; i < n; ++i) {
     if (own[i]) continue;
     integral[i] = states[i].integral;
+    // conditional integration: a wheel at its limit does not integrate further into it
+    const bool into_limit = (torque[i] == max_torque && error[i] > 0.0) ||
+                            (torque[i] == min_torque && error[i] < 0.0);
     if (dt > 0.0) {
-      integral[i] +=
-          dt * (params.I_motion * error[i] + params.a_w_motion * shortfall[i]);
+      integral[i] += dt * ((into_limit ? 0.0 : params.I_motion * error[i]) +
+                           params.a_w_motion * shortfall[i]);
     }
   }
   if (dt > 0.0) projection.Apply(std::span<double>(integral, n));

@@ -27,11 +27,13 @@
 /// four almost parallel wheels — is left to the steering).
 ///
 /// The wheel-speed loops (eq. 4.43–4.45) then read, per wheel,
-///   τ_i = sat(J·P·e_i + [Π·(J·u + M̂_r)]_i),   e_i = ω_t,i − ω_i,
+///   τ_i = sat([Π·(J·P·e + J·u + M̂_r)]_i + J·P·b_i),   e_i = ω_t,i − ω_i,
 ///   u ← Π·(u + dt·(I·e + a_w·ΔM)),            ΔM = Π·(τ − τ_unsat),
-/// so the proportional part still holds each wheel's speed and limits its slip, while the
-/// integral parts and the observers' restoring torques — the common, steady drive force — are
-/// split by load; the integral parts keep no pattern that makes no wrench. A torque beyond a
+/// with b_i the wheel's slip beyond its band (SlipBand, 0 inside it): the whole demand, the
+/// common drive force, is split by load, each wheel's own loop only limits its slip, and the
+/// integral parts keep no pattern that makes no wrench. A wheel at its motor limit does not
+/// integrate an error that drives it further into the limit (conditional integration, on top
+/// of the thesis's slow back-calculation). A torque beyond a
 /// motor's limit is given, in the same way, to the wheels below theirs (one pass).
 ///
 /// Loads. The quasi-static loads are the least-norm solution of Σ F_z,i = m·g,
@@ -61,11 +63,12 @@ enum class DriveAllocation {
   kLoad,      ///< the body's demand split by load (default)
 };
 
-/// The slip band of a wheel's own speed loop: a wheel's speed error beyond what the body's
-/// motion explains is corrected by its own proportional part only beyond
-/// band·|ω_t| + band_min (a wheel spinning or locking); inside it the wheel rolls freely.
+/// The slip band of a wheel's own loop: a wheel whose speed Ω differs from its ground rate
+/// Ω_g = u_i·(v_B + ω × r_i)/R (the measured body motion at the wheel, along its heading) by
+/// more than band·|Ω_g| + band_min — spinning or locking — gets J·P times the excess taken off
+/// (or given back); inside the band it turns as the allocation and the tyre make it.
 struct SlipBand {
-  double band = 0.05;     ///< share of the target wheel speed [-]
+  double band = 0.1;      ///< share of the ground rate [-] (about the tyre's peak slip)
   double band_min = 1.0;  ///< at standstill [rad/s]
 };
 
@@ -116,7 +119,8 @@ class DriveProjection {
 void StepAllocatedWheels(const WheelSpeedControllerParams& params,
                          std::span<const Vector2> positions_B, std::span<const double> headings,
                          std::span<const double> loads, const Eigen::Vector3d& direction,
-                         const SlipBand& slip, std::span<const bool> free,
+                         const SlipBand& slip, std::span<const double> ground_rates,
+                         std::span<const bool> free,
                          std::span<const WheelSpeedControllerInput> inputs, double dt,
                          std::span<WheelSpeedControllerState> states,
                          std::span<WheelSpeedControllerOutput> outputs) noexcept;

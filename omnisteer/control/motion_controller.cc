@@ -93,18 +93,33 @@ void StaggerFlips(const MotionControllerModel& model, const MotionControllerStat
   }
 }
 
-// the CoG acceleration in B: the measured velocity's rate through the first-order filter
-// drive.acceleration_filter (zero on the first step)
-Vector2 EstimateAcceleration(const MotionControllerParams& p, const RobotMeasurement& m,
-                             double dt, MotionControllerState* state) noexcept {
+// the body's motion as the drive allocation needs it: the CoG velocity in B, and the measured
+// velocity's rate and the yaw's rate through the first-order filter drive.acceleration_filter
+// (both zero on the first step)
+struct BodyMotion {
+  Vector2 acceleration_B = Vector2::Zero();
+  Vector2 velocity_B = Vector2::Zero();
+  double yaw_rate = 0.0;
+};
+BodyMotion EstimateBodyMotion(const MotionControllerParams& p, const RobotMeasurement& m,
+                              double dt, MotionControllerState* state) noexcept {
   Vector2 rate = Vector2::Zero();
-  if (state->has_last_velocity && dt > 0.0) rate = (m.velocity_W - state->last_velocity_W) / dt;
+  double yaw_rate = 0.0;
+  if (state->has_last_velocity && dt > 0.0) {
+    rate = (m.velocity_W - state->last_velocity_W) / dt;
+    yaw_rate = WrapToPi(m.pose_W.theta - state->last_yaw) / dt;
+  }
   state->last_velocity_W = m.velocity_W;
+  state->last_yaw = m.pose_W.theta;
   state->has_last_velocity = true;
   const Pt1Params filter{p.drive.acceleration_filter};
   const double ax = Step(filter, rate.x(), dt, &state->acceleration_filter[0]);
   const double ay = Step(filter, rate.y(), dt, &state->acceleration_filter[1]);
-  return Rotate(Vector2(ax, ay), -m.pose_W.theta);
+  BodyMotion motion;
+  motion.acceleration_B = Rotate(Vector2(ax, ay), -m.pose_W.theta);
+  motion.velocity_B = Rotate(m.velocity_W, -m.pose_W.theta);
+  motion.yaw_rate = Step(filter, yaw_rate, dt, &state->acceleration_filter[2]);
+  return motion;
 }
 
 }  // namespace
@@ -435,18 +450,24 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
                    dt, &w.wheel);
     }
   } else {
-    const Vector2 acceleration_B = EstimateAcceleration(p, measurement, dt, state);
+    const BodyMotion motion = EstimateBodyMotion(p, measurement, dt, state);
     std::array<double, kMaxControlWheels> loads{};
     std::array<WheelSpeedControllerInput, kMaxControlWheels> inputs{};
     std::array<WheelSpeedControllerState, kMaxControlWheels> states{};
     std::array<bool, kMaxControlWheels> own{};
+    std::array<double, kMaxControlWheels> ground_rates{};
     const std::span<const Vector2> positions(p.layout.positions_B.data(), n);
-    EstimateWheelLoads(p.drive, positions, acceleration_B, std::span<double>(loads.data(), n));
+    EstimateWheelLoads(p.drive, positions, motion.acceleration_B, std::span<double>(loads.data(), n));
     for (std::size_t i = 0; i < n; ++i) {
       inputs[i] = {state->wheels[i].speed_target, measurement.wheel_speed[i],
                    wo[i].restoring_torque};
       states[i] = state->wheels[i].wheel;
       own[i] = state->wheels[i].reorientation_time >= 0.0;
+      // the wheel centre's measured velocity along the wheel's heading, as a wheel rate
+      const Vector2& r = p.layout.positions_B[i];
+      const Vector2 centre =
+          motion.velocity_B + motion.yaw_rate * Vector2(-r.y(), r.x());
+      ground_rates[i] = centre.dot(UnitVector(measurement.steer_angle[i])) / p.layout.wheel_radius;
       out.wheels[i].load_estimate = loads[i];
     }
     // the motion asked for (the last one while stopping)
@@ -458,6 +479,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     StepAllocatedWheels(p.wheel, positions,
                         std::span<const double>(measurement.steer_angle.data(), n),
                         std::span<const double>(loads.data(), n), state->drive_direction, p.drive.slip,
+                        std::span<const double>(ground_rates.data(), n),
                         std::span<const bool>(own.data(), n),
                         std::span<const WheelSpeedControllerInput>(inputs.data(), n), dt,
                         std::span<WheelSpeedControllerState>(states.data(), n),

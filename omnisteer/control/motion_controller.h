@@ -317,8 +317,9 @@ struct MotionControllerState {
   double circulating_power = 0.0;   ///< min(P₊, P₋) through the same window [W]
   /// the drive allocation's acceleration estimate: the last measured velocity and the filters
   Vector2 last_velocity_W = Vector2::Zero();
+  double last_yaw = 0.0;  ///< [rad]
   bool has_last_velocity = false;
-  std::array<Pt1State, 2> acceleration_filter{};
+  std::array<Pt1State, 3> acceleration_filter{};  ///< a_x, a_y in W, yaw rate
   /// the direction of the last motion asked, (v_x, v_y, Ω·ℓ) in B, normalised; 0: none yet
   Eigen::Vector3d drive_direction = Eigen::Vector3d::Zero();
   /// active monitors, one bit per (monitor, wheel + 1) for edge detection

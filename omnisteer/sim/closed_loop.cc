@@ -307,6 +307,13 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
   deflection /= static_cast<double>(std::max<std::size_t>(1, setup.vehicle.wheels.size()));
   c.layout.wheel_radius = plant::EffectiveRollingRadius(setup.vehicle, deflection);
   c.wheel.gear_ratio = setup.vehicle.motor.gear_ratio;
+  if (std::isnan(c.twist.speed.braking_deceleration)) {
+    // the braking curve at 80 % of the deceleration the drive motors give (speed_controller.h)
+    const plant::MotorParams& motor = setup.vehicle.motor;
+    const double force = static_cast<double>(setup.vehicle.wheels.size()) * motor.peak_torque *
+                         motor.gear_ratio * motor.gear_efficiency / c.layout.wheel_radius;
+    c.twist.speed.braking_deceleration = 0.8 * force / setup.vehicle.mass;
+  }
   c.drive.mass = setup.vehicle.mass;
   c.drive.cog_height = setup.vehicle.cog_height;
   c.drive.gravity = setup.vehicle.gravity;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "omnisteer/core/units.h"
 #include "omnisteer/scenario/trajectory_generator_file.h"
@@ -75,6 +76,8 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                "speed_reference",
                "speed_reference_lead_s",
                "stop_deceleration_mps2",
+               "braking_deceleration_mps2",
+               "braking_lag_s",
                "look_ahead_points",
                "number_of_user_points_ahead",
                "smooth_user_point_cap",
@@ -114,6 +117,15 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
   }
   Set(r, node, "speed_reference_lead_s", path, &t.speed.reference_lead);
   Set(r, node, "stop_deceleration_mps2", path, &t.speed.stop_deceleration);
+  Set(r, node, "braking_lag_s", path, &t.speed.braking_lag);
+  if (YamlReader::Has(node, "braking_deceleration_mps2")) {
+    if (node["braking_deceleration_mps2"].IsScalar() &&
+        node["braking_deceleration_mps2"].Scalar() == "off") {
+      t.speed.braking_deceleration = std::numeric_limits<double>::infinity();
+    } else {
+      Set(r, node, "braking_deceleration_mps2", path, &t.speed.braking_deceleration);
+    }
+  }
   constexpr long long kBig = 1000000000LL;
   if (auto v = r.Integer(node, "look_ahead_points", path, -kBig, kBig)) {
     t.direction.look_ahead_points = static_cast<int>(*v);

@@ -26,6 +26,12 @@ SpeedControllerOutput Step(const SpeedControllerParams& params, const SpeedContr
     // (but it may follow v_f down as fast as the reference brakes)
     v = std::fmax(v, std::fmin(state->previous_target - params.stop_deceleration * dt, v_ref));
   }
+  // the braking curve: stoppable at the goal with the deceleration the vehicle can give, begun
+  // a response time early
+  if (std::isfinite(params.braking_deceleration)) {
+    const double room = input.distance_to_goal - v_cur * params.braking_lag;
+    v = std::fmin(v, std::sqrt(2.0 * params.braking_deceleration * std::fmax(room, 0.0)));
+  }
   out.target_speed = std::fmax(v, 0.0);
   state->previous_target = out.target_speed;
   state->stopping = out.stopping;

@@ -15,6 +15,14 @@
 /// wheel speeds suggest because the wheel speed is computed with the unloaded tyre radius.
 /// Within `stop_distance` of the goal the stop controller takes over (eq. 4.22, after Corke):
 ///   v_target = min(k_v·max(distance, 0), v_f).
+/// Braking curve (not in the thesis): with a finite braking_deceleration a_b the target is at
+/// most √(2·a_b·max(distance − v_current,f·braking_lag, 0)) (the curve begun the loops'
+/// response time early; it also bounds the stop controller's hand-over), so a reference that brakes harder than the vehicle can
+/// (thesis §4.4.8 asks 1 g) is met with braking the vehicle can give, begun early enough to stop
+/// at the goal, instead of a late stop beyond it. The closed loop sets a_b to 80 % of the
+/// deceleration the drive motors give the vehicle (n·gear_ratio·motor_max_torque/(r·m)) unless
+/// the scenario sets controller.braking_deceleration_mps2 (a number, or `off`); here NaN or ∞
+/// switches it off.
 /// The target is never negative (the robot does not reverse to slow down). While the stop
 /// controller acts, the target falls no faster than `stop_deceleration` or v_f (a continuous
 /// hand-over:
@@ -29,6 +37,8 @@
 /// this compensates the lag of the PT1 on v(t) (a PT1 delays a ramp by exactly T_pt1_v, the
 /// default lead) and lets a trajectory start at v = 0 (at the located row itself the robot would
 /// wait for a speed it only gets by moving).
+
+#include <limits>
 
 #include "omnisteer/core/pt1.h"
 
@@ -53,6 +63,9 @@ struct SpeedControllerParams {
   SpeedReference reference = SpeedReference::kLocatedRow;  ///< where v(t) is sampled
   double reference_lead = 0.1;     ///< kLocatedRow: v is read this far ahead in table time [s]
   double stop_deceleration = 3.0;  ///< fastest fall of the target while stopping [m/s²]
+  /// a_b of the braking curve [m/s²]; NaN or ∞: no braking curve
+  double braking_deceleration = std::numeric_limits<double>::quiet_NaN();
+  double braking_lag = 0.2;  ///< response time the braking curve is begun early by [s]
 };
 
 /// State of the speed controller.

@@ -104,6 +104,12 @@ std::vector<std::string> Validate(const TwistControllerParams& params) {
   c.NonNegative("controller.stop_distance", s.stop_distance, "m");
   c.NonNegative("controller.speed_reference_lead_s", s.reference_lead, "s");
   c.Positive("controller.stop_deceleration_mps2", s.stop_deceleration, "m/s²");
+  c.NonNegative("controller.braking_lag_s", s.braking_lag, "s");
+  if (std::isfinite(s.braking_deceleration)) {
+    c.Positive("controller.braking_deceleration_mps2", s.braking_deceleration, "m/s²");
+  } else if (s.braking_deceleration < 0.0) {
+    c.Positive("controller.braking_deceleration_mps2", s.braking_deceleration, "m/s²");
+  }
 
   const DirectionControllerParams& d = params.direction;
   c.AtLeastOne("controller.look_ahead_points", d.look_ahead_points);
