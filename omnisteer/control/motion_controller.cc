@@ -280,6 +280,24 @@ MotionControllerModel MakeMotionController(const MotionControllerParams& params)
   return model;
 }
 
+MotionControllerParams PresetControllerParams(ControllerPreset preset) {
+  MotionControllerParams p;
+  if (preset == ControllerPreset::kThesis) {
+    p.steering_law = SteeringLaw::kThesis;
+    p.drive.mode = DriveAllocation::kPerWheel;
+    p.twist.body_angle.feed_forward = false;
+    p.twist.speed.braking_deceleration = std::numeric_limits<double>::infinity();
+    return p;
+  }
+  p.twist.direction.look_ahead_points = 80;
+  p.twist.body_angle.epsilon = 0.1;
+  p.steering.p = 20.0;
+  p.steering.U_s = 100.0;
+  p.wheel.P_motion = 10.0;
+  p.wheel.I_motion = 25.0;
+  return p;
+}
+
 void RequestStop(MotionControllerState* state, double time) noexcept {
   if (state->mode != ControlMode::kTracking) return;
   state->mode = ControlMode::kStopping;

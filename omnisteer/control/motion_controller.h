@@ -260,6 +260,23 @@ struct MotionControllerParams {
   FlipParams flips;
 };
 
+/// Which set of defaults (scenario key controller.preset).
+enum class ControllerPreset {
+  /// what a scenario without a `controller:` section gets: the blocks' defaults with the tuned
+  /// gains of docs/closed_loop.md ("Tuning": look-ahead 80 rows, body-angle ε 0.1 rad, steering
+  /// p 20 1/s and U_s 100, wheel P 10 1/s and I 25 1/s²), the load allocation of the drive
+  /// torques, the body-angle target's rate fed forward, the equivalent-control steering law and
+  /// the braking curve
+  kDefault,
+  /// Tab. B.1–B.3 exactly: the thesis's gains, eq. 4.41 as printed, four independent wheel-speed
+  /// loops, no body-angle feed-forward, no braking curve
+  kThesis,
+};
+
+/// The parameters of a preset. MotionControllerParams{} holds the blocks' own defaults, which
+/// are the thesis's gains with this project's additions; these two are the complete sets.
+[[nodiscard]] MotionControllerParams PresetControllerParams(ControllerPreset preset);
+
 /// The compiled controller: parameters and observer gains (MakeMotionController).
 struct MotionControllerModel {
   MotionControllerParams params;

@@ -64,7 +64,8 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
   const std::string path = "controller";
   if (!r.ExpectMap(node, path)) return;
   r.CheckKeys(node, path,
-              {"period_s",
+              {"preset",
+               "period_s",
                "steering_law",
                "max_velocity_deviation_error",
                "p_v",
@@ -98,7 +99,13 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                "steering",
                "wheel",
                "monitors",
-               "flips"});
+               "flips",
+               "drive"});
+  // a preset first, the keys after it change it
+  if (auto v = r.String(node, "preset", path, {"default", "thesis"})) {
+    *c = control::PresetControllerParams(*v == "thesis" ? control::ControllerPreset::kThesis
+                                                        : control::ControllerPreset::kDefault);
+  }
   Set(r, node, "period_s", path, &c->period);
   if (auto v = r.String(node, "steering_law", path, {"thesis", "equivalent_control"})) {
     c->steering_law =
@@ -225,6 +232,22 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
           &c->monitors.circulating_energy_min_power);
     }
   }
+  if (const YAML::Node d = node["drive"]; d.IsDefined()) {
+    const std::string p = "controller.drive";
+    if (r.ExpectMap(d, p)) {
+      r.CheckKeys(d, p,
+                  {"allocation", "acceleration_filter_s", "min_load_share", "slip_band",
+                   "slip_band_min_rad_s"});
+      if (auto v = r.String(d, "allocation", p, {"load", "per_wheel"})) {
+        c->drive.mode = *v == "per_wheel" ? control::DriveAllocation::kPerWheel
+                                          : control::DriveAllocation::kLoad;
+      }
+      Set(r, d, "acceleration_filter_s", p, &c->drive.acceleration_filter);
+      Set(r, d, "min_load_share", p, &c->drive.min_load_share);
+      Set(r, d, "slip_band", p, &c->drive.slip.band);
+      Set(r, d, "slip_band_min_rad_s", p, &c->drive.slip.band_min);
+    }
+  }
   if (const YAML::Node f = node["flips"]; f.IsDefined()) {
     const std::string p = "controller.flips";
     if (r.ExpectMap(f, p)) {
@@ -348,6 +371,7 @@ std::vector<FaultSpec> ReadFaults(YamlReader& r, const YAML::Node& node, double 
 ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& r, const YAML::Node& root,
                                               const plant::VehicleParams& vehicle) {
   ClosedLoopScenarioSpec spec;
+  spec.controller = control::PresetControllerParams(control::ControllerPreset::kDefault);
   if (YamlReader::Has(root, "trajectory")) {
     // the ISO 3888-2 track is laid out for the scenario's vehicle: the footprint's width, i.e.
     // the wheel track plus one tyre width

@@ -17,8 +17,4 @@ trajectory:
   cruise_length: 20
 controller:
   period_s: 0.005
-  look_ahead_points: 80      # thesis 250 (docs/closed_loop.md, "Tuning")
-  epsilon: 0.1               # thesis 0.01
-  steering: {p: 20, U_s: 100}          # thesis 1, 0.409
-  wheel: {P_motion: 10, I_motion: 25}  # thesis 2, 0.5
 goal_tolerance: 0.1

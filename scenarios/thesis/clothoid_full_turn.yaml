@@ -14,12 +14,7 @@ trajectory:
   body_turn: full
 controller:
   period_s: 0.005
-  look_ahead_points: 80      # thesis 250 (docs/closed_loop.md, "Tuning")
-  epsilon: 0.1               # thesis 0.01
   # the wheels flip at the ±135° stops: diagonal pairs one after the other (their yaw moments
-  # cancel), and the body-angle target's own rate fed forward (docs/closed_loop.md)
+  # cancel; docs/closed_loop.md)
   flips: {staggered: true, first_angle_deg: 100, last_angle_deg: 125}
-  body_angle_feed_forward: true
-  steering: {p: 20, U_s: 100}          # thesis 1, 0.409
-  wheel: {P_motion: 10, I_motion: 25}  # thesis 2, 0.5
 goal_tolerance: 0.1

@@ -16,13 +16,4 @@ trajectory:
   mode: robot
 controller:
   period_s: 0.005
-  steering_law: equivalent_control
-  look_ahead_points: 80      # thesis 250: 10.4 m at 30 km/h cuts the lane change (cones hit)
-  epsilon: 0.1               # thesis 0.01: the yaw loop oscillates at low speed before the goal
-  steering:
-    p: 20                    # thesis 1: sliding surface e-time-constant 1 s -> 50 ms
-    U_s: 100                 # thesis 0.409: lambda = 10, W = 110
-  wheel:
-    P_motion: 10             # thesis 2
-    I_motion: 25             # thesis 0.5: the integral wound up in braking, the robot rolled back
 goal_tolerance: 0.1

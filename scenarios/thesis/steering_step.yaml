@@ -16,9 +16,3 @@ command:
   yaw_rate_deg_s: 0
 controller:
   period_s: 0.005
-  steering:
-    p: 20                    # thesis 1
-    U_s: 100                 # thesis 0.409
-  wheel:
-    P_motion: 10             # thesis 2
-    I_motion: 25             # thesis 0.5

@@ -14,5 +14,3 @@ command:
   speed_filter_s: 2.0
 controller:
   period_s: 0.005
-  steering: {p: 20, U_s: 100}
-  wheel: {P_motion: 10, I_motion: 25}
