@@ -11,3 +11,6 @@ omnisteer_add_test(control_test
 omnisteer_add_test(control_allocation_test
   SOURCES test/allocation_test.cc
   DEPS omnisteer::control)
+omnisteer_add_test(control_drive_allocation_test
+  SOURCES test/drive_allocation_test.cc
+  DEPS omnisteer::control)
