@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -374,18 +375,22 @@ TEST(ClosedLoopTest, TheFirstRowIsTheInitialStateAtTimeZero) {
   EXPECT_EQ(twist.reference.v, 0.0);
 }
 
-// The circulating-energy warning, on the robot's own measurements: acceleration_braking, whose
+// The circulating-energy warning, on the robot's own measurements: acceleration_braking with the
+// thesis's four independent wheel-speed loops (controller.drive.allocation: per_wheel), whose
 // front wheels brake against the driving rear from about t = 2 s on (52 % of its motor energy
-// circulates), warns then; the S-curve in robot mode (1.3 %) does not; a bound above what the
-// run reaches silences it.
-std::vector<double> CirculatingWarnings(const std::string& file, const std::string& extra = "") {
+// circulates), warns then; with the load allocation (the default) it does not, nor does the
+// S-curve in robot mode; a bound above what the run reaches silences it.
+std::vector<double> CirculatingWarnings(const std::string& file, bool per_wheel,
+                                        double share = -1.0) {
   sim::ScenarioSpec spec = sim::ReadScenarioFile(file);
-  if (!extra.empty()) spec.closed_loop->controller.monitors.circulating_energy_share = std::stod(extra);
+  control::MotionControllerParams& c = spec.closed_loop->controller;
+  if (share >= 0.0) c.monitors.circulating_energy_share = share;
+  if (per_wheel) c.drive.mode = control::DriveAllocation::kPerWheel;
   std::vector<double> times;
   for (const control::MonitorEvent& e : RunScenario(spec).monitor_events) {
     if (e.monitor == control::Monitor::kCirculatingEnergy) {
       EXPECT_FALSE(e.fault);
-      EXPECT_GT(e.value, spec.closed_loop->controller.monitors.circulating_energy_share);
+      EXPECT_GT(e.value, c.monitors.circulating_energy_share);
       times.push_back(e.time);
     }
   }
@@ -393,12 +398,157 @@ std::vector<double> CirculatingWarnings(const std::string& file, const std::stri
 }
 
 TEST(ClosedLoopTest, WheelsFightingEachOtherRaiseTheCirculatingEnergyWarning) {
-  const std::vector<double> fight = CirculatingWarnings("scenarios/thesis/acceleration_braking.yaml");
+  const std::string braking = "scenarios/thesis/acceleration_braking.yaml";
+  const std::vector<double> fight = CirculatingWarnings(braking, true);
   ASSERT_EQ(fight.size(), 1U);
   EXPECT_GT(fight[0], 1.5);
   EXPECT_LT(fight[0], 3.0);
-  EXPECT_TRUE(CirculatingWarnings("scenarios/thesis/s_curve_robot.yaml").empty());
-  EXPECT_TRUE(CirculatingWarnings("scenarios/thesis/acceleration_braking.yaml", "0.99").empty());
+  EXPECT_TRUE(CirculatingWarnings(braking, false).empty());
+  EXPECT_TRUE(CirculatingWarnings("scenarios/thesis/s_curve_robot.yaml", false).empty());
+  EXPECT_TRUE(CirculatingWarnings(braking, true, 0.99).empty());
+}
+
+// Every shipped closed-loop manoeuvre reaches its goal (or its duration, for the commanded
+// twists) with at most 3 % of its motor energy circulating between the wheels. The same
+// manoeuvres with four independent wheel-speed loops (the thesis) circulate up to 61 %.
+TEST(ClosedLoopTest, NoShippedManoeuvreHasItsWheelsFightingEachOther) {
+  const char* names[] = {"acceleration_braking", "clothoid", "clothoid_accelerate",
+                         "clothoid_brake", "clothoid_full_turn", "clothoid_three_quarter_turn",
+                         "corner_car", "corner_robot", "iso3888_2_robot", "mu_split_braking",
+                         "s_curve_car", "s_curve_robot", "steering_step",
+                         "wheel_speed_step_filtered", "wheel_speed_step_unfiltered"};
+  double worst_per_wheel = 0.0;
+  for (const char* name : names) {
+    sim::ScenarioSpec spec = sim::ReadScenarioFile(std::string("scenarios/thesis/") + name + ".yaml");
+    const sim::ClosedLoopSummary s = RunScenario(spec);
+    EXPECT_TRUE(s.termination == sim::ClosedLoopTermination::kGoalReached ||
+                s.termination == sim::ClosedLoopTermination::kDuration)
+        << name << ": " << s.termination_detail;
+    EXPECT_GT(s.run.drive_energy_wh, 0.0) << name;
+    EXPECT_LE(s.run.circulating_energy_share, 0.03) << name;
+    if (std::string(name) == "wheel_speed_step_unfiltered" ||
+        std::string(name) == "acceleration_braking") {
+      spec.closed_loop->controller.drive.mode = control::DriveAllocation::kPerWheel;
+      worst_per_wheel = std::max(worst_per_wheel, RunScenario(spec).run.circulating_energy_share);
+    }
+  }
+  EXPECT_GT(worst_per_wheel, 0.5);  // the thesis's loops: the fight the allocation removes
+}
+
+// Thesis §4.4.8 asks 1 g of acceleration and 1 g of braking, more than the motors give: the robot
+// rides the motor limit (warnings, no fault) and comes to rest at the goal, not beyond it.
+TEST(ClosedLoopTest, OneGOfAccelerationAndBrakingIsRiddenOutAtTheMotorLimit) {
+  const std::string yaml = R"(
+name: one_g
+duration: 30
+plant_step: 0.001
+output_step: 0.005
+trajectory: {generator: acceleration_braking, mode: car, speed_kmh: 30, acceleration_g: 1.0,
+             deceleration_g: 1.0, cruise_length: 20}
+goal_tolerance: 0.1
+)";
+  const sim::ScenarioSpec spec = sim::ReadScenarioYaml(yaml, "one_g.yaml", ".");
+  const sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
+  class Furthest final : public sim::ClosedLoopRecorder {
+   public:
+    void Begin(const plant::VehicleParams&) override {}
+    void Record(const sim::ClosedLoopSample& s) override {
+      x = std::max(x, s.plant->pose.x);
+    }
+    void End() override {}
+    double x = -1e9;
+  } furthest;
+  const sim::ClosedLoopSummary s = sim::RunClosedLoop(setup, &furthest);
+  ASSERT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
+  bool saturated = false;
+  for (const control::MonitorEvent& e : s.monitor_events) {
+    EXPECT_FALSE(e.fault) << control::MonitorName(e.monitor) << " at " << e.time;
+    saturated = saturated || e.monitor == control::Monitor::kDriveTorqueSaturation;
+  }
+  EXPECT_TRUE(saturated);  // it did run at the motor limit
+  const ReferenceTable& table = setup.spec.table;
+  const double goal_x = table.rows()[table.user_rows().back()].x;
+  EXPECT_LE(furthest.x - goal_x, 0.1);  // never more than 0.1 m past the goal
+  EXPECT_LE(s.final_position_error_m, 0.1);
+  EXPECT_LT(s.run.min_longitudinal_acceleration_g, -0.6);  // it braked hard, at the limit
+}
+
+// A scenario without a controller section drives a circle and a corner in car and in robot
+// mode, for vehicles of 150 and 500 kg, and the ISO 3888-2 lane change at 30 km/h at 150 kg
+// (the shipped scenario runs it at 296 kg).
+TEST(ClosedLoopTest, TheDefaultControllerDrivesPlainPathsForLightAndHeavyVehicles) {
+  const std::string circle = R"(
+    - {line: 5, v: 2.0}
+    - {arc_deg: 360, radius: 5, v: 2.0}
+    - {line: 5, v: 0.0}
+)";
+  const std::string corner = R"(
+    - {line: 10, v: 3.0}
+    - {arc_deg: 90, radius: 4, v: 2.0}
+    - {line: 10, v: 0.0}
+)";
+  struct Case {
+    std::string name, mode, pieces;
+    double mass;
+  };
+  std::vector<Case> cases;
+  for (const double mass : {150.0, 500.0}) {
+    cases.push_back({"circle", "car", circle, mass});
+    cases.push_back({"corner", "car", corner, mass});
+    cases.push_back({"corner", "robot", corner, mass});
+  }
+  for (const Case& c : cases) {
+    const std::string yaml = "name: " + c.name + "\nduration: 60\nvehicle: {mass: " +
+                             std::to_string(c.mass) + "}\ntrajectory:\n  mode: " + c.mode +
+                             "\n  start: {x: 0, y: 0, heading_deg: 0, v: 0.5}\n  pieces:" +
+                             c.pieces;
+    const sim::ClosedLoopSummary s = RunScenario(sim::ReadScenarioYaml(yaml, c.name, "."));
+    const std::string what = c.name + " " + c.mode + " " + std::to_string(c.mass);
+    EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached)
+        << what << ": " << s.termination_detail;
+    EXPECT_LT(s.max_abs_cross_track_error_m, 0.2) << what;
+    EXPECT_LE(s.run.circulating_energy_share, 0.03) << what;
+  }
+  for (const char* mode : {"car", "robot"}) {
+    const std::string yaml = std::string("name: lane\nduration: 60\nvehicle: {mass: 150}\n") +
+                             "trajectory: {generator: iso3888_2, mode: " + mode +
+                             ", speed_kmh: 30}\n";
+    const sim::ClosedLoopSummary s = RunScenario(sim::ReadScenarioYaml(yaml, "lane", "."));
+    EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << mode;
+    EXPECT_EQ(s.cones_hit, 0) << mode;
+  }
+}
+
+// controller.preset: thesis restores Tab. B.1-B.3, and with them the ISO 3888-2 lane change at
+// 30 km/h hits cones and faults (docs/closed_loop.md, "Presets").
+TEST(ClosedLoopTest, TheThesisPresetIsTabB1ToB3) {
+  const std::string yaml = R"(
+name: lane
+duration: 40
+trajectory: {generator: iso3888_2, mode: robot, speed_kmh: 30}
+controller: {preset: thesis}
+)";
+  const sim::ScenarioSpec spec = sim::ReadScenarioYaml(yaml, "thesis.yaml", ".");
+  const control::MotionControllerParams& c = spec.closed_loop->controller;
+  EXPECT_EQ(c.twist.direction.look_ahead_points, 250);
+  EXPECT_EQ(c.twist.body_angle.epsilon, 0.01);
+  EXPECT_EQ(c.steering.p, 1.0);
+  EXPECT_EQ(c.steering.U_s, 0.409);
+  EXPECT_EQ(c.wheel.P_motion, 2.0);
+  EXPECT_EQ(c.wheel.I_motion, 0.5);
+  EXPECT_EQ(c.steering_law, control::SteeringLaw::kThesis);
+  EXPECT_EQ(c.drive.mode, control::DriveAllocation::kPerWheel);
+  EXPECT_FALSE(c.twist.body_angle.feed_forward);
+  const sim::ClosedLoopSummary s = RunScenario(spec);
+  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kMonitorFault) << s.termination_detail;
+  EXPECT_GT(s.cones_hit, 0);
+  // a key after the preset changes it
+  const sim::ScenarioSpec tuned = sim::ReadScenarioYaml(
+      "duration: 5\ntrajectory: {generator: straight, length: 40}\n"
+      "controller: {preset: thesis, wheel: {P_motion: 10}}\n",
+      "t.yaml", ".");
+  EXPECT_EQ(tuned.closed_loop->controller.wheel.P_motion, 10.0);
+  EXPECT_EQ(tuned.closed_loop->controller.wheel.I_motion, 0.5);
 }
 
 }  // namespace

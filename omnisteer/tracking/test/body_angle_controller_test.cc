@@ -99,6 +99,7 @@ TEST(BodyAngleControllerTest, ClosedLoopSettlesInTheBoundaryLayer) {
   const ReferenceTable table = testing::ArcThenLine(0.1, 3.0 * kPi / 2.0, 5.0, 2.0);
   BodyAngleControllerParams params;
   params.target = BodyAngleTarget::kIntegrated;
+  params.feed_forward = false;  // the thesis's law
   LocatorState locator;
   BodyAngleControllerState state;
   double yaw = -0.3;  // start 0.3 rad off
