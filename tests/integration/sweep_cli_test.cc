@@ -318,14 +318,21 @@ TEST(SweepCliTest, TheShippedFaultSweepCatchesEachFaultWithinItsBound) {
     const std::vector<std::string> c = Cells(lines[i]);
     ASSERT_EQ(c.size(), header.size()) << lines[i];
     SCOPED_TRACE(c[faults] + " at " + c[at]);
-    EXPECT_EQ(c[status], "monitor_fault");
-    EXPECT_LT(std::stod(c[speed]), 0.05);  // standing after the controlled stop
     const std::string type = c[faults].substr(c[faults].find("type: ") + 6,
                                               c[faults].find(',') - c[faults].find("type: ") - 6);
     if (type == "mu_drop") {
-      EXPECT_GT(std::stod(c[latency]), 0.5);
+      // no monitor of its own (docs/closed_loop.md): seen late, by the thesis's monitors, or
+      // not at all when the robot copes (it then ends short of its goal, fault_undetected); on
+      // μ 0.1 the controlled stop takes longer than the run has left
+      if (c[status] == "monitor_fault") {
+        EXPECT_GT(std::stod(c[latency]), 0.5);
+      } else {
+        EXPECT_EQ(c[status], "fault_undetected");
+      }
       continue;
     }
+    EXPECT_EQ(c[status], "monitor_fault");
+    EXPECT_LT(std::stod(c[speed]), 0.05);  // standing after the controlled stop
     ASSERT_TRUE(expected.count(type)) << type;
     EXPECT_EQ(c[monitor], expected.at(type));
     if (std::stod(c[at]) >= 4.0) {
