@@ -38,6 +38,10 @@ constexpr double kKeepRatio = 0.2;
 
 }  // namespace
 
+bool BeyondSlipBand(const SlipBand& band, double speed, double ground_rate) noexcept {
+  return std::fabs(speed - ground_rate) > band.band * std::fabs(ground_rate) + band.band_min;
+}
+
 void EstimateWheelLoads(const DriveAllocationParams& params, std::span<const Vector2> positions_B,
                         const Vector2& acceleration_B, std::span<double> loads) noexcept {
   const std::size_t n = positions_B.size();
@@ -164,7 +168,10 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
     bool any_free = false;
     for (std::size_t i = 0; i < n; ++i) {
       excess[i] = unsaturated[i] - torque[i];
-      const bool at_limit = excess[i] != 0.0 || own[i];
+      // a wheel at its motor limit, re-orienting, or slipping (at its friction limit) takes no
+      // more
+      const bool at_limit = excess[i] != 0.0 || own[i] ||
+                            BeyondSlipBand(slip, inputs[i].speed, ground_rates[i]);
       free_weights[i] = at_limit ? 0.0 : loads[i];
       any_free = any_free || !at_limit;
     }
@@ -219,6 +226,21 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
   }
 }
 
+
+double UpdateFrictionEstimate(const DriveAllocationParams& params, double estimate, bool slipping,
+                              double restoring_torque, double wheel_radius, double load,
+                              double dt) noexcept {
+  if (slipping && load > 0.0 && wheel_radius > 0.0) {
+    const double seen = std::fabs(restoring_torque) / (wheel_radius * load);
+    estimate = std::min(estimate, std::max(seen, params.min_friction));
+  } else if (dt > 0.0 && params.friction_recovery > 0.0) {
+    estimate += (params.nominal_friction - estimate) * -std::expm1(-dt / params.friction_recovery);
+  } else {
+    estimate = params.nominal_friction;
+  }
+  return std::clamp(estimate, params.min_friction, params.nominal_friction);
+}
+
 std::vector<std::string> Validate(const DriveAllocationParams& params) {
   using namespace param_check;
   std::vector<std::string> problems;
@@ -229,6 +251,14 @@ std::vector<std::string> Validate(const DriveAllocationParams& params) {
   RequireNonNegative(&problems, "controller.drive", "slip_band", params.slip.band, "");
   RequireNonNegative(&problems, "controller.drive", "slip_band_min_rad_s", params.slip.band_min,
                      "rad/s");
+  RequirePositive(&problems, "controller.drive", "nominal_friction", params.nominal_friction, "");
+  if (!(params.min_friction > 0.0 && params.min_friction <= params.nominal_friction)) {
+    problems.push_back("controller.drive.min_friction: found " +
+                       FormatSixDigits(params.min_friction) +
+                       ", expected a value in (0, nominal_friction]");
+  }
+  RequireNonNegative(&problems, "controller.drive", "friction_recovery_s",
+                     params.friction_recovery, "s");
   if (!(params.min_load_share > 0.0 && params.min_load_share <= 1.0)) {
     problems.push_back("controller.drive.min_load_share: found " +
                        FormatSixDigits(params.min_load_share) + ", expected a share in (0, 1]");

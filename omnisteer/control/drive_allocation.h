@@ -36,6 +36,12 @@
 /// of the thesis's slow back-calculation). A torque beyond a
 /// motor's limit is given, in the same way, to the wheels below theirs (one pass).
 ///
+/// Friction. The weights are the loads times a friction estimate μ̂_i per wheel. A wheel beyond
+/// its slip band is at its friction limit: its tyre force is what its observer's restoring
+/// torque says, so μ̂_i falls to |M̂_r,i|/(R·F̂_z,i) at once; inside the band μ̂_i recovers towards
+/// nominal_friction with the time constant friction_recovery. On a μ-split road the wheels on the
+/// slippery side so get their share of the braking, not the others'. (UpdateFrictionEstimate)
+///
 /// Loads. The quasi-static loads are the least-norm solution of Σ F_z,i = m·g,
 /// Σ F_z,i·x_i = −m·h·a_x, Σ F_z,i·y_i = −m·h·a_y (load transfer by the body acceleration a_B,
 /// CoG height h), each at least min_load_share of the static m·g/n. a_B is the measured CoG
@@ -81,6 +87,11 @@ struct DriveAllocationParams {
   double acceleration_filter = 0.05;  ///< time constant on the measured acceleration [s]
   double min_load_share = 0.05;      ///< floor of a load estimate, share of m·g/n [-]
   SlipBand slip;
+  /// friction estimate per wheel: μ assumed where nothing is known, its floor, and how fast an
+  /// estimate lowered by a slipping wheel recovers (first order) [-, -, s]
+  double nominal_friction = 1.0;
+  double min_friction = 0.05;
+  double friction_recovery = 1.0;
 };
 
 /// Least-norm quasi-static wheel loads [N] for the body acceleration a_B [m/s², B] (see the
@@ -124,6 +135,17 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
                          std::span<const WheelSpeedControllerInput> inputs, double dt,
                          std::span<WheelSpeedControllerState> states,
                          std::span<WheelSpeedControllerOutput> outputs) noexcept;
+
+/// Whether a wheel turning at `speed` over the ground rate `ground_rate` [rad/s] is beyond its
+/// slip band.
+[[nodiscard]] bool BeyondSlipBand(const SlipBand& band, double speed, double ground_rate) noexcept;
+
+/// One step of a wheel's friction estimate (see the file comment): `slipping` from
+/// BeyondSlipBand, the observer's restoring torque [N m], the wheel radius [m] and load estimate
+/// [N]; returns the new estimate.
+[[nodiscard]] double UpdateFrictionEstimate(const DriveAllocationParams& params, double estimate,
+                                            bool slipping, double restoring_torque,
+                                            double wheel_radius, double load, double dt) noexcept;
 
 /// Problems of `params`, each "controller.drive.key: found …, expected …".
 [[nodiscard]] std::vector<std::string> Validate(const DriveAllocationParams& params);

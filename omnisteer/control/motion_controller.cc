@@ -290,6 +290,7 @@ MotionControllerParams PresetControllerParams(ControllerPreset preset) {
     return p;
   }
   p.twist.direction.look_ahead_points = 80;
+  p.twist.speed.max_target_gap = 2.0;
   p.twist.body_angle.epsilon = 0.1;
   p.steering.p = 20.0;
   p.steering.U_s = 100.0;
@@ -474,6 +475,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     std::array<WheelSpeedControllerState, kMaxControlWheels> states{};
     std::array<bool, kMaxControlWheels> own{};
     std::array<double, kMaxControlWheels> ground_rates{};
+    std::array<double, kMaxControlWheels> capacity{};
     const std::span<const Vector2> positions(p.layout.positions_B.data(), n);
     EstimateWheelLoads(p.drive, positions, motion.acceleration_B, std::span<double>(loads.data(), n));
     for (std::size_t i = 0; i < n; ++i) {
@@ -486,6 +488,15 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
       const Vector2 centre =
           motion.velocity_B + motion.yaw_rate * Vector2(-r.y(), r.x());
       ground_rates[i] = centre.dot(UnitVector(measurement.steer_angle[i])) / p.layout.wheel_radius;
+      // the wheel's friction as far as its slip shows it; the weight is what it can carry
+      double& mu = state->wheels[i].friction_estimate;
+      if (mu < 0.0) mu = p.drive.nominal_friction;
+      const bool slipping =
+          BeyondSlipBand(p.drive.slip, measurement.wheel_speed[i], ground_rates[i]);
+      mu = UpdateFrictionEstimate(p.drive, mu, slipping && !own[i], wo[i].restoring_torque,
+                                  p.layout.wheel_radius, loads[i], dt);
+      out.wheels[i].friction_estimate = mu;
+      capacity[i] = loads[i] * mu;
       out.wheels[i].load_estimate = loads[i];
     }
     // the motion asked for (the last one while stopping)
@@ -496,7 +507,8 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     }
     StepAllocatedWheels(p.wheel, positions,
                         std::span<const double>(measurement.steer_angle.data(), n),
-                        std::span<const double>(loads.data(), n), state->drive_direction, p.drive.slip,
+                        std::span<const double>(capacity.data(), n), state->drive_direction,
+                        p.drive.slip,
                         std::span<const double>(ground_rates.data(), n),
                         std::span<const bool>(own.data(), n),
                         std::span<const WheelSpeedControllerInput>(inputs.data(), n), dt,

@@ -319,6 +319,7 @@ struct WheelControlState {
   double wheel_still_time = 0.0;     ///< wheel-speed-stale condition held for this long [s]
   double steer_loss_time = 0.0;      ///< steering-torque-loss condition held this long [s]
   double drive_loss_time = 0.0;      ///< drive-torque-loss condition held this long [s]
+  double friction_estimate = -1.0;   ///< the drive allocation's μ̂ [-]; < 0: not yet started
 };
 
 /// Full state of the controller (one per run).
@@ -352,6 +353,7 @@ struct WheelDiagnostics {
   double steer_restoring_torque = 0.0;  ///< M̂_r,δ [N m]
   double drive_restoring_torque = 0.0;  ///< M̂_r,ω [N m]
   double load_estimate = 0.0;           ///< the drive allocation's normal load F̂_z [N]
+  double friction_estimate = 0.0;       ///< the drive allocation's friction μ̂ [-]
   double sigma = 0.0;                   ///< σ of the steering law [rad/s]
   bool steer_saturated = false;
   bool drive_saturated = false;

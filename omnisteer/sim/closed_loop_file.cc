@@ -79,6 +79,7 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                "stop_deceleration_mps2",
                "braking_deceleration_mps2",
                "braking_lag_s",
+               "max_target_gap_mps",
                "look_ahead_points",
                "number_of_user_points_ahead",
                "smooth_user_point_cap",
@@ -125,6 +126,7 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
   Set(r, node, "speed_reference_lead_s", path, &t.speed.reference_lead);
   Set(r, node, "stop_deceleration_mps2", path, &t.speed.stop_deceleration);
   Set(r, node, "braking_lag_s", path, &t.speed.braking_lag);
+  Set(r, node, "max_target_gap_mps", path, &t.speed.max_target_gap);
   if (YamlReader::Has(node, "braking_deceleration_mps2")) {
     if (node["braking_deceleration_mps2"].IsScalar() &&
         node["braking_deceleration_mps2"].Scalar() == "off") {
@@ -237,7 +239,8 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
     if (r.ExpectMap(d, p)) {
       r.CheckKeys(d, p,
                   {"allocation", "acceleration_filter_s", "min_load_share", "slip_band",
-                   "slip_band_min_rad_s"});
+                   "slip_band_min_rad_s", "nominal_friction", "min_friction",
+                   "friction_recovery_s"});
       if (auto v = r.String(d, "allocation", p, {"load", "per_wheel"})) {
         c->drive.mode = *v == "per_wheel" ? control::DriveAllocation::kPerWheel
                                           : control::DriveAllocation::kLoad;
@@ -246,6 +249,9 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
       Set(r, d, "min_load_share", p, &c->drive.min_load_share);
       Set(r, d, "slip_band", p, &c->drive.slip.band);
       Set(r, d, "slip_band_min_rad_s", p, &c->drive.slip.band_min);
+      Set(r, d, "nominal_friction", p, &c->drive.nominal_friction);
+      Set(r, d, "min_friction", p, &c->drive.min_friction);
+      Set(r, d, "friction_recovery_s", p, &c->drive.friction_recovery);
     }
   }
   if (const YAML::Node f = node["flips"]; f.IsDefined()) {

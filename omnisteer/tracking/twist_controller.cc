@@ -105,6 +105,9 @@ std::vector<std::string> Validate(const TwistControllerParams& params) {
   c.NonNegative("controller.speed_reference_lead_s", s.reference_lead, "s");
   c.Positive("controller.stop_deceleration_mps2", s.stop_deceleration, "m/s²");
   c.NonNegative("controller.braking_lag_s", s.braking_lag, "s");
+  if (!(s.max_target_gap > 0.0)) {
+    c.Positive("controller.max_target_gap_mps", s.max_target_gap, "m/s");
+  }
   if (std::isfinite(s.braking_deceleration)) {
     c.Positive("controller.braking_deceleration_mps2", s.braking_deceleration, "m/s²");
   } else if (s.braking_deceleration < 0.0) {

@@ -194,6 +194,24 @@ TEST(DriveAllocationTest, WhatAMotorCannotGiveGoesToTheOthers) {
   EXPECT_NEAR(out[0].torque, 60.0, 1e-9);
 }
 
+TEST(DriveAllocationTest, AWheelsFrictionEstimateFallsWhenItSlipsAndRecoversAfter) {
+  DriveAllocationParams p;  // μ₀ 1.0, recovery 1 s
+  // inside the band: 40 rad/s on 40.5 of ground (band 0.1·40.5 + 1)
+  EXPECT_FALSE(BeyondSlipBand(p.slip, 40.0, 40.5));
+  EXPECT_TRUE(BeyondSlipBand(p.slip, 30.0, 40.5));  // locking
+  EXPECT_TRUE(BeyondSlipBand(p.slip, 3.0, 0.0));    // spinning at standstill
+  // slipping with 107.5 N m of tyre torque on 1000 N at R = 0.215 m: μ = 0.5
+  double mu = UpdateFrictionEstimate(p, 1.0, true, -107.5, 0.215, 1000.0, 0.005);
+  EXPECT_NEAR(mu, 0.5, 1e-12);
+  // a lower reading lowers it further, a higher one while slipping does not raise it
+  EXPECT_NEAR(UpdateFrictionEstimate(p, mu, true, 200.0, 0.215, 1000.0, 0.005), 0.5, 1e-12);
+  // gripping again: first order back to μ₀, 1 − e⁻¹ of the way in one time constant
+  for (int k = 0; k < 200; ++k) mu = UpdateFrictionEstimate(p, mu, false, 0.0, 0.215, 1000.0, 0.005);
+  EXPECT_NEAR(mu, 1.0 - 0.5 * std::exp(-1.0), 1e-9);
+  // never below its floor
+  EXPECT_EQ(UpdateFrictionEstimate(p, 1.0, true, 0.0, 0.215, 1000.0, 0.005), p.min_friction);
+}
+
 TEST(DriveAllocationTest, ValidateNamesTheKey) {
   DriveAllocationParams p;
   p.min_load_share = 0.0;
