@@ -213,6 +213,12 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
                        FormatSixDigits(m.arrival_distance) +
                        " m, expected a finite value >= 0 (0: no hold at the goal)");
   }
+  param_check::RequireNonNegative(&problems, "controller.flips", "slow_margin_deg",
+                                  f.slow_margin, "rad");
+  if (!(f.slow_share > 0.0 && f.slow_share <= 1.0)) {
+    problems.push_back("controller.flips.slow_share: found " + FormatSixDigits(f.slow_share) +
+                       ", expected a share in (0, 1]");
+  }
   param_check::RequireNonNegative(&problems, "controller.monitors", "max_reorientation_time_s",
                                   m.max_reorientation_time, "s");
   param_check::RequireNonNegative(&problems, "controller.monitors", "stop_brake_torque_nm",
@@ -291,6 +297,8 @@ MotionControllerParams PresetControllerParams(ControllerPreset preset) {
   }
   p.twist.direction.look_ahead_points = 80;
   p.twist.speed.max_target_gap = 2.0;
+  p.twist.stop_turn_rate = 0.3;
+  p.flips.slow_margin = 30.0 * kPi / 180.0;
   p.twist.body_angle.epsilon = 0.1;
   p.steering.p = 20.0;
   p.steering.U_s = 100.0;
@@ -392,6 +400,20 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
       out.twist_B = out.twist.twist_B;
     }
     for (std::size_t i = 0; i < n; ++i) previous[i] = state->wheels[i].ik_angle;
+    if (p.flips.slow_margin > 0.0) {
+      // slowing through the stops: the wheel nearest to the stop it approaches sets the pace
+      double share = 1.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const WheelControlState& w = state->wheels[i];
+        const bool towards_max = w.ik_step > 0.0;
+        const double margin = towards_max ? p.layout.max_steer_angle - w.ik_angle
+                                          : w.ik_angle - p.layout.min_steer_angle;
+        if (w.ik_step != 0.0 && margin < p.flips.slow_margin) {
+          share = std::min(share, std::max(p.flips.slow_share, margin / p.flips.slow_margin));
+        }
+      }
+      out.twist_B = {share * out.twist_B.vx, share * out.twist_B.vy, share * out.twist_B.omega};
+    }
     (void)InverseKinematics(p.layout, out.twist_B, std::span<const double>(previous.data(), n),
                             std::span<WheelCommand>(ik.data(), n));
     if (p.flips.staggered) StaggerFlips(model, *state, ik);
@@ -432,6 +454,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
       if (IsFlip(ik[i])) {
         w.reorientation_time = 0.0;
       }
+      w.ik_step = IsFlip(ik[i]) ? 0.0 : ik[i].steer_angle - w.ik_angle;
       w.ik_angle = ik[i].steer_angle;
       w.steer_target = Step(p.steering_target_filter, ik[i].steer_angle, dt, &w.target_filter);
       target_rate = Derivative(p.steering_target_filter, ik[i].steer_angle, w.target_filter);

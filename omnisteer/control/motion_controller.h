@@ -240,6 +240,13 @@ struct FlipParams {
   /// flip each wheel together with the wheel opposite it through the CoG (their sliding
   /// forces' yaw moments cancel); the pair takes the threshold of its lower-numbered wheel
   bool diagonal_pairs = true;
+  /// Slowing through the stops: while a wheel's IK angle approaches a steering stop and is
+  /// closer to it than slow_margin, the commanded twist is scaled by
+  /// max(slow_share, margin left / slow_margin) (its direction, and so every steering angle,
+  /// unchanged), so the wheel reaches the stop — and flips — slowly, while the others carry the
+  /// robot; the robot then speeds up again. 0 switches it off.
+  double slow_margin = 0.0;  ///< [rad]
+  double slow_share = 0.1;   ///< [-], in (0, 1]
 };
 
 /// All parameters of the motion controller.
@@ -320,6 +327,7 @@ struct WheelControlState {
   double steer_loss_time = 0.0;      ///< steering-torque-loss condition held this long [s]
   double drive_loss_time = 0.0;      ///< drive-torque-loss condition held this long [s]
   double friction_estimate = -1.0;   ///< the drive allocation's μ̂ [-]; < 0: not yet started
+  double ik_step = 0.0;              ///< change of the IK angle in the last step [rad]
 };
 
 /// Full state of the controller (one per run).

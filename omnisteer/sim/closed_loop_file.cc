@@ -80,6 +80,7 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                "braking_deceleration_mps2",
                "braking_lag_s",
                "max_target_gap_mps",
+               "stop_turn_rate_per_m",
                "look_ahead_points",
                "number_of_user_points_ahead",
                "smooth_user_point_cap",
@@ -127,6 +128,12 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
   Set(r, node, "stop_deceleration_mps2", path, &t.speed.stop_deceleration);
   Set(r, node, "braking_lag_s", path, &t.speed.braking_lag);
   Set(r, node, "max_target_gap_mps", path, &t.speed.max_target_gap);
+  if (YamlReader::Has(node, "stop_turn_rate_per_m") && node["stop_turn_rate_per_m"].IsScalar() &&
+      node["stop_turn_rate_per_m"].Scalar() == "off") {
+    t.stop_turn_rate = std::numeric_limits<double>::infinity();
+  } else {
+    Set(r, node, "stop_turn_rate_per_m", path, &t.stop_turn_rate);
+  }
   if (YamlReader::Has(node, "braking_deceleration_mps2")) {
     if (node["braking_deceleration_mps2"].IsScalar() &&
         node["braking_deceleration_mps2"].Scalar() == "off") {
@@ -257,11 +264,15 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
   if (const YAML::Node f = node["flips"]; f.IsDefined()) {
     const std::string p = "controller.flips";
     if (r.ExpectMap(f, p)) {
-      r.CheckKeys(f, p, {"staggered", "first_angle_deg", "last_angle_deg", "diagonal_pairs"});
+      r.CheckKeys(f, p,
+                  {"staggered", "first_angle_deg", "last_angle_deg", "diagonal_pairs",
+                   "slow_margin_deg", "slow_share"});
       if (auto v = r.Bool(f, "staggered", p)) c->flips.staggered = *v;
       if (auto v = r.Bool(f, "diagonal_pairs", p)) c->flips.diagonal_pairs = *v;
       Set(r, f, "first_angle_deg", p, &c->flips.first_angle, kPi / 180.0);
       Set(r, f, "last_angle_deg", p, &c->flips.last_angle, kPi / 180.0);
+      Set(r, f, "slow_margin_deg", p, &c->flips.slow_margin, kPi / 180.0);
+      Set(r, f, "slow_share", p, &c->flips.slow_share);
     }
   }
 }

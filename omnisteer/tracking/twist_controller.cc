@@ -45,8 +45,13 @@ TwistControllerOutput Step(const TwistControllerParams& params, const ReferenceT
 
   // the body twist
   const double alpha = out.direction.direction;
+  double omega = out.body_angle.omega_b;
+  if (out.speed.stopping && std::isfinite(params.stop_turn_rate)) {
+    const double limit = params.stop_turn_rate * out.speed.target_speed;
+    omega = std::fmax(-limit, std::fmin(omega, limit));
+  }
   out.twist_B = {out.speed.target_speed * std::cos(alpha), out.speed.target_speed * std::sin(alpha),
-                 out.body_angle.omega_b};
+                 omega};
   return out;
 }
 
@@ -105,6 +110,9 @@ std::vector<std::string> Validate(const TwistControllerParams& params) {
   c.NonNegative("controller.speed_reference_lead_s", s.reference_lead, "s");
   c.Positive("controller.stop_deceleration_mps2", s.stop_deceleration, "m/s²");
   c.NonNegative("controller.braking_lag_s", s.braking_lag, "s");
+  if (!(params.stop_turn_rate >= 0.0)) {  // ∞ is allowed: no limit
+    c.NonNegative("controller.stop_turn_rate_per_m", params.stop_turn_rate, "1/m");
+  }
   if (!(s.max_target_gap > 0.0)) {
     c.Positive("controller.max_target_gap_mps", s.max_target_gap, "m/s");
   }

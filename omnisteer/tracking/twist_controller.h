@@ -48,6 +48,7 @@
 /// backward_window_rows 50, smooth_user_point_cap on, speed_reference located_row.
 
 #include <string>
+#include <limits>
 #include <vector>
 
 #include "omnisteer/geometry/pose.h"
@@ -65,6 +66,11 @@ struct TwistControllerParams {
   SpeedControllerParams speed;
   DirectionControllerParams direction;
   BodyAngleControllerParams body_angle;
+  /// While the stop controller acts (the last stop_distance to the goal), |ω_b| ≤
+  /// stop_turn_rate·v_target [1/m]: a robot creeping to its goal at a few cm/s does not turn its
+  /// body faster than it drives, where the inverse kinematics would swing the wheels towards a
+  /// spin on the spot. ∞ (the thesis): no limit. Not in the thesis.
+  double stop_turn_rate = std::numeric_limits<double>::infinity();
 };
 
 /// State of the twist block: one per run, all of it here (nothing hidden in the blocks).

@@ -15,6 +15,7 @@ trajectory:
 controller:
   period_s: 0.005
   # the wheels flip at the ±135° stops: diagonal pairs one after the other (their yaw moments
-  # cancel; docs/closed_loop.md)
-  flips: {staggered: true, first_angle_deg: 100, last_angle_deg: 125}
+  # cancel; docs/closed_loop.md); no slowing through the stops, which would slow the body's turn
+  # with the path and let the body angle lag (0.37 rad instead of 0.24 rad)
+  flips: {staggered: true, first_angle_deg: 100, last_angle_deg: 125, slow_margin_deg: 0}
 goal_tolerance: 0.1

@@ -474,8 +474,8 @@ goal_tolerance: 0.1
 }
 
 // A scenario without a controller section drives a circle and a corner in car and in robot
-// mode, for vehicles of 150 and 500 kg, and the ISO 3888-2 lane change at 30 km/h at 150 kg
-// (the shipped scenario runs it at 296 kg).
+// mode, for vehicles of 150 and 500 kg, and the ISO 3888-2 lane change at 30 km/h at 150 and
+// 500 kg (the shipped scenario runs it at 296 kg).
 TEST(ClosedLoopTest, TheDefaultControllerDrivesPlainPathsForLightAndHeavyVehicles) {
   const std::string circle = R"(
     - {line: 5, v: 2.0}
@@ -497,6 +497,10 @@ TEST(ClosedLoopTest, TheDefaultControllerDrivesPlainPathsForLightAndHeavyVehicle
     cases.push_back({"corner", "car", corner, mass});
     cases.push_back({"corner", "robot", corner, mass});
   }
+  // at a constant body yaw every wheel passes its ±135° stops twice a lap (8 flips): the robot
+  // slows through them (controller.flips.slow_margin_deg) and keeps to its path; at 500 kg its
+  // 60 N m steering motors cannot turn the loaded tyres at the slow speed (docs/closed_loop.md)
+  cases.push_back({"circle", "robot", circle, 150.0});
   for (const Case& c : cases) {
     const std::string yaml = "name: " + c.name + "\nduration: 60\nvehicle: {mass: " +
                              std::to_string(c.mass) + "}\ntrajectory:\n  mode: " + c.mode +
@@ -506,16 +510,23 @@ TEST(ClosedLoopTest, TheDefaultControllerDrivesPlainPathsForLightAndHeavyVehicle
     const std::string what = c.name + " " + c.mode + " " + std::to_string(c.mass);
     EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached)
         << what << ": " << s.termination_detail;
-    EXPECT_LT(s.max_abs_cross_track_error_m, 0.2) << what;
+    // the flips of the robot-mode circle cost 0.29 m (1.63 m without slowing through them)
+    EXPECT_LT(s.max_abs_cross_track_error_m, c.mode == "robot" && c.name == "circle" ? 0.35 : 0.2)
+        << what;
     EXPECT_LE(s.run.circulating_energy_share, 0.03) << what;
   }
   for (const char* mode : {"car", "robot"}) {
-    const std::string yaml = std::string("name: lane\nduration: 60\nvehicle: {mass: 150}\n") +
-                             "trajectory: {generator: iso3888_2, mode: " + mode +
-                             ", speed_kmh: 30}\n";
-    const sim::ClosedLoopSummary s = RunScenario(sim::ReadScenarioYaml(yaml, "lane", "."));
-    EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << mode;
-    EXPECT_EQ(s.cones_hit, 0) << mode;
+    for (const char* mass : {"150", "500"}) {
+      const std::string yaml = std::string("name: lane\nduration: 60\nvehicle: {mass: ") + mass +
+                               "}\ntrajectory: {generator: iso3888_2, mode: " + mode +
+                               ", speed_kmh: 30}\n";
+      const sim::ClosedLoopSummary s = RunScenario(sim::ReadScenarioYaml(yaml, "lane", "."));
+      EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached)
+          << mode << " " << mass << ": " << s.termination_detail;
+      // the 500 kg car brushes one cone: its body lags 0.46 rad at 30 km/h
+      EXPECT_LE(s.cones_hit, std::string(mass) == "500" && std::string(mode) == "car" ? 1 : 0)
+          << mode << " " << mass;
+    }
   }
 }
 
