@@ -42,25 +42,35 @@ bool BeyondSlipBand(const SlipBand& band, double speed, double ground_rate) noex
   return std::fabs(speed - ground_rate) > band.band * std::fabs(ground_rate) + band.band_min;
 }
 
-void EstimateWheelLoads(const DriveAllocationParams& params, std::span<const Vector2> positions_B,
-                        const Vector2& acceleration_B, std::span<double> loads) noexcept {
-  const std::size_t n = positions_B.size();
-  if (n == 0) return;
-  const double weight = params.mass * params.gravity;
-  // least-norm F_z of [1; x; y]·F_z = b: F_z = Aᵀ·(A·Aᵀ)⁺·b
+WheelLoadModel MakeWheelLoadModel(std::span<const Vector2> positions_B) noexcept {
   Eigen::Matrix3d aat = Eigen::Matrix3d::Zero();
   for (const Vector2& r : positions_B) {
     const Eigen::Vector3d col(1.0, r.x(), r.y());
     aat += col * col.transpose();
   }
+  return {SmoothPseudoInverse(aat, 1e-9, 1e-8)};
+}
+
+void EstimateWheelLoads(const DriveAllocationParams& params, const WheelLoadModel& model,
+                        std::span<const Vector2> positions_B, const Vector2& acceleration_B,
+                        std::span<double> loads) noexcept {
+  const std::size_t n = positions_B.size();
+  if (n == 0) return;
+  const double weight = params.mass * params.gravity;
+  // least-norm F_z of [1; x; y]·F_z = b: F_z = Aᵀ·(A·Aᵀ)⁺·b
   const Eigen::Vector3d b(weight, -params.mass * params.cog_height * acceleration_B.x(),
                           -params.mass * params.cog_height * acceleration_B.y());
-  const Eigen::Vector3d c = SmoothPseudoInverse(aat, 1e-9, 1e-8) * b;
+  const Eigen::Vector3d c = model.pinv * b;
   const double floor = params.min_load_share * weight / static_cast<double>(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vector2& r = positions_B[i];
     loads[i] = std::max(c[0] + c[1] * r.x() + c[2] * r.y(), floor);
   }
+}
+
+void EstimateWheelLoads(const DriveAllocationParams& params, std::span<const Vector2> positions_B,
+                        const Vector2& acceleration_B, std::span<double> loads) noexcept {
+  EstimateWheelLoads(params, MakeWheelLoadModel(positions_B), positions_B, acceleration_B, loads);
 }
 
 double DriveLength(std::span<const Vector2> positions_B) noexcept {
@@ -153,7 +163,7 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
     const double slip_rate = inputs[i].speed - ground_rates[i];
     const double band = slip.band * std::fabs(ground_rates[i]) + slip.band_min;
     double beyond = 0.0;
-    if (slip_rate > band) beyond = band - slip_rate;  // spinning: take torque away
+    if (slip_rate > band) beyond = band - slip_rate;    // spinning: take torque away
     if (slip_rate < -band) beyond = -band - slip_rate;  // locking: give torque back
     unsaturated[i] = demand[i] + j * params.P_motion * beyond;
     o.unsaturated_torque = unsaturated[i];
@@ -170,8 +180,8 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
       excess[i] = unsaturated[i] - torque[i];
       // a wheel at its motor limit, re-orienting, or slipping (at its friction limit) takes no
       // more
-      const bool at_limit = excess[i] != 0.0 || own[i] ||
-                            BeyondSlipBand(slip, inputs[i].speed, ground_rates[i]);
+      const bool at_limit =
+          excess[i] != 0.0 || own[i] || BeyondSlipBand(slip, inputs[i].speed, ground_rates[i]);
       free_weights[i] = at_limit ? 0.0 : loads[i];
       any_free = any_free || !at_limit;
     }
@@ -180,7 +190,8 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
                                  std::span<const double>(free_weights, n), direction);
       free.Apply(std::span<double>(excess, n));
       for (std::size_t i = 0; i < n; ++i) {
-        if (free_weights[i] > 0.0) torque[i] = std::clamp(torque[i] + excess[i], min_torque, max_torque);
+        if (free_weights[i] > 0.0)
+          torque[i] = std::clamp(torque[i] + excess[i], min_torque, max_torque);
       }
     }
   }
@@ -195,11 +206,11 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
     if (own[i]) continue;
     integral[i] = states[i].integral;
     // conditional integration: a wheel at its limit does not integrate further into it
-    const bool into_limit = (torque[i] == max_torque && error[i] > 0.0) ||
-                            (torque[i] == min_torque && error[i] < 0.0);
+    const bool into_limit =
+        (torque[i] == max_torque && error[i] > 0.0) || (torque[i] == min_torque && error[i] < 0.0);
     if (dt > 0.0) {
-      integral[i] += dt * ((into_limit ? 0.0 : params.I_motion * error[i]) +
-                           params.a_w_motion * shortfall[i]);
+      integral[i] +=
+          dt * ((into_limit ? 0.0 : params.I_motion * error[i]) + params.a_w_motion * shortfall[i]);
     }
   }
   if (dt > 0.0) projection.Apply(std::span<double>(integral, n));
@@ -225,7 +236,6 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
     o.speed_error_warning = o.speed_error_exceeded && s.speed_error_time >= params.warning_delay;
   }
 }
-
 
 double UpdateFrictionEstimate(const DriveAllocationParams& params, double estimate, bool slipping,
                               double restoring_torque, double wheel_radius, double load,
@@ -257,8 +267,8 @@ std::vector<std::string> Validate(const DriveAllocationParams& params) {
                        FormatSixDigits(params.min_friction) +
                        ", expected a value in (0, nominal_friction]");
   }
-  RequireNonNegative(&problems, "controller.drive", "friction_recovery_s",
-                     params.friction_recovery, "s");
+  RequireNonNegative(&problems, "controller.drive", "friction_recovery_s", params.friction_recovery,
+                     "s");
   if (!(params.min_load_share > 0.0 && params.min_load_share <= 1.0)) {
     problems.push_back("controller.drive.min_load_share: found " +
                        FormatSixDigits(params.min_load_share) + ", expected a share in (0, 1]");

@@ -81,11 +81,11 @@ struct SlipBand {
 /// Parameters of the allocation.
 struct DriveAllocationParams {
   DriveAllocation mode = DriveAllocation::kLoad;
-  double mass = 296.09;              ///< m [kg]; the closed loop takes the vehicle's
-  double cog_height = 0.2536;        ///< h [m]; the closed loop takes the vehicle's
-  double gravity = 9.80665;          ///< g [m/s²]
+  double mass = 296.09;               ///< m [kg]; the closed loop takes the vehicle's
+  double cog_height = 0.2536;         ///< h [m]; the closed loop takes the vehicle's
+  double gravity = 9.80665;           ///< g [m/s²]
   double acceleration_filter = 0.05;  ///< time constant on the measured acceleration [s]
-  double min_load_share = 0.05;      ///< floor of a load estimate, share of m·g/n [-]
+  double min_load_share = 0.05;       ///< floor of a load estimate, share of m·g/n [-]
   SlipBand slip;
   /// friction estimate per wheel: μ assumed where nothing is known, its floor, and how fast an
   /// estimate lowered by a slipping wheel recovers (first order) [-, -, s]
@@ -94,8 +94,18 @@ struct DriveAllocationParams {
   double friction_recovery = 1.0;
 };
 
+/// The statics of the wheel positions, computed once: (A·Aᵀ)⁺ with A = [1; x_i; y_i].
+struct WheelLoadModel {
+  Eigen::Matrix3d pinv = Eigen::Matrix3d::Zero();
+};
+[[nodiscard]] WheelLoadModel MakeWheelLoadModel(std::span<const Vector2> positions_B) noexcept;
+
 /// Least-norm quasi-static wheel loads [N] for the body acceleration a_B [m/s², B] (see the
-/// file comment); `loads` has one entry per position.
+/// file comment); `loads` has one entry per position. `model` is MakeWheelLoadModel(positions_B).
+void EstimateWheelLoads(const DriveAllocationParams& params, const WheelLoadModel& model,
+                        std::span<const Vector2> positions_B, const Vector2& acceleration_B,
+                        std::span<double> loads) noexcept;
+/// The same, computing the model on the way.
 void EstimateWheelLoads(const DriveAllocationParams& params, std::span<const Vector2> positions_B,
                         const Vector2& acceleration_B, std::span<double> loads) noexcept;
 

@@ -101,8 +101,8 @@ struct BodyMotion {
   Vector2 velocity_B = Vector2::Zero();
   double yaw_rate = 0.0;
 };
-BodyMotion EstimateBodyMotion(const MotionControllerParams& p, const RobotMeasurement& m,
-                              double dt, MotionControllerState* state) noexcept {
+BodyMotion EstimateBodyMotion(const MotionControllerParams& p, const RobotMeasurement& m, double dt,
+                              MotionControllerState* state) noexcept {
   Vector2 rate = Vector2::Zero();
   double yaw_rate = 0.0;
   if (state->has_last_velocity && dt > 0.0) {
@@ -213,8 +213,8 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
                        FormatSixDigits(m.arrival_distance) +
                        " m, expected a finite value >= 0 (0: no hold at the goal)");
   }
-  param_check::RequireNonNegative(&problems, "controller.flips", "slow_margin_deg",
-                                  f.slow_margin, "rad");
+  param_check::RequireNonNegative(&problems, "controller.flips", "slow_margin_deg", f.slow_margin,
+                                  "rad");
   if (!(f.slow_share > 0.0 && f.slow_share <= 1.0)) {
     problems.push_back("controller.flips.slow_share: found " + FormatSixDigits(f.slow_share) +
                        ", expected a share in (0, 1]");
@@ -228,8 +228,8 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
   param_check::RequireNonNegative(&problems, "controller.monitors", "circulating_energy_window_s",
                                   m.circulating_energy_window, "s");
   param_check::RequireNonNegative(&problems, "controller.monitors",
-                                  "circulating_energy_min_power_w",
-                                  m.circulating_energy_min_power, "W");
+                                  "circulating_energy_min_power_w", m.circulating_energy_min_power,
+                                  "W");
   if (!(m.circulating_energy_share >= 0.0 && m.circulating_energy_share <= 1.0)) {
     problems.push_back("controller.monitors.circulating_energy_share: found " +
                        FormatSixDigits(m.circulating_energy_share) +
@@ -239,9 +239,8 @@ std::vector<std::string> Validate(const MotionControllerParams& params) {
                                   m.steering_response_time, "s");
   param_check::RequireNonNegative(&problems, "controller.monitors", "steering_response_error_deg",
                                   m.steering_response_error, "rad");
-  param_check::RequireNonNegative(&problems, "controller.monitors",
-                                  "steering_response_torque_nm", m.steering_response_torque,
-                                  "N m");
+  param_check::RequireNonNegative(&problems, "controller.monitors", "steering_response_torque_nm",
+                                  m.steering_response_torque, "N m");
   param_check::RequireNonNegative(&problems, "controller.monitors", "wheel_speed_stale_time_s",
                                   m.wheel_speed_stale_time, "s");
   param_check::RequireNonNegative(&problems, "controller.monitors", "stale_wheel_speed_rad_s",
@@ -264,6 +263,7 @@ MotionControllerModel MakeMotionController(const MotionControllerParams& params)
   model.steering_observer = MakeSteeringObserverModel(model.params.steering_observer);
   model.wheel_observer = MakeWheelObserverModel(model.params.wheel_observer);
   model.wheel_count = params.layout.positions_B.size();
+  model.loads = MakeWheelLoadModel(params.layout.positions_B);
   const std::size_t n = model.wheel_count;
   const std::vector<Vector2>& r = params.layout.positions_B;
   for (std::size_t i = 0; i < n; ++i) {
@@ -474,7 +474,6 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     d.steer_target = w.steer_target;
     d.steer_target_rate = target_rate;
     d.speed_target = w.speed_target;
-
   }
 
   // wheel speed: observers, then the PI loops, each on its own or allocated by load
@@ -500,7 +499,8 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     std::array<double, kMaxControlWheels> ground_rates{};
     std::array<double, kMaxControlWheels> capacity{};
     const std::span<const Vector2> positions(p.layout.positions_B.data(), n);
-    EstimateWheelLoads(p.drive, positions, motion.acceleration_B, std::span<double>(loads.data(), n));
+    EstimateWheelLoads(p.drive, model.loads, positions, motion.acceleration_B,
+                       std::span<double>(loads.data(), n));
     for (std::size_t i = 0; i < n; ++i) {
       inputs[i] = {state->wheels[i].speed_target, measurement.wheel_speed[i],
                    wo[i].restoring_torque};
@@ -508,8 +508,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
       own[i] = state->wheels[i].reorientation_time >= 0.0;
       // the wheel centre's measured velocity along the wheel's heading, as a wheel rate
       const Vector2& r = p.layout.positions_B[i];
-      const Vector2 centre =
-          motion.velocity_B + motion.yaw_rate * Vector2(-r.y(), r.x());
+      const Vector2 centre = motion.velocity_B + motion.yaw_rate * Vector2(-r.y(), r.x());
       ground_rates[i] = centre.dot(UnitVector(measurement.steer_angle[i])) / p.layout.wheel_radius;
       // the wheel's friction as far as its slip shows it; the weight is what it can carry
       double& mu = state->wheels[i].friction_estimate;
@@ -528,15 +527,13 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     if (state->mode == ControlMode::kTracking && asked.norm() > 1e-3) {
       state->drive_direction = asked.normalized();
     }
-    StepAllocatedWheels(p.wheel, positions,
-                        std::span<const double>(measurement.steer_angle.data(), n),
-                        std::span<const double>(capacity.data(), n), state->drive_direction,
-                        p.drive.slip,
-                        std::span<const double>(ground_rates.data(), n),
-                        std::span<const bool>(own.data(), n),
-                        std::span<const WheelSpeedControllerInput>(inputs.data(), n), dt,
-                        std::span<WheelSpeedControllerState>(states.data(), n),
-                        std::span<WheelSpeedControllerOutput>(wc.data(), n));
+    StepAllocatedWheels(
+        p.wheel, positions, std::span<const double>(measurement.steer_angle.data(), n),
+        std::span<const double>(capacity.data(), n), state->drive_direction, p.drive.slip,
+        std::span<const double>(ground_rates.data(), n), std::span<const bool>(own.data(), n),
+        std::span<const WheelSpeedControllerInput>(inputs.data(), n), dt,
+        std::span<WheelSpeedControllerState>(states.data(), n),
+        std::span<WheelSpeedControllerOutput>(wc.data(), n));
     for (std::size_t i = 0; i < n; ++i) state->wheels[i].wheel = states[i];
   }
 
@@ -611,8 +608,8 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     Monitor1(state, t, Monitor::kSteeringTorqueSaturation, static_cast<int>(i),
              sc.saturated && w.saturation_time >= p.monitors.steering_saturation_time - 1e-12,
              sc.unsaturated_torque, true, &out);
-    Monitor1(state, t, Monitor::kDriveTorqueSaturation, static_cast<int>(i), wc[i].saturation_warning,
-             wc[i].unsaturated_torque, false, &out);
+    Monitor1(state, t, Monitor::kDriveTorqueSaturation, static_cast<int>(i),
+             wc[i].saturation_warning, wc[i].unsaturated_torque, false, &out);
     const double speed_error =
         Step(p.current_rotation_filter, wc[i].speed_error, dt, &w.rotation_monitor_filter);
     Monitor1(state, t, Monitor::kWheelSpeedError, static_cast<int>(i),

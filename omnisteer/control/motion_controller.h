@@ -215,7 +215,7 @@ struct MonitorParams {
   /// a motor reports less than torque_loss_fraction of the torque commanded over the last
   /// period, with the command at least torque_loss_min_torque, for this long [s]
   double torque_loss_time = 0.05;
-  double torque_loss_fraction = 0.1;   ///< [-]
+  double torque_loss_fraction = 0.1;    ///< [-]
   double torque_loss_min_torque = 0.1;  ///< steering axis / drive motor side [N m]
   /// what the drive-torque-loss monitor knows of the drive motor (the closed loop sets both from
   /// the vehicle): beyond 99 % of its top wheel speed, or braking a motor without
@@ -227,8 +227,8 @@ struct MonitorParams {
   /// first-order filter of time constant circulating_energy_window (an exponential sliding
   /// window); the share min(P₊, P₋)/P₊ above circulating_energy_share while P₊ is above
   /// circulating_energy_min_power. A window of 0 switches it off.
-  double circulating_energy_window = 1.0;    ///< [s]
-  double circulating_energy_share = 0.1;     ///< [-], in [0, 1]
+  double circulating_energy_window = 1.0;      ///< [s]
+  double circulating_energy_share = 0.1;       ///< [-], in [0, 1]
   double circulating_energy_min_power = 20.0;  ///< [W]
 };
 
@@ -290,6 +290,7 @@ struct MotionControllerModel {
   SteeringObserverModel steering_observer;
   WheelObserverModel wheel_observer;
   std::size_t wheel_count = 0;
+  WheelLoadModel loads;  ///< the statics of the wheel positions (drive allocation)
   /// staggered flips, fixed by the layout: each wheel's threshold |δ| [rad] and the wheel that
   /// flips with it (its diagonal partner with flips.diagonal_pairs; wheel_count when none)
   std::array<double, kMaxControlWheels> flip_threshold{};
@@ -314,11 +315,11 @@ struct WheelControlState {
   SteeringControllerState steering;
   WheelObserverState wheel_observer;
   WheelSpeedControllerState wheel;
-  double steer_torque = 0.0;     ///< command of the last step [N m]
-  double drive_torque = 0.0;     ///< command of the last step [N m]
-  double speed_target = 0.0;     ///< last wheel-rate target [rad/s]
-  double steer_target = 0.0;     ///< last filtered steering target [rad]
-  double saturation_time = 0.0;  ///< steering torque saturated for this long [s]
+  double steer_torque = 0.0;         ///< command of the last step [N m]
+  double drive_torque = 0.0;         ///< command of the last step [N m]
+  double speed_target = 0.0;         ///< last wheel-rate target [rad/s]
+  double steer_target = 0.0;         ///< last filtered steering target [rad]
+  double saturation_time = 0.0;      ///< steering torque saturated for this long [s]
   double reorientation_time = -1.0;  ///< time since an IK flip while re-orienting [s]; −1: not
   double last_steer_angle = 0.0;     ///< δ measured at the last step [rad]
   double last_wheel_speed = 0.0;     ///< Ω measured at the last step [rad/s]
@@ -338,9 +339,9 @@ struct MotionControllerState {
   bool initialised = false;
   double fault_time = -1.0;  ///< first fault [s], −1 if none
   double last_pose_time = std::numeric_limits<double>::quiet_NaN();  ///< pose stamp last seen
-  double pose_age = 0.0;  ///< time since the pose stamp last changed [s]
-  double drive_power_in = 0.0;      ///< P₊ through the circulating-energy window [W]
-  double circulating_power = 0.0;   ///< min(P₊, P₋) through the same window [W]
+  double pose_age = 0.0;           ///< time since the pose stamp last changed [s]
+  double drive_power_in = 0.0;     ///< P₊ through the circulating-energy window [W]
+  double circulating_power = 0.0;  ///< min(P₊, P₋) through the same window [W]
   /// the drive allocation's acceleration estimate: the last measured velocity and the filters
   Vector2 last_velocity_W = Vector2::Zero();
   double last_yaw = 0.0;  ///< [rad]

@@ -47,8 +47,8 @@
 /// Not in the thesis (documented defaults): stop_distance 1 m, max_direction_correction π/2,
 /// backward_window_rows 50, smooth_user_point_cap on, speed_reference located_row.
 
-#include <string>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "omnisteer/geometry/pose.h"

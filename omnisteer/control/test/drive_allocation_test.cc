@@ -53,7 +53,7 @@ TEST(DriveAllocationTest, FightingPatternsMakeNoWrenchAndAreDropped) {
   const DriveProjection full(kWheels, kStraight, kEqual);
   // front braking against the driving rear, and the diagonal pattern
   for (const std::array<double, 4>& fight : {std::array<double, 4>{-140.0, -140.0, 140.0, 140.0},
-                                            std::array<double, 4>{50.0, -50.0, -50.0, 50.0}}) {
+                                             std::array<double, 4>{50.0, -50.0, -50.0, 50.0}}) {
     EXPECT_NEAR(along.Wrench(fight).norm(), 0.0, 1e-12);
     for (double x : Apply(along, fight)) EXPECT_NEAR(x, 0.0, 1e-12);
     for (double x : Apply(full, fight)) EXPECT_NEAR(x, 0.0, 1e-12);
@@ -110,20 +110,18 @@ WheelSpeedControllerParams Loop() {
 TEST(DriveAllocationTest, TheLoopsSplitTheirDemandAndKeepNoFightInTheirIntegrals) {
   const WheelSpeedControllerParams w = Loop();
   // the front wheels 1 rad/s too slow, the rear 1 rad/s too fast: a pure fight, no body demand
-  std::array<WheelSpeedControllerInput, 4> in = {{{41.0, 40.0, 0.0},
-                                                  {41.0, 40.0, 0.0},
-                                                  {39.0, 40.0, 0.0},
-                                                  {39.0, 40.0, 0.0}}};
+  std::array<WheelSpeedControllerInput, 4> in = {
+      {{41.0, 40.0, 0.0}, {41.0, 40.0, 0.0}, {39.0, 40.0, 0.0}, {39.0, 40.0, 0.0}}};
   std::array<WheelSpeedControllerState, 4> states{};
   std::array<WheelSpeedControllerOutput, 4> out{};
   const std::array<double, 4> ground = {40.0, 40.0, 40.0, 40.0};
   const std::array<bool, 4> free{};
   for (int k = 0; k < 100; ++k) {
-    StepAllocatedWheels(w, kWheels, kStraight, kEqual, kForward, SlipBand{}, ground, free, in,
-                        0.01, states, out);
+    StepAllocatedWheels(w, kWheels, kStraight, kEqual, kForward, SlipBand{}, ground, free, in, 0.01,
+                        states, out);
   }
   for (int i = 0; i < 4; ++i) {
-    EXPECT_NEAR(out[i].torque, 0.0, 1e-9);      // the per-wheel loops would give ±J·(P + I·t)
+    EXPECT_NEAR(out[i].torque, 0.0, 1e-9);       // the per-wheel loops would give ±J·(P + I·t)
     EXPECT_NEAR(states[i].integral, 0.0, 1e-9);  // and wind up ±20 rad/s² in a second
   }
   // one rad/s too slow everywhere: J·(P·e + u) on each wheel, u = I·e·t
@@ -141,10 +139,8 @@ TEST(DriveAllocationTest, AWheelBeyondItsSlipBandIsHeldBackAndAFreeWheelRollsWit
   const WheelSpeedControllerParams w = Loop();
   const std::array<double, 4> ground = {40.0, 40.0, 40.0, 40.0};
   // wheel 0 spins at 48 rad/s on 40 rad/s of ground: band 0.1·40 + 1 = 5 rad/s, 3 rad/s beyond
-  std::array<WheelSpeedControllerInput, 4> in = {{{45.0, 48.0, 0.0},
-                                                  {45.0, 44.0, 0.0},
-                                                  {45.0, 44.0, 0.0},
-                                                  {45.0, 44.0, 0.0}}};
+  std::array<WheelSpeedControllerInput, 4> in = {
+      {{45.0, 48.0, 0.0}, {45.0, 44.0, 0.0}, {45.0, 44.0, 0.0}, {45.0, 44.0, 0.0}}};
   std::array<WheelSpeedControllerState, 4> states{};
   std::array<WheelSpeedControllerOutput, 4> out{};
   std::array<bool, 4> free{};
@@ -206,7 +202,8 @@ TEST(DriveAllocationTest, AWheelsFrictionEstimateFallsWhenItSlipsAndRecoversAfte
   // a lower reading lowers it further, a higher one while slipping does not raise it
   EXPECT_NEAR(UpdateFrictionEstimate(p, mu, true, 200.0, 0.215, 1000.0, 0.005), 0.5, 1e-12);
   // gripping again: first order back to μ₀, 1 − e⁻¹ of the way in one time constant
-  for (int k = 0; k < 200; ++k) mu = UpdateFrictionEstimate(p, mu, false, 0.0, 0.215, 1000.0, 0.005);
+  for (int k = 0; k < 200; ++k)
+    mu = UpdateFrictionEstimate(p, mu, false, 0.0, 0.215, 1000.0, 0.005);
   EXPECT_NEAR(mu, 1.0 - 0.5 * std::exp(-1.0), 1e-9);
   // never below its floor
   EXPECT_EQ(UpdateFrictionEstimate(p, 1.0, true, 0.0, 0.215, 1000.0, 0.005), p.min_friction);
