@@ -296,7 +296,6 @@ MotionControllerParams PresetControllerParams(ControllerPreset preset) {
     return p;
   }
   p.twist.direction.look_ahead_points = 80;
-  p.twist.speed.max_target_gap = 2.0;
   p.twist.stop_turn_rate = 0.3;
   p.flips.slow_margin = 30.0 * kPi / 180.0;
   p.twist.body_angle.epsilon = 0.1;

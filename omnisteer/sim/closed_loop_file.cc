@@ -79,7 +79,6 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                "stop_deceleration_mps2",
                "braking_deceleration_mps2",
                "braking_lag_s",
-               "max_target_gap_mps",
                "stop_turn_rate_per_m",
                "look_ahead_points",
                "number_of_user_points_ahead",
@@ -127,7 +126,6 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
   Set(r, node, "speed_reference_lead_s", path, &t.speed.reference_lead);
   Set(r, node, "stop_deceleration_mps2", path, &t.speed.stop_deceleration);
   Set(r, node, "braking_lag_s", path, &t.speed.braking_lag);
-  Set(r, node, "max_target_gap_mps", path, &t.speed.max_target_gap);
   if (YamlReader::Has(node, "stop_turn_rate_per_m") && node["stop_turn_rate_per_m"].IsScalar() &&
       node["stop_turn_rate_per_m"].Scalar() == "off") {
     t.stop_turn_rate = std::numeric_limits<double>::infinity();

@@ -32,7 +32,6 @@ SpeedControllerOutput Step(const SpeedControllerParams& params, const SpeedContr
     const double room = input.distance_to_goal - v_cur * params.braking_lag;
     v = std::fmin(v, std::sqrt(2.0 * params.braking_deceleration * std::fmax(room, 0.0)));
   }
-  if (std::isfinite(params.max_target_gap)) v = std::fmax(v, v_cur - params.max_target_gap);
   out.target_speed = std::fmax(v, 0.0);
   state->previous_target = out.target_speed;
   state->stopping = out.stopping;

@@ -23,11 +23,6 @@
 /// deceleration the drive motors give the vehicle (n·gear_ratio·motor_max_torque/(r·m)) unless
 /// the scenario sets controller.braking_deceleration_mps2 (a number, or `off`); here NaN or ∞
 /// switches it off.
-/// Target floor (not in the thesis): with a finite max_target_gap the target is at least
-/// v_current,f − max_target_gap. A vehicle that cannot brake as hard as its target falls (a
-/// slippery road) is then asked for a speed it can reach instead of for standing still while it
-/// still rolls — a twist without translation, whose inverse kinematics turn the wheels towards a
-/// spin on the spot at speed.
 /// The target is never negative (the robot does not reverse to slow down). While the stop
 /// controller acts, the target falls no faster than `stop_deceleration` or v_f (a continuous
 /// hand-over:
@@ -71,8 +66,6 @@ struct SpeedControllerParams {
   /// a_b of the braking curve [m/s²]; NaN or ∞: no braking curve
   double braking_deceleration = std::numeric_limits<double>::quiet_NaN();
   double braking_lag = 0.2;  ///< response time the braking curve is begun early by [s]
-  /// the target falls at most this far below the measured speed v_current,f [m/s]; ∞: no floor
-  double max_target_gap = std::numeric_limits<double>::infinity();
 };
 
 /// State of the speed controller.

@@ -113,9 +113,6 @@ std::vector<std::string> Validate(const TwistControllerParams& params) {
   if (!(params.stop_turn_rate >= 0.0)) {  // ∞ is allowed: no limit
     c.NonNegative("controller.stop_turn_rate_per_m", params.stop_turn_rate, "1/m");
   }
-  if (!(s.max_target_gap > 0.0)) {
-    c.Positive("controller.max_target_gap_mps", s.max_target_gap, "m/s");
-  }
   if (std::isfinite(s.braking_deceleration)) {
     c.Positive("controller.braking_deceleration_mps2", s.braking_deceleration, "m/s²");
   } else if (s.braking_deceleration < 0.0) {

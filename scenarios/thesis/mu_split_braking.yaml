@@ -3,11 +3,10 @@
 # rr, run on the wet side). Each wheel brakes at its own friction: the drive allocation splits the
 # braking by load and by each wheel's friction estimate, which falls when the wheel slips. The
 # unequal brake forces yaw the body; the body-angle controller steers it back while the robot
-# comes to a stop. 0.7 g is more than this robot can brake here: its motors give at most 147 N m
-# at a wheel, and with μ 0.5 under the right wheels that is about 0.65 g at best. The speed
-# target's braking curve is therefore set for this road, 4.5 m/s² (0.46 g), so that the robot begins
-# to brake early enough to stop at the goal (docs/closed_loop.md, "Where the results differ from
-# the thesis").
+# comes to a stop. 0.7 g is about the most this robot can brake here: its motors give at most
+# 147 N m at a wheel, and with μ 0.5 under the right wheels that is about 0.65 g; the speed
+# target's braking curve begins the braking early enough to stop at the goal (docs/closed_loop.md,
+# "Where the results differ from the thesis").
 name: mu_split_braking
 description: "mu-split braking from 29 km/h, 0.7 g asked, mu 1.0 left / 0.5 right (thesis 4.4.4)"
 duration: 40
@@ -22,5 +21,4 @@ trajectory:
   deceleration_g: 0.7
 controller:
   period_s: 0.005
-  braking_deceleration_mps2: 4.5   # the road's, not the motors' 80 % (6.7 m/s²)
 goal_tolerance: 0.1
