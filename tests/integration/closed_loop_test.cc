@@ -498,9 +498,11 @@ TEST(ClosedLoopTest, TheDefaultControllerDrivesPlainPathsForLightAndHeavyVehicle
     cases.push_back({"corner", "robot", corner, mass});
   }
   // at a constant body yaw every wheel passes its ±135° stops twice a lap (8 flips): the robot
-  // slows through them (controller.flips.slow_margin_deg) and keeps to its path; at 500 kg its
-  // 60 N m steering motors cannot turn the loaded tyres at the slow speed (docs/closed_loop.md)
+  // slows through them (controller.flips.slow_margin_deg) and keeps to its path, the thesis's
+  // 296 kg robot too (it faulted at 12 s before); from 400 kg on its 60 N m steering motors cannot
+  // turn the loaded tyres at the slow speed (docs/closed_loop.md, "Left open")
   cases.push_back({"circle", "robot", circle, 150.0});
+  cases.push_back({"circle", "robot", circle, 296.09});
   for (const Case& c : cases) {
     const std::string yaml = "name: " + c.name + "\nduration: 60\nvehicle: {mass: " +
                              std::to_string(c.mass) + "}\ntrajectory:\n  mode: " + c.mode +
