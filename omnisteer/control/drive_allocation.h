@@ -26,6 +26,15 @@
 /// smoothly (a wrench the wheels' headings can make only by fighting — the lateral force of
 /// four almost parallel wheels — is left to the steering).
 ///
+/// The motion controller keeps less: only the wrench along the motion asked, the direction d of
+/// the commanded twist (v_x, v_y, Ω·ℓ),
+///   Π·τ = W·Gᵀ·d·(dᵀ·G·W·Gᵀ·d)⁻¹·dᵀ·G·τ,
+/// so every wheel's torque is its weight times its own speed along the motion (Gᵀ·d): no wheel
+/// drives while another brakes, and a lateral force or a yaw moment that does no work on the
+/// motion — a car-mode corner's inner wheels braking against the outer — is left to the
+/// steering, which makes it without energy. (The full projection above serves until a motion
+/// has been asked.)
+///
 /// The wheel-speed loops (eq. 4.43–4.45) then read, per wheel,
 ///   τ_i = sat([Π·(J·P·e + J·u + M̂_r)]_i + J·P·b_i),   e_i = ω_t,i − ω_i,
 ///   u ← Π·(u + dt·(I·e + a_w·ΔM)),            ΔM = Π·(τ − τ_unsat),
@@ -48,7 +57,8 @@
 /// velocity's rate through a first-order filter (acceleration_filter_s), rotated into B.
 ///
 /// Scenario keys (prefix `controller.drive`): allocation (`load`, default, or `per_wheel`: the
-/// thesis's four independent loops), acceleration_filter_s, min_load_share. Mass and CoG height
+/// thesis's four independent loops), acceleration_filter_s, min_load_share, slip_band,
+/// slip_band_min_rad_s, nominal_friction, min_friction, friction_recovery_s. Mass and CoG height
 /// come from the vehicle.
 ///
 /// Every function here is `noexcept`, allocation-free and deterministic.
