@@ -11,7 +11,8 @@
 ///   output  MotionControllerOutput: WheelCommands {steer_torque[], drive_torque[], motor_torque[],
 ///           brake_torque[]} and the diagnostics the thesis plots
 ///   state   MotionControllerState: every block's state, the previous commands, the monitor log
-///   params  MotionControllerParams (Tab. B.1–B.3 defaults); the reference table by reference
+///   params  MotionControllerParams (the blocks' defaults; PresetControllerParams gives the
+///           default and the thesis presets); the reference table by reference
 ///   period  params.period (T_csim = 5 ms, Tab. B.3); the caller holds the commands (ZOH)
 ///
 /// Per step, per wheel i:
@@ -22,6 +23,10 @@
 ///   SuperTwisting(δ_t, δ̇_t, δ, δ̂̇, M̂_r [+ J·p·ė])           (eq. 4.39–4.41, see below) [ω̂, M̂_rω] =
 ///   WheelObserver(ω_i, M_ω,prev,i)                    (eq. B.34–B.45) M_ω,i = PI(ω_ik,i, ω_i,
 ///   M̂_rω)                                  (eq. 4.43–4.45)
+///
+/// Drive allocation (controller.drive, drive_allocation.h; default `load`): the wheel-speed PI
+/// loops' demand is split among the wheels by load and friction along the motion asked, each
+/// wheel's own loop only limits its slip; `per_wheel` runs the thesis's four independent loops.
 ///
 /// Steering law (controller.steering_law): `thesis` is eq. 4.41 as printed,
 ///   M = sat(J·(λ·s(σ)·√|σ| + z) + M̂_r);
@@ -55,8 +60,9 @@
 /// 180° — at the 60 N m limit that takes about 0.8 s for the thesis's wheel. That is a
 /// commanded manoeuvre, not a fault: while it lasts (until the filtered angle error is back
 /// under half its bound, at most monitors.max_reorientation_time), the steering-angle-error and
-/// steering-saturation monitors of that wheel are held, and its speed target is scaled by
-/// max(cos e, 0) so a wheel that points the wrong way does not drive. A wheel that does not get
+/// steering-saturation monitors (and the wheel-speed-error warning) of that wheel are held, and its
+/// speed target is scaled by max(cos e, 0) so a wheel that points the wrong way does not drive;
+/// with the load allocation the wheel rolls freely (no drive torque). A wheel that does not get
 /// there in time faults as before.
 ///
 /// Staggered early flips (flips.staggered, off by default): a body that keeps turning against its
