@@ -38,8 +38,16 @@ constexpr double kKeepRatio = 0.2;
 
 }  // namespace
 
+double SlipBeyondBand(const SlipBand& band, double speed, double ground_rate) noexcept {
+  const double slip = speed - ground_rate;
+  const double width = band.band * std::fabs(ground_rate) + band.band_min;
+  if (slip > width) return width - slip;    // spinning
+  if (slip < -width) return -width - slip;  // locking
+  return 0.0;                               // inside, or not judged (NaN ground rate)
+}
+
 bool BeyondSlipBand(const SlipBand& band, double speed, double ground_rate) noexcept {
-  return std::fabs(speed - ground_rate) > band.band * std::fabs(ground_rate) + band.band_min;
+  return SlipBeyondBand(band, speed, ground_rate) != 0.0;
 }
 
 WheelLoadModel MakeWheelLoadModel(std::span<const Vector2> positions_B) noexcept {
@@ -66,11 +74,6 @@ void EstimateWheelLoads(const DriveAllocationParams& params, const WheelLoadMode
     const Vector2& r = positions_B[i];
     loads[i] = std::max(c[0] + c[1] * r.x() + c[2] * r.y(), floor);
   }
-}
-
-void EstimateWheelLoads(const DriveAllocationParams& params, std::span<const Vector2> positions_B,
-                        const Vector2& acceleration_B, std::span<double> loads) noexcept {
-  EstimateWheelLoads(params, MakeWheelLoadModel(positions_B), positions_B, acceleration_B, loads);
 }
 
 double DriveLength(std::span<const Vector2> positions_B) noexcept {
@@ -125,7 +128,7 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
                          std::span<const Vector2> positions_B, std::span<const double> headings,
                          std::span<const double> loads, const Eigen::Vector3d& direction,
                          const SlipBand& slip, std::span<const double> ground_rates,
-                         std::span<const bool> own,
+                         std::span<const bool> rolling_free,
                          std::span<const WheelSpeedControllerInput> inputs, double dt,
                          std::span<WheelSpeedControllerState> states,
                          std::span<WheelSpeedControllerOutput> outputs) noexcept {
@@ -137,7 +140,7 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
   // a wheel on its own loop takes no part in the allocation
   double weights[kMax] = {};
   for (std::size_t i = 0; i < n; ++i) {
-    weights[i] = own[i] ? 0.0 : loads[i];
+    weights[i] = rolling_free[i] ? 0.0 : loads[i];
   }
   const DriveProjection projection(positions_B.first(n), headings.first(n),
                                    std::span<const double>(weights, n), direction);
@@ -149,22 +152,18 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
   double unsaturated[kMax] = {};
   double torque[kMax] = {};
   for (std::size_t i = 0; i < n; ++i) {
-    if (own[i]) continue;
+    if (rolling_free[i]) continue;
     error[i] = inputs[i].target_speed - inputs[i].speed;
     demand[i] = j * (params.P_motion * error[i] + states[i].integral) + inputs[i].restoring_torque;
   }
   projection.Apply(std::span<double>(demand, n));
   bool any_clipped = false;
   for (std::size_t i = 0; i < n; ++i) {
-    if (own[i]) continue;
+    if (rolling_free[i]) continue;
     WheelSpeedControllerOutput& o = outputs[i];
     o.speed_error = error[i];
-    // slip of the wheel over the ground, beyond the band (ground_rates NaN: not judged)
-    const double slip_rate = inputs[i].speed - ground_rates[i];
-    const double band = slip.band * std::fabs(ground_rates[i]) + slip.band_min;
-    double beyond = 0.0;
-    if (slip_rate > band) beyond = band - slip_rate;    // spinning: take torque away
-    if (slip_rate < -band) beyond = -band - slip_rate;  // locking: give torque back
+    // spinning: torque taken away; locking: given back
+    const double beyond = SlipBeyondBand(slip, inputs[i].speed, ground_rates[i]);
     unsaturated[i] = demand[i] + j * params.P_motion * beyond;
     o.unsaturated_torque = unsaturated[i];
     o.resultant_torque = unsaturated[i] - inputs[i].restoring_torque;
@@ -180,8 +179,8 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
       excess[i] = unsaturated[i] - torque[i];
       // a wheel at its motor limit, re-orienting, or slipping (at its friction limit) takes no
       // more
-      const bool at_limit =
-          excess[i] != 0.0 || own[i] || BeyondSlipBand(slip, inputs[i].speed, ground_rates[i]);
+      const bool at_limit = excess[i] != 0.0 || rolling_free[i] ||
+                            BeyondSlipBand(slip, inputs[i].speed, ground_rates[i]);
       free_weights[i] = at_limit ? 0.0 : loads[i];
       any_free = any_free || !at_limit;
     }
@@ -199,11 +198,12 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
   // the integral parts, with the back-calculation of the wrench not delivered (eq. 4.45), keep
   // no pattern that makes no wrench
   double shortfall[kMax] = {};
-  for (std::size_t i = 0; i < n; ++i) shortfall[i] = own[i] ? 0.0 : torque[i] - unsaturated[i];
+  for (std::size_t i = 0; i < n; ++i)
+    shortfall[i] = rolling_free[i] ? 0.0 : torque[i] - unsaturated[i];
   projection.Apply(std::span<double>(shortfall, n));
   double integral[kMax] = {};
   for (std::size_t i = 0; i < n; ++i) {
-    if (own[i]) continue;
+    if (rolling_free[i]) continue;
     integral[i] = states[i].integral;
     // conditional integration: a wheel at its limit does not integrate further into it
     const bool into_limit =
@@ -216,7 +216,7 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
   if (dt > 0.0) projection.Apply(std::span<double>(integral, n));
 
   for (std::size_t i = 0; i < n; ++i) {
-    if (own[i]) {  // rolls freely: no torque, the integral part cleared
+    if (rolling_free[i]) {  // rolls freely: no torque, the integral part cleared
       outputs[i] = WheelSpeedControllerOutput{};
       outputs[i].speed_error = inputs[i].target_speed - inputs[i].speed;
       states[i] = WheelSpeedControllerState{};
@@ -237,16 +237,19 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
   }
 }
 
+double FrictionRecoveryGain(const DriveAllocationParams& params, double dt) noexcept {
+  if (!(dt > 0.0)) return 0.0;
+  return params.friction_recovery > 0.0 ? -std::expm1(-dt / params.friction_recovery) : 1.0;
+}
+
 double UpdateFrictionEstimate(const DriveAllocationParams& params, double estimate, bool slipping,
                               double restoring_torque, double wheel_radius, double load,
-                              double dt) noexcept {
+                              double recovery_gain) noexcept {
   if (slipping && load > 0.0 && wheel_radius > 0.0) {
     const double seen = std::fabs(restoring_torque) / (wheel_radius * load);
     estimate = std::min(estimate, std::max(seen, params.min_friction));
-  } else if (dt > 0.0 && params.friction_recovery > 0.0) {
-    estimate += (params.nominal_friction - estimate) * -std::expm1(-dt / params.friction_recovery);
   } else {
-    estimate = params.nominal_friction;
+    estimate += (params.nominal_friction - estimate) * recovery_gain;
   }
   return std::clamp(estimate, params.min_friction, params.nominal_friction);
 }

@@ -115,9 +115,6 @@ struct WheelLoadModel {
 void EstimateWheelLoads(const DriveAllocationParams& params, const WheelLoadModel& model,
                         std::span<const Vector2> positions_B, const Vector2& acceleration_B,
                         std::span<double> loads) noexcept;
-/// The same, computing the model on the way.
-void EstimateWheelLoads(const DriveAllocationParams& params, std::span<const Vector2> positions_B,
-                        const Vector2& acceleration_B, std::span<double> loads) noexcept;
 
 /// ℓ: the RMS distance of the wheels from the CoG [m] (1 without wheels).
 [[nodiscard]] double DriveLength(std::span<const Vector2> positions_B) noexcept;
@@ -145,27 +142,36 @@ class DriveProjection {
 
 /// One step of the n wheel-speed loops with load allocation (see the file comment): the same
 /// inputs, outputs and flags as n calls of the wheel-speed controller's Step. A wheel with
-/// `free[i]` (re-orienting after a flip) rolls freely — no torque, its integral part cleared —
-/// and takes no part in the allocation: the others carry the body.
+/// `rolling_free[i]` (re-orienting after a flip) rolls freely — no torque, its integral part
+/// cleared — and takes no part in the allocation: the others carry the body.
 void StepAllocatedWheels(const WheelSpeedControllerParams& params,
                          std::span<const Vector2> positions_B, std::span<const double> headings,
                          std::span<const double> loads, const Eigen::Vector3d& direction,
                          const SlipBand& slip, std::span<const double> ground_rates,
-                         std::span<const bool> free,
+                         std::span<const bool> rolling_free,
                          std::span<const WheelSpeedControllerInput> inputs, double dt,
                          std::span<WheelSpeedControllerState> states,
                          std::span<WheelSpeedControllerOutput> outputs) noexcept;
 
-/// Whether a wheel turning at `speed` over the ground rate `ground_rate` [rad/s] is beyond its
-/// slip band.
+/// The change of a wheel's speed [rad/s] that brings a wheel turning at `speed` over the ground
+/// rate `ground_rate` back into its slip band: negative when it spins, positive when it locks,
+/// 0 inside the band (or with a NaN ground rate).
+[[nodiscard]] double SlipBeyondBand(const SlipBand& band, double speed,
+                                    double ground_rate) noexcept;
+/// Whether a wheel is beyond its slip band (SlipBeyondBand ≠ 0).
 [[nodiscard]] bool BeyondSlipBand(const SlipBand& band, double speed, double ground_rate) noexcept;
 
+/// The recovery of a friction estimate over one step of dt [s]: 1 − exp(−dt/friction_recovery)
+/// (1 without recovery time, 0 for dt ≤ 0); computed once per controller.
+[[nodiscard]] double FrictionRecoveryGain(const DriveAllocationParams& params, double dt) noexcept;
+
 /// One step of a wheel's friction estimate (see the file comment): `slipping` from
-/// BeyondSlipBand, the observer's restoring torque [N m], the wheel radius [m] and load estimate
-/// [N]; returns the new estimate.
+/// BeyondSlipBand, the observer's restoring torque [N m], the wheel radius [m], the load estimate
+/// [N] and FrictionRecoveryGain; returns the new estimate.
 [[nodiscard]] double UpdateFrictionEstimate(const DriveAllocationParams& params, double estimate,
                                             bool slipping, double restoring_torque,
-                                            double wheel_radius, double load, double dt) noexcept;
+                                            double wheel_radius, double load,
+                                            double recovery_gain) noexcept;
 
 /// Problems of `params`, each "controller.drive.key: found …, expected …".
 [[nodiscard]] std::vector<std::string> Validate(const DriveAllocationParams& params);

@@ -113,12 +113,12 @@ BodyMotion EstimateBodyMotion(const MotionControllerParams& p, const RobotMeasur
   state->last_yaw = m.pose_W.theta;
   state->has_last_velocity = true;
   const Pt1Params filter{p.drive.acceleration_filter};
-  const double ax = Step(filter, rate.x(), dt, &state->acceleration_filter[0]);
-  const double ay = Step(filter, rate.y(), dt, &state->acceleration_filter[1]);
+  const double ax = Step(filter, rate.x(), dt, &state->motion_filter[0]);
+  const double ay = Step(filter, rate.y(), dt, &state->motion_filter[1]);
   BodyMotion motion;
   motion.acceleration_B = Rotate(Vector2(ax, ay), -m.pose_W.theta);
   motion.velocity_B = Rotate(m.velocity_W, -m.pose_W.theta);
-  motion.yaw_rate = Step(filter, yaw_rate, dt, &state->acceleration_filter[2]);
+  motion.yaw_rate = Step(filter, yaw_rate, dt, &state->motion_filter[2]);
   return motion;
 }
 
@@ -264,6 +264,11 @@ MotionControllerModel MakeMotionController(const MotionControllerParams& params)
   model.wheel_observer = MakeWheelObserverModel(model.params.wheel_observer);
   model.wheel_count = params.layout.positions_B.size();
   model.loads = MakeWheelLoadModel(params.layout.positions_B);
+  model.friction_recovery_gain = FrictionRecoveryGain(params.drive, params.period);
+  model.circulating_gain =
+      params.monitors.circulating_energy_window > 0.0
+          ? -std::expm1(-params.period / params.monitors.circulating_energy_window)
+          : 0.0;
   const std::size_t n = model.wheel_count;
   const std::vector<Vector2>& r = params.layout.positions_B;
   for (std::size_t i = 0; i < n; ++i) {
@@ -376,7 +381,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
         power_back -= power;
       }
     }
-    const double k = -std::expm1(-dt / p.monitors.circulating_energy_window);
+    const double k = model.circulating_gain;
     state->drive_power_in += k * (power_in - state->drive_power_in);
     state->circulating_power += k * (std::min(power_in, power_back) - state->circulating_power);
     const bool judged = state->drive_power_in > p.monitors.circulating_energy_min_power;
@@ -494,7 +499,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     std::array<double, kMaxControlWheels> loads{};
     std::array<WheelSpeedControllerInput, kMaxControlWheels> inputs{};
     std::array<WheelSpeedControllerState, kMaxControlWheels> states{};
-    std::array<bool, kMaxControlWheels> own{};
+    std::array<bool, kMaxControlWheels> rolling_free{};
     std::array<double, kMaxControlWheels> ground_rates{};
     std::array<double, kMaxControlWheels> capacity{};
     const std::span<const Vector2> positions(p.layout.positions_B.data(), n);
@@ -504,7 +509,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
       inputs[i] = {state->wheels[i].speed_target, measurement.wheel_speed[i],
                    wo[i].restoring_torque};
       states[i] = state->wheels[i].wheel;
-      own[i] = state->wheels[i].reorientation_time >= 0.0;
+      rolling_free[i] = state->wheels[i].reorientation_time >= 0.0;
       // the wheel centre's measured velocity along the wheel's heading, as a wheel rate
       const Vector2& r = p.layout.positions_B[i];
       const Vector2 centre = motion.velocity_B + motion.yaw_rate * Vector2(-r.y(), r.x());
@@ -514,8 +519,8 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
       if (mu < 0.0) mu = p.drive.nominal_friction;
       const bool slipping =
           BeyondSlipBand(p.drive.slip, measurement.wheel_speed[i], ground_rates[i]);
-      mu = UpdateFrictionEstimate(p.drive, mu, slipping && !own[i], wo[i].restoring_torque,
-                                  p.layout.wheel_radius, loads[i], dt);
+      mu = UpdateFrictionEstimate(p.drive, mu, slipping && !rolling_free[i], wo[i].restoring_torque,
+                                  p.layout.wheel_radius, loads[i], model.friction_recovery_gain);
       out.wheels[i].friction_estimate = mu;
       capacity[i] = loads[i] * mu;
       out.wheels[i].load_estimate = loads[i];
@@ -526,13 +531,14 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     if (state->mode == ControlMode::kTracking && asked.norm() > 1e-3) {
       state->drive_direction = asked.normalized();
     }
-    StepAllocatedWheels(
-        p.wheel, positions, std::span<const double>(measurement.steer_angle.data(), n),
-        std::span<const double>(capacity.data(), n), state->drive_direction, p.drive.slip,
-        std::span<const double>(ground_rates.data(), n), std::span<const bool>(own.data(), n),
-        std::span<const WheelSpeedControllerInput>(inputs.data(), n), dt,
-        std::span<WheelSpeedControllerState>(states.data(), n),
-        std::span<WheelSpeedControllerOutput>(wc.data(), n));
+    StepAllocatedWheels(p.wheel, positions,
+                        std::span<const double>(measurement.steer_angle.data(), n),
+                        std::span<const double>(capacity.data(), n), state->drive_direction,
+                        p.drive.slip, std::span<const double>(ground_rates.data(), n),
+                        std::span<const bool>(rolling_free.data(), n),
+                        std::span<const WheelSpeedControllerInput>(inputs.data(), n), dt,
+                        std::span<WheelSpeedControllerState>(states.data(), n),
+                        std::span<WheelSpeedControllerOutput>(wc.data(), n));
     for (std::size_t i = 0; i < n; ++i) state->wheels[i].wheel = states[i];
   }
 

@@ -296,7 +296,9 @@ struct MotionControllerModel {
   SteeringObserverModel steering_observer;
   WheelObserverModel wheel_observer;
   std::size_t wheel_count = 0;
-  WheelLoadModel loads;  ///< the statics of the wheel positions (drive allocation)
+  WheelLoadModel loads;                 ///< the statics of the wheel positions (drive allocation)
+  double friction_recovery_gain = 0.0;  ///< FrictionRecoveryGain at the period
+  double circulating_gain = 0.0;        ///< 1 − exp(−period/circulating_energy_window); 0: off
   /// staggered flips, fixed by the layout: each wheel's threshold |δ| [rad] and the wheel that
   /// flips with it (its diagonal partner with flips.diagonal_pairs; wheel_count when none)
   std::array<double, kMaxControlWheels> flip_threshold{};
@@ -352,7 +354,7 @@ struct MotionControllerState {
   Vector2 last_velocity_W = Vector2::Zero();
   double last_yaw = 0.0;  ///< [rad]
   bool has_last_velocity = false;
-  std::array<Pt1State, 3> acceleration_filter{};  ///< a_x, a_y in W, yaw rate
+  std::array<Pt1State, 3> motion_filter{};  ///< a_x, a_y in W and the yaw rate
   /// the direction of the last motion asked, (v_x, v_y, Ω·ℓ) in B, normalised; 0: none yet
   Eigen::Vector3d drive_direction = Eigen::Vector3d::Zero();
   /// active monitors, one bit per (monitor, wheel + 1) for edge detection

@@ -31,20 +31,20 @@ TEST(DriveAllocationTest, LoadsAreTheStaticsOfTheRigidBodyWithLoadTransfer) {
   params.cog_height = 0.25;
   params.gravity = 10.0;
   std::array<double, 4> loads{};
-  EstimateWheelLoads(params, kWheels, Vector2::Zero(), loads);
+  EstimateWheelLoads(params, MakeWheelLoadModel(kWheels), kWheels, Vector2::Zero(), loads);
   for (double f : loads) EXPECT_NEAR(f, 750.0, 1e-9);  // m·g/4
   // braking at 5 m/s²: the axle load moves by m·a·h/L = 300·5·0.25/1.2 = 312.5 N to the front
-  EstimateWheelLoads(params, kWheels, Vector2(-5.0, 0.0), loads);
+  EstimateWheelLoads(params, MakeWheelLoadModel(kWheels), kWheels, Vector2(-5.0, 0.0), loads);
   EXPECT_NEAR(loads[0], 750.0 + 312.5 / 2.0, 1e-9);
   EXPECT_NEAR(loads[1], 750.0 + 312.5 / 2.0, 1e-9);
   EXPECT_NEAR(loads[2], 750.0 - 312.5 / 2.0, 1e-9);
   EXPECT_NEAR(std::accumulate(loads.begin(), loads.end(), 0.0), 3000.0, 1e-9);
   // cornering to the left at 4 m/s²: m·a·h/T = 300·4·0.25/1.0 = 300 N to the right side
-  EstimateWheelLoads(params, kWheels, Vector2(0.0, 4.0), loads);
+  EstimateWheelLoads(params, MakeWheelLoadModel(kWheels), kWheels, Vector2(0.0, 4.0), loads);
   EXPECT_NEAR(loads[1] - loads[0], 300.0, 1e-9);
   EXPECT_NEAR(loads[3] - loads[2], 300.0, 1e-9);
   // a load that would be negative is held at its floor
-  EstimateWheelLoads(params, kWheels, Vector2(40.0, 0.0), loads);
+  EstimateWheelLoads(params, MakeWheelLoadModel(kWheels), kWheels, Vector2(40.0, 0.0), loads);
   EXPECT_NEAR(loads[0], params.min_load_share * 750.0, 1e-9);
 }
 
@@ -197,16 +197,21 @@ TEST(DriveAllocationTest, AWheelsFrictionEstimateFallsWhenItSlipsAndRecoversAfte
   EXPECT_TRUE(BeyondSlipBand(p.slip, 30.0, 40.5));  // locking
   EXPECT_TRUE(BeyondSlipBand(p.slip, 3.0, 0.0));    // spinning at standstill
   // slipping with 107.5 N m of tyre torque on 1000 N at R = 0.215 m: μ = 0.5
-  double mu = UpdateFrictionEstimate(p, 1.0, true, -107.5, 0.215, 1000.0, 0.005);
+  double mu =
+      UpdateFrictionEstimate(p, 1.0, true, -107.5, 0.215, 1000.0, FrictionRecoveryGain(p, 0.005));
   EXPECT_NEAR(mu, 0.5, 1e-12);
   // a lower reading lowers it further, a higher one while slipping does not raise it
-  EXPECT_NEAR(UpdateFrictionEstimate(p, mu, true, 200.0, 0.215, 1000.0, 0.005), 0.5, 1e-12);
+  EXPECT_NEAR(
+      UpdateFrictionEstimate(p, mu, true, 200.0, 0.215, 1000.0, FrictionRecoveryGain(p, 0.005)),
+      0.5, 1e-12);
   // gripping again: first order back to μ₀, 1 − e⁻¹ of the way in one time constant
   for (int k = 0; k < 200; ++k)
-    mu = UpdateFrictionEstimate(p, mu, false, 0.0, 0.215, 1000.0, 0.005);
+    mu = UpdateFrictionEstimate(p, mu, false, 0.0, 0.215, 1000.0, FrictionRecoveryGain(p, 0.005));
   EXPECT_NEAR(mu, 1.0 - 0.5 * std::exp(-1.0), 1e-9);
   // never below its floor
-  EXPECT_EQ(UpdateFrictionEstimate(p, 1.0, true, 0.0, 0.215, 1000.0, 0.005), p.min_friction);
+  EXPECT_EQ(
+      UpdateFrictionEstimate(p, 1.0, true, 0.0, 0.215, 1000.0, FrictionRecoveryGain(p, 0.005)),
+      p.min_friction);
 }
 
 TEST(DriveAllocationTest, ValidateNamesTheKey) {
