@@ -85,7 +85,7 @@ void WarnIfInfeasible(const sim::ScenarioSpec& spec, const sim::ClosedLoopSetup&
 // (io/run_files.h): the report refuses a folder whose files are not all of this run
 nlohmann::json Stamped(nlohmann::json summary, const std::string& run_id, const fs::path& dir) {
   summary["run_id"] = run_id;
-  summary["files"] = io::StampFiles(dir, {"run.json", "reference.csv", "timeseries.csv"});
+  summary["files"] = io::StampFiles(dir, {"run.json", "reference.csv", "speed_profile.csv", "timeseries.csv"});
   return summary;
 }
 

@@ -42,6 +42,8 @@ nlohmann::json RunDescriptionToJson(const RunDescription& d) {
       {"footprint",
        {{"front_m", f.front}, {"rear_m", f.rear}, {"left_m", f.left}, {"right_m", f.right}}}};
   j["reference_file"] = d.reference != nullptr ? nlohmann::json("reference.csv") : nlohmann::json();
+  const bool profile = d.speed_profile != nullptr && !d.speed_profile->samples.empty();
+  if (profile) j["speed_profile_file"] = "speed_profile.csv";
   if (d.track != nullptr) {
     nlohmann::json cones = nlohmann::json::array();
     for (const Cone& c : d.track->cones) cones.push_back({{"x_m", c.x}, {"y_m", c.y}});
@@ -111,13 +113,34 @@ RunDescription ClosedLoopRunDescription(const std::string& scenario,
   d.scenario = scenario;
   d.vehicle = &setup.vehicle;
   d.reference = &setup.spec.table;
+  d.speed_profile = &setup.spec.speed_profile;
   d.track = setup.spec.track ? &*setup.spec.track : nullptr;
   return d;
+}
+
+std::string SpeedProfileCsv(const SpeedProfile& profile) {
+  std::string out = "s,v,v_given,v_max,a,t,limit\n";
+  out.reserve(out.size() + profile.samples.size() * 120);
+  char row[6 * 32 + 32];
+  for (const SpeedProfileSample& q : profile.samples) {
+    char* p = row;
+    for (const double v : {q.s, q.v, q.v_given, q.v_max, q.a, q.t}) {
+      p = std::to_chars(p, p + 32, v).ptr;
+      *p++ = ',';
+    }
+    out.append(row, static_cast<std::size_t>(p - row));
+    out += SpeedLimitName(q.limit);
+    out += '\n';
+  }
+  return out;
 }
 
 void WriteRunDescription(const RunDescription& d, const std::filesystem::path& dir) {
   if (d.reference != nullptr)
     WriteReferenceCsv(*d.reference, dir / "reference.csv");
+  if (d.speed_profile != nullptr && !d.speed_profile->samples.empty()) {
+    WriteTextAtomically(SpeedProfileCsv(*d.speed_profile), dir / "speed_profile.csv");
+  }
   WriteJsonAtomically(RunDescriptionToJson(d), dir / "run.json");
 }
 

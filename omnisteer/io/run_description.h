@@ -12,6 +12,7 @@
 ///                "tyre_radius_m" (R0), "tyre_width_m" (WIDTH),
 ///                "footprint": {"front_m", "rear_m", "left_m", "right_m"} (sim::VehicleFootprint)},
 ///    "reference_file": "reference.csv" | null,
+///    "speed_profile_file": "speed_profile.csv"  (only with `trajectory.speed_profile: fastest`),
 ///    "track": null | {"cones": [{"x_m", "y_m"}, …],
 ///                     "lanes": [{"x_start_m", "x_end_m", "y_left_m", "y_right_m"}, …]}}
 ///
@@ -29,6 +30,7 @@
 #include "omnisteer/sim/closed_loop.h"
 #include "omnisteer/trajectory/generators.h"
 #include "omnisteer/trajectory/reference_table.h"
+#include "omnisteer/trajectory/speed_profile.h"
 
 namespace omnisteer::io {
 
@@ -40,6 +42,8 @@ struct RunDescription {
   std::vector<std::string> overrides;  ///< the `--set KEY=VALUE` of the run, in order
   const plant::VehicleParams* vehicle = nullptr;
   const ReferenceTable* reference = nullptr;
+  /// the fastest speed profile of the reference; null or without samples: the given speeds
+  const SpeedProfile* speed_profile = nullptr;
   const Iso3888Track* track = nullptr;
 };
 
@@ -60,7 +64,12 @@ struct RunDescription {
 /// std::runtime_error when the file cannot be written.
 void WriteReferenceCsv(const ReferenceTable& table, const std::filesystem::path& path);
 
-/// Writes `dir/run.json` and, when `description.reference` is set, `dir/reference.csv` (9
+/// The speed profile as CSV text, one line per grid point (SI; `limit` names what sets the
+/// speed there, SpeedLimitName):  s,v,v_given,v_max,a,t,limit
+[[nodiscard]] std::string SpeedProfileCsv(const SpeedProfile& profile);
+
+/// Writes `dir/run.json`, `dir/speed_profile.csv` when the reference has a fastest profile,
+/// and, when `description.reference` is set, `dir/reference.csv` (9
 /// significant digits, for the report's plots);
 /// throws std::runtime_error when a file cannot be written.
 void WriteRunDescription(const RunDescription& description, const std::filesystem::path& dir);

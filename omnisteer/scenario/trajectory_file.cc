@@ -201,6 +201,16 @@ void ReadPieces(YamlReader& r, const YAML::Node& root, const std::string& prefix
 
 }  // namespace
 
+void ReadSpeedProfileKeys(YamlReader& r, const YAML::Node& node, const std::string& path,
+                          TrajectorySpec* spec) {
+  if (const auto p = r.String(node, "speed_profile", path, {"given", "fastest"})) {
+    spec->speed_profile = *p == "fastest" ? SpeedProfileKind::kFastest : SpeedProfileKind::kGiven;
+  }
+  spec->speed_profile_reserve =
+      r.Number(node, "speed_profile_reserve", path, {.min_inclusive = 0.0, .max_exclusive = 1.0})
+          .value_or(spec->speed_profile_reserve);
+}
+
 TrajectorySpec ReadTrajectoryNode(YamlReader& r, const YAML::Node& root, const std::string& prefix,
                                   bool generator_allowed) {
   TrajectorySpec spec;
@@ -209,18 +219,19 @@ TrajectorySpec ReadTrajectoryNode(YamlReader& r, const YAML::Node& root, const s
   if (!r.ExpectMap(root, prefix)) return spec;
   if (generator_allowed) {
     r.CheckKeys(root, prefix,
-                {"generator", "time_step", "lateral_acceleration_limit_g", "mode", "waypoints",
-                 "polar", "start", "pieces"});
+                {"generator", "time_step", "lateral_acceleration_limit_g", "mode", "speed_profile",
+                 "speed_profile_reserve", "waypoints", "polar", "start", "pieces"});
   } else {
     r.CheckKeys(root, prefix,
-                {"time_step", "lateral_acceleration_limit_g", "mode", "waypoints", "polar", "start",
-                 "pieces"});
+                {"time_step", "lateral_acceleration_limit_g", "mode", "speed_profile",
+                 "speed_profile_reserve", "waypoints", "polar", "start", "pieces"});
   }
   if (const auto mode = r.String(root, "mode", prefix, {"waypoints", "car", "robot"})) {
     spec.body_mode = *mode == "car"     ? BodyMode::kCar
                      : *mode == "robot" ? BodyMode::kRobot
                                         : BodyMode::kWaypoints;
   }
+  ReadSpeedProfileKeys(r, root, prefix, &spec);
   spec.time_step = r.Number(root, "time_step", prefix, {.min_exclusive = 0.0, .max_inclusive = 1.0})
                        .value_or(0.005);
   spec.lateral_acceleration_limit_g = r.Number(root, "lateral_acceleration_limit_g", prefix,

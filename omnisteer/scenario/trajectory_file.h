@@ -45,6 +45,11 @@ namespace omnisteer {
 /// Reads trajectory YAML text; `name` stands for the file name in messages.
 [[nodiscard]] TrajectorySpec ReadTrajectoryYaml(const std::string& text, const std::string& name);
 
+/// The keys `speed_profile` (given | fastest) and `speed_profile_reserve` (in [0, 1)) of a
+/// trajectory section at `path` into `spec` (problems go to the reader's diagnostics).
+void ReadSpeedProfileKeys(YamlReader& reader, const YAML::Node& node, const std::string& path,
+                          TrajectorySpec* spec);
+
 /// Reads the forms above from the map `node` whose key path is `prefix` ("" for a whole file,
 /// `trajectory` for a scenario's section: key paths become `trajectory.waypoints[2].v`). Records
 /// every problem in `reader` (CheckSpec included when the form is complete) and does not throw;

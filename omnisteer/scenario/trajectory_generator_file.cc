@@ -96,7 +96,8 @@ void ReportValidation(YamlReader& r, const YAML::Node& section, const std::strin
 void CheckGeneratorKeys(YamlReader& r, const YAML::Node& node, const std::string& path,
                         std::initializer_list<std::string_view> specific) {
   constexpr std::string_view kCommon[] = {"generator", "mode", "time_step",
-                                          "lateral_acceleration_limit_g"};
+                                          "lateral_acceleration_limit_g", "speed_profile",
+                                          "speed_profile_reserve"};
   for (const auto& item : node) {
     const std::string key = item.first.Scalar();
     bool known = false;
@@ -147,6 +148,8 @@ TrajectorySection ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
   const double limit_g = r.Number(node, "lateral_acceleration_limit_g", path,
                                   {.min_exclusive = 0.0, .max_inclusive = 5.0})
                              .value_or(0.5);
+  TrajectorySpec profile_keys;
+  ReadSpeedProfileKeys(r, node, path, &profile_keys);
   KeyReader k(r, node, path);
   std::optional<TrajectorySpec> spec;
   if (*name == "straight") {
@@ -303,6 +306,8 @@ TrajectorySection ReadTrajectorySection(YamlReader& r, const YAML::Node& node,
   section.spec.file = r.file();
   section.spec.time_step = time_step;
   section.spec.lateral_acceleration_limit_g = limit_g;
+  section.spec.speed_profile = profile_keys.speed_profile;
+  section.spec.speed_profile_reserve = profile_keys.speed_profile_reserve;
   // the generated points carry the section's line for messages about them
   for (Waypoint& w : section.spec.waypoints) {
     w.source.key_path = YamlReader::Join(path, w.source.key_path);

@@ -55,6 +55,7 @@
 #include "omnisteer/trajectory/feasibility.h"
 #include "omnisteer/trajectory/generators.h"
 #include "omnisteer/trajectory/reference_table.h"
+#include "omnisteer/trajectory/speed_profile.h"
 
 namespace omnisteer::sim {
 
@@ -114,6 +115,9 @@ struct TwistCommandSpec {
 /// Everything a closed-loop run needs besides the plant (allocates; the loop does not).
 struct ClosedLoopSpec {
   ReferenceTable table;                     ///< the reference (matrix M); empty with `command`
+  /// the fastest speed profile the table was built with (`trajectory.speed_profile: fastest`);
+  /// no samples with the given speeds
+  SpeedProfile speed_profile;
   std::optional<TwistCommandSpec> command;  ///< set: follow this twist, no path tracking
   control::MotionControllerParams controller;
   SensorParams sensors;

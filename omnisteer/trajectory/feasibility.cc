@@ -7,6 +7,7 @@
 
 #include "omnisteer/kinematics/forward_kinematics.h"
 #include "omnisteer/kinematics/inverse_kinematics.h"
+#include "omnisteer/trajectory/internal/load_plane.h"
 
 namespace omnisteer {
 
@@ -35,9 +36,27 @@ struct Worst {
   }
 };
 
-// β̇ of the segment holding a row [rad/s]
-double BetaRate(const ReferenceSegment& seg) {
-  return (seg.beta_end - seg.beta_start) / seg.duration;
+// β̇ at a row [rad/s]: the difference to the next row of its segment (to the previous one at
+// the segment's end). β is linear in time between user points with the given speeds, linear in
+// arc length with a speed profile, and follows the path in car and robot mode (robot mode:
+// β̇ = v·κ, so the body does not turn); the rows carry it in every case.
+double BetaRate(const ReferenceTable& table, const ReferenceRow& row) {
+  const std::vector<ReferenceRow>& rows = table.rows();
+  const std::size_t k = static_cast<std::size_t>(&row - rows.data());
+  // the goal row belongs to the last segment
+  const int last = static_cast<int>(table.segments().size()) - 1;
+  auto segment = [last](const ReferenceRow& r) { return std::clamp(r.segment, 0, last); };
+  auto rate = [&rows](std::size_t i, std::size_t j) {
+    const double dt = rows[j].t - rows[i].t;
+    return dt > 0.0 ? (rows[j].beta - rows[i].beta) / dt : 0.0;
+  };
+  if (k + 1 < rows.size() && !rows[k + 1].padding && segment(rows[k + 1]) == segment(row)) {
+    return rate(k, k + 1);
+  }
+  if (k > 0 && !rows[k - 1].padding && segment(rows[k - 1]) == segment(row)) {
+    return rate(k - 1, k);
+  }
+  return 0.0;
 }
 
 const ReferenceSegment& SegmentOf(const ReferenceTable& table, const ReferenceRow& row) {
@@ -47,15 +66,14 @@ const ReferenceSegment& SegmentOf(const ReferenceTable& table, const ReferenceRo
 
 // body twist of a row: v_B = v·(cos β, sin β), ω = v·κ − β̇
 Twist2 BodyTwist(const ReferenceTable& table, const ReferenceRow& row) {
-  const ReferenceSegment& seg = SegmentOf(table, row);
   return {row.v * std::cos(row.beta), row.v * std::sin(row.beta),
-          row.v * row.curvature - BetaRate(seg)};
+          row.v * row.curvature - BetaRate(table, row)};
 }
 
 // d/dt of the body twist within a segment (β̈ = 0, dκ/dt = v·dκ/ds)
 Twist2 BodyTwistRate(const ReferenceTable& table, const ReferenceRow& row) {
   const ReferenceSegment& seg = SegmentOf(table, row);
-  const double beta_rate = BetaRate(seg);
+  const double beta_rate = BetaRate(table, row);
   const double dkappa_ds = (seg.piece.curvature_end - seg.piece.curvature_start) / seg.piece.length;
   const double a = row.a;
   return {a * std::cos(row.beta) - row.v * std::sin(row.beta) * beta_rate,
@@ -334,31 +352,23 @@ struct VehicleRow {
 struct VehicleContext {
   const VehicleLimits* vehicle = nullptr;
   const WheelLayout* layout = nullptr;
-  Eigen::Matrix3d statics_inverse = Eigen::Matrix3d::Identity();  // of Σ (1, x, y)ᵀ(1, x, y)
+  internal::LoadPlane statics;  // the loads' plane (internal/load_plane.h)
   std::vector<double> static_load;                                // Fz_i at rest [N]
   double effective_mass = 0.0;  // m + ΣJ/Re² [kg]
   double rolling_force = 0.0;   // Σ arm·Fz_i/Re = arm·m·g/Re [N]
 };
 
-// the rigid-plane statics of the plant: Fz_i = a + b·x_i + c·y_i with ΣFz = m·g,
-// Σx_i·Fz_i = −h·F_x, Σy_i·Fz_i = −h·F_y (moments about the CoG of the tyre forces at the road)
+// the rigid-plane statics of the plant (internal/load_plane.h)
 Eigen::Vector3d LoadPlane(const VehicleContext& c, const Vector2& force_B) {
   const VehicleLimits& veh = *c.vehicle;
-  const Eigen::Vector3d rhs(veh.mass * veh.gravity, -veh.cog_height * force_B.x(),
-                            -veh.cog_height * force_B.y());
-  return c.statics_inverse * rhs;
+  return c.statics.Coefficients(veh.mass * veh.gravity, veh.cog_height, force_B);
 }
 
 VehicleContext MakeVehicleContext(const VehicleLimits& vehicle, const WheelLayout& layout) {
   VehicleContext c;
   c.vehicle = &vehicle;
   c.layout = &layout;
-  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-  for (const Vector2& p : layout.positions_B) {
-    const Eigen::Vector3d row(1.0, p.x(), p.y());
-    a += row * row.transpose();
-  }
-  c.statics_inverse = a.inverse();
+  c.statics = internal::LoadPlane(layout.positions_B);
   const Eigen::Vector3d plane = LoadPlane(c, Vector2(0.0, 0.0));
   for (const Vector2& p : layout.positions_B) {
     c.static_load.push_back(plane(0) + plane(1) * p.x() + plane(2) * p.y());

@@ -6,6 +6,7 @@
 
 #include "omnisteer/core/check.h"
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/trajectory/speed_profile.h"
 
 namespace omnisteer {
 
@@ -287,7 +288,22 @@ void ApplyBodyMode(BodyMode mode, std::vector<ReferenceRow>* rows) {
 
 }  // namespace
 
-ReferenceTable BuildReference(const TrajectorySpec& spec) {
+namespace {
+
+// the timing of a segment's rows: where the vehicle is τ after the segment's start
+struct Motion {
+  double ds = 0.0;  // arc length from the segment's start [m]
+  double v = 0.0;   // speed [m/s]
+  double a = 0.0;   // acceleration [m/s²]
+  double beta = 0.0;
+};
+
+// The segments of `spec` (geometry and β; the timing from `timing`, called with each segment
+// after its piece, speeds and β are set) and the rows: the padding, each user point, the rows
+// every Δt_step given by `motion(i, segment, τ)`, the goal. `goal_a` is the acceleration of the
+// goal row.
+template <typename Timing, typename MotionAt>
+ReferenceTable BuildRows(const TrajectorySpec& spec, Timing&& timing, MotionAt&& motion) {
   Diagnostics diagnostics;
   CheckSpec(spec, diagnostics);
   diagnostics.ThrowIfAny();
@@ -307,8 +323,7 @@ ReferenceTable BuildReference(const TrajectorySpec& spec) {
     seg.t_start = t;
     seg.v_start = points[i].speed;
     seg.v_end = points[i + 1].speed;
-    seg.duration = 2.0 * pieces[i].length / (seg.v_start + seg.v_end);  // eq. 4.6
-    seg.acceleration = (seg.v_end - seg.v_start) / seg.duration;        // eq. 4.7
+    timing(i, seg);
     seg.beta_start = points[i].beta;
     seg.beta_end = points[i + 1].beta;
     // at a corner (a kink into an explicit line) the body yaw φ = ψ − β stays continuous: β
@@ -327,7 +342,7 @@ ReferenceTable BuildReference(const TrajectorySpec& spec) {
   // rows: estimate the count to reserve once
   double total_steps = 0.0;
   for (const ReferenceSegment& seg : segments) total_steps += std::ceil(seg.duration / dt) + 1.0;
-  if (total_steps > kMaxRows) {
+  if (!(total_steps <= kMaxRows)) {
     throw InputError({Problem{spec.file, 0, 0, "time_step",
                               "the table would have " + FormatSixDigits(total_steps) +
                                   " rows (more than " + FormatSixDigits(kMaxRows) +
@@ -349,24 +364,25 @@ ReferenceTable BuildReference(const TrajectorySpec& spec) {
     rows.push_back(r);
   }
 
+  double goal_a = 0.0;
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const ReferenceSegment& seg = segments[i];
     const int index = static_cast<int>(i);
     PathSample start = Evaluate(seg.piece, 0.0);
     start.position_W = points[i].position_W;
     user_rows.push_back(rows.size());
-    rows.push_back(RowAt(start, seg.s_start, seg.beta_start, seg.v_start, seg.t_start,
-                         seg.acceleration, true, index));
+    const Motion at_start = motion(i, seg, 0.0);
+    rows.push_back(RowAt(start, seg.s_start, seg.beta_start, seg.v_start, seg.t_start, at_start.a,
+                         true, index));
+    goal_a = at_start.a;
     // intermediate points every Δt_step (eq. 4.8–4.14)
     for (long k = 1;; ++k) {
       const double tau = static_cast<double>(k) * dt;
       if (tau > seg.duration - 1e-6 * dt) break;
-      const double ds = std::clamp(seg.v_start * tau + 0.5 * seg.acceleration * tau * tau, 0.0,
-                                   seg.piece.length);         // eq. 4.9
-      const double v = seg.v_start + seg.acceleration * tau;  // eq. 4.11
-      const double beta = seg.beta_start + (seg.beta_end - seg.beta_start) * tau / seg.duration;
-      rows.push_back(RowAt(Evaluate(seg.piece, ds), seg.s_start + ds, beta, v, seg.t_start + tau,
-                           seg.acceleration, false, index));
+      const Motion m = motion(i, seg, tau);
+      rows.push_back(RowAt(Evaluate(seg.piece, m.ds), seg.s_start + m.ds, m.beta, m.v,
+                           seg.t_start + tau, m.a, false, index));
+      goal_a = m.a;
     }
   }
 
@@ -375,7 +391,7 @@ ReferenceTable BuildReference(const TrajectorySpec& spec) {
   PathSample goal = EndOf(last.piece);
   goal.position_W = points.back().position_W;
   user_rows.push_back(rows.size());
-  rows.push_back(RowAt(goal, s, last.beta_end, last.v_end, t, last.acceleration, true,
+  rows.push_back(RowAt(goal, s, last.beta_end, last.v_end, t, goal_a, true,
                        static_cast<int>(segments.size())));
 
   // trailing padding along the end tangent
@@ -390,6 +406,70 @@ ReferenceTable BuildReference(const TrajectorySpec& spec) {
   }
   ApplyBodyMode(spec.body_mode, &rows);
   return ReferenceTable(std::move(rows), std::move(segments), std::move(user_rows), dt);
+}
+
+}  // namespace
+
+ReferenceTable BuildReference(const TrajectorySpec& spec) {
+  // speed linear in time between the user points (eq. 4.5–4.11), β linear in time
+  auto timing = [](std::size_t, ReferenceSegment& seg) {
+    seg.duration = 2.0 * seg.piece.length / (seg.v_start + seg.v_end);  // eq. 4.6
+    seg.acceleration = (seg.v_end - seg.v_start) / seg.duration;        // eq. 4.7
+  };
+  auto motion = [](std::size_t, const ReferenceSegment& seg, double tau) {
+    Motion m;
+    m.ds = std::clamp(seg.v_start * tau + 0.5 * seg.acceleration * tau * tau, 0.0,
+                      seg.piece.length);                   // eq. 4.9
+    m.v = seg.v_start + seg.acceleration * tau;            // eq. 4.11
+    m.a = seg.acceleration;
+    m.beta = seg.beta_start + (seg.beta_end - seg.beta_start) * tau / seg.duration;
+    return m;
+  };
+  return BuildRows(spec, timing, motion);
+}
+
+ReferenceTable BuildReference(const TrajectorySpec& spec, const SpeedProfile& profile) {
+  const std::vector<SpeedProfileSample>& p = profile.samples;
+  const std::vector<std::size_t>& users = profile.user_samples;
+  const std::size_t expected =
+      spec.form == TrajectoryForm::kWaypoints ? spec.waypoints.size() : spec.pieces.size() + 1;
+  if (users.size() != expected || p.empty() || users.back() + 1 != p.size()) {
+    throw InputError("speed_profile", "found a profile of " + std::to_string(users.size()) +
+                                          " user points, expected " + std::to_string(expected) +
+                                          " (the profile of this trajectory)");
+  }
+  // the profile's speeds at the user points, its time per segment
+  auto timing = [&](std::size_t i, ReferenceSegment& seg) {
+    const SpeedProfileSample& a = p[users[i]];
+    const SpeedProfileSample& b = p[users[i + 1]];
+    seg.v_start = a.v;
+    seg.v_end = b.v;
+    seg.duration = b.t - a.t;
+    seg.acceleration = seg.duration > 0.0 ? (b.v - a.v) / seg.duration : 0.0;
+  };
+  // the grid interval holding τ (τ grows within a segment: walk forward from the last one)
+  std::size_t segment = 0;
+  std::size_t j = 0;
+  auto motion = [&](std::size_t i, const ReferenceSegment& seg, double tau) {
+    if (i != segment || tau == 0.0) {
+      segment = i;
+      j = users[i];
+    }
+    const double t = seg.t_start + tau;
+    while (j + 1 < users[i + 1] && p[j + 1].t <= t) ++j;
+    const SpeedProfileSample& q = p[j];
+    const double tl = std::max(0.0, t - q.t);
+    Motion m;
+    m.ds = std::clamp(q.s - seg.s_start + q.v * tl + 0.5 * q.a * tl * tl, q.s - seg.s_start,
+                      p[j + 1].s - seg.s_start);
+    m.ds = std::min(m.ds, seg.piece.length);
+    m.v = std::max(0.0, q.v + q.a * tl);
+    m.a = q.a;
+    // β linear in arc length between the user points
+    m.beta = seg.beta_start + (seg.beta_end - seg.beta_start) * m.ds / seg.piece.length;
+    return m;
+  };
+  return BuildRows(spec, timing, motion);
 }
 
 }  // namespace omnisteer

@@ -49,4 +49,14 @@ void CheckSpec(const TrajectorySpec& spec, Diagnostics& diagnostics);
 /// or when the table would exceed 2·10⁷ rows (a tiny time step or a crawling speed).
 [[nodiscard]] ReferenceTable BuildReference(const TrajectorySpec& spec);
 
+struct SpeedProfile;
+
+/// The reference table of `spec` driven at `profile` (FastestSpeedProfile of the same spec,
+/// speed_profile.h): the user points' speeds and every row's speed, time and acceleration from
+/// the profile (a constant between its grid points); β linear in arc length between the user
+/// points (car and robot mode as in BuildReference). Throws InputError as BuildReference does,
+/// and when `profile` has not the user points of `spec`.
+[[nodiscard]] ReferenceTable BuildReference(const TrajectorySpec& spec,
+                                            const SpeedProfile& profile);
+
 }  // namespace omnisteer

@@ -111,6 +111,12 @@ enum class BodyMode {
                ///< β = ψ − φ0 along the whole path (all wheels show the same angle: crab motion)
 };
 
+/// The speeds of the table (docs/trajectory.md, "The fastest speed profile").
+enum class SpeedProfileKind {
+  kGiven,    ///< the user points' speeds, linear in time between them (§4.3.2, the default)
+  kFastest,  ///< the fastest the vehicle can drive (speed_profile.h); the user's speeds are caps
+};
+
 /// Everything needed to build a reference table. The polar form is stored as waypoints.
 struct TrajectorySpec {
   std::string file;          ///< input file name for messages (may be empty)
@@ -118,6 +124,10 @@ struct TrajectorySpec {
   double lateral_acceleration_limit_g = 0.5;  ///< feasibility limit [g] (§3.3)
   TrajectoryForm form = TrajectoryForm::kWaypoints;
   BodyMode body_mode = BodyMode::kWaypoints;  ///< source of β (top-level key `mode`)
+  SpeedProfileKind speed_profile = SpeedProfileKind::kGiven;  ///< key `speed_profile`
+  /// share of the force limits the fastest profile keeps for the controller, in [0, 1)
+  /// (key `speed_profile_reserve`; SpeedProfileOptions::reserve)
+  double speed_profile_reserve = 0.1;
   std::vector<Waypoint> waypoints;  ///< kWaypoints: at least two
   PieceStart start;                 ///< kPieces
   std::vector<PieceSpec> pieces;    ///< kPieces: at least one
