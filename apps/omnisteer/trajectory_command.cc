@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -20,6 +21,7 @@
 #include "omnisteer/scenario/trajectory_generator_file.h"
 #include "omnisteer/trajectory/feasibility.h"
 #include "omnisteer/trajectory/reference_builder.h"
+#include "omnisteer/trajectory/speed_profile.h"
 
 namespace omnisteer::cli {
 
@@ -67,7 +69,15 @@ CommandRunner RegisterTrajectoryCommand(CLI::App& app) {
                   "body angle: 'waypoints' (beta per point, the file's default), 'car' (beta = 0) "
                   "or 'robot' (body yaw constant); overrides the file's `mode`")
       ->check(CLI::IsMember({"waypoints", "car", "robot"}));
-  return [file, csv, cones, mode]() -> int {
+  auto fastest = std::make_shared<bool>(false);
+  sub->add_flag("--fastest", *fastest,
+                "drive the path at the fastest speeds the vehicle allows (the points' v become "
+                "caps; the start speed and the goal's are kept): trajectory.speed_profile: fastest");
+  auto profile_csv = std::make_shared<std::string>();
+  sub->add_option("--profile", *profile_csv,
+                  "with --fastest: write the speed profile (s,v,v_given,v_max,a,t,limit) to this "
+                  "CSV file");
+  return [file, csv, cones, mode, fastest, profile_csv]() -> int {
     YamlReader reader = YamlReader::FromFile(*file);
     TrajectorySection section;
     if (HasTrajectorySection(reader)) {
@@ -84,15 +94,54 @@ CommandRunner RegisterTrajectoryCommand(CLI::App& app) {
     if (*mode == "car") spec.body_mode = BodyMode::kCar;
     if (*mode == "robot") spec.body_mode = BodyMode::kRobot;
     if (*mode == "waypoints") spec.body_mode = BodyMode::kWaypoints;
-    const ReferenceTable table = BuildReference(spec);
+    if (*fastest) spec.speed_profile = SpeedProfileKind::kFastest;
+    if (!profile_csv->empty() && spec.speed_profile != SpeedProfileKind::kFastest) {
+      throw InputError("--profile",
+                       "found no fastest speed profile to write, expected --fastest or "
+                       "trajectory.speed_profile: fastest in '" + *file + "'");
+    }
     FeasibilityOptions options;
     options.lateral_acceleration_limit = spec.lateral_acceleration_limit_g * kGravity;
+    SpeedProfile profile;
+    double given_duration = 0.0;
+    ReferenceTable table;
+    if (spec.speed_profile == SpeedProfileKind::kFastest) {
+      SpeedProfileOptions profile_options;
+      profile_options.limits = options;
+      profile_options.reserve = spec.speed_profile_reserve;
+      profile = FastestSpeedProfile(spec, profile_options);
+      table = BuildReference(spec, profile);
+      given_duration = BuildReference(spec).duration();
+    } else {
+      table = BuildReference(spec);
+    }
     const FeasibilityReport report = CheckFeasibility(table, options);
     if (!csv->empty()) WriteCsv(table, *csv);
+    if (!profile_csv->empty()) WriteFile(io::SpeedProfileCsv(profile), *profile_csv, "--profile");
     if (!cones->empty()) WriteCones(*section.iso3888_track, *cones);
     fmt::print("{}: {} user points, {} rows, length {:.3f} m, duration {:.3f} s\n", *file,
                table.user_point_count(), table.size(), table.length(), table.duration());
     if (!section.generator.empty()) fmt::print("generator: {}\n", section.generator);
+    if (!profile.samples.empty()) {
+      // the share of the path each limit sets the speed on
+      std::array<double, 8> length{};
+      for (std::size_t k = 0; k + 1 < profile.samples.size(); ++k) {
+        length[static_cast<std::size_t>(profile.samples[k].limit)] +=
+            profile.samples[k + 1].s - profile.samples[k].s;
+      }
+      std::string shares;
+      for (std::size_t i = 0; i < length.size(); ++i) {
+        if (length[i] <= 0.0) continue;
+        shares += fmt::format("{}{} {:.0f} %", shares.empty() ? "" : ", ",
+                              SpeedLimitName(static_cast<SpeedLimit>(i)),
+                              100.0 * length[i] / table.length());
+      }
+      fmt::print(
+          "fastest speed profile: {:.3f} s (the given speeds: {:.3f} s, {:+.1f} %); the speed is "
+          "set by: {}\n",
+          profile.duration(), given_duration,
+          100.0 * (profile.duration() - given_duration) / given_duration, shares);
+    }
     if (section.iso3888_track) {
       const Iso3888Track& t = *section.iso3888_track;
       fmt::print(

@@ -435,6 +435,39 @@ TEST(ClosedLoopTest, NoShippedManoeuvreHasItsWheelsFightingEachOther) {
   EXPECT_GT(worst_per_wheel, 0.5);  // the thesis's loops: the fight the allocation removes
 }
 
+// With `trajectory.speed_profile: fastest` every shipped path is driven at the fastest speeds its
+// vehicle allows: the reference passes the feasibility report for the scenario's vehicle, the run
+// reaches the goal without a fault, and in less time than with the given speeds. The one
+// exception is acceleration_braking, whose given speeds ask 1 g of braking (more than the motors
+// give): the fastest feasible profile brakes at 90 % of the motors and arrives within 2 %.
+TEST(ClosedLoopTest, TheFastestProfileDrivesEveryShippedPathFasterWithoutAFault) {
+  const char* names[] = {"acceleration_braking", "clothoid", "clothoid_accelerate",
+                         "clothoid_brake", "clothoid_full_turn", "clothoid_three_quarter_turn",
+                         "corner_car", "corner_robot", "iso3888_2_robot", "mu_split_braking",
+                         "s_curve_car", "s_curve_robot"};
+  for (const char* name : names) {
+    sim::ScenarioSpec spec =
+        sim::ReadScenarioFile(std::string("scenarios/thesis/") + name + ".yaml");
+    const sim::ClosedLoopSummary given = RunScenario(spec);
+    spec.closed_loop->trajectory.speed_profile = SpeedProfileKind::kFastest;
+    const sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
+    ASSERT_FALSE(setup.spec.speed_profile.samples.empty()) << name;
+    const FeasibilityReport report = sim::CheckScenarioFeasibility(spec, setup);
+    EXPECT_TRUE(report.feasible()) << name << ":\n" << report.ToString();
+    const sim::ClosedLoopSummary fastest = RunScenario(spec);
+    EXPECT_EQ(fastest.termination, sim::ClosedLoopTermination::kGoalReached)
+        << name << ": " << fastest.termination_detail;
+    for (const control::MonitorEvent& e : fastest.monitor_events) {
+      EXPECT_FALSE(e.fault) << name << " at " << e.time;
+    }
+    if (std::string(name) == "acceleration_braking") {
+      EXPECT_LT(fastest.time_to_goal_s, 1.02 * given.time_to_goal_s) << name;
+    } else {
+      EXPECT_LT(fastest.time_to_goal_s, given.time_to_goal_s) << name;
+    }
+  }
+}
+
 // Thesis §4.4.8 asks 1 g of acceleration and 1 g of braking, more than the motors give: the robot
 // rides the motor limit (warnings, no fault) and comes to rest at the goal, not beyond it.
 TEST(ClosedLoopTest, OneGOfAccelerationAndBrakingIsRiddenOutAtTheMotorLimit) {
