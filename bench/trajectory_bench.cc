@@ -7,6 +7,7 @@
 
 #include "omnisteer/core/units.h"
 #include "omnisteer/trajectory/reference_builder.h"
+#include "omnisteer/trajectory/speed_profile.h"
 
 namespace omnisteer {
 namespace {
@@ -61,6 +62,20 @@ void BM_BuildClothoidHalfCircle(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BuildClothoidHalfCircle)->Unit(benchmark::kMillisecond);
+
+// the fastest speed profile of the same path for the thesis robot (0.05 m grid, car mode), and
+// the table built from it
+void BM_FastestProfileClothoidHalfCircle(benchmark::State& state) {
+  TrajectorySpec spec = HalfCircle();
+  spec.body_mode = BodyMode::kCar;
+  for (auto _ : state) {
+    const SpeedProfile profile = FastestSpeedProfile(spec);
+    ReferenceTable table = BuildReference(spec, profile);
+    benchmark::DoNotOptimize(table);
+    state.counters["grid_points"] = static_cast<double>(profile.samples.size());
+  }
+}
+BENCHMARK(BM_FastestProfileClothoidHalfCircle)->Unit(benchmark::kMillisecond);
 
 void BM_BuildRoute100Waypoints(benchmark::State& state) {
   const TrajectorySpec spec = Route100();
