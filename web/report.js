@@ -506,6 +506,138 @@
     }
   }
 
+  // ---------------------------------------------------------------- the speed profile over s
+  // A run with `trajectory.speed_profile: fastest` (run.speed_profile, speed_profile.csv): the
+  // given speeds, the fastest profile coloured by the limit that binds in each interval (the
+  // interval from a point to the next is bound by the point's limit) and the max-velocity curve.
+  const limitColours = {user_point: '#17becf', lateral: '#d62728', top_speed: '#9467bd',
+    steering_rate: '#ff7f0e', motor: '#2ca02c', brake: '#1f77b4', friction: '#8c564b',
+    wheel_load: '#e377c2'};
+  const limitLabels = {user_point: "user point's v", lateral: 'lateral limit', top_speed: 'top speed',
+    steering_rate: 'steering rate', motor: 'motor', brake: 'brake', friction: 'friction',
+    wheel_load: 'wheel load'};
+  const profileRuns = () => runs.filter((r) => r.speed_profile);
+
+  // per limit kind present: the polyline of its intervals (runs of points, each with the next
+  // point to close it), separated by nulls
+  function limitSegments(p) {
+    const n = p.s.length;
+    const out = new Map();
+    let i = 0;
+    while (i < n) {
+      const k = p.limit[i];
+      let j = i;
+      while (j + 1 < n && p.limit[j + 1] === k) ++j;
+      if (!out.has(k)) out.set(k, {x: [], y: []});
+      const seg = out.get(k);
+      for (let q = i; q <= Math.min(j + 1, n - 1); ++q) { seg.x.push(p.s[q]); seg.y.push(p.v[q]); }
+      seg.x.push(null); seg.y.push(null);
+      i = j + 1;
+    }
+    return out;
+  }
+
+  function profileSummary(run) {
+    const p = run.speed_profile;
+    const parts = [];
+    const fastest = fmt(p.duration_s, 4) + ' s';
+    if (p.given_duration_s !== null) {
+      const gain = 100 * (1 - p.duration_s / p.given_duration_s);
+      parts.push('time along the path: given speeds ' + fmt(p.given_duration_s, 4) + ' s, fastest ' +
+        fastest + ' (' + (gain >= 0 ? fmt(gain, 3) + ' % less' : fmt(-gain, 3) + ' % more') + ')');
+    } else {
+      parts.push('time along the path: fastest ' + fastest);
+    }
+    const shares = p.limit_names.map((name, k) => [name, p.limit_share[k]])
+      .filter(([, share]) => share > 0).sort((a, b) => b[1] - a[1]);
+    parts.push('binding along ' + fmt(p.length_m, 4) + ' m: ' + shares.map(([name, share]) =>
+      (limitLabels[name] || name) + ' ' + (100 * share < 0.1 ? '< 0.1' : fmt(100 * share, 3)) +
+      ' %').join(', '));
+    return (multi ? run.name + ': ' : '') + parts.join('; ');
+  }
+
+  function makeProfileFigure(container) {
+    const traces = [];
+    const listed = [];
+    const shownKinds = new Set();
+    runs.forEach((run, r) => {
+      const p = run.speed_profile;
+      if (!p) return;
+      const tag = multi ? run.name + ' · ' : '';
+      const group = multi ? run.name : undefined;
+      const n = p.s.length;
+      traces.push({type: 'scatter', mode: 'lines', name: tag + 'v given', x: p.s, y: p.v_given,
+        line: {color: multi ? pathColours[r % pathColours.length] : '#888888', width: 1.6,
+          dash: 'dash'}, legendgroup: group, meta: {run: r, channel: 'speed_profile.v_given'},
+        hovertemplate: 'v given %{y:.4g} m/s<extra></extra>'});
+      listed.push({run: r, channel: 'speed_profile.v_given', length: n});
+      traces.push({type: 'scatter', mode: 'lines', name: tag + 'v max (max-velocity curve)',
+        x: p.s, y: p.v_max, line: {color: multi ? pathColours[r % pathColours.length] : '#333333',
+          width: 1.2, dash: 'dot'}, legendgroup: group,
+        meta: {run: r, channel: 'speed_profile.v_max'},
+        hovertemplate: 'v max %{y:.4g} m/s<extra></extra>'});
+      listed.push({run: r, channel: 'speed_profile.v_max', length: n});
+      for (const [k, seg] of limitSegments(p)) {
+        const name = p.limit_names[k];
+        // one legend entry per kind: the kind's colour is the same for every run
+        const label = multi ? 'fastest v: ' + (limitLabels[name] || name) + ' (' + run.name + ')'
+          : 'fastest v: ' + (limitLabels[name] || name);
+        traces.push({type: 'scatter', mode: 'lines',
+          name: label, x: seg.x, y: seg.y, connectgaps: false,
+          line: {color: limitColours[name] || '#000000', width: 3,
+            dash: multi ? runDashes[r % runDashes.length] : 'solid'},
+          legendgroup: 'limit-' + name, showlegend: multi || !shownKinds.has(name),
+          meta: {run: r, channel: 'speed_profile.v', limit: name},
+          hovertemplate: 'v %{y:.4g} m/s · ' + (limitLabels[name] || name) + '<extra></extra>'});
+        shownKinds.add(name);
+        listed.push({run: r, channel: 'speed_profile.v', limit: name, length: seg.x.length});
+      }
+    });
+    if (traces.length === 0) return null;
+    const height = pngFigure ? pngHeight : 420;
+    const layout = {
+      margin: {l: 72, r: 20, t: pngFigure ? 48 : 10, b: 110},
+      height, width: pngFigure ? pngWidth : undefined,
+      title: pngFigure ? {text: 'Speed profile: given and fastest, and the binding limit — ' +
+        data.title, x: 0.01, font: {size: 16}} : undefined,
+      showlegend: true,
+      legend: {orientation: 'h', x: 0, xanchor: 'left', yanchor: 'top', font: {size: 11},
+        y: -60 / (height - (pngFigure ? 48 : 10) - 110)},
+      hovermode: 'x unified',
+      xaxis: {title: {text: 'arc length s [m]'}, showgrid: true, zeroline: false},
+      yaxis: {title: {text: 'speed [m/s]'}, showgrid: true, rangemode: 'tozero'},
+      annotations: [],
+      font: {family: 'system-ui, DejaVu Sans, sans-serif', size: 12},
+      plot_bgcolor: '#ffffff', paper_bgcolor: '#ffffff',
+    };
+    const lines = profileRuns().map(profileSummary);
+    if (pngFigure) {  // the summary line inside the image
+      layout.margin.b += 18 * lines.length;
+      layout.legend.y = -60 / (height - 48 - layout.margin.b);
+      lines.forEach((text, i) => layout.annotations.push({text, xref: 'paper', yref: 'paper',
+        x: 0, xanchor: 'left', y: 1, yanchor: 'bottom', yshift: 4 + 16 * (lines.length - 1 - i),
+        showarrow: false, font: {size: 11.5, color: '#333333'}}));
+      layout.margin.t += 16 * lines.length;
+    }
+    const div = el('div', {id: 'fig-speed_profile', class: 'figure', 'data-kind': 'profile'});
+    if (!pngFigure) {
+      container.appendChild(el('div', {class: 'figure-title'},
+        'Speed profile: given and fastest, and the binding limit'));
+    }
+    container.appendChild(div);
+    if (!pngFigure) {
+      const summary = el('div', {id: 'speed-profile-summary', class: 'profile-summary'});
+      for (const text of lines) summary.appendChild(el('p', {}, text));
+      container.appendChild(summary);
+      container.appendChild(el('div', {class: 'caption'}, 'Over arc length from speed_profile.csv: ' +
+        'the given speeds grey dashed, the fastest feasible speed solid in the colour of the ' +
+        'limit that sets it, the max-velocity curve dotted (trajectory/speed_profile.h).'));
+    }
+    Plotly.newPlot(div, traces, layout, plotConfig());
+    figures.push({id: 'speed_profile', title: 'Speed profile', kind: 'profile', traces: listed});
+    return div;
+  }
+
   // ---------------------------------------------------------------- the path seen from above
   function rectangleAt(g, x, y, yaw) {
     const c = Math.cos(yaw), s = Math.sin(yaw);
@@ -835,6 +967,7 @@
       makePathFigure(target, id === 'path_detail');
       return true;
     }
+    if (id === 'speed_profile') return !!makeProfileFigure(target);
     const fig = figureSet().find((f) => f.id === id);
     return !!fig && !!makeTimeFigure(fig, target);
   }
@@ -896,10 +1029,16 @@
         box.appendChild(slot);
         return [fig, slot];
       });
+      // the speed profile (over s, not linked to the time axes) first: it has its own section
+      if (profileRuns().length > 0) {
+        const section = document.getElementById('profile-section');
+        section.hidden = false;
+        queue.unshift([null, document.getElementById('profile-figures')]);
+      }
       const next = () => {
         if (queue.length > 0) {
           const [fig, slot] = queue.shift();
-          makeTimeFigure(fig, slot);
+          if (fig) makeTimeFigure(fig, slot); else makeProfileFigure(slot);
           setTimeout(next, 0);
           return;
         }

@@ -126,12 +126,17 @@ int Report(const ReportCommandOptions& o) {
   const std::optional<fs::path> chromium = ChromiumOrExplain();
   if (!chromium) return kExitFailure;
   bool closed = false;
-  for (const report::RunFolder& r : result.runs) closed = closed || r.kind == "closed_loop";
+  bool profile = false;
+  for (const report::RunFolder& r : result.runs) {
+    closed = closed || r.kind == "closed_loop";
+    profile = profile || r.speed_profile.has_value();
+  }
+  std::vector<std::string> figures = report::MainFigures(closed ? "closed_loop" : "open_loop");
+  if (profile) figures.emplace_back("speed_profile");
   report::PngOptions png;
   png.chromium = *chromium;
   const auto png_start = std::chrono::steady_clock::now();
-  PrintPngs(report::RenderPngs(out, report::MainFigures(closed ? "closed_loop" : "open_loop"),
-                               o.png_dir, png),
+  PrintPngs(report::RenderPngs(out, figures, o.png_dir, png),
             o.png_dir, png_start);
   return kExitOk;
 }

@@ -189,6 +189,71 @@ void PutRun(std::string* out, const RunFolder& run, const ReportOptions& o) {
   } else {
     *out += "null";
   }
+
+  // the fastest speed profile over s: at a stride, and every change of the binding limit (the
+  // last point of one limit and the first of the next)
+  *out += ",\"speed_profile\":";
+  if (run.speed_profile && !run.speed_profile->s.empty()) {
+    const SpeedProfilePoints& sp = *run.speed_profile;
+    const std::size_t n = sp.s.size();
+    std::vector<char> mark(n, 0);
+    for (std::size_t i : StrideRows(n, o.max_points)) mark[i] = 1;
+    for (std::size_t i = 1; i < n; ++i) {
+      if (sp.limit[i] != sp.limit[i - 1]) mark[i - 1] = mark[i] = 1;
+    }
+    std::vector<std::size_t> keep;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (mark[i]) keep.push_back(i);
+    }
+    *out += "{\"points\":" + std::to_string(n) + ",\"limit_names\":" +
+            nlohmann::json(SpeedProfilePoints::names()).dump();
+    const std::pair<const char*, const std::vector<double>*> columns[] = {
+        {"s", &sp.s},         {"v", &sp.v}, {"v_given", &sp.v_given},
+        {"v_max", &sp.v_max}, {"a", &sp.a}, {"t", &sp.t}};
+    for (const auto& [name, values] : columns) {
+      *out += ",\"" + std::string(name) + "\":";
+      PutPicked(
+          out, keep, [&](std::size_t r) { return (*values)[r]; }, name[0] == 's' ? 8 : 6);
+    }
+    *out += ",\"limit\":[";
+    for (std::size_t i = 0; i < keep.size(); ++i) {
+      if (i > 0) *out += ',';
+      *out += std::to_string(sp.limit[keep[i]]);
+    }
+    // the shares of the path and the durations from every grid point, not the thinned ones:
+    // interval k..k+1 is bound by the limit of point k; the given duration integrates ds/v over
+    // the grid with v linear in time in each interval, 2Δs/(v_k + v_k+1)
+    std::vector<double> share(SpeedProfilePoints::names().size(), 0.0);
+    double given = 0.0;
+    bool given_finite = true;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const double ds = sp.s[i + 1] - sp.s[i];
+      share[static_cast<std::size_t>(sp.limit[i])] += ds;
+      if (ds > 0.0) {
+        const double mean = sp.v_given[i] + sp.v_given[i + 1];
+        if (mean > 0.0) {
+          given += 2.0 * ds / mean;
+        } else {
+          given_finite = false;  // standing still over a distance
+        }
+      }
+    }
+    const double length = sp.s.back() - sp.s.front();
+    *out += "],\"length_m\":";
+    PutNumber(out, length, 8);
+    *out += ",\"limit_share\":[";
+    for (std::size_t k = 0; k < share.size(); ++k) {
+      if (k > 0) *out += ',';
+      PutNumber(out, length > 0.0 ? share[k] / length : 0.0, 6);
+    }
+    *out += "],\"duration_s\":";
+    PutNumber(out, sp.t.back() - sp.t.front(), 9);
+    *out += ",\"given_duration_s\":";
+    PutNumber(out, given_finite ? given : NAN, 9);
+    *out += '}';
+  } else {
+    *out += "null";
+  }
   *out += '}';
 }
 

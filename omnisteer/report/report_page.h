@@ -13,9 +13,16 @@
 ///              "series": {"thinned", "points", "t": [...],
 ///                         "channels": [{"name", "unit", "y": [...]}, ...]},   (decimate.h)
 ///              "frames": {"row": [...], "t", "x", "y", "yaw": [...], "delta": {<wheel>: [...]}},
-///              "reference": null | {"x", "y": [...], "user_point": [0|1, ...]}}]}
+///              "reference": null | {"x", "y": [...], "user_point": [0|1, ...]},
+///              "speed_profile": null | {"points" (rows in the file), "limit_names": [...],
+///                  "s", "v", "v_given", "v_max", "a", "t": [...],
+///                  "limit": [index into limit_names, ...], "length_m",
+///                  "limit_share": [share of the path per limit name], "duration_s",
+///                  "given_duration_s" (∫ ds/v_given, null when v_given is 0 over a distance)}}]}
 /// Every array in `series` has exactly `points` entries and is what the time plots draw; the
-/// frames (path, animation) are real rows at a stride. Non-finite numbers are written as null.
+/// frames (path, animation) are real rows at a stride, the speed profile's grid points at a
+/// stride with both sides of every change of the binding limit kept. Non-finite numbers are
+/// written as null.
 
 #include <cstddef>
 #include <filesystem>

@@ -8,6 +8,7 @@
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/files/read_file.h"
 #include "omnisteer/io/run_files.h"
+#include "omnisteer/trajectory/speed_profile.h"
 
 namespace omnisteer::report {
 
@@ -100,10 +101,24 @@ const Channel* TimeSeries::Find(std::string_view name) const {
 
 namespace {
 
+// a column of words from a fixed list in a table of numbers: each cell is stored as the index of
+// its word in `words`
+struct WordColumn {
+  std::string_view name;
+  const std::vector<std::string>* words = nullptr;
+};
+
+std::string Joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "" : ", ") + w;
+  return out;
+}
+
 // a CSV table of numbers with a `name[unit]` header; with `time_first` the first column must be
-// `t` and strictly increasing
+// `t` and strictly increasing; with `word_column` that column holds words of its list
 TimeSeries ParseTable(std::string_view text, const std::string& file, bool time_first,
-                      bool cut_at_non_finite, std::size_t* cut_row) {
+                      bool cut_at_non_finite, std::size_t* cut_row,
+                      const WordColumn* word_column = nullptr) {
   if (cut_row != nullptr) *cut_row = 0;
   LineReader reader(text);
   std::string_view line;
@@ -140,6 +155,12 @@ TimeSeries ParseTable(std::string_view text, const std::string& file, bool time_
     Fail(file, 1, 1, "first header cell is " + Shown(cells.front()) + ", expected the time `t[s]`");
   }
   const std::size_t n = ts.channels.size();
+  std::size_t word_index = n;  // none
+  if (word_column != nullptr) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ts.channels[i].name == word_column->name) word_index = i;
+    }
+  }
   const std::size_t estimate = text.size() / (n * 8 + 1) + 1;
   for (Channel& c : ts.channels) c.values.reserve(estimate);
 
@@ -162,6 +183,18 @@ TimeSeries ParseTable(std::string_view text, const std::string& file, bool time_
     }
     bool non_finite = false;
     for (std::size_t i = 0; i < n; ++i) {
+      if (i == word_index) {
+        const std::vector<std::string>& words = *word_column->words;
+        std::size_t w = 0;
+        while (w < words.size() && words[w] != cells[i]) ++w;
+        if (w == words.size()) {
+          Fail(file, reader.number(), columns[i],
+               "column '" + ts.channels[i].name + "': " + Shown(cells[i]) + ", expected one of " +
+                   Joined(words));
+        }
+        row[i] = static_cast<double>(w);
+        continue;
+      }
       if (!ParseNumber(cells[i], &row[i])) {
         Fail(file, reader.number(), columns[i],
              "column '" + ts.channels[i].name + "': " + Shown(cells[i]) +
@@ -218,6 +251,51 @@ ReferencePoints ParseReferenceCsv(std::string_view text, const std::string& file
   ref.user_point.reserve(flag->values.size());
   for (double f : flag->values) ref.user_point.push_back(f != 0.0 ? 1 : 0);
   return ref;
+}
+
+const std::vector<std::string>& SpeedProfilePoints::names() {
+  static const std::vector<std::string> kNames = [] {
+    std::vector<std::string> names;
+    for (int l = static_cast<int>(SpeedLimit::kUserPoint);
+         l <= static_cast<int>(SpeedLimit::kWheelLoad); ++l) {
+      names.emplace_back(SpeedLimitName(static_cast<SpeedLimit>(l)));
+    }
+    return names;
+  }();
+  return kNames;
+}
+
+SpeedProfilePoints ParseSpeedProfileCsv(std::string_view text, const std::string& file) {
+  const WordColumn limit_column{"limit", &SpeedProfilePoints::names()};
+  const TimeSeries table = ParseTable(text, file, false, false, nullptr, &limit_column);
+  const char* const wanted[] = {"s", "v", "v_given", "v_max", "a", "t", "limit"};
+  const Channel* found[7] = {};
+  for (int i = 0; i < 7; ++i) {
+    found[i] = table.Find(wanted[i]);
+    if (found[i] == nullptr) {
+      Fail(file, 1, 1,
+           std::string("header lacks '") + wanted[i] +
+               "', expected s,v,v_given,v_max,a,t,limit (io::SpeedProfileCsv)");
+    }
+  }
+  SpeedProfilePoints p;
+  p.s = found[0]->values;
+  p.v = found[1]->values;
+  p.v_given = found[2]->values;
+  p.v_max = found[3]->values;
+  p.a = found[4]->values;
+  p.t = found[5]->values;
+  p.limit.reserve(found[6]->values.size());
+  for (double l : found[6]->values) p.limit.push_back(static_cast<int>(l));
+  // data rows are the lines 2, 3, … (no empty line inside the data)
+  for (std::size_t i = 1; i < p.s.size(); ++i) {
+    if (p.s[i] < p.s[i - 1]) {
+      Fail(file, static_cast<int>(i) + 2, 1,
+           "s " + std::to_string(p.s[i]) + " m decreases (previous row: " +
+               std::to_string(p.s[i - 1]) + " m), expected arc length from the start upwards");
+    }
+  }
+  return p;
 }
 
 RunFolder ReadRunFolder(const fs::path& dir) {
@@ -353,6 +431,29 @@ RunFolder ReadRunFolder(const fs::path& dir) {
         "this run's)");
   } else if (run.kind == "closed_loop") {
     run.notes.push_back("no reference.csv: the user and intermediate points are not shown");
+  }
+  // the fastest speed profile: the file run.json names (speed_profile_file); without that key
+  // the run drove the given speeds
+  if (run.description.is_object() && run.description.contains("speed_profile_file") &&
+      !run.description["speed_profile_file"].is_null()) {
+    const nlohmann::json& named = run.description["speed_profile_file"];
+    if (!named.is_string() || named.get<std::string>().empty() ||
+        fs::path(named.get<std::string>()).filename() != fs::path(named.get<std::string>())) {
+      Fail(description_path.string(), 0, 0,
+           "speed_profile_file is " + named.dump() +
+               ", expected null or a file name in the folder");
+    }
+    const std::string profile_name = named.get<std::string>();
+    const fs::path profile_path = dir / profile_name;
+    if (fs::exists(profile_path, ec)) {
+      const std::string profile_text = ReadFile(profile_path, profile_name);
+      check_stamp(profile_name, profile_path, profile_text);
+      run.speed_profile = ParseSpeedProfileCsv(profile_text, profile_path.string());
+    } else {
+      run.notes.push_back("no " + profile_name +
+                          ": run.json names it as the run's fastest speed profile; the speed "
+                          "profile figure is not shown");
+    }
   }
   // a listed file the folder lacks
   if (listed != nullptr) {

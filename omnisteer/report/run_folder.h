@@ -8,7 +8,10 @@
 ///   run.json       optional — the vehicle's geometry, cones and lanes (io/run_description.h);
 ///   reference.csv  the reference table `x,y,s,beta,v,t,…,user_point`: required when run.json
 ///                  names it (`reference_file`), ignored with a note when run.json says the run
-///                  has none (null), optional without run.json or without that key.
+///                  has none (null), optional without run.json or without that key;
+///   speed_profile.csv the fastest speed profile `s,v,v_given,v_max,a,t,limit` of a run with
+///                  `trajectory.speed_profile: fastest` (io::SpeedProfileCsv): read when run.json
+///                  names it (`speed_profile_file`), a note when that file is missing.
 /// summary.json and run.json must be of the same scenario (a folder mixing two runs' files is
 /// refused).
 ///
@@ -52,6 +55,22 @@ struct ReferencePoints {
   std::vector<char> user_point;  ///< 1 for a user point, 0 for intermediate and padding rows
 };
 
+/// The fastest speed profile of a run (speed_profile.csv): one entry per arc-length grid point,
+/// s ascending.
+struct SpeedProfilePoints {
+  std::vector<double> s;        ///< arc length from the start [m]
+  std::vector<double> v;        ///< the fastest speed [m/s]
+  std::vector<double> v_given;  ///< the user's given speeds there [m/s]
+  std::vector<double> v_max;    ///< the max-velocity curve [m/s]
+  std::vector<double> a;        ///< acceleration along the path to the next point [m/s²]
+  std::vector<double> t;        ///< time from the start on the fastest profile [s]
+  /// what sets the speed there, an index into `names` (SpeedLimitName, in SpeedLimit's order)
+  std::vector<int> limit;
+  /// the limit names: "user_point", "lateral", "top_speed", "steering_rate", "motor", "brake",
+  /// "friction", "wheel_load"
+  static const std::vector<std::string>& names();
+};
+
 /// Everything a report shows of one run.
 struct RunFolder {
   std::filesystem::path dir;
@@ -61,6 +80,7 @@ struct RunFolder {
   nlohmann::json description;  ///< run.json, null when absent
   TimeSeries series;
   std::optional<ReferencePoints> reference;
+  std::optional<SpeedProfilePoints> speed_profile;  ///< a run with a fastest profile
   std::vector<std::string> notes;  ///< what the reader had to leave out or could not find
 };
 
@@ -74,6 +94,11 @@ struct RunFolder {
 /// Parses reference.csv text (header of `omnisteer trajectory --csv`, at least x, y, t and
 /// user_point).
 [[nodiscard]] ReferencePoints ParseReferenceCsv(std::string_view text, const std::string& file);
+
+/// Parses speed_profile.csv text: the header `s,v,v_given,v_max,a,t,limit` (the columns in any
+/// order), finite numbers, s not decreasing, a limit name per row; `file` names it in messages.
+[[nodiscard]] SpeedProfilePoints ParseSpeedProfileCsv(std::string_view text,
+                                                      const std::string& file);
 
 /// Reads the run folder `dir`; throws InputError (see the file comment).
 [[nodiscard]] RunFolder ReadRunFolder(const std::filesystem::path& dir);

@@ -9,8 +9,10 @@
 // data's, values finite); moving the time slider puts the robot marker at the pose of that time
 // read back from timeseries.csv; zooming one time axis zooms the others; an overlay of two runs
 // has both; a design-study run gets its own figure set; a 60 s run at 1 kHz is thinned for
-// display to the announced lengths; --png writes valid PNG images; bad or missing files fail with
-// exit 2 and a message naming the file. The report of a sweep results folder (a small real sweep):
+// display to the announced lengths; a run with the fastest speed profile has its figure (given,
+// fastest coloured by the binding limit with one legend entry per limit, max-velocity curve, the
+// times), a run on the given speeds has none; --png writes valid PNG images; bad or missing
+// files fail with exit 2 and a message naming the file. The report of a sweep results folder (a small real sweep):
 // no console error, one table row per row of results.csv with the failed runs marked, the scatter
 // plot's points are the runs with numbers on both axes, the x drop-down changes what is plotted,
 // a click on a column sorts the table, its --png writes scatter.png; a sweep folder mixed with a
@@ -92,6 +94,14 @@ for (const f of ['run.json', 'reference.csv']) check(fs.existsSync(path.join(iso
 const pngDir = path.join(work, 'png');
 const isoReport = omnisteer(['report', iso, '--png', pngDir]);
 console.log('report of the default run: ' + isoReport.output.split('\n')[0]);
+
+// the fastest speed profile (trajectory.speed_profile: fastest): speed_profile.csv and its figure
+const fastest = path.join(work, 'clothoid_fastest');
+omnisteer(['run', '-q', '-o', fastest, 'scenarios/thesis/clothoid.yaml', '--set',
+  'trajectory.speed_profile=fastest', '--report']);
+check(fs.existsSync(path.join(fastest, 'speed_profile.csv')), 'a fastest run writes speed_profile.csv');
+const fastestPng = path.join(work, 'fastest_png');
+omnisteer(['report', fastest, '--png', fastestPng]);
 
 const design = path.join(work, 'full_acceleration');
 omnisteer(['run', '-q', 'scenarios/design/full_acceleration.yaml', '-o', design, '--report']);
@@ -220,6 +230,7 @@ async function checkFigures(page, expected, label) {
       points: r.data.runs.map((run) => run.series.points),
       tLengths: r.data.runs.map((run) => run.series.t.length),
       frames: r.data.runs.map((run) => (run.frames ? run.frames.row.length : 0)),
+      profilePoints: r.data.runs.map((run) => (run.speed_profile ? run.speed_profile.s.length : 0)),
       channelLengths: r.data.runs.map((run) => run.series.channels.map((c) => c.y.length)),
       figures: r.figures.map((f) => {
         const div = document.getElementById('fig-' + f.id);
@@ -244,10 +255,13 @@ async function checkFigures(page, expected, label) {
   for (const f of info.figures) {
     check(f.exists, label + ': figure ' + f.id + ' has its div');
     check(f.traces.length > 0, label + ': figure ' + f.id + ' has traces');
-    if (f.kind === 'time') check(f.traces.length === f.listed, label + ': ' + f.id + ' lists its traces');
+    if (f.kind !== 'path') check(f.traces.length === f.listed, label + ': ' + f.id + ' lists its traces');
     for (const t of f.traces) {
+      // the speed profile: over its own grid (the coloured pieces are checked on their own)
+      const profile = String(t.channel).startsWith('speed_profile');
       const want = t.channel === 'path' ? info.frames[t.run]
-        : t.channel === 'reference' ? t.x : info.points[t.run];
+        : t.channel === 'reference' || t.channel === 'speed_profile.v' ? t.x
+          : profile ? info.profilePoints[t.run] : info.points[t.run];
       check(t.x === want && t.y === want && t.x > 0, label + ': ' + f.id + '/' + t.channel +
         ' has ' + t.x + '/' + t.y + ' points, expected ' + want);
       check(t.finite > 0, label + ': ' + f.id + '/' + t.channel + ' is not empty');
@@ -277,6 +291,9 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
   check(await page.locator('#verdict-table tr[data-key="termination"] td.good').count() === 1,
     'the verdict marks the goal as reached');
   check(await page.locator('#no-events, #events-table').count() === 1, 'monitor events are listed');
+  check(await page.locator('#fig-speed_profile').count() === 0 &&
+    await page.locator('#profile-section').isHidden(),
+  'a run on the given speeds has no speed-profile figure');
 
   // the slider moves the robot to the pose of the chosen time
   const description = JSON.parse(fs.readFileSync(path.join(iso, 'run.json'), 'utf8'));
@@ -338,6 +355,64 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
   check(ranges.every((r) => Math.abs(r[0] - 2) < 1e-9 && Math.abs(r[1] - 5) < 1e-9),
     'zooming one time axis zooms the others: ' + JSON.stringify(ranges));
   check(problems.length === 0, 'default run: no console errors or requests: ' + problems.join('; '));
+  await page.close();
+}
+
+// ---- the fastest speed profile: given, fastest coloured by the binding limit, max-velocity curve
+{
+  const {page, problems} = await openReport(path.join(fastest, 'report.html'));
+  await checkFigures(page, ['path', 'speed_profile'].concat(closedFigures.slice(1)), 'fastest run');
+  const got = await page.evaluate(() => {
+    const p = window.omnisteerReport.data.runs[0].speed_profile;
+    const div = document.getElementById('fig-speed_profile');
+    return {p, visible: !document.getElementById('profile-section').hidden,
+      summary: (document.getElementById('speed-profile-summary') || {}).textContent || '',
+      traces: div ? div.data.map((t) => ({channel: t.meta.channel, limit: t.meta.limit,
+        name: t.name, showlegend: t.showlegend !== false, dash: t.line.dash, colour: t.line.color,
+        x: t.x, y: t.y})) : []};
+  });
+  const lines = fs.readFileSync(path.join(fastest, 'speed_profile.csv'), 'utf8').trim().split('\n');
+  check(lines[0] === 's,v,v_given,v_max,a,t,limit', 'speed_profile.csv header: ' + lines[0]);
+  const rows = lines.slice(1).map((l) => l.split(','));
+  const p = got.p;
+  check(got.visible && p && p.points === rows.length,
+    'the fastest run embeds its profile of ' + rows.length + ' points: ' + (p && p.points));
+  // every embedded point is a row of the file (in order), with its limit
+  let row = 0, same = true;
+  for (let i = 0; p && i < p.s.length; ++i) {
+    while (row < rows.length && Math.abs(Number(rows[row][0]) - p.s[i]) > 1e-6) ++row;
+    same = same && row < rows.length && p.limit_names[p.limit[i]] === rows[row][6] &&
+      Math.abs(Number(rows[row][1]) - p.v[i]) <= 1e-5 * Math.max(1, p.v[i]);
+  }
+  check(same, 'the embedded profile points are rows of speed_profile.csv with their limit');
+  // every change of the limit in the file survives the thinning
+  const changes = (limits) => limits.filter((l, i) => i > 0 && l !== limits[i - 1]).length;
+  check(p && changes(p.limit.map((k) => p.limit_names[k])) === changes(rows.map((r) => r[6])),
+    'every change of the binding limit is kept');
+  const byChannel = (c) => got.traces.filter((t) => t.channel === c);
+  const given = byChannel('speed_profile.v_given'), vmax = byChannel('speed_profile.v_max');
+  const pieces = byChannel('speed_profile.v');
+  check(given.length === 1 && given[0].dash === 'dash' && vmax.length === 1 &&
+    vmax[0].dash === 'dot', 'v given dashed and v max dotted, once each');
+  check(given.length === 1 && JSON.stringify(given[0].y) === JSON.stringify(p.v_given),
+    'the given speeds are drawn as embedded');
+  // one coloured trace (and legend entry) per limit kind present, each point in its kind's piece
+  const kinds = [...new Set(p.limit.map((k) => p.limit_names[k]))].sort();
+  check(JSON.stringify(pieces.map((t) => t.limit).sort()) === JSON.stringify(kinds) &&
+    pieces.every((t) => t.showlegend && t.dash === 'solid'),
+  'one solid legend entry per binding limit present: ' + JSON.stringify(pieces.map((t) => t.name)) +
+    ', limits ' + JSON.stringify(kinds));
+  check(new Set(pieces.map((t) => t.colour)).size === pieces.length, 'each limit has its colour');
+  check(kinds.length >= 2, 'the clothoid run is bound by more than one limit: ' + kinds);
+  let covered = true;
+  for (let i = 0; p && i < p.s.length; ++i) {
+    const piece = pieces.find((t) => t.limit === p.limit_names[p.limit[i]]);
+    covered = covered && !!piece && piece.x.some((x, j) => x === p.s[i] && piece.y[j] === p.v[i]);
+  }
+  check(covered, 'every point of the fastest profile is in the piece of its limit');
+  check(/given speeds [\d.]+ s, fastest [\d.]+ s/.test(got.summary) && /binding along/.test(got.summary),
+    'the line under the figure gives both times and the shares: ' + got.summary);
+  check(problems.length === 0, 'fastest run: no console errors: ' + problems.join('; '));
   await page.close();
 }
 
@@ -480,7 +555,9 @@ await browser.close();
 
 // ------------------------------------------------------------------ PNG files
 const pngFiles = closedFigures.concat(['path_detail']).map((id) => path.join(pngDir, id + '.png'))
-  .concat([path.join(sweepPng, 'scatter.png')]);
+  .concat([path.join(sweepPng, 'scatter.png'), path.join(fastestPng, 'speed_profile.png')]);
+check(!fs.existsSync(path.join(pngDir, 'speed_profile.png')),
+  'no speed_profile.png for a run on the given speeds');
 for (const file of pngFiles) {
   const id = path.basename(file, '.png');
   if (!fs.existsSync(file)) { check(false, 'PNG ' + file + ' exists'); continue; }

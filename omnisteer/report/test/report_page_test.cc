@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -89,6 +90,55 @@ TEST(ReportPageTest, DataHoldsEveryChannelAtTheDecimatedLength) {
   EXPECT_EQ(f["delta"]["fl"].size(), f["row"].size());
   EXPECT_EQ(run["reference"]["user_point"], (nlohmann::json{1, 0, 0, 0, 1}));
   EXPECT_EQ(run["summary"]["cones_hit"], 0);
+}
+
+TEST(ReportPageTest, SpeedProfileIsStridedButKeepsEveryChangeOfLimit) {
+  RunFolder run = SmallRun(10);
+  EXPECT_TRUE(nlohmann::json::parse(ReportDataJson({run}, {}))["runs"][0]["speed_profile"]
+                  .is_null());
+  // 1001 points at 0.01 m, v_given 1 m/s; limits: user point, lateral from 1 to 503, one motor
+  // point at 504, lateral to 999, user point at the goal
+  SpeedProfilePoints p;
+  for (int i = 0; i <= 1000; ++i) {
+    p.s.push_back(0.01 * i);
+    p.v.push_back(2.0);
+    p.v_given.push_back(1.0);
+    p.v_max.push_back(3.0);
+    p.a.push_back(0.0);
+    p.t.push_back(0.005 * i);
+    p.limit.push_back(i == 0 || i == 1000 ? 0 : i == 504 ? 4 : 1);
+  }
+  run.speed_profile = p;
+  ReportOptions o;
+  o.max_points = 100;
+  const auto j = nlohmann::json::parse(ReportDataJson({run}, o))["runs"][0]["speed_profile"];
+  EXPECT_EQ(j["points"], 1001);
+  EXPECT_EQ(j["limit_names"][4], "motor");
+  const auto& s = j["s"];
+  ASSERT_LE(s.size(), 100u + 6u);
+  for (const char* key : {"v", "v_given", "v_max", "a", "t", "limit"}) {
+    EXPECT_EQ(j[key].size(), s.size()) << key;
+  }
+  // every change of limit keeps both sides: 0|1, 503|504|505, 999|1000
+  auto index_of = [&](double want) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (std::abs(s[i].get<double>() - want) < 1e-9) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  for (const int grid : {0, 1, 503, 504, 505, 999, 1000}) {
+    const int i = index_of(0.01 * grid);
+    ASSERT_GE(i, 0) << "grid point " << grid << " kept";
+    EXPECT_EQ(j["limit"][static_cast<std::size_t>(i)],
+              grid == 0 || grid == 1000 ? 0 : grid == 504 ? 4 : 1);
+  }
+  // shares of the path: interval k..k+1 bound by point k's limit
+  EXPECT_NEAR(j["limit_share"][0].get<double>(), 0.001, 1e-9);
+  EXPECT_NEAR(j["limit_share"][4].get<double>(), 0.001, 1e-9);
+  EXPECT_NEAR(j["limit_share"][1].get<double>(), 0.998, 1e-9);
+  EXPECT_NEAR(j["length_m"].get<double>(), 10.0, 1e-9);
+  EXPECT_NEAR(j["duration_s"].get<double>(), 5.0, 1e-9);
+  EXPECT_NEAR(j["given_duration_s"].get<double>(), 10.0, 1e-6);  // 10 m at 1 m/s
 }
 
 TEST(ReportPageTest, ShortRunsAreNotThinned) {

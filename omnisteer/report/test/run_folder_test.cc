@@ -188,6 +188,122 @@ TEST(RunFolderTest, AReferenceRunJsonDoesNotNameIsNotDrawn) {
             std::string::npos);
 }
 
+constexpr char kProfile[] =
+    "s,v,v_given,v_max,a,t,limit\n"
+    "0,0,0,0,1.5,0,user_point\n"
+    "0.5,1.2247,1,2.5,1.5,0.8165,motor\n"
+    "1,1.6,1,1.6,0,1.1,lateral\n"
+    "1.5,1.6,1,1.6,-2,1.4125,friction\n"
+    "2,0,0,0,0,2.0375,user_point\n";
+
+constexpr char kProfileRunJson[] =
+    R"({"kind": "closed_loop", "scenario": "iso", "reference_file": null,
+        "speed_profile_file": "speed_profile.csv", "vehicle": {"wheels": []}})";
+
+fs::path ProfileFolder(const std::string& name) {
+  const fs::path dir = Folder(name);
+  WriteText(dir / "summary.json",
+            R"({"scenario": "iso", "mode": "closed_loop", "termination": "goal_reached"})");
+  WriteText(dir / "timeseries.csv", kCsv);
+  WriteText(dir / "run.json", kProfileRunJson);
+  return dir;
+}
+
+TEST(RunFolderTest, SpeedProfileIsReadWhenRunJsonNamesIt) {
+  const fs::path dir = ProfileFolder("profile");
+  WriteText(dir / "speed_profile.csv", kProfile);
+  const RunFolder run = ReadRunFolder(dir);
+  ASSERT_TRUE(run.speed_profile.has_value());
+  const SpeedProfilePoints& p = *run.speed_profile;
+  ASSERT_EQ(p.s.size(), 5u);
+  EXPECT_EQ(p.s[1], 0.5);
+  EXPECT_EQ(p.v[1], 1.2247);
+  EXPECT_EQ(p.v_given[2], 1.0);
+  EXPECT_EQ(p.v_max[1], 2.5);
+  EXPECT_EQ(p.a[3], -2.0);
+  EXPECT_EQ(p.t[4], 2.0375);
+  const auto& names = SpeedProfilePoints::names();
+  ASSERT_EQ(names.size(), 8u);
+  std::vector<std::string> limits;
+  for (int l : p.limit) limits.push_back(names.at(static_cast<std::size_t>(l)));
+  EXPECT_EQ(limits, (std::vector<std::string>{"user_point", "motor", "lateral", "friction",
+                                              "user_point"}));
+  for (const std::string& note : run.notes) {
+    EXPECT_EQ(note.find("speed_profile"), std::string::npos) << note;
+  }
+  // every limit name of the writer (SpeedLimitName) is read back
+  std::string every = "s,v,v_given,v_max,a,t,limit\n";
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    every += std::to_string(k) + ",1,1,1,0," + std::to_string(k) + "," + names[k] + "\n";
+  }
+  const SpeedProfilePoints all = ParseSpeedProfileCsv(every, "speed_profile.csv");
+  for (std::size_t k = 0; k < names.size(); ++k) EXPECT_EQ(all.limit[k], static_cast<int>(k));
+  EXPECT_EQ(names[1], "lateral");
+  EXPECT_EQ(names[3], "steering_rate");
+  EXPECT_EQ(names[6], "friction");
+}
+
+TEST(RunFolderTest, ABadSpeedProfileLineIsNamed) {
+  const fs::path dir = ProfileFolder("bad_profile");
+  // a limit that is not one of the names, on line 4
+  std::string text = kProfile;
+  text.replace(text.find("lateral"), 7, "sideways");
+  WriteText(dir / "speed_profile.csv", text);
+  std::string e = ErrorOf([&] { (void)ReadRunFolder(dir); });
+  EXPECT_NE(e.find("speed_profile.csv:4:19: column 'limit': 'sideways', expected one of "
+                   "user_point, lateral, top_speed, steering_rate, motor, brake, friction, "
+                   "wheel_load"),
+            std::string::npos)
+      << e;
+  // a number that does not parse, line 3 column 3 (v_given)
+  text = kProfile;
+  text.replace(text.find("0.5,1.2247,1,"), 13, "0.5,1.2247,x,");
+  WriteText(dir / "speed_profile.csv", text);
+  e = ErrorOf([&] { (void)ReadRunFolder(dir); });
+  EXPECT_NE(e.find("speed_profile.csv:3:12: column 'v_given': 'x' is not a number"),
+            std::string::npos)
+      << e;
+  // a short row, line 5
+  text = kProfile;
+  text.replace(text.find("1.5,1.6,1,1.6,-2,"), 17, "1.5,1.6,1,-2,");
+  WriteText(dir / "speed_profile.csv", text);
+  e = ErrorOf([&] { (void)ReadRunFolder(dir); });
+  EXPECT_NE(e.find("speed_profile.csv:5:1: row has 6 cells, expected 7"), std::string::npos) << e;
+  // s going back, line 4
+  text = kProfile;
+  text.replace(text.find("1,1.6,1,1.6,0,"), 14, "0.25,1.6,1,1.6,0,");
+  WriteText(dir / "speed_profile.csv", text);
+  e = ErrorOf([&] { (void)ReadRunFolder(dir); });
+  EXPECT_NE(e.find("speed_profile.csv:4:1: s 0.250000 m decreases"), std::string::npos) << e;
+  // a header without a column
+  WriteText(dir / "speed_profile.csv", "s,v,v_given,a,t,limit\n0,0,0,0,0,user_point\n");
+  e = ErrorOf([&] { (void)ReadRunFolder(dir); });
+  EXPECT_NE(e.find("speed_profile.csv:1:1: header lacks 'v_max'"), std::string::npos) << e;
+}
+
+TEST(RunFolderTest, AMissingSpeedProfileIsANote) {
+  const fs::path dir = ProfileFolder("missing_profile");
+  const RunFolder run = ReadRunFolder(dir);
+  EXPECT_FALSE(run.speed_profile.has_value());
+  std::string notes;
+  for (const std::string& note : run.notes) notes += note + "\n";
+  EXPECT_NE(notes.find("no speed_profile.csv: run.json names it as the run's fastest speed "
+                       "profile; the speed profile figure is not shown"),
+            std::string::npos)
+      << notes;
+  // without the key the run drove the given speeds: a speed_profile.csv there is not read
+  WriteText(dir / "speed_profile.csv", "not a profile");
+  WriteText(dir / "run.json",
+            R"({"kind": "closed_loop", "scenario": "iso", "reference_file": null,
+                "vehicle": {"wheels": []}})");
+  EXPECT_FALSE(ReadRunFolder(dir).speed_profile.has_value());
+  WriteText(dir / "run.json",
+            R"({"scenario": "iso", "speed_profile_file": "../p.csv", "vehicle": {"wheels": []}})");
+  EXPECT_NE(ErrorOf([&] { (void)ReadRunFolder(dir); })
+                .find("speed_profile_file is \"../p.csv\", expected null or a file name"),
+            std::string::npos);
+}
+
 TEST(RunFolderTest, SummaryAndRunJsonOfTwoScenariosAreRefused) {
   const fs::path dir = Folder("two_runs");
   WriteText(dir / "summary.json", kSummary);  // scenario "study"
