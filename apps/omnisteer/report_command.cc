@@ -136,8 +136,7 @@ int Report(const ReportCommandOptions& o) {
   report::PngOptions png;
   png.chromium = *chromium;
   const auto png_start = std::chrono::steady_clock::now();
-  PrintPngs(report::RenderPngs(out, figures, o.png_dir, png),
-            o.png_dir, png_start);
+  PrintPngs(report::RenderPngs(out, figures, o.png_dir, png), o.png_dir, png_start);
   return kExitOk;
 }
 

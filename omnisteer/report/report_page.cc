@@ -205,8 +205,8 @@ void PutRun(std::string* out, const RunFolder& run, const ReportOptions& o) {
     for (std::size_t i = 0; i < n; ++i) {
       if (mark[i]) keep.push_back(i);
     }
-    *out += "{\"points\":" + std::to_string(n) + ",\"limit_names\":" +
-            nlohmann::json(SpeedProfilePoints::names()).dump();
+    *out += "{\"points\":" + std::to_string(n) +
+            ",\"limit_names\":" + nlohmann::json(SpeedProfilePoints::names()).dump();
     const std::pair<const char*, const std::vector<double>*> columns[] = {
         {"s", &sp.s},         {"v", &sp.v}, {"v_given", &sp.v_given},
         {"v_max", &sp.v_max}, {"a", &sp.a}, {"t", &sp.t}};

@@ -439,9 +439,9 @@ RunFolder ReadRunFolder(const fs::path& dir) {
     const nlohmann::json& named = run.description["speed_profile_file"];
     if (!named.is_string() || named.get<std::string>().empty() ||
         fs::path(named.get<std::string>()).filename() != fs::path(named.get<std::string>())) {
-      Fail(description_path.string(), 0, 0,
-           "speed_profile_file is " + named.dump() +
-               ", expected null or a file name in the folder");
+      Fail(
+          description_path.string(), 0, 0,
+          "speed_profile_file is " + named.dump() + ", expected null or a file name in the folder");
     }
     const std::string profile_name = named.get<std::string>();
     const fs::path profile_path = dir / profile_name;

@@ -378,9 +378,11 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
   check(got.visible && p && p.points === rows.length,
     'the fastest run embeds its profile of ' + rows.length + ' points: ' + (p && p.points));
   // every embedded point is a row of the file (in order), with its limit
-  let row = 0, same = true;
+  // (s with 8 significant digits, the speeds with 6)
+  let row = -1, same = true;
   for (let i = 0; p && i < p.s.length; ++i) {
-    while (row < rows.length && Math.abs(Number(rows[row][0]) - p.s[i]) > 1e-6) ++row;
+    ++row;
+    while (row < rows.length && Math.abs(Number(rows[row][0]) - p.s[i]) > 1e-7 * Math.max(1, p.s[i])) ++row;
     same = same && row < rows.length && p.limit_names[p.limit[i]] === rows[row][6] &&
       Math.abs(Number(rows[row][1]) - p.v[i]) <= 1e-5 * Math.max(1, p.v[i]);
   }

@@ -1,5 +1,4 @@
 #include "omnisteer/report/report_page.h"
-#include "omnisteer/core/test/temp_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +8,9 @@
 #include <sstream>
 #include <string>
 
-#include "omnisteer/files/atomic_file.h"
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/core/test/temp_dir.h"
+#include "omnisteer/files/atomic_file.h"
 
 namespace omnisteer::report {
 namespace {
@@ -94,8 +94,8 @@ TEST(ReportPageTest, DataHoldsEveryChannelAtTheDecimatedLength) {
 
 TEST(ReportPageTest, SpeedProfileIsStridedButKeepsEveryChangeOfLimit) {
   RunFolder run = SmallRun(10);
-  EXPECT_TRUE(nlohmann::json::parse(ReportDataJson({run}, {}))["runs"][0]["speed_profile"]
-                  .is_null());
+  EXPECT_TRUE(
+      nlohmann::json::parse(ReportDataJson({run}, {}))["runs"][0]["speed_profile"].is_null());
   // 1001 points at 0.01 m, v_given 1 m/s; limits: user point, lateral from 1 to 503, one motor
   // point at 504, lateral to 999, user point at the goal
   SpeedProfilePoints p;
@@ -129,8 +129,9 @@ TEST(ReportPageTest, SpeedProfileIsStridedButKeepsEveryChangeOfLimit) {
   for (const int grid : {0, 1, 503, 504, 505, 999, 1000}) {
     const int i = index_of(0.01 * grid);
     ASSERT_GE(i, 0) << "grid point " << grid << " kept";
-    EXPECT_EQ(j["limit"][static_cast<std::size_t>(i)],
-              grid == 0 || grid == 1000 ? 0 : grid == 504 ? 4 : 1);
+    EXPECT_EQ(j["limit"][static_cast<std::size_t>(i)], grid == 0 || grid == 1000 ? 0
+                                                       : grid == 504             ? 4
+                                                                                 : 1);
   }
   // shares of the path: interval k..k+1 bound by point k's limit
   EXPECT_NEAR(j["limit_share"][0].get<double>(), 0.001, 1e-9);

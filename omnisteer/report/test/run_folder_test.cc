@@ -226,8 +226,8 @@ TEST(RunFolderTest, SpeedProfileIsReadWhenRunJsonNamesIt) {
   ASSERT_EQ(names.size(), 8u);
   std::vector<std::string> limits;
   for (int l : p.limit) limits.push_back(names.at(static_cast<std::size_t>(l)));
-  EXPECT_EQ(limits, (std::vector<std::string>{"user_point", "motor", "lateral", "friction",
-                                              "user_point"}));
+  EXPECT_EQ(limits,
+            (std::vector<std::string>{"user_point", "motor", "lateral", "friction", "user_point"}));
   for (const std::string& note : run.notes) {
     EXPECT_EQ(note.find("speed_profile"), std::string::npos) << note;
   }
@@ -299,8 +299,9 @@ TEST(RunFolderTest, AMissingSpeedProfileIsANote) {
   EXPECT_FALSE(ReadRunFolder(dir).speed_profile.has_value());
   WriteText(dir / "run.json",
             R"({"scenario": "iso", "speed_profile_file": "../p.csv", "vehicle": {"wheels": []}})");
-  EXPECT_NE(ErrorOf([&] { (void)ReadRunFolder(dir); })
-                .find("speed_profile_file is \"../p.csv\", expected null or a file name"),
+  EXPECT_NE(ErrorOf([&] {
+              (void)ReadRunFolder(dir);
+            }).find("speed_profile_file is \"../p.csv\", expected null or a file name"),
             std::string::npos);
 }
 
