@@ -1,7 +1,7 @@
 # io: result files of a run (time-series CSV, summary JSON).
 omnisteer_add_module(io
   SOURCES number_text.cc csv_file.cc csv_writer.cc json_summary.cc closed_loop_output.cc run_description.cc
-          output_folder.cc run_files.cc
+          output_folder.cc run_files.cc csv_table.cc
   DEPS omnisteer::sim omnisteer::files nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE_DEPS fmt::fmt-header-only)
 

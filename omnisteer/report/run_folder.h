@@ -29,23 +29,15 @@
 #include <string_view>
 #include <vector>
 
+#include "omnisteer/io/csv_table.h"
+
 namespace omnisteer::report {
 
-/// One column of a time series: `fz_fl[N]` is name `fz_fl`, unit `N`.
-struct Channel {
-  std::string name;
-  std::string unit;  ///< empty when the header gives none
-  std::vector<double> values;
-};
+/// One column of a time series: `fz_fl[N]` is name `fz_fl`, unit `N` (io/csv_table.h).
+using Channel = io::CsvChannel;
 
 /// A table of channels of equal length; the first channel is time `t` [s], strictly increasing.
-struct TimeSeries {
-  std::vector<Channel> channels;
-  std::size_t rows = 0;
-
-  /// The channel called `name`, or null.
-  [[nodiscard]] const Channel* Find(std::string_view name) const;
-};
+using TimeSeries = io::CsvTable;
 
 /// The reference trajectory's points (reference.csv): every row, with the user-point flag.
 struct ReferencePoints {
