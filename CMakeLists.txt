@@ -143,6 +143,29 @@ if(NOT OMNISTEER_ROBOT_SIDE_ONLY)
   endif()
   message(STATUS "omnisteer: static program ${OMNISTEER_WITH_STATIC_PROGRAM}")
   find_package(nlohmann_json 3 REQUIRED)
+  # MATLAB files (libmatio-dev, io/mat_file.h). Debian builds libmatio with HDF5, whose archive
+  # needs libaec's szip and aec archives when the program is linked statically.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
+  if(OMNISTEER_WITH_STATIC_PROGRAM)
+    # the archives in place of the shared libraries pkg-config names
+    find_library(OMNISTEER_MATIO_ARCHIVE NAMES libmatio.a HINTS ${MATIO_LIBRARY_DIRS})
+    find_library(OMNISTEER_HDF5_ARCHIVE NAMES libhdf5.a HINTS ${MATIO_LIBRARY_DIRS})
+    find_library(OMNISTEER_Z_ARCHIVE NAMES libz.a)
+    find_library(OMNISTEER_SZ_ARCHIVE NAMES libsz.a)
+    find_library(OMNISTEER_AEC_ARCHIVE NAMES libaec.a)
+    if(OMNISTEER_MATIO_ARCHIVE AND OMNISTEER_HDF5_ARCHIVE AND OMNISTEER_Z_ARCHIVE AND
+       OMNISTEER_SZ_ARCHIVE AND OMNISTEER_AEC_ARCHIVE)
+      set_property(TARGET PkgConfig::MATIO PROPERTY INTERFACE_LINK_LIBRARIES
+                   "${OMNISTEER_MATIO_ARCHIVE}" "${OMNISTEER_HDF5_ARCHIVE}" "${OMNISTEER_SZ_ARCHIVE}"
+                   "${OMNISTEER_AEC_ARCHIVE}" "${OMNISTEER_Z_ARCHIVE}" ${CMAKE_DL_LIBS} m)
+      set_property(TARGET PkgConfig::MATIO PROPERTY INTERFACE_LINK_DIRECTORIES "")
+      set_property(TARGET PkgConfig::MATIO PROPERTY INTERFACE_LINK_OPTIONS "")
+    else()
+      set(OMNISTEER_WITH_STATIC_PROGRAM OFF)
+      message(STATUS "omnisteer: no static libmatio, libhdf5, libz, libsz or libaec: the program is linked dynamically")
+    endif()
+  endif()
 endif()
 find_package(Threads REQUIRED)
 # MPI (OpenMPI from Debian: libopenmpi-dev) is optional: without it `omnisteer sweep` uses the

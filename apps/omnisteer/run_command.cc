@@ -27,6 +27,7 @@
 #include "omnisteer/io/run_files.h"
 #include "omnisteer/report/report_page.h"
 #include "omnisteer/scenario/data_dir.h"
+#include "omnisteer/io/mat_file.h"
 #include "omnisteer/sim/closed_loop_run.h"
 #include "omnisteer/sim/scenario_file.h"
 #include "omnisteer/sim/scenario_run.h"
@@ -48,6 +49,7 @@ struct RunCommandOptions {
   double time_limit = 0.0;  // wall-clock limit [s], 0: none
   bool quiet = false;
   bool report = false;  // also write DIR/report.html
+  bool mat = false;     // also write DIR/timeseries.mat
   std::vector<std::string> overrides;  // --set KEY=VALUE, in order
 };
 
@@ -79,6 +81,14 @@ void WarnIfInfeasible(const sim::ScenarioSpec& spec, const sim::ClosedLoopSetup&
   for (const Finding& f : report.findings) {
     if (f.severity == Severity::kInfeasible) std::fprintf(stderr, "  %s\n", f.message.c_str());
   }
+}
+
+// `--mat` or `output: {mat: true}`: DIR/timeseries.mat from the time series just written and the
+// summary (io/mat_file.h), before summary.json, so a folder with summary.json is complete
+void WriteMat(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
+              const nlohmann::json& summary, const fs::path& dir) {
+  if (!o.mat && !spec.write_mat) return;
+  io::WriteTimeSeriesMat(dir / "timeseries.csv", summary, dir / "timeseries.mat");
 }
 
 // summary.json, written last, names the run and lists the size and hash of its other files
@@ -124,9 +134,10 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
     failure = std::current_exception();
   }
   if (failure) std::rethrow_exception(failure);
-  io::WriteJsonAtomically(Stamped(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle),
-                                  run_id, dir),
-                          dir / "summary.json");
+  const nlohmann::json summary_json =
+      Stamped(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle), run_id, dir);
+  WriteMat(o, spec, summary_json, dir);
+  io::WriteJsonAtomically(summary_json, dir / "summary.json");
   folder.Commit();
   if (!o.quiet) {
     std::fputs(io::FormatClosedLoopSummary(summary, setup.vehicle).c_str(), stdout);
@@ -148,6 +159,9 @@ int Run(const RunCommandOptions& o) {
   if (o.report && o.no_time_series) {
     throw InputError("--report", "the report draws the time series: drop --no-time-series");
   }
+  if (o.mat && o.no_time_series) {
+    throw InputError("--mat", "timeseries.mat holds the time series: drop --no-time-series");
+  }
   std::string file = o.scenario;
   if (file.empty()) {
     const std::optional<fs::path> found = FindDataFile(kDefaultScenario);
@@ -160,6 +174,10 @@ int Run(const RunCommandOptions& o) {
   const sim::ScenarioSpec spec =
       sweep::ReadScenarioWithOverrides(file, sweep::ParseOverrides(o.overrides));
   for (const Problem& w : spec.warnings) std::fprintf(stderr, "warning: %s\n", w.ToString().c_str());
+  if (spec.write_mat && o.no_time_series) {
+    throw InputError("output.mat", "timeseries.mat holds the time series: drop --no-time-series "
+                                   "or set output: {mat: false}");
+  }
   // the run's files go into a folder of their own, which replaces DIR when they are complete
   io::RunOutputFolder folder(
       o.output_dir.empty() ? fs::path("out") / spec.name : fs::path(o.output_dir), "-o");
@@ -181,8 +199,9 @@ int Run(const RunCommandOptions& o) {
   description.overrides = o.overrides;
   description.vehicle = &setup.vehicle;
   io::WriteRunDescription(description, dir);
-  io::WriteJsonAtomically(Stamped(io::SummaryToJson(summary, spec), run_id, dir),
-                          dir / "summary.json");
+  const nlohmann::json summary_json = Stamped(io::SummaryToJson(summary, spec), run_id, dir);
+  WriteMat(o, spec, summary_json, dir);
+  io::WriteJsonAtomically(summary_json, dir / "summary.json");
   folder.Commit();
 
   if (!o.quiet) {
@@ -226,6 +245,9 @@ CommandRunner RegisterRunCommand(CLI::App& app) {
                   "wall-clock limit of the run [s] (0: none); reaching it exits with 3")
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("-q,--quiet", options->quiet, "no summary table on stdout");
+  sub->add_flag("--mat", options->mat,
+                "also write DIR/timeseries.mat (MATLAB v5: one variable per channel, `units` and "
+                "`summary` structs; the scenario key output: {mat: true} does the same)");
   sub->add_flag("--report", options->report,
                 "also write DIR/report.html (omnisteer report DIR); needs the time series");
   return [options] { return Run(*options); };

@@ -27,9 +27,9 @@ namespace omnisteer::io {
 
 /// The files a run folder may hold: what `omnisteer run` writes, and the report that
 /// `omnisteer report DIR` writes into it.
-inline constexpr std::array<std::string_view, 6> kRunFolderFiles = {
-    "timeseries.csv", "summary.json",      "run.json",
-    "reference.csv",  "speed_profile.csv", "report.html"};
+inline constexpr std::array<std::string_view, 7> kRunFolderFiles = {
+    "timeseries.csv", "summary.json",      "run.json",   "reference.csv",
+    "speed_profile.csv", "timeseries.mat", "report.html"};
 
 /// Why `dir` cannot be replaced by a run's folder, or empty when it can: it is absent, an empty
 /// folder or a run folder (see the file comment). The text names `dir`, what it holds or is,

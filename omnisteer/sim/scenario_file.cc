@@ -321,7 +321,7 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
   r.CheckKeys(root, "",
               {"name", "description", "duration", "plant_step", "output_step", "seed", "vehicle",
                "road", "initial", "inputs", "trajectory", "command", "controller", "sensors",
-               "goal_tolerance", "faults"});
+               "goal_tolerance", "faults", "output"});
   const std::string stem = fs::path(r.file()).stem().string();
   spec.name = r.String(root, "name", "").value_or(stem.empty() ? "scenario" : stem);
   if (!ValidName(spec.name)) {
@@ -350,6 +350,10 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
                  " s), found " + FormatNumber(spec.output_step));
   }
   if (auto s = r.Integer(root, "seed", "", 0, (1LL << 53))) spec.seed = static_cast<std::uint64_t>(*s);
+  if (YamlReader::Has(root, "output") && r.ExpectMap(root["output"], "output")) {
+    r.CheckKeys(root["output"], "output", {"mat"});
+    spec.write_mat = r.Bool(root["output"], "mat", "output").value_or(false);
+  }
 
   spec.vehicle = ReadVehicleSection(r, root["vehicle"], "vehicle", base_dir);
   if (r.diagnostics().empty() && spec.vehicle.derived.ready) CheckPlantStep(r, root, spec);

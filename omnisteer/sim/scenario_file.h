@@ -11,6 +11,7 @@
 ///   output_step: 0.005           # [s] time-series decimation, a multiple of plant_step
 ///                                # (default 0.005); the metrics use every plant step
 ///   seed: 1                      # default seed of every random element (the road) [int ≥ 0]
+///   output: {mat: true}          # also write timeseries.mat (MATLAB, io/mat_file.h)
 ///   vehicle: {…}                 # see omnisteer/scenario/vehicle_file.h (default: thesis robot)
 ///   road: {…}                    # see vehicle_file.h (default: flat, μ = 1)
 ///   initial: {x: 0, y: 0, yaw_deg: 0, speed_kmh: 0}   # start pose and speed (free rolling)
@@ -76,6 +77,7 @@ struct ScenarioSpec {
   double plant_step = 0.001;   ///< [s]
   double output_step = 0.005;  ///< [s]
   std::uint64_t seed = 1;
+  bool write_mat = false;  ///< `output: {mat: true}`: also timeseries.mat (io/mat_file.h)
   plant::VehicleParams vehicle;  ///< as read (before ApplySteerLayout)
   plant::RoadSpec road;
   InitialSpec initial;

@@ -72,3 +72,22 @@ target_link_libraries(fault_injection_test PRIVATE omnisteer::sim GTest::gtest G
 omnisteer_target_options(fault_injection_test)
 gtest_discover_tests(fault_injection_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+# timeseries.mat read back by an independent reader: scipy.io (Debian python3-scipy), with
+# Debian's own Python first (a user's Python on PATH may lack numpy and scipy)
+find_program(OMNISTEER_SCIPY_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT OMNISTEER_SCIPY_PYTHON)
+  find_program(OMNISTEER_SCIPY_PYTHON NAMES python3)
+endif()
+if(OMNISTEER_SCIPY_PYTHON)
+  execute_process(COMMAND ${OMNISTEER_SCIPY_PYTHON} -c "import numpy, scipy.io"
+                  RESULT_VARIABLE _omnisteer_scipy OUTPUT_QUIET ERROR_QUIET)
+  if(_omnisteer_scipy EQUAL 0)
+    add_test(NAME MatFileTest.TimeSeriesMatEqualsTheCsvInScipy
+             COMMAND ${OMNISTEER_SCIPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mat_file_test.py
+                     $<TARGET_FILE:omnisteer> ${PROJECT_SOURCE_DIR}/scenarios)
+    set_tests_properties(MatFileTest.TimeSeriesMatEqualsTheCsvInScipy PROPERTIES LABELS integration)
+  else()
+    message(STATUS "omnisteer: no numpy/scipy for ${OMNISTEER_SCIPY_PYTHON}: the MATLAB file test is left out")
+  endif()
+endif()
