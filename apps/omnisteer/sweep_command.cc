@@ -13,6 +13,8 @@
 
 #include "apps/omnisteer/command.h"
 #include "omnisteer/core/diagnostics.h"
+#include "omnisteer/io/mat_file.h"
+#include "omnisteer/report/sweep_folder.h"
 #include "omnisteer/sweep/sweep_file.h"
 #include "omnisteer/sweep/sweep_runner.h"
 #ifdef OMNISTEER_HAVE_MPI
@@ -32,8 +34,21 @@ struct SweepCommandOptions {
   double run_time_limit = 0.0;
   std::string progress = "auto";
   bool quiet = false;
+  bool mat = false;  // also DIR/results.mat
   std::vector<std::string> retry;
 };
+
+// `--mat`: DIR/results.mat from the finished results.csv (io/mat_file.h)
+void WriteResultsMat(const SweepCommandOptions& o, const fs::path& dir) {
+  if (!o.mat) return;
+  const report::SweepFolder folder = report::ReadSweepFolder(dir);
+  std::vector<std::string> names;
+  for (const report::SweepColumn& c : folder.columns) names.push_back(c.name);
+  io::WriteMatTable(names, folder.rows, dir / "results.mat");
+  if (!o.quiet) {
+    std::printf("  MATLAB table                       %s\n", (dir / "results.mat").string().c_str());
+  }
+}
 
 // the final report of rank 0 / the only process
 void PrintReport(const sweep::SweepSpec& spec, const fs::path& dir, const sweep::SweepStats& s,
@@ -102,6 +117,7 @@ int Run(const SweepCommandOptions& o) {
       return kExitBadInput;  // rank 0 has said why
     }
     if (r.rank == 0 && !o.quiet) PrintReport(spec, dir, r.stats, r.size);
+    if (r.rank == 0) WriteResultsMat(o, dir);
     return kExitOk;
   }
 #else
@@ -114,6 +130,7 @@ int Run(const SweepCommandOptions& o) {
   (void)mpi_size;
   const sweep::SweepStats stats = sweep::RunSweep(spec, dir, options);
   if (!o.quiet) PrintReport(spec, dir, stats, 1);
+  WriteResultsMat(o, dir);
   return kExitOk;
 }
 
@@ -148,6 +165,9 @@ CommandRunner RegisterSweepCommand(CLI::App& app) {
       ->check(CLI::IsMember({"passed", "monitor_fault", "non_finite", "time_limit", "bad_variant",
                              "error"}));
   sub->add_flag("-q,--quiet", options->quiet, "no progress and no report");
+  sub->add_flag("--mat", options->mat,
+                "also write DIR/results.mat (MATLAB v5): a column vector per numeric column of "
+                "results.csv, a cell column per text column");
   return [options] { return Run(*options); };
 }
 

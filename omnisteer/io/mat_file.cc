@@ -3,6 +3,9 @@
 #include <matio.h>
 
 #include <cctype>
+#include <charconv>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <set>
 #include <system_error>
@@ -128,22 +131,42 @@ std::string MatlabName(const std::string& name) {
   return out;
 }
 
-void WriteMatFile(const CsvTable& table, const nlohmann::json& summary,
-                  const std::filesystem::path& path) {
+namespace {
+
+// the unique MATLAB names of `names`; throws InputError naming the file on a clash or a name the
+// file's own variables take
+std::vector<std::string> VariableNames(const std::vector<std::string>& columns,
+                                       const std::filesystem::path& path,
+                                       std::initializer_list<const char*> reserved) {
   std::vector<std::string> names;
-  std::set<std::string> used;
-  for (const CsvChannel& c : table.channels) {
-    const std::string n = MatlabName(c.name);
+  std::set<std::string> used(reserved.begin(), reserved.end());
+  for (const std::string& c : columns) {
+    const std::string n = MatlabName(c);
     if (!used.insert(n).second) {
-      throw InputError(path.string(), "columns '" + c.name + "' and another one are both named '" +
-                                          n + "' in MATLAB; expected distinct names");
-    }
-    if (n == "units" || n == "summary") {
-      throw InputError(path.string(), "a column is named '" + c.name +
-                                          "', which the file's 'units' or 'summary' takes");
+      throw InputError(path.string(), "column '" + c + "' is named '" + n +
+                                          "' in MATLAB, as another column or a variable of the "
+                                          "file; expected distinct names");
     }
     names.push_back(n);
   }
+  return names;
+}
+
+// a finite number spelled as the whole cell
+bool FiniteNumber(const std::string& cell, double* value) {
+  const char* begin = cell.data();
+  const char* end = begin + cell.size();
+  const auto r = std::from_chars(begin, end, *value);
+  return r.ec == std::errc() && r.ptr == end && std::isfinite(*value);
+}
+
+}  // namespace
+
+void WriteMatFile(const CsvTable& table, const nlohmann::json& summary,
+                  const std::filesystem::path& path) {
+  std::vector<std::string> columns;
+  for (const CsvChannel& c : table.channels) columns.push_back(c.name);
+  const std::vector<std::string> names = VariableNames(columns, path, {"units", "summary"});
   const std::filesystem::path tmp = path.string() + ".tmp";
   try {
     MatFile mat(tmp);
@@ -154,6 +177,48 @@ void WriteMatFile(const CsvTable& table, const nlohmann::json& summary,
     for (std::size_t i = 0; i < table.channels.size(); ++i) units[names[i]] = table.channels[i].unit;
     mat.Write(FromJson("units", units));
     if (!summary.is_null()) mat.Write(FromJson("summary", summary));
+    mat.Close();
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw OutputError(path.string(), "cannot rename " + tmp.string() + " to " + path.string());
+  }
+}
+
+void WriteMatTable(const std::vector<std::string>& columns,
+                   const std::vector<std::vector<std::string>>& rows,
+                   const std::filesystem::path& path) {
+  const std::vector<std::string> names = VariableNames(columns, path, {});
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  try {
+    MatFile mat(tmp);
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      std::vector<double> numbers;
+      bool numeric = true;
+      for (const std::vector<std::string>& row : rows) {
+        const std::string& cell = c < row.size() ? row[c] : std::string();
+        double v = std::numeric_limits<double>::quiet_NaN();
+        if (!cell.empty() && !FiniteNumber(cell, &v)) numeric = false;
+        numbers.push_back(v);
+      }
+      if (numeric) {
+        mat.Write(Doubles(names[c].c_str(), numbers, true));
+        continue;
+      }
+      std::size_t dims[2] = {rows.size(), 1};
+      Var cell(Mat_VarCreate(names[c].c_str(), MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0));
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        Mat_VarSetCell(cell.get(), static_cast<int>(r),
+                       Text(nullptr, c < rows[r].size() ? rows[r][c] : std::string()).release());
+      }
+      mat.Write(std::move(cell));
+    }
     mat.Close();
   } catch (...) {
     std::error_code ec;

@@ -19,10 +19,14 @@
 /// MATLAB since R14, Octave and scipy.io.loadmat read without HDF5. The HDF5-based v7.3 is only
 /// needed for a variable beyond 2 GB; a run's channel holds 8 bytes per output step (a million
 /// steps are 8 MB).
+///
+/// A sweep's `results.mat` (`omnisteer sweep --mat`) holds results.csv the same way: a double
+/// column per numeric column, a cell column of char rows per text column (status, reason, …).
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "omnisteer/io/csv_table.h"
 
@@ -36,6 +40,14 @@ namespace omnisteer::io {
 /// be written, InputError when two columns have the same MATLAB name.
 void WriteMatFile(const CsvTable& table, const nlohmann::json& summary,
                   const std::filesystem::path& path);
+
+/// Writes `path` with one variable per column of a text table (`names`, then `rows` of cells,
+/// as a sweep's results.csv): a column whose every non-empty cell is a finite number is a double
+/// column vector (an empty cell NaN), any other a cell column of char rows. Throws as
+/// WriteMatFile.
+void WriteMatTable(const std::vector<std::string>& names,
+                   const std::vector<std::vector<std::string>>& rows,
+                   const std::filesystem::path& path);
 
 /// Reads `csv` (a timeseries.csv just written) and writes `mat` from it and `summary`.
 void WriteTimeSeriesMat(const std::filesystem::path& csv, const nlohmann::json& summary,

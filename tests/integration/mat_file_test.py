@@ -73,7 +73,22 @@ def main():
         rc, err = run(program, ['run', '-q', '-o', out, scenario])
         assert rc == 2 and 'output.mat' in err and 'full_acceleration_mat.yaml' in err, err
         assert not os.path.exists(out)
-    print(f'timeseries.mat: {channels} channels equal to the CSV, units and summary checked')
+        # a sweep's results.mat: numbers as columns, text as cells, as results.csv
+        sweep = os.path.join(tmp, 'masses.yaml')
+        with open(sweep, 'w') as f:
+            f.write('name: masses\nbase: ' + os.path.join(scenarios, 'thesis', 'iso3888_2_robot.yaml') +
+                    '\nvariations:\n  - key: vehicle.mass\n    values: [250, 350]\n')
+        out = os.path.join(tmp, 'sweep')
+        rc, err = run(program, ['sweep', sweep, '-o', out, '-q', '--mat'])
+        assert rc == 0, err
+        table = scipy.io.loadmat(os.path.join(out, 'results.mat'), squeeze_me=True)
+        with open(os.path.join(out, 'results.csv')) as f:
+            results = list(csv.DictReader(f))
+        assert list(table['vehicle_mass']) == [250.0, 350.0]
+        assert list(table['status']) == [r['status'] for r in results]
+        assert list(table['time_to_goal_s']) == [float(r['time_to_goal_s']) for r in results]
+    print(f'timeseries.mat: {channels} channels equal to the CSV, units and summary checked; '
+          'results.mat equal to results.csv')
 
 
 if __name__ == '__main__':
