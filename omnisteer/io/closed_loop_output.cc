@@ -64,55 +64,7 @@ void ClosedLoopCsvWriter::Begin(const plant::VehicleParams& vehicle) {
 
 void ClosedLoopCsvWriter::Record(const sim::ClosedLoopSample& s) {
   if (!file_.is_open()) return;
-  auto Put = [this](double v) { file_.Put(v); };
-  const plant::VehicleOutput& o = *s.plant;
-  const control::MotionControllerOutput& c = *s.controller;
-  const ReferenceSample& r = s.reference;
-  Put(s.t);
-  Put(r.x);
-  Put(r.y);
-  Put(std::atan2(r.ty, r.tx) - r.beta);
-  Put(r.v);
-  Put(o.pose.x);
-  Put(o.pose.y);
-  Put(o.pose.theta);
-  Put(o.twist_B.vx);
-  Put(o.twist_B.vy);
-  Put(o.twist_B.omega);
-  Put(o.speed);
-  Put(o.acceleration_B.x());
-  Put(o.acceleration_B.y());
-  Put(o.acceleration_B.z());
-  Put(o.roll);
-  Put(o.pitch);
-  Put(s.cross_track_error);
-  Put(c.twist.location.cross_track_error);
-  Put(c.twist.direction.look_ahead_distance);
-  Put(c.twist.speed.target_speed);
-  Put(c.twist.body_angle.phi_target_filtered);
-  Put(c.twist.body_angle.phi_current_filtered);
-  Put(c.twist.body_angle.error);
-  Put(c.twist.body_angle.omega_b);
-  Put(c.twist_B.vx);
-  Put(c.twist_B.vy);
-  Put(c.twist_B.omega);
-  Put(static_cast<double>(static_cast<int>(c.mode)));
-  Put(o.wheels_lifted);
-  for (int i = 0; i < wheel_count_; ++i) {
-    const plant::WheelOutput& w = o.wheels[i];
-    const control::WheelDiagnostics& d = c.wheels[i];
-    Put(d.steer_target);
-    Put(w.steer_angle);
-    Put(d.speed_target);
-    Put(w.spin_rate);
-    Put(w.steer_torque);
-    Put(w.drive_torque);
-    Put(d.steer_restoring_torque);
-    Put(d.drive_restoring_torque);
-    Put(w.fz);
-    Put(w.slip_ratio);
-    Put(w.slip_angle);
-  }
+  ForEachClosedLoopCell(s, wheel_count_, [this](double v) { file_.Put(v); });
   file_.EndRow();
 }
 

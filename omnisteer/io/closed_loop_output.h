@@ -14,6 +14,7 @@
 ///   steer_torque_<w>[Nm], drive_torque_<w>[Nm], steer_restoring_<w>[Nm],
 ///   drive_restoring_<w>[Nm], fz_<w>[N], kappa_<w>[-], alpha_<w>[rad].
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -26,6 +27,61 @@ namespace omnisteer::io {
 
 /// Channel names with units, in column order.
 [[nodiscard]] std::vector<std::string> ClosedLoopChannels(const plant::VehicleParams& vehicle);
+
+/// Calls `put(value)` for every cell of one row of a closed-loop time series, in the order of
+/// ClosedLoopChannels: the row ClosedLoopCsvWriter writes (and the Python module records in
+/// memory).
+template <class Put>
+void ForEachClosedLoopCell(const sim::ClosedLoopSample& s, int wheel_count, Put&& put) {
+  const plant::VehicleOutput& o = *s.plant;
+  const control::MotionControllerOutput& c = *s.controller;
+  const ReferenceSample& r = s.reference;
+  put(s.t);
+  put(r.x);
+  put(r.y);
+  put(std::atan2(r.ty, r.tx) - r.beta);
+  put(r.v);
+  put(o.pose.x);
+  put(o.pose.y);
+  put(o.pose.theta);
+  put(o.twist_B.vx);
+  put(o.twist_B.vy);
+  put(o.twist_B.omega);
+  put(o.speed);
+  put(o.acceleration_B.x());
+  put(o.acceleration_B.y());
+  put(o.acceleration_B.z());
+  put(o.roll);
+  put(o.pitch);
+  put(s.cross_track_error);
+  put(c.twist.location.cross_track_error);
+  put(c.twist.direction.look_ahead_distance);
+  put(c.twist.speed.target_speed);
+  put(c.twist.body_angle.phi_target_filtered);
+  put(c.twist.body_angle.phi_current_filtered);
+  put(c.twist.body_angle.error);
+  put(c.twist.body_angle.omega_b);
+  put(c.twist_B.vx);
+  put(c.twist_B.vy);
+  put(c.twist_B.omega);
+  put(static_cast<double>(static_cast<int>(c.mode)));
+  put(o.wheels_lifted);
+  for (int i = 0; i < wheel_count; ++i) {
+    const plant::WheelOutput& w = o.wheels[i];
+    const control::WheelDiagnostics& d = c.wheels[i];
+    put(d.steer_target);
+    put(w.steer_angle);
+    put(d.speed_target);
+    put(w.spin_rate);
+    put(w.steer_torque);
+    put(w.drive_torque);
+    put(d.steer_restoring_torque);
+    put(d.drive_restoring_torque);
+    put(w.fz);
+    put(w.slip_ratio);
+    put(w.slip_angle);
+  }
+}
 
 /// Writes `DIR/timeseries.csv` of a closed-loop run (via a .tmp file and a rename at End).
 class ClosedLoopCsvWriter final : public sim::ClosedLoopRecorder {

@@ -47,44 +47,7 @@ void CsvWriter::Begin(const plant::VehicleParams& vehicle) {
 
 void CsvWriter::Record(double t, const plant::VehicleOutput& o, const sim::OpenLoopOutput& rig) {
   if (!file_.is_open()) return;
-  auto Put = [this](double v) { file_.Put(v); };
-  Put(t);
-  Put(o.pose.x);
-  Put(o.pose.y);
-  Put(o.z);
-  Put(o.roll);
-  Put(o.pitch);
-  Put(o.pose.theta);
-  Put(o.twist_B.vx);
-  Put(o.twist_B.vy);
-  Put(o.twist_B.omega);
-  Put(o.acceleration_B.x());
-  Put(o.acceleration_B.y());
-  Put(o.acceleration_B.z());
-  Put(o.speed);
-  Put(o.wheels_lifted);
-  for (int i = 0; i < wheel_count_; ++i) {
-    const plant::WheelOutput& w = o.wheels[i];
-    const sim::OpenLoopWheelOutput& r = rig.wheels[i];
-    Put(w.steer_angle);
-    Put(r.steer_target);
-    Put(w.steer_rate);
-    Put(w.spin_rate);
-    Put(r.wheel_rate_target);
-    Put(w.fz);
-    Put(w.fx);
-    Put(w.fy);
-    Put(w.mz);
-    Put(w.bore_torque);
-    Put(w.slip_ratio);
-    Put(w.slip_angle);
-    Put(w.motor_torque);
-    Put(w.drive_torque);
-    Put(w.brake_torque);
-    Put(w.steer_torque);
-    Put(r.steer_torque_demand);
-    Put(w.mu);
-  }
+  ForEachTimeSeriesCell(t, o, rig, wheel_count_, [this](double v) { file_.Put(v); });
   file_.EndRow();
 }
 

@@ -30,6 +30,50 @@ namespace omnisteer::io {
 /// One column: name with unit, e.g. `fz_fl[N]`.
 [[nodiscard]] std::vector<std::string> TimeSeriesChannels(const plant::VehicleParams& vehicle);
 
+/// Calls `put(value)` for every cell of one row of the time series, in the order of
+/// TimeSeriesChannels: the row CsvWriter writes (and the Python module records in memory).
+template <class Put>
+void ForEachTimeSeriesCell(double t, const plant::VehicleOutput& o, const sim::OpenLoopOutput& rig,
+                           int wheel_count, Put&& put) {
+  put(t);
+  put(o.pose.x);
+  put(o.pose.y);
+  put(o.z);
+  put(o.roll);
+  put(o.pitch);
+  put(o.pose.theta);
+  put(o.twist_B.vx);
+  put(o.twist_B.vy);
+  put(o.twist_B.omega);
+  put(o.acceleration_B.x());
+  put(o.acceleration_B.y());
+  put(o.acceleration_B.z());
+  put(o.speed);
+  put(o.wheels_lifted);
+  for (int i = 0; i < wheel_count; ++i) {
+    const plant::WheelOutput& w = o.wheels[i];
+    const sim::OpenLoopWheelOutput& r = rig.wheels[i];
+    put(w.steer_angle);
+    put(r.steer_target);
+    put(w.steer_rate);
+    put(w.spin_rate);
+    put(r.wheel_rate_target);
+    put(w.fz);
+    put(w.fx);
+    put(w.fy);
+    put(w.mz);
+    put(w.bore_torque);
+    put(w.slip_ratio);
+    put(w.slip_angle);
+    put(w.motor_torque);
+    put(w.drive_torque);
+    put(w.brake_torque);
+    put(w.steer_torque);
+    put(r.steer_torque_demand);
+    put(w.mu);
+  }
+}
+
 /// Writes `DIR/timeseries.csv`. Throws std::runtime_error when the file cannot be created
 /// (at `Begin`) or written.
 class CsvWriter final : public sim::Recorder {
