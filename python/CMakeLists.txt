@@ -30,6 +30,9 @@ target_link_libraries(omnisteer_python PRIVATE ${_omnisteer_python_yaml} omniste
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(omnisteer_python PRIVATE OMNISTEER_VERSION="${PROJECT_VERSION}")
 omnisteer_target_options(omnisteer_python)
+# the module's own arithmetic as written (the times t_k + dt of the run loop: no fused
+# multiply-add that would round them differently from the library's)
+target_compile_options(omnisteer_python PRIVATE -ffp-contract=off)
 
 set(OMNISTEER_PYTHON_INSTALL_DIR
     "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages" CACHE STRING

@@ -183,7 +183,7 @@ Array ToArray(const std::array<double, N>& v, std::size_t n) {
 
 /// `values` as n doubles (a sequence or a 1-D array); InputError at `key` otherwise.
 std::vector<double> Doubles(const py::handle& values, std::size_t n, const std::string& key) {
-  const Array a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values);
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values);
   if (!a || a.ndim() != 1 || static_cast<std::size_t>(a.size()) != n) {
     throw InputError(key, "expected " + std::to_string(n) + " numbers (one per wheel), found " +
                               py::repr(values).cast<std::string>());
@@ -277,10 +277,12 @@ RunResult Run(const py::object& scenario, const py::object& set, const py::objec
     const sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
     if (!setup.spec.command) {
       const FeasibilityReport report = sim::CheckScenarioFeasibility(spec, setup);
-      for (const Finding& f : report.findings) {
-        if (f.severity == Severity::kInfeasible) {
-          Warn("the reference is infeasible for this vehicle (running it anyway): " + f.message);
+      if (!report.feasible()) {
+        std::string text = "the reference is infeasible for this vehicle (running it anyway):";
+        for (const Finding& f : report.findings) {
+          if (f.severity == Severity::kInfeasible) text += "\n  " + f.message;
         }
+        Warn(text);
       }
     }
     sim::ClosedLoopSummary summary;
@@ -354,6 +356,7 @@ class Vehicle {
     output_ = OutputOfState(vehicle_, state_);
     sensor_state_ = sim::SensorState{};
     ticks_ = 0;
+    output_time_ = 0.0;
   }
 
   py::dict Step(const py::handle& steer, const py::handle& drive, const py::handle& brake) {
@@ -370,6 +373,7 @@ class Vehicle {
       input.brake_torque[i] = b[i];
     }
     plant::Step(vehicle_, *road_, input, dt_, &state_, &output_);
+    output_time_ = time() + dt_;  // as the run loop counts it: t_k + dt
     ++ticks_;
     return Output();
   }
@@ -380,7 +384,7 @@ class Vehicle {
     const std::size_t n = vehicle_.wheels.size();
     const plant::VehicleOutput& o = output_;
     py::dict d;
-    d["t"] = time();
+    d["t"] = output_time_;
     d["pose"] = ToArray(std::array<double, 3>{o.pose.x, o.pose.y, o.pose.theta}, 3);
     d["twist"] = ToArray(std::array<double, 3>{o.twist_B.vx, o.twist_B.vy, o.twist_B.omega}, 3);
     d["acceleration"] = ToArray(
@@ -458,7 +462,8 @@ class Vehicle {
   sim::SensorParams sensors_;
   sim::SensorState sensor_state_;
   double dt_ = 0.001;
-  long long ticks_ = 0;
+  long long ticks_ = 0;       // plant steps taken
+  double output_time_ = 0.0;  // the time of output_ [s]
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -947,7 +952,8 @@ PYBIND11_MODULE(omnisteer, m) {
            "'drive_effort' per wheel and 'pose_time' — the input of MotionController.step.")
       .def("output", &osp::Vehicle::Output, "The output of the last step (of the start state before any).")
       .def("reset", &osp::Vehicle::Reset, "Back to the scenario's start state at t = 0.")
-      .def_property_readonly("t", &osp::Vehicle::time, "simulated time [s]")
+      .def_property_readonly("t", &osp::Vehicle::time,
+                             "simulated time [s]: steps taken x dt, the time of the next measurement")
       .def_property_readonly("dt", &osp::Vehicle::dt, "the plant period [s] (scenario plant_step)")
       .def_property_readonly("wheel_names", &osp::Vehicle::WheelNames)
       .def_property_readonly("wheel_positions", &osp::Vehicle::WheelPositions,

@@ -140,7 +140,9 @@ def test_kinematics_inverse_equals_the_cli(cli):
     assert list(ik["speed"]) == pytest.approx([w["speed"] for w in wheels], abs=1e-12)
     # a wheel pair on the y axis turning about the CoG: the wheels at ±90°, speeds ±ω·r
     two = omnisteer.kinematics.inverse([[1.0, 0.0], [-1.0, 0.0]], (0.0, 0.0, 2.0))
-    assert two["steer_angle"] == pytest.approx([math.pi / 2, math.pi / 2])
-    assert two["speed"] == pytest.approx([2.0, -2.0])
+    # (the rear wheel's two settings, +90° backwards and -90° forwards, are equally far from 0:
+    # it rolls forwards)
+    assert two["steer_angle"] == pytest.approx([math.pi / 2, -math.pi / 2])
+    assert two["speed"] == pytest.approx([2.0, 2.0])
     with pytest.raises(omnisteer.InputError, match="wheels"):
         omnisteer.kinematics.inverse([[1.0, 2.0, 3.0]], (1.0, 0.0, 0.0))
