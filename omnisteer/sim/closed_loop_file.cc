@@ -93,6 +93,13 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                "u",
                "t_csim",
                "backward_window_rows",
+               "tracker",
+               "look_ahead_time_s",
+               "look_ahead_min_m",
+               "cross_track_gain_per_m",
+               "cross_track_damping_s",
+               "heading_gain_per_s",
+               "hold_compensation",
                "t_steering_angle_s",
                "hold_speed_mps",
                "t_current_angle_s",
@@ -163,6 +170,15 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
   if (auto v = r.Integer(node, "backward_window_rows", path, -kBig, kBig)) {
     t.locator.backward_window_rows = static_cast<int>(*v);
   }
+  if (auto v = r.String(node, "tracker", path, {"thesis", "improved"})) {
+    t.tracker = *v == "improved" ? TrackerLaw::kImproved : TrackerLaw::kThesis;
+  }
+  Set(r, node, "look_ahead_time_s", path, &t.path.look_ahead_time);
+  Set(r, node, "look_ahead_min_m", path, &t.path.look_ahead_min);
+  Set(r, node, "cross_track_gain_per_m", path, &t.path.cross_track_gain);
+  Set(r, node, "cross_track_damping_s", path, &t.path.cross_track_damping);
+  Set(r, node, "heading_gain_per_s", path, &t.path.heading_gain);
+  if (auto v = r.Bool(node, "hold_compensation", path)) t.path.hold_compensation = *v;
   Set(r, node, "t_steering_angle_s", path, &c->steering_target_filter.time_constant);
   Set(r, node, "hold_speed_mps", path, &c->layout.hold_speed);
   Set(r, node, "t_current_angle_s", path, &c->current_angle_filter.time_constant);

@@ -44,8 +44,21 @@ TwistControllerOutput Step(const TwistControllerParams& params, const ReferenceT
       &state->speed);
 
   // the body twist
-  const double alpha = out.direction.direction;
+  double alpha = out.direction.direction;
   double omega = out.body_angle.omega_b;
+  if (params.tracker == TrackerLaw::kImproved) {
+    out.path = Step(params.path, table,
+                    PathTrackerInput{input.pose_W, input.velocity_W, out.location,
+                                     out.speed.target_speed},
+                    dt);
+    alpha = out.path.direction;
+    omega = out.path.omega;
+    out.direction.look_ahead_distance = out.path.look_ahead_distance;
+    out.direction.look_ahead_point_W = out.path.look_ahead_point_W;
+    out.direction.correction = out.path.correction;
+    out.direction.direction = alpha;
+    out.body_angle.omega_b = omega;
+  }
   if (out.speed.stopping && std::isfinite(params.stop_turn_rate)) {
     const double limit = params.stop_turn_rate * out.speed.target_speed;
     omega = std::fmax(-limit, std::fmin(omega, limit));
@@ -141,6 +154,13 @@ std::vector<std::string> Validate(const TwistControllerParams& params) {
   c.Positive("controller.t_csim", b.t_csim, "s");
 
   c.AtLeastOne("controller.backward_window_rows", params.locator.backward_window_rows);
+
+  const PathTrackerParams& t = params.path;
+  c.NonNegative("controller.look_ahead_time_s", t.look_ahead_time, "s");
+  c.NonNegative("controller.look_ahead_min_m", t.look_ahead_min, "m");
+  c.NonNegative("controller.cross_track_gain_per_m", t.cross_track_gain, "1/m");
+  c.NonNegative("controller.cross_track_damping_s", t.cross_track_damping, "s");
+  c.NonNegative("controller.heading_gain_per_s", t.heading_gain, "1/s");
   return problems;
 }
 

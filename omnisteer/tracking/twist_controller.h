@@ -46,6 +46,16 @@
 ///   controller.backward_window_rows.
 /// Not in the thesis (documented defaults): stop_distance 1 m, max_direction_correction π/2,
 /// backward_window_rows 50, smooth_user_point_cap on, speed_reference located_row.
+///
+/// Tracker (controller.tracker, not in the thesis): `thesis` (TrackerLaw::kThesis) is the order
+/// above. `improved` (TrackerLaw::kImproved, path_tracker.h, docs/tracker.md) keeps the locator
+/// and the speed controller and takes the direction α and the body rate ω from the path
+/// tracker instead: v_B = v_target·(cos α, sin α), ω = ω_path. The direction and body-angle
+/// blocks still run for their diagnostics and the body-angle monitor (e against the located
+/// row's φ); their outputs' look-ahead distance and point, direction and ω_b are overwritten
+/// with the path tracker's. Keys: controller.look_ahead_time_s, controller.look_ahead_min_m,
+/// controller.cross_track_gain_per_m, controller.cross_track_damping_s,
+/// controller.heading_gain_per_s, controller.hold_compensation.
 
 #include <limits>
 #include <string>
@@ -55,6 +65,7 @@
 #include "omnisteer/tracking/body_angle_controller.h"
 #include "omnisteer/tracking/direction_controller.h"
 #include "omnisteer/tracking/locator.h"
+#include "omnisteer/tracking/path_tracker.h"
 #include "omnisteer/tracking/speed_controller.h"
 #include "omnisteer/trajectory/reference_table.h"
 
@@ -71,6 +82,9 @@ struct TwistControllerParams {
   /// body faster than it drives, where the inverse kinematics would swing the wheels towards a
   /// spin on the spot. ∞ (the thesis): no limit. Not in the thesis.
   double stop_turn_rate = std::numeric_limits<double>::infinity();
+  /// which law gives the direction and the body rate (see the file comment)
+  TrackerLaw tracker = TrackerLaw::kThesis;
+  PathTrackerParams path;  ///< the improved tracker's gains (used with TrackerLaw::kImproved)
 };
 
 /// State of the twist block: one per run, all of it here (nothing hidden in the blocks).
@@ -95,6 +109,7 @@ struct TwistControllerOutput {
   SpeedControllerOutput speed;
   DirectionControllerOutput direction;
   BodyAngleControllerOutput body_angle;
+  PathTrackerOutput path;  ///< the improved tracker's signals (TrackerLaw::kImproved only)
   bool table_invalid = false;  ///< fewer than 4 rows: the twist is zero
   /// A monitor of the thesis fired (speed deviation or body angle error).
   [[nodiscard]] bool any_error() const {

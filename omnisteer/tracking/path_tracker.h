@@ -1,0 +1,96 @@
+#pragma once
+/// @file
+/// The improved path tracker (`controller.tracker: improved`, not in the thesis): the direction
+/// of the body velocity and the body rate from the path's tangent and curvature, with a
+/// look-ahead given as a distance that grows with the speed, and cross-track and heading
+/// feedback whose gains do not depend on the look-ahead (docs/tracker.md).
+///
+/// Block "path tracker" (replaces the direction and body-angle laws of the twist block; the
+/// locator and the speed controller are the thesis's).
+///   input   PathTrackerInput: measured pose (x, y, yaw φ) and CoG velocity in W; the locator's
+///           output (located arc length s, S_e positive left); the speed controller's target
+///   params  PathTrackerParams; the reference table by const reference
+///   state   none (the step is a pure function of its input)
+///   output  PathTrackerOutput: the look-ahead distance and point, the velocity direction in W
+///           and in B, the body rate, and their feed-forward and feedback parts
+///
+/// The law, with v = target speed [m/s], v_m = measured speed [m/s], s = located arc length:
+///   L      = max(L_min, T_la·v_m)                      look-ahead distance [m]
+///   s_p    = s + L                                     the preview point on the path
+///   θ_p    = tangent angle of the table at s_p          (ReferenceTable::AtArcLength)
+///   Ṡ_e    = t_s × v_W                                  rate of S_e (t_s the tangent at s)
+///   χ      = θ_p + ½·(v·κ_p − ω)·Δt − atan(k_y·(S_e + T_d·Ṡ_e))   velocity direction in W
+///   φ_p    = θ_p − β_p                                  reference body yaw at s_p
+///   ω      = v·(κ_p − dβ/ds|_p) + k_φ·wrap(φ_p − φ)     body rate [rad/s]
+///   v_B    = v·(cos(χ − φ), sin(χ − φ))                 the twist's translation in B
+/// The term ½·(v·κ_p − ω)·Δt is the curvature feed-forward over the controller's hold: the
+/// twist is held for one period Δt, during which a body-fixed velocity turns with ω while the
+/// path's tangent turns with v·κ; half the difference, added once, puts the held chord on the
+/// arc (in robot mode, ω = 0, the chord of a circle leaves at half its turning angle). With
+/// L = 0 and k_y = k_φ = 0 (the feed-forward alone) a kinematic body that starts on a
+/// constant-curvature arc stays on it (tracking/test/path_tracker_test.cc).
+/// L depends on the speed only, not on the controller period or the table's row spacing (the
+/// thesis's look-ahead is a number of rows). The preview compensates the lag between the
+/// commanded and the actual velocity direction (steering targets' PT1, the steering loops, the
+/// tyres): a lag τ delays the direction by v·κ·τ on an arc, the preview L = v·τ advances it by
+/// as much. On arcs tighter than the tyres allow it also turns the vehicle in early, inside the
+/// reference.
+/// Past the goal the preview is clamped to the table's last row (its straight padding).
+
+#include <cmath>
+
+#include "omnisteer/geometry/pose.h"
+#include "omnisteer/tracking/locator.h"
+#include "omnisteer/trajectory/reference_table.h"
+
+namespace omnisteer {
+
+/// Which tracking law turns the located row into the direction and the body rate
+/// (scenario key controller.tracker).
+enum class TrackerLaw {
+  kThesis,    ///< eq. 4.23–4.35: look-ahead in rows, Tab. B.2 correction, sliding mode
+  kImproved,  ///< PathTracker (this file)
+};
+
+/// Parameters of the improved path tracker (scenario keys in brackets, docs/tracker.md).
+struct PathTrackerParams {
+  double look_ahead_time = 0.15;   ///< T_la [s], ≥ 0 (look_ahead_time_s)
+  double look_ahead_min = 0.3;     ///< L_min [m], ≥ 0 (look_ahead_min_m)
+  double cross_track_gain = 0.25;  ///< k_y [1/m], ≥ 0 (cross_track_gain_per_m)
+  double cross_track_damping = 0.0;  ///< T_d [s], ≥ 0 (cross_track_damping_s)
+  double heading_gain = 4.0;       ///< k_φ [1/s], ≥ 0 (heading_gain_per_s)
+  /// the hold term ½·(v·κ_p − ω)·Δt (see the file comment) (hold_compensation)
+  bool hold_compensation = true;
+};
+
+/// Inputs of one step.
+struct PathTrackerInput {
+  Pose2 pose_W;                          ///< measured CoG position [m] and yaw φ [rad] in W
+  Vector2 velocity_W = Vector2::Zero();  ///< measured CoG velocity in W [m/s]
+  LocatorOutput location;                ///< this step's locator output (valid)
+  double target_speed = 0.0;             ///< v, the speed controller's target [m/s], ≥ 0
+};
+
+/// Outputs of one step.
+struct PathTrackerOutput {
+  double look_ahead_distance = 0.0;              ///< L [m], along the path
+  double preview_arc_length = 0.0;               ///< s_p = s + L [m]
+  Vector2 look_ahead_point_W = Vector2::Zero();  ///< the table at s_p [m], W
+  double preview_tangent = 0.0;                  ///< θ_p [rad], W, CCW from x
+  double preview_curvature = 0.0;                ///< κ_p [1/m], positive left
+  double cross_track_rate = 0.0;                 ///< Ṡ_e [m/s], positive moving left
+  double correction = 0.0;                       ///< −atan(k_y·(S_e + T_d·Ṡ_e)) [rad]
+  double direction_W = 0.0;                      ///< χ [rad], W, CCW from x
+  double direction = 0.0;                        ///< χ − φ [rad], B, positive left
+  double phi_reference = 0.0;                    ///< φ_p [rad], W
+  double heading_error = 0.0;                    ///< wrap(φ_p − φ) [rad]
+  double omega_feed_forward = 0.0;               ///< v·(κ_p − dβ/ds) [rad/s]
+  double omega = 0.0;                            ///< body rate command [rad/s], CCW positive
+};
+
+/// One step over the controller period `dt` [s] (see the file comment). `noexcept`,
+/// allocation-free, deterministic.
+[[nodiscard]] PathTrackerOutput Step(const PathTrackerParams& params, const ReferenceTable& table,
+                                     const PathTrackerInput& input, double dt) noexcept;
+
+}  // namespace omnisteer
