@@ -99,6 +99,8 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                "cross_track_gain_per_m",
                "cross_track_damping_s",
                "heading_gain_per_s",
+               "heading_look_ahead_time_s",
+               "slip_gain_rad_per_mps2",
                "hold_compensation",
                "t_steering_angle_s",
                "hold_speed_mps",
@@ -178,6 +180,8 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
   Set(r, node, "cross_track_gain_per_m", path, &t.path.cross_track_gain);
   Set(r, node, "cross_track_damping_s", path, &t.path.cross_track_damping);
   Set(r, node, "heading_gain_per_s", path, &t.path.heading_gain);
+  Set(r, node, "heading_look_ahead_time_s", path, &t.path.heading_look_ahead_time);
+  Set(r, node, "slip_gain_rad_per_mps2", path, &t.path.slip_gain);
   if (auto v = r.Bool(node, "hold_compensation", path)) t.path.hold_compensation = *v;
   Set(r, node, "t_steering_angle_s", path, &c->steering_target_filter.time_constant);
   Set(r, node, "hold_speed_mps", path, &c->layout.hold_speed);

@@ -54,11 +54,15 @@ enum class TrackerLaw {
 
 /// Parameters of the improved path tracker (scenario keys in brackets, docs/tracker.md).
 struct PathTrackerParams {
-  double look_ahead_time = 0.15;   ///< T_la [s], ≥ 0 (look_ahead_time_s)
+  double look_ahead_time = 0.1;    ///< T_la [s], ≥ 0 (look_ahead_time_s)
   double look_ahead_min = 0.3;     ///< L_min [m], ≥ 0 (look_ahead_min_m)
-  double cross_track_gain = 0.25;  ///< k_y [1/m], ≥ 0 (cross_track_gain_per_m)
-  double cross_track_damping = 0.0;  ///< T_d [s], ≥ 0 (cross_track_damping_s)
-  double heading_gain = 4.0;       ///< k_φ [1/s], ≥ 0 (heading_gain_per_s)
+  double cross_track_gain = 1.0;   ///< k_y [1/m], ≥ 0 (cross_track_gain_per_m)
+  double cross_track_damping = 0.2;  ///< T_d [s], ≥ 0 (cross_track_damping_s)
+  double heading_gain = 2.0;       ///< k_φ [1/s], ≥ 0 (heading_gain_per_s)
+  /// T_h [s], ≥ 0: the body yaw's preview L_h = max(L_min, T_h·v_m) (heading_look_ahead_time_s)
+  double heading_look_ahead_time = 0.05;
+  /// K_s [rad/(m/s²)], ≥ 0: the tyres' slip fed forward, K_s·v²·κ_p (slip_gain_rad_per_mps2)
+  double slip_gain = 0.008;
   /// the hold term ½·(v·κ_p − ω)·Δt (see the file comment) (hold_compensation)
   bool hold_compensation = true;
 };
@@ -78,6 +82,8 @@ struct PathTrackerOutput {
   Vector2 look_ahead_point_W = Vector2::Zero();  ///< the table at s_p [m], W
   double preview_tangent = 0.0;                  ///< θ_p [rad], W, CCW from x
   double preview_curvature = 0.0;                ///< κ_p [1/m], positive left
+  double heading_look_ahead_distance = 0.0;      ///< L_h [m], along the path
+  double slip_feed_forward = 0.0;                ///< K_s·v²·κ_p [rad]
   double cross_track_rate = 0.0;                 ///< Ṡ_e [m/s], positive moving left
   double correction = 0.0;                       ///< −atan(k_y·(S_e + T_d·Ṡ_e)) [rad]
   double direction_W = 0.0;                      ///< χ [rad], W, CCW from x

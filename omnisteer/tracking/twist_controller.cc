@@ -161,6 +161,8 @@ std::vector<std::string> Validate(const TwistControllerParams& params) {
   c.NonNegative("controller.cross_track_gain_per_m", t.cross_track_gain, "1/m");
   c.NonNegative("controller.cross_track_damping_s", t.cross_track_damping, "s");
   c.NonNegative("controller.heading_gain_per_s", t.heading_gain, "1/s");
+  c.NonNegative("controller.heading_look_ahead_time_s", t.heading_look_ahead_time, "s");
+  c.NonNegative("controller.slip_gain_rad_per_mps2", t.slip_gain, "rad/(m/s²)");
   return problems;
 }
 

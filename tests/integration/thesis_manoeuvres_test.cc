@@ -316,5 +316,41 @@ TEST(ThesisManoeuvresTest, AccelerationWithARaisedCogLiftsTheFrontWheels) {
   EXPECT_LT(r.summary.run.first_lift_time_s, 1.5);  // while accelerating
 }
 
+
+// --- the improved tracker (controller.tracker: improved, docs/tracker.md) -----------------
+
+// the shipped scenario with `tracker: improved` added to its controller section, and `edit`
+const std::pair<std::string, std::string> kImproved{"controller:\n",
+                                                    "controller:\n  tracker: improved\n"};
+
+TEST(ThesisManoeuvresTest, ImprovedTrackerHalvesTheCrossTrackErrorOfTheThesisLaw) {
+  for (const char* name : {"clothoid", "s_curve_car", "s_curve_robot"}) {
+    const ManoeuvreRun thesis = RunThesis(name);
+    const ManoeuvreRun improved = RunThesis(name, "", kImproved);
+    ExpectGoalWithoutFault(thesis);
+    ExpectGoalWithoutFault(improved);
+    EXPECT_LE(improved.summary.max_abs_cross_track_error_m,
+              0.5 * thesis.summary.max_abs_cross_track_error_m)
+        << name;
+    EXPECT_LT(improved.summary.rms_cross_track_error_m, thesis.summary.rms_cross_track_error_m)
+        << name;
+  }
+}
+
+TEST(ThesisManoeuvresTest, ImprovedTrackerDrivesTheLaneChangeAtFiftyInBothModes) {
+  // 50 km/h, the robot's top speed: the reference asks 1.28 g on 15 m arcs, beyond the tyres;
+  // the tracker cuts inside the cones
+  for (const char* mode : {"robot", "car"}) {
+    const std::string tail = "  entry_length: 20\n  exit_length: 25\n  mode: ";
+    const ManoeuvreRun r =
+        RunThesis("iso3888_2_robot", "",
+                  {"  speed_kmh: 30\n  start_speed_kmh: 30\n" + tail + "robot\ncontroller:\n",
+                   "  speed_kmh: 50\n  start_speed_kmh: 50\n" + tail + mode +
+                       "\ncontroller:\n  tracker: improved\n"});
+    ExpectGoalWithoutFault(r);
+    EXPECT_EQ(r.summary.cones_hit, 0) << mode;
+  }
+}
+
 }  // namespace
 }  // namespace omnisteer

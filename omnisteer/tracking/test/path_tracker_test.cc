@@ -25,9 +25,11 @@ TwistControllerParams Improved() {
   return p;
 }
 
-// the feed-forward alone: no look-ahead, no feedback
+// the feed-forward alone: no look-ahead and no feedback; the plant is kinematic, so the tyres'
+// slip (K_s) is zero
 TwistControllerParams FeedForwardOnly() {
   TwistControllerParams p = Improved();
+  p.path.slip_gain = 0.0;
   p.path.look_ahead_time = 0.0;
   p.path.look_ahead_min = 0.0;
   p.path.cross_track_gain = 0.0;
@@ -62,12 +64,15 @@ struct KinematicRun {
   double max_abs_cross_track = 0.0;    // over the whole arc [m]
   double steady_abs_cross_track = 0.0;  // over the arc's second half [m]
   double final_arc_length = 0.0;
+  double final_signed_cross_track = 0.0;  // S_e at the last step on the arc [m]
 };
 
 // Runs the twist block in closed loop with the kinematic body from `start` while the located
 // row lies on the arc (the table's first `arc_length` metres).
+// `lag` > 0: the body follows the commanded twist through a first-order lag of that time
+// constant [s] (each component, in B) instead of at once.
 KinematicRun RunOnArc(const TwistControllerParams& params, const ReferenceTable& table,
-                      double arc_length, Pose2 start, double dt) {
+                      double arc_length, Pose2 start, double dt, double lag = 0.0) {
   TwistControllerState state;
   Pose2 pose = start;
   Twist2 previous{};
@@ -84,8 +89,16 @@ KinematicRun RunOnArc(const TwistControllerParams& params, const ReferenceTable&
       run.steady_abs_cross_track = std::max(run.steady_abs_cross_track, e);
     }
     run.final_arc_length = out.location.arc_length;
-    pose = Move(pose, out.twist_B, dt);
-    previous = out.twist_B;
+    run.final_signed_cross_track = out.location.cross_track_error;
+    Twist2 applied = out.twist_B;
+    if (lag > 0.0) {
+      const double a = 1.0 - std::exp(-dt / lag);
+      applied = {previous.vx + a * (out.twist_B.vx - previous.vx),
+                 previous.vy + a * (out.twist_B.vy - previous.vy),
+                 previous.omega + a * (out.twist_B.omega - previous.omega)};
+    }
+    pose = Move(pose, applied, dt);
+    previous = applied;
   }
   return run;
 }
@@ -119,16 +132,38 @@ TEST(PathTrackerTest, FeedForwardAloneStaysOnAnArcInRobotMode) {
 }
 
 TEST(PathTrackerTest, FeedbackPullsAnOffsetBodyOntoTheArc) {
-  // 0.5 m left of an arc, with the feedback and no look-ahead (a kinematic body has no lag to
-  // compensate): the cross-track error decays to nothing on the arc
+  // 0.5 m left of an arc, with the cross-track and heading feedback and no look-ahead (a
+  // kinematic body has no lag to compensate): the cross-track error decays to nothing on the
+  // arc. No damping T_d: it feeds the measured velocity back, and on a body without lag that
+  // loop closes within one period with the gain k_y·T_d·v (2 here), unstable beyond 1.
   const double kappa = 0.05;
   const ReferenceTable table = testing::ArcThenLine(kappa, 3.0, 10.0, 10.0, BodyMode::kCar);
   TwistControllerParams p = Improved();
   p.path.look_ahead_time = 0.0;
   p.path.look_ahead_min = 0.0;
+  p.path.heading_look_ahead_time = 0.0;
+  p.path.slip_gain = 0.0;
+  p.path.cross_track_damping = 0.0;
   const KinematicRun run = RunOnArc(p, table, 3.0 / kappa, {0.0, 0.5, 0.0}, kDt);
   EXPECT_GT(run.max_abs_cross_track, 0.45);
   EXPECT_LT(run.steady_abs_cross_track, 1e-3);
+}
+
+TEST(PathTrackerTest, ThePreviewOnABodyWithoutLagSitsInsideTheArcByKappaLOverKy) {
+  // the default look-ahead (no slip: the body has no tyres) on a body without lag: the preview
+  // turns the velocity κ·L early, the cross-track feedback balances it where
+  // atan(k_y·S_e) = κ·L, inside the arc (docs/tracker.md); on the vehicle the preview and the
+  // slip term are what its lag and its tyres' slip take back
+  const double kappa = 0.05;
+  const ReferenceTable table = testing::ArcThenLine(kappa, 3.0, 10.0, 10.0, BodyMode::kCar);
+  TwistControllerParams p = Improved();
+  p.path.slip_gain = 0.0;
+  p.path.cross_track_damping = 0.0;  // see FeedbackPullsAnOffsetBodyOntoTheArc
+  const KinematicRun run = RunOnArc(p, table, 3.0 / kappa, {0.0, 0.0, 0.0}, kDt);
+  const double l = p.path.look_ahead_time * 10.0;
+  const double expected = std::tan(kappa * l) / p.path.cross_track_gain;
+  EXPECT_NEAR(run.steady_abs_cross_track, expected, 0.1 * expected);
+  EXPECT_GT(run.final_signed_cross_track, 0.0);  // inside (left) of the left turn
 }
 
 TEST(PathTrackerTest, LookAheadDistanceDoesNotDependOnThePeriod) {
@@ -155,7 +190,7 @@ TEST(PathTrackerTest, LookAheadDistanceDoesNotDependOnThePeriod) {
       (law == TrackerLaw::kImproved ? improved : thesis).push_back(out.direction.look_ahead_distance);
     }
   }
-  EXPECT_NEAR(improved[0], 0.15 * 8.0, 1e-9);
+  EXPECT_NEAR(improved[0], PathTrackerParams{}.look_ahead_time * 8.0, 1e-9);
   EXPECT_NEAR(improved[0], improved[1], 1e-9);
   EXPECT_GT(thesis[1], 1.9 * thesis[0]);
 }
@@ -259,30 +294,34 @@ Margins MarginsOf(Loop loop) {
   return m;
 }
 
-// the actuator model of the linearisation (docs/tracker.md): τ and T_d
-constexpr double kLag = 0.12;       // [s]: the steering targets' PT1, the steering loop, the tyres
-constexpr double kDeadTime = 0.0075;  // [s]: 1.5 controller periods (sample, hold)
+// the actuator model of the linearisation (docs/tracker.md), fitted to the closed loop on the
+// full vehicle model: the velocity direction follows its command with τ = 0.11 s (0.18 s in the
+// lane change) and T_d = 25 ms; the yaw rate follows its command with τ_φ ≈ 0.4 s
+constexpr double kDeadTime = 0.025;  // [s]
 
 TEST(PathTrackerTest, LinearisedLoopsHaveMargins) {
   const PathTrackerParams p;
   const std::complex<double> j{0.0, 1.0};
-  for (const double v : {1.0, 5.0, 8.0, 13.9}) {
-    const Margins lateral = MarginsOf([&](double w) {
-      const std::complex<double> s = j * w;
-      return p.cross_track_gain * v * (1.0 + p.cross_track_damping * s) * std::exp(-s * kDeadTime) /
-             (s * (1.0 + kLag * s));
-    });
-    std::printf("lateral v = %5.1f m/s: crossover %6.2f rad/s, phase margin %5.1f°, gain margin "
-                "%5.1f dB\n",
-                v, lateral.crossover, lateral.phase_margin, lateral.gain_margin_db);
-    EXPECT_GT(lateral.phase_margin, 45.0) << v;
-    EXPECT_GT(lateral.gain_margin_db, 6.0) << v;
+  for (const double lag : {0.11, 0.18}) {
+    for (const double v : {1.0, 5.0, 8.0, 13.9}) {
+      const Margins lateral = MarginsOf([&](double w) {
+        const std::complex<double> s = j * w;
+        return p.cross_track_gain * v * (1.0 + p.cross_track_damping * s) *
+               std::exp(-s * kDeadTime) / (s * (1.0 + lag * s));
+      });
+      std::printf("lateral tau = %.2f s, v = %5.1f m/s: crossover %6.2f rad/s, phase margin %5.1f "
+                  "deg, gain margin %5.1f dB\n",
+                  lag, v, lateral.crossover, lateral.phase_margin, lateral.gain_margin_db);
+      EXPECT_GT(lateral.phase_margin, 45.0) << v;
+      EXPECT_GT(lateral.gain_margin_db, 6.0) << v;
+    }
   }
+  constexpr double kYawLag = 0.4;  // [s]
   const Margins heading = MarginsOf([&](double w) {
     const std::complex<double> s = j * w;
-    return p.heading_gain * std::exp(-s * kDeadTime) / (s * (1.0 + kLag * s));
+    return p.heading_gain * std::exp(-s * kDeadTime) / (s * (1.0 + kYawLag * s));
   });
-  std::printf("heading: crossover %6.2f rad/s, phase margin %5.1f°, gain margin %5.1f dB\n",
+  std::printf("heading: crossover %6.2f rad/s, phase margin %5.1f deg, gain margin %5.1f dB\n",
               heading.crossover, heading.phase_margin, heading.gain_margin_db);
   EXPECT_GT(heading.phase_margin, 45.0);
   EXPECT_GT(heading.gain_margin_db, 6.0);
