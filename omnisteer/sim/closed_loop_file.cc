@@ -101,6 +101,8 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                "heading_gain_per_s",
                "heading_look_ahead_time_s",
                "slip_gain_rad_per_mps2",
+               "path_window_m",
+               "max_direction_rate_rad_s",
                "hold_compensation",
                "t_steering_angle_s",
                "hold_speed_mps",
@@ -182,6 +184,14 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
   Set(r, node, "heading_gain_per_s", path, &t.path.heading_gain);
   Set(r, node, "heading_look_ahead_time_s", path, &t.path.heading_look_ahead_time);
   Set(r, node, "slip_gain_rad_per_mps2", path, &t.path.slip_gain);
+  Set(r, node, "path_window_m", path, &t.path.path_window);
+  if (YamlReader::Has(node, "max_direction_rate_rad_s") &&
+      node["max_direction_rate_rad_s"].IsScalar() &&
+      node["max_direction_rate_rad_s"].Scalar() == "off") {
+    t.path.max_direction_rate = std::numeric_limits<double>::infinity();
+  } else {
+    Set(r, node, "max_direction_rate_rad_s", path, &t.path.max_direction_rate);
+  }
   if (auto v = r.Bool(node, "hold_compensation", path)) t.path.hold_compensation = *v;
   Set(r, node, "t_steering_angle_s", path, &c->steering_target_filter.time_constant);
   Set(r, node, "hold_speed_mps", path, &c->layout.hold_speed);

@@ -21,7 +21,7 @@ struct PathWindow {
 };
 
 PathWindow WindowAt(const ReferenceTable& table, double s_c, double half_width) noexcept {
-  const double h = std::max(half_width, kMinHalfWindow);
+  const double h = half_width;
   const ReferenceSample a = table.AtArcLength(s_c - h);
   const ReferenceSample b = table.AtArcLength(s_c + h);
   const double ds = b.s - a.s;
@@ -46,7 +46,8 @@ PathWindow WindowAt(const ReferenceTable& table, double s_c, double half_width) 
 }  // namespace
 
 PathTrackerOutput Step(const PathTrackerParams& params, const ReferenceTable& table,
-                       const PathTrackerInput& input, double dt) noexcept {
+                       const PathTrackerInput& input, double dt,
+                       PathTrackerState* state) noexcept {
   PathTrackerOutput out;
   const LocatorOutput& where = input.location;
   const double v = input.target_speed;
@@ -57,14 +58,15 @@ PathTrackerOutput Step(const PathTrackerParams& params, const ReferenceTable& ta
   out.preview_arc_length = where.arc_length + out.look_ahead_distance;
   const ReferenceSample p = table.AtArcLength(out.preview_arc_length);
   out.look_ahead_point_W = {p.x, p.y};
-  const PathWindow direction =
-      WindowAt(table, out.preview_arc_length, out.look_ahead_distance);
+  const double window = std::max({out.look_ahead_distance, params.path_window, kMinHalfWindow});
+  const PathWindow direction = WindowAt(table, out.preview_arc_length, window);
   out.preview_tangent = direction.tangent;
   out.preview_curvature = direction.curvature;
   out.heading_look_ahead_distance =
       std::max(params.look_ahead_min, params.heading_look_ahead_time * v_measured);
-  const PathWindow heading = WindowAt(table, where.arc_length + out.heading_look_ahead_distance,
-                                      out.heading_look_ahead_distance);
+  const PathWindow heading =
+      WindowAt(table, where.arc_length + out.heading_look_ahead_distance,
+               std::max({out.heading_look_ahead_distance, params.path_window, kMinHalfWindow}));
 
   // the body rate: the reference yaw's rate fed forward, plus heading feedback
   out.phi_reference = heading.phi;
@@ -75,7 +77,7 @@ PathTrackerOutput Step(const PathTrackerParams& params, const ReferenceTable& ta
   // the velocity direction: the preview tangent, the tyres' slip and the hold fed forward,
   // cross-track feedback
   // (the rate across the path's mean direction around s, so that it does not jump at a kink)
-  const double here = WindowAt(table, where.arc_length, out.look_ahead_distance).tangent;
+  const double here = WindowAt(table, where.arc_length, window).tangent;
   out.cross_track_rate =
       std::cos(here) * input.velocity_W.y() - std::sin(here) * input.velocity_W.x();
   out.correction = -std::atan(params.cross_track_gain *
@@ -85,7 +87,18 @@ PathTrackerOutput Step(const PathTrackerParams& params, const ReferenceTable& ta
   double chi = out.preview_tangent + out.slip_feed_forward + out.correction;
   if (params.hold_compensation) chi += 0.5 * (v * out.preview_curvature - out.omega) * dt;
   out.direction_W = chi;
-  out.direction = AngleDifference(chi, input.pose_W.theta);
+  double alpha = AngleDifference(chi, input.pose_W.theta);
+  if (state->initialised && std::isfinite(params.max_direction_rate)) {
+    const double step = params.max_direction_rate * dt;
+    const double change = AngleDifference(alpha, state->direction);
+    if (std::abs(change) > step) {
+      alpha = WrapToPi(state->direction + std::copysign(step, change));
+      out.rate_limited = true;
+    }
+  }
+  state->initialised = true;
+  state->direction = alpha;
+  out.direction = alpha;
   return out;
 }
 

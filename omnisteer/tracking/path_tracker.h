@@ -10,7 +10,7 @@
 ///   input   PathTrackerInput: measured pose (x, y, yaw φ) and CoG velocity in W; the locator's
 ///           output (located arc length s, S_e positive left); the speed controller's target
 ///   params  PathTrackerParams; the reference table by const reference
-///   state   none (the step is a pure function of its input)
+///   state   PathTrackerState: the last direction in B (its rate limit)
 ///   output  PathTrackerOutput: the look-ahead distance and point, the velocity direction in W
 ///           and in B, the body rate, and their feed-forward and feedback parts
 ///
@@ -22,7 +22,8 @@
 ///   χ      = θ_p + ½·(v·κ_p − ω)·Δt − atan(k_y·(S_e + T_d·Ṡ_e))   velocity direction in W
 ///   φ_p    = θ_p − β_p                                  reference body yaw at s_p
 ///   ω      = v·(κ_p − dβ/ds|_p) + k_φ·wrap(φ_p − φ)     body rate [rad/s]
-///   v_B    = v·(cos(χ − φ), sin(χ − φ))                 the twist's translation in B
+///   α      = χ − φ, changing by at most r_α·Δt per step  the direction in B
+///   v_B    = v·(cos α, sin α)                          the twist's translation in B
 /// The term ½·(v·κ_p − ω)·Δt is the curvature feed-forward over the controller's hold: the
 /// twist is held for one period Δt, during which a body-fixed velocity turns with ω while the
 /// path's tangent turns with v·κ; half the difference, added once, puts the held chord on the
@@ -55,7 +56,10 @@ enum class TrackerLaw {
 /// Parameters of the improved path tracker (scenario keys in brackets, docs/tracker.md).
 struct PathTrackerParams {
   double look_ahead_time = 0.1;    ///< T_la [s], ≥ 0 (look_ahead_time_s)
-  double look_ahead_min = 0.3;     ///< L_min [m], ≥ 0 (look_ahead_min_m)
+  double look_ahead_min = 0.05;    ///< L_min [m], ≥ 0 (look_ahead_min_m)
+  /// W [m], ≥ 0: the path's direction and turning are taken over [s_p − h, s_p + h] with the
+  /// half-width h = max(L, W, 5 cm), so that a kink turns the velocity over 2·h (path_window_m)
+  double path_window = 0.5;
   double cross_track_gain = 1.0;   ///< k_y [1/m], ≥ 0 (cross_track_gain_per_m)
   double cross_track_damping = 0.2;  ///< T_d [s], ≥ 0 (cross_track_damping_s)
   double heading_gain = 2.0;       ///< k_φ [1/s], ≥ 0 (heading_gain_per_s)
@@ -65,6 +69,15 @@ struct PathTrackerParams {
   double slip_gain = 0.008;
   /// the hold term ½·(v·κ_p − ω)·Δt (see the file comment) (hold_compensation)
   bool hold_compensation = true;
+  /// r_α [rad/s], > 0, ∞ for none: the fastest change of the direction χ − φ in B, so that
+  /// the wheels can steer where a kink turns the path faster (max_direction_rate_rad_s)
+  double max_direction_rate = 4.0;
+};
+
+/// State of the improved path tracker (the direction of the last step, for r_α).
+struct PathTrackerState {
+  bool initialised = false;
+  double direction = 0.0;  ///< χ − φ of the last step [rad], B
 };
 
 /// Inputs of one step.
@@ -87,7 +100,8 @@ struct PathTrackerOutput {
   double cross_track_rate = 0.0;                 ///< Ṡ_e [m/s], positive moving left
   double correction = 0.0;                       ///< −atan(k_y·(S_e + T_d·Ṡ_e)) [rad]
   double direction_W = 0.0;                      ///< χ [rad], W, CCW from x
-  double direction = 0.0;                        ///< χ − φ [rad], B, positive left
+  double direction = 0.0;  ///< α = χ − φ after the rate limit [rad], B, positive left
+  bool rate_limited = false;  ///< r_α held the direction back in this step
   double phi_reference = 0.0;                    ///< φ_p [rad], W
   double heading_error = 0.0;                    ///< wrap(φ_p − φ) [rad]
   double omega_feed_forward = 0.0;               ///< v·(κ_p − dβ/ds) [rad/s]
@@ -97,6 +111,7 @@ struct PathTrackerOutput {
 /// One step over the controller period `dt` [s] (see the file comment). `noexcept`,
 /// allocation-free, deterministic.
 [[nodiscard]] PathTrackerOutput Step(const PathTrackerParams& params, const ReferenceTable& table,
-                                     const PathTrackerInput& input, double dt) noexcept;
+                                     const PathTrackerInput& input, double dt,
+                                     PathTrackerState* state) noexcept;
 
 }  // namespace omnisteer

@@ -50,7 +50,7 @@ TwistControllerOutput Step(const TwistControllerParams& params, const ReferenceT
     out.path = Step(params.path, table,
                     PathTrackerInput{input.pose_W, input.velocity_W, out.location,
                                      out.speed.target_speed},
-                    dt);
+                    dt, &state->path);
     alpha = out.path.direction;
     omega = out.path.omega;
     out.direction.look_ahead_distance = out.path.look_ahead_distance;
@@ -163,6 +163,10 @@ std::vector<std::string> Validate(const TwistControllerParams& params) {
   c.NonNegative("controller.heading_gain_per_s", t.heading_gain, "1/s");
   c.NonNegative("controller.heading_look_ahead_time_s", t.heading_look_ahead_time, "s");
   c.NonNegative("controller.slip_gain_rad_per_mps2", t.slip_gain, "rad/(m/s²)");
+  c.NonNegative("controller.path_window_m", t.path_window, "m");
+  if (!(t.max_direction_rate > 0.0)) {  // ∞ is allowed: no limit
+    c.Positive("controller.max_direction_rate_rad_s", t.max_direction_rate, "rad/s");
+  }
   return problems;
 }
 

@@ -93,6 +93,7 @@ struct TwistControllerState {
   SpeedControllerState speed;
   DirectionControllerState direction;
   BodyAngleControllerState body_angle;
+  PathTrackerState path;  ///< the improved tracker's (TrackerLaw::kImproved only)
 };
 
 /// What the robot measures (thesis Sec. 4; docs/closed_loop.md).

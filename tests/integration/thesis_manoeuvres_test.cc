@@ -319,13 +319,16 @@ TEST(ThesisManoeuvresTest, AccelerationWithARaisedCogLiftsTheFrontWheels) {
 
 // --- the improved tracker (controller.tracker: improved, docs/tracker.md) -----------------
 
-// the shipped scenario with `tracker: improved` added to its controller section, and `edit`
+// the shipped scenario with `tracker: improved` (the default) or `tracker: thesis` written into
+// its controller section
 const std::pair<std::string, std::string> kImproved{"controller:\n",
                                                     "controller:\n  tracker: improved\n"};
+const std::pair<std::string, std::string> kThesisTracker{"controller:\n",
+                                                         "controller:\n  tracker: thesis\n"};
 
 TEST(ThesisManoeuvresTest, ImprovedTrackerHalvesTheCrossTrackErrorOfTheThesisLaw) {
   for (const char* name : {"clothoid", "s_curve_car", "s_curve_robot"}) {
-    const ManoeuvreRun thesis = RunThesis(name);
+    const ManoeuvreRun thesis = RunThesis(name, "", kThesisTracker);
     const ManoeuvreRun improved = RunThesis(name, "", kImproved);
     ExpectGoalWithoutFault(thesis);
     ExpectGoalWithoutFault(improved);

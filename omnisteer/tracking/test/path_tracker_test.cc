@@ -32,6 +32,7 @@ TwistControllerParams FeedForwardOnly() {
   p.path.slip_gain = 0.0;
   p.path.look_ahead_time = 0.0;
   p.path.look_ahead_min = 0.0;
+  p.path.path_window = 0.0;  // the path at the point itself (the window smooths the arc's entry)
   p.path.cross_track_gain = 0.0;
   p.path.cross_track_damping = 0.0;
   p.path.heading_gain = 0.0;
@@ -202,8 +203,12 @@ TEST(PathTrackerTest, LookAheadGrowsWithSpeedAboveItsMinimum) {
   p.look_ahead_min = 0.5;
   LocatorState ls;
   const LocatorOutput where = Step(LocatorParams{}, table, {10.0, 0.0}, &ls);
-  const PathTrackerOutput slow = Step(p, table, {{10.0, 0.0, 0.0}, {1.0, 0.0}, where, 1.0}, kDt);
-  const PathTrackerOutput fast = Step(p, table, {{10.0, 0.0, 0.0}, {10.0, 0.0}, where, 10.0}, kDt);
+  PathTrackerState ps1;
+  PathTrackerState ps2;
+  const PathTrackerOutput slow =
+      Step(p, table, {{10.0, 0.0, 0.0}, {1.0, 0.0}, where, 1.0}, kDt, &ps1);
+  const PathTrackerOutput fast =
+      Step(p, table, {{10.0, 0.0, 0.0}, {10.0, 0.0}, where, 10.0}, kDt, &ps2);
   EXPECT_DOUBLE_EQ(slow.look_ahead_distance, 0.5);
   EXPECT_DOUBLE_EQ(fast.look_ahead_distance, 2.0);
   EXPECT_NEAR(fast.look_ahead_point_W.x(), 12.0, 1e-9);
@@ -216,7 +221,10 @@ TEST(PathTrackerTest, CrossTrackAndHeadingFeedbackSigns) {
   LocatorState ls;
   const LocatorOutput where = Step(LocatorParams{}, table, {10.0, 0.4}, &ls);
   ASSERT_GT(where.cross_track_error, 0.0);
-  const PathTrackerOutput out = Step(p, table, {{10.0, 0.4, 0.1}, {5.0, 0.0}, where, 5.0}, kDt);
+  PathTrackerState ps1;
+  PathTrackerState ps2;
+  const PathTrackerOutput out =
+      Step(p, table, {{10.0, 0.4, 0.1}, {5.0, 0.0}, where, 5.0}, kDt, &ps1);
   EXPECT_NEAR(out.correction, -std::atan(p.cross_track_gain * 0.4), 1e-9);
   EXPECT_LT(out.direction_W, 0.0);
   EXPECT_NEAR(out.heading_error, -0.1, 1e-12);
@@ -225,9 +233,34 @@ TEST(PathTrackerTest, CrossTrackAndHeadingFeedbackSigns) {
   PathTrackerParams far = p;
   far.look_ahead_min = 5.0;
   const PathTrackerOutput out_far =
-      Step(far, table, {{10.0, 0.4, 0.1}, {5.0, 0.0}, where, 5.0}, kDt);
+      Step(far, table, {{10.0, 0.4, 0.1}, {5.0, 0.0}, where, 5.0}, kDt, &ps2);
   EXPECT_DOUBLE_EQ(out_far.correction, out.correction);
   EXPECT_DOUBLE_EQ(out_far.omega, out.omega);
+}
+
+TEST(PathTrackerTest, TheDirectionInTheBodyChangesAtMostAtItsRate) {
+  // a corner (a 90° arc of 0.1 m) within the window: the window's chord points about 45° left;
+  // from a last direction of 0 the direction in B turns by at most r_α·Δt per step
+  const ReferenceTable table = testing::ArcThenLine(10.0, 0.5 * kPi, 20.0, 1.0, BodyMode::kRobot);
+  PathTrackerParams p;
+  p.look_ahead_min = 1.0;
+  PathTrackerState state;
+  state.initialised = true;
+  LocatorState ls;
+  double previous = 0.0;
+  double largest = 0.0;
+  bool limited = false;
+  for (int k = 0; k < 400; ++k) {
+    const LocatorOutput where = Step(LocatorParams{}, table, {0.0, 0.0}, &ls);
+    const PathTrackerOutput out = Step(p, table, {{0.0, 0.0, 0.0}, {1.0, 0.0}, where, 1.0}, kDt,
+                                       &state);
+    if (k > 0) largest = std::max(largest, std::abs(AngleDifference(out.direction, previous)));
+    limited = limited || out.rate_limited;
+    previous = out.direction;
+  }
+  EXPECT_TRUE(limited);
+  EXPECT_LE(largest, p.max_direction_rate * kDt + 1e-12);
+  EXPECT_GT(previous, 0.5);  // it got there
 }
 
 TEST(PathTrackerTest, ValidateNamesTheKeys) {
@@ -238,11 +271,17 @@ TEST(PathTrackerTest, ValidateNamesTheKeys) {
   p.path.cross_track_gain = -1.0;
   p.path.cross_track_damping = -1.0;
   p.path.heading_gain = -1.0;
+  p.path.heading_look_ahead_time = -1.0;
+  p.path.slip_gain = -1.0;
+  p.path.path_window = -1.0;
+  p.path.max_direction_rate = 0.0;
   const std::vector<std::string> problems = Validate(p);
   for (const char* key :
        {"controller.look_ahead_time_s", "controller.look_ahead_min_m",
         "controller.cross_track_gain_per_m", "controller.cross_track_damping_s",
-        "controller.heading_gain_per_s"}) {
+        "controller.heading_gain_per_s", "controller.heading_look_ahead_time_s",
+        "controller.slip_gain_rad_per_mps2", "controller.path_window_m",
+        "controller.max_direction_rate_rad_s"}) {
     EXPECT_TRUE(std::any_of(problems.begin(), problems.end(),
                             [&](const std::string& s) { return s.rfind(key, 0) == 0; }))
         << key;
