@@ -17,24 +17,34 @@
 /// The law, with v = target speed [m/s], v_m = measured speed [m/s], s = located arc length:
 ///   L      = max(L_min, T_la·v_m)                      look-ahead distance [m]
 ///   s_p    = s + L                                     the preview point on the path
-///   θ_p    = tangent angle of the table at s_p          (ReferenceTable::AtArcLength)
-///   Ṡ_e    = t_s × v_W                                  rate of S_e (t_s the tangent at s)
-///   χ      = θ_p + ½·(v·κ_p − ω)·Δt − atan(k_y·(S_e + T_d·Ṡ_e))   velocity direction in W
-///   φ_p    = θ_p − β_p                                  reference body yaw at s_p
-///   ω      = v·(κ_p − dβ/ds|_p) + k_φ·wrap(φ_p − φ)     body rate [rad/s]
+///   h      = max(L, W, 5 cm)                           half-width of the path window
+///   θ_p    = direction of the chord P(s_p + h) − P(s_p − h)      (ReferenceTable::AtArcLength)
+///   κ_p    = (tangent(s_p + h) − tangent(s_p − h))/(2h)          the window's mean curvature
+///   Ṡ_e    = n × v_W, n the chord's direction around s   rate of S_e
+///   χ      = θ_p + K_s·v²·κ_p + ½·(v·κ_p − ω)·Δt − atan(k_y·(S_e + T_d·Ṡ_e))
+///                                                      velocity direction in W
+///   L_h    = max(L_min, T_h·v_m)                       the body yaw's preview
+///   φ_h    = mean of φ = θ − β over the window around s + L_h, dφ/ds its change per metre
+///   ω      = v·dφ/ds + k_φ·wrap(φ_h − φ)                body rate [rad/s]
 ///   α      = χ − φ, changing by at most r_α·Δt per step  the direction in B
 ///   v_B    = v·(cos α, sin α)                          the twist's translation in B
+/// On a line or an arc the window's chord is the tangent at s_p and κ_p the curvature, exactly;
+/// across a kink (a corner driven as it is) the chord turns smoothly over 2h, and r_α keeps the
+/// turn within what the steering can follow.
+/// K_s·v²·κ_p feeds forward the angle by which the tyres' slip turns the actual velocity out of
+/// the commanded one at the lateral acceleration v²·κ (the inverse of the tyres' cornering
+/// stiffness per unit mass; tuned for the thesis robot).
 /// The term ½·(v·κ_p − ω)·Δt is the curvature feed-forward over the controller's hold: the
 /// twist is held for one period Δt, during which a body-fixed velocity turns with ω while the
 /// path's tangent turns with v·κ; half the difference, added once, puts the held chord on the
 /// arc (in robot mode, ω = 0, the chord of a circle leaves at half its turning angle). With
-/// L = 0 and k_y = k_φ = 0 (the feed-forward alone) a kinematic body that starts on a
-/// constant-curvature arc stays on it (tracking/test/path_tracker_test.cc).
+/// L = W = 0, K_s = 0 and k_y = k_φ = 0 (the feed-forward alone) a kinematic body that starts on
+/// a constant-curvature arc stays on it (tracking/test/path_tracker_test.cc).
 /// L depends on the speed only, not on the controller period or the table's row spacing (the
-/// thesis's look-ahead is a number of rows). The preview compensates the lag between the
-/// commanded and the actual velocity direction (steering targets' PT1, the steering loops, the
-/// tyres): a lag τ delays the direction by v·κ·τ on an arc, the preview L = v·τ advances it by
-/// as much. On arcs tighter than the tyres allow it also turns the vehicle in early, inside the
+/// thesis's look-ahead is a number of rows). The preview turns the velocity in κ·L early: it
+/// takes back the lag between the commanded and the actual direction (steering targets' PT1,
+/// the steering loops, the tyres); on a body without lag it leaves the tracker inside an arc by
+/// tan(κ·L)/k_y. On arcs tighter than the tyres allow it turns the vehicle in early, inside the
 /// reference.
 /// Past the goal the preview is clamped to the table's last row (its straight padding).
 

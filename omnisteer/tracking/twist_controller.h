@@ -54,8 +54,10 @@
 /// blocks still run for their diagnostics and the body-angle monitor (e against the located
 /// row's φ); their outputs' look-ahead distance and point, direction and ω_b are overwritten
 /// with the path tracker's. Keys: controller.look_ahead_time_s, controller.look_ahead_min_m,
-/// controller.cross_track_gain_per_m, controller.cross_track_damping_s,
-/// controller.heading_gain_per_s, controller.hold_compensation.
+/// controller.path_window_m, controller.cross_track_gain_per_m, controller.cross_track_damping_s,
+/// controller.heading_gain_per_s, controller.heading_look_ahead_time_s,
+/// controller.slip_gain_rad_per_mps2, controller.max_direction_rate_rad_s (a number or `off`),
+/// controller.hold_compensation. The `thesis` and `default` presets both select `thesis`.
 
 #include <limits>
 #include <string>
