@@ -277,6 +277,52 @@ controller:
   EXPECT_NE(what.find("observer_poles[1]"), std::string::npos) << what;
 }
 
+TEST(ClosedLoopTest, TheTrackerKeysAreReadAndBothPresetsKeepTheThesisTracker) {
+  const std::string head = "duration: 10\ntrajectory: {generator: straight, length: 20}\n";
+  for (const char* preset : {"default", "thesis"}) {
+    const sim::ScenarioSpec s = sim::ReadScenarioYaml(
+        head + "controller: {preset: " + preset + "}\n", "preset.yaml", ".");
+    EXPECT_EQ(s.closed_loop->controller.twist.tracker, TrackerLaw::kThesis) << preset;
+  }
+  const sim::ScenarioSpec s = sim::ReadScenarioYaml(head + R"(controller:
+  preset: thesis
+  tracker: improved
+  look_ahead_time_s: 0.2
+  look_ahead_min_m: 0.4
+  path_window_m: 0.6
+  cross_track_gain_per_m: 0.7
+  cross_track_damping_s: 0.1
+  heading_gain_per_s: 3
+  heading_look_ahead_time_s: 0.3
+  slip_gain_rad_per_mps2: 0.01
+  max_direction_rate_rad_s: off
+  hold_compensation: false
+)",
+                                                    "improved.yaml", ".");
+  const TwistControllerParams& t = s.closed_loop->controller.twist;
+  EXPECT_EQ(t.tracker, TrackerLaw::kImproved);
+  EXPECT_DOUBLE_EQ(t.path.look_ahead_time, 0.2);
+  EXPECT_DOUBLE_EQ(t.path.look_ahead_min, 0.4);
+  EXPECT_DOUBLE_EQ(t.path.path_window, 0.6);
+  EXPECT_DOUBLE_EQ(t.path.cross_track_gain, 0.7);
+  EXPECT_DOUBLE_EQ(t.path.cross_track_damping, 0.1);
+  EXPECT_DOUBLE_EQ(t.path.heading_gain, 3.0);
+  EXPECT_DOUBLE_EQ(t.path.heading_look_ahead_time, 0.3);
+  EXPECT_DOUBLE_EQ(t.path.slip_gain, 0.01);
+  EXPECT_TRUE(std::isinf(t.path.max_direction_rate));
+  EXPECT_FALSE(t.path.hold_compensation);
+
+  const std::string what = ReadError(head + R"(controller:
+  tracker: better
+  cross_track_gain_per_m: -1
+  max_direction_rate_rad_s: 0
+)",
+                                     "bad_tracker.yaml");
+  EXPECT_NE(what.find("controller.tracker"), std::string::npos) << what;
+  EXPECT_NE(what.find("controller.cross_track_gain_per_m"), std::string::npos) << what;
+  EXPECT_NE(what.find("controller.max_direction_rate_rad_s"), std::string::npos) << what;
+}
+
 TEST(ClosedLoopTest, Iso3888TrackIsLaidOutForTheScenariosVehicle) {
   // track 1.4 m + the 0.105 m tyre: W = 1.505 m, lanes 1.1·W + 0.25, W + 1, 1.3·W + 0.25 ≥ 3 m
   const std::string yaml = R"(
