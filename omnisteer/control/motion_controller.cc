@@ -629,11 +629,12 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
       return *time;
     };
     const bool steer_still = delta == w.last_steer_angle &&
-                             std::abs(w.steer_target - delta) > mp.steering_response_error &&
-                             std::abs(w.steer_torque) > mp.steering_response_torque;
+                             std::abs(w.steer_target - delta) > mp.steering_response_error;
+    if (!steer_still) w.steer_still_torque = w.steer_torque;  // the command it stops under
     const double still = held(steer_still, &w.steer_still_time);
     Monitor1(state, t, Monitor::kSteeringResponse, static_cast<int>(i),
-             mp.steering_response_time > 0.0 && still >= mp.steering_response_time - 1e-12,
+             mp.steering_response_time > 0.0 && still >= mp.steering_response_time - 1e-12 &&
+                 std::abs(w.steer_torque - w.steer_still_torque) > mp.steering_response_torque,
              w.steer_target - delta, true, &out);
     const bool wheel_still = omega == w.last_wheel_speed && std::abs(omega) > mp.stale_wheel_speed;
     const double stale = held(wheel_still, &w.wheel_still_time);

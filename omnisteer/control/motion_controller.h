@@ -210,8 +210,11 @@ struct MonitorParams {
   // injection"); a time of 0 switches its monitor off.
   double pose_timeout = 0.1;  ///< no new pose stamp for this long [s]
   /// the steering angle identical, bit for bit, for this long [s] while the filtered target is
-  /// more than steering_response_error away and the commanded torque above
-  /// steering_response_torque: the joint does not move (blocked) or its sensor does not
+  /// more than steering_response_error away and the commanded torque has moved by more than
+  /// steering_response_torque from the one the angle stopped under: the joint does not answer a
+  /// change of its torque (blocked) or its sensor does not. A healthy joint stuck by its
+  /// friction against the tyre's aligning moment moves again once the command changes by more
+  /// than the joint friction (1 N m), so that stick phase is not taken for a fault.
   double steering_response_time = 0.1;
   double steering_response_error = 1.0 * 3.14159265358979323846 / 180.0;  ///< [rad]
   double steering_response_torque = 5.0;                                  ///< [N m]
@@ -332,6 +335,7 @@ struct WheelControlState {
   double last_steer_angle = 0.0;     ///< δ measured at the last step [rad]
   double last_wheel_speed = 0.0;     ///< Ω measured at the last step [rad/s]
   double steer_still_time = 0.0;     ///< steering-response condition held for this long [s]
+  double steer_still_torque = 0.0;   ///< the steering command the angle stopped under [N m]
   double wheel_still_time = 0.0;     ///< wheel-speed-stale condition held for this long [s]
   double steer_loss_time = 0.0;      ///< steering-torque-loss condition held this long [s]
   double drive_loss_time = 0.0;      ///< drive-torque-loss condition held this long [s]

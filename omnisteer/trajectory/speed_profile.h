@@ -72,7 +72,7 @@ struct SpeedProfileOptions {
   /// Largest grid step in arc length [m]; each segment between user points is divided evenly.
   double grid_step = 0.05;
   /// Share of the force limits (friction, motors, brakes, wheel load) kept in reserve, in [0, 1).
-  double reserve = 0.1;
+  double reserve = 0.2;
   /// Share of the steering-rate limit used (the rows of the table sample the rate between the
   /// grid points), in (0, 1].
   double steering_rate_use = 0.95;

@@ -127,7 +127,7 @@ struct TrajectorySpec {
   SpeedProfileKind speed_profile = SpeedProfileKind::kGiven;  ///< key `speed_profile`
   /// share of the force limits the fastest profile keeps for the controller, in [0, 1)
   /// (key `speed_profile_reserve`; SpeedProfileOptions::reserve)
-  double speed_profile_reserve = 0.1;
+  double speed_profile_reserve = 0.2;
   std::vector<Waypoint> waypoints;  ///< kWaypoints: at least two
   PieceStart start;                 ///< kPieces
   std::vector<PieceSpec> pieces;    ///< kPieces: at least one
