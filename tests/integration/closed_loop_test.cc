@@ -485,7 +485,7 @@ TEST(ClosedLoopTest, NoShippedManoeuvreHasItsWheelsFightingEachOther) {
 // vehicle allows: the reference passes the feasibility report for the scenario's vehicle, the run
 // reaches the goal without a fault, and in less time than with the given speeds. The one
 // exception is acceleration_braking, whose given speeds ask 1 g of braking (more than the motors
-// give): the fastest feasible profile brakes at 90 % of the motors and arrives within 2 %.
+// give): the fastest feasible profile brakes at 80 % of the motors and arrives within 2 %.
 TEST(ClosedLoopTest, TheFastestProfileDrivesEveryShippedPathFasterWithoutAFault) {
   const char* names[] = {"acceleration_braking", "clothoid", "clothoid_accelerate",
                          "clothoid_brake", "clothoid_full_turn", "clothoid_three_quarter_turn",
