@@ -17,6 +17,8 @@
 #include "omnisteer/report/sweep_folder.h"
 #include "omnisteer/sweep/sweep_file.h"
 #include "omnisteer/sweep/sweep_runner.h"
+#include "omnisteer/sweep/variant_run.h"
+#include "omnisteer/sweep/variants.h"
 #ifdef OMNISTEER_HAVE_MPI
 #include "omnisteer/sweep/mpi_sweep.h"
 #endif
@@ -35,8 +37,41 @@ struct SweepCommandOptions {
   std::string progress = "auto";
   bool quiet = false;
   bool mat = false;  // also DIR/results.mat
+  long long export_run = -1;  // --export N: print run N's scenario instead of sweeping
   std::vector<std::string> retry;
 };
+
+// `--export N`: run N of the sweep as a complete scenario file on stdout, with a header saying
+// where it comes from (the variation's values) and how to run it; nothing is run
+int ExportVariant(const sweep::SweepSpec& spec, long long run_id, const std::string& sweep_file) {
+  const long long runs = sweep::RunCount(spec);
+  if (run_id >= runs) {
+    throw InputError("--export", "found run " + std::to_string(run_id) + ", expected 0 to " +
+                                     std::to_string(runs - 1) + " (the sweep has " +
+                                     std::to_string(runs) + " runs)");
+  }
+  sweep::VariantBuilder builder(spec);
+  std::string error;
+  const std::string text = builder.ScenarioText(run_id, &error);
+  if (!error.empty()) throw InputError("--export", "run " + std::to_string(run_id) + ": " + error);
+  (void)builder.Scenario(run_id);  // a bad variant is an error here, as in the sweep's row
+  std::string header = "# run " + std::to_string(run_id) + " of the sweep " + sweep_file +
+                       " (" + spec.name + "), base " + spec.base_file.string() + ":\n";
+  const std::vector<std::string> cells = builder.Cells(run_id);
+  for (std::size_t i = 0; i < spec.variations.size(); ++i) {
+    header += "#   " + spec.variations[i].key + " = " + cells[i] + "\n";
+  }
+  header += "# rerun it: omnisteer sweep " + sweep_file + " --export " + std::to_string(run_id) +
+            " > run_" + std::to_string(run_id) + ".yaml && omnisteer run run_" +
+            std::to_string(run_id) + ".yaml\n# (a file path in it is relative to " +
+            (spec.base_file.parent_path().empty() ? std::string(".")
+                                                  : spec.base_file.parent_path().string()) +
+            "/, the base's folder)\n";
+  std::fputs(header.c_str(), stdout);
+  std::fputs(text.c_str(), stdout);
+  std::fputs("\n", stdout);
+  return kExitOk;
+}
 
 // `--mat`: DIR/results.mat from the finished results.csv (io/mat_file.h)
 void WriteResultsMat(const SweepCommandOptions& o, const fs::path& dir) {
@@ -96,6 +131,7 @@ int Run(const SweepCommandOptions& o) {
     throw;
 #endif
   }
+  if (o.export_run >= 0) return ExportVariant(spec, o.export_run, o.sweep_file);
   const fs::path dir = o.output_dir.empty() ? fs::path("out") / spec.name : fs::path(o.output_dir);
 
   sweep::SweepOptions options;
@@ -165,6 +201,11 @@ CommandRunner RegisterSweepCommand(CLI::App& app) {
       ->check(CLI::IsMember({"passed", "monitor_fault", "non_finite", "time_limit", "bad_variant",
                              "error"}));
   sub->add_flag("-q,--quiet", options->quiet, "no progress and no report");
+  sub->add_option("--export", options->export_run,
+                  "print run N of the sweep as a complete scenario file (the base with run N's "
+                  "values set) on stdout and run nothing; `omnisteer run` of it reproduces the "
+                  "row")
+      ->check(CLI::NonNegativeNumber);
   sub->add_flag("--mat", options->mat,
                 "also write DIR/results.mat (MATLAB v5): a column vector per numeric column of "
                 "results.csv, a cell column per text column");

@@ -149,6 +149,39 @@ TEST(SweepCliTest, WritesOneRowPerRunWithFailingVariantsRecordedWithTheirReason)
       << other.output;
 }
 
+// `--export N` prints run N as a complete scenario; `omnisteer run` of it reproduces the row
+// (its summary figures equal the table's cells, which hold them in shortest round-trip form).
+TEST(SweepCliTest, AnExportedRunReproducesItsRow) {
+  const fs::path dir = TempDir("export");
+  const Result sweep = RunCli(std::string("sweep ") + kSmall + " -o " + dir.string() + " -q");
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
+  const std::vector<std::string> lines = Lines(dir / "results.csv");
+  const std::vector<std::string> header = Cells(lines[0]);
+  const std::vector<std::string> row = Cells(lines[1 + 7]);  // speed 6, mass 350
+  const Result exported = RunCli(std::string("sweep ") + kSmall + " --export 7");
+  ASSERT_EQ(exported.exit_code, 0) << exported.output;
+  EXPECT_NE(exported.output.find("#   vehicle.mass = 350"), std::string::npos) << exported.output;
+  EXPECT_NE(exported.output.find("#   trajectory.speed_kmh = 6"), std::string::npos);
+  const fs::path file = dir / "run_7.yaml";
+  std::ofstream(file) << exported.output;
+  const Result run = RunCli("run -q -o " + (dir / "run_7").string() + " " + file.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json summary = nlohmann::json::parse(ReadText(dir / "run_7" / "summary.json"));
+  for (const char* key : {"time_to_goal_s", "max_abs_cross_track_error_m", "drive_energy_wh",
+                          "min_wheel_load_n"}) {
+    EXPECT_EQ(summary[key].get<double>(), std::stod(row[Column(header, key)])) << key;
+  }
+  // a run the sweep does not have: exit 2 with the range
+  const Result beyond = RunCli(std::string("sweep ") + kSmall + " --export 12");
+  EXPECT_EQ(beyond.exit_code, 2);
+  EXPECT_NE(beyond.output.find("--export: found run 12, expected 0 to 11"), std::string::npos)
+      << beyond.output;
+  // a bad variant (mass -5) is refused with the key
+  const Result bad = RunCli(std::string("sweep ") + kSmall + " --export 2");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("vehicle.mass"), std::string::npos) << bad.output;
+}
+
 TEST(SweepCliTest, AKeyOutsideTheScenarioIsExitTwoNamingTheLine) {
   const fs::path dir = TempDir("unknown_key");
   const Result r = RunCli("sweep tests/integration/sweeps/unknown_key.yaml -o " + dir.string());
