@@ -459,11 +459,12 @@ std::string CsvLine(const std::vector<std::string>& cells) {
       line += c;
       continue;
     }
+    // RFC 4180: a quoted cell keeps its commas and line breaks (a reason of several problems,
+    // one per line), a quote doubled
     line += '"';
     for (char ch : c) {
       if (ch == '"') line += '"';
-      // a row is one line: line breaks inside a reason become spaces
-      line += (ch == '\n' || ch == '\r') ? ' ' : ch;
+      line += ch;
     }
     line += '"';
   }

@@ -125,7 +125,8 @@ struct VariantRunOptions {
 /// without a lift; time_to_goal_s of a commanded twist (no goal) stays null.
 [[nodiscard]] nlohmann::json RecordFields(const nlohmann::json& record);
 
-/// One CSV line (no newline) of cells, quoted where needed (RFC 4180).
+/// One CSV row of cells (no newline at its end), quoted where needed (RFC 4180: a quoted cell
+/// keeps its commas and line breaks, a quote is doubled).
 [[nodiscard]] std::string CsvLine(const std::vector<std::string>& cells);
 
 }  // namespace omnisteer::sweep

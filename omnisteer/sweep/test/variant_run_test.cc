@@ -126,8 +126,9 @@ TEST(VariantRunTest, PerRunSeedsComeFromTheRunId) {
 }
 
 TEST(VariantRunTest, CsvCellsAreQuotedWhereNeeded) {
+  // a line break stays inside its quoted cell (RFC 4180), so a reader gets the text back
   EXPECT_EQ(CsvLine({"a", "b,c", "say \"x\"", "two\nlines", ""}),
-            "a,\"b,c\",\"say \"\"x\"\"\",\"two lines\",");
+            "a,\"b,c\",\"say \"\"x\"\"\",\"two\nlines\",");
 }
 
 TEST(VariantRunTest, FingerprintChangesWithTheRunsOnly) {
