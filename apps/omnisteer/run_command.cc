@@ -112,6 +112,9 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
     io::RunDescription d = io::ClosedLoopRunDescription(spec.name, setup);
     d.run_id = run_id;
     d.overrides = o.overrides;
+    if (spec.closed_loop && !spec.closed_loop->command) {
+      d.lateral_acceleration_limit_g = spec.closed_loop->trajectory.lateral_acceleration_limit_g;
+    }
     io::WriteRunDescription(d, dir);
   });
   // run.json is written first, while the loop runs: when it failed, that is the failure to
@@ -198,6 +201,8 @@ int Run(const RunCommandOptions& o) {
   description.run_id = run_id;
   description.overrides = o.overrides;
   description.vehicle = &setup.vehicle;
+  description.steering_torque_min = -setup.spec.inputs.steer.servo.max_torque;
+  description.steering_torque_max = setup.spec.inputs.steer.servo.max_torque;
   io::WriteRunDescription(description, dir);
   const nlohmann::json summary_json = Stamped(io::SummaryToJson(summary, spec), run_id, dir);
   WriteMat(o, spec, summary_json, dir);

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -40,7 +41,24 @@ nlohmann::json RunDescriptionToJson(const RunDescription& d) {
       {"tyre_radius_m", v.tyre.dimension.unloaded_radius},
       {"tyre_width_m", v.tyre.dimension.width},
       {"footprint",
-       {{"front_m", f.front}, {"rear_m", f.rear}, {"left_m", f.left}, {"right_m", f.right}}}};
+       {{"front_m", f.front}, {"rear_m", f.rear}, {"left_m", f.left}, {"right_m", f.right}}},
+      {"motor",
+       {{"peak_torque_nm", v.motor.peak_torque},
+        {"gear_ratio", v.motor.gear_ratio},
+        {"gear_efficiency", v.motor.gear_efficiency},
+        {"base_wheel_speed_rads", v.motor.base_wheel_speed},
+        {"max_wheel_speed_rads", v.motor.max_wheel_speed},
+        {"regenerative", v.motor.regenerative}}},
+      {"brake_max_torque_nm", v.brake.max_torque}};
+  const auto number = [](double x) {
+    return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json();
+  };
+  nlohmann::json steering_torque;
+  if (std::isfinite(d.steering_torque_min) && std::isfinite(d.steering_torque_max)) {
+    steering_torque = {{"min", d.steering_torque_min}, {"max", d.steering_torque_max}};
+  }
+  j["limits"] = {{"steering_torque_nm", steering_torque},
+                 {"lateral_acceleration_g", number(d.lateral_acceleration_limit_g)}};
   j["reference_file"] = d.reference != nullptr ? nlohmann::json("reference.csv") : nlohmann::json();
   const bool profile = d.speed_profile != nullptr && !d.speed_profile->samples.empty();
   if (profile) j["speed_profile_file"] = "speed_profile.csv";
@@ -115,6 +133,8 @@ RunDescription ClosedLoopRunDescription(const std::string& scenario,
   d.reference = &setup.spec.table;
   d.speed_profile = &setup.spec.speed_profile;
   d.track = setup.spec.track ? &*setup.spec.track : nullptr;
+  d.steering_torque_min = setup.spec.controller.steering.min_torque;
+  d.steering_torque_max = setup.spec.controller.steering.max_torque;
   return d;
 }
 

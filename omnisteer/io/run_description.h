@@ -10,7 +10,18 @@
 ///    "kind": "closed_loop" | "open_loop", "scenario": <name>,
 ///    "vehicle": {"wheels": [{"name", "x_m", "y_m", "min_steer_rad", "max_steer_rad"}, …],
 ///                "tyre_radius_m" (R0), "tyre_width_m" (WIDTH),
-///                "footprint": {"front_m", "rear_m", "left_m", "right_m"} (sim::VehicleFootprint)},
+///                "footprint": {"front_m", "rear_m", "left_m", "right_m"} (sim::VehicleFootprint),
+///                "motor": {"peak_torque_nm" (motor side), "gear_ratio", "gear_efficiency",
+///                          "base_wheel_speed_rads", "max_wheel_speed_rads", "regenerative"}
+///                         (plant::MotorParams: the torque at the wheel is at most
+///                         T(Ω)·gear_ratio·η driving and T(Ω)·gear_ratio/η braking, T(Ω) the
+///                         peak torque up to the base speed, peak·base/|Ω| above, 0 beyond the
+///                         top speed: plant::MotorTorqueLimit),
+///                "brake_max_torque_nm"},
+///    "limits": {"steering_torque_nm": {"min", "max"} | null (the steering controller's or the
+///                                      servo's torque limit at the steering axis),
+///               "lateral_acceleration_g": <g> | null (trajectory.lateral_acceleration_limit_g
+///                                                    of a closed-loop run)},
 ///    "reference_file": "reference.csv" | null,
 ///    "speed_profile_file": "speed_profile.csv"  (only with `trajectory.speed_profile: fastest`),
 ///    "track": null | {"cones": [{"x_m", "y_m"}, …],
@@ -22,6 +33,7 @@
 /// Both files are written via a temporary file and a rename.
 
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -45,6 +57,12 @@ struct RunDescription {
   /// the fastest speed profile of the reference; null or without samples: the given speeds
   const SpeedProfile* speed_profile = nullptr;
   const Iso3888Track* track = nullptr;
+  /// the torque limits at the steering axis [N m] (the steering controller's, or the open-loop
+  /// servo's); NaN: not known (written as null)
+  double steering_torque_min = std::numeric_limits<double>::quiet_NaN();
+  double steering_torque_max = std::numeric_limits<double>::quiet_NaN();
+  /// the lateral-acceleration limit of the trajectory [g]; NaN: none (an open-loop run)
+  double lateral_acceleration_limit_g = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The description of the closed-loop run of `setup` (named `scenario`): its vehicle, its

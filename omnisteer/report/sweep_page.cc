@@ -68,6 +68,11 @@ std::string SweepDataJson(const SweepFolder& sweep, const std::string& title) {
   for (const auto& row : sweep.rows) ++by_status[row[status]];
   facts["by_status"] = by_status;
   facts["varied"] = sweep.VariedKeys();
+  // the sweep file as given to `omnisteer sweep` (for the rerun commands); null in a folder
+  // written before the manifest held it
+  const auto file = sweep.manifest.find("sweep_file");
+  facts["sweep_file"] = file != sweep.manifest.end() && file->is_string() ? *file
+                                                                          : nlohmann::json();
   d["sweep"] = facts;
   nlohmann::json columns = nlohmann::json::array();
   for (const SweepColumn& c : sweep.columns) {

@@ -10,7 +10,9 @@
 ///   {"format_version": 1, "kind": "sweep", "generator", "title", "folder",
 ///    "sweep": {"fingerprint", "run_count", "finished" (rows), "failed" (status ≠ passed),
 ///              "missing" (run_count − finished), "by_status": {<status>: rows},
-///              "varied": [<key>, ...]},
+///              "varied": [<key>, ...],
+///              "sweep_file": the sweep file's path as given to `omnisteer sweep` (sweep.json's
+///                            `sweep_file`), null for a folder written before it was recorded},
 ///    "columns": [{"name", "unit", "role" (run_id|varied|status|reason|seed|summary),
 ///                 "numeric": bool}, ...],
 ///    "default_x", "default_y": column indices (null when no column is numeric),

@@ -25,7 +25,7 @@ fs::path RunRecordPath(const fs::path& dir, long long run_id) {
 
 void OpenResultsDir(const fs::path& dir, const std::string& fingerprint, long long run_count,
                     const std::vector<std::string>& header, const std::string& option,
-                    const std::string& name) {
+                    const std::string& name, const std::string& sweep_file) {
   CreateOutputFolder(dir / "runs", option);
   // the manifest or the table of a sweep killed while writing them
   for (const char* debris : {"sweep.json.tmp", "results.csv.tmp"}) {
@@ -58,6 +58,7 @@ void OpenResultsDir(const fs::path& dir, const std::string& fingerprint, long lo
   m["run_count"] = run_count;
   m["header"] = header;
   if (!name.empty()) m["name"] = name;
+  if (!sweep_file.empty()) m["sweep_file"] = sweep_file;
   WriteTextAtomically(m.dump(2) + "\n", manifest);
 }
 

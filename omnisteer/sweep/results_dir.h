@@ -2,7 +2,10 @@
 /// @file
 /// The output directory of a sweep, safe to kill at any moment and to resume:
 ///   DIR/sweep.json               what the directory holds: the sweep's fingerprint, run count,
-///                                table header and name (written once, atomically)
+///                                table header, name and sweep file (`sweep_file`, the path as
+///                                given to `omnisteer sweep`, for the report's rerun commands;
+///                                absent in folders of earlier versions) (written once,
+///                                atomically)
 ///   DIR/runs/<k>/<id>.json       one record per finished run (variant_run.h), written to a
 ///                                .tmp file and renamed, so a file either is complete or does
 ///                                not exist; <k> = id / 1000 keeps a folder at 1000 files
@@ -25,10 +28,12 @@ namespace omnisteer::sweep {
 
 /// Creates DIR and its manifest, or checks that an existing DIR holds the same sweep
 /// (fingerprint and header); throws InputError naming `option` (e.g. "-o") otherwise. `name`, the
-/// sweep's name, is written to a new manifest for the report's title (not compared).
+/// sweep's name, is written to a new manifest for the report's title, `sweep_file` (the sweep
+/// file's path as given) for its rerun commands (neither compared; empty: not written).
 void OpenResultsDir(const std::filesystem::path& dir, const std::string& fingerprint,
                     long long run_count, const std::vector<std::string>& header,
-                    const std::string& option, const std::string& name = "");
+                    const std::string& option, const std::string& name = "",
+                    const std::string& sweep_file = "");
 
 /// Writes a run's record atomically (creating its folder).
 void WriteRunRecord(const std::filesystem::path& dir, const nlohmann::json& record);

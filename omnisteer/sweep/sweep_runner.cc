@@ -214,7 +214,7 @@ SweepSession::SweepSession(const SweepSpec& spec, fs::path dir, const SweepOptio
   columns_ = SummaryColumns(builder.closed_loop());
   header_ = TableHeader(spec, columns_);
   total_ = RunCount(spec);
-  OpenResultsDir(dir_, SweepFingerprint(spec), total_, header_, "-o", spec.name);
+  OpenResultsDir(dir_, SweepFingerprint(spec), total_, header_, "-o", spec.name, spec.file);
   std::map<long long, nlohmann::json> done = LoadRunRecords(dir_, total_);
   for (auto it = done.begin(); it != done.end();) {
     // A record this program did not write as it stands (edited or damaged, such as

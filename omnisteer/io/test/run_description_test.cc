@@ -58,6 +58,56 @@ TEST(RunDescriptionTest, VehicleGeometryAndTrackAreWritten) {
   EXPECT_TRUE(j["reference_file"].is_null());
 }
 
+// the limits the report draws: the motor's torque–speed envelope, the steering torque limits
+// and the lateral-acceleration limit, each as given; unknown limits are null
+TEST(RunDescriptionTest, LimitsForTheReportAreWritten) {
+  plant::VehicleParams vehicle = plant::ThesisRobotParams(LoadScenarioTyre("", "."));
+  vehicle.motor.peak_torque = 21.5;
+  vehicle.motor.gear_ratio = 6.5;
+  vehicle.motor.gear_efficiency = 0.9;
+  vehicle.motor.base_wheel_speed = 35.0;
+  vehicle.motor.max_wheel_speed = 70.0;
+  vehicle.motor.regenerative = false;
+  vehicle.brake.max_torque = 321.0;
+  RunDescription d;
+  d.vehicle = &vehicle;
+  nlohmann::json j = RunDescriptionToJson(d);
+  const nlohmann::json& m = j["vehicle"]["motor"];
+  EXPECT_EQ(m["peak_torque_nm"].get<double>(), 21.5);
+  EXPECT_EQ(m["gear_ratio"].get<double>(), 6.5);
+  EXPECT_EQ(m["gear_efficiency"].get<double>(), 0.9);
+  EXPECT_EQ(m["base_wheel_speed_rads"].get<double>(), 35.0);
+  EXPECT_EQ(m["max_wheel_speed_rads"].get<double>(), 70.0);
+  EXPECT_FALSE(m["regenerative"].get<bool>());
+  EXPECT_EQ(j["vehicle"]["brake_max_torque_nm"].get<double>(), 321.0);
+  EXPECT_EQ(j["vehicle"]["wheels"][0]["max_steer_rad"].get<double>(),
+            vehicle.wheels[0].max_steer_angle);
+  ASSERT_TRUE(j["limits"].is_object());
+  EXPECT_TRUE(j["limits"]["steering_torque_nm"].is_null());
+  EXPECT_TRUE(j["limits"]["lateral_acceleration_g"].is_null());
+
+  d.steering_torque_min = -55.0;
+  d.steering_torque_max = 58.0;
+  d.lateral_acceleration_limit_g = 0.4;
+  j = RunDescriptionToJson(d);
+  EXPECT_EQ(j["limits"]["steering_torque_nm"]["min"].get<double>(), -55.0);
+  EXPECT_EQ(j["limits"]["steering_torque_nm"]["max"].get<double>(), 58.0);
+  EXPECT_EQ(j["limits"]["lateral_acceleration_g"].get<double>(), 0.4);
+}
+
+// a closed-loop run's description takes the steering controller's torque limits
+TEST(RunDescriptionTest, ClosedLoopDescriptionHasTheControllerTorqueLimits) {
+  sim::ClosedLoopSetup setup;
+  setup.vehicle = plant::ThesisRobotParams(LoadScenarioTyre("", "."));
+  setup.spec.controller.steering.min_torque = -42.0;
+  setup.spec.controller.steering.max_torque = 44.0;
+  const RunDescription d = ClosedLoopRunDescription("s", setup);
+  EXPECT_EQ(d.steering_torque_min, -42.0);
+  EXPECT_EQ(d.steering_torque_max, 44.0);
+  const nlohmann::json j = RunDescriptionToJson(d);
+  EXPECT_EQ(j["limits"]["steering_torque_nm"]["max"].get<double>(), 44.0);
+}
+
 // every row, with its numbers read back exactly (ReferenceTableCsv) or to 9 significant
 // digits (WriteReferenceCsv)
 TEST(RunDescriptionTest, ReferenceCsvHasTheTrajectoryHeaderAndEveryRow) {

@@ -165,6 +165,21 @@ TEST(SweepFolderTest, TheManifestsNameIsTheTitle) {
   EXPECT_EQ(nlohmann::json::parse(SweepDataJson(s, "mine"))["title"], "mine");
 }
 
+// the sweep file of the manifest goes to the page for the rerun commands; a folder written
+// before the manifest held it still reads, with null
+TEST(SweepFolderTest, TheManifestsSweepFileIsOnThePage) {
+  const fs::path dir = SmallSweep("sweep_file");
+  nlohmann::json m = nlohmann::json::parse(std::ifstream(dir / "sweep.json"));
+  m.erase("sweep_file");
+  WriteText(dir / "sweep.json", m.dump());
+  EXPECT_TRUE(nlohmann::json::parse(SweepDataJson(ReadSweepFolder(dir)))["sweep"]["sweep_file"]
+                  .is_null());
+  m["sweep_file"] = "scenarios/sweeps/speed mass.yaml";
+  WriteText(dir / "sweep.json", m.dump());
+  EXPECT_EQ(nlohmann::json::parse(SweepDataJson(ReadSweepFolder(dir)))["sweep"]["sweep_file"],
+            "scenarios/sweeps/speed mass.yaml");
+}
+
 TEST(SweepFolderTest, TheSweepPageFillsItsOwnTemplate) {
   const SweepFolder s = ReadSweepFolder(SmallSweep("page"));
   ReportAssets a;

@@ -37,9 +37,10 @@ TEST(ResultsDirTest, TableIsSortedByRunIdAndWrittenWithoutLeftovers) {
 
 TEST(ResultsDirTest, TheManifestNamesTheSweep) {
   const fs::path dir = Fresh("named");
-  OpenResultsDir(dir, "abc", 4, {"run_id"}, "-o", "speed_mass");
+  OpenResultsDir(dir, "abc", 4, {"run_id"}, "-o", "speed_mass", "sweeps/speed_mass.yaml");
   const nlohmann::json m = nlohmann::json::parse(ReadText(dir / "sweep.json"));
   EXPECT_EQ(m["name"], "speed_mass");
+  EXPECT_EQ(m["sweep_file"], "sweeps/speed_mass.yaml");  // for the report's rerun commands
   EXPECT_EQ(m["run_count"], 4);
   // the name is not part of what a resume compares
   EXPECT_NO_THROW(OpenResultsDir(dir, "abc", 4, {"run_id"}, "-o", "renamed"));
@@ -48,6 +49,7 @@ TEST(ResultsDirTest, TheManifestNamesTheSweep) {
 TEST(ResultsDirTest, RecordsAreLoadedByIdAndLeftoversRemoved) {
   const fs::path dir = Fresh("records");
   OpenResultsDir(dir, "abc", 3000, {"run_id"}, "-o");
+  EXPECT_FALSE(nlohmann::json::parse(ReadText(dir / "sweep.json")).contains("sweep_file"));
   WriteRunRecord(dir, {{"run_id", 1}, {"status", "passed"}});
   WriteRunRecord(dir, {{"run_id", 2500}, {"status", "bad_variant"}});
   EXPECT_EQ(RunRecordPath(dir, 2500), dir / "runs" / "0002" / "002500.json");
