@@ -55,7 +55,28 @@
   // ---------------------------------------------------------------- figure definitions
   // A figure is a column of panels sharing the time axis; a panel lists traces by channel name,
   // `{w}` stands for each wheel. scale converts the file's SI unit to the unit on the axis.
+  // One colour per wheel (fl, fr, rl, rr, …), the same in every figure; one dash per quantity
+  // (measured solid, target dashed, estimate or reference dotted). Overlaid runs: each run its
+  // own hue family, its wheels shades of it, its path and robot in its hue.
   const wheelColours = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#8c564b', '#e377c2'];
+  const runHues = [212, 4, 130, 282, 32, 180];  // blue, red, green, purple, orange, teal
+  const runHue = (r) => runHues[r % runHues.length];
+  function wheelColour(r, wi) {
+    if (!multi) return wheelColours[wi % wheelColours.length];
+    const light = [24, 38, 52, 66, 31, 45][wi % 6];
+    return 'hsl(' + runHue(r) + ', 72%, ' + light + '%)';
+  }
+  // a run's lines that are not per wheel (speed, body angle, accelerations, …)
+  function runColour(r) {
+    return multi ? 'hsl(' + runHue(r) + ', 78%, 36%)' : '#1f3f73';
+  }
+  // the driven path: red for one run (the thesis's convention), else the run's hue
+  function pathColour(r) {
+    return multi ? 'hsl(' + runHue(r) + ', 80%, 42%)' : '#d62728';
+  }
+  function runFill(r) {
+    return multi ? 'hsla(' + runHue(r) + ', 70%, 50%, 0.25)' : 'rgba(31,119,180,0.25)';
+  }
   const closedLoopFigures = [
     {id: 'deviation', title: 'Deviation from the path and look-ahead distance',
       thesis: 'Fig. 4.43, 4.47–4.49, 4.51, 4.59, 4.66, 4.68, 4.74, 4.81, 4.86, 4.88',
@@ -82,22 +103,24 @@
     {id: 'steering', title: 'Steering angle per wheel: target and actual',
       thesis: 'Fig. 4.30, 4.61, 4.83', perWheel: true,
       panels: [{unit: 'δ_{w} [deg]', scale: DEG, traces: [
-        {ch: 'delta_target_{w}', name: 'δ target {w}', dash: 'dash', colour: '#000000'},
-        {ch: 'delta_{w}', name: 'δ actual {w}'}]}]},
+        {ch: 'delta_target_{w}', name: 'δ target {w}', dash: 'dash'},
+        {ch: 'delta_{w}', name: 'δ actual {w}'}], limits: ['steer_stops']}]},
     {id: 'wheel_speed', title: 'Wheel speed per wheel: target and actual',
       thesis: 'Fig. 4.35, 4.38, 4.62, 4.75', perWheel: true,
       panels: [{unit: 'ω_{w} [rad/s]', traces: [
-        {ch: 'omega_target_{w}', name: 'ω target {w}', dash: 'dash', colour: '#000000'},
+        {ch: 'omega_target_{w}', name: 'ω target {w}', dash: 'dash'},
         {ch: 'omega_{w}', name: 'ω actual {w}'}]}]},
     {id: 'torques', title: 'Steering and drive torques with the observed restoring torques',
       thesis: 'Fig. 4.32–4.34, 4.36, 4.37, 4.39, 4.91, 4.92',
       panels: [
         {unit: 'steering torque [N m]', traces: [
           {ch: 'steer_torque_{w}', name: 'steering torque {w}'},
-          {ch: 'steer_restoring_{w}', name: 'steering restoring (observer) {w}', dash: 'dot'}]},
+          {ch: 'steer_restoring_{w}', name: 'steering restoring (observer) {w}', dash: 'dot'}],
+        limits: ['steer_torque']},
         {unit: 'drive torque at the wheel [N m]', traces: [
           {ch: 'drive_torque_{w}', name: 'drive torque {w}'},
-          {ch: 'drive_restoring_{w}', name: 'drive restoring (observer) {w}', dash: 'dot'}]}]},
+          {ch: 'drive_restoring_{w}', name: 'drive restoring (observer) {w}', dash: 'dot'}],
+        limits: ['motor']}]},
     {id: 'wheel_loads', title: 'Wheel loads (zero: the wheel lifts off)',
       thesis: 'Fig. 4.41, 4.93, 4.94', liftOff: true,
       panels: [{unit: 'wheel load F_z [N]', traces: [{ch: 'fz_{w}', name: 'F_z {w}'}]}]},
@@ -110,7 +133,7 @@
       thesis: 'Fig. 4.40, 4.50, 4.53, 4.63, 4.65, 4.78, 4.89, 4.90',
       panels: [
         {unit: 'longitudinal a_x [m/s²]', traces: [{ch: 'ax', name: 'a_x'}]},
-        {unit: 'lateral a_y [m/s²]', traces: [{ch: 'ay', name: 'a_y'}]}]},
+        {unit: 'lateral a_y [m/s²]', traces: [{ch: 'ay', name: 'a_y'}], limits: ['lateral']}]},
   ];
   const openLoopFigures = [
     {id: 'speed', title: 'Speed', thesis: 'Fig. 3.8, 3.16, 3.24',
@@ -126,16 +149,16 @@
       thesis: 'Fig. 3.10, 3.15',
       panels: [
         {unit: 'longitudinal a_x [m/s²]', traces: [{ch: 'ax', name: 'a_x'}]},
-        {unit: 'lateral a_y [m/s²]', traces: [{ch: 'ay', name: 'a_y'}]}]},
+        {unit: 'lateral a_y [m/s²]', traces: [{ch: 'ay', name: 'a_y'}], limits: ['lateral']}]},
     {id: 'steering_torque', title: 'Steering angle and steering torque',
       thesis: 'Fig. 3.17, 3.21, 3.23',
       panels: [
         {unit: 'steering angle δ [deg]', scale: DEG, traces: [
           {ch: 'delta_target_{w}', name: 'δ target {w}', dash: 'dash'},
-          {ch: 'delta_{w}', name: 'δ {w}'}]},
+          {ch: 'delta_{w}', name: 'δ {w}'}], limits: ['steer_stops']},
         {unit: 'steering torque [N m]', traces: [
           {ch: 'steer_torque_{w}', name: 'applied {w}'},
-          {ch: 'steer_demand_{w}', name: 'demand {w}', dash: 'dot'}]},
+          {ch: 'steer_demand_{w}', name: 'demand {w}', dash: 'dot'}], limits: ['steer_torque']},
         {unit: 'tyre moment about the steering axis [N m]', traces: [
           {ch: 'mz_{w}', name: 'M_z {w}'},
           {ch: 'bore_{w}', name: 'bore torque {w}', dash: 'dot'}]}]},
@@ -143,7 +166,7 @@
       panels: [
         {unit: 'drive torque at the wheel [N m]', traces: [
           {ch: 'drive_torque_{w}', name: 'drive torque {w}'},
-          {ch: 'brake_torque_{w}', name: 'brake torque {w}', dash: 'dot'}]},
+          {ch: 'brake_torque_{w}', name: 'brake torque {w}', dash: 'dot'}], limits: ['motor']},
         {unit: 'wheel speed ω [rad/s]', traces: [
           {ch: 'omega_target_{w}', name: 'ω target {w}', dash: 'dash'},
           {ch: 'omega_{w}', name: 'ω {w}'}]}]},
@@ -151,7 +174,6 @@
 
   // ---------------------------------------------------------------- helpers
   const runDashes = ['solid', 'longdash', 'dashdot', 'dot'];
-  const pathColours = ['#d62728', '#6a3d9a', '#ff7f0e', '#8c564b'];
 
   function el(tag, attrs, text) {
     const e = document.createElement(tag);
@@ -183,6 +205,33 @@
   }
 
   // ---------------------------------------------------------------- header, verdict, events
+  // the thresholds of the verdict, from the run (run.json's limits and vehicle) where they are
+  // the run's, else the page's own rule; null: the metric has none
+  const runLimits = (run) => (run.description && run.description.limits) || {};
+  function motorPeaks(run) {  // the largest torque at the wheel: driving, braking [N m]
+    const m = run.description && run.description.vehicle && run.description.vehicle.motor;
+    return m ? [m.peak_torque_nm * m.gear_ratio * m.gear_efficiency,
+      m.peak_torque_nm * m.gear_ratio / m.gear_efficiency] : null;
+  }
+  function steerLimit(run) {
+    const l = runLimits(run).steering_torque_nm;
+    return l ? Math.max(Math.abs(l.min), Math.abs(l.max)) : null;
+  }
+  const thresholds = {
+    termination: () => 'goal reached, completed or duration',
+    cones_hit: () => '= 0',
+    final_position_error_m: (run) => (typeof runLimits(run).goal_tolerance_m === 'number'
+      ? '≤ ' + fmt(runLimits(run).goal_tolerance_m) + ' (goal tolerance)' : null),
+    max_lateral_acceleration_g: (run) => (typeof runLimits(run).lateral_acceleration_g === 'number'
+      ? '≤ ' + fmt(runLimits(run).lateral_acceleration_g) + ' (trajectory limit)' : null),
+    max_abs_steering_torque_nm: (run) => (steerLimit(run) !== null
+      ? '≤ ' + fmt(steerLimit(run)) + ' (saturation)' : null),
+    max_abs_drive_torque_nm: (run) => (motorPeaks(run) ? '≤ ' + fmt(motorPeaks(run)[0]) +
+      ' driving, ' + fmt(motorPeaks(run)[1]) + ' braking (motor peak at the wheel)' : null),
+    min_wheel_load_n: () => '> 0 (lift-off)',
+    circulating_energy_share: () => '≤ 3',
+    wheel_lift_time_s: () => '= 0',
+  };
   function verdictRows() {
     const rows = [
       ['termination', 'how the run ended', (s) => s.termination + (s.termination_detail ?
@@ -192,14 +241,22 @@
       ['cones_hit', 'cones hit (ISO 3888-2)', null, (s) => (s.cones_hit === 0 ? 'good' : 'bad')],
       ['max_abs_cross_track_error_m', 'max |cross-track error| [m]'],
       ['rms_cross_track_error_m', 'rms cross-track error [m]'],
-      ['final_position_error_m', 'final position error [m]'],
+      ['final_position_error_m', 'final position error [m]', null,
+        (s, run) => (typeof runLimits(run).goal_tolerance_m === 'number' &&
+          s.final_position_error_m > runLimits(run).goal_tolerance_m ? 'warn' : '')],
       ['max_abs_body_angle_error_rad', 'max |body angle error| [deg]', (s) => fmt(
         s.max_abs_body_angle_error_rad * DEG)],
-      ['max_lateral_acceleration_g', 'max lateral acceleration [g]'],
+      ['max_lateral_acceleration_g', 'max lateral acceleration [g]', null,
+        (s, run) => (typeof runLimits(run).lateral_acceleration_g === 'number' &&
+          s.max_lateral_acceleration_g > runLimits(run).lateral_acceleration_g ? 'warn' : '')],
       ['max_longitudinal_acceleration_g', 'max longitudinal acceleration [g]'],
       ['min_longitudinal_acceleration_g', 'min longitudinal acceleration [g]'],
-      ['max_abs_steering_torque_nm', 'max |steering torque| [N m]'],
-      ['max_abs_drive_torque_nm', 'max |drive torque| [N m]'],
+      ['max_abs_steering_torque_nm', 'max |steering torque| [N m]', null,
+        (s, run) => (steerLimit(run) !== null &&
+          s.max_abs_steering_torque_nm >= 0.999 * steerLimit(run) ? 'warn' : '')],
+      ['max_abs_drive_torque_nm', 'max |drive torque| [N m]', null,
+        (s, run) => (motorPeaks(run) && s.max_abs_drive_torque_nm >= 0.999 * motorPeaks(run)[0]
+          ? 'warn' : '')],
       ['min_wheel_load_n', 'min wheel load [N]', (s) => fmt(s.min_wheel_load_n) +
         (s.min_wheel_load_wheel ? ' (' + s.min_wheel_load_wheel + ')' : ''),
       (s) => (s.min_wheel_load_n > 0 ? 'good' : 'bad')],
@@ -238,7 +295,7 @@
     const table = el('table', {id: 'verdict-table'});
     const head = el('tr');
     head.appendChild(el('th', {}, 'metric'));
-    for (const r of runs) head.appendChild(el('th', {}, r.name));
+    for (const r of runs) head.appendChild(el('th', {}, r.name + ' (threshold)'));
     table.appendChild(head);
     for (const [key, label, show, judge] of verdictRows()) {
       const tr = el('tr', {'data-key': key});
@@ -248,7 +305,16 @@
         const present = key in s;
         const td = el('td', {class: typeof s[key] === 'number' ? 'num' : ''},
           present ? (show ? show(s) : fmt(s[key])) : '–');
-        if (present && judge && s[key] !== null) td.classList.add(judge(s));
+        if (present && judge && s[key] !== null) {
+          const verdict = judge(s, r);
+          if (verdict) td.classList.add(verdict);
+        }
+        // the threshold beside the value
+        const threshold = present && thresholds[key] ? thresholds[key](r) : null;
+        if (threshold) {
+          td.setAttribute('data-threshold', threshold);
+          td.appendChild(el('span', {class: 'threshold'}, ' ' + threshold));
+        }
         tr.appendChild(td);
       }
       table.appendChild(tr);
@@ -357,38 +423,171 @@
       wheel: w}));
   }
 
+  // the limits a panel draws (`limits` of its definition), from the run's run.json: each a
+  // trace named after the limit (meta.limit) beside the data, not hovered
+  const dashWords = {solid: 'solid', dash: 'dashed', dot: 'dotted', dashdot: 'dash-dot',
+    longdash: 'long dashes'};
+  function limitLine(t, values) {  // horizontal lines over the run's time span
+    const x = [], y = [];
+    values.forEach((v, i) => {
+      if (i > 0) { x.push(null); y.push(null); }
+      x.push(t[0], t[t.length - 1]);
+      y.push(v, v);
+    });
+    return {x, y};
+  }
+  // the largest torque at the wheel the motor gives at wheel rate w [rad/s], driving (the torque
+  // along the rotation: ·gear·η) and regenerating (against it: ·gear/η), plant::MotorTorqueLimit
+  function motorLimit(m, w, regenerating) {
+    const a = Math.abs(w);
+    const motor = a <= m.base_wheel_speed_rads ? m.peak_torque_nm
+      : a <= m.max_wheel_speed_rads ? m.peak_torque_nm * m.base_wheel_speed_rads / a : 0;
+    if (regenerating && !m.regenerative) return 0;
+    return motor * m.gear_ratio * (regenerating ? 1 / m.gear_efficiency : m.gear_efficiency);
+  }
+  function limitTraces(kind, run, r, wheels, scale) {
+    const d = run.description || {};
+    const limits = d.limits || {};
+    const v = d.vehicle || {};
+    const t = run.series.t;
+    const tag = multi ? run.name + ' · ' : '';
+    const colour = multi ? runColour(r) : '#000000';
+    const line = (width, dash, c) => ({color: c || colour, width, dash});
+    const out = [];
+    if (kind === 'steer_torque' && limits.steering_torque_nm) {
+      const {min, max} = limits.steering_torque_nm;
+      out.push(Object.assign(limitLine(t, [max, min]), {name: tag + 'steering torque limit (' +
+        fmt(min) + ' / ' + fmt(max) + ' N m)', line: line(1.3, 'longdash'),
+      meta: {limit: 'steer_torque', run: r, values: [min, max]}}));
+    }
+    if (kind === 'lateral' && typeof limits.lateral_acceleration_g === 'number') {
+      const g = limits.lateral_acceleration_g;
+      const a = g * (v.gravity_mps2 || 9.81);
+      out.push(Object.assign(limitLine(t, [a, -a]), {name: tag + 'lateral limit ±' + fmt(g) +
+        ' g (' + fmt(a, 3) + ' m/s²)', line: line(1.3, 'longdash'),
+      meta: {limit: 'lateral', run: r, values: [-a, a]}}));
+    }
+    if (kind === 'steer_stops' && v.wheels) {
+      // one line pair per distinct pair of stops of the wheels drawn
+      const pairs = new Map();
+      for (const w of v.wheels) {
+        if (!wheels.includes(w.name)) continue;
+        const key = w.min_steer_rad + ',' + w.max_steer_rad;
+        if (!pairs.has(key)) pairs.set(key, [w.min_steer_rad * scale, w.max_steer_rad * scale]);
+      }
+      for (const [lo, hi] of pairs.values()) {
+        out.push(Object.assign(limitLine(t, [hi, lo]), {name: tag + 'steering stops (' + fmt(lo, 4) +
+          '° / ' + fmt(hi, 4) + '°)', line: line(1.3, 'longdash'),
+        meta: {limit: 'steer_stops', run: r, values: [lo, hi]}}));
+      }
+    }
+    if (kind === 'motor' && v.motor) {
+      for (const w of wheels) {
+        const omega = run.channelMap.get('omega_' + w);
+        if (!omega) continue;
+        const wi = run.wheelNames.indexOf(w);
+        // positive torque regenerates when the wheel turns backwards, negative when forwards
+        const up = omega.y.map((o) => (o === null ? null : motorLimit(v.motor, o, o < -1e-6)));
+        const down = omega.y.map((o) => (o === null ? null : -motorLimit(v.motor, o, o > 1e-6)));
+        out.push({x: t.concat([null], t), y: up.concat([null], down),
+          name: tag + 'motor limit ' + w, showlegend: false, legendgroup: 'wheel-' + r + '-' + w,
+          line: line(1, 'dashdot', wheelColour(r, wi)), opacity: 0.75,
+          meta: {limit: 'motor', run: r, wheel: w}});
+      }
+    }
+    return out.map((x) => Object.assign({type: 'scatter', mode: 'lines', hoverinfo: 'skip'}, x));
+  }
+  // a legend entry only (no data): what a colour or a dash stands for
+  function keyTrace(name, colour, dash, group, meta) {
+    return {type: 'scatter', mode: 'lines', name, x: [null], y: [null], hoverinfo: 'skip',
+      line: {color: colour, width: 2, dash}, legendgroup: group, showlegend: true, meta};
+  }
+
   function makeTimeFigure(fig, container) {
     const panels = figurePanels(fig);
     const traces = [];
     const listed = [];
+    const wheelKeys = [];            // one legend entry per wheel (per run): its colour
+    const seenWheels = new Set();
+    const quantityKeys = new Map();  // one per quantity of the wheels: its dash
+    const limitList = [];            // [panel, trace] of every limit drawn
+    const dataRange = panels.map(() => ({lo: Infinity, hi: -Infinity}));
     runs.forEach((run, r) => {
       panels.forEach((panel, p) => {
         const specs = fig.perWheel ? expandTraces(fig, run, panel.wheel)
           : expandTraces(fig, run, null).filter((x) => x.panel === p);
+        const tag = multi ? run.name + ' · ' : '';
         for (const x of specs) {
-          const colour = multi ? (fig.perWheel ? pathColours[r % pathColours.length]
-            : wheelColours[x.wheelIndex % wheelColours.length])
-            : (x.spec.colour || (fig.perWheel ? '#d62728'
-              : wheelColours[x.wheelIndex % wheelColours.length]));
-          // per-wheel panels carry the wheel in their axis title: one legend entry per kind
-          const name = (multi ? run.name + ' · ' : '') +
-            (fig.perWheel ? x.spec.name.replace(' {w}', '') : x.spec.name.replace('{w}', x.wheel || ''));
+          const dash = x.spec.dash || 'solid';
+          const y = scaled(x.channel.y, x.scale);
+          for (const value of y) {
+            if (value === null || !Number.isFinite(value)) continue;
+            if (value < dataRange[p].lo) dataRange[p].lo = value;
+            if (value > dataRange[p].hi) dataRange[p].hi = value;
+          }
+          let colour, group, showlegend;
+          if (x.wheel) {
+            // the wheel's colour; the quantity's dash, said once in the legend
+            colour = wheelColour(r, x.wheelIndex);
+            group = 'wheel-' + r + '-' + x.wheel;
+            showlegend = false;
+            if (!seenWheels.has(group)) {
+              seenWheels.add(group);
+              wheelKeys.push(keyTrace(tag + x.wheel, colour, 'solid', group,
+                {legend: 'wheel', run: r, wheel: x.wheel}));
+            }
+            const quantity = x.spec.name.replace(/ ?\{w\}/, '');
+            if (!quantityKeys.has(quantity)) quantityKeys.set(quantity, dash);
+          } else {
+            colour = runColour(r);
+            group = multi ? run.name : undefined;
+            showlegend = true;
+          }
           traces.push({
-            showlegend: !fig.perWheel || p === 0,
-            type: 'scatter', mode: 'lines', name,
-            x: run.series.t, y: scaled(x.channel.y, x.scale),
+            showlegend,
+            type: 'scatter', mode: 'lines',
+            name: tag + x.spec.name.replace('{w}', x.wheel || ''),
+            x: run.series.t, y,
             xaxis: 'x', yaxis: p === 0 ? 'y' : 'y' + (p + 1),
-            line: {width: 1.4, color: colour,
-              dash: x.spec.dash || (multi ? runDashes[r % runDashes.length] : 'solid')},
-            legendgroup: multi ? run.name : undefined,
-            meta: {run: r, channel: x.channel.name},
+            line: {width: 1.4, color: colour, dash},
+            legendgroup: group,
+            meta: {run: r, channel: x.channel.name, wheel: x.wheel || undefined},
             hovertemplate: '%{y:.4g}',
           });
           listed.push({run: r, channel: x.channel.name, length: run.series.t.length});
         }
+        // the limits of this panel
+        const def = fig.perWheel ? fig.panels[0] : fig.panels[p];
+        const drawn = fig.perWheel ? [panel.wheel] : run.wheelNames;
+        for (const kind of def.limits || []) {
+          for (const lt of limitTraces(kind, run, r, drawn, def.scale || 1)) {
+            lt.xaxis = 'x';
+            lt.yaxis = p === 0 ? 'y' : 'y' + (p + 1);
+            // one legend entry per limit and run (the per-wheel panels repeat it)
+            if (lt.showlegend === undefined) {
+              lt.showlegend = !limitList.some(([, o]) => o.name === lt.name);
+              lt.legendgroup = 'limit-' + kind + '-' + r;
+            }
+            limitList.push([p, lt]);
+          }
+        }
       });
     });
     if (traces.length === 0) return null;
+    // the legend: the wheels' colours, the quantities' dashes, the limits, then the rest
+    const keys = wheelKeys.slice();
+    if (quantityKeys.size > 1 || limitList.some(([, lt]) => lt.meta.limit === 'motor')) {
+      for (const [quantity, dash] of quantityKeys) {
+        keys.push(keyTrace(quantity + ' (' + dashWords[dash] + ')', '#555555', dash, 'quantity-' +
+          quantity, {legend: 'quantity', dash}));
+      }
+    }
+    if (limitList.some(([, lt]) => lt.meta.limit === 'motor')) {
+      keys.push(keyTrace('motor torque–speed limit T(Ω)·gear·η, ·gear/η braking (dash-dot)',
+        '#555555', 'dashdot', 'quantity-motor-limit', {legend: 'quantity', dash: 'dashdot'}));
+    }
+    const dataTraces = traces.splice(0, traces.length);
+    traces.push(...keys, ...dataTraces, ...limitList.map(([, lt]) => lt));
 
     const n = panels.length;
     const gap = 0.045;
@@ -416,6 +615,35 @@
         anchor: 'x', zeroline: true, zerolinecolor: '#bbbbbb', showgrid: true};
       if (fig.liftOff) layout[key].rangemode = 'tozero';
     });
+    // a limit far beyond the data (more than 4 times its largest magnitude, e.g. ±135° stops
+    // under a few degrees of steering) would squash it: the axis keeps to the data and the
+    // nearer limits, and the panel names the limits off its scale
+    layout.annotations = [];
+    panels.forEach((panel, p) => {
+      const range = dataRange[p];
+      if (!(range.hi >= range.lo)) return;
+      const size = Math.max(Math.abs(range.lo), Math.abs(range.hi), 1e-9);
+      let lo = range.lo, hi = range.hi;
+      const off = [];
+      for (const [q, lt] of limitList) {
+        if (q !== p) continue;
+        const values = lt.meta.values || lt.y.filter((v) => v !== null);
+        const far = values.filter((v) => Math.abs(v) > 4 * size);
+        for (const v of values) if (!far.includes(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+        if (far.length > 0) {
+          const label = lt.meta.limit === 'motor' ? 'motor limit' : lt.name;
+          if (!off.includes(label)) off.push(label);
+        }
+      }
+      if (off.length === 0) return;
+      const key = p === 0 ? 'yaxis' : 'yaxis' + (p + 1);
+      const pad = 0.06 * Math.max(hi - lo, 1e-9);
+      layout[key].range = [lo - pad, hi + pad];
+      layout[key].autorange = false;
+      layout.annotations.push({text: 'off the scale: ' + off.join(', '), xref: 'paper', x: 1,
+        xanchor: 'right', yref: 'paper', y: layout[key].domain[1], yanchor: 'top', showarrow: false,
+        font: {size: 10, color: '#444444'}, bgcolor: 'rgba(255,255,255,0.8)', name: 'off-scale'});
+    });
     // shade where a wheel is off the ground
     if (fig.liftOff) {
       runs.forEach((run) => {
@@ -439,7 +667,6 @@
     // dashed one where a monitor caught it, each named at the top of the figure (the detection
     // one line lower, so that the two names do not overlap); a fault the run ended before is
     // not drawn (the faults table lists it)
-    layout.annotations = [];
     runs.forEach((run) => {
       for (const f of run.summary.injected_faults || []) {
         if (f.applied === false) continue;
@@ -465,7 +692,10 @@
     container.appendChild(div);
     if (!pngFigure) {
       container.appendChild(el('div', {class: 'caption'}, 'Thesis: ' + fig.thesis +
-        '. Dashed: targets; dotted: estimates or references.'));
+        '. One colour per wheel' + (multi ? ' (each run its own hue)' : '') +
+        '; solid: measured, dashed: targets, dotted: estimates or references; limits from ' +
+        'run.json in long dashes (the motor\'s torque–speed limit dash-dot, per wheel over its ' +
+        'speed).'));
     }
     if (!pngFigure) layout.shapes.push(cursorShape(currentTime));
     Plotly.newPlot(div, traces, layout, plotConfig());
@@ -567,12 +797,12 @@
       const group = multi ? run.name : undefined;
       const n = p.s.length;
       traces.push({type: 'scatter', mode: 'lines', name: tag + 'v given', x: p.s, y: p.v_given,
-        line: {color: multi ? pathColours[r % pathColours.length] : '#888888', width: 1.6,
+        line: {color: multi ? pathColour(r) : '#888888', width: 1.6,
           dash: 'dash'}, legendgroup: group, meta: {run: r, channel: 'speed_profile.v_given'},
         hovertemplate: 'v given %{y:.4g} m/s<extra></extra>'});
       listed.push({run: r, channel: 'speed_profile.v_given', length: n});
       traces.push({type: 'scatter', mode: 'lines', name: tag + 'v max (max-velocity curve)',
-        x: p.s, y: p.v_max, line: {color: multi ? pathColours[r % pathColours.length] : '#333333',
+        x: p.s, y: p.v_max, line: {color: multi ? pathColour(r) : '#333333',
           width: 1.2, dash: 'dot'}, legendgroup: group,
         meta: {run: r, channel: 'speed_profile.v_max'},
         hovertemplate: 'v max %{y:.4g} m/s<extra></extra>'});
@@ -740,8 +970,9 @@
         pushPolyline(lx, ly, [[l.x_start_m, l.y_left_m], [l.x_end_m, l.y_left_m]], false);
         pushPolyline(lx, ly, [[l.x_start_m, l.y_right_m], [l.x_end_m, l.y_right_m]], false);
       }
-      traces.push({type: 'scatter', mode: 'lines', name: 'lane boundaries', x: lx, y: ly,
-        line: {color: '#ff7f0e', width: 1.5}, hoverinfo: 'skip'});
+      // the cone lines: the lanes' boundaries the footprint must stay within (cones_hit)
+      traces.push({type: 'scatter', mode: 'lines', name: 'cone lines (lane boundaries)', x: lx,
+        y: ly, line: {color: '#ff7f0e', width: 1.5}, hoverinfo: 'skip', meta: {limit: 'cones'}});
       traces.push({type: 'scatter', mode: 'markers', name: 'cones',
         x: track.cones.map((c) => c.x_m), y: track.cones.map((c) => c.y_m),
         marker: {symbol: 'triangle-up', size: 9, color: '#ff7f0e', line: {color: '#7f3f00', width: 1}}});
@@ -762,7 +993,7 @@
       if (!run.frames) return;
       const f = run.frames;
       traces.push({type: 'scatter', mode: 'lines', name: tag + 'driven path (CoG)', x: f.x, y: f.y,
-        line: {color: pathColours[r % pathColours.length], width: 2}, meta: {run: r, channel: 'path'}});
+        line: {color: pathColour(r), width: 2}, meta: {run: r, channel: 'path'}});
       listed.push({run: r, channel: 'path', length: f.x.length});
       // robot snapshots: outline, green front edge, wheels at their steering angles
       const ox = [], oy = [], gx = [], gy = [], wx = [], wy = [];
@@ -775,11 +1006,13 @@
         }
       }
       traces.push({type: 'scatter', mode: 'lines', name: tag + 'robot (every ' + 'few m)', x: ox, y: oy,
-        line: {color: '#555555', width: 1}, hoverinfo: 'skip', legendgroup: 'snap' + r});
+        line: {color: multi ? runColour(r) : '#555555', width: 1}, hoverinfo: 'skip',
+        legendgroup: 'snap' + r, meta: {run: r, robot: 'outline'}});
       traces.push({type: 'scatter', mode: 'lines', name: tag + 'front edge', x: gx, y: gy,
         line: {color: '#00a000', width: 3}, hoverinfo: 'skip', legendgroup: 'snap' + r});
       traces.push({type: 'scatter', mode: 'lines', name: tag + 'wheels (steering angle)', x: wx, y: wy,
-        line: {color: '#111111', width: 3}, hoverinfo: 'skip', legendgroup: 'snap' + r});
+        line: {color: multi ? 'hsl(' + runHue(r) + ', 80%, 22%)' : '#111111', width: 3},
+        hoverinfo: 'skip', legendgroup: 'snap' + r, meta: {run: r, robot: 'wheels'}});
     });
     // the animated robot of each run (not in the PNG: the snapshots tell the story there)
     if (!pngFigure) {
@@ -788,7 +1021,7 @@
         const tag = multi ? run.name + ' · ' : '';
         robotTraceIndex[r] = traces.length;
         traces.push({type: 'scatter', mode: 'lines', name: tag + 'robot at t', x: [], y: [],
-          fill: 'toself', fillcolor: 'rgba(31,119,180,0.25)', line: {color: '#1f77b4', width: 2},
+          fill: 'toself', fillcolor: runFill(r), line: {color: multi ? runColour(r) : '#1f77b4', width: 2},
           hoverinfo: 'skip', meta: {run: r, channel: 'robot'}});
         traces.push({type: 'scatter', mode: 'lines', name: tag + 'front edge at t', x: [], y: [],
           line: {color: '#00c000', width: 4}, hoverinfo: 'skip', showlegend: false,
@@ -797,7 +1030,7 @@
           line: {color: '#000000', width: 4}, hoverinfo: 'skip', showlegend: false,
           meta: {run: r, channel: 'robot_wheels'}});
         traces.push({type: 'scatter', mode: 'markers', name: tag + 'CoG at t', x: [], y: [],
-          marker: {color: '#1f77b4', size: 8, symbol: 'x'}, showlegend: false,
+          marker: {color: multi ? runColour(r) : '#1f77b4', size: 8, symbol: 'x'}, showlegend: false,
           meta: {run: r, channel: 'robot_cog'}});
       });
     }
@@ -944,7 +1177,7 @@
         const c = run.channelMap.get(n);
         if (!c) return;
         traces.push({type: 'scatter', mode: 'lines', name: run.name + ' · ' + n, x: run.series.t,
-          y: c.y, line: {width: 1.4, color: pathColours[r % pathColours.length]}});
+          y: c.y, line: {width: 1.4, color: multi ? pathColour(r) : runColour(r)}});
       });
       const unit = runs.map((r) => r.channelMap.get(n)).find((c) => c).unit;
       Plotly.react(div, traces, {margin: {l: 70, r: 20, t: 10, b: 48}, height: 300,

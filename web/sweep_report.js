@@ -86,7 +86,23 @@
   const xSelect = document.getElementById('x-select');
   const ySelect = document.getElementById('y-select');
   const colourSelect = document.getElementById('colour-select');
-  let axes = {x: data.default_x, y: data.default_y, colour: 'passfail'};
+  // colour: a varied key other than the one on x (the third quantity of the plot), else passed /
+  // not passed; whatever the colour, a run that did not pass is a cross
+  const defaultColour = () => {
+    const other = data.sweep.varied.map((k) => columns.findIndex((c) => c.name === k))
+      .find((i) => i >= 0 && i !== data.default_x && i !== data.default_y);
+    return other === undefined ? 'passfail' : other;
+  };
+  let axes = {x: data.default_x, y: data.default_y, colour: defaultColour()};
+
+  // the command that reruns run `id` alone (`omnisteer sweep … --export N`, docs/sweeps.md)
+  const shellWord = (w) => (/^[A-Za-z0-9_./+=:,@%-]+$/.test(w) ? w
+    : "'" + w.replace(/'/g, "'\\''") + "'");
+  function rerunCommand(id) {
+    const file = data.sweep.sweep_file ? shellWord(data.sweep.sweep_file) : 'SWEEP.yaml';
+    return 'omnisteer sweep ' + file + ' --export ' + id + ' > run_' + id + '.yaml && ' +
+      'omnisteer run run_' + id + '.yaml';
+  }
 
   function hoverText(row, x, y, colour) {
     const lines = ['run ' + row[idCol] + ' · ' + row[statusCol],
@@ -99,6 +115,7 @@
       if (i !== x && i !== y && i !== colour) lines.push(k + ' = ' + fmt(row[i], 6));
     }
     if (!passed(row) && row[reasonCol]) lines.push('reason: ' + String(row[reasonCol]).slice(0, 120));
+    lines.push('click: its row (#run-' + row[idCol] + ') and rerun command');
     return lines.join('<br>');
   }
 
@@ -110,8 +127,10 @@
       type: 'scatter', mode: 'markers', name: name + ' (' + list.length + ')',
       x: list.map((r) => r[a.x]), y: list.map((r) => r[a.y]),
       text: list.map((r) => hoverText(r, a.x, a.y, a.colour)), hoverinfo: 'text',
+      customdata: list.map((r) => r[idCol]),
       meta: {group: name, runs: list.map((r) => r[idCol])},
     }, extra);
+    const symbols = (list) => list.map((r) => (passed(r) ? 'circle' : 'x'));
     const traces = [];
     if (a.colour === 'passfail') {
       traces.push(trace('passed', shown.filter(passed),
@@ -123,10 +142,11 @@
       const none = shown.filter((r) => typeof r[a.colour] !== 'number');
       traces.push(trace('runs', has, {marker: Object.assign({}, marker, {
         color: has.map((r) => r[a.colour]), colorscale: 'Viridis', showscale: true,
+        symbol: symbols(has), size: has.map((r) => (passed(r) ? 9 : 11)),
         colorbar: {title: {text: label(a.colour), side: 'right'}, thickness: 14}})}));
       if (none.length > 0) {
         traces.push(trace('no ' + columns[a.colour].name, none,
-          {marker: Object.assign({}, marker, {color: '#aaaaaa'})}));
+          {marker: Object.assign({}, marker, {color: '#aaaaaa', symbol: symbols(none)})}));
       }
     } else {
       const groups = new Map();
@@ -136,7 +156,8 @@
         groups.get(k).push(r);
       }
       [...groups.keys()].sort().forEach((k, i) => traces.push(trace(k, groups.get(k),
-        {marker: Object.assign({}, marker, {color: palette[i % palette.length]})})));
+        {marker: Object.assign({}, marker, {color: palette[i % palette.length],
+          symbol: symbols(groups.get(k))})})));
     }
     return {traces: traces.filter((t) => t.x.length > 0), shown: shown.length};
   }
@@ -163,12 +184,21 @@
     if (pngFigure) layout.legend = {orientation: 'v', x: 1.02, y: 1, font: {size: 12}};
     Plotly.newPlot(scatterDiv, traces, layout, {displaylogo: false, responsive: !pngFigure,
       staticPlot: !!pngFigure, toImageButtonOptions: {format: 'png', scale: 2}});
+    if (!pngFigure && !scatterDiv.clickBound) {
+      scatterDiv.clickBound = true;
+      scatterDiv.on('plotly_click', (ev) => {
+        const point = ev && ev.points && ev.points[0];
+        if (point && point.customdata !== undefined) goToRun(point.customdata);
+      });
+    }
     const left = rows.length - shown;
     const caption = document.getElementById('scatter-caption');
     if (caption) {
       caption.textContent = shown + ' of ' + rows.length + ' runs drawn' + (left > 0 ? '; ' + left +
         ' without a number for ' + columns[axes.x].name + ' or ' + columns[axes.y].name +
-        ' (e.g. a rejected variant) are in the table only' : '') + '. Hover a point for its run.';
+        ' (e.g. a rejected variant) are in the table only' : '') + '. Hover a point for its run, ' +
+        'click it for its row in the table (with the command that reruns it)' +
+        (axes.colour !== 'passfail' ? '; a cross: the run did not pass' : '') + '.';
     }
   }
 
@@ -184,7 +214,7 @@
     });
     if (axes.x !== null) xSelect.value = String(axes.x);
     if (axes.y !== null) ySelect.value = String(axes.y);
-    colourSelect.value = 'passfail';
+    colourSelect.value = String(axes.colour);
     const changed = () => {
       axes = {x: Number(xSelect.value), y: Number(ySelect.value),
         colour: colourSelect.value === 'passfail' ? 'passfail' : Number(colourSelect.value)};
@@ -217,7 +247,8 @@
   }
 
   function rowElement(row) {
-    const tr = el('tr', {'data-run': String(row[idCol])});
+    const id = row[idCol];
+    const tr = el('tr', {'data-run': String(id), id: 'run-' + id});
     if (!passed(row)) tr.className = 'failed';
     row.forEach((v, i) => {
       const td = document.createElement('td');
@@ -226,9 +257,16 @@
       if (i === statusCol) cls.push(passed(row) ? 'good' : 'bad');
       if (i === reasonCol) cls.push('reason');
       if (cls.length) td.className = cls.join(' ');
-      td.textContent = i === reasonCol || i === statusCol ? String(v) : fmt(v, 6);
+      if (i === idCol) {
+        td.appendChild(el('a', {href: '#run-' + id, class: 'run-link'}, String(v)));
+      } else {
+        td.textContent = i === reasonCol || i === statusCol ? String(v) : fmt(v, 6);
+      }
       tr.appendChild(td);
     });
+    const rerun = el('td', {class: 'rerun'});
+    rerun.appendChild(el('code', {}, rerunCommand(id)));
+    tr.appendChild(rerun);
     tr.rowData = row;
     return tr;
   }
@@ -256,6 +294,9 @@
       th.addEventListener('click', () => sortBy(i));
       head.appendChild(th);
     });
+    head.appendChild(el('th', {class: 'rerun', title: data.sweep.sweep_file ? 'run it alone'
+      : 'this folder was written before sweep.json named its sweep file: put in the sweep file'},
+    'rerun (from the folder the sweep ran in)'));
     thead.appendChild(head);
     table.appendChild(thead);
     table.appendChild(el('tbody'));
@@ -269,8 +310,25 @@
     markSort();
   }
 
+  // the row of run `id` shown (the filter and the page of rows lifted if need be), marked and
+  // scrolled to: the target of a click on its scatter point and of a `#run-N` address
+  function goToRun(id) {
+    const index = rows.findIndex((r) => r[idCol] === id);
+    if (index < 0) return false;
+    if (failedOnly.checked && passed(rows[index])) failedOnly.checked = false;
+    if (!showAll && order.indexOf(index) >= pageRows) showAll = true;
+    renderRows();
+    const tr = document.getElementById('run-' + id);
+    if (!tr) return false;
+    for (const old of document.querySelectorAll('#results-table tr.linked')) old.classList.remove('linked');
+    tr.classList.add('linked');
+    if (window.location.hash !== '#run-' + id) history.replaceState(null, '', '#run-' + id);
+    tr.scrollIntoView({block: 'center'});
+    return true;
+  }
+
   function markSort() {
-    for (const th of document.querySelectorAll('#results-table th')) {
+    for (const th of document.querySelectorAll('#results-table th[data-col]')) {
       const i = Number(th.getAttribute('data-col'));
       if (i === sortState.col) th.setAttribute('aria-sort', sortState.dir > 0 ? 'ascending' : 'descending');
       else th.removeAttribute('aria-sort');
@@ -339,6 +397,12 @@
       buildScatterControls();
       drawScatter();
       buildTable();
+      const target = /^#run-(\d+)$/.exec(window.location.hash);
+      if (target) goToRun(Number(target[1]));
+      window.addEventListener('hashchange', () => {
+        const m = /^#run-(\d+)$/.exec(window.location.hash);
+        if (m) goToRun(Number(m[1]));
+      });
     }
     window.omnisteerReport.renderMs = performance.now() - started;
     window.omnisteerReport.readyMs = performance.now();
@@ -347,7 +411,8 @@
   }
 
   window.omnisteerReport = {
-    data, kind: 'sweep', ready: false, setAxes, sortBy, axes: () => Object.assign({}, axes),
+    data, kind: 'sweep', ready: false, setAxes, sortBy, goToRun, rerunCommand,
+    axes: () => Object.assign({}, axes),
     scatter: () => (scatterDiv.data || []).map((t) => ({name: t.meta.group, runs: t.meta.runs,
       x: t.x.slice(), y: t.y.slice()})),
   };

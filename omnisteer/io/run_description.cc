@@ -49,7 +49,8 @@ nlohmann::json RunDescriptionToJson(const RunDescription& d) {
         {"base_wheel_speed_rads", v.motor.base_wheel_speed},
         {"max_wheel_speed_rads", v.motor.max_wheel_speed},
         {"regenerative", v.motor.regenerative}}},
-      {"brake_max_torque_nm", v.brake.max_torque}};
+      {"brake_max_torque_nm", v.brake.max_torque},
+      {"gravity_mps2", v.gravity}};
   const auto number = [](double x) {
     return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json();
   };
@@ -58,7 +59,8 @@ nlohmann::json RunDescriptionToJson(const RunDescription& d) {
     steering_torque = {{"min", d.steering_torque_min}, {"max", d.steering_torque_max}};
   }
   j["limits"] = {{"steering_torque_nm", steering_torque},
-                 {"lateral_acceleration_g", number(d.lateral_acceleration_limit_g)}};
+                 {"lateral_acceleration_g", number(d.lateral_acceleration_limit_g)},
+                 {"goal_tolerance_m", number(d.goal_tolerance_m)}};
   j["reference_file"] = d.reference != nullptr ? nlohmann::json("reference.csv") : nlohmann::json();
   const bool profile = d.speed_profile != nullptr && !d.speed_profile->samples.empty();
   if (profile) j["speed_profile_file"] = "speed_profile.csv";
@@ -135,6 +137,7 @@ RunDescription ClosedLoopRunDescription(const std::string& scenario,
   d.track = setup.spec.track ? &*setup.spec.track : nullptr;
   d.steering_torque_min = setup.spec.controller.steering.min_torque;
   d.steering_torque_max = setup.spec.controller.steering.max_torque;
+  if (!setup.spec.command) d.goal_tolerance_m = setup.spec.goal_tolerance;
   return d;
 }
 

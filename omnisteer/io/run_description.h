@@ -17,11 +17,13 @@
 ///                         T(Ω)·gear_ratio·η driving and T(Ω)·gear_ratio/η braking, T(Ω) the
 ///                         peak torque up to the base speed, peak·base/|Ω| above, 0 beyond the
 ///                         top speed: plant::MotorTorqueLimit),
-///                "brake_max_torque_nm"},
+///                "brake_max_torque_nm", "gravity_mps2"},
 ///    "limits": {"steering_torque_nm": {"min", "max"} | null (the steering controller's or the
 ///                                      servo's torque limit at the steering axis),
 ///               "lateral_acceleration_g": <g> | null (trajectory.lateral_acceleration_limit_g
-///                                                    of a closed-loop run)},
+///                                                    of a closed-loop run),
+///               "goal_tolerance_m": <m> | null (a closed-loop run's goal_tolerance: the goal
+///                                              is reached within it)},
 ///    "reference_file": "reference.csv" | null,
 ///    "speed_profile_file": "speed_profile.csv"  (only with `trajectory.speed_profile: fastest`),
 ///    "track": null | {"cones": [{"x_m", "y_m"}, …],
@@ -63,6 +65,8 @@ struct RunDescription {
   double steering_torque_max = std::numeric_limits<double>::quiet_NaN();
   /// the lateral-acceleration limit of the trajectory [g]; NaN: none (an open-loop run)
   double lateral_acceleration_limit_g = std::numeric_limits<double>::quiet_NaN();
+  /// the distance to the last user point within which the goal counts as reached [m]; NaN: none
+  double goal_tolerance_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The description of the closed-loop run of `setup` (named `scenario`): its vehicle, its

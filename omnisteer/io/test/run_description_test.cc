@@ -80,11 +80,13 @@ TEST(RunDescriptionTest, LimitsForTheReportAreWritten) {
   EXPECT_EQ(m["max_wheel_speed_rads"].get<double>(), 70.0);
   EXPECT_FALSE(m["regenerative"].get<bool>());
   EXPECT_EQ(j["vehicle"]["brake_max_torque_nm"].get<double>(), 321.0);
+  EXPECT_EQ(j["vehicle"]["gravity_mps2"].get<double>(), vehicle.gravity);
   EXPECT_EQ(j["vehicle"]["wheels"][0]["max_steer_rad"].get<double>(),
             vehicle.wheels[0].max_steer_angle);
   ASSERT_TRUE(j["limits"].is_object());
   EXPECT_TRUE(j["limits"]["steering_torque_nm"].is_null());
   EXPECT_TRUE(j["limits"]["lateral_acceleration_g"].is_null());
+  EXPECT_TRUE(j["limits"]["goal_tolerance_m"].is_null());
 
   d.steering_torque_min = -55.0;
   d.steering_torque_max = 58.0;
@@ -101,11 +103,13 @@ TEST(RunDescriptionTest, ClosedLoopDescriptionHasTheControllerTorqueLimits) {
   setup.vehicle = plant::ThesisRobotParams(LoadScenarioTyre("", "."));
   setup.spec.controller.steering.min_torque = -42.0;
   setup.spec.controller.steering.max_torque = 44.0;
+  setup.spec.goal_tolerance = 0.25;
   const RunDescription d = ClosedLoopRunDescription("s", setup);
   EXPECT_EQ(d.steering_torque_min, -42.0);
   EXPECT_EQ(d.steering_torque_max, 44.0);
   const nlohmann::json j = RunDescriptionToJson(d);
   EXPECT_EQ(j["limits"]["steering_torque_nm"]["max"].get<double>(), 44.0);
+  EXPECT_EQ(j["limits"]["goal_tolerance_m"].get<double>(), 0.25);
 }
 
 // every row, with its numbers read back exactly (ReferenceTableCsv) or to 9 significant
