@@ -445,6 +445,9 @@
     if (regenerating && !m.regenerative) return 0;
     return motor * m.gear_ratio * (regenerating ? 1 / m.gear_efficiency : m.gear_efficiency);
   }
+  // a pair of limits as text: ±a when symmetric
+  const pairText = (lo, hi, unit) => (Math.abs(lo + hi) <= 1e-9 * Math.abs(hi)
+    ? '±' + fmt(hi, 4) + unit : fmt(lo, 4) + unit + ' / ' + fmt(hi, 4) + unit);
   function limitTraces(kind, run, r, wheels, scale) {
     const d = run.description || {};
     const limits = d.limits || {};
@@ -456,8 +459,8 @@
     const out = [];
     if (kind === 'steer_torque' && limits.steering_torque_nm) {
       const {min, max} = limits.steering_torque_nm;
-      out.push(Object.assign(limitLine(t, [max, min]), {name: tag + 'steering torque limit (' +
-        fmt(min) + ' / ' + fmt(max) + ' N m)', line: line(1.3, 'longdash'),
+      out.push(Object.assign(limitLine(t, [max, min]), {name: tag + 'steering torque limit ' +
+        pairText(min, max, ' N m'), line: line(1.3, 'longdash'),
       meta: {limit: 'steer_torque', run: r, values: [min, max]}}));
     }
     if (kind === 'lateral' && typeof limits.lateral_acceleration_g === 'number') {
@@ -476,8 +479,8 @@
         if (!pairs.has(key)) pairs.set(key, [w.min_steer_rad * scale, w.max_steer_rad * scale]);
       }
       for (const [lo, hi] of pairs.values()) {
-        out.push(Object.assign(limitLine(t, [hi, lo]), {name: tag + 'steering stops (' + fmt(lo, 4) +
-          '° / ' + fmt(hi, 4) + '°)', line: line(1.3, 'longdash'),
+        out.push(Object.assign(limitLine(t, [hi, lo]), {name: tag + 'steering stops ' +
+          pairText(lo, hi, '°'), line: line(1.3, 'longdash'),
         meta: {limit: 'steer_stops', run: r, values: [lo, hi]}}));
       }
     }
@@ -578,12 +581,12 @@
     const keys = wheelKeys.slice();
     if (quantityKeys.size > 1 || limitList.some(([, lt]) => lt.meta.limit === 'motor')) {
       for (const [quantity, dash] of quantityKeys) {
-        keys.push(keyTrace(quantity + ' (' + dashWords[dash] + ')', '#555555', dash, 'quantity-' +
+        keys.push(keyTrace(quantity + ', ' + dashWords[dash], '#555555', dash, 'quantity-' +
           quantity, {legend: 'quantity', dash}));
       }
     }
     if (limitList.some(([, lt]) => lt.meta.limit === 'motor')) {
-      keys.push(keyTrace('motor torque–speed limit T(Ω)·gear·η, ·gear/η braking (dash-dot)',
+      keys.push(keyTrace('motor torque–speed limit T(Ω)·gear·η, ·gear/η braking, dash-dot',
         '#555555', 'dashdot', 'quantity-motor-limit', {legend: 'quantity', dash: 'dashdot'}));
     }
     const dataTraces = traces.splice(0, traces.length);

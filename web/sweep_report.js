@@ -184,8 +184,8 @@
     if (pngFigure) layout.legend = {orientation: 'v', x: 1.02, y: 1, font: {size: 12}};
     Plotly.newPlot(scatterDiv, traces, layout, {displaylogo: false, responsive: !pngFigure,
       staticPlot: !!pngFigure, toImageButtonOptions: {format: 'png', scale: 2}});
-    if (!pngFigure && !scatterDiv.clickBound) {
-      scatterDiv.clickBound = true;
+    // (Plotly.newPlot drops the listeners of the plot it replaces: bound again each time)
+    if (!pngFigure) {
       scatterDiv.on('plotly_click', (ev) => {
         const point = ev && ev.points && ev.points[0];
         if (point && point.customdata !== undefined) goToRun(point.customdata);

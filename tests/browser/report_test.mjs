@@ -11,11 +11,18 @@
 // has both; a design-study run gets its own figure set; a 60 s run at 1 kHz is thinned for
 // display to the announced lengths; a run with the fastest speed profile has its figure (given,
 // fastest coloured by the binding limit with one legend entry per limit, max-velocity curve, the
-// times), a run on the given speeds has none; --png writes valid PNG images; bad or missing
+// times), a run on the given speeds has none; the limits from run.json drawn where they apply
+// (±60 N m on the steering torques, the motor's torque–speed envelope per wheel over its speed
+// on the drive torques, ±0.5 g on a_y, the ±135° stops on every steering panel, the cone lines
+// on the path), the verdict's thresholds beside the values, four distinct wheel colours the same
+// in every figure, one dash per quantity with legend keys saying each once, each overlaid run its
+// own colours; --png writes valid PNG images; bad or missing
 // files fail with exit 2 and a message naming the file. The report of a sweep results folder (a small real sweep):
 // no console error, one table row per row of results.csv with the failed runs marked, the scatter
-// plot's points are the runs with numbers on both axes, the x drop-down changes what is plotted,
-// a click on a column sorts the table, its --png writes scatter.png; a sweep folder mixed with a
+// plot's points are the runs with numbers on both axes, coloured by the other varied key, a
+// click on a point shows its row (#run-N), every row has its anchor and its rerun command (whose
+// export works), the page opened at #run-N shows that row, the x drop-down changes what is
+// plotted, a click on a column sorts the table, its --png writes scatter.png; a sweep folder mixed with a
 // run folder is exit 2. Load times are printed, not asserted.
 
 import {execFileSync, spawnSync} from 'node:child_process';
@@ -198,7 +205,7 @@ const browser = await playwright.chromium.launch({
     '--disable-background-networking', '--disable-component-update', '--disable-sync'],
 });
 
-async function openReport(file) {
+async function openReport(file, hash = '') {
   const page = await browser.newPage({viewport: {width: 1400, height: 900}});
   const problems = [];
   page.on('console', (m) => { if (m.type() === 'error') problems.push('console: ' + m.text()); });
@@ -209,7 +216,7 @@ async function openReport(file) {
     }
   });
   const started = Date.now();
-  await page.goto(pathToFileURL(file).href + '', {waitUntil: 'load'});
+  await page.goto(pathToFileURL(file).href + hash, {waitUntil: 'load'});
   await page.waitForFunction(() => window.omnisteerReport && window.omnisteerReport.ready,
     null, {timeout: 60000});
   const loadMs = Date.now() - started;
@@ -268,6 +275,36 @@ async function checkFigures(page, expected, label) {
     }
   }
   return info;
+}
+
+// what a figure draws besides its channels: the limits (meta.limit), the legend's keys
+// (meta.legend) and, per wheel channel, the colour and dash of its line
+async function figureLines(page, id) {
+  return page.evaluate((fid) => {
+    const div = document.getElementById('fig-' + fid);
+    return div ? div.data.map((t) => ({name: t.name, meta: t.meta || {}, colour: t.line && t.line.color,
+      dash: t.line && t.line.dash, yaxis: t.yaxis || 'y', showlegend: t.showlegend !== false,
+      x: t.x, y: t.y})) : [];
+  }, id);
+}
+const limitsOf = (lines, kind) => lines.filter((l) => l.meta.limit === kind);
+// the horizontal lines of a limit trace: its distinct y values
+const levels = (l) => [...new Set(l.y.filter((v) => v !== null))].sort((a, b) => a - b);
+const wheelNames = ['fl', 'fr', 'rl', 'rr'];
+// the colour of each wheel's trace of `channel` ({w} for the wheel) in `lines`
+function wheelColours(lines, channel, run = 0) {
+  return wheelNames.map((w) => {
+    const l = lines.find((x) => x.meta.channel === channel.replace('{w}', w) && x.meta.run === run);
+    return l ? l.colour : null;
+  });
+}
+const distinct = (list) => list.every((c) => c) && new Set(list).size === list.length;
+// the largest torque at the wheel of the motor of run.json at wheel rate w (plant::MotorTorqueLimit)
+function motorLimitAt(m, w, regenerating) {
+  const a = Math.abs(w);
+  const t = a <= m.base_wheel_speed_rads ? m.peak_torque_nm
+    : a <= m.max_wheel_speed_rads ? m.peak_torque_nm * m.base_wheel_speed_rads / a : 0;
+  return t * m.gear_ratio * (regenerating ? 1 / m.gear_efficiency : m.gear_efficiency);
 }
 
 const closedFigures = ['path', 'deviation', 'speed', 'body_angle', 'steering', 'wheel_speed',
@@ -333,6 +370,105 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
       Math.abs(c - t) < 1e-9), 'every time plot has its cursor at t: ' + JSON.stringify(got.cursors));
     check(got.readout === 't = ' + t.toFixed(3) + ' s', 'time readout: ' + got.readout);
   }
+  // ---- limits drawn where they apply, from run.json
+  const limits = description.limits;
+  check(limits && limits.steering_torque_nm && limits.steering_torque_nm.max === 60 &&
+    limits.steering_torque_nm.min === -60 && limits.lateral_acceleration_g === 0.5,
+  'run.json holds the steering torque limits and the lateral limit: ' + JSON.stringify(limits));
+  const torques = await figureLines(page, 'torques');
+  const steerLimit = limitsOf(torques, 'steer_torque');
+  check(steerLimit.length === 1 && steerLimit[0].yaxis === 'y' &&
+    JSON.stringify(levels(steerLimit[0])) === JSON.stringify([-60, 60]),
+  'the steering-torque panel draws ±60 N m: ' + JSON.stringify(steerLimit.map(levels)));
+  const motor = limitsOf(torques, 'motor');
+  check(motor.length === 4 && motor.every((l) => l.yaxis === 'y2') &&
+    JSON.stringify(motor.map((l) => l.meta.wheel)) === JSON.stringify(wheelNames),
+  'the drive-torque panel draws the motor limit of each wheel: ' + motor.map((l) => l.meta.wheel));
+  {
+    // the envelope over the wheel's speed at each row: T(Ω)·gear·η driving, ·gear/η braking
+    const m = description.vehicle.motor;
+    let worst = 0;
+    motor.forEach((l, k) => {
+      const omega = col('omega_' + wheelNames[k]);
+      const n = csv.rows.length;
+      check(l.x.length === 2 * n + 1 && l.x[n] === null, 'the motor limit ' + wheelNames[k] +
+        ' has an upper and a lower line over every row');
+      for (let i = 0; i < n; ++i) {
+        const w = csv.rows[i][omega];
+        worst = Math.max(worst, Math.abs(l.y[i] - motorLimitAt(m, w, w < -1e-6)),
+          Math.abs(l.y[n + 1 + i] + motorLimitAt(m, w, w > 1e-6)));
+      }
+    });
+    check(motor.length === 4 && worst < 1e-3 * m.peak_torque_nm * m.gear_ratio,
+      'the motor limit follows the torque–speed envelope at each wheel speed (worst ' + worst + ' N m)');
+    // at the start every wheel turns forwards below the base speed: the peak, · gear · η
+    // driving, · gear / η braking
+    const n = csv.rows.length;
+    check(csv.rows[0][col('omega_fl')] > 1 && csv.rows[0][col('omega_fl')] < m.base_wheel_speed_rads &&
+      motor.length === 4 &&
+      Math.abs(motor[0].y[0] - m.peak_torque_nm * m.gear_ratio * m.gear_efficiency) < 1e-9 &&
+      Math.abs(motor[0].y[n + 1] + m.peak_torque_nm * m.gear_ratio / m.gear_efficiency) < 1e-9,
+    'below the base speed the limit is the peak torque · gear · η (driving), / η (braking): ' +
+      (motor[0] && [motor[0].y[0], motor[0].y[n + 1]]));
+  }
+  const lateral = limitsOf(await figureLines(page, 'accelerations'), 'lateral');
+  const g = description.vehicle.gravity_mps2;
+  check(lateral.length === 1 && lateral[0].yaxis === 'y2' && levels(lateral[0]).length === 2 &&
+    Math.abs(levels(lateral[0])[1] - 0.5 * g) < 1e-12 && Math.abs(levels(lateral[0])[0] + 0.5 * g) < 1e-12,
+  'the a_y panel draws ±0.5 g: ' + JSON.stringify(lateral.map(levels)));
+  const steering = await figureLines(page, 'steering');
+  const stops = limitsOf(steering, 'steer_stops');
+  check(stops.length === 4 && JSON.stringify(stops.map((l) => l.yaxis)) ===
+    JSON.stringify(['y', 'y2', 'y3', 'y4']) && stops.every((l) =>
+    JSON.stringify(levels(l).map((v) => Math.round(v * 1e9) / 1e9)) === '[-135,135]'),
+  'every wheel\'s steering panel draws its stops at ±135°: ' + JSON.stringify(stops.map(levels)));
+  const pathLines = await page.evaluate(() => document.getElementById('fig-path').data
+    .filter((t) => t.meta && t.meta.limit === 'cones').map((t) => t.x.filter((v) => v !== null).length));
+  check(pathLines.length === 1 && pathLines[0] === 4 * description.track.lanes.length,
+    'the path draws the cone lines of every lane: ' + JSON.stringify(pathLines));
+
+  // ---- one colour per wheel, the same in every figure; one dash per quantity
+  const steerColours = wheelColours(torques, 'steer_torque_{w}');
+  check(distinct(steerColours), 'the four wheels\' steering torques have four colours: ' + steerColours);
+  check(JSON.stringify(wheelColours(torques, 'drive_restoring_{w}')) === JSON.stringify(steerColours) &&
+    JSON.stringify(wheelColours(steering, 'delta_{w}')) === JSON.stringify(steerColours) &&
+    JSON.stringify(wheelColours(steering, 'delta_target_{w}')) === JSON.stringify(steerColours) &&
+    JSON.stringify(wheelColours(await figureLines(page, 'wheel_loads'), 'fz_{w}')) ===
+      JSON.stringify(steerColours),
+  'a wheel has its colour in every figure');
+  const dashOf = (lines, channel) => [...new Set(lines.filter((l) => wheelNames.some((w) =>
+    l.meta.channel === channel.replace('{w}', w))).map((l) => l.dash))];
+  check(JSON.stringify(dashOf(torques, 'steer_torque_{w}')) === '["solid"]' &&
+    JSON.stringify(dashOf(torques, 'steer_restoring_{w}')) === '["dot"]' &&
+    JSON.stringify(dashOf(steering, 'delta_target_{w}')) === '["dash"]',
+  'measured solid, estimates dotted, targets dashed');
+  const keys = torques.filter((l) => l.meta.legend);
+  check(JSON.stringify(keys.filter((l) => l.meta.legend === 'wheel').map((l) => l.name)) ===
+    JSON.stringify(wheelNames) && keys.filter((l) => l.meta.legend === 'wheel').every((l, i) =>
+    l.colour === steerColours[i]), 'the legend names each wheel once in its colour: ' +
+    keys.map((l) => l.name));
+  check(keys.some((l) => l.meta.legend === 'quantity' && l.dash === 'dot') &&
+    keys.some((l) => l.meta.legend === 'quantity' && l.dash === 'dashdot'),
+  'the legend says once what a dash stands for');
+  check(torques.filter((l) => wheelNames.some((w) => l.meta.channel === 'steer_torque_' + w))
+    .every((l) => !l.showlegend), 'the wheel traces leave the legend to the keys');
+
+  // ---- the verdict: each metric's threshold beside its value
+  const threshold = (key) => page.evaluate((k) => {
+    const td = document.querySelector('#verdict-table tr[data-key="' + k + '"] td[data-threshold]');
+    return td ? {threshold: td.getAttribute('data-threshold'), text: td.textContent} : null;
+  }, key);
+  const st = await threshold('max_abs_steering_torque_nm');
+  check(st && /≤ 60\b/.test(st.threshold) && st.text.includes(st.threshold),
+    'the steering torque shows its limit beside the value: ' + JSON.stringify(st));
+  const la = await threshold('max_lateral_acceleration_g');
+  check(la && /≤ 0\.5\b/.test(la.threshold), 'the lateral acceleration shows 0.5 g: ' + JSON.stringify(la));
+  const dt = await threshold('max_abs_drive_torque_nm');
+  check(dt && dt.threshold.includes(String(+(20 * 7 * 0.95).toPrecision(4))),
+    'the drive torque shows the motor peak at the wheel: ' + JSON.stringify(dt));
+  const ch = await threshold('cones_hit');
+  check(ch && ch.threshold === '= 0', 'cones hit shows = 0: ' + JSON.stringify(ch));
+
   // play moves time forward, pause stops it
   await page.selectOption('#play-speed', '0.25');
   await page.evaluate(() => window.omnisteerReport.setTime(2));
@@ -449,6 +585,16 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
   const runsInSpeed = await page.evaluate(() => [...new Set(document.getElementById('fig-speed')
     .data.map((t) => t.meta.run))]);
   check(runsInSpeed.length === 2, 'the overlay draws both runs on a time plot');
+  const slip = await figureLines(page, 'slip');
+  const hue0 = wheelColours(slip, 'kappa_{w}', 0), hue1 = wheelColours(slip, 'kappa_{w}', 1);
+  check(distinct(hue0) && distinct(hue1) && hue0.every((c) => !hue1.includes(c)),
+    'overlaid runs: each its own colours, the wheels distinct within: ' + hue0 + ' / ' + hue1);
+  const robots = await page.evaluate(() => document.getElementById('fig-path').data
+    .filter((t) => t.meta && (t.meta.robot === 'outline' || t.meta.channel === 'path' ||
+      t.meta.channel === 'robot')).map((t) => ({run: t.meta.run, colour: t.line.color})));
+  const runColours = (r) => new Set(robots.filter((x) => x.run === r).map((x) => x.colour));
+  check([...runColours(0)].every((c) => !runColours(1).has(c)) && runColours(0).size > 0,
+    'overlaid runs draw their path and robot in their own colours: ' + JSON.stringify(robots));
   check(problems.length === 0, 'overlay: no console errors: ' + problems.join('; '));
   await page.close();
 }
@@ -457,6 +603,16 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
 {
   const {page, problems} = await openReport(path.join(design, 'report.html'));
   await checkFigures(page, openFigures, 'design study');
+  const torque = await figureLines(page, 'steering_torque');
+  const servo = limitsOf(torque, 'steer_torque');
+  check(servo.length === 1 && servo[0].yaxis === 'y2' && JSON.stringify(levels(servo[0])) === '[-60,60]',
+    'design study: the servo\'s ±60 N m on the steering torque: ' + JSON.stringify(servo.map(levels)));
+  check(limitsOf(torque, 'steer_stops').length === 1 && limitsOf(torque, 'steer_stops')[0].yaxis === 'y',
+    'design study: the steering stops on the steering angle');
+  check(limitsOf(await figureLines(page, 'drive_torque'), 'motor').length === 4,
+    'design study: the motor limit of each wheel on the drive torque');
+  check(limitsOf(await figureLines(page, 'accelerations'), 'lateral').length === 0,
+    'design study: no lateral limit (an open-loop run has no trajectory)');
   check(problems.length === 0, 'design study: no console errors: ' + problems.join('; '));
   await page.close();
 }
@@ -487,8 +643,28 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
   const isNumber = (v) => v !== '' && Number.isFinite(Number(v));
   check(await page.locator('#results-table tbody tr').count() === csv.rows.length,
     'the table has one row per row of results.csv (' + csv.rows.length + ')');
-  check(await page.locator('#results-table thead th').count() === csv.header.length,
-    'the table has every column of results.csv');
+  check(await page.locator('#results-table thead th').count() === csv.header.length + 1,
+    'the table has every column of results.csv and the rerun command');
+  // every row: its anchor and the command that reruns it, the sweep file from sweep.json
+  const manifest = JSON.parse(fs.readFileSync(path.join(sweepDir, 'sweep.json'), 'utf8'));
+  check(manifest.sweep_file === 'tests/integration/sweeps/small.yaml',
+    'sweep.json names the sweep file: ' + manifest.sweep_file);
+  const commands = await page.evaluate(() => [...document.querySelectorAll('#results-table tbody tr')]
+    .map((tr) => ({id: tr.id, run: tr.getAttribute('data-run'),
+      href: (tr.querySelector('a.run-link') || {}).getAttribute?.('href'),
+      command: (tr.querySelector('td.rerun code') || {}).textContent})));
+  check(commands.length === csv.rows.length && commands.every((c) => c.id === 'run-' + c.run &&
+    c.href === '#run-' + c.run && c.command === 'omnisteer sweep tests/integration/sweeps/small.yaml' +
+    ' --export ' + c.run + ' > run_' + c.run + '.yaml && omnisteer run run_' + c.run + '.yaml'),
+  'every row has its anchor and its rerun command: ' + JSON.stringify(commands[0]));
+  {
+    // the command's export works from where the sweep ran and prints that run
+    const c = commands[4];
+    const m = /^omnisteer (sweep \S+ --export \d+) > /.exec(c.command);
+    const r = m ? spawnSync(cli, m[1].split(' '), {cwd: root, encoding: 'utf8'}) : {status: -1};
+    check(r.status === 0 && new RegExp('^# run ' + c.run + ' of the sweep').test(r.stdout),
+      'the rerun command exports run ' + c.run + ': ' + (r.stderr || '').slice(0, 200));
+  }
   const failedRows = csv.rows.filter((r) => r[col('status')] !== 'passed').length;
   check(failedRows === 3 && await page.locator('#results-table tr.failed').count() === failedRows,
     'the failed runs are marked (' + failedRows + ')');
@@ -536,6 +712,36 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
   const height = await page.evaluate(() =>
     document.getElementById('fig-scatter').getBoundingClientRect().height);
   check(height > 400, 'the redrawn scatter keeps its height (' + height + ' px)');
+  // the third varied key is the default colour; a click on a point goes to its row
+  {
+    check(axes.colour === columns.indexOf('vehicle.mass'),
+      'the scatter is coloured by the other varied key by default: ' + axes.colour);
+    const colours = await page.evaluate(() => document.getElementById('fig-scatter').data
+      .map((t) => t.marker.color));
+    check(colours.some((c) => Array.isArray(c) && new Set(c).size > 1),
+      'the points carry the colour of their mass: ' + JSON.stringify(colours));
+    const target = await page.evaluate(() => {
+      const div = document.getElementById('fig-scatter');
+      div.scrollIntoView({block: 'center'});
+      const points = div.querySelectorAll('.scatterlayer .trace')[0].querySelectorAll('.point');
+      const box = points[points.length - 1].getBoundingClientRect();
+      return {x: box.left + box.width / 2, y: box.top + box.height / 2,
+        run: div.data[0].customdata[points.length - 1]};
+    });
+    // plotly clicks the point it hovers: the pointer first rests on it
+    await page.mouse.move(target.x, target.y);
+    await page.waitForTimeout(200);
+    await page.mouse.click(target.x, target.y);
+    await page.waitForTimeout(200);
+    const after = await page.evaluate((id) => {
+      const tr = document.getElementById('run-' + id);
+      const r = tr ? tr.getBoundingClientRect() : null;
+      return {hash: window.location.hash, linked: tr ? tr.classList.contains('linked') : false,
+        visible: r ? r.top >= 0 && r.bottom <= window.innerHeight + 1 : false};
+    }, target.run);
+    check(after.hash === '#run-' + target.run && after.linked && after.visible,
+      'a click on the point of run ' + target.run + ' shows its row: ' + JSON.stringify(after));
+  }
   await page.selectOption('#colour-select', String(columns.indexOf('trajectory.speed_kmh')));
   await page.waitForTimeout(100);
   await scatterCheck('vehicle.mass', 'max_abs_cross_track_error_m', 'coloured by speed');
@@ -551,6 +757,20 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
   const down = await order();
   check(down.every((v, i) => i === 0 || v <= down[i - 1]), 'a second click sorts descending: ' + down);
   check(problems.length === 0, 'sweep report: no console errors or requests: ' + problems.join('; '));
+  await page.close();
+}
+// ---- a sweep report opened at a row's address: the row shown and marked, even behind the filter
+{
+  const {page, problems} = await openReport(path.join(sweepDir, 'sweep_report.html'), '#run-7');
+  const got = await page.evaluate(() => {
+    const tr = document.getElementById('run-7');
+    const r = tr ? tr.getBoundingClientRect() : null;
+    return {linked: tr ? tr.classList.contains('linked') : false,
+      visible: r ? r.top >= 0 && r.bottom <= window.innerHeight + 1 : false};
+  });
+  check(got.linked && got.visible, 'sweep_report.html#run-7 shows the row of run 7: ' +
+    JSON.stringify(got));
+  check(problems.length === 0, 'sweep report at #run-7: no console errors: ' + problems.join('; '));
   await page.close();
 }
 await browser.close();

@@ -57,6 +57,12 @@ TEST(ReportCliTest, RunWritesWhatTheReportDraws) {
   EXPECT_EQ(run["kind"], "closed_loop");
   EXPECT_EQ(run["vehicle"]["wheels"].size(), 4u);
   EXPECT_EQ(run["track"]["cones"].size(), 30u);  // ISO 3888-2 with the defaults
+  // the limits the report draws: the controller's ±60 N m, the trajectory's 0.5 g, the motor
+  EXPECT_EQ(run["limits"]["steering_torque_nm"]["max"], 60.0);
+  EXPECT_EQ(run["limits"]["steering_torque_nm"]["min"], -60.0);
+  EXPECT_EQ(run["limits"]["lateral_acceleration_g"], 0.5);
+  EXPECT_EQ(run["vehicle"]["motor"]["peak_torque_nm"], 20.0);
+  EXPECT_EQ(run["vehicle"]["motor"]["gear_ratio"], 7.0);
   const std::string reference = ReadText(dir / "reference.csv");
   EXPECT_EQ(reference.rfind("x,y,s,beta,v,t,tx,ty,curvature,cx,cy,a,user_point\n", 0), 0u);
 }
@@ -439,6 +445,8 @@ TEST(ReportCliTest, ASweepFolderGivesASweepReportOfEveryRow) {
   EXPECT_EQ(data["sweep"]["failed"], 3);
   EXPECT_EQ(data["sweep"]["by_status"], (nlohmann::json{{"bad_variant", 3}, {"passed", 9}}));
   EXPECT_EQ(data["sweep"]["varied"], (nlohmann::json{"trajectory.speed_kmh", "vehicle.mass"}));
+  // the sweep file as given, for the rerun commands
+  EXPECT_EQ(data["sweep"]["sweep_file"], "tests/integration/sweeps/small.yaml");
   ASSERT_EQ(data["rows"].size(), DataLines(dir / "results.csv"));
   const nlohmann::json manifest = nlohmann::json::parse(ReadText(dir / "sweep.json"));
   ASSERT_EQ(data["columns"].size(), manifest["header"].size());
