@@ -489,9 +489,15 @@
         const omega = run.channelMap.get('omega_' + w);
         if (!omega) continue;
         const wi = run.wheelNames.indexOf(w);
-        // positive torque regenerates when the wheel turns backwards, negative when forwards
-        const up = omega.y.map((o) => (o === null ? null : motorLimit(v.motor, o, o < -1e-6)));
-        const down = omega.y.map((o) => (o === null ? null : -motorLimit(v.motor, o, o > 1e-6)));
+        // positive torque regenerates when the wheel turns backwards, negative when forwards;
+        // beyond the top speed the motor gives nothing, but the line holds the value at the top
+        // speed (a wheel held at its top speed dithers across it: a drop to zero and back at
+        // every sample would hide the limit the torque runs along)
+        const top = v.motor.max_wheel_speed_rads;
+        const held = (o) => Math.max(-top, Math.min(top, o));
+        const up = omega.y.map((o) => (o === null ? null : motorLimit(v.motor, held(o), o < -1e-6)));
+        const down = omega.y.map((o) => (o === null ? null
+          : -motorLimit(v.motor, held(o), o > 1e-6)));
         out.push({x: t.concat([null], t), y: up.concat([null], down),
           name: tag + 'motor limit ' + w, showlegend: false, legendgroup: 'wheel-' + r + '-' + w,
           line: line(1, 'dashdot', wheelColour(r, wi)), opacity: 0.75,
@@ -698,7 +704,8 @@
         '. One colour per wheel' + (multi ? ' (each run its own hue)' : '') +
         '; solid: measured, dashed: targets, dotted: estimates or references; limits from ' +
         'run.json in long dashes (the motor\'s torque–speed limit dash-dot, per wheel over its ' +
-        'speed).'));
+        'speed; beyond the top speed, where the motor gives nothing, it holds the top speed\'s ' +
+        'value).'));
     }
     if (!pngFigure) layout.shapes.push(cursorShape(currentTime));
     Plotly.newPlot(div, traces, layout, plotConfig());

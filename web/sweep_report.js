@@ -181,7 +181,12 @@
       font: {family: 'system-ui, DejaVu Sans, sans-serif', size: 12},
       plot_bgcolor: '#ffffff', paper_bgcolor: '#ffffff',
     };
-    if (pngFigure) layout.legend = {orientation: 'v', x: 1.02, y: 1, font: {size: 12}};
+    // in the image the legend goes under the plot (a colour scale takes the right-hand side)
+    if (pngFigure) {
+      layout.margin.b = 96;
+      layout.legend = {orientation: 'h', x: 0, y: -48 / (pngHeight - 48 - 96), yanchor: 'top',
+        font: {size: 12}};
+    }
     Plotly.newPlot(scatterDiv, traces, layout, {displaylogo: false, responsive: !pngFigure,
       staticPlot: !!pngFigure, toImageButtonOptions: {format: 'png', scale: 2}});
     // (Plotly.newPlot drops the listeners of the plot it replaces: bound again each time)

@@ -395,8 +395,10 @@ const openFigures = ['path', 'speed', 'wheel_loads', 'slip', 'accelerations', 's
         ' has an upper and a lower line over every row');
       for (let i = 0; i < n; ++i) {
         const w = csv.rows[i][omega];
-        worst = Math.max(worst, Math.abs(l.y[i] - motorLimitAt(m, w, w < -1e-6)),
-          Math.abs(l.y[n + 1 + i] + motorLimitAt(m, w, w > 1e-6)));
+        // beyond the top speed the line holds the top speed's value
+        const held = Math.max(-m.max_wheel_speed_rads, Math.min(m.max_wheel_speed_rads, w));
+        worst = Math.max(worst, Math.abs(l.y[i] - motorLimitAt(m, held, w < -1e-6)),
+          Math.abs(l.y[n + 1 + i] + motorLimitAt(m, held, w > 1e-6)));
       }
     });
     check(motor.length === 4 && worst < 1e-3 * m.peak_torque_nm * m.gear_ratio,
