@@ -210,10 +210,12 @@ void PutRun(std::string* out, const RunFolder& run, const ReportOptions& o) {
     const std::pair<const char*, const std::vector<double>*> columns[] = {
         {"s", &sp.s},         {"v", &sp.v}, {"v_given", &sp.v_given},
         {"v_max", &sp.v_max}, {"a", &sp.a}, {"t", &sp.t}};
-    for (const auto& [name, values] : columns) {
+    for (const auto& column : columns) {
+      const char* name = column.first;
+      const std::vector<double>& values = *column.second;
       *out += ",\"" + std::string(name) + "\":";
       PutPicked(
-          out, keep, [&](std::size_t r) { return (*values)[r]; }, name[0] == 's' ? 8 : 6);
+          out, keep, [&](std::size_t r) { return values[r]; }, name[0] == 's' ? 8 : 6);
     }
     *out += ",\"limit\":[";
     for (std::size_t i = 0; i < keep.size(); ++i) {
