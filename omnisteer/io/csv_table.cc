@@ -205,4 +205,74 @@ CsvTable ParseCsvTable(std::string_view text, const std::string& file,
 }
 
 
+std::vector<std::vector<std::string>> ParseCsvRows(std::string_view text, const std::string& file,
+                                                   std::vector<int>* lines) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> row;
+  std::string cell;
+  int line = 1;
+  int row_line = 1;
+  bool quoted = false;
+  bool after_quote = false;  // a quoted cell has closed: only `,` or the end of line may follow
+  bool any = false;          // the current row has some text
+  auto end_row = [&] {
+    if (any || !row.empty()) {
+      row.push_back(std::move(cell));
+      rows.push_back(std::move(row));
+      if (lines != nullptr) lines->push_back(row_line);
+    }
+    row.clear();
+    cell.clear();
+    any = false;
+    after_quote = false;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"') {
+        if (i + 1 < text.size() && text[i + 1] == '"') {
+          cell += '"';
+          ++i;
+        } else {
+          quoted = false;
+          after_quote = true;
+        }
+      } else {
+        if (c == '\n') ++line;
+        cell += c;
+      }
+      continue;
+    }
+    if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') continue;
+    if (c == '\n' || c == '\r') {
+      end_row();
+      ++line;
+      row_line = line;
+      continue;
+    }
+    if (c == ',') {
+      row.push_back(std::move(cell));
+      cell.clear();
+      any = true;
+      after_quote = false;
+      continue;
+    }
+    if (after_quote) {
+      Fail(file, line, 0,
+           std::string("text after the closing quote of a cell ('") + c +
+               "'), expected ',' or the end of the line");
+    }
+    if (c == '"' && cell.empty()) {
+      quoted = true;
+      any = true;
+      continue;
+    }
+    cell += c;
+    any = true;
+  }
+  if (quoted) Fail(file, row_line, 0, "a quoted cell is not closed before the end of the file");
+  end_row();
+  return rows;
+}
+
 }  // namespace omnisteer::io

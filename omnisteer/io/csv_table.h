@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// The one reader of the project's CSV tables (timeseries.csv, reference.csv,
-/// speed_profile.csv): a header of `name[unit]` cells, then rows of numbers. Every defect is an
+/// The readers of the project's CSV tables: ParseCsvTable for the tables of numbers
+/// (timeseries.csv, reference.csv, speed_profile.csv: a header of `name[unit]` cells, then rows
+/// of numbers) and ParseCsvRows for text cells (results.csv, RFC 4180). Every defect is an
 /// InputError naming the file, the 1-based line and column, what was found and what was
 /// expected.
 
@@ -52,5 +53,12 @@ struct CsvTableOptions {
 [[nodiscard]] CsvTable ParseCsvTable(std::string_view text, const std::string& file,
                                      const CsvTableOptions& options,
                                      std::size_t* cut_row = nullptr);
+
+/// Splits CSV text into rows of text cells (RFC 4180: quoted cells may hold commas, doubled
+/// quotes and line breaks); a blank line is skipped. `file` names the text in messages (an
+/// unterminated quote, text after a closing quote). `lines`, when given, receives each row's
+/// 1-based line.
+[[nodiscard]] std::vector<std::vector<std::string>> ParseCsvRows(
+    std::string_view text, const std::string& file, std::vector<int>* lines = nullptr);
 
 }  // namespace omnisteer::io

@@ -23,6 +23,8 @@
 #include <string_view>
 #include <vector>
 
+#include "omnisteer/io/csv_table.h"
+
 namespace omnisteer::report {
 
 /// The column index that stands for "no such column".
@@ -63,12 +65,8 @@ struct SweepFolder {
 /// convention (`vehicle.mass`: kg); empty otherwise.
 [[nodiscard]] std::string SweepColumnUnit(std::string_view name);
 
-/// Splits CSV text (RFC 4180: quoted cells may hold commas, doubled quotes and line breaks) into
-/// rows of cells; a blank line is skipped. `file` names the text in messages (an unterminated
-/// quote, text after a closing quote). `lines`, when given, receives each row's 1-based line.
-[[nodiscard]] std::vector<std::vector<std::string>> ParseCsvRows(std::string_view text,
-                                                                 const std::string& file,
-                                                                 std::vector<int>* lines = nullptr);
+/// The RFC 4180 row reader of results.csv (io/csv_table.h).
+using io::ParseCsvRows;
 
 /// Reads the sweep folder `dir`; throws InputError (see the file comment).
 [[nodiscard]] SweepFolder ReadSweepFolder(const std::filesystem::path& dir);
