@@ -312,22 +312,6 @@ RunResult Run(const py::object& scenario, const py::object& set, const py::objec
 // ---------------------------------------------------------------------------------------------
 // omnisteer.Vehicle
 
-/// The output of a state before any step (the closed loop's first measurement).
-plant::VehicleOutput OutputOfState(const plant::VehicleParams& vehicle,
-                                   const plant::VehicleState& s) {
-  plant::VehicleOutput out;
-  const Eigen::Vector3d x_W = s.orientation_WB * Eigen::Vector3d::UnitX();
-  out.pose = Pose2{s.position_W.x(), s.position_W.y(), std::atan2(x_W.y(), x_W.x())};
-  out.twist_B = Twist2{s.velocity_B.x(), s.velocity_B.y(), s.angular_velocity_B.z()};
-  out.speed = std::hypot(s.velocity_B.x(), s.velocity_B.y());
-  out.wheel_count = static_cast<int>(vehicle.wheels.size());
-  for (int i = 0; i < out.wheel_count; ++i) {
-    out.wheels[i].steer_angle = s.wheels[i].steer_angle;
-    out.wheels[i].steer_rate = s.wheels[i].steer_rate;
-    out.wheels[i].spin_rate = s.wheels[i].spin_rate;
-  }
-  return out;
-}
 
 class Vehicle {
  public:
@@ -353,7 +337,7 @@ class Vehicle {
 
   void Reset() {
     state_ = initial_;
-    output_ = OutputOfState(vehicle_, state_);
+    output_ = sim::OutputOfState(vehicle_, state_);
     sensor_state_ = sim::SensorState{};
     ticks_ = 0;
     output_time_ = 0.0;

@@ -118,6 +118,28 @@ class MatFile {
   mat_t* mat_ = nullptr;
 };
 
+// `path` written by `fill` into `path`.tmp, closed and renamed into place; on any failure the
+// temporary is removed and `path` left as it was
+template <typename Fill>
+void WriteAtomically(const std::filesystem::path& path, Fill&& fill) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  try {
+    MatFile mat(tmp);
+    fill(mat);
+    mat.Close();
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw OutputError(path.string(), "cannot rename " + tmp.string() + " to " + path.string());
+  }
+}
+
 }  // namespace
 
 std::string MatlabName(const std::string& name) {
@@ -167,9 +189,7 @@ void WriteMatFile(const CsvTable& table, const nlohmann::json& summary,
   std::vector<std::string> columns;
   for (const CsvChannel& c : table.channels) columns.push_back(c.name);
   const std::vector<std::string> names = VariableNames(columns, path, {"units", "summary"});
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  try {
-    MatFile mat(tmp);
+  WriteAtomically(path, [&](MatFile& mat) {
     for (std::size_t i = 0; i < table.channels.size(); ++i) {
       mat.Write(Doubles(names[i].c_str(), table.channels[i].values, true));
     }
@@ -177,27 +197,14 @@ void WriteMatFile(const CsvTable& table, const nlohmann::json& summary,
     for (std::size_t i = 0; i < table.channels.size(); ++i) units[names[i]] = table.channels[i].unit;
     mat.Write(FromJson("units", units));
     if (!summary.is_null()) mat.Write(FromJson("summary", summary));
-    mat.Close();
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw OutputError(path.string(), "cannot rename " + tmp.string() + " to " + path.string());
-  }
+  });
 }
 
 void WriteMatTable(const std::vector<std::string>& columns,
                    const std::vector<std::vector<std::string>>& rows,
                    const std::filesystem::path& path) {
   const std::vector<std::string> names = VariableNames(columns, path, {});
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  try {
-    MatFile mat(tmp);
+  WriteAtomically(path, [&](MatFile& mat) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
       std::vector<double> numbers;
       bool numeric = true;
@@ -219,18 +226,7 @@ void WriteMatTable(const std::vector<std::string>& columns,
       }
       mat.Write(std::move(cell));
     }
-    mat.Close();
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw OutputError(path.string(), "cannot rename " + tmp.string() + " to " + path.string());
-  }
+  });
 }
 
 void WriteTimeSeriesMat(const std::filesystem::path& csv, const nlohmann::json& summary,

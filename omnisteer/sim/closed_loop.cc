@@ -16,22 +16,6 @@ namespace omnisteer::sim {
 
 namespace {
 
-// the plant output a sensor would read from a state (before the first step)
-plant::VehicleOutput OutputOfState(const plant::VehicleParams& vehicle,
-                                   const plant::VehicleState& s) {
-  plant::VehicleOutput out;
-  const Eigen::Vector3d x_W = s.orientation_WB * Eigen::Vector3d::UnitX();
-  out.pose = Pose2{s.position_W.x(), s.position_W.y(), std::atan2(x_W.y(), x_W.x())};
-  out.twist_B = Twist2{s.velocity_B.x(), s.velocity_B.y(), s.angular_velocity_B.z()};
-  out.speed = std::hypot(s.velocity_B.x(), s.velocity_B.y());
-  out.wheel_count = static_cast<int>(vehicle.wheels.size());
-  for (int i = 0; i < out.wheel_count; ++i) {
-    out.wheels[i].steer_angle = s.wheels[i].steer_angle;
-    out.wheels[i].steer_rate = s.wheels[i].steer_rate;
-    out.wheels[i].spin_rate = s.wheels[i].spin_rate;
-  }
-  return out;
-}
 
 // largest (or smallest) y of the footprint polygon within the slab x ∈ [a, b]
 bool SlabExtent(const std::array<Vector2, 4>& corners, double a, double b, double* y_max,
@@ -55,6 +39,22 @@ bool SlabExtent(const std::array<Vector2, 4>& corners, double a, double b, doubl
 }
 
 }  // namespace
+
+plant::VehicleOutput OutputOfState(const plant::VehicleParams& vehicle,
+                                   const plant::VehicleState& s) {
+  plant::VehicleOutput out;
+  const Eigen::Vector3d x_W = s.orientation_WB * Eigen::Vector3d::UnitX();
+  out.pose = Pose2{s.position_W.x(), s.position_W.y(), std::atan2(x_W.y(), x_W.x())};
+  out.twist_B = Twist2{s.velocity_B.x(), s.velocity_B.y(), s.angular_velocity_B.z()};
+  out.speed = std::hypot(s.velocity_B.x(), s.velocity_B.y());
+  out.wheel_count = static_cast<int>(vehicle.wheels.size());
+  for (int i = 0; i < out.wheel_count; ++i) {
+    out.wheels[i].steer_angle = s.wheels[i].steer_angle;
+    out.wheels[i].steer_rate = s.wheels[i].steer_rate;
+    out.wheels[i].spin_rate = s.wheels[i].spin_rate;
+  }
+  return out;
+}
 
 const char* TerminationName(ClosedLoopTermination termination) noexcept {
   switch (termination) {

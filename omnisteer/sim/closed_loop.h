@@ -195,6 +195,11 @@ struct ClosedLoopSetup {
     double plant_step, double controller_period, double output_step);
 
 /// The initial state at the table's first user point: yaw ψ₀ − β₀, speed v₀ along the path.
+/// The plant output a sensor reads from `state` before the first step (the closed loop's first
+/// measurement): pose, body twist, speed and the wheels' angles, rates and spin rates.
+[[nodiscard]] plant::VehicleOutput OutputOfState(const plant::VehicleParams& vehicle,
+                                                 const plant::VehicleState& state);
+
 [[nodiscard]] plant::VehicleState InitialStateOnTable(const plant::VehicleParams& vehicle,
                                                       const plant::Road& road,
                                                       const ReferenceTable& table);
