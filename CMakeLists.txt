@@ -22,7 +22,7 @@ option(OMNISTEER_BUILD_PROGRAMS "Build the programs omnisteer and omnisteer-mpi 
   browser and benchmark targets need them" ON)
 option(OMNISTEER_MPI "Build the MPI distribution of `omnisteer sweep` when MPI is found" ON)
 # The robot side alone: the controller's libraries (core, geometry, kinematics, trajectory,
-# tracking, actuators, control) and the vehicle model (plant) with their unit tests, and
+# tracking, wheel_control, motion_control) and the vehicle model (plant) with their unit tests, and
 # nothing that needs yaml-cpp, fmt, CLI11, nlohmann-json, MPI or the report: what a robot's
 # computer builds, and what the `aarch64` preset cross-compiles and tests under qemu.
 option(OMNISTEER_ROBOT_SIDE_ONLY "Build only the robot-side libraries and the plant, with their unit tests" OFF)

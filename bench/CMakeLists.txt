@@ -25,11 +25,11 @@ target_compile_definitions(run_bench PRIVATE OMNISTEER_CLI="$<TARGET_FILE:omnist
 # tracking: one twist-controller step (geometric / integrated body angle) and one locator step
 omnisteer_add_benchmark(tracking_bench SOURCES tracking_bench.cc DEPS omnisteer::tracking)
 
-# actuators: steering and wheel-speed controllers with their observers, one wheel and four
-omnisteer_add_benchmark(actuators_bench SOURCES actuators_bench.cc DEPS omnisteer::actuators)
+# wheel_control: steering and wheel-speed controllers with their observers, one wheel and four
+omnisteer_add_benchmark(wheel_control_bench SOURCES wheel_control_bench.cc DEPS omnisteer::wheel_control)
 
-# control: one step of the composed motion controller (twist, IK, 4 × steering and wheel control)
-omnisteer_add_benchmark(control_bench SOURCES control_bench.cc DEPS omnisteer::control)
+# motion_control: one step of the composed motion controller (twist, IK, 4 × steering and wheel control)
+omnisteer_add_benchmark(motion_control_bench SOURCES motion_control_bench.cc DEPS omnisteer::motion_control)
 
 # sweep: runs/s of the default manoeuvre with 1 and 2 threads, and a run's cost outside the
 # simulation (bench/sweep_throughput.sh measures 1 and 2 MPI ranks)

@@ -1,16 +1,16 @@
 # One library target per module; the layering is
 #   core <- geometry <- kinematics <- trajectory <- scenario <- sim <- io <- sweep <- apps
-# The robot-side libraries (core, geometry, kinematics, trajectory, tracking, actuators,
-# control) need neither yaml-cpp, fmt, MPI nor file I/O, and the plant comes along with them
+# The robot-side libraries (core, geometry, kinematics, trajectory, tracking, wheel_control,
+# motion_control) need neither yaml-cpp, fmt, MPI nor file I/O, and the plant comes along with them
 # (OMNISTEER_ROBOT_SIDE_ONLY builds just these). `files` (atomic writes, whole-file reads)
 # serves the output, report and sweep modules.
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(kinematics)
-add_subdirectory(actuators)
+add_subdirectory(wheel_control)
 add_subdirectory(trajectory)
 add_subdirectory(tracking)
-add_subdirectory(control)
+add_subdirectory(motion_control)
 add_subdirectory(plant)
 if(NOT OMNISTEER_ROBOT_SIDE_ONLY)
   add_subdirectory(files)
@@ -35,7 +35,7 @@ function(omnisteer_umbrella name)
   target_link_libraries(omnisteer_${name} INTERFACE ${targets})
   install(TARGETS omnisteer_${name} EXPORT omnisteerTargets)
 endfunction()
-omnisteer_umbrella(robot core geometry kinematics actuators trajectory tracking control plant)
+omnisteer_umbrella(robot core geometry kinematics wheel_control trajectory tracking motion_control plant)
 if(OMNISTEER_ROBOT_SIDE_ONLY)
   omnisteer_umbrella(omnisteer robot)
 else()

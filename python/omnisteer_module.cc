@@ -24,7 +24,7 @@
 #include <utility>
 #include <vector>
 
-#include "omnisteer/control/motion_controller.h"
+#include "omnisteer/motion_control/motion_controller.h"
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/files/read_file.h"
 #include "omnisteer/io/closed_loop_output.h"
@@ -402,7 +402,7 @@ class Vehicle {
   }
 
   py::dict Measurement() {
-    const control::RobotMeasurement m = sim::Measure(sensors_, output_, time(), &sensor_state_);
+    const motion_control::RobotMeasurement m = sim::Measure(sensors_, output_, time(), &sensor_state_);
     const std::size_t n = vehicle_.wheels.size();
     py::dict d;
     d["t"] = m.time;
@@ -453,12 +453,12 @@ class Vehicle {
 // ---------------------------------------------------------------------------------------------
 // omnisteer.MotionController
 
-const char* ModeName(control::ControlMode mode) {
+const char* ModeName(motion_control::ControlMode mode) {
   switch (mode) {
-    case control::ControlMode::kTracking: return "tracking";
-    case control::ControlMode::kStopping: return "stopping";
-    case control::ControlMode::kStopped: return "stopped";
-    case control::ControlMode::kArrived: return "arrived";
+    case motion_control::ControlMode::kTracking: return "tracking";
+    case motion_control::ControlMode::kStopping: return "stopping";
+    case motion_control::ControlMode::kStopped: return "stopped";
+    case motion_control::ControlMode::kArrived: return "arrived";
   }
   return "tracking";
 }
@@ -483,27 +483,27 @@ class MotionController {
       throw InputError("command", "the scenario commands a twist and has no reference: call "
                                   "step_twist(twist, measurement)");
     }
-    const control::RobotMeasurement m = ToMeasurement(measurement);
-    return ToPython(control::Step(model_, table_, m, &state_));
+    const motion_control::RobotMeasurement m = ToMeasurement(measurement);
+    return ToPython(motion_control::Step(model_, table_, m, &state_));
   }
 
   py::dict StepTwist(const py::handle& twist, const py::dict& measurement) {
     const std::vector<double> t = Doubles(twist, 3, "twist");
-    const control::RobotMeasurement m = ToMeasurement(measurement);
-    return ToPython(control::StepTwist(model_, Twist2{t[0], t[1], t[2]}, m, &state_));
+    const motion_control::RobotMeasurement m = ToMeasurement(measurement);
+    return ToPython(motion_control::StepTwist(model_, Twist2{t[0], t[1], t[2]}, m, &state_));
   }
 
-  void Reset() { state_ = control::MotionControllerState{}; }
-  void Stop(double time) { control::RequestStop(&state_, time); }
+  void Reset() { state_ = motion_control::MotionControllerState{}; }
+  void Stop(double time) { motion_control::RequestStop(&state_, time); }
   [[nodiscard]] double period() const { return model_.params.period; }
   [[nodiscard]] std::size_t wheel_count() const { return model_.wheel_count; }
   [[nodiscard]] py::list Events() const {
     py::list events;
     for (std::size_t i = 0; i < state_.log.count; ++i) {
-      const control::MonitorEvent& e = state_.log.events[i];
+      const motion_control::MonitorEvent& e = state_.log.events[i];
       py::dict d;
       d["time_s"] = e.time;
-      d["monitor"] = control::MonitorName(e.monitor);
+      d["monitor"] = motion_control::MonitorName(e.monitor);
       d["wheel"] = e.wheel;
       d["value"] = e.value;
       d["severity"] = e.fault ? "fault" : "warning";
@@ -513,7 +513,7 @@ class MotionController {
   }
 
  private:
-  control::RobotMeasurement ToMeasurement(const py::dict& d) const {
+  motion_control::RobotMeasurement ToMeasurement(const py::dict& d) const {
     const std::size_t n = model_.wheel_count;
     auto need = [&](const char* key) -> py::handle {
       if (!d.contains(key)) {
@@ -523,7 +523,7 @@ class MotionController {
       }
       return d[key];
     };
-    control::RobotMeasurement m;
+    motion_control::RobotMeasurement m;
     m.time = need("t").cast<double>();
     const std::vector<double> pose = Doubles(need("pose"), 3, "measurement.pose");
     m.pose_W = Pose2{pose[0], pose[1], pose[2]};
@@ -547,7 +547,7 @@ class MotionController {
     return m;
   }
 
-  py::dict ToPython(const control::MotionControllerOutput& o) const {
+  py::dict ToPython(const motion_control::MotionControllerOutput& o) const {
     const std::size_t n = model_.wheel_count;
     py::dict d;
     d["steer_torque"] = ToArray(o.commands.steer_torque, n);
@@ -569,9 +569,9 @@ class MotionController {
     return d;
   }
 
-  control::MotionControllerModel model_;
+  motion_control::MotionControllerModel model_;
   ReferenceTable table_;
-  control::MotionControllerState state_;
+  motion_control::MotionControllerState state_;
   bool tracking_ = true;
 };
 
@@ -635,9 +635,9 @@ py::dict Inverse(const py::object& wheels, const py::handle& twist, const py::ob
   if (!wheels.is_none()) {
     const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(wheels);
     if (!a || a.ndim() != 2 || a.shape(1) != 2 || a.shape(0) < 1 ||
-        a.shape(0) > static_cast<py::ssize_t>(control::kMaxControlWheels)) {
+        a.shape(0) > static_cast<py::ssize_t>(motion_control::kMaxControlWheels)) {
       throw InputError("wheels", "expected the wheel positions as N rows (x, y) in B [m], 1 <= N <= " +
-                                     std::to_string(control::kMaxControlWheels) + ", found " +
+                                     std::to_string(motion_control::kMaxControlWheels) + ", found " +
                                      py::repr(wheels).cast<std::string>());
     }
     layout.positions_B.clear();

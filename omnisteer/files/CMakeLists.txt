@@ -1,6 +1,6 @@
 # Result and input files on the workstation side: atomic writes and whole-file reads, for the
 # output writers, the report and the sweeps. Not a robot-side library: the controller's
-# libraries (core, geometry, kinematics, trajectory, tracking, actuators, control) do no file I/O.
+# libraries (core, geometry, kinematics, trajectory, tracking, wheel_control, motion_control) do no file I/O.
 omnisteer_add_module(files
   SOURCES atomic_file.cc read_file.cc
   DEPS omnisteer::core)

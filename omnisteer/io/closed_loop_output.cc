@@ -88,10 +88,10 @@ nlohmann::json ClosedLoopSummaryToJson(const sim::ClosedLoopSummary& s,
   j["time_to_goal_s"] = tracking(s.time_to_goal_s);
   j["cones_hit"] = s.cones_hit >= 0 ? nlohmann::json(s.cones_hit) : nlohmann::json();
   nlohmann::json events = nlohmann::json::array();
-  for (const control::MonitorEvent& e : s.monitor_events) {
+  for (const motion_control::MonitorEvent& e : s.monitor_events) {
     nlohmann::json ev;
     ev["time_s"] = JsonNumber(e.time);
-    ev["monitor"] = control::MonitorName(e.monitor);
+    ev["monitor"] = motion_control::MonitorName(e.monitor);
     ev["wheel"] = e.wheel >= 0 && static_cast<std::size_t>(e.wheel) < vehicle.wheels.size()
                       ? nlohmann::json(vehicle.wheels[e.wheel].name)
                       : nlohmann::json();
@@ -119,8 +119,8 @@ nlohmann::json ClosedLoopSummaryToJson(const sim::ClosedLoopSummary& s,
     fj["applied"] = f.applied;
     const bool detected = f.detected_at_s >= 0.0;
     fj["detected_at_s"] = detected ? JsonNumber(f.detected_at_s) : nlohmann::json();
-    fj["monitor"] = detected ? nlohmann::json(control::MonitorName(
-                                   static_cast<control::Monitor>(f.monitor)))
+    fj["monitor"] = detected ? nlohmann::json(motion_control::MonitorName(
+                                   static_cast<motion_control::Monitor>(f.monitor)))
                              : nlohmann::json();
     fj["monitor_wheel"] =
         detected && f.monitor_wheel >= 0 &&
@@ -143,7 +143,7 @@ nlohmann::json ClosedLoopSummaryToJson(const sim::ClosedLoopSummary& s,
   return j;
 }
 
-std::string MonitorEventPlace(const control::MonitorEvent& event,
+std::string MonitorEventPlace(const motion_control::MonitorEvent& event,
                               const plant::VehicleParams& vehicle) {
   if (event.wheel < 0) return "vehicle";
   const auto i = static_cast<std::size_t>(event.wheel);
@@ -201,16 +201,16 @@ std::string FormatClosedLoopSummary(const sim::ClosedLoopSummary& s,
       seen = "not reached (the run ended before)";
     } else if (f.detected_at_s >= 0.0) {
       seen = fmt::format("detected at {:.3f} s by {} ({:.3f} s)", f.detected_at_s,
-                         control::MonitorName(static_cast<control::Monitor>(f.monitor)),
+                         motion_control::MonitorName(static_cast<motion_control::Monitor>(f.monitor)),
                          f.detected_at_s - f.fault.at_s);
     }
     row("injected fault", fmt::format("{}{} at {:.3f} s: {}", sim::FaultTypeName(f.fault.type),
                                       where, f.fault.at_s, seen));
   }
   row("monitor events", fmt::format("{}", s.monitor_events.size()));
-  for (const control::MonitorEvent& e : s.monitor_events) {
+  for (const motion_control::MonitorEvent& e : s.monitor_events) {
     out += fmt::format("    t = {:.3f} s  {:<28} {:<9} value {:.4g}  {}\n", e.time,
-                       control::MonitorName(e.monitor), MonitorEventPlace(e, vehicle), e.value,
+                       motion_control::MonitorName(e.monitor), MonitorEventPlace(e, vehicle), e.value,
                        e.fault ? "fault" : "warning");
   }
   return out;

@@ -34,7 +34,7 @@ namespace omnisteer::io {
 template <class Put>
 void ForEachClosedLoopCell(const sim::ClosedLoopSample& s, int wheel_count, Put&& put) {
   const plant::VehicleOutput& o = *s.plant;
-  const control::MotionControllerOutput& c = *s.controller;
+  const motion_control::MotionControllerOutput& c = *s.controller;
   const ReferenceSample& r = s.reference;
   put(s.t);
   put(r.x);
@@ -68,7 +68,7 @@ void ForEachClosedLoopCell(const sim::ClosedLoopSample& s, int wheel_count, Put&
   put(o.wheels_lifted);
   for (int i = 0; i < wheel_count; ++i) {
     const plant::WheelOutput& w = o.wheels[i];
-    const control::WheelDiagnostics& d = c.wheels[i];
+    const motion_control::WheelDiagnostics& d = c.wheels[i];
     put(d.steer_target);
     put(w.steer_angle);
     put(d.speed_target);
@@ -112,7 +112,7 @@ class ClosedLoopCsvWriter final : public sim::ClosedLoopRecorder {
 
 /// Where a monitor event happened, for a message: "wheel fl" (its index when the wheel has no
 /// name or is not one of `vehicle`'s), "vehicle" for a vehicle-level monitor (wheel −1).
-[[nodiscard]] std::string MonitorEventPlace(const control::MonitorEvent& event,
+[[nodiscard]] std::string MonitorEventPlace(const motion_control::MonitorEvent& event,
                                             const plant::VehicleParams& vehicle);
 
 /// A short table for the terminal; each monitor event with its place (MonitorEventPlace).

@@ -2,7 +2,7 @@
 omnisteer_add_module(sim
   SOURCES open_loop.cc scenario_file.cc scenario_run.cc summary.cc sensors.cc closed_loop.cc faults.cc
           closed_loop_file.cc closed_loop_run.cc
-  DEPS omnisteer::plant omnisteer::scenario omnisteer::control
+  DEPS omnisteer::plant omnisteer::scenario omnisteer::motion_control
   PRIVATE_DEPS fmt::fmt-header-only)
 
 omnisteer_add_test(sim_open_loop_test

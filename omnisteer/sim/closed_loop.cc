@@ -297,7 +297,7 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
   setup.tick_count = std::llround(duration / plant_step);
 
   // the controller's kinematics are the vehicle's: wheel positions, stops, rolling radius
-  control::MotionControllerParams& c = spec.controller;
+  motion_control::MotionControllerParams& c = spec.controller;
   c.period = controller_period;
   c.layout = VehicleLayout(setup.vehicle, c.layout);
   double deflection = 0.0;
@@ -319,7 +319,7 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
   c.drive.gravity = setup.vehicle.gravity;
   c.monitors.motor_top_wheel_speed = setup.vehicle.motor.max_wheel_speed;
   c.monitors.motor_regenerative = setup.vehicle.motor.regenerative;
-  setup.controller = control::MakeMotionController(c);
+  setup.controller = motion_control::MakeMotionController(c);
   setup.spec = std::move(spec);
   return setup;
 }
@@ -342,11 +342,11 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   summary_params.plant_step = dt;
 
   ClosedLoopSummary result;
-  result.monitor_events.reserve(control::MonitorLog::kCapacity);
+  result.monitor_events.reserve(motion_control::MonitorLog::kCapacity);
   plant::VehicleState state = setup.initial_state;
   plant::VehicleOutput output = OutputOfState(vehicle, state);
-  control::MotionControllerState controller_state;
-  control::MotionControllerOutput command;
+  motion_control::MotionControllerState controller_state;
+  motion_control::MotionControllerOutput command;
   SensorState sensor_state;
   plant::VehicleInput input;
   LocatorParams locator_params = setup.spec.controller.twist.locator;
@@ -404,11 +404,11 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
           if (f.type == FaultType::kPoseDropout) sensor_faults.pose_dropout = true;
         }
       }
-      const control::RobotMeasurement m = Measure(setup.spec.sensors, output, t, &sensor_state,
+      const motion_control::RobotMeasurement m = Measure(setup.spec.sensors, output, t, &sensor_state,
                                                   have_faults ? &sensor_faults : nullptr);
-      const bool controller_locates = controller_state.mode == control::ControlMode::kTracking;
+      const bool controller_locates = controller_state.mode == motion_control::ControlMode::kTracking;
       if (tracking) {
-        command = control::Step(setup.controller, table, m, &controller_state);
+        command = motion_control::Step(setup.controller, table, m, &controller_state);
       } else {
         const TwistCommandSpec& c = *setup.spec.command;
         const double v = Step(speed_filter, EvaluateProfile(c.speed, t).value, controller_dt,
@@ -416,7 +416,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
         const double direction = EvaluateProfile(c.direction, t).value;
         const double omega = EvaluateProfile(c.yaw_rate, t).value;
         const Twist2 twist{v * std::cos(direction), v * std::sin(direction), omega};
-        command = control::StepTwist(setup.controller, twist, m, &controller_state);
+        command = motion_control::StepTwist(setup.controller, twist, m, &controller_state);
         // the pose the command leads to, followed exactly (reference of the time series)
         const double heading = ideal.theta + direction;
         commanded_reference.x = ideal.x;
@@ -457,7 +457,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
           locators_in_step = false;
         }
       }
-      if (tracking && controller_state.mode == control::ControlMode::kTracking) {
+      if (tracking && controller_state.mode == motion_control::ControlMode::kTracking) {
         result.max_abs_cross_track_error_m =
             std::max(result.max_abs_cross_track_error_m, std::abs(cross_track));
         sum_sq += cross_track * cross_track;
@@ -521,14 +521,14 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
       termination = ClosedLoopTermination::kNonFinite;
       detail = fmt::format("plant state non-finite at t = {:.4f} s", t_end);
       ended = true;
-    } else if (controller_state.mode == control::ControlMode::kStopped) {
+    } else if (controller_state.mode == motion_control::ControlMode::kStopped) {
       termination = ClosedLoopTermination::kMonitorFault;
       detail = fmt::format("fault at t = {:.3f} s, stopped at t = {:.3f} s",
                            controller_state.fault_time, t_end);
       ended = true;
     } else if (tracking &&
-               (controller_state.mode == control::ControlMode::kTracking ||
-                controller_state.mode == control::ControlMode::kArrived) &&
+               (controller_state.mode == motion_control::ControlMode::kTracking ||
+                controller_state.mode == motion_control::ControlMode::kArrived) &&
                Square(output.pose.x - goal.x) + Square(output.pose.y - goal.y) <=
                    goal_tolerance_squared &&
                output.speed < setup.spec.controller.monitors.standstill_speed) {
@@ -580,7 +580,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   if (setup.spec.track) {
     result.cones_hit = static_cast<int>(std::count(cone_hit.begin(), cone_hit.end(), 1));
   }
-  const control::MonitorLog& log = controller_state.log;
+  const motion_control::MonitorLog& log = controller_state.log;
   result.monitor_events.assign(log.events.begin(), log.events.begin() + log.count);
   result.monitor_events_dropped = log.dropped;
   // what became of each injected fault: the first fault event at or after its start
@@ -589,7 +589,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
     InjectedFault injected;
     injected.fault = faults[f];
     injected.applied = faults[f].at_s < result.run.simulated_time_s;
-    for (const control::MonitorEvent& e : result.monitor_events) {
+    for (const motion_control::MonitorEvent& e : result.monitor_events) {
       if (!e.fault || e.time < faults[f].at_s) continue;
       injected.detected_at_s = e.time;
       injected.monitor = static_cast<int>(e.monitor);

@@ -6,7 +6,7 @@
 ///
 /// Per tick k (t = k·plant_step), with m = controller_period/plant_step (an integer):
 ///   if k mod m = 0:  meas = Measure(sensors, output(t))            // sensors.h
-///                    cmd  = control::Step(controller, table, meas)  // motion_controller.h
+///                    cmd  = motion_control::Step(controller, table, meas)  // motion_controller.h
 ///                    input ← cmd (held for the next m plant steps)
 ///   output = plant::Step(vehicle, road, input, plant_step)
 ///   metrics(output, cmd) every plant step; recorder every output_step
@@ -45,7 +45,7 @@
 #include <string>
 #include <vector>
 
-#include "omnisteer/control/motion_controller.h"
+#include "omnisteer/motion_control/motion_controller.h"
 #include "omnisteer/plant/road/road.h"
 #include "omnisteer/plant/vehicle_model.h"
 #include "omnisteer/sim/faults.h"
@@ -101,7 +101,7 @@ struct Footprint {
                                             std::shared_ptr<const plant::Road> road);
 
 /// A commanded body twist instead of a reference (the thesis's steering-angle and wheel-speed
-/// tests, §4.4.1–4.4.2): the motion controller alone (control::StepTwist). The CoG velocity has
+/// tests, §4.4.1–4.4.2): the motion controller alone (motion_control::StepTwist). The CoG velocity has
 /// magnitude `speed` and direction `direction` in B (0 = along body x), the body turns at
 /// `yaw_rate`; `speed` passes a PT1 of `speed_filter` [s] first (0: none, a step stays a step —
 /// the thesis's "unverzögerter Drehzahlsprung").
@@ -119,7 +119,7 @@ struct ClosedLoopSpec {
   /// no samples with the given speeds
   SpeedProfile speed_profile;
   std::optional<TwistCommandSpec> command;  ///< set: follow this twist, no path tracking
-  control::MotionControllerParams controller;
+  motion_control::MotionControllerParams controller;
   SensorParams sensors;
   double goal_tolerance = 0.1;        ///< [m], see the file comment
   std::optional<Iso3888Track> track;  ///< ISO 3888-2 cone track (cones_hit)
@@ -142,7 +142,7 @@ struct ClosedLoopSummary {
   int cones_hit = -1;                            ///< −1 when the scenario has no cone track
   /// [s], NaN (JSON null) when the goal was not reached
   double time_to_goal_s = std::numeric_limits<double>::quiet_NaN();
-  std::vector<control::MonitorEvent> monitor_events;
+  std::vector<motion_control::MonitorEvent> monitor_events;
   long long monitor_events_dropped = 0;
   std::vector<InjectedFault> injected_faults;  ///< one per ClosedLoopSpec::faults, in its order
 };
@@ -153,7 +153,7 @@ struct ClosedLoopSummary {
 struct ClosedLoopSample {
   double t = 0.0;
   const plant::VehicleOutput* plant = nullptr;
-  const control::MotionControllerOutput* controller = nullptr;
+  const motion_control::MotionControllerOutput* controller = nullptr;
   ReferenceSample reference;       ///< the table at time t
   double cross_track_error = 0.0;  ///< S_e of the true position [m]
 };
@@ -174,7 +174,7 @@ struct ClosedLoopSetup {
   std::shared_ptr<const plant::Road> road;
   plant::VehicleState initial_state;
   ClosedLoopSpec spec;
-  control::MotionControllerModel controller;
+  motion_control::MotionControllerModel controller;
   double duration = 10.0;
   double plant_step = 0.001;
   long long tick_count = 0;

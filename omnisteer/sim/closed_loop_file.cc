@@ -60,7 +60,7 @@ void ReadTable(YamlReader& r, const YAML::Node& node, const char* key, const std
   }
 }
 
-void ReadController(YamlReader& r, const YAML::Node& node, control::MotionControllerParams* c) {
+void ReadController(YamlReader& r, const YAML::Node& node, motion_control::MotionControllerParams* c) {
   const std::string path = "controller";
   if (!r.ExpectMap(node, path)) return;
   r.CheckKeys(node, path,
@@ -115,13 +115,13 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                "drive"});
   // a preset first, the keys after it change it
   if (auto v = r.String(node, "preset", path, {"default", "thesis"})) {
-    *c = control::PresetControllerParams(*v == "thesis" ? control::ControllerPreset::kThesis
-                                                        : control::ControllerPreset::kDefault);
+    *c = motion_control::PresetControllerParams(*v == "thesis" ? motion_control::ControllerPreset::kThesis
+                                                        : motion_control::ControllerPreset::kDefault);
   }
   Set(r, node, "period_s", path, &c->period);
   if (auto v = r.String(node, "steering_law", path, {"thesis", "equivalent_control"})) {
     c->steering_law =
-        *v == "thesis" ? control::SteeringLaw::kThesis : control::SteeringLaw::kEquivalentControl;
+        *v == "thesis" ? motion_control::SteeringLaw::kThesis : motion_control::SteeringLaw::kEquivalentControl;
   }
   TwistControllerParams& t = c->twist;
   Set(r, node, "max_velocity_deviation_error", path, &t.speed.max_velocity_deviation_error);
@@ -277,8 +277,8 @@ void ReadController(YamlReader& r, const YAML::Node& node, control::MotionContro
                    "slip_band_min_rad_s", "nominal_friction", "min_friction",
                    "friction_recovery_s"});
       if (auto v = r.String(d, "allocation", p, {"load", "per_wheel"})) {
-        c->drive.mode = *v == "per_wheel" ? control::DriveAllocation::kPerWheel
-                                          : control::DriveAllocation::kLoad;
+        c->drive.mode = *v == "per_wheel" ? motion_control::DriveAllocation::kPerWheel
+                                          : motion_control::DriveAllocation::kLoad;
       }
       Set(r, d, "acceleration_filter_s", p, &c->drive.acceleration_filter);
       Set(r, d, "min_load_share", p, &c->drive.min_load_share);
@@ -416,7 +416,7 @@ std::vector<FaultSpec> ReadFaults(YamlReader& r, const YAML::Node& node, double 
 ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& r, const YAML::Node& root,
                                               const plant::VehicleParams& vehicle) {
   ClosedLoopScenarioSpec spec;
-  spec.controller = control::PresetControllerParams(control::ControllerPreset::kDefault);
+  spec.controller = motion_control::PresetControllerParams(motion_control::ControllerPreset::kDefault);
   if (YamlReader::Has(root, "trajectory")) {
     // the ISO 3888-2 track is laid out for the scenario's vehicle: the footprint's width, i.e.
     // the wheel track plus one tyre width
@@ -439,9 +439,9 @@ ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& r, const YAML::Node& r
     spec.goal_tolerance = *v;
   }
   // every parameter through the blocks' Validate functions (layout: checked with the vehicle)
-  control::MotionControllerParams check = spec.controller;
+  motion_control::MotionControllerParams check = spec.controller;
   check.layout = ThesisRobotLayout();
-  AddValidationProblems(r, control::Validate(check));
+  AddValidationProblems(r, motion_control::Validate(check));
   AddValidationProblems(r, Validate(spec.sensors));
   return spec;
 }

@@ -41,7 +41,7 @@
 
 #include <optional>
 
-#include "omnisteer/control/motion_controller.h"
+#include "omnisteer/motion_control/motion_controller.h"
 #include "omnisteer/plant/vehicle_model.h"
 #include "omnisteer/sim/closed_loop.h"
 #include "omnisteer/sim/faults.h"
@@ -65,7 +65,7 @@ struct ClosedLoopScenarioSpec {
   /// @endcode
   std::optional<TwistCommandSpec> command;
   std::optional<Iso3888Track> track;  ///< the cone track of an `iso3888_2` trajectory
-  control::MotionControllerParams controller;
+  motion_control::MotionControllerParams controller;
   SensorParams sensors;
   double goal_tolerance = 0.1;  ///< [m]
   std::vector<FaultSpec> faults;  ///< `faults:` (ReadFaults)

@@ -77,7 +77,7 @@ struct InjectedFault {
   FaultSpec fault;
   bool applied = false;         ///< the run reached at_s
   double detected_at_s = -1.0;  ///< the first fault monitor event at or after at_s; −1: none
-  int monitor = -1;             ///< that event's monitor (control::Monitor), −1: none
+  int monitor = -1;             ///< that event's monitor (motion_control::Monitor), −1: none
   int monitor_wheel = -1;       ///< that event's wheel, −1: the vehicle
 };
 

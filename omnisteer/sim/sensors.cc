@@ -60,12 +60,12 @@ std::vector<std::string> Validate(const SensorParams& params) {
 namespace {
 
 // the measurement as delivered: frozen channels and a pose dropout hold the last delivered value
-control::RobotMeasurement Deliver(const control::RobotMeasurement& m, const SensorFaults* faults,
+motion_control::RobotMeasurement Deliver(const motion_control::RobotMeasurement& m, const SensorFaults* faults,
                                   SensorState* state) noexcept {
-  control::RobotMeasurement out = m;
+  motion_control::RobotMeasurement out = m;
   if (faults != nullptr && state->delivered) {
-    const control::RobotMeasurement& last = state->last;
-    for (std::size_t i = 0; i < control::kMaxControlWheels; ++i) {
+    const motion_control::RobotMeasurement& last = state->last;
+    for (std::size_t i = 0; i < motion_control::kMaxControlWheels; ++i) {
       if (faults->steer_angle_frozen[i]) out.steer_angle[i] = last.steer_angle[i];
       if (faults->wheel_speed_frozen[i]) out.wheel_speed[i] = last.wheel_speed[i];
     }
@@ -82,14 +82,14 @@ control::RobotMeasurement Deliver(const control::RobotMeasurement& m, const Sens
 
 }  // namespace
 
-control::RobotMeasurement Measure(const SensorParams& params, const plant::VehicleOutput& output,
+motion_control::RobotMeasurement Measure(const SensorParams& params, const plant::VehicleOutput& output,
                                   double time, SensorState* state,
                                   const SensorFaults* faults) noexcept {
   if (!state->seeded) {
     state->rng = params.seed;
     state->seeded = true;
   }
-  control::RobotMeasurement m;
+  motion_control::RobotMeasurement m;
   m.time = time;
   m.pose_time = time;
   m.pose_W.x = Apply(params.position, output.pose.x, state);
@@ -100,7 +100,7 @@ control::RobotMeasurement Measure(const SensorParams& params, const plant::Vehic
   const double vx = c * output.twist_B.vx - s * output.twist_B.vy;
   const double vy = s * output.twist_B.vx + c * output.twist_B.vy;
   m.velocity_W = Vector2(Apply(params.velocity, vx, state), Apply(params.velocity, vy, state));
-  const int n = std::min<int>(output.wheel_count, static_cast<int>(control::kMaxControlWheels));
+  const int n = std::min<int>(output.wheel_count, static_cast<int>(motion_control::kMaxControlWheels));
   for (int i = 0; i < n; ++i) {
     m.steer_angle[i] = Apply(params.steer_angle, output.wheels[i].steer_angle, state);
     m.wheel_speed[i] = Apply(params.wheel_speed, output.wheels[i].spin_rate, state);
@@ -117,7 +117,7 @@ control::RobotMeasurement Measure(const SensorParams& params, const plant::Vehic
   if (state->filled < size) ++state->filled;
   const int back = std::min(params.delay_periods, state->filled - 1);
   const int index = ((state->head - 1 - back) % size + size) % size;
-  control::RobotMeasurement delayed = state->line[index];
+  motion_control::RobotMeasurement delayed = state->line[index];
   delayed.time = time;  // the controller's clock runs on (the pose keeps its stamp)
   return Deliver(delayed, faults, state);
 }

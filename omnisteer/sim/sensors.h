@@ -5,7 +5,7 @@
 /// default, so the controller then sees the plant's values exactly).
 ///
 /// Ports: input  — plant::VehicleOutput at a controller sample and the controller clock;
-///        output — control::RobotMeasurement;
+///        output — motion_control::RobotMeasurement;
 ///        state  — SensorState: the random generator and the delay line;
 ///        params — SensorParams (scenario section `sensors:`).
 ///
@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "omnisteer/control/motion_controller.h"
+#include "omnisteer/motion_control/motion_controller.h"
 #include "omnisteer/plant/vehicle_model.h"
 
 namespace omnisteer::sim {
@@ -49,11 +49,11 @@ struct SensorParams {
 /// channel delivers the value it delivered last; a pose dropout delivers the last pose and
 /// velocity with their old stamp (`pose_time`).
 struct SensorFaults {
-  std::array<bool, control::kMaxControlWheels> steer_angle_frozen{};
-  std::array<bool, control::kMaxControlWheels> wheel_speed_frozen{};
+  std::array<bool, motion_control::kMaxControlWheels> steer_angle_frozen{};
+  std::array<bool, motion_control::kMaxControlWheels> wheel_speed_frozen{};
   bool pose_dropout = false;
   [[nodiscard]] bool Any() const noexcept {
-    for (std::size_t i = 0; i < control::kMaxControlWheels; ++i) {
+    for (std::size_t i = 0; i < motion_control::kMaxControlWheels; ++i) {
       if (steer_angle_frozen[i] || wheel_speed_frozen[i]) return true;
     }
     return pose_dropout;
@@ -66,10 +66,10 @@ struct SensorState {
   bool seeded = false;
   bool have_spare = false;
   double spare = 0.0;
-  std::array<control::RobotMeasurement, kMaxSensorDelay + 1> line{};
+  std::array<motion_control::RobotMeasurement, kMaxSensorDelay + 1> line{};
   int head = 0;    ///< next slot to write
   int filled = 0;  ///< valid entries in the line
-  control::RobotMeasurement last{};  ///< the measurement delivered last (frozen channels)
+  motion_control::RobotMeasurement last{};  ///< the measurement delivered last (frozen channels)
   bool delivered = false;            ///< `last` holds one
 };
 
@@ -80,7 +80,7 @@ struct SensorState {
 /// time it was taken (`pose_time`; a delayed sample keeps its stamp). With `faults`, the frozen
 /// channels and a pose dropout act on the delivered measurement (after noise and delay; the
 /// noise generator advances as without them). noexcept, allocation-free.
-[[nodiscard]] control::RobotMeasurement Measure(const SensorParams& params,
+[[nodiscard]] motion_control::RobotMeasurement Measure(const SensorParams& params,
                                                 const plant::VehicleOutput& output, double time,
                                                 SensorState* state,
                                                 const SensorFaults* faults = nullptr) noexcept;

@@ -299,10 +299,10 @@ nlohmann::json RunVariant(VariantBuilder& builder, long long run_id,
       if (record["status"] != "passed") {
         // name the monitor that stopped the run
         std::string reason = summary.termination_detail;
-        for (const control::MonitorEvent& e : summary.monitor_events) {
+        for (const motion_control::MonitorEvent& e : summary.monitor_events) {
           if (!e.fault) continue;
           const bool named = e.wheel >= 0 && static_cast<std::size_t>(e.wheel) < setup.vehicle.wheels.size();
-          reason = std::string(control::MonitorName(e.monitor)) +
+          reason = std::string(motion_control::MonitorName(e.monitor)) +
                    (named ? " (" + setup.vehicle.wheels[static_cast<std::size_t>(e.wheel)].name + ")"
                           : std::string()) +
                    ": " + reason;

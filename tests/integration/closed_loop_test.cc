@@ -64,7 +64,7 @@ class FirstRow final : public sim::ClosedLoopRecorder {
 };
 
 bool AnyFault(const sim::ClosedLoopSummary& s) {
-  for (const control::MonitorEvent& e : s.monitor_events) {
+  for (const motion_control::MonitorEvent& e : s.monitor_events) {
     if (e.fault) return true;
   }
   return false;
@@ -229,7 +229,7 @@ trajectory: {generator: straight, length: 20, speed_kmh: 5, mode: robot}
   EXPECT_NE(fault.termination_detail.find("fault at t = 0.000 s"), std::string::npos)
       << fault.termination_detail;
   ASSERT_FALSE(fault.monitor_events.empty());
-  EXPECT_EQ(fault.monitor_events[0].monitor, control::Monitor::kBodyAngleError);
+  EXPECT_EQ(fault.monitor_events[0].monitor, motion_control::Monitor::kBodyAngleError);
   EXPECT_LT(fault.run.simulated_time_s, 1.0);  // standing: stopped at once
 
   // a 0.5 kg vehicle, whose pitch on its tyres is stable up to 66 µs, stepped at 10 ms: a
@@ -429,12 +429,12 @@ TEST(ClosedLoopTest, TheFirstRowIsTheInitialStateAtTimeZero) {
 std::vector<double> CirculatingWarnings(const std::string& file, bool per_wheel,
                                         double share = -1.0) {
   sim::ScenarioSpec spec = sim::ReadScenarioFile(file);
-  control::MotionControllerParams& c = spec.closed_loop->controller;
+  motion_control::MotionControllerParams& c = spec.closed_loop->controller;
   if (share >= 0.0) c.monitors.circulating_energy_share = share;
-  if (per_wheel) c.drive.mode = control::DriveAllocation::kPerWheel;
+  if (per_wheel) c.drive.mode = motion_control::DriveAllocation::kPerWheel;
   std::vector<double> times;
-  for (const control::MonitorEvent& e : RunScenario(spec).monitor_events) {
-    if (e.monitor == control::Monitor::kCirculatingEnergy) {
+  for (const motion_control::MonitorEvent& e : RunScenario(spec).monitor_events) {
+    if (e.monitor == motion_control::Monitor::kCirculatingEnergy) {
       EXPECT_FALSE(e.fault);
       EXPECT_GT(e.value, c.monitors.circulating_energy_share);
       times.push_back(e.time);
@@ -474,7 +474,7 @@ TEST(ClosedLoopTest, NoShippedManoeuvreHasItsWheelsFightingEachOther) {
     EXPECT_LE(s.run.circulating_energy_share, 0.03) << name;
     if (std::string(name) == "wheel_speed_step_unfiltered" ||
         std::string(name) == "acceleration_braking") {
-      spec.closed_loop->controller.drive.mode = control::DriveAllocation::kPerWheel;
+      spec.closed_loop->controller.drive.mode = motion_control::DriveAllocation::kPerWheel;
       worst_per_wheel = std::max(worst_per_wheel, RunScenario(spec).run.circulating_energy_share);
     }
   }
@@ -503,7 +503,7 @@ TEST(ClosedLoopTest, TheFastestProfileDrivesEveryShippedPathFasterWithoutAFault)
     const sim::ClosedLoopSummary fastest = RunScenario(spec);
     EXPECT_EQ(fastest.termination, sim::ClosedLoopTermination::kGoalReached)
         << name << ": " << fastest.termination_detail;
-    for (const control::MonitorEvent& e : fastest.monitor_events) {
+    for (const motion_control::MonitorEvent& e : fastest.monitor_events) {
       EXPECT_FALSE(e.fault) << name << " at " << e.time;
     }
     if (std::string(name) == "acceleration_braking") {
@@ -540,9 +540,9 @@ goal_tolerance: 0.1
   const sim::ClosedLoopSummary s = sim::RunClosedLoop(setup, &furthest);
   ASSERT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
   bool saturated = false;
-  for (const control::MonitorEvent& e : s.monitor_events) {
-    EXPECT_FALSE(e.fault) << control::MonitorName(e.monitor) << " at " << e.time;
-    saturated = saturated || e.monitor == control::Monitor::kDriveTorqueSaturation;
+  for (const motion_control::MonitorEvent& e : s.monitor_events) {
+    EXPECT_FALSE(e.fault) << motion_control::MonitorName(e.monitor) << " at " << e.time;
+    saturated = saturated || e.monitor == motion_control::Monitor::kDriveTorqueSaturation;
   }
   EXPECT_TRUE(saturated);  // it did run at the motor limit
   const ReferenceTable& table = setup.spec.table;
@@ -621,15 +621,15 @@ trajectory: {generator: iso3888_2, mode: robot, speed_kmh: 30}
 controller: {preset: thesis}
 )";
   const sim::ScenarioSpec spec = sim::ReadScenarioYaml(yaml, "thesis.yaml", ".");
-  const control::MotionControllerParams& c = spec.closed_loop->controller;
+  const motion_control::MotionControllerParams& c = spec.closed_loop->controller;
   EXPECT_EQ(c.twist.direction.look_ahead_points, 250);
   EXPECT_EQ(c.twist.body_angle.epsilon, 0.01);
   EXPECT_EQ(c.steering.p, 1.0);
   EXPECT_EQ(c.steering.U_s, 0.409);
   EXPECT_EQ(c.wheel.P_motion, 2.0);
   EXPECT_EQ(c.wheel.I_motion, 0.5);
-  EXPECT_EQ(c.steering_law, control::SteeringLaw::kThesis);
-  EXPECT_EQ(c.drive.mode, control::DriveAllocation::kPerWheel);
+  EXPECT_EQ(c.steering_law, motion_control::SteeringLaw::kThesis);
+  EXPECT_EQ(c.drive.mode, motion_control::DriveAllocation::kPerWheel);
   EXPECT_FALSE(c.twist.body_angle.feed_forward);
   const sim::ClosedLoopSummary s = RunScenario(spec);
   EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kMonitorFault) << s.termination_detail;

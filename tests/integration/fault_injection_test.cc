@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "omnisteer/control/motion_controller.h"
+#include "omnisteer/motion_control/motion_controller.h"
 #include "omnisteer/sim/closed_loop_run.h"
 #include "omnisteer/sim/scenario_file.h"
 
@@ -39,7 +39,7 @@ class Samples final : public sim::ClosedLoopRecorder {
   void End() override {}
   std::vector<double> times;
   std::vector<plant::VehicleOutput> plants;
-  std::vector<control::MotionControllerOutput> controllers;
+  std::vector<motion_control::MotionControllerOutput> controllers;
 };
 
 // the recorded plant outputs agree, bit for bit, in the state and the applied torques
@@ -83,7 +83,7 @@ void ExpectCaughtAndStopped(const Expected& e) {
   EXPECT_TRUE(f.applied);
   EXPECT_DOUBLE_EQ(f.fault.at_s, 5.0);
   ASSERT_GE(f.detected_at_s, 0.0) << "not detected; " << s.termination_detail;
-  EXPECT_STREQ(control::MonitorName(static_cast<control::Monitor>(f.monitor)), e.monitor);
+  EXPECT_STREQ(motion_control::MonitorName(static_cast<motion_control::Monitor>(f.monitor)), e.monitor);
   EXPECT_EQ(f.monitor_wheel, e.monitor_wheel);
   EXPECT_GE(f.detected_at_s, f.fault.at_s);
   EXPECT_LE(f.detected_at_s - f.fault.at_s, e.bound_s);
@@ -188,8 +188,8 @@ TEST(FaultInjectionTest, ATyreThatHoldsAHealthyWheelIsNoSteeringResponseFault) {
   const sim::ScenarioSpec spec = sim::ReadScenarioYaml(text, "iso_35_kmh_350_kg.yaml", ".");
   const sim::ClosedLoopSummary s = sim::RunClosedLoop(sim::MakeClosedLoopScenario(spec), nullptr);
   EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
-  for (const control::MonitorEvent& e : s.monitor_events) {
-    EXPECT_FALSE(e.fault) << control::MonitorName(e.monitor) << " at " << e.time;
+  for (const motion_control::MonitorEvent& e : s.monitor_events) {
+    EXPECT_FALSE(e.fault) << motion_control::MonitorName(e.monitor) << " at " << e.time;
   }
 }
 
@@ -204,8 +204,8 @@ TEST(FaultInjectionTest, WithoutFaultsEverySampleIsTheSameBitForBit) {
   EXPECT_TRUE(a.injected_faults.empty());
   EXPECT_TRUE(b.injected_faults.empty());
   // no fault monitor fires (the circulating-energy warning of the braking to the goal may)
-  for (const control::MonitorEvent& e : a.monitor_events) {
-    EXPECT_FALSE(e.fault) << control::MonitorName(e.monitor) << " at " << e.time;
+  for (const motion_control::MonitorEvent& e : a.monitor_events) {
+    EXPECT_FALSE(e.fault) << motion_control::MonitorName(e.monitor) << " at " << e.time;
   }
   EXPECT_EQ(a.monitor_events.size(), b.monitor_events.size());
   ASSERT_EQ(plain.times.size(), empty.times.size());

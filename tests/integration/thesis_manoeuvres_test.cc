@@ -91,7 +91,7 @@ ManoeuvreRun RunThesis(const std::string& name, const std::string& edit = "",
 }
 
 bool AnyFault(const sim::ClosedLoopSummary& s) {
-  for (const control::MonitorEvent& e : s.monitor_events) {
+  for (const motion_control::MonitorEvent& e : s.monitor_events) {
     if (e.fault) return true;
   }
   return false;

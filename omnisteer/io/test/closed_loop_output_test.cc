@@ -12,9 +12,9 @@ namespace {
 sim::ClosedLoopSummary SummaryWithEvents() {
   sim::ClosedLoopSummary s;
   s.termination = sim::ClosedLoopTermination::kMonitorFault;
-  s.monitor_events.push_back({0.0, control::Monitor::kBodyAngleError, -1, 1.0472, true});
-  s.monitor_events.push_back({0.25, control::Monitor::kSteeringAngleError, 2, 0.125, false});
-  s.monitor_events.push_back({0.5, control::Monitor::kWheelSpeedError, 7, 3.5, false});
+  s.monitor_events.push_back({0.0, motion_control::Monitor::kBodyAngleError, -1, 1.0472, true});
+  s.monitor_events.push_back({0.25, motion_control::Monitor::kSteeringAngleError, 2, 0.125, false});
+  s.monitor_events.push_back({0.5, motion_control::Monitor::kWheelSpeedError, 7, 3.5, false});
   return s;
 }
 

@@ -23,7 +23,7 @@ plant::VehicleOutput Output(double x) {
 
 TEST(SensorsTest, OffByDefaultGivesThePlantValues) {
   SensorState state;
-  const control::RobotMeasurement m = Measure({}, Output(1.0), 0.25, &state);
+  const motion_control::RobotMeasurement m = Measure({}, Output(1.0), 0.25, &state);
   EXPECT_EQ(m.time, 0.25);
   EXPECT_EQ(m.pose_W.x, 1.0);
   EXPECT_EQ(m.pose_W.theta, 0.5);
@@ -42,8 +42,8 @@ TEST(SensorsTest, SameSeedSameNoiseAndStatisticsMatch) {
   double sum = 0.0, sum_sq = 0.0;
   const int n = 20000;
   for (int k = 0; k < n; ++k) {
-    const control::RobotMeasurement ma = Measure(params, Output(0.0), 0.0, &a);
-    const control::RobotMeasurement mb = Measure(params, Output(0.0), 0.0, &b);
+    const motion_control::RobotMeasurement ma = Measure(params, Output(0.0), 0.0, &a);
+    const motion_control::RobotMeasurement mb = Measure(params, Output(0.0), 0.0, &b);
     ASSERT_EQ(ma.pose_W.x, mb.pose_W.x);
     sum += ma.pose_W.x;
     sum_sq += ma.pose_W.x * ma.pose_W.x;
@@ -68,7 +68,7 @@ TEST(SensorsTest, DelayReturnsTheSampleFromThatManyPeriodsAgo) {
   params.delay_periods = 3;
   SensorState state;
   for (int k = 0; k < 10; ++k) {
-    const control::RobotMeasurement m = Measure(params, Output(k), 0.005 * k, &state);
+    const motion_control::RobotMeasurement m = Measure(params, Output(k), 0.005 * k, &state);
     EXPECT_EQ(m.pose_W.x, std::max(0, k - 3)) << k;
     EXPECT_EQ(m.time, 0.005 * k);
   }
@@ -102,8 +102,8 @@ TEST(SensorsTest, AFrozenChannelAndAPoseDropoutHoldTheLastDeliveredValue) {
   faults.steer_angle_frozen[1] = true;
   faults.wheel_speed_frozen[2] = true;
   faults.pose_dropout = true;
-  const control::RobotMeasurement a = Measure(params, moved, 0.005, &plain);
-  const control::RobotMeasurement b = Measure(params, moved, 0.005, &faulted, &faults);
+  const motion_control::RobotMeasurement a = Measure(params, moved, 0.005, &plain);
+  const motion_control::RobotMeasurement b = Measure(params, moved, 0.005, &faulted, &faults);
   EXPECT_EQ(b.time, 0.005);
   EXPECT_EQ(a.pose_time, 0.005);
   EXPECT_EQ(b.pose_time, 0.0);  // the old stamp
@@ -120,7 +120,7 @@ TEST(SensorsTest, AFrozenChannelAndAPoseDropoutHoldTheLastDeliveredValue) {
   EXPECT_EQ(b.steer_effort[1], 7.0);
   EXPECT_EQ(b.drive_effort[2], 3.0);
   // once the fault is over, the channels follow the plant again
-  const control::RobotMeasurement c = Measure(params, moved, 0.01, &faulted, &none);
+  const motion_control::RobotMeasurement c = Measure(params, moved, 0.01, &faulted, &none);
   EXPECT_EQ(c.wheel_speed[2], 17.0);
   EXPECT_EQ(c.pose_W.x, 2.0);
   EXPECT_EQ(c.pose_time, 0.01);

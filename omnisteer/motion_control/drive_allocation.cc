@@ -1,4 +1,4 @@
-#include "omnisteer/control/drive_allocation.h"
+#include "omnisteer/motion_control/drive_allocation.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -6,7 +6,7 @@
 
 #include "omnisteer/core/param_check.h"
 
-namespace omnisteer::control {
+namespace omnisteer::motion_control {
 
 namespace {
 
@@ -279,4 +279,4 @@ std::vector<std::string> Validate(const DriveAllocationParams& params) {
   return problems;
 }
 
-}  // namespace omnisteer::control
+}  // namespace omnisteer::motion_control

@@ -1,7 +1,7 @@
 // Tests of the composed motion controller: the steering-law decision on the wheel model of
 // eq. 4.38, the monitors and the controlled stop, parameter validation, determinism.
 
-#include "omnisteer/control/motion_controller.h"
+#include "omnisteer/motion_control/motion_controller.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include "omnisteer/trajectory/generators.h"
 #include "omnisteer/trajectory/reference_builder.h"
 
-namespace omnisteer::control {
+namespace omnisteer::motion_control {
 namespace {
 
 ReferenceTable StraightTable() {
@@ -700,4 +700,4 @@ TEST(MotionControllerTest, AMotorThatReportsNoTorqueWhileCommandedHasLostItsTorq
 }
 
 }  // namespace
-}  // namespace omnisteer::control
+}  // namespace omnisteer::motion_control

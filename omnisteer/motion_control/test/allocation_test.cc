@@ -9,12 +9,12 @@
 #include <cstdlib>
 #include <new>
 
-#include "omnisteer/control/motion_controller.h"
+#include "omnisteer/motion_control/motion_controller.h"
 #include "omnisteer/core/test/allocation_counter.h"
 #include "omnisteer/trajectory/generators.h"
 #include "omnisteer/trajectory/reference_builder.h"
 
-namespace omnisteer::control {
+namespace omnisteer::motion_control {
 namespace {
 
 TEST(ControlAllocationTest, StepDoesNotAllocate) {
@@ -74,4 +74,4 @@ TEST(ControlAllocationTest, TheCounterCountsEveryFormOfNew) {
 }
 
 }  // namespace
-}  // namespace omnisteer::control
+}  // namespace omnisteer::motion_control

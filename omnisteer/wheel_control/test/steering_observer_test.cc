@@ -2,7 +2,7 @@
 // formula give the requested poles; the estimate converges to the plant's restoring torque in
 // the time the poles predict.
 
-#include "omnisteer/actuators/steering_observer.h"
+#include "omnisteer/wheel_control/steering_observer.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "omnisteer/actuators/test/robot_constants.h"
-#include "omnisteer/actuators/test/spectrum.h"
+#include "omnisteer/wheel_control/test/robot_constants.h"
+#include "omnisteer/wheel_control/test/spectrum.h"
 #include "omnisteer/core/diagnostics.h"
 
 namespace omnisteer {

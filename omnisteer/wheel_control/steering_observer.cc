@@ -1,4 +1,4 @@
-#include "omnisteer/actuators/steering_observer.h"
+#include "omnisteer/wheel_control/steering_observer.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "omnisteer/actuators/wheel_observer.h"
+#include "omnisteer/wheel_control/wheel_observer.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 // Wheel observer: eq. B.44–B.45 and the discrete closed form give the requested poles; the
 // estimate converges to the plant's restoring torque in the time the double pole predicts.
 
-#include "omnisteer/actuators/wheel_observer.h"
+#include "omnisteer/wheel_control/wheel_observer.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "omnisteer/actuators/test/robot_constants.h"
-#include "omnisteer/actuators/test/spectrum.h"
+#include "omnisteer/wheel_control/test/robot_constants.h"
+#include "omnisteer/wheel_control/test/spectrum.h"
 
 namespace omnisteer {
 namespace {

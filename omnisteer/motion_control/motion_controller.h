@@ -99,11 +99,11 @@
 #include <string>
 #include <vector>
 
-#include "omnisteer/actuators/steering_controller.h"
-#include "omnisteer/actuators/steering_observer.h"
-#include "omnisteer/actuators/wheel_observer.h"
-#include "omnisteer/actuators/wheel_speed_controller.h"
-#include "omnisteer/control/drive_allocation.h"
+#include "omnisteer/wheel_control/steering_controller.h"
+#include "omnisteer/wheel_control/steering_observer.h"
+#include "omnisteer/wheel_control/wheel_observer.h"
+#include "omnisteer/wheel_control/wheel_speed_controller.h"
+#include "omnisteer/motion_control/drive_allocation.h"
 #include "omnisteer/core/pt1.h"
 #include "omnisteer/geometry/pose.h"
 #include "omnisteer/kinematics/inverse_kinematics.h"
@@ -111,7 +111,7 @@
 #include "omnisteer/tracking/twist_controller.h"
 #include "omnisteer/trajectory/reference_table.h"
 
-namespace omnisteer::control {
+namespace omnisteer::motion_control {
 
 /// Largest wheel count of the allocation-free controller.
 inline constexpr std::size_t kMaxControlWheels = 8;
@@ -417,4 +417,4 @@ struct MotionControllerOutput {
 /// Starts the controlled stop (as a fault does); a no-op when already stopping or stopped.
 void RequestStop(MotionControllerState* state, double time) noexcept;
 
-}  // namespace omnisteer::control
+}  // namespace omnisteer::motion_control

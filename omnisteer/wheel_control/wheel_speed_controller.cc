@@ -1,4 +1,4 @@
-#include "omnisteer/actuators/wheel_speed_controller.h"
+#include "omnisteer/wheel_control/wheel_speed_controller.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// Contract: the step functions of the actuators module (and the PT1 filter) never touch the
+// Contract: the step functions of the wheel_control module (and the PT1 filter) never touch the
 // heap; the global operator new of this test program is counted (allocation_counter.h).
 
 #include <gtest/gtest.h>
@@ -8,10 +8,10 @@
 #include <cstdlib>
 #include <new>
 
-#include "omnisteer/actuators/steering_controller.h"
-#include "omnisteer/actuators/steering_observer.h"
-#include "omnisteer/actuators/wheel_observer.h"
-#include "omnisteer/actuators/wheel_speed_controller.h"
+#include "omnisteer/wheel_control/steering_controller.h"
+#include "omnisteer/wheel_control/steering_observer.h"
+#include "omnisteer/wheel_control/wheel_observer.h"
+#include "omnisteer/wheel_control/wheel_speed_controller.h"
 #include "omnisteer/core/pt1.h"
 #include "omnisteer/core/test/allocation_counter.h"
 

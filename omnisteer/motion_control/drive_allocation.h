@@ -68,10 +68,10 @@
 #include <string>
 #include <vector>
 
-#include "omnisteer/actuators/wheel_speed_controller.h"
+#include "omnisteer/wheel_control/wheel_speed_controller.h"
 #include "omnisteer/geometry/pose.h"
 
-namespace omnisteer::control {
+namespace omnisteer::motion_control {
 
 /// How the drive torques are split (see the file comment).
 enum class DriveAllocation {
@@ -176,4 +176,4 @@ void StepAllocatedWheels(const WheelSpeedControllerParams& params,
 /// Problems of `params`, each "controller.drive.key: found …, expected …".
 [[nodiscard]] std::vector<std::string> Validate(const DriveAllocationParams& params);
 
-}  // namespace omnisteer::control
+}  // namespace omnisteer::motion_control

@@ -2,7 +2,7 @@
 // persistence of the warnings, the linear closed-loop response, and the back-calculation
 // anti-windup of eq. 4.45 under a saturated demand.
 
-#include "omnisteer/actuators/wheel_speed_controller.h"
+#include "omnisteer/wheel_control/wheel_speed_controller.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "omnisteer/actuators/test/robot_constants.h"
-#include "omnisteer/actuators/wheel_observer.h"
+#include "omnisteer/wheel_control/test/robot_constants.h"
+#include "omnisteer/wheel_control/wheel_observer.h"
 
 namespace omnisteer {
 namespace {

@@ -1,4 +1,4 @@
-#include "omnisteer/actuators/steering_controller.h"
+#include "omnisteer/wheel_control/steering_controller.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "omnisteer/control/motion_controller.h"
+#include "omnisteer/motion_control/motion_controller.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "omnisteer/core/param_check.h"
 #include "omnisteer/core/units.h"
 
-namespace omnisteer::control {
+namespace omnisteer::motion_control {
 
 namespace {
 
@@ -694,4 +694,4 @@ MotionControllerOutput StepTwist(const MotionControllerModel& model, const Twist
   return StepImpl(model, nullptr, &twist_B, measurement, state);
 }
 
-}  // namespace omnisteer::control
+}  // namespace omnisteer::motion_control

@@ -1,6 +1,6 @@
 // The drive allocation against statics and linear algebra worked by hand (drive_allocation.h).
 
-#include "omnisteer/control/drive_allocation.h"
+#include "omnisteer/motion_control/drive_allocation.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numeric>
 
-namespace omnisteer::control {
+namespace omnisteer::motion_control {
 namespace {
 
 // a rectangle: wheelbase 2·a, track 2·b, wheels fl, fr, rl, rr
@@ -225,4 +225,4 @@ TEST(DriveAllocationTest, ValidateNamesTheKey) {
 }
 
 }  // namespace
-}  // namespace omnisteer::control
+}  // namespace omnisteer::motion_control

@@ -5,14 +5,14 @@
 #include <cmath>
 
 #include "bench/hardware_counters.h"
-#include "omnisteer/control/motion_controller.h"
+#include "omnisteer/motion_control/motion_controller.h"
 #include "omnisteer/trajectory/generators.h"
 #include "omnisteer/trajectory/reference_builder.h"
 
 namespace {
 
 using namespace omnisteer;
-using namespace omnisteer::control;
+using namespace omnisteer::motion_control;
 
 void BM_MotionControllerStep(benchmark::State& state) {
   const ReferenceTable table = BuildReference(GenerateIso3888(Iso3888Spec{}));

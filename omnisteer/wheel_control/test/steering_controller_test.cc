@@ -1,7 +1,7 @@
 // Steering-angle control: the law of eq. 4.39–4.41 by hand, the boundary layer, saturation with
 // anti-windup, and super-twisting convergence on J·δ̈ = M − M_r with the observer in the loop.
 
-#include "omnisteer/actuators/steering_controller.h"
+#include "omnisteer/wheel_control/steering_controller.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "omnisteer/actuators/steering_observer.h"
-#include "omnisteer/actuators/test/robot_constants.h"
+#include "omnisteer/wheel_control/steering_observer.h"
+#include "omnisteer/wheel_control/test/robot_constants.h"
 #include "omnisteer/core/pt1.h"
 #include "omnisteer/core/units.h"
 

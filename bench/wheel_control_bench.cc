@@ -1,4 +1,4 @@
-// Step functions of the actuators module: one wheel's steering and drive controllers with their
+// Step functions of the wheel_control module: one wheel's steering and drive controllers with their
 // observers, each alone and the four-wheel set the loop runs every controller period.
 
 #include <benchmark/benchmark.h>
@@ -6,10 +6,10 @@
 #include <array>
 #include <cmath>
 
-#include "omnisteer/actuators/steering_controller.h"
-#include "omnisteer/actuators/steering_observer.h"
-#include "omnisteer/actuators/wheel_observer.h"
-#include "omnisteer/actuators/wheel_speed_controller.h"
+#include "omnisteer/wheel_control/steering_controller.h"
+#include "omnisteer/wheel_control/steering_observer.h"
+#include "omnisteer/wheel_control/wheel_observer.h"
+#include "omnisteer/wheel_control/wheel_speed_controller.h"
 #include "omnisteer/core/pt1.h"
 
 namespace omnisteer {
