@@ -67,7 +67,7 @@ void BM_FourWheelActuators(benchmark::State& state) {
   const WheelSpeedControllerParams wheel;
   const SteeringObserverModel steering_model = MakeSteeringObserverModel({});
   const WheelObserverModel wheel_model = MakeWheelObserverModel({});
-  const Pt1Params filter{0.05};
+  const Pt1Model filter = MakePt1Model(Pt1Params{0.05}, kH);
   std::array<Pt1State, 4> fs{};
   std::array<SteeringObserverState, 4> so{};
   std::array<SteeringControllerState, 4> sc{};
@@ -79,7 +79,7 @@ void BM_FourWheelActuators(benchmark::State& state) {
     const double t = kH * (k++ & 1023);
     for (int i = 0; i < 4; ++i) {
       const double raw = 0.3 * std::sin(t + i);
-      const double target = Step(filter, raw, kH, &fs[i]);
+      const double target = Step(filter, raw, &fs[i]);
       const SteeringObserverOutput se =
           Step(steering_model, {0.9 * raw, steer_torque[i]}, kH, &so[i]);
       steer_torque[i] =

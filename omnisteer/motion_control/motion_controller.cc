@@ -101,8 +101,8 @@ struct BodyMotion {
   Vector2 velocity_B = Vector2::Zero();
   double yaw_rate = 0.0;
 };
-BodyMotion EstimateBodyMotion(const MotionControllerParams& p, const RobotMeasurement& m, double dt,
-                              MotionControllerState* state) noexcept {
+BodyMotion EstimateBodyMotion(const MotionControllerModel& model, const RobotMeasurement& m,
+                              double dt, MotionControllerState* state) noexcept {
   Vector2 rate = Vector2::Zero();
   double yaw_rate = 0.0;
   if (state->has_last_velocity && dt > 0.0) {
@@ -112,13 +112,13 @@ BodyMotion EstimateBodyMotion(const MotionControllerParams& p, const RobotMeasur
   state->last_velocity_W = m.velocity_W;
   state->last_yaw = m.pose_W.theta;
   state->has_last_velocity = true;
-  const Pt1Params filter{p.drive.acceleration_filter};
-  const double ax = Step(filter, rate.x(), dt, &state->motion_filter[0]);
-  const double ay = Step(filter, rate.y(), dt, &state->motion_filter[1]);
+  const Pt1Model& filter = model.acceleration_filter;
+  const double ax = Step(filter, rate.x(), &state->motion_filter[0]);
+  const double ay = Step(filter, rate.y(), &state->motion_filter[1]);
   BodyMotion motion;
   motion.acceleration_B = Rotate(Vector2(ax, ay), -m.pose_W.theta);
   motion.velocity_B = Rotate(m.velocity_W, -m.pose_W.theta);
-  motion.yaw_rate = Step(filter, yaw_rate, dt, &state->motion_filter[2]);
+  motion.yaw_rate = Step(filter, yaw_rate, &state->motion_filter[2]);
   return motion;
 }
 
@@ -269,6 +269,10 @@ MotionControllerModel MakeMotionController(const MotionControllerParams& params)
       params.monitors.circulating_energy_window > 0.0
           ? -std::expm1(-params.period / params.monitors.circulating_energy_window)
           : 0.0;
+  model.steering_target_filter = MakePt1Model(params.steering_target_filter, params.period);
+  model.current_angle_filter = MakePt1Model(params.current_angle_filter, params.period);
+  model.current_rotation_filter = MakePt1Model(params.current_rotation_filter, params.period);
+  model.acceleration_filter = MakePt1Model(Pt1Params{params.drive.acceleration_filter}, params.period);
   const std::size_t n = model.wheel_count;
   const std::vector<Vector2>& r = params.layout.positions_B;
   for (std::size_t i = 0; i < n; ++i) {
@@ -460,8 +464,8 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
       }
       w.ik_step = IsFlip(ik[i]) ? 0.0 : ik[i].steer_angle - w.ik_angle;
       w.ik_angle = ik[i].steer_angle;
-      w.steer_target = Step(p.steering_target_filter, ik[i].steer_angle, dt, &w.target_filter);
-      target_rate = Derivative(p.steering_target_filter, ik[i].steer_angle, w.target_filter);
+      w.steer_target = Step(model.steering_target_filter, ik[i].steer_angle, &w.target_filter);
+      target_rate = Derivative(model.steering_target_filter, ik[i].steer_angle, w.target_filter);
       w.speed_target = ik[i].wheel_rate;
       if (w.reorientation_time >= 0.0) {
         w.speed_target *= std::max(std::cos(w.steer_target - delta), 0.0);
@@ -495,7 +499,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
                    dt, &w.wheel);
     }
   } else {
-    const BodyMotion motion = EstimateBodyMotion(p, measurement, dt, state);
+    const BodyMotion motion = EstimateBodyMotion(model, measurement, dt, state);
     std::array<double, kMaxControlWheels> loads{};
     std::array<WheelSpeedControllerInput, kMaxControlWheels> inputs{};
     std::array<WheelSpeedControllerState, kMaxControlWheels> states{};
@@ -590,7 +594,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
 
     // monitors of the wheel (§4.3.5.2–4.3.5.3)
     const double angle_error =
-        Step(p.current_angle_filter, sc.angle_error, dt, &w.angle_monitor_filter);
+        Step(model.current_angle_filter, sc.angle_error, &w.angle_monitor_filter);
     bool reorienting = false;
     if (w.reorientation_time >= 0.0) {
       w.reorientation_time += dt;
@@ -616,7 +620,7 @@ MotionControllerOutput StepImpl(const MotionControllerModel& model, const Refere
     Monitor1(state, t, Monitor::kDriveTorqueSaturation, static_cast<int>(i),
              wc[i].saturation_warning, wc[i].unsaturated_torque, false, &out);
     const double speed_error =
-        Step(p.current_rotation_filter, wc[i].speed_error, dt, &w.rotation_monitor_filter);
+        Step(model.current_rotation_filter, wc[i].speed_error, &w.rotation_monitor_filter);
     Monitor1(state, t, Monitor::kWheelSpeedError, static_cast<int>(i),
              !reorienting && std::abs(speed_error) > p.wheel.max_speed_error, speed_error, false,
              &out);

@@ -302,6 +302,10 @@ struct MotionControllerModel {
   WheelLoadModel loads;                 ///< the statics of the wheel positions (drive allocation)
   double friction_recovery_gain = 0.0;  ///< FrictionRecoveryGain at the period
   double circulating_gain = 0.0;        ///< 1 − exp(−period/circulating_energy_window); 0: off
+  Pt1Model steering_target_filter;      ///< T_steering_angle at the period
+  Pt1Model current_angle_filter;        ///< T_current_angle at the period
+  Pt1Model current_rotation_filter;     ///< T_current_rotation at the period
+  Pt1Model acceleration_filter;         ///< drive.acceleration_filter at the period
   /// staggered flips, fixed by the layout: each wheel's threshold |δ| [rad] and the wheel that
   /// flips with it (its diagonal partner with flips.diagonal_pairs; wheel_count when none)
   std::array<double, kMaxControlWheels> flip_threshold{};

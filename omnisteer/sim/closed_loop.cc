@@ -368,10 +368,11 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   const double goal_tolerance_squared = Square(setup.spec.goal_tolerance);
   // commanded twist: the speed's PT1 and the ideal pose the command leads to
   Pt1State speed_filter_state;
-  const Pt1Params speed_filter{tracking ? 0.0 : setup.spec.command->speed_filter};
   Pose2 ideal = output.pose;
   ReferenceSample commanded_reference;
   const double controller_dt = static_cast<double>(setup.controller_every) * setup.plant_step;
+  const Pt1Model speed_filter =
+      MakePt1Model(Pt1Params{tracking ? 0.0 : setup.spec.command->speed_filter}, controller_dt);
   // fault injection (see the file comment): the plant steps a copy of the vehicle whose steering
   // lanes a blocked joint locks, and a copy of the held input that the plant-side faults change
   const std::vector<FaultSpec>& faults = setup.spec.faults;
@@ -411,8 +412,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
         command = motion_control::Step(setup.controller, table, m, &controller_state);
       } else {
         const TwistCommandSpec& c = *setup.spec.command;
-        const double v = Step(speed_filter, EvaluateProfile(c.speed, t).value, controller_dt,
-                              &speed_filter_state);
+        const double v = Step(speed_filter, EvaluateProfile(c.speed, t).value, &speed_filter_state);
         const double direction = EvaluateProfile(c.direction, t).value;
         const double omega = EvaluateProfile(c.yaw_rate, t).value;
         const Twist2 twist{v * std::cos(direction), v * std::sin(direction), omega};

@@ -47,9 +47,9 @@ BodyAngleControllerOutput Step(const BodyAngleControllerParams& params, const Re
   out.phi_target = phi_target;
 
   // both angles through PT1 filters, then the sliding mode (eq. 4.33–4.35)
-  out.phi_target_filtered = Step(Pt1Params{params.t_csim}, phi_target, dt, &state->target_filter);
-  out.phi_current_filtered =
-      Step(Pt1Params{params.t_csim}, phi_current, dt, &state->current_filter);
+  const Pt1Model filter = MakePt1Model(Pt1Params{params.t_csim}, dt);
+  out.phi_target_filtered = Step(filter, phi_target, &state->target_filter);
+  out.phi_current_filtered = Step(filter, phi_current, &state->current_filter);
   out.error = out.phi_target_filtered - out.phi_current_filtered;
   out.omega_b = SlidingModeRate(params.u, params.epsilon, out.error);
   if (params.feed_forward) out.omega_b += out.omega_trajectory - out.omega_c;

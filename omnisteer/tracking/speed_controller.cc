@@ -8,10 +8,10 @@ SpeedControllerOutput Step(const SpeedControllerParams& params, const SpeedContr
                            double dt, SpeedControllerState* state) noexcept {
   SpeedControllerOutput out;
   // both speeds through their PT1 filters
-  const double v_ref =
-      Step(Pt1Params{params.t_pt1_v}, input.reference_speed, dt, &state->reference_filter);
-  const double v_cur =
-      Step(Pt1Params{params.t_pt2_v}, input.measured_speed, dt, &state->measured_filter);
+  const double v_ref = Step(MakePt1Model(Pt1Params{params.t_pt1_v}, dt), input.reference_speed,
+                            &state->reference_filter);
+  const double v_cur = Step(MakePt1Model(Pt1Params{params.t_pt2_v}, dt), input.measured_speed,
+                            &state->measured_filter);
   out.reference_filtered = v_ref;
   out.measured_filtered = v_cur;
   out.deviation_error = std::abs(v_ref - v_cur) > params.max_velocity_deviation_error;
