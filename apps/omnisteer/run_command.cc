@@ -138,12 +138,12 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
   }
   if (failure) std::rethrow_exception(failure);
   const nlohmann::json summary_json =
-      Stamped(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle), run_id, dir);
+      Stamped(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle.params()), run_id, dir);
   WriteMat(o, spec, summary_json, dir);
   io::WriteJsonAtomically(summary_json, dir / "summary.json");
   folder.Commit();
   if (!o.quiet) {
-    std::fputs(io::FormatClosedLoopSummary(summary, setup.vehicle).c_str(), stdout);
+    std::fputs(io::FormatClosedLoopSummary(summary, setup.vehicle.params()).c_str(), stdout);
     std::printf("  %-34s %s\n", "output", folder.target().string().c_str());
   }
   if (!o.no_time_series) WriteRunReport(o, folder.target());
@@ -200,7 +200,7 @@ int Run(const RunCommandOptions& o) {
   description.scenario = spec.name;
   description.run_id = run_id;
   description.overrides = o.overrides;
-  description.vehicle = &setup.vehicle;
+  description.vehicle = &setup.vehicle.params();
   description.steering_torque_min = -setup.spec.inputs.steer.servo.max_torque;
   description.steering_torque_max = setup.spec.inputs.steer.servo.max_torque;
   io::WriteRunDescription(description, dir);

@@ -211,6 +211,7 @@ int Run(const TireOptions& options) {
   const plant::SlipCombination combination =
       options.pure ? plant::SlipCombination::kPure : plant::SlipCombination::kCombined;
 
+  const plant::TyreModel tyre(params);
   std::vector<Row> rows;
   rows.reserve(kappa->values.size() * alpha->values.size());
   for (const double k : kappa->values) {
@@ -218,7 +219,7 @@ int Run(const TireOptions& options) {
       plant::MagicFormulaInput in = base;
       in.kappa = k;
       in.alpha = a;
-      rows.push_back(Row{k, a, plant::EvaluateMagicFormula(params, in, combination)});
+      rows.push_back(Row{k, a, plant::EvaluateMagicFormula(tyre, in, combination)});
     }
   }
   WriteCsv(options.csv, base, rows);

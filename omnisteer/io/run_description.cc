@@ -131,7 +131,7 @@ RunDescription ClosedLoopRunDescription(const std::string& scenario,
   RunDescription d;
   d.kind = "closed_loop";
   d.scenario = scenario;
-  d.vehicle = &setup.vehicle;
+  d.vehicle = &setup.vehicle.params();
   d.reference = &setup.spec.table;
   d.speed_profile = &setup.spec.speed_profile;
   d.track = setup.spec.track ? &*setup.spec.track : nullptr;

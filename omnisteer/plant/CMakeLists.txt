@@ -39,5 +39,13 @@ omnisteer_add_test(plant_vehicle_allocation_test
   DEPS omnisteer::plant)
 # The step's two hot files at -O3 in optimised builds (their loops over lanes unroll; the plant
 # step in bench/vehicle_bench 5 % faster)
-set_source_files_properties(vehicle_model.cc tyre/magic_formula.cc
+set_source_files_properties(tyre/magic_formula.cc
   PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+# The vehicle step without floating-point contraction: GCC fuses a·b + c into one FMA wherever
+# its optimiser happens to find the product and the sum together (-ffp-contract=fast), so a
+# change of the step's code that keeps every operation (a stage moved into its own function,
+# a constant read from another struct) could still change the last bits of a result. Without
+# it every result of the step follows from the operations as written (and is as fast: the
+# step's time is in its transcendental functions and the Magic Formula, which keeps them).
+set_source_files_properties(vehicle_model.cc
+  PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>;-ffp-contract=off")

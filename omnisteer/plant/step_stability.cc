@@ -28,7 +28,7 @@ struct SlipStiffness {
   double aligning = 0.0;      // |∂Mz/∂α| [N m/rad]
 };
 
-SlipStiffness SlipStiffnessAt(const MagicFormulaParams& tyre, double fz) {
+SlipStiffness SlipStiffnessAt(const TyreModel& tyre, double fz) {
   constexpr double h = 1e-4;
   MagicFormulaInput in{fz, 0.0, 0.0, 0.0, 0.0, 1.0};
   SlipStiffness s;
@@ -66,8 +66,9 @@ double MaxStableStep(double omega, double damping_ratio) noexcept {
   return 2.0 * (std::sqrt(1.0 + damping_ratio * damping_ratio) - damping_ratio) / omega;
 }
 
-std::vector<PlantMode> PlantModes(const VehicleParams& params) {
-  const VehicleDerived& d = params.derived;
+std::vector<PlantMode> PlantModes(const VehicleModel& model) {
+  const VehicleParams& params = model.params();
+  const VehicleDerived& d = model.derived();
   std::vector<PlantMode> modes;
   const int n = static_cast<int>(params.wheels.size());
   const double min_length = params.relaxation.min_length;
@@ -79,7 +80,7 @@ std::vector<PlantMode> PlantModes(const VehicleParams& params) {
     const double fz = d.static_load[i];
     if (!(fz > 0.0)) continue;
     const double corner_mass = fz / params.gravity;
-    const SlipStiffness c = SlipStiffnessAt(params.tyre, fz);
+    const SlipStiffness c = SlipStiffnessAt(d.tyre, fz);
     const RelaxationLengths lengths = ComputeRelaxationLengths(params.tyre, fz, 0.0);
     const double sigma_kappa = std::max(lengths.sigma_kappa, min_length);
     const double sigma_alpha = std::max(lengths.sigma_alpha, min_length);

@@ -46,8 +46,8 @@ struct PlantMode {
 /// h* = 2·(√(1 + ζ²) − ζ)/ω: the largest stable semi-implicit Euler step of one mode [s].
 [[nodiscard]] double MaxStableStep(double omega, double damping_ratio) noexcept;
 
-/// Every mode of `params` (made by MakeVehicleParams), the fastest (smallest h*) first.
-[[nodiscard]] std::vector<PlantMode> PlantModes(const VehicleParams& params);
+/// Every mode of `model`, the fastest (smallest h*) first.
+[[nodiscard]] std::vector<PlantMode> PlantModes(const VehicleModel& model);
 
 /// A step is too long beyond h* of the fastest mode, and near it beyond this share of h*
 /// (the run is stable but its fastest mode is integrated with an error of tens of percent).

@@ -122,10 +122,10 @@ struct Vec3Lanes {
 
 }  // namespace
 
-VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleInput& input,
+VehicleOutput Step(const VehicleModel& model, const Road& road, const VehicleInput& input,
                    double dt, VehicleState* state) noexcept {
   VehicleOutput out;
-  Step(params, road, input, dt, state, &out);
+  Step(model, road, input, dt, state, &out);
   return out;
 }
 
@@ -134,14 +134,15 @@ namespace {
 /// The step, with the energy terms (kinetic and potential energy, dissipated and drive power)
 /// where `kEnergies`.
 template <bool kEnergies>
-void StepImpl(const VehicleParams& params, const Road& road, const VehicleInput& input, double dt,
+void StepImpl(const VehicleModel& model, const Road& road, const VehicleInput& input, double dt,
               VehicleState* state, VehicleOutput* output) noexcept {
   VehicleOutput& out = *output;
-  const VehicleDerived& d = params.derived;
+  const VehicleParams& params = model.params();
+  const VehicleDerived& d = model.derived();
   const std::size_t n = std::min(params.wheels.size(), kMaxVehicleWheels);
   out.wheel_count = static_cast<int>(n);
   out.wheels_lifted = 0;
-  if (!d.ready || !(dt > 0.0) || !std::isfinite(dt)) {
+  if (n == 0 || !(dt > 0.0) || !std::isfinite(dt)) {
     out.finite = false;
     return;
   }
@@ -210,6 +211,8 @@ void StepImpl(const VehicleParams& params, const Road& road, const VehicleInput&
     Lanes steer_in = lanes::Load(&input.steer_torque[first]);
     Lanes motor_in = lanes::Load(&input.motor_torque[first]);
     Lanes brake_in = lanes::Load(&input.brake_torque[first]);
+    // a joint the input holds (a seized joint) is locked as the model's locked ones are
+    const LaneMask steer_free = wl.steer_free;
     if (count < kLaneWidth) {
       for (Lanes* x : {&delta, &rate, &omega, &kappa0, &tan_alpha0, &bore0, &road_height0,
                        &steer_in, &motor_in, &brake_in}) {
@@ -223,7 +226,7 @@ void StepImpl(const VehicleParams& params, const Road& road, const VehicleInput&
     lanes::SinCos(delta, &sin_d, &cos_d);
     const Vec3Lanes spin_B{-sin_d, cos_d, Splat(0.0)};
     const Vec3Lanes spin_W = Rotate(rotation, spin_B);
-    const Vec3Lanes r_centre_B{wl.x, wl.y, Splat(params.wheel_centre_z_B)};
+    const Vec3Lanes r_centre_B{wl.x, wl.y, Splat(d.wheel_centre_z_B)};
     Vec3Lanes centre_W = Rotate(rotation, r_centre_B);
     centre_W.x += s.position_W.x();
     centre_W.y += s.position_W.y();
@@ -328,7 +331,7 @@ void StepImpl(const VehicleParams& params, const Road& road, const VehicleInput&
     mf_in.gamma = wl.mirror * gamma;
     mf_in.vx = vx;
     mf_in.friction_scale = mu;
-    const MagicFormulaLanesOutput mf = EvaluateMagicFormula(params.tyre, d.tyre_constants, mf_in);
+    const MagicFormulaLanesOutput mf = EvaluateMagicFormula(d.tyre, mf_in);
 
     // carcass damping on the realised patch deflection rate (zero in steady state and
     // while the patch slides at the slip bound), limited to the friction peak
@@ -414,11 +417,11 @@ void StepImpl(const VehicleParams& params, const Road& road, const VehicleInput&
         Select(past_max, wl.max_steer_angle, Select(past_min, wl.min_steer_angle, angle));
     const Lanes rate_stopped = Select(past_max, lanes::Min(rate_slid, 0.0),
                                       Select(past_min, lanes::Max(rate_slid, 0.0), rate_slid));
-    const Lanes rate_new = SelectOrZero(wl.steer_free, rate_stopped);
-    const Lanes angle_new = Select(wl.steer_free, angle_stopped, delta);
+    const Lanes rate_new = SelectOrZero(steer_free, rate_stopped);
+    const Lanes angle_new = Select(steer_free, angle_stopped, delta);
     if constexpr (kEnergies) {
       dissipated_lanes +=
-          SelectOrZero(wl.steer_free, wl.steer_damping * rate * rate + joint_friction * rate_new);
+          SelectOrZero(steer_free, wl.steer_damping * rate * rate + joint_friction * rate_new);
     }
     // the joint passes the tyre moment on, minus what accelerates the steering inertia
     const Lanes steer_reaction = tyre_moment - wl.steer_inertia * (rate_new - rate) * inv_dt;
@@ -548,21 +551,21 @@ void StepImpl(const VehicleParams& params, const Road& road, const VehicleInput&
 
 }  // namespace
 
-void Step(const VehicleParams& params, const Road& road, const VehicleInput& input, double dt,
+void Step(const VehicleModel& model, const Road& road, const VehicleInput& input, double dt,
           VehicleState* state, VehicleOutput* output, Energies energies) noexcept {
   if (energies == Energies::kComputed) {
-    StepImpl<true>(params, road, input, dt, state, output);
+    StepImpl<true>(model, road, input, dt, state, output);
   } else {
-    StepImpl<false>(params, road, input, dt, state, output);
+    StepImpl<false>(model, road, input, dt, state, output);
   }
 }
 
-VehicleOutput OutputAtState(const VehicleParams& params, const Road& road,
+VehicleOutput OutputAtState(const VehicleModel& model, const Road& road,
                             const VehicleInput& input, double dt,
                             const VehicleState& state) noexcept {
   VehicleState next = state;
   VehicleOutput out;
-  Step(params, road, input, dt, &next, &out, Energies::kSkipped);
+  Step(model, road, input, dt, &next, &out, Energies::kSkipped);
   // the kinematics of the instant itself, not of the step's end
   const Eigen::Matrix3d r = state.orientation_WB.toRotationMatrix();
   out.pose.x = state.position_W.x();

@@ -101,10 +101,12 @@ struct alignas(kLanesAlignment) WheelLanes {
   Lanes spin_inertia = {1.0, 1.0, 1.0, 1.0}, inv_spin_inertia = {1.0, 1.0, 1.0, 1.0};
 };
 
-/// Per-step constants derived from `VehicleParams` by `MakeVehicleParams` (do not fill by
-/// hand). See docs/vehicle_model.md for each formula.
+/// Per-step constants a `VehicleModel` derives from its `VehicleParams` when it is made. See
+/// docs/vehicle_model.md for each formula.
 struct VehicleDerived {
-  bool ready = false;  ///< set by MakeVehicleParams; Step refuses otherwise
+  /// wheel-centre z in B [m] so that at rest on flat ground the CoG is at cog_height (static
+  /// tyre deflection included)
+  double wheel_centre_z_B = 0.0;
   Eigen::Matrix3d inertia_inverse_B = Eigen::Matrix3d::Zero();  ///< I⁻¹ [1/(kg m^2)]
   std::array<double, kMaxVehicleWheels> static_load{};          ///< Fz at rest on flat ground [N]
   std::array<double, kMaxVehicleWheels> static_deflection{};    ///< ρ at rest [m]
@@ -129,12 +131,12 @@ struct VehicleDerived {
   /// fades out acts as Coulomb friction of up to this·Fz·(1 − |Vx|/VXLOW) on the spin DOF
   double rolling_resistance_arm = 0.0;
   double low_speed = 1.0;                    ///< VXLOW [m/s]
-  MagicFormulaConstants tyre_constants;      ///< per-file constants of `tyre`
+  TyreModel tyre;                            ///< `VehicleParams::tyre`, compiled
   RelaxationConstants relaxation_constants;  ///< `relaxation` with tan(max_abs_alpha)
 };
 
-/// Immutable vehicle parameters (SI). Build with `MakeVehicleParams`/validate with
-/// `ValidateVehicleParams`.
+/// The vehicle's spec (SI), as a scenario file gives it: what a user sets. Checked by
+/// `ValidateVehicleParams` and compiled into a `VehicleModel`, which is what the step takes.
 struct VehicleParams {
   double mass = 296.09;        ///< total mass [kg] (Tab. B.4)
   double cog_height = 0.2536;  ///< CoG height above flat ground at rest [m] (Fig. 3.5)
@@ -154,27 +156,40 @@ struct VehicleParams {
   /// torsional stiffness of the contact patch [N m/rad]; 0: brush model |Kyα(Fz0)|·a/3
   double bore_stiffness = 0.0;
   double bore_damping_ratio = 0.5;  ///< of the patch twist spring against J_s [-]
-  /// derived at construction: wheel-centre z in B [m] so that at rest on flat ground the
-  /// CoG is at cog_height (static tyre deflection included)
-  double wheel_centre_z_B = 0.0;
-  VehicleDerived derived;  ///< filled by MakeVehicleParams
 };
 
-/// Validates `params` (throws `InputError` with every problem of ValidateVehicleParams) and
-/// returns it with `wheel_centre_z_B` and `derived` computed: the static loads from the
-/// rigid-plane statics Fz_i = kz·(a + b·x_i + c·y_i) with ΣFz = m·g, ΣFz·x = ΣFz·y = 0, the
-/// wheel-centre height so that the CoG sits at cog_height at rest, I⁻¹, patch and bore
-/// constants. Call it again after changing any field.
-[[nodiscard]] VehicleParams MakeVehicleParams(VehicleParams params);
+/// The compiled vehicle: its spec and the per-step constants derived from it, made once and
+/// immutable afterwards (a changed field is a new model, so nothing can go stale). Every step
+/// takes one.
+class VehicleModel {
+ public:
+  /// No vehicle (no wheels): a step refuses it (`VehicleOutput::finite` false). For a holder
+  /// that is assigned its model later.
+  VehicleModel() = default;
+  /// Validates `params` (throws `InputError` with every problem of ValidateVehicleParams) and
+  /// derives the constants: the static loads from the rigid-plane statics
+  /// Fz_i = kz·(a + b·x_i + c·y_i) with ΣFz = m·g, ΣFz·x = ΣFz·y = 0, the wheel-centre height
+  /// so that the CoG sits at cog_height at rest, I⁻¹, the tyre's constants, patch and bore
+  /// constants.
+  explicit VehicleModel(VehicleParams params);
+
+  [[nodiscard]] const VehicleParams& params() const noexcept { return params_; }
+  [[nodiscard]] const VehicleDerived& derived() const noexcept { return derived_; }
+  /// Wheels of the model (0 for no vehicle).
+  [[nodiscard]] std::size_t wheel_count() const noexcept { return params_.wheels.size(); }
+
+ private:
+  VehicleParams params_;
+  VehicleDerived derived_;
+};
 
 /// The thesis robot (Tab. B.4, Fig. 3.5 in ISO axes: Ixx 134.0, Iyy 308.9, Izz 302.7,
 /// Ixz 37.6 kg m^2 — sign translated from the thesis frame and written down in docs) with the
-/// given tyre.
+/// given tyre: the spec, for a caller that changes fields before making a model of it.
 [[nodiscard]] VehicleParams ThesisRobotParams(const MagicFormulaParams& tyre);
 
-/// The thesis robot's values as ThesisRobotParams has them, before MakeVehicleParams: neither
-/// checked nor derived (for a caller that changes fields and then makes or validates them).
-[[nodiscard]] VehicleParams ThesisRobotDefinition(const MagicFormulaParams& tyre);
+/// The model of the thesis robot, `VehicleModel(ThesisRobotParams(tyre))`.
+[[nodiscard]] VehicleModel ThesisRobotModel(const MagicFormulaParams& tyre);
 
 /// Which checks ValidateVehicleParams makes: all, or those that do not need the tyre (for a
 /// vehicle whose tyre data could not be read: the tyre's data and the statics, which stand on
@@ -217,7 +232,7 @@ struct VehicleState {
 /// A state at rest on the road at (x, y) with yaw `yaw`, wheels at `steer_angles` (empty:
 /// all 0), settled vertically (static deflection), moving at `speed` [m/s] along the body x-axis
 /// with wheel spin rates matching it (free rolling).
-[[nodiscard]] VehicleState InitialState(const VehicleParams& params, const Road& road,
+[[nodiscard]] VehicleState InitialState(const VehicleModel& model, const Road& road,
                                         const Pose2& pose, double speed,
                                         std::span<const double> steer_angles = {});
 
@@ -229,6 +244,9 @@ struct VehicleInput {
   /// the friction coefficient at a wheel's patch instead of the road's (a fault injected by
   /// the simulation, sim/faults.h mu_drop); NaN (the default): the road's
   std::array<double, kMaxVehicleWheels> friction_override = NoFrictionOverride();
+  /// a steering joint held where it stands, as if locked (a seized joint: a fault injected by
+  /// the simulation, sim/faults.h steering_blocked); false (the default): as the model has it
+  std::array<bool, kMaxVehicleWheels> steer_held{};
 
   [[nodiscard]] static constexpr std::array<double, kMaxVehicleWheels> NoFrictionOverride() {
     std::array<double, kMaxVehicleWheels> a{};
@@ -286,14 +304,14 @@ struct VehicleOutput {
 enum class Energies { kComputed, kSkipped };
 
 /// Advances the vehicle by `dt` [s].
-VehicleOutput Step(const VehicleParams& params, const Road& road, const VehicleInput& input,
+VehicleOutput Step(const VehicleModel& model, const Road& road, const VehicleInput& input,
                    double dt, VehicleState* state) noexcept;
 
 /// The same step writing into `out`, for a loop that keeps one output: every vehicle field and
 /// every field of the first `wheel_count` wheels is overwritten (the entries beyond are left
-/// as they are; a refused step, with params not made or dt not > 0, sets only `wheel_count`,
+/// as they are; a refused step, with no vehicle or dt not > 0, sets only `wheel_count`,
 /// `wheels_lifted` and `finite` = false). Bit-identical to the form above.
-void Step(const VehicleParams& params, const Road& road, const VehicleInput& input, double dt,
+void Step(const VehicleModel& model, const Road& road, const VehicleInput& input, double dt,
           VehicleState* state, VehicleOutput* out,
           Energies energies = Energies::kComputed) noexcept;
 
@@ -303,7 +321,7 @@ void Step(const VehicleParams& params, const Road& road, const VehicleInput& inp
 /// applied torques, contact points and the CoG acceleration are those the step from `state`
 /// with `input` computes (its forces act at the instant of `state`; the relaxed slips are the
 /// step's). `state` is not changed; a copy of it is stepped. `dt` as for `Step`.
-[[nodiscard]] VehicleOutput OutputAtState(const VehicleParams& params, const Road& road,
+[[nodiscard]] VehicleOutput OutputAtState(const VehicleModel& model, const Road& road,
                                           const VehicleInput& input, double dt,
                                           const VehicleState& state) noexcept;
 

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <cstdio>
 #include <sstream>
 
@@ -277,12 +278,14 @@ std::vector<std::string> ValidateVehicleParams(const VehicleParams& p, VehicleCh
   return problems;
 }
 
-VehicleParams MakeVehicleParams(VehicleParams p) {
-  ThrowIfAnyText(ValidateVehicleParams(p));
-  VehicleDerived& d = p.derived;
+VehicleModel::VehicleModel(VehicleParams params) {
+  ThrowIfAnyText(ValidateVehicleParams(params));
+  params_ = std::move(params);
+  const VehicleParams& p = params_;
+  VehicleDerived& d = derived_;
   const std::size_t n = p.wheels.size();
-  d.wheel_lanes = {};
   const MagicFormulaParams& tyre = p.tyre;
+  d.tyre = TyreModel(tyre);
   d.unloaded_radius = tyre.dimension.unloaded_radius;
   d.vertical_stiffness = tyre.vertical.vertical_stiffness;
   d.vertical_damping = tyre.vertical.vertical_damping;
@@ -322,7 +325,7 @@ VehicleParams MakeVehicleParams(VehicleParams p) {
   // sinθ = b, cosθ·sinφ = −c, and z_cog = cog_height gives zc
   d.static_pitch = std::asin(std::clamp(plane(1), -1.0, 1.0));
   d.static_roll = std::asin(std::clamp(-plane(2) / std::cos(d.static_pitch), -1.0, 1.0));
-  p.wheel_centre_z_B = (d.unloaded_radius - plane(0) - p.cog_height) /
+  d.wheel_centre_z_B = (d.unloaded_radius - plane(0) - p.cog_height) /
                        (std::cos(d.static_pitch) * std::cos(d.static_roll));
 
   // contact patch: half length from the circle–plane intersection, half width from WIDTH
@@ -341,15 +344,15 @@ VehicleParams MakeVehicleParams(VehicleParams p) {
   kappa_probe.kappa = h;
   MagicFormulaInput kappa_probe_minus = probe;
   kappa_probe_minus.kappa = -h;
-  const double kx = (EvaluateMagicFormula(tyre, kappa_probe).fx -
-                     EvaluateMagicFormula(tyre, kappa_probe_minus).fx) /
+  const double kx = (EvaluateMagicFormula(d.tyre, kappa_probe).fx -
+                     EvaluateMagicFormula(d.tyre, kappa_probe_minus).fx) /
                     (2.0 * h);
   MagicFormulaInput alpha_probe = probe;
   alpha_probe.alpha = h;
   MagicFormulaInput alpha_probe_minus = probe;
   alpha_probe_minus.alpha = -h;
-  const double ky = std::abs((EvaluateMagicFormula(tyre, alpha_probe).fy -
-                              EvaluateMagicFormula(tyre, alpha_probe_minus).fy) /
+  const double ky = std::abs((EvaluateMagicFormula(d.tyre, alpha_probe).fy -
+                              EvaluateMagicFormula(d.tyre, alpha_probe_minus).fy) /
                              (2.0 * h));
   const RelaxationLengths lengths = ComputeRelaxationLengths(tyre, fz0, 0.0);
   const double sigma_kappa = std::max(lengths.sigma_kappa, p.relaxation.min_length);
@@ -378,17 +381,14 @@ VehicleParams MakeVehicleParams(VehicleParams p) {
       tyre.rolling.present ? d.unloaded_radius * std::abs(tyre.rolling.qsy1) * tyre.scaling.lmy
                            : 0.0;
   d.low_speed = tyre.model.vxlow;
-  d.tyre_constants = MakeMagicFormulaConstants(tyre);
   d.relaxation_constants = MakeRelaxationConstants(p.relaxation);
-  d.ready = true;
-  return p;
+}
+
+VehicleModel ThesisRobotModel(const MagicFormulaParams& tyre) {
+  return VehicleModel(ThesisRobotParams(tyre));
 }
 
 VehicleParams ThesisRobotParams(const MagicFormulaParams& tyre) {
-  return MakeVehicleParams(ThesisRobotDefinition(tyre));
-}
-
-VehicleParams ThesisRobotDefinition(const MagicFormulaParams& tyre) {
   VehicleParams p;
   p.mass = 296.09;
   p.cog_height = 0.2536;
@@ -414,10 +414,11 @@ VehicleParams ThesisRobotDefinition(const MagicFormulaParams& tyre) {
   return p;
 }
 
-VehicleState InitialState(const VehicleParams& params, const Road& road, const Pose2& pose,
+VehicleState InitialState(const VehicleModel& model, const Road& road, const Pose2& pose,
                           double speed, std::span<const double> steer_angles) {
   VehicleState state;
-  const VehicleDerived& d = params.derived;
+  const VehicleParams& params = model.params();
+  const VehicleDerived& d = model.derived();
   const std::size_t n = std::min(params.wheels.size(), kMaxVehicleWheels);
   // the road under the CoG lifts the whole vehicle (mean enveloped height under the wheels)
   const Eigen::Quaterniond yaw(Eigen::AngleAxisd(pose.theta, Eigen::Vector3d::UnitZ()));
@@ -466,9 +467,9 @@ VehicleState InitialState(const VehicleParams& params, const Road& road, const P
     for (int iteration = 0; iteration < 8; ++iteration) {
       const double h = 1e-6;
       mf.kappa = kappa + h;
-      const double f_plus = EvaluateMagicFormula(params.tyre, mf).fx;
+      const double f_plus = EvaluateMagicFormula(d.tyre, mf).fx;
       mf.kappa = kappa - h;
-      const double f_minus = EvaluateMagicFormula(params.tyre, mf).fx;
+      const double f_minus = EvaluateMagicFormula(d.tyre, mf).fx;
       const double slope = (f_plus - f_minus) / (2.0 * h);
       if (!(std::abs(slope) > 1e-9)) break;
       kappa = std::clamp(kappa - 0.5 * (f_plus + f_minus) / slope, -0.1, 0.1);

@@ -287,10 +287,10 @@ VehicleParams ReadVehicleSection(YamlReader& r, const YAML::Node& node, const st
   }
   // without a tyre the remaining keys are still read, and checked, for their problems
   // (a tyre that could not be read is the default-constructed one here)
-  VehicleParams params = plant::ThesisRobotDefinition(tyre);
+  VehicleParams params = plant::ThesisRobotParams(tyre);
   if (tyre_ok) {
     try {
-      params = plant::MakeVehicleParams(params);
+      (void)plant::VehicleModel(params);
     } catch (const InputError& e) {
       // a tyre the thesis robot cannot stand on (e.g. no vertical stiffness)
       for (const Problem& p : e.problems()) r.Report(node, p.key_path, p.message);
@@ -332,11 +332,8 @@ VehicleParams ReadVehicleSection(YamlReader& r, const YAML::Node& node, const st
       Set(r.Number(brake, "max_torque_nm", bp, kNonNegative), &params.brake.max_torque);
     }
   }
-  // the plant's own checks (without a tyre those that do not need it); then the derived
-  // constants for the new values
-  const std::vector<std::string> problems = plant::ValidateVehicleParams(params, checks);
-  AddValidationProblems(r, problems);
-  if (tyre_ok && problems.empty()) params = plant::MakeVehicleParams(std::move(params));
+  // the plant's own checks (without a tyre those that do not need it)
+  AddValidationProblems(r, plant::ValidateVehicleParams(params, checks));
   return params;
 }
 

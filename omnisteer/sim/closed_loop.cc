@@ -40,14 +40,14 @@ bool SlabExtent(const std::array<Vector2, 4>& corners, double a, double b, doubl
 
 }  // namespace
 
-plant::VehicleOutput OutputOfState(const plant::VehicleParams& vehicle,
+plant::VehicleOutput OutputOfState(const plant::VehicleModel& vehicle,
                                    const plant::VehicleState& s) {
   plant::VehicleOutput out;
   const Eigen::Vector3d x_W = s.orientation_WB * Eigen::Vector3d::UnitX();
   out.pose = Pose2{s.position_W.x(), s.position_W.y(), std::atan2(x_W.y(), x_W.x())};
   out.twist_B = Twist2{s.velocity_B.x(), s.velocity_B.y(), s.angular_velocity_B.z()};
   out.speed = std::hypot(s.velocity_B.x(), s.velocity_B.y());
-  out.wheel_count = static_cast<int>(vehicle.wheels.size());
+  out.wheel_count = static_cast<int>(vehicle.wheel_count());
   for (int i = 0; i < out.wheel_count; ++i) {
     out.wheels[i].steer_angle = s.wheels[i].steer_angle;
     out.wheels[i].steer_rate = s.wheels[i].steer_rate;
@@ -107,8 +107,10 @@ WheelLayout VehicleLayout(const plant::VehicleParams& vehicle, WheelLayout base)
   return base;
 }
 
-VehicleLimits VehicleLimitsOf(const plant::VehicleParams& vehicle,
+VehicleLimits VehicleLimitsOf(const plant::VehicleModel& model,
                               std::shared_ptr<const plant::Road> road) {
+  const plant::VehicleParams& vehicle = model.params();
+  const plant::VehicleDerived& derived = model.derived();
   VehicleLimits limits;
   limits.mass = vehicle.mass;
   limits.cog_height = vehicle.cog_height;
@@ -117,8 +119,8 @@ VehicleLimits VehicleLimitsOf(const plant::VehicleParams& vehicle,
   double deflection = 0.0;
   double spin_inertia = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    deflection += vehicle.derived.static_deflection[i];
-    spin_inertia += vehicle.derived.spin_inertia[i];
+    deflection += derived.static_deflection[i];
+    spin_inertia += derived.spin_inertia[i];
   }
   deflection /= static_cast<double>(std::max<std::size_t>(1, n));
   limits.wheel_radius = plant::EffectiveRollingRadius(vehicle, deflection);
@@ -131,11 +133,11 @@ VehicleLimits VehicleLimitsOf(const plant::VehicleParams& vehicle,
   limits.max_wheel_speed = m.max_wheel_speed;
   limits.regenerative = m.regenerative;
   limits.brake_torque = vehicle.brake.max_torque;
-  limits.rolling_resistance_arm = vehicle.derived.rolling_resistance_arm;
+  limits.rolling_resistance_arm = derived.rolling_resistance_arm;
   limits.air_drag_area = vehicle.air_drag_area;
   limits.air_density = vehicle.air_density;
-  limits.tyre_friction_x = vehicle.derived.peak_friction_x;
-  limits.tyre_friction_y = vehicle.derived.peak_friction_y;
+  limits.tyre_friction_x = derived.peak_friction_x;
+  limits.tyre_friction_y = derived.peak_friction_y;
   if (road) {
     limits.road_mu = road->UniformSample().mu;
     if (!road->IsUniform()) {
@@ -246,7 +248,7 @@ int CountConesHit(const SortedConeWindows& windows, const Footprint& footprint, 
   return newly;
 }
 
-plant::VehicleState InitialStateOnTable(const plant::VehicleParams& vehicle,
+plant::VehicleState InitialStateOnTable(const plant::VehicleModel& vehicle,
                                         const plant::Road& road, const ReferenceTable& table) {
   if (table.user_point_count() == 0) throw InputError("trajectory", "the reference is empty");
   const ReferenceRow& r = table.rows()[table.user_rows().front()];
@@ -254,19 +256,20 @@ plant::VehicleState InitialStateOnTable(const plant::VehicleParams& vehicle,
   const double yaw = psi - r.beta;
   // the velocity points along ψ, i.e. at β in the body frame: wheels at β, speed along body x
   // only in car mode (InitialState moves along body x)
-  std::vector<double> angles(vehicle.wheels.size(), r.beta);
+  std::vector<double> angles(vehicle.wheel_count(), r.beta);
   const double speed = std::abs(r.beta) < 1e-12 ? r.v : 0.0;
   return plant::InitialState(vehicle, road, Pose2{r.x, r.y, yaw}, speed, angles);
 }
 
-ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams& vehicle,
+ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleModel& vehicle,
                                     std::shared_ptr<const plant::Road> road,
                                     const plant::VehicleState& initial_state, ClosedLoopSpec spec,
                                     double duration, double plant_step, double controller_period,
                                     double output_step) {
   ClosedLoopSetup setup;
   setup.name = std::move(name);
-  setup.vehicle = vehicle.derived.ready ? vehicle : plant::MakeVehicleParams(vehicle);
+  setup.vehicle = vehicle;
+  const plant::VehicleParams& v = vehicle.params();
   setup.road = std::move(road);
   setup.initial_state = initial_state;
   setup.duration = duration;
@@ -280,7 +283,7 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
     }
     problems.AddTexts(Validate(spec.sensors));
     problems.AddTexts(
-        ValidateFaults(spec.faults, duration, static_cast<int>(setup.vehicle.wheels.size())));
+        ValidateFaults(spec.faults, duration, static_cast<int>(v.wheels.size())));
     if (!spec.command && spec.table.size() < 4) {
       problems.Add("trajectory", "the reference has fewer than 4 rows");
     }
@@ -299,26 +302,26 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
   // the controller's kinematics are the vehicle's: wheel positions, stops, rolling radius
   motion_control::MotionControllerParams& c = spec.controller;
   c.period = controller_period;
-  c.layout = VehicleLayout(setup.vehicle, c.layout);
+  c.layout = VehicleLayout(v, c.layout);
   double deflection = 0.0;
-  for (std::size_t i = 0; i < setup.vehicle.wheels.size(); ++i) {
-    deflection += setup.vehicle.derived.static_deflection[i];
+  for (std::size_t i = 0; i < v.wheels.size(); ++i) {
+    deflection += vehicle.derived().static_deflection[i];
   }
-  deflection /= static_cast<double>(std::max<std::size_t>(1, setup.vehicle.wheels.size()));
-  c.layout.wheel_radius = plant::EffectiveRollingRadius(setup.vehicle, deflection);
-  c.wheel.gear_ratio = setup.vehicle.motor.gear_ratio;
+  deflection /= static_cast<double>(std::max<std::size_t>(1, v.wheels.size()));
+  c.layout.wheel_radius = plant::EffectiveRollingRadius(v, deflection);
+  c.wheel.gear_ratio = v.motor.gear_ratio;
   if (std::isnan(c.twist.speed.braking_deceleration)) {
     // the braking curve at 80 % of the deceleration the drive motors give (speed_controller.h)
-    const plant::MotorParams& motor = setup.vehicle.motor;
-    const double force = static_cast<double>(setup.vehicle.wheels.size()) * motor.peak_torque *
+    const plant::MotorParams& motor = v.motor;
+    const double force = static_cast<double>(v.wheels.size()) * motor.peak_torque *
                          motor.gear_ratio * motor.gear_efficiency / c.layout.wheel_radius;
-    c.twist.speed.braking_deceleration = 0.8 * force / setup.vehicle.mass;
+    c.twist.speed.braking_deceleration = 0.8 * force / v.mass;
   }
-  c.drive.mass = setup.vehicle.mass;
-  c.drive.cog_height = setup.vehicle.cog_height;
-  c.drive.gravity = setup.vehicle.gravity;
-  c.monitors.motor_top_wheel_speed = setup.vehicle.motor.max_wheel_speed;
-  c.monitors.motor_regenerative = setup.vehicle.motor.regenerative;
+  c.drive.mass = v.mass;
+  c.drive.cog_height = v.cog_height;
+  c.drive.gravity = v.gravity;
+  c.monitors.motor_top_wheel_speed = v.motor.max_wheel_speed;
+  c.monitors.motor_regenerative = v.motor.regenerative;
   setup.controller = motion_control::MakeMotionController(c);
   setup.spec = std::move(spec);
   return setup;
@@ -327,9 +330,9 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
 ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder* recorder) {
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
-  const plant::VehicleParams& vehicle = setup.vehicle;
+  const plant::VehicleModel& vehicle = setup.vehicle;
   const ReferenceTable& table = setup.spec.table;
-  const std::size_t n = vehicle.wheels.size();
+  const std::size_t n = vehicle.wheel_count();
   const double dt = setup.plant_step;
 
   // the summary of summary.h through a rig that mirrors the controller's targets
@@ -358,7 +361,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   const bool exact_position = sensors.position.noise == 0.0 && sensors.position.quantum == 0.0 &&
                               sensors.delay_periods <= 0;
   bool locators_in_step = true;
-  const Footprint footprint = VehicleFootprint(vehicle);
+  const Footprint footprint = VehicleFootprint(vehicle.params());
   std::vector<char> cone_hit(setup.spec.track ? setup.spec.track->cones.size() : 0, 0);
   // a step looks only at the cone windows around the footprint
   const SortedConeWindows cone_windows = SortConeWindows(
@@ -373,16 +376,12 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   const double controller_dt = static_cast<double>(setup.controller_every) * setup.plant_step;
   const Pt1Model speed_filter =
       MakePt1Model(Pt1Params{tracking ? 0.0 : setup.spec.command->speed_filter}, controller_dt);
-  // fault injection (see the file comment): the plant steps a copy of the vehicle whose steering
-  // lanes a blocked joint locks, and a copy of the held input that the plant-side faults change
+  // fault injection (see the file comment): the plant steps a copy of the held input that the
+  // plant-side faults change (a blocked joint is held by it)
   const std::vector<FaultSpec>& faults = setup.spec.faults;
   const bool have_faults = !faults.empty();
-  plant::VehicleParams faulted_vehicle;
-  if (have_faults) faulted_vehicle = vehicle;
-  const plant::VehicleParams& plant_vehicle = have_faults ? faulted_vehicle : vehicle;
   plant::VehicleInput faulted_input;
   SensorFaults sensor_faults;
-  constexpr auto kLanes = static_cast<std::size_t>(kLaneWidth);
 
   double cross_track = 0.0, sum_sq = 0.0;
   long long samples = 0;
@@ -390,7 +389,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   bool ended = false;
   ClosedLoopTermination termination = ClosedLoopTermination::kDuration;
   std::string detail;
-  if (recorder != nullptr) recorder->Begin(vehicle);
+  if (recorder != nullptr) recorder->Begin(vehicle.params());
 
   for (; k < setup.tick_count && !ended; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -481,17 +480,12 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
     const plant::VehicleInput* step_input = &input;
     if (have_faults) {
       faulted_input = input;
-      for (std::size_t i = 0; i < n; ++i) {
-        const LaneMask& free = vehicle.derived.wheel_lanes[i / kLanes].steer_free;
-        faulted_vehicle.derived.wheel_lanes[i / kLanes].steer_free[i % kLanes] =
-            free[i % kLanes];
-      }
       for (const FaultSpec& f : faults) {
         if (!FaultActive(f, t)) continue;
         const auto w = static_cast<std::size_t>(std::max(f.wheel, 0));
         switch (f.type) {
           case FaultType::kSteeringMotorBlocked:
-            faulted_vehicle.derived.wheel_lanes[w / kLanes].steer_free[w % kLanes] = 0;
+            faulted_input.steer_held[w] = true;
             break;
           case FaultType::kSteeringMotorLost:
             faulted_input.steer_torque[w] = 0.0;
@@ -510,10 +504,11 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
       }
       step_input = &faulted_input;
     }
-    plant::Step(plant_vehicle, *setup.road, *step_input, dt, &state, &output,
+    plant::Step(vehicle, *setup.road, *step_input, dt, &state, &output,
                 plant::Energies::kSkipped);
     const double t_end = t + dt;
-    AccumulateSummary(summary_params, vehicle, rig, output, rig_out, t_end, &summary_state);
+    AccumulateSummary(summary_params, vehicle.params(), rig, output, rig_out, t_end,
+                      &summary_state);
     CountConesHit(cone_windows, footprint, output.pose, &cone_hit);
 
     const bool record = recorder != nullptr && ((k + 1) % setup.output_every == 0);
@@ -563,7 +558,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   }
   if (recorder != nullptr) recorder->End();
 
-  result.run = FinishSummary(vehicle, summary_state);
+  result.run = FinishSummary(vehicle.params(), summary_state);
   result.run.scenario = setup.name;
   result.run.simulated_time_s = static_cast<double>(k) * dt;
   result.run.step_count = k;

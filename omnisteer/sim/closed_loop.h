@@ -90,14 +90,14 @@ struct Footprint {
 /// speed) as it is. The controller and the feasibility check see the vehicle through this.
 [[nodiscard]] WheelLayout VehicleLayout(const plant::VehicleParams& vehicle, WheelLayout base);
 
-/// The vehicle as the feasibility check sees it (VehicleLimits), from a made `vehicle`
-/// (MakeVehicleParams) on `road`: its mass, CoG height, gravity, motor (torque–speed curve, gear,
+/// The vehicle as the feasibility check sees it (VehicleLimits), from the model `vehicle`
+/// on `road`: its mass, CoG height, gravity, motor (torque–speed curve, gear,
 /// efficiency, regeneration), brake and air drag; the wheel radius Re of the tyre at the mean
 /// static deflection (as the motion controller's layout has it); Σ over the wheels of the spin
 /// inertia with the reflected rotor; the tyre's rolling-resistance arm R0·QSY1·LMY and peak
 /// friction PDX1·LMUX, PDY1·LMUY; the road's μ, read at each contact point unless the road is
 /// uniform (Road::IsUniform). `road` is kept by the result.
-[[nodiscard]] VehicleLimits VehicleLimitsOf(const plant::VehicleParams& vehicle,
+[[nodiscard]] VehicleLimits VehicleLimitsOf(const plant::VehicleModel& vehicle,
                                             std::shared_ptr<const plant::Road> road);
 
 /// A commanded body twist instead of a reference (the thesis's steering-angle and wheel-speed
@@ -170,7 +170,7 @@ class ClosedLoopRecorder {
 /// The setup of one run.
 struct ClosedLoopSetup {
   std::string name = "closed_loop";
-  plant::VehicleParams vehicle;
+  plant::VehicleModel vehicle;
   std::shared_ptr<const plant::Road> road;
   plant::VehicleState initial_state;
   ClosedLoopSpec spec;
@@ -190,17 +190,17 @@ struct ClosedLoopSetup {
 /// Builds the setup; the controller's layout is taken from the vehicle (wheel positions, stops,
 /// the rolling radius at the static load). Throws InputError on bad input.
 [[nodiscard]] ClosedLoopSetup MakeClosedLoopSetup(
-    std::string name, const plant::VehicleParams& vehicle, std::shared_ptr<const plant::Road> road,
+    std::string name, const plant::VehicleModel& vehicle, std::shared_ptr<const plant::Road> road,
     const plant::VehicleState& initial_state, ClosedLoopSpec spec, double duration,
     double plant_step, double controller_period, double output_step);
 
 /// The initial state at the table's first user point: yaw ψ₀ − β₀, speed v₀ along the path.
 /// The plant output a sensor reads from `state` before the first step (the closed loop's first
 /// measurement): pose, body twist, speed and the wheels' angles, rates and spin rates.
-[[nodiscard]] plant::VehicleOutput OutputOfState(const plant::VehicleParams& vehicle,
+[[nodiscard]] plant::VehicleOutput OutputOfState(const plant::VehicleModel& vehicle,
                                                  const plant::VehicleState& state);
 
-[[nodiscard]] plant::VehicleState InitialStateOnTable(const plant::VehicleParams& vehicle,
+[[nodiscard]] plant::VehicleState InitialStateOnTable(const plant::VehicleModel& vehicle,
                                                       const plant::Road& road,
                                                       const ReferenceTable& table);
 

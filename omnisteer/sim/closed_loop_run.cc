@@ -5,7 +5,7 @@
 
 namespace omnisteer::sim {
 
-FeasibilityOptions ScenarioLimits(const ScenarioSpec& spec, const plant::VehicleParams& vehicle,
+FeasibilityOptions ScenarioLimits(const ScenarioSpec& spec, const plant::VehicleModel& vehicle,
                                   std::shared_ptr<const plant::Road> road) {
   FeasibilityOptions options;
   if (spec.closed_loop) {
@@ -18,7 +18,7 @@ FeasibilityOptions ScenarioLimits(const ScenarioSpec& spec, const plant::Vehicle
 }
 
 ReferenceTable BuildScenarioReference(const ScenarioSpec& spec,
-                                      const plant::VehicleParams& vehicle,
+                                      const plant::VehicleModel& vehicle,
                                       std::shared_ptr<const plant::Road> road,
                                       SpeedProfile* profile) {
   if (!spec.closed_loop) throw InputError("trajectory", "the scenario has no trajectory section");
@@ -45,7 +45,7 @@ FeasibilityReport CheckScenarioFeasibility(const ScenarioSpec& spec, const Close
 ClosedLoopSetup MakeClosedLoopScenario(const ScenarioSpec& spec) {
   if (!spec.closed_loop) throw InputError("trajectory", "the scenario has no trajectory section");
   const ClosedLoopScenarioSpec& cl = *spec.closed_loop;
-  const plant::VehicleParams vehicle = plant::MakeVehicleParams(spec.vehicle);
+  const plant::VehicleModel vehicle(spec.vehicle);
   auto road = std::make_shared<const plant::Road>(spec.road);
   ClosedLoopSpec loop;
   loop.command = cl.command;

@@ -26,14 +26,14 @@ namespace omnisteer::sim {
 /// speed profile: its wheel positions and stops, the trajectory's lateral-acceleration limit,
 /// its mass, motors, brakes, tyre and the road's friction (VehicleLimitsOf).
 [[nodiscard]] FeasibilityOptions ScenarioLimits(const ScenarioSpec& spec,
-                                                const plant::VehicleParams& vehicle,
+                                                const plant::VehicleModel& vehicle,
                                                 std::shared_ptr<const plant::Road> road);
 
 /// The reference table of a closed-loop scenario (throws InputError): with the given speeds, or
 /// with `trajectory.speed_profile: fastest` the fastest profile of the scenario's vehicle on its
 /// road (FastestSpeedProfile), returned in `profile` when not null.
 [[nodiscard]] ReferenceTable BuildScenarioReference(const ScenarioSpec& spec,
-                                                    const plant::VehicleParams& vehicle,
+                                                    const plant::VehicleModel& vehicle,
                                                     std::shared_ptr<const plant::Road> road,
                                                     SpeedProfile* profile = nullptr);
 

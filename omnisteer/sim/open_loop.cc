@@ -85,17 +85,13 @@ ProfileSample EvaluateProfile(const ProfileSpec& p, double t) noexcept {
   return s;
 }
 
-double StaticRollingRadius(const plant::VehicleParams& vehicle) noexcept {
-  // mean static deflection of the wheels (MakeVehicleParams' statics)
-  const std::size_t n = std::min(vehicle.wheels.size(), kMaxVehicleWheels);
+double StaticRollingRadius(const plant::VehicleModel& vehicle) noexcept {
+  // mean static deflection of the wheels (the model's statics)
+  const std::size_t n = std::min(vehicle.wheel_count(), kMaxVehicleWheels);
   double rho = 0.0;
-  for (std::size_t i = 0; i < n; ++i) rho += vehicle.derived.static_deflection[i];
+  for (std::size_t i = 0; i < n; ++i) rho += vehicle.derived().static_deflection[i];
   if (n > 0) rho /= static_cast<double>(n);
-  if (!vehicle.derived.ready && vehicle.tyre.vertical.vertical_stiffness > 0.0 && n > 0) {
-    rho = vehicle.mass * vehicle.gravity / static_cast<double>(n) /
-          vehicle.tyre.vertical.vertical_stiffness;
-  }
-  return plant::EffectiveRollingRadius(vehicle, rho);
+  return plant::EffectiveRollingRadius(vehicle.params(), rho);
 }
 
 std::vector<std::string> ValidateOpenLoopSpec(const OpenLoopSpec& spec,
@@ -167,8 +163,8 @@ void ApplySteerLayout(const OpenLoopSpec& spec, plant::VehicleParams* vehicle) {
   }
 }
 
-OpenLoopParams MakeOpenLoopParams(const OpenLoopSpec& spec, const plant::VehicleParams& vehicle) {
-  const std::vector<std::string> problems = ValidateOpenLoopSpec(spec, vehicle);
+OpenLoopParams MakeOpenLoopParams(const OpenLoopSpec& spec, const plant::VehicleModel& vehicle) {
+  const std::vector<std::string> problems = ValidateOpenLoopSpec(spec, vehicle.params());
   if (!problems.empty()) {
     std::vector<Problem> list;
     for (const std::string& p : problems) list.push_back(Problem{"", 0, 0, "", p});
@@ -179,15 +175,15 @@ OpenLoopParams MakeOpenLoopParams(const OpenLoopSpec& spec, const plant::Vehicle
   p.angle = spec.steer.angle;
   p.max_steer_torque = spec.steer.servo.max_torque;
   p.rolling_radius = StaticRollingRadius(vehicle);
-  p.motor = vehicle.motor;
-  const std::size_t n = std::min(vehicle.wheels.size(), kMaxVehicleWheels);
+  p.motor = vehicle.params().motor;
+  const std::size_t n = std::min(vehicle.wheel_count(), kMaxVehicleWheels);
   p.wheel_count = static_cast<int>(n);
 
   // axle positions for the Ackermann map
   double x_front = 0.0, x_rear = 0.0;
   int front = 0, rear = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double x = vehicle.wheels[i].position_B.x();
+    const double x = vehicle.params().wheels[i].position_B.x();
     if (x > 0.0) {
       x_front += x;
       ++front;
@@ -202,7 +198,7 @@ OpenLoopParams MakeOpenLoopParams(const OpenLoopSpec& spec, const plant::Vehicle
 
   const double wn = 2.0 * kPi * spec.steer.servo.bandwidth_hz;
   for (std::size_t i = 0; i < n; ++i) {
-    const plant::WheelParams& w = vehicle.wheels[i];
+    const plant::WheelParams& w = vehicle.params().wheels[i];
     OpenLoopWheelParams& q = p.wheels[i];
     if (i < spec.drive.size()) q.drive = spec.drive[i];
     if (i < spec.brake.size()) {

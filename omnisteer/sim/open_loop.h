@@ -179,10 +179,10 @@ void ApplySteerLayout(const OpenLoopSpec& spec, plant::VehicleParams* vehicle);
 
 /// Builds the rig; throws InputError with the problems of ValidateOpenLoopSpec.
 [[nodiscard]] OpenLoopParams MakeOpenLoopParams(const OpenLoopSpec& spec,
-                                                const plant::VehicleParams& vehicle);
+                                                const plant::VehicleModel& vehicle);
 
 /// The effective rolling radius at the mean static tyre deflection [m].
-[[nodiscard]] double StaticRollingRadius(const plant::VehicleParams& vehicle) noexcept;
+[[nodiscard]] double StaticRollingRadius(const plant::VehicleModel& vehicle) noexcept;
 
 /// The steering angle targets at time `t` (wheels beyond the count: 0); `rates` and
 /// `accelerations` may be null.

@@ -276,7 +276,8 @@ TwistCommandSpec ReadCommand(YamlReader& r, const YAML::Node& node) {
 // plant_step against the largest stable step of the vehicle's fastest mode
 // (plant/step_stability.h): beyond it an input error, near it a warning, each naming the mode
 void CheckPlantStep(YamlReader& r, const YAML::Node& root, const ScenarioSpec& spec) {
-  const std::vector<plant::PlantMode> modes = plant::PlantModes(spec.vehicle);
+  // (called only for a vehicle section read without a problem, so the model can be made)
+  const std::vector<plant::PlantMode> modes = plant::PlantModes(plant::VehicleModel(spec.vehicle));
   if (modes.empty()) return;
   const plant::PlantMode& fastest = modes.front();
   const double h = spec.plant_step;
@@ -356,7 +357,7 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
   }
 
   spec.vehicle = ReadVehicleSection(r, root["vehicle"], "vehicle", base_dir);
-  if (r.diagnostics().empty() && spec.vehicle.derived.ready) CheckPlantStep(r, root, spec);
+  if (r.diagnostics().empty()) CheckPlantStep(r, root, spec);
   spec.road = ReadRoadSection(r, root["road"], "road");
   if (!(YamlReader::Has(root, "road") && YamlReader::Has(root["road"], "seed"))) {
     spec.road.roughness.seed = spec.seed;

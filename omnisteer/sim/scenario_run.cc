@@ -46,14 +46,14 @@ std::string NonFiniteDetail(const plant::VehicleState& s, int wheel_count, doubl
 ScenarioSetup MakeScenarioSetup(const ScenarioSpec& spec) {
   ScenarioSetup setup;
   setup.spec = spec;
-  setup.vehicle = spec.vehicle;
-  ApplySteerLayout(spec.inputs, &setup.vehicle);
+  plant::VehicleParams vehicle = spec.vehicle;
+  ApplySteerLayout(spec.inputs, &vehicle);
   {
     std::vector<Problem> problems;
-    for (const std::string& m : plant::ValidateVehicleParams(setup.vehicle)) {
+    for (const std::string& m : plant::ValidateVehicleParams(vehicle)) {
       problems.push_back(Problem{spec.file, 0, 0, "", m});
     }
-    for (const std::string& m : ValidateOpenLoopSpec(spec.inputs, setup.vehicle)) {
+    for (const std::string& m : ValidateOpenLoopSpec(spec.inputs, vehicle)) {
       problems.push_back(Problem{spec.file, 0, 0, "", m});
     }
     const double ratio = spec.output_step / spec.plant_step;
@@ -64,20 +64,20 @@ ScenarioSetup MakeScenarioSetup(const ScenarioSpec& spec) {
     }
     if (!problems.empty()) throw InputError(std::move(problems));
   }
-  // the derived constants for the final parameters
-  setup.vehicle = plant::MakeVehicleParams(std::move(setup.vehicle));
+  // the model of the final parameters
+  setup.vehicle = plant::VehicleModel(std::move(vehicle));
   setup.road = std::make_unique<plant::Road>(spec.road);
   setup.rig = MakeOpenLoopParams(spec.inputs, setup.vehicle);
   std::array<double, kMaxVehicleWheels> angles{};
   SteerTargets(setup.rig, 0.0, angles.data(), nullptr, nullptr);
-  const std::span<const double> steer(angles.data(), setup.vehicle.wheels.size());
+  const std::span<const double> steer(angles.data(), setup.vehicle.wheel_count());
   setup.initial_state = plant::InitialState(setup.vehicle, *setup.road,
                                             Pose2{spec.initial.x, spec.initial.y, spec.initial.yaw},
                                             spec.initial.speed, steer);
   // the steered wheels start on their profiles: at the target rate too (a sine starts moving)
   std::array<double, kMaxVehicleWheels> rates{};
   SteerTargets(setup.rig, 0.0, nullptr, rates.data(), nullptr);
-  for (std::size_t i = 0; i < setup.vehicle.wheels.size() && i < kMaxVehicleWheels; ++i) {
+  for (std::size_t i = 0; i < setup.vehicle.wheel_count() && i < kMaxVehicleWheels; ++i) {
     if (setup.rig.wheels[i].steered) setup.initial_state.wheels[i].steer_rate = rates[i];
   }
   setup.tick_count = std::llround(spec.duration / spec.plant_step);
@@ -87,7 +87,7 @@ ScenarioSetup MakeScenarioSetup(const ScenarioSpec& spec) {
 
 RunSummary RunScenario(const ScenarioSetup& setup, const RunOptions& options, Recorder* recorder) {
   using Clock = std::chrono::steady_clock;
-  const plant::VehicleParams& vehicle = setup.vehicle;
+  const plant::VehicleModel& vehicle = setup.vehicle;
   const plant::Road& road = *setup.road;
   const double dt = setup.spec.plant_step;
   SummaryParams sp = options.summary;
@@ -99,7 +99,7 @@ RunSummary RunScenario(const ScenarioSetup& setup, const RunOptions& options, Re
   Termination termination = Termination::kCompleted;
   std::string detail;
 
-  if (recorder != nullptr) recorder->Begin(vehicle);
+  if (recorder != nullptr) recorder->Begin(vehicle.params());
   const Clock::time_point start = Clock::now();
   long long tick = 0;
   plant::VehicleOutput output;  // one output, overwritten by every step
@@ -116,11 +116,11 @@ RunSummary RunScenario(const ScenarioSetup& setup, const RunOptions& options, Re
       // keep the failing step in the time series, then stop
       if (recorder != nullptr) recorder->Record(t_end, output, rig);
       termination = Termination::kNonFinite;
-      detail = NonFiniteDetail(state, static_cast<int>(vehicle.wheels.size()), t_end);
+      detail = NonFiniteDetail(state, static_cast<int>(vehicle.wheel_count()), t_end);
       ++tick;
       break;
     }
-    AccumulateSummary(sp, vehicle, setup.rig, output, rig, t_end, &metrics);
+    AccumulateSummary(sp, vehicle.params(), setup.rig, output, rig, t_end, &metrics);
     if (recorder != nullptr &&
         ((tick + 1) % setup.output_every == 0 || tick + 1 == setup.tick_count)) {
       recorder->Record(t_end, output, rig);
@@ -137,7 +137,7 @@ RunSummary RunScenario(const ScenarioSetup& setup, const RunOptions& options, Re
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   if (recorder != nullptr) recorder->End();
 
-  RunSummary summary = FinishSummary(vehicle, metrics);
+  RunSummary summary = FinishSummary(vehicle.params(), metrics);
   summary.termination = termination;
   summary.termination_detail = detail;
   summary.step_count = tick;

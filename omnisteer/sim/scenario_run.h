@@ -50,7 +50,7 @@ struct RunOptions {
 /// Everything a run needs, built once from the spec (allocates; the loop does not).
 struct ScenarioSetup {
   ScenarioSpec spec;
-  plant::VehicleParams vehicle;  ///< with the steering layout applied (rear locked, …)
+  plant::VehicleModel vehicle;  ///< with the steering layout applied (rear locked, …)
   std::unique_ptr<plant::Road> road;
   OpenLoopParams rig;
   plant::VehicleState initial_state;

@@ -294,16 +294,16 @@ nlohmann::json RunVariant(VariantBuilder& builder, long long run_id,
       t1 = Clock::now();
       const sim::ClosedLoopSummary summary = sim::RunClosedLoop(setup, nullptr);
       t2 = Clock::now();
-      record["summary"] = io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle);
+      record["summary"] = io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle.params());
       record["status"] = StatusOfClosedLoop(summary.termination);
       if (record["status"] != "passed") {
         // name the monitor that stopped the run
         std::string reason = summary.termination_detail;
         for (const motion_control::MonitorEvent& e : summary.monitor_events) {
           if (!e.fault) continue;
-          const bool named = e.wheel >= 0 && static_cast<std::size_t>(e.wheel) < setup.vehicle.wheels.size();
+          const bool named = e.wheel >= 0 && static_cast<std::size_t>(e.wheel) < setup.vehicle.wheel_count();
           reason = std::string(motion_control::MonitorName(e.monitor)) +
-                   (named ? " (" + setup.vehicle.wheels[static_cast<std::size_t>(e.wheel)].name + ")"
+                   (named ? " (" + setup.vehicle.params().wheels[static_cast<std::size_t>(e.wheel)].name + ")"
                           : std::string()) +
                    ": " + reason;
           break;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "omnisteer/core/units.h"
 #include "omnisteer/core/internal/lanes.h"
@@ -72,8 +73,7 @@ Lanes CosAtan(Lanes x) { return 1.0 / lanes::Sqrt(1.0 + x * x); }
 /// max(|x|, kEpsilon), for a denominator that must not be 0.
 Lanes AtLeastEpsilon(Lanes x) { return lanes::Max(Abs(x), kEpsilon); }
 
-}  // namespace
-
+/// The constants of `params`.
 MagicFormulaConstants MakeMagicFormulaConstants(const MagicFormulaParams& params) noexcept {
   const TyreScalingParams& ls = params.scaling;
   MagicFormulaConstants c;
@@ -107,10 +107,16 @@ MagicFormulaConstants MakeMagicFormulaConstants(const MagicFormulaParams& params
   return c;
 }
 
-MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
-                                             const MagicFormulaConstants& c,
+}  // namespace
+
+TyreModel::TyreModel(MagicFormulaParams params)
+    : params_(std::move(params)), constants_(MakeMagicFormulaConstants(params_)) {}
+
+MagicFormulaLanesOutput EvaluateMagicFormula(const TyreModel& tyre,
                                              const MagicFormulaLanesInput& in,
                                              SlipCombination combination) noexcept {
+  const MagicFormulaParams& params = tyre.params();
+  const MagicFormulaConstants& c = tyre.constants();
   const TyreScalingParams& ls = params.scaling;
   const TyreLongitudinalParams& lon = params.longitudinal;
   const TyreLateralParams& lat = params.lateral;
@@ -375,10 +381,9 @@ MagicFormulaLanesOutput EvaluateMagicFormula(const MagicFormulaParams& params,
   return out;
 }
 
-MagicFormulaOutput EvaluateMagicFormula(const MagicFormulaParams& params,
-                                        const MagicFormulaInput& input,
+MagicFormulaOutput EvaluateMagicFormula(const TyreModel& tyre, const MagicFormulaInput& input,
                                         SlipCombination combination) noexcept {
-  const MagicFormulaConstants constants = MakeMagicFormulaConstants(params);
+  const MagicFormulaParams& params = tyre.params();
   MagicFormulaLanesInput in;
   in.fz = Splat(input.fz);
   in.kappa = Splat(input.kappa);
@@ -387,8 +392,7 @@ MagicFormulaOutput EvaluateMagicFormula(const MagicFormulaParams& params,
   in.gamma = Splat(input.gamma);
   in.vx = Splat(input.vx);
   in.friction_scale = Splat(input.friction_scale);
-  const MagicFormulaLanesOutput lanes_out =
-      EvaluateMagicFormula(params, constants, in, combination);
+  const MagicFormulaLanesOutput lanes_out = EvaluateMagicFormula(tyre, in, combination);
   MagicFormulaOutput out;
   out.fx = lanes_out.fx[0];
   out.fy = lanes_out.fy[0];

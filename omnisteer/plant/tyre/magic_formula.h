@@ -79,15 +79,8 @@ struct MagicFormulaOutput {
 /// Whether the combined-slip weighting functions are applied (USE_MODE 4) or not (3).
 enum class SlipCombination { kPure, kCombined };
 
-/// Evaluates the steady-state Magic Formula (equations in the file header) for one tyre: lane 0
-/// of the lane-parallel evaluation below, so the same inputs give the same bits either way.
-[[nodiscard]] MagicFormulaOutput EvaluateMagicFormula(
-    const MagicFormulaParams& params, const MagicFormulaInput& input,
-    SlipCombination combination = SlipCombination::kCombined) noexcept;
-
-/// Per-file constants of the evaluation (products of coefficients and scaling factors, the
-/// input ranges), derived once by `MakeMagicFormulaConstants`; rebuild after changing the
-/// params.
+/// Per-file constants of the evaluation (products of coefficients and scaling factors), derived
+/// once when a `TyreModel` is made.
 struct MagicFormulaConstants {
   double fz0 = 0.0;             ///< Fz0' = FNOMIN·LFZO [N]
   double inv_fz0 = 0.0;         ///< 1/Fz0' [1/N]
@@ -114,8 +107,29 @@ struct MagicFormulaConstants {
   double dr_pressure = 1.0;        ///< 1 + PPZ2·dpi on the camber part of Dr
 };
 
-/// The constants of `params`.
-[[nodiscard]] MagicFormulaConstants MakeMagicFormulaConstants(
-    const MagicFormulaParams& params) noexcept;
+/// A tyre compiled from its parameters (a .tir file's `MagicFormulaParams`): the parameters and
+/// the per-file constants of the evaluation, made once at construction. Immutable: a changed
+/// parameter is a new model, so its constants cannot go stale.
+class TyreModel {
+ public:
+  /// The tyre of default-constructed parameters.
+  TyreModel() : TyreModel(MagicFormulaParams{}) {}
+  /// The tyre of `params` (read and checked by the .tir reader, omnisteer/plant/tyre/tir_file.h).
+  explicit TyreModel(MagicFormulaParams params);
+
+  [[nodiscard]] const MagicFormulaParams& params() const noexcept { return params_; }
+  [[nodiscard]] const MagicFormulaConstants& constants() const noexcept { return constants_; }
+
+ private:
+  MagicFormulaParams params_;
+  MagicFormulaConstants constants_;
+};
+
+/// Evaluates the steady-state Magic Formula (equations in the file header) for one tyre: lane 0
+/// of the lane-parallel evaluation (internal/magic_formula_lanes.h), so the same inputs give the
+/// same bits either way.
+[[nodiscard]] MagicFormulaOutput EvaluateMagicFormula(
+    const TyreModel& tyre, const MagicFormulaInput& input,
+    SlipCombination combination = SlipCombination::kCombined) noexcept;
 
 }  // namespace omnisteer::plant

@@ -9,10 +9,9 @@
 
 namespace omnisteer::plant {
 
-/// One evaluation per lane: the tyres of several wheels at once (lane k is wheel k), with the
-/// per-file `constants` of `params`. Every lane computes exactly what
-/// `EvaluateMagicFormula(params, input)` computes for its own inputs (that function is lane 0
-/// of this one), whatever the other lanes hold.
+/// One evaluation per lane: the tyres of several wheels at once (lane k is wheel k). Every lane
+/// computes exactly what `EvaluateMagicFormula(tyre, input)` computes for its own inputs (that
+/// function is lane 0 of this one), whatever the other lanes hold.
 struct MagicFormulaLanesInput {
   Lanes fz{};                  ///< vertical load [N] (≤ 0 or NaN: the lane has no force)
   Lanes kappa{};               ///< κ [-]
@@ -33,8 +32,7 @@ struct MagicFormulaLanesOutput {
 
 /// The lane-parallel Magic Formula (equations in the file header).
 [[nodiscard]] MagicFormulaLanesOutput EvaluateMagicFormula(
-    const MagicFormulaParams& params, const MagicFormulaConstants& constants,
-    const MagicFormulaLanesInput& input,
+    const TyreModel& tyre, const MagicFormulaLanesInput& input,
     SlipCombination combination = SlipCombination::kCombined) noexcept;
 
 }  // namespace omnisteer::plant
