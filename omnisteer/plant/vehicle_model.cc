@@ -332,6 +332,20 @@ void StepImpl(const VehicleModel& model, const Road& road, const VehicleInput& i
     mf_in.vx = vx;
     mf_in.friction_scale = mu;
     const MagicFormulaLanesOutput mf = EvaluateMagicFormula(d.tyre, mf_in);
+    {
+      // the inputs taken at the end of the file's range: the transient slips held at their
+      // bounds by the relaxation (relaxation.h), the load and the camber (and an asymmetric
+      // slip range) by the Magic Formula (magic_formula.cc)
+      const TyreRangeParams& range = params.tyre.ranges;
+      const RelaxationParams& bounds = d.relaxation_constants.params;
+      const LaneMask clamped =
+          (lanes::Abs(kappa) >= bounds.max_abs_kappa) |
+          (lanes::Abs(tan_alpha) >= d.relaxation_constants.max_tan_alpha) |
+          (mf_in.fz > range.fzmax) | (mf_in.kappa < range.kpumin) | (mf_in.kappa > range.kpumax) |
+          (mf_in.alpha < range.alpmin) | (mf_in.alpha > range.alpmax) |
+          (mf_in.gamma < range.cammin) | (mf_in.gamma > range.cammax);
+      s.warnings.tyre_input_clamped += lanes::Count(clamped & loaded);
+    }
 
     // carcass damping on the realised patch deflection rate (zero in steady state and
     // while the patch slides at the slip bound), limited to the friction peak
@@ -404,6 +418,10 @@ void StepImpl(const VehicleModel& model, const Road& road, const VehicleInput& i
 
     // steering DOF: joint damping, discrete-time Coulomb friction, hard stops
     const Lanes steer_torque = SelectOrZero(lanes::IsFinite(steer_in), steer_in);
+    s.warnings.non_finite_input_zeroed +=
+        lanes::Count(~(lanes::IsFinite(steer_in) & lanes::IsFinite(motor_in) &
+                       lanes::IsFinite(brake_in)) &
+                     wl.active);
     const Lanes tyre_moment = mz + bore;
     const Lanes joint_free = steer_torque + tyre_moment - wl.steer_damping * rate;
     const Lanes rate_free = rate + dt * joint_free * wl.inv_steer_inertia;
@@ -493,6 +511,7 @@ void StepImpl(const VehicleModel& model, const Road& road, const VehicleInput& i
       }
     }
     for (std::size_t k = 0; k < count; ++k) out.wheels_lifted += loaded[k] != 0 ? 0 : 1;
+    s.warnings.wheel_lifted += lanes::Count(~loaded & wl.active);
     wheels_finite |= ~wl.active;
   }
   const Lanes forces =

@@ -216,6 +216,20 @@ struct WheelState {
                              ///< (its change over a step gives the road's vertical rate)
 };
 
+/// What the steps had to correct in their inputs, counted as MuJoCo counts `mjData.warning`:
+/// each counter is a number of wheel-steps (one wheel in one step) since the state was made, so
+/// a run's summary can say that its results stand on inputs outside what the model covers.
+struct VehicleWarnings {
+  /// a tyre input at or beyond the .tir file's range, taken at the range's end (a loaded wheel
+  /// only): the transient slip κ' or α' held at its bound by the relaxation (KPUMIN/KPUMAX,
+  /// ALPMIN/ALPMAX), Fz above FZMAX, γ outside CAMMIN…CAMMAX
+  long long tyre_input_clamped = 0;
+  /// a non-finite steering, motor or brake torque of the input, applied as 0
+  long long non_finite_input_zeroed = 0;
+  /// a wheel off the ground (Fz = 0)
+  long long wheel_lifted = 0;
+};
+
 /// Full state. Positions in W, velocities in B.
 struct VehicleState {
   Eigen::Vector3d position_W = Eigen::Vector3d::Zero();  ///< CoG [m]
@@ -227,6 +241,7 @@ struct VehicleState {
   Eigen::Vector3d angular_velocity_B = Eigen::Vector3d::Zero();  ///< in B [rad/s]
   std::array<WheelState, kMaxVehicleWheels> wheels{};
   double time = 0.0;  ///< [s]
+  VehicleWarnings warnings;  ///< counted by every step (they do not change the motion)
 };
 
 /// A state at rest on the road at (x, y) with yaw `yaw`, wheels at `steer_angles` (empty:

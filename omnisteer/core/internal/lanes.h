@@ -127,6 +127,16 @@ template <typename V>
   return ((mask[0] | mask[1]) | (mask[2] | mask[3])) != 0;
 #endif
 }
+/// How many lanes of `mask` are set.
+[[nodiscard]] inline int Count(LaneMask mask) noexcept {
+#if defined(OMNISTEER_LANES_X86) && defined(__AVX__)
+  return __builtin_popcount(
+      static_cast<unsigned>(_mm256_movemask_pd(std::bit_cast<__m256d>(mask))));
+#else
+  return (mask[0] != 0 ? 1 : 0) + (mask[1] != 0 ? 1 : 0) + (mask[2] != 0 ? 1 : 0) +
+         (mask[3] != 0 ? 1 : 0);
+#endif
+}
 
 /// `a` in lanes 0–3, `b` in lanes 4–7.
 [[nodiscard]] inline Lanes8 Join(Lanes a, Lanes b) noexcept {
