@@ -34,6 +34,9 @@ omnisteer_add_test(plant_road_test
 omnisteer_add_test(plant_vehicle_model_test
   SOURCES test/vehicle_model_test.cc
   DEPS omnisteer::plant)
+omnisteer_add_test(plant_vehicle_stages_test
+  SOURCES test/vehicle_stages_test.cc
+  DEPS omnisteer::plant)
 omnisteer_add_test(plant_vehicle_warnings_test
   SOURCES test/vehicle_warnings_test.cc
   DEPS omnisteer::plant)
