@@ -7,6 +7,8 @@
 #include <random>
 #include <utility>
 
+#include <unsupported/Eigen/FFT>
+
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/core/random.h"
 #include "omnisteer/core/units.h"
@@ -140,45 +142,15 @@ std::complex<double> Mul(std::complex<double> a, std::complex<double> b) {
   return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
 }
 
-/// In-place radix-2 FFT, X_m = Σ_j x_j·e^{−2πi·m·j/M}, M = data.size() a power of two, with
-/// the twiddles e^{−2πi·k/M} taken from `twiddle` (M/2 entries, evaluated directly).
-void Fft(const std::vector<std::complex<double>>& twiddle,
-         std::vector<std::complex<double>>* data) {
-  std::vector<std::complex<double>>& a = *data;
-  const std::size_t m = a.size();
-  // bit-reversal permutation
-  for (std::size_t i = 1, j = 0; i < m; ++i) {
-    std::size_t bit = m >> 1;
-    for (; (j & bit) != 0; bit >>= 1) j ^= bit;
-    j ^= bit;
-    if (i < j) std::swap(a[i], a[j]);
-  }
-  // butterflies, stage by stage
-  for (std::size_t len = 2; len <= m; len <<= 1) {
-    const std::size_t half = len / 2;
-    const std::size_t stride = m / len;
-    for (std::size_t i = 0; i < m; i += len) {
-      for (std::size_t k = 0; k < half; ++k) {
-        const std::complex<double> u = a[i + k];
-        const std::complex<double> v = Mul(a[i + k + half], twiddle[k * stride]);
-        a[i + k] = u + v;
-        a[i + k + half] = u - v;
-      }
-    }
-  }
-}
-
 /// The inverse DFT of any length N, X_j = Σ_k c_k·e^{+2πi·j·k/N}, by Bluestein's chirp-z
 /// identity j·k = (j² + k² − (j − k)²)/2: X_j = w_j·Σ_k (c_k·w_k)·conj(w_{j−k}) with
-/// w_k = e^{iπ·k²/N}, a convolution done with power-of-two FFTs of size M ≥ 2N − 1.
+/// w_k = e^{iπ·k²/N}, a circular convolution of length M ≥ 2N − 1, M a power of two, done with
+/// Eigen's FFT (kissfft). A length with a large prime factor costs O(M·log M) so, where
+/// Eigen's FFT alone takes O(N·p) for a prime factor p.
 std::vector<std::complex<double>> InverseDft(const std::vector<std::complex<double>>& c) {
   const std::size_t n = c.size();
   std::size_t m = 1;
   while (m < 2 * n - 1) m <<= 1;
-  std::vector<std::complex<double>> twiddle(m / 2);
-  for (std::size_t k = 0; k < m / 2; ++k) {
-    twiddle[k] = std::polar(1.0, -2.0 * kPi * static_cast<double>(k) / static_cast<double>(m));
-  }
   // chirp with its argument reduced exactly: k² mod 2N
   std::vector<std::complex<double>> chirp(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -189,14 +161,14 @@ std::vector<std::complex<double>> InverseDft(const std::vector<std::complex<doub
   for (std::size_t k = 0; k < n; ++k) a[k] = Mul(c[k], chirp[k]);
   b[0] = std::conj(chirp[0]);
   for (std::size_t k = 1; k < n; ++k) b[k] = b[m - k] = std::conj(chirp[k]);
-  Fft(twiddle, &a);
-  Fft(twiddle, &b);
-  // inverse FFT of the product as conj(FFT(conj(·)))/M
-  for (std::size_t i = 0; i < m; ++i) a[i] = std::conj(Mul(a[i], b[i]));
-  Fft(twiddle, &a);
+  Eigen::FFT<double> fft;
+  std::vector<std::complex<double>> fa, fb, convolution;
+  fft.fwd(fa, a);
+  fft.fwd(fb, b);
+  for (std::size_t i = 0; i < m; ++i) fa[i] = Mul(fa[i], fb[i]);
+  fft.inv(convolution, fa);  // scaled by 1/M
   std::vector<std::complex<double>> x(n);
-  const double scale = 1.0 / static_cast<double>(m);
-  for (std::size_t j = 0; j < n; ++j) x[j] = Mul(chirp[j], std::conj(a[j])) * scale;
+  for (std::size_t j = 0; j < n; ++j) x[j] = Mul(chirp[j], convolution[j]);
   return x;
 }
 
