@@ -332,14 +332,13 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   const std::size_t n = vehicle.wheels.size();
   const double dt = setup.plant_step;
 
-  // the summary of summary.h through a rig that mirrors the controller's targets
-  OpenLoopParams rig;
-  rig.wheel_count = static_cast<int>(n);
-  for (std::size_t i = 0; i < n; ++i) rig.wheels[i].steered = true;
-  OpenLoopOutput rig_out;
-  SummaryState summary_state = StartSummary(setup.name);
-  SummaryParams summary_params;
-  summary_params.plant_step = dt;
+  // the metrics of metrics.h; the controller steers every wheel
+  MetricsParams metrics_params;
+  metrics_params.plant_step = dt;
+  RunMetrics metrics(metrics_params, vehicle);
+  std::array<WheelDemand, kMaxVehicleWheels> demands{};
+  for (std::size_t i = 0; i < n; ++i) demands[i].steered = true;
+  const std::span<const WheelDemand> wheel_demands(demands.data(), n);
 
   ClosedLoopSummary result;
   result.monitor_events.reserve(motion_control::MonitorLog::kCapacity);
@@ -434,11 +433,9 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
         input.steer_torque[i] = command.commands.steer_torque[i];
         input.motor_torque[i] = command.commands.motor_torque[i];
         input.brake_torque[i] = command.commands.brake_torque[i];
-        rig_out.wheels[i].steer_target = command.wheels[i].steer_target;
-        rig_out.wheels[i].steer_torque_demand = command.commands.steer_torque[i];
-        rig_out.wheels[i].steer_saturated = command.wheels[i].steer_saturated;
-        rig_out.wheels[i].wheel_rate_target = command.wheels[i].speed_target;
-        rig_out.wheels[i].drive_saturated = command.wheels[i].drive_saturated;
+        demands[i].steer_target = command.wheels[i].steer_target;
+        demands[i].steer_torque_demand = command.commands.steer_torque[i];
+        demands[i].steer_saturated = command.wheels[i].steer_saturated;
         result.max_abs_drive_torque_command_nm = std::max(
             result.max_abs_drive_torque_command_nm, std::abs(command.commands.drive_torque[i]));
       }
@@ -513,7 +510,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
     plant::Step(plant_vehicle, *setup.road, *step_input, dt, &state, &output,
                 plant::Energies::kSkipped);
     const double t_end = t + dt;
-    AccumulateSummary(summary_params, vehicle, rig, output, rig_out, t_end, &summary_state);
+    metrics.Accumulate(output, wheel_demands, t_end);
     CountConesHit(cone_windows, footprint, output.pose, &cone_hit);
 
     const bool record = recorder != nullptr && ((k + 1) % setup.output_every == 0);
@@ -563,7 +560,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
   }
   if (recorder != nullptr) recorder->End();
 
-  result.run = FinishSummary(vehicle, summary_state);
+  result.run = metrics.Report();
   result.run.scenario = setup.name;
   result.run.simulated_time_s = static_cast<double>(k) * dt;
   result.run.step_count = k;

@@ -33,7 +33,7 @@
 /// VehicleInput::friction_override. A fault counts as detected at the first fault event of the
 /// controller's monitor log at or after its at_s (ClosedLoopSummary::injected_faults).
 ///
-/// Metrics (ClosedLoopSummary, on top of the open-loop RunSummary of summary.h):
+/// Metrics (ClosedLoopSummary, on top of the RunSummary of every run, metrics.h):
 ///   cross-track error: the locator (eq. 4.15–4.20) on the TRUE CoG position, at every controller
 ///   sample (not what a noisy sensor shows); body-angle error: the controller's e (eq. 4.33);
 ///   final position error: |CoG − goal| at the end; cones_hit (ISO 3888-2 only): see
@@ -51,6 +51,7 @@
 #include "omnisteer/sim/faults.h"
 #include "omnisteer/sim/open_loop.h"
 #include "omnisteer/sim/sensors.h"
+#include "omnisteer/sim/metrics.h"
 #include "omnisteer/sim/summary.h"
 #include "omnisteer/trajectory/feasibility.h"
 #include "omnisteer/trajectory/generators.h"

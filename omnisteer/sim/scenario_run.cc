@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <span>
 
 #include "omnisteer/core/diagnostics.h"
 
@@ -90,12 +93,17 @@ RunSummary RunScenario(const ScenarioSetup& setup, const RunOptions& options, Re
   const plant::VehicleParams& vehicle = setup.vehicle;
   const plant::Road& road = *setup.road;
   const double dt = setup.spec.plant_step;
-  SummaryParams sp = options.summary;
-  sp.plant_step = dt;
+  MetricsParams mp = options.metrics;
+  mp.plant_step = dt;
 
   plant::VehicleState state = setup.initial_state;
   OpenLoopState rig_state;
-  SummaryState metrics = StartSummary(setup.spec.name);
+  RunMetrics metrics(mp, vehicle);
+  // what the rig asks of each wheel's steering, for the metrics
+  const std::size_t wheel_count =
+      std::min(vehicle.wheels.size(), static_cast<std::size_t>(setup.rig.wheel_count));
+  std::array<WheelDemand, kMaxVehicleWheels> demands{};
+  for (std::size_t i = 0; i < wheel_count; ++i) demands[i].steered = setup.rig.wheels[i].steered;
   Termination termination = Termination::kCompleted;
   std::string detail;
 
@@ -120,7 +128,12 @@ RunSummary RunScenario(const ScenarioSetup& setup, const RunOptions& options, Re
       ++tick;
       break;
     }
-    AccumulateSummary(sp, vehicle, setup.rig, output, rig, t_end, &metrics);
+    for (std::size_t i = 0; i < wheel_count; ++i) {
+      demands[i].steer_target = rig.wheels[i].steer_target;
+      demands[i].steer_torque_demand = rig.wheels[i].steer_torque_demand;
+      demands[i].steer_saturated = rig.wheels[i].steer_saturated;
+    }
+    metrics.Accumulate(output, std::span<const WheelDemand>(demands.data(), wheel_count), t_end);
     if (recorder != nullptr &&
         ((tick + 1) % setup.output_every == 0 || tick + 1 == setup.tick_count)) {
       recorder->Record(t_end, output, rig);
@@ -137,7 +150,8 @@ RunSummary RunScenario(const ScenarioSetup& setup, const RunOptions& options, Re
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   if (recorder != nullptr) recorder->End();
 
-  RunSummary summary = FinishSummary(vehicle, metrics);
+  RunSummary summary = metrics.Report();
+  summary.scenario = setup.spec.name;
   summary.termination = termination;
   summary.termination_detail = detail;
   summary.step_count = tick;

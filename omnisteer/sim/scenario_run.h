@@ -7,7 +7,7 @@
 ///   rig    = StepOpenLoop(rig_params, t, state)          // torques held over the step
 ///   k = 0: recorder->Record(0, OutputAtState(…, state), rig)  // the initial state at t = 0
 ///   output = plant::Step(vehicle, road, rig.input, dt, &state)
-///   AccumulateSummary(…, output, rig, t + dt)            // every step, never decimated
+///   metrics.Accumulate(output, rig demands, t + dt)      // every step, never decimated (metrics.h)
 ///   every output_step/plant_step ticks (and at the last tick): recorder->Record(t + dt, …)
 /// So the time series starts at t = 0 with the initial state and a run of duration T at output
 /// step h has T/h + 1 rows. The summary is accumulated over the steps' outputs (t = dt … T),
@@ -23,6 +23,7 @@
 #include "omnisteer/plant/vehicle_model.h"
 #include "omnisteer/sim/open_loop.h"
 #include "omnisteer/sim/scenario_file.h"
+#include "omnisteer/sim/metrics.h"
 #include "omnisteer/sim/summary.h"
 
 namespace omnisteer::sim {
@@ -44,7 +45,7 @@ class Recorder {
 /// Options of a run that are not part of the scenario.
 struct RunOptions {
   double wall_time_limit = 0.0;  ///< [s]; 0: none
-  SummaryParams summary;         ///< plant_step is taken from the scenario
+  MetricsParams metrics;         ///< plant_step is taken from the scenario
 };
 
 /// Everything a run needs, built once from the spec (allocates; the loop does not).

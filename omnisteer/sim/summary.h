@@ -1,24 +1,12 @@
 #pragma once
 /// @file
-/// The summary of a run (Ceres-style: how it ended and what it measured), accumulated every
-/// plant step — never from the decimated time series — without allocation.
-///
-/// Conventions: accelerations are the CoG acceleration in body axes (`VehicleOutput::
-/// acceleration_B`) over standard gravity; "filtered" peaks are those of the acceleration
-/// through a first-order lag (PT1, `acceleration_filter_time`, default 20 ms), which is what a
-/// plotted curve or an accelerometer with a 8 Hz low-pass shows; the raw peaks include the
-/// 1 ms contact transients of a stiff tyre on a rough road. Slip ratio and slip angle peaks are
-/// taken only while the vehicle moves faster than `slip_min_speed` (default 1 m/s): below it
-/// the slips of a tyre that is starting from rest are ill-conditioned and say nothing about
-/// grip. A wheel counts as lifted when its Fz is 0 (`WheelOutput::in_contact` false).
-/// Front wheels are those ahead of the CoG (x > 0 in B), rear the others.
+/// The summary of a run (Ceres-style: how it ended and what it measured), the report of the
+/// run loop (run_loop.h) as summary.json writes it; the figures come from `RunMetrics`
+/// (metrics.h), which accumulates them every plant step in SI units and converts them to the
+/// units of the field names here (`_g` over standard gravity, `_deg` degrees) at the end.
 
-#include <array>
 #include <limits>
 #include <string>
-
-#include "omnisteer/plant/vehicle_model.h"
-#include "omnisteer/sim/open_loop.h"
 
 namespace omnisteer::sim {
 
@@ -31,13 +19,6 @@ enum class Termination {
 
 /// Text of a termination: "completed", "non_finite_state", "wall_time_limit".
 [[nodiscard]] const char* TerminationName(Termination termination) noexcept;
-
-/// Settings of the metrics.
-struct SummaryParams {
-  double slip_min_speed = 1.0;             ///< [m/s], see the file comment
-  double acceleration_filter_time = 0.02;  ///< PT1 time constant of the filtered peaks [s]
-  double plant_step = 0.001;               ///< [s]
-};
 
 /// Everything a run reports (summary.json).
 struct RunSummary {
@@ -98,31 +79,6 @@ struct RunSummary {
   /// ... and its share of drive_energy_wh [-] (NaN, JSON null, when no energy was put in)
   double circulating_energy_share = std::numeric_limits<double>::quiet_NaN();
 };
-
-/// Running state of the metrics (no allocation after construction).
-struct SummaryState {
-  /// The metrics so far; its accelerations and angles are in m/s² and rad until FinishSummary
-  /// converts them to g and degrees.
-  RunSummary summary;
-  double ax_filtered = 0.0, ay_filtered = 0.0;
-  double acceleration_gain = 0.0;  ///< 1 − exp(−dt/T) of the acceleration filter, set first
-  unsigned lifted_previous = 0;    ///< bit mask of the wheels lifted in the previous step
-  int min_load_wheel = -1;         ///< index of the wheel of min_wheel_load_n
-  int first_lift_wheel = -1;       ///< index of the first wheel to lift
-  bool first = true;
-};
-
-/// Starts the metrics of a run of scenario `scenario`.
-[[nodiscard]] SummaryState StartSummary(const std::string& scenario);
-
-/// Folds one plant step into the metrics (`t` the time at the end of the step).
-void AccumulateSummary(const SummaryParams& params, const plant::VehicleParams& vehicle,
-                       const OpenLoopParams& rig, const plant::VehicleOutput& output,
-                       const OpenLoopOutput& rig_output, double t, SummaryState* state) noexcept;
-
-/// Completes the summary (wheel names, end values) after the last step.
-[[nodiscard]] RunSummary FinishSummary(const plant::VehicleParams& vehicle,
-                                       const SummaryState& state);
 
 /// A short table for the terminal (one metric a line).
 [[nodiscard]] std::string FormatSummaryTable(const RunSummary& summary);
