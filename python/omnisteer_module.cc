@@ -200,15 +200,15 @@ struct Table {
   std::vector<double> cells;
 };
 
-class ClosedLoopMemory final : public sim::ClosedLoopRecorder {
+class ClosedLoopMemory final : public sim::Recorder {
  public:
   explicit ClosedLoopMemory(Table* table, std::size_t rows) : table_(table), rows_(rows) {}
-  void Begin(const plant::VehicleParams& vehicle) override {
+  void Begin(const plant::VehicleParams& vehicle, sim::RunKind /*kind*/) override {
     wheel_count_ = static_cast<int>(vehicle.wheels.size());
     table_->channels = io::ClosedLoopChannels(vehicle);
     table_->cells.reserve(rows_ * table_->channels.size());
   }
-  void Record(const sim::ClosedLoopSample& sample) override {
+  void Record(const sim::RunSample& sample) override {
     io::ForEachClosedLoopCell(sample, wheel_count_, [this](double v) { table_->cells.push_back(v); });
   }
   void End() override {}
@@ -222,14 +222,13 @@ class ClosedLoopMemory final : public sim::ClosedLoopRecorder {
 class OpenLoopMemory final : public sim::Recorder {
  public:
   explicit OpenLoopMemory(Table* table, std::size_t rows) : table_(table), rows_(rows) {}
-  void Begin(const plant::VehicleParams& vehicle) override {
+  void Begin(const plant::VehicleParams& vehicle, sim::RunKind /*kind*/) override {
     wheel_count_ = static_cast<int>(vehicle.wheels.size());
     table_->channels = io::TimeSeriesChannels(vehicle);
     table_->cells.reserve(rows_ * table_->channels.size());
   }
-  void Record(double t, const plant::VehicleOutput& output,
-              const sim::OpenLoopOutput& rig) override {
-    io::ForEachTimeSeriesCell(t, output, rig, wheel_count_,
+  void Record(const sim::RunSample& sample) override {
+    io::ForEachTimeSeriesCell(sample.t, *sample.plant, *sample.rig, wheel_count_,
                               [this](double v) { table_->cells.push_back(v); });
   }
   void End() override {}
@@ -328,7 +327,7 @@ class Vehicle {
     } else {
       sim::ScenarioSetup setup = sim::MakeScenarioSetup(spec);
       vehicle_ = setup.vehicle;
-      road_ = std::shared_ptr<const plant::Road>(std::move(setup.road));
+      road_ = setup.road;
       initial_ = setup.initial_state;
       dt_ = spec.plant_step;
     }

@@ -148,8 +148,8 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
   }
   if (!o.no_time_series) WriteRunReport(o, folder.target());
   switch (summary.termination) {
-    case sim::ClosedLoopTermination::kGoalReached:
-    case sim::ClosedLoopTermination::kDuration:
+    case sim::Termination::kGoalReached:
+    case sim::Termination::kDuration:
       return kExitOk;
     default:
       std::fprintf(stderr, "run ended early: %s (%s)\n", sim::TerminationName(summary.termination),

@@ -57,12 +57,12 @@ ClosedLoopCsvWriter::ClosedLoopCsvWriter(std::filesystem::path path, CsvFile::Fo
 
 ClosedLoopCsvWriter::~ClosedLoopCsvWriter() = default;
 
-void ClosedLoopCsvWriter::Begin(const plant::VehicleParams& vehicle) {
+void ClosedLoopCsvWriter::Begin(const plant::VehicleParams& vehicle, sim::RunKind /*kind*/) {
   wheel_count_ = static_cast<int>(vehicle.wheels.size());
   file_.Open(ClosedLoopChannels(vehicle));
 }
 
-void ClosedLoopCsvWriter::Record(const sim::ClosedLoopSample& s) {
+void ClosedLoopCsvWriter::Record(const sim::RunSample& s) {
   if (!file_.is_open()) return;
   ForEachClosedLoopCell(s, wheel_count_, [this](double v) { file_.Put(v); });
   file_.EndRow();

@@ -32,7 +32,7 @@ namespace omnisteer::io {
 /// ClosedLoopChannels: the row ClosedLoopCsvWriter writes (and the Python module records in
 /// memory).
 template <class Put>
-void ForEachClosedLoopCell(const sim::ClosedLoopSample& s, int wheel_count, Put&& put) {
+void ForEachClosedLoopCell(const sim::RunSample& s, int wheel_count, Put&& put) {
   const plant::VehicleOutput& o = *s.plant;
   const motion_control::MotionControllerOutput& c = *s.controller;
   const ReferenceSample& r = s.reference;
@@ -84,7 +84,7 @@ void ForEachClosedLoopCell(const sim::ClosedLoopSample& s, int wheel_count, Put&
 }
 
 /// Writes `DIR/timeseries.csv` of a closed-loop run (via a .tmp file and a rename at End).
-class ClosedLoopCsvWriter final : public sim::ClosedLoopRecorder {
+class ClosedLoopCsvWriter final : public sim::Recorder {
  public:
   /// `formatting`: who turns the rows into text (csv_file.h).
   explicit ClosedLoopCsvWriter(std::filesystem::path path,
@@ -93,8 +93,8 @@ class ClosedLoopCsvWriter final : public sim::ClosedLoopRecorder {
   ClosedLoopCsvWriter(const ClosedLoopCsvWriter&) = delete;
   ClosedLoopCsvWriter& operator=(const ClosedLoopCsvWriter&) = delete;
 
-  void Begin(const plant::VehicleParams& vehicle) override;
-  void Record(const sim::ClosedLoopSample& sample) override;
+  void Begin(const plant::VehicleParams& vehicle, sim::RunKind kind) override;
+  void Record(const sim::RunSample& sample) override;
   void End() override;
   [[nodiscard]] long long rows() const { return file_.rows(); }
 

@@ -40,14 +40,14 @@ CsvWriter::CsvWriter(std::filesystem::path path, CsvFile::Formatting formatting)
 
 CsvWriter::~CsvWriter() = default;
 
-void CsvWriter::Begin(const plant::VehicleParams& vehicle) {
+void CsvWriter::Begin(const plant::VehicleParams& vehicle, sim::RunKind /*kind*/) {
   wheel_count_ = static_cast<int>(vehicle.wheels.size());
   file_.Open(TimeSeriesChannels(vehicle));
 }
 
-void CsvWriter::Record(double t, const plant::VehicleOutput& o, const sim::OpenLoopOutput& rig) {
+void CsvWriter::Record(const sim::RunSample& s) {
   if (!file_.is_open()) return;
-  ForEachTimeSeriesCell(t, o, rig, wheel_count_, [this](double v) { file_.Put(v); });
+  ForEachTimeSeriesCell(s.t, *s.plant, *s.rig, wheel_count_, [this](double v) { file_.Put(v); });
   file_.EndRow();
 }
 

@@ -86,9 +86,8 @@ class CsvWriter final : public sim::Recorder {
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
-  void Begin(const plant::VehicleParams& vehicle) override;
-  void Record(double t, const plant::VehicleOutput& output,
-              const sim::OpenLoopOutput& rig_output) override;
+  void Begin(const plant::VehicleParams& vehicle, sim::RunKind kind) override;
+  void Record(const sim::RunSample& sample) override;
   void End() override;
 
   /// Rows written so far (without the header).

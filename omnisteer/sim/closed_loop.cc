@@ -3,8 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <limits>
+#include <span>
 
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/core/pt1.h"
@@ -39,40 +40,6 @@ bool SlabExtent(const std::array<Vector2, 4>& corners, double a, double b, doubl
 }
 
 }  // namespace
-
-plant::VehicleOutput OutputOfState(const plant::VehicleParams& vehicle,
-                                   const plant::VehicleState& s) {
-  plant::VehicleOutput out;
-  const Eigen::Vector3d x_W = s.orientation_WB * Eigen::Vector3d::UnitX();
-  out.pose = Pose2{s.position_W.x(), s.position_W.y(), std::atan2(x_W.y(), x_W.x())};
-  out.twist_B = Twist2{s.velocity_B.x(), s.velocity_B.y(), s.angular_velocity_B.z()};
-  out.speed = std::hypot(s.velocity_B.x(), s.velocity_B.y());
-  out.wheel_count = static_cast<int>(vehicle.wheels.size());
-  for (int i = 0; i < out.wheel_count; ++i) {
-    out.wheels[i].steer_angle = s.wheels[i].steer_angle;
-    out.wheels[i].steer_rate = s.wheels[i].steer_rate;
-    out.wheels[i].spin_rate = s.wheels[i].spin_rate;
-  }
-  return out;
-}
-
-const char* TerminationName(ClosedLoopTermination termination) noexcept {
-  switch (termination) {
-    case ClosedLoopTermination::kGoalReached:
-      return "goal_reached";
-    case ClosedLoopTermination::kMonitorFault:
-      return "monitor_fault";
-    case ClosedLoopTermination::kDuration:
-      return "duration";
-    case ClosedLoopTermination::kNonFinite:
-      return "non_finite_state";
-    case ClosedLoopTermination::kWallTimeLimit:
-      return "wall_time_limit";
-    case ClosedLoopTermination::kFaultUndetected:
-      return "fault_undetected";
-  }
-  return "unknown";
-}
 
 Footprint VehicleFootprint(const plant::VehicleParams& vehicle) {
   Footprint f{-1e9, 1e9, -1e9, 1e9};
@@ -324,263 +291,290 @@ ClosedLoopSetup MakeClosedLoopSetup(std::string name, const plant::VehicleParams
   return setup;
 }
 
-ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder* recorder) {
-  using Clock = std::chrono::steady_clock;
-  const auto wall_start = Clock::now();
-  const plant::VehicleParams& vehicle = setup.vehicle;
-  const ReferenceTable& table = setup.spec.table;
-  const std::size_t n = vehicle.wheels.size();
-  const double dt = setup.plant_step;
+namespace {
 
-  // the metrics of metrics.h; the controller steers every wheel
-  MetricsParams metrics_params;
-  metrics_params.plant_step = dt;
-  RunMetrics metrics(metrics_params, vehicle);
-  std::array<WheelDemand, kMaxVehicleWheels> demands{};
-  for (std::size_t i = 0; i < n; ++i) demands[i].steered = true;
-  const std::span<const WheelDemand> wheel_demands(demands.data(), n);
+// The motion controller as the driver of the run loop (run_loop.h), with the fault injection and
+// the tracking metrics of the file comment of closed_loop.h
+class ClosedLoopDriver {
+ public:
+  static constexpr RunKind kKind = RunKind::kClosedLoop;
+  static constexpr EndTime kEndTime = EndTime::kStartPlusStep;
 
-  ClosedLoopSummary result;
-  result.monitor_events.reserve(motion_control::MonitorLog::kCapacity);
-  plant::VehicleState state = setup.initial_state;
-  plant::VehicleOutput output = OutputOfState(vehicle, state);
-  motion_control::MotionControllerState controller_state;
-  motion_control::MotionControllerOutput command;
-  SensorState sensor_state;
-  plant::VehicleInput input;
-  LocatorParams locator_params = setup.spec.controller.twist.locator;
-  LocatorState locator_state;
-  // without noise, rounding or delay on the position the controller's locator sees the true
-  // position; while it locates every controller step from the same state as the metric's, its
-  // result is taken instead of a second search
-  const SensorParams& sensors = setup.spec.sensors;
-  const bool exact_position = sensors.position.noise == 0.0 && sensors.position.quantum == 0.0 &&
-                              sensors.delay_periods <= 0;
-  bool locators_in_step = true;
-  const Footprint footprint = VehicleFootprint(vehicle);
-  std::vector<char> cone_hit(setup.spec.track ? setup.spec.track->cones.size() : 0, 0);
-  // a step looks only at the cone windows around the footprint
-  const SortedConeWindows cone_windows = SortConeWindows(
-      setup.spec.track ? MakeConeWindows(*setup.spec.track) : std::vector<ConeWindow>{});
-  const bool tracking = !setup.spec.command.has_value();
-  const ReferenceRow goal = tracking ? table.rows()[table.user_rows().back()] : ReferenceRow{};
-  const double goal_tolerance_squared = Square(setup.spec.goal_tolerance);
-  // commanded twist: the speed's PT1 and the ideal pose the command leads to
-  Pt1State speed_filter_state;
-  const Pt1Params speed_filter{tracking ? 0.0 : setup.spec.command->speed_filter};
-  Pose2 ideal = output.pose;
-  ReferenceSample commanded_reference;
-  const double controller_dt = static_cast<double>(setup.controller_every) * setup.plant_step;
-  // fault injection (see the file comment): the plant steps a copy of the vehicle whose steering
-  // lanes a blocked joint locks, and a copy of the held input that the plant-side faults change
-  const std::vector<FaultSpec>& faults = setup.spec.faults;
-  const bool have_faults = !faults.empty();
-  plant::VehicleParams faulted_vehicle;
-  if (have_faults) faulted_vehicle = vehicle;
-  const plant::VehicleParams& plant_vehicle = have_faults ? faulted_vehicle : vehicle;
-  plant::VehicleInput faulted_input;
-  SensorFaults sensor_faults;
-  constexpr auto kLanes = static_cast<std::size_t>(kLaneWidth);
+  explicit ClosedLoopDriver(const ClosedLoopSetup& setup)
+      : setup_(setup),
+        table_(setup.spec.table),
+        n_(setup.vehicle.wheels.size()),
+        tracking_(!setup.spec.command.has_value()),
+        locator_params_(setup.spec.controller.twist.locator),
+        footprint_(VehicleFootprint(setup.vehicle)),
+        cone_hit_(setup.spec.track ? setup.spec.track->cones.size() : 0, 0),
+        cone_windows_(SortConeWindows(setup.spec.track ? MakeConeWindows(*setup.spec.track)
+                                                       : std::vector<ConeWindow>{})),
+        goal_(tracking_ ? table_.rows()[table_.user_rows().back()] : ReferenceRow{}),
+        goal_tolerance_squared_(Square(setup.spec.goal_tolerance)),
+        speed_filter_{tracking_ ? 0.0 : setup.spec.command->speed_filter},
+        ideal_(OutputOfState(setup.vehicle, setup.initial_state).pose),
+        controller_dt_(static_cast<double>(setup.controller_every) * setup.plant_step),
+        faults_(setup.spec.faults),
+        have_faults_(!faults_.empty()) {
+    // without noise, rounding or delay on the position the controller's locator sees the true
+    // position; while it locates every controller step from the same state as the metric's,
+    // its result is taken instead of a second search
+    const SensorParams& sensors = setup.spec.sensors;
+    exact_position_ = sensors.position.noise == 0.0 && sensors.position.quantum == 0.0 &&
+                      sensors.delay_periods <= 0;
+    // the controller steers every wheel
+    for (std::size_t i = 0; i < n_; ++i) demands_[i].steered = true;
+    // the plant steps a copy of the vehicle whose steering lanes a blocked joint locks
+    if (have_faults_) faulted_vehicle_ = setup.vehicle;
+  }
 
-  double cross_track = 0.0, sum_sq = 0.0;
-  long long samples = 0;
-  long long k = 0;
-  bool ended = false;
-  ClosedLoopTermination termination = ClosedLoopTermination::kDuration;
-  std::string detail;
-  if (recorder != nullptr) recorder->Begin(vehicle);
-
-  for (; k < setup.tick_count && !ended; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    if (k % setup.controller_every == 0) {
-      if (have_faults) {
-        sensor_faults = SensorFaults{};
-        for (const FaultSpec& f : faults) {
-          if (!FaultActive(f, t)) continue;
-          const auto w = static_cast<std::size_t>(std::max(f.wheel, 0));
-          if (f.type == FaultType::kSteeringAngleSensorFrozen) sensor_faults.steer_angle_frozen[w] = true;
-          if (f.type == FaultType::kWheelSpeedSensorFrozen) sensor_faults.wheel_speed_frozen[w] = true;
-          if (f.type == FaultType::kPoseDropout) sensor_faults.pose_dropout = true;
-        }
-      }
-      const motion_control::RobotMeasurement m = Measure(setup.spec.sensors, output, t, &sensor_state,
-                                                  have_faults ? &sensor_faults : nullptr);
-      const bool controller_locates = controller_state.mode == motion_control::ControlMode::kTracking;
-      if (tracking) {
-        command = motion_control::Step(setup.controller, table, m, &controller_state);
-      } else {
-        const TwistCommandSpec& c = *setup.spec.command;
-        const double v = Step(speed_filter, EvaluateProfile(c.speed, t).value, controller_dt,
-                              &speed_filter_state);
-        const double direction = EvaluateProfile(c.direction, t).value;
-        const double omega = EvaluateProfile(c.yaw_rate, t).value;
-        const Twist2 twist{v * std::cos(direction), v * std::sin(direction), omega};
-        command = motion_control::StepTwist(setup.controller, twist, m, &controller_state);
-        // the pose the command leads to, followed exactly (reference of the time series)
-        const double heading = ideal.theta + direction;
-        commanded_reference.x = ideal.x;
-        commanded_reference.y = ideal.y;
-        commanded_reference.tx = std::cos(heading);
-        commanded_reference.ty = std::sin(heading);
-        commanded_reference.beta = direction;
-        commanded_reference.v = v;
-        commanded_reference.t = t;
-        ideal.x += controller_dt * v * std::cos(heading);
-        ideal.y += controller_dt * v * std::sin(heading);
-        ideal.theta += controller_dt * omega;
-      }
-      for (std::size_t i = 0; i < n; ++i) {
-        input.steer_torque[i] = command.commands.steer_torque[i];
-        input.motor_torque[i] = command.commands.motor_torque[i];
-        input.brake_torque[i] = command.commands.brake_torque[i];
-        demands[i].steer_target = command.wheels[i].steer_target;
-        demands[i].steer_torque_demand = command.commands.steer_torque[i];
-        demands[i].steer_saturated = command.wheels[i].steer_saturated;
-        result.max_abs_drive_torque_command_nm = std::max(
-            result.max_abs_drive_torque_command_nm, std::abs(command.commands.drive_torque[i]));
-      }
-      // metrics of the tracking on the true position
-      if (tracking) {
-        if (exact_position && locators_in_step && controller_locates &&
-            command.twist.location.valid) {
-          // the controller's locator, from the same state, saw the true position: its result
-          // is the metric's, and its state is kept for the steps it does not locate
-          cross_track = command.twist.location.cross_track_error;
-          locator_state = controller_state.twist.locator;
-        } else {
-          const LocatorOutput where =
-              Step(locator_params, table, Vector2(output.pose.x, output.pose.y), &locator_state);
-          cross_track = where.cross_track_error;
-          locators_in_step = false;
-        }
-      }
-      if (tracking && controller_state.mode == motion_control::ControlMode::kTracking) {
-        result.max_abs_cross_track_error_m =
-            std::max(result.max_abs_cross_track_error_m, std::abs(cross_track));
-        sum_sq += cross_track * cross_track;
-        ++samples;
-        result.max_abs_body_angle_error_rad =
-            std::max(result.max_abs_body_angle_error_rad, std::abs(command.twist.body_angle.error));
-      }
-    }
-    if (k == 0 && recorder != nullptr) {
-      // the first row: the initial state at t = 0 with the controller's first command
-      const plant::VehicleOutput initial =
-          plant::OutputAtState(vehicle, *setup.road, input, dt, state);
-      ClosedLoopSample sample;
-      sample.t = 0.0;
-      sample.plant = &initial;
-      sample.controller = &command;
-      sample.reference = tracking ? table.AtTime(0.0) : commanded_reference;
-      sample.cross_track_error = cross_track;
-      recorder->Record(sample);
-    }
-    const plant::VehicleInput* step_input = &input;
-    if (have_faults) {
-      faulted_input = input;
-      for (std::size_t i = 0; i < n; ++i) {
-        const LaneMask& free = vehicle.derived.wheel_lanes[i / kLanes].steer_free;
-        faulted_vehicle.derived.wheel_lanes[i / kLanes].steer_free[i % kLanes] =
-            free[i % kLanes];
-      }
-      for (const FaultSpec& f : faults) {
+  // at the controller ticks: measure, step the controller (or the commanded twist), the
+  // tracking metrics on the true position
+  const plant::VehicleInput& Command(long long tick, double t,
+                                     const plant::VehicleState& /*state*/,
+                                     const plant::VehicleOutput& output) noexcept {
+    if (tick % setup_.controller_every != 0) return input_;
+    if (have_faults_) {
+      sensor_faults_ = SensorFaults{};
+      for (const FaultSpec& f : faults_) {
         if (!FaultActive(f, t)) continue;
         const auto w = static_cast<std::size_t>(std::max(f.wheel, 0));
-        switch (f.type) {
-          case FaultType::kSteeringMotorBlocked:
-            faulted_vehicle.derived.wheel_lanes[w / kLanes].steer_free[w % kLanes] = 0;
-            break;
-          case FaultType::kSteeringMotorLost:
-            faulted_input.steer_torque[w] = 0.0;
-            break;
-          case FaultType::kDriveMotorLost:
-            faulted_input.motor_torque[w] = 0.0;
-            break;
-          case FaultType::kMuDrop:
-            for (std::size_t i = 0; i < n; ++i) {
-              if (f.wheel < 0 || i == w) faulted_input.friction_override[i] = f.value;
-            }
-            break;
-          default:
-            break;  // the sensor faults act at the controller samples
-        }
+        if (f.type == FaultType::kSteeringAngleSensorFrozen) sensor_faults_.steer_angle_frozen[w] = true;
+        if (f.type == FaultType::kWheelSpeedSensorFrozen) sensor_faults_.wheel_speed_frozen[w] = true;
+        if (f.type == FaultType::kPoseDropout) sensor_faults_.pose_dropout = true;
       }
-      step_input = &faulted_input;
     }
-    plant::Step(plant_vehicle, *setup.road, *step_input, dt, &state, &output,
-                plant::Energies::kSkipped);
-    const double t_end = t + dt;
-    metrics.Accumulate(output, wheel_demands, t_end);
-    CountConesHit(cone_windows, footprint, output.pose, &cone_hit);
-
-    const bool record = recorder != nullptr && ((k + 1) % setup.output_every == 0);
-    if (!output.finite) {
-      termination = ClosedLoopTermination::kNonFinite;
-      detail = fmt::format("plant state non-finite at t = {:.4f} s", t_end);
-      ended = true;
-    } else if (controller_state.mode == motion_control::ControlMode::kStopped) {
-      termination = ClosedLoopTermination::kMonitorFault;
-      detail = fmt::format("fault at t = {:.3f} s, stopped at t = {:.3f} s",
-                           controller_state.fault_time, t_end);
-      ended = true;
-    } else if (tracking &&
-               (controller_state.mode == motion_control::ControlMode::kTracking ||
-                controller_state.mode == motion_control::ControlMode::kArrived) &&
-               Square(output.pose.x - goal.x) + Square(output.pose.y - goal.y) <=
-                   goal_tolerance_squared &&
-               output.speed < setup.spec.controller.monitors.standstill_speed) {
-      termination = ClosedLoopTermination::kGoalReached;
-      detail = fmt::format("goal reached at t = {:.3f} s", t_end);
-      result.time_to_goal_s = t_end;
-      ended = true;
-    } else if (setup.wall_time_limit > 0.0 && (k + 1) % 1000 == 0 &&
-               std::chrono::duration<double>(Clock::now() - wall_start).count() >
-                   setup.wall_time_limit) {
-      termination = ClosedLoopTermination::kWallTimeLimit;
-      detail = fmt::format("wall-clock limit of {} s reached at t = {:.3f} s",
-                           setup.wall_time_limit, t_end);
-      ended = true;
+    const motion_control::RobotMeasurement m = Measure(
+        setup_.spec.sensors, output, t, &sensor_state_, have_faults_ ? &sensor_faults_ : nullptr);
+    const bool controller_locates = controller_state_.mode == motion_control::ControlMode::kTracking;
+    if (tracking_) {
+      command_ = motion_control::Step(setup_.controller, table_, m, &controller_state_);
+    } else {
+      const TwistCommandSpec& c = *setup_.spec.command;
+      const double v = Step(speed_filter_, EvaluateProfile(c.speed, t).value, controller_dt_,
+                            &speed_filter_state_);
+      const double direction = EvaluateProfile(c.direction, t).value;
+      const double omega = EvaluateProfile(c.yaw_rate, t).value;
+      const Twist2 twist{v * std::cos(direction), v * std::sin(direction), omega};
+      command_ = motion_control::StepTwist(setup_.controller, twist, m, &controller_state_);
+      // the pose the command leads to, followed exactly (reference of the time series)
+      const double heading = ideal_.theta + direction;
+      commanded_reference_.x = ideal_.x;
+      commanded_reference_.y = ideal_.y;
+      commanded_reference_.tx = std::cos(heading);
+      commanded_reference_.ty = std::sin(heading);
+      commanded_reference_.beta = direction;
+      commanded_reference_.v = v;
+      commanded_reference_.t = t;
+      ideal_.x += controller_dt_ * v * std::cos(heading);
+      ideal_.y += controller_dt_ * v * std::sin(heading);
+      ideal_.theta += controller_dt_ * omega;
     }
-    if (recorder != nullptr && (record || ended || k + 1 == setup.tick_count)) {
-      ClosedLoopSample sample;
-      sample.t = t_end;
-      sample.plant = &output;
-      sample.controller = &command;
-      sample.reference = tracking ? table.AtTime(t_end) : commanded_reference;
-      sample.cross_track_error = cross_track;
-      recorder->Record(sample);
+    for (std::size_t i = 0; i < n_; ++i) {
+      input_.steer_torque[i] = command_.commands.steer_torque[i];
+      input_.motor_torque[i] = command_.commands.motor_torque[i];
+      input_.brake_torque[i] = command_.commands.brake_torque[i];
+      demands_[i].steer_target = command_.wheels[i].steer_target;
+      demands_[i].steer_torque_demand = command_.commands.steer_torque[i];
+      demands_[i].steer_saturated = command_.wheels[i].steer_saturated;
+      max_abs_drive_torque_command_ =
+          std::max(max_abs_drive_torque_command_, std::abs(command_.commands.drive_torque[i]));
     }
+    // metrics of the tracking on the true position
+    if (tracking_) {
+      if (exact_position_ && locators_in_step_ && controller_locates &&
+          command_.twist.location.valid) {
+        // the controller's locator, from the same state, saw the true position: its result
+        // is the metric's, and its state is kept for the steps it does not locate
+        cross_track_ = command_.twist.location.cross_track_error;
+        locator_state_ = controller_state_.twist.locator;
+      } else {
+        const LocatorOutput where =
+            Step(locator_params_, table_, Vector2(output.pose.x, output.pose.y), &locator_state_);
+        cross_track_ = where.cross_track_error;
+        locators_in_step_ = false;
+      }
+    }
+    if (tracking_ && controller_state_.mode == motion_control::ControlMode::kTracking) {
+      max_abs_cross_track_error_ = std::max(max_abs_cross_track_error_, std::abs(cross_track_));
+      sum_sq_ += cross_track_ * cross_track_;
+      ++samples_;
+      max_abs_body_angle_error_ =
+          std::max(max_abs_body_angle_error_, std::abs(command_.twist.body_angle.error));
+    }
+    return input_;
   }
-  if (!ended && controller_state.fault_time >= 0.0) {
-    termination = ClosedLoopTermination::kMonitorFault;
-    detail = fmt::format("fault at t = {:.3f} s, duration ended during the controlled stop",
-                         controller_state.fault_time);
-  } else if (!ended) {
-    detail = fmt::format("duration of {} s reached", setup.duration);
-  }
-  if (recorder != nullptr) recorder->End();
 
+  // the plant-side faults at the step's start time t (see the file comment of closed_loop.h)
+  PlantInput Plant(double t, const plant::VehicleInput& input) noexcept {
+    if (!have_faults_) return PlantInput{&setup_.vehicle, &input};
+    constexpr auto kLanes = static_cast<std::size_t>(kLaneWidth);
+    faulted_input_ = input;
+    for (std::size_t i = 0; i < n_; ++i) {
+      const LaneMask& free = setup_.vehicle.derived.wheel_lanes[i / kLanes].steer_free;
+      faulted_vehicle_.derived.wheel_lanes[i / kLanes].steer_free[i % kLanes] = free[i % kLanes];
+    }
+    for (const FaultSpec& f : faults_) {
+      if (!FaultActive(f, t)) continue;
+      const auto w = static_cast<std::size_t>(std::max(f.wheel, 0));
+      switch (f.type) {
+        case FaultType::kSteeringMotorBlocked:
+          faulted_vehicle_.derived.wheel_lanes[w / kLanes].steer_free[w % kLanes] = 0;
+          break;
+        case FaultType::kSteeringMotorLost:
+          faulted_input_.steer_torque[w] = 0.0;
+          break;
+        case FaultType::kDriveMotorLost:
+          faulted_input_.motor_torque[w] = 0.0;
+          break;
+        case FaultType::kMuDrop:
+          for (std::size_t i = 0; i < n_; ++i) {
+            if (f.wheel < 0 || i == w) faulted_input_.friction_override[i] = f.value;
+          }
+          break;
+        default:
+          break;  // the sensor faults act at the controller samples
+      }
+    }
+    return PlantInput{&faulted_vehicle_, &faulted_input_};
+  }
+
+  std::span<const WheelDemand> Demands() const noexcept { return {demands_.data(), n_}; }
+
+  // cones every plant step; the controller's stop and the goal end the run
+  bool AfterStep(const plant::VehicleOutput& output, double t_end, Termination* termination,
+                 std::string* detail) {
+    CountConesHit(cone_windows_, footprint_, output.pose, &cone_hit_);
+    if (controller_state_.mode == motion_control::ControlMode::kStopped) {
+      *termination = Termination::kMonitorFault;
+      *detail = fmt::format("fault at t = {:.3f} s, stopped at t = {:.3f} s",
+                            controller_state_.fault_time, t_end);
+      return true;
+    }
+    if (tracking_ &&
+        (controller_state_.mode == motion_control::ControlMode::kTracking ||
+         controller_state_.mode == motion_control::ControlMode::kArrived) &&
+        Square(output.pose.x - goal_.x) + Square(output.pose.y - goal_.y) <=
+            goal_tolerance_squared_ &&
+        output.speed < setup_.spec.controller.monitors.standstill_speed) {
+      *termination = Termination::kGoalReached;
+      *detail = fmt::format("goal reached at t = {:.3f} s", t_end);
+      time_to_goal_ = t_end;
+      return true;
+    }
+    return false;
+  }
+
+  void Describe(double t, RunSample* sample) const {
+    sample->controller = &command_;
+    sample->reference = tracking_ ? table_.AtTime(t) : commanded_reference_;
+    sample->cross_track_error = cross_track_;
+  }
+
+  Termination AtDuration(std::string* detail) const {
+    if (controller_state_.fault_time >= 0.0) {
+      *detail = fmt::format("fault at t = {:.3f} s, duration ended during the controlled stop",
+                            controller_state_.fault_time);
+      return Termination::kMonitorFault;
+    }
+    *detail = fmt::format("duration of {} s reached", setup_.duration);
+    return Termination::kDuration;
+  }
+
+  // the closed-loop figures of the run, on top of the metrics
+  void Summarize(const plant::VehicleOutput& output, ClosedLoopSummary* result) const {
+    result->tracking = tracking_;
+    result->max_abs_cross_track_error_m = max_abs_cross_track_error_;
+    result->rms_cross_track_error_m =
+        samples_ > 0 ? std::sqrt(sum_sq_ / static_cast<double>(samples_)) : 0.0;
+    result->final_position_error_m =
+        tracking_ ? std::hypot(output.pose.x - goal_.x, output.pose.y - goal_.y) : 0.0;
+    result->max_abs_body_angle_error_rad = max_abs_body_angle_error_;
+    result->max_abs_drive_torque_command_nm = max_abs_drive_torque_command_;
+    result->time_to_goal_s = time_to_goal_;
+    if (setup_.spec.track) {
+      result->cones_hit = static_cast<int>(std::count(cone_hit_.begin(), cone_hit_.end(), 1));
+    }
+    const motion_control::MonitorLog& log = controller_state_.log;
+    result->monitor_events.assign(log.events.begin(), log.events.begin() + log.count);
+    result->monitor_events_dropped = log.dropped;
+  }
+
+ private:
+  const ClosedLoopSetup& setup_;
+  const ReferenceTable& table_;
+  std::size_t n_;
+  bool tracking_;
+  // controller
+  motion_control::MotionControllerState controller_state_;
+  motion_control::MotionControllerOutput command_;
+  SensorState sensor_state_;
+  plant::VehicleInput input_;  ///< the command, held between the controller ticks
+  std::array<WheelDemand, kMaxVehicleWheels> demands_{};
+  // tracking metrics on the true position
+  LocatorParams locator_params_;
+  LocatorState locator_state_;
+  bool exact_position_ = false;
+  bool locators_in_step_ = true;
+  double cross_track_ = 0.0;  ///< S_e at the last controller tick [m]
+  double sum_sq_ = 0.0;       ///< Σ S_e² while tracking [m²]
+  long long samples_ = 0;
+  double max_abs_cross_track_error_ = 0.0;   ///< [m]
+  double max_abs_body_angle_error_ = 0.0;    ///< [rad]
+  double max_abs_drive_torque_command_ = 0.0;  ///< at the wheel [N m]
+  double time_to_goal_ = std::numeric_limits<double>::quiet_NaN();  ///< [s]
+  // cones (ISO 3888-2)
+  Footprint footprint_;
+  std::vector<char> cone_hit_;
+  SortedConeWindows cone_windows_;
+  ReferenceRow goal_;
+  double goal_tolerance_squared_;  ///< [m²]
+  // commanded twist: the speed's PT1 and the ideal pose the command leads to
+  Pt1State speed_filter_state_;
+  Pt1Params speed_filter_;
+  Pose2 ideal_;
+  ReferenceSample commanded_reference_;
+  double controller_dt_;  ///< [s]
+  // fault injection
+  const std::vector<FaultSpec>& faults_;
+  bool have_faults_;
+  plant::VehicleParams faulted_vehicle_;
+  plant::VehicleInput faulted_input_;
+  SensorFaults sensor_faults_;
+};
+
+}  // namespace
+
+ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, Recorder* recorder) {
+  const double dt = setup.plant_step;
+  MetricsParams metrics_params;
+  metrics_params.plant_step = dt;
+  RunMetrics metrics(metrics_params, setup.vehicle);
+  ClosedLoopDriver driver(setup);
+  LoopSetup loop;
+  loop.vehicle = &setup.vehicle;
+  loop.road = setup.road.get();
+  loop.initial_state = &setup.initial_state;
+  loop.plant_step = dt;
+  loop.tick_count = setup.tick_count;
+  loop.output_every = setup.output_every;
+  loop.wall_time_limit = setup.wall_time_limit;
+  const LoopEnd end = RunLoop(loop, driver, metrics, recorder);
+
+  ClosedLoopSummary result;
   result.run = metrics.Report();
   result.run.scenario = setup.name;
-  result.run.simulated_time_s = static_cast<double>(k) * dt;
-  result.run.step_count = k;
-  result.run.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  result.run.simulated_time_s = static_cast<double>(end.ticks) * dt;
+  result.run.step_count = end.ticks;
+  result.run.wall_time_s = end.wall_time_s;
   result.run.real_time_factor =
       result.run.wall_time_s > 0.0 ? result.run.simulated_time_s / result.run.wall_time_s : 0.0;
-  result.termination = termination;
-  result.termination_detail = detail;
-  result.rms_cross_track_error_m =
-      samples > 0 ? std::sqrt(sum_sq / static_cast<double>(samples)) : 0.0;
-  result.tracking = tracking;
-  result.final_position_error_m =
-      tracking ? std::hypot(output.pose.x - goal.x, output.pose.y - goal.y) : 0.0;
-  if (setup.spec.track) {
-    result.cones_hit = static_cast<int>(std::count(cone_hit.begin(), cone_hit.end(), 1));
-  }
-  const motion_control::MonitorLog& log = controller_state.log;
-  result.monitor_events.assign(log.events.begin(), log.events.begin() + log.count);
-  result.monitor_events_dropped = log.dropped;
+  result.termination = end.termination;
+  result.termination_detail = end.detail;
+  driver.Summarize(end.output, &result);
   // what became of each injected fault: the first fault event at or after its start
+  const std::vector<FaultSpec>& faults = setup.spec.faults;
   int undetected = -1;
   for (std::size_t f = 0; f < faults.size(); ++f) {
     InjectedFault injected;
@@ -598,14 +592,16 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, ClosedLoopRecorder
     }
     result.injected_faults.push_back(injected);
   }
-  if (undetected >= 0 && (result.termination == ClosedLoopTermination::kGoalReached ||
-                          result.termination == ClosedLoopTermination::kDuration)) {
+  if (undetected >= 0 && (result.termination == Termination::kGoalReached ||
+                          result.termination == Termination::kDuration)) {
     const FaultSpec& f = faults[static_cast<std::size_t>(undetected)];
     result.termination_detail =
         fmt::format("faults[{}] {} at t = {:.3f} s was not detected; {} ({})", undetected,
-                    FaultTypeName(f.type), f.at_s, TerminationName(result.termination), detail);
-    result.termination = ClosedLoopTermination::kFaultUndetected;
+                    FaultTypeName(f.type), f.at_s, TerminationName(result.termination), end.detail);
+    result.termination = Termination::kFaultUndetected;
   }
+  result.run.termination = result.termination;
+  result.run.termination_detail = result.termination_detail;
   return result;
 }
 

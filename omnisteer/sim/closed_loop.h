@@ -2,24 +2,29 @@
 /// @file
 /// The co-simulation loop of the closed loop (Fig. 4.1, §4.3.6): the vehicle model at the plant
 /// period (default 1 ms) and the motion controller at the controller period (T_csim = 5 ms,
-/// Tab. B.3) with a zero-order hold on its commands.
+/// Tab. B.3) with a zero-order hold on its commands — the run loop of run_loop.h with the
+/// motion controller as its driver.
 ///
-/// Per tick k (t = k·plant_step), with m = controller_period/plant_step (an integer):
+/// The driver, per tick k (t = k·plant_step, end of the step at t + plant_step), with
+/// m = controller_period/plant_step (an integer):
 ///   if k mod m = 0:  meas = Measure(sensors, output(t))            // sensors.h
 ///                    cmd  = motion_control::Step(controller, table, meas)  // motion_controller.h
 ///                    input ← cmd (held for the next m plant steps)
-///   output = plant::Step(vehicle, road, input, plant_step)
-///   metrics(output, cmd) every plant step; recorder every output_step
-/// The recorder's first sample is the initial state at t = 0 (plant::OutputAtState) with the
+///   the plant-side faults on a copy of the vehicle and of the input (below)
+///   after the step: cones, the controller's stop and the goal (the ends below)
+/// The loop steps the plant, folds every step into the metrics (metrics.h, with the controller's
+/// steering targets and demands, every wheel steered) and records every output_step. The
+/// recorder's first sample is the initial state at t = 0 (plant::OutputAtState) with the
 /// controller's first command, taken before the first plant step; the metrics never see it.
 ///
-/// A run ends with one of (ClosedLoopTermination):
+/// A run ends with one of (Termination of summary.h):
 ///   goal_reached     the CoG is within goal_tolerance of the goal and slower than the
 ///                    standstill speed of the monitors;
 ///   monitor_fault    a fault monitor fired; the run goes on through the controlled stop until
 ///                    the robot stands (or the duration ends);
 ///   duration         the scenario's duration was reached first;
-///   non_finite_state the plant state became non-finite;
+///   non_finite_state the plant state became non-finite (that step is recorded, not in the
+///                    metrics);
 ///   wall_time_limit  the wall-clock limit was exceeded;
 ///   fault_undetected the run would have ended goal_reached or duration, but a fault injected
 ///                    into it (ClosedLoopSpec::faults) was never followed by a fault monitor
@@ -50,8 +55,9 @@
 #include "omnisteer/plant/vehicle_model.h"
 #include "omnisteer/sim/faults.h"
 #include "omnisteer/sim/open_loop.h"
-#include "omnisteer/sim/sensors.h"
 #include "omnisteer/sim/metrics.h"
+#include "omnisteer/sim/run_loop.h"
+#include "omnisteer/sim/sensors.h"
 #include "omnisteer/sim/summary.h"
 #include "omnisteer/trajectory/feasibility.h"
 #include "omnisteer/trajectory/generators.h"
@@ -59,20 +65,6 @@
 #include "omnisteer/trajectory/speed_profile.h"
 
 namespace omnisteer::sim {
-
-/// How a closed-loop run ended.
-enum class ClosedLoopTermination {
-  kGoalReached,
-  kMonitorFault,
-  kDuration,
-  kNonFinite,
-  kWallTimeLimit,
-  kFaultUndetected,
-};
-
-/// "goal_reached", "monitor_fault", "duration", "non_finite_state", "wall_time_limit",
-/// "fault_undetected".
-[[nodiscard]] const char* TerminationName(ClosedLoopTermination termination) noexcept;
 
 /// The vehicle's footprint for the cone check: a rectangle in B around the CoG.
 struct Footprint {
@@ -133,7 +125,7 @@ struct ClosedLoopSummary {
   /// false for a commanded twist: no reference, so the cross-track, body-angle and goal metrics
   /// do not apply (written as null)
   bool tracking = true;
-  ClosedLoopTermination termination = ClosedLoopTermination::kDuration;
+  Termination termination = Termination::kDuration;  ///< one of the closed loop's (file comment)
   std::string termination_detail;
   double max_abs_cross_track_error_m = 0.0;
   double rms_cross_track_error_m = 0.0;
@@ -146,26 +138,6 @@ struct ClosedLoopSummary {
   std::vector<motion_control::MonitorEvent> monitor_events;
   long long monitor_events_dropped = 0;
   std::vector<InjectedFault> injected_faults;  ///< one per ClosedLoopSpec::faults, in its order
-};
-
-/// One recorded sample of a closed-loop run. With a commanded twist, `reference` is the pose the
-/// command leads to when followed exactly from the initial pose (integrated at the controller
-/// period), with v the commanded speed and β its direction in B.
-struct ClosedLoopSample {
-  double t = 0.0;
-  const plant::VehicleOutput* plant = nullptr;
-  const motion_control::MotionControllerOutput* controller = nullptr;
-  ReferenceSample reference;       ///< the table at time t
-  double cross_track_error = 0.0;  ///< S_e of the true position [m]
-};
-
-/// Receives the decimated samples of a closed-loop run.
-class ClosedLoopRecorder {
- public:
-  virtual ~ClosedLoopRecorder() = default;
-  virtual void Begin(const plant::VehicleParams& vehicle) = 0;
-  virtual void Record(const ClosedLoopSample& sample) = 0;
-  virtual void End() = 0;
 };
 
 /// The setup of one run.
@@ -196,18 +168,14 @@ struct ClosedLoopSetup {
     double plant_step, double controller_period, double output_step);
 
 /// The initial state at the table's first user point: yaw ψ₀ − β₀, speed v₀ along the path.
-/// The plant output a sensor reads from `state` before the first step (the closed loop's first
-/// measurement): pose, body twist, speed and the wheels' angles, rates and spin rates.
-[[nodiscard]] plant::VehicleOutput OutputOfState(const plant::VehicleParams& vehicle,
-                                                 const plant::VehicleState& state);
-
 [[nodiscard]] plant::VehicleState InitialStateOnTable(const plant::VehicleParams& vehicle,
                                                       const plant::Road& road,
                                                       const ReferenceTable& table);
 
-/// Runs the loop; `recorder` may be null.
-[[nodiscard]] ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup,
-                                              ClosedLoopRecorder* recorder);
+/// Runs the closed loop (the run loop of run_loop.h with the motion controller as the driver);
+/// `recorder` may be null and receives samples with `RunSample::controller`, `reference` and
+/// `cross_track_error` set (RunKind::kClosedLoop).
+[[nodiscard]] ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, Recorder* recorder);
 
 /// Where a cone of an ISO 3888-2 track counts as hit: on its boundary line at y, within
 /// x ∈ [x_min, x_max] (the cone ± half the spacing to its nearest neighbour on the same line,

@@ -1,10 +1,7 @@
 #include "omnisteer/sim/scenario_run.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <span>
 
@@ -14,35 +11,49 @@ namespace omnisteer::sim {
 
 namespace {
 
-// which value of the state went non-finite first (for the summary)
-std::string NonFiniteDetail(const plant::VehicleState& s, int wheel_count, double t) {
-  auto bad = [](double v) { return !std::isfinite(v); };
-  std::string what = "state";
-  if (bad(s.position_W.x()) || bad(s.position_W.y()) || bad(s.position_W.z())) {
-    what = "chassis position";
-  } else if (bad(s.velocity_B.norm())) {
-    what = "chassis velocity";
-  } else if (bad(s.angular_velocity_B.norm()) || bad(s.orientation_WB.norm())) {
-    what = "chassis rotation";
-  } else {
-    for (int i = 0; i < wheel_count; ++i) {
-      const plant::WheelState& w = s.wheels[i];
-      if (bad(w.steer_angle) || bad(w.steer_rate)) {
-        what = fmt::format("steering of wheel {}", i);
-        break;
-      }
-      if (bad(w.spin_rate)) {
-        what = fmt::format("spin rate of wheel {}", i);
-        break;
-      }
-      if (bad(w.slip.kappa) || bad(w.slip.tan_alpha) || bad(w.bore_angle)) {
-        what = fmt::format("tyre state of wheel {}", i);
-        break;
-      }
-    }
+// The rig of open_loop.h as the driver of the run loop (run_loop.h)
+class OpenLoopDriver {
+ public:
+  static constexpr RunKind kKind = RunKind::kOpenLoop;
+  static constexpr EndTime kEndTime = EndTime::kTicksTimesStep;
+
+  explicit OpenLoopDriver(const ScenarioSetup& setup) noexcept
+      : setup_(setup),
+        wheel_count_(std::min(setup.vehicle.wheels.size(),
+                              static_cast<std::size_t>(std::max(setup.rig.wheel_count, 0)))) {
+    for (std::size_t i = 0; i < wheel_count_; ++i) demands_[i].steered = setup.rig.wheels[i].steered;
   }
-  return fmt::format("{} non-finite at t = {:.4f} s", what, t);
-}
+
+  const plant::VehicleInput& Command(long long /*tick*/, double t, const plant::VehicleState& state,
+                                     const plant::VehicleOutput& /*output*/) noexcept {
+    rig_ = StepOpenLoop(setup_.rig, t, state, setup_.spec.plant_step, &rig_state_);
+    for (std::size_t i = 0; i < wheel_count_; ++i) {
+      demands_[i].steer_target = rig_.wheels[i].steer_target;
+      demands_[i].steer_torque_demand = rig_.wheels[i].steer_torque_demand;
+      demands_[i].steer_saturated = rig_.wheels[i].steer_saturated;
+    }
+    return rig_.input;
+  }
+  PlantInput Plant(double /*t*/, const plant::VehicleInput& input) const noexcept {
+    return PlantInput{&setup_.vehicle, &input};
+  }
+  std::span<const WheelDemand> Demands() const noexcept {
+    return {demands_.data(), wheel_count_};
+  }
+  bool AfterStep(const plant::VehicleOutput& /*output*/, double /*t_end*/,
+                 Termination* /*termination*/, std::string* /*detail*/) const noexcept {
+    return false;
+  }
+  void Describe(double /*t*/, RunSample* sample) const noexcept { sample->rig = &rig_; }
+  Termination AtDuration(std::string* /*detail*/) const noexcept { return Termination::kCompleted; }
+
+ private:
+  const ScenarioSetup& setup_;
+  std::size_t wheel_count_;
+  OpenLoopState rig_state_;
+  OpenLoopOutput rig_;
+  std::array<WheelDemand, kMaxVehicleWheels> demands_{};
+};
 
 }  // namespace
 
@@ -69,7 +80,7 @@ ScenarioSetup MakeScenarioSetup(const ScenarioSpec& spec) {
   }
   // the derived constants for the final parameters
   setup.vehicle = plant::MakeVehicleParams(std::move(setup.vehicle));
-  setup.road = std::make_unique<plant::Road>(spec.road);
+  setup.road = std::make_shared<const plant::Road>(spec.road);
   setup.rig = MakeOpenLoopParams(spec.inputs, setup.vehicle);
   std::array<double, kMaxVehicleWheels> angles{};
   SteerTargets(setup.rig, 0.0, angles.data(), nullptr, nullptr);
@@ -89,76 +100,30 @@ ScenarioSetup MakeScenarioSetup(const ScenarioSpec& spec) {
 }
 
 RunSummary RunScenario(const ScenarioSetup& setup, const RunOptions& options, Recorder* recorder) {
-  using Clock = std::chrono::steady_clock;
-  const plant::VehicleParams& vehicle = setup.vehicle;
-  const plant::Road& road = *setup.road;
   const double dt = setup.spec.plant_step;
   MetricsParams mp = options.metrics;
   mp.plant_step = dt;
+  RunMetrics metrics(mp, setup.vehicle);
+  OpenLoopDriver driver(setup);
+  LoopSetup loop;
+  loop.vehicle = &setup.vehicle;
+  loop.road = setup.road.get();
+  loop.initial_state = &setup.initial_state;
+  loop.plant_step = dt;
+  loop.tick_count = setup.tick_count;
+  loop.output_every = setup.output_every;
+  loop.wall_time_limit = options.wall_time_limit;
+  const LoopEnd end = RunLoop(loop, driver, metrics, recorder);
 
-  plant::VehicleState state = setup.initial_state;
-  OpenLoopState rig_state;
-  RunMetrics metrics(mp, vehicle);
-  // what the rig asks of each wheel's steering, for the metrics
-  const std::size_t wheel_count =
-      std::min(vehicle.wheels.size(), static_cast<std::size_t>(setup.rig.wheel_count));
-  std::array<WheelDemand, kMaxVehicleWheels> demands{};
-  for (std::size_t i = 0; i < wheel_count; ++i) demands[i].steered = setup.rig.wheels[i].steered;
-  Termination termination = Termination::kCompleted;
-  std::string detail;
-
-  if (recorder != nullptr) recorder->Begin(vehicle);
-  const Clock::time_point start = Clock::now();
-  long long tick = 0;
-  plant::VehicleOutput output;  // one output, overwritten by every step
-  for (; tick < setup.tick_count; ++tick) {
-    const double t = static_cast<double>(tick) * dt;
-    const OpenLoopOutput rig = StepOpenLoop(setup.rig, t, state, dt, &rig_state);
-    if (tick == 0 && recorder != nullptr) {
-      // the first row: the initial state at t = 0, with the targets held over the first step
-      recorder->Record(0.0, plant::OutputAtState(vehicle, road, rig.input, dt, state), rig);
-    }
-    plant::Step(vehicle, road, rig.input, dt, &state, &output, plant::Energies::kSkipped);
-    const double t_end = static_cast<double>(tick + 1) * dt;
-    if (!output.finite) {
-      // keep the failing step in the time series, then stop
-      if (recorder != nullptr) recorder->Record(t_end, output, rig);
-      termination = Termination::kNonFinite;
-      detail = NonFiniteDetail(state, static_cast<int>(vehicle.wheels.size()), t_end);
-      ++tick;
-      break;
-    }
-    for (std::size_t i = 0; i < wheel_count; ++i) {
-      demands[i].steer_target = rig.wheels[i].steer_target;
-      demands[i].steer_torque_demand = rig.wheels[i].steer_torque_demand;
-      demands[i].steer_saturated = rig.wheels[i].steer_saturated;
-    }
-    metrics.Accumulate(output, std::span<const WheelDemand>(demands.data(), wheel_count), t_end);
-    if (recorder != nullptr &&
-        ((tick + 1) % setup.output_every == 0 || tick + 1 == setup.tick_count)) {
-      recorder->Record(t_end, output, rig);
-    }
-    if (options.wall_time_limit > 0.0 && (tick + 1) % 1000 == 0 &&
-        std::chrono::duration<double>(Clock::now() - start).count() > options.wall_time_limit) {
-      termination = Termination::kWallTimeLimit;
-      detail = fmt::format("wall-clock limit of {} s reached at t = {:.3f} s",
-                           options.wall_time_limit, t_end);
-      ++tick;
-      break;
-    }
-  }
-  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-  if (recorder != nullptr) recorder->End();
-
+  // the end values (final speed, pose) are those of the last finite step
   RunSummary summary = metrics.Report();
   summary.scenario = setup.spec.name;
-  summary.termination = termination;
-  summary.termination_detail = detail;
-  summary.step_count = tick;
-  summary.simulated_time_s = static_cast<double>(tick) * dt;
-  summary.wall_time_s = wall;
-  summary.real_time_factor = wall > 0.0 ? summary.simulated_time_s / wall : 0.0;
-  // the end values (final speed, pose) are those of the last finite step
+  summary.termination = end.termination;
+  summary.termination_detail = end.detail;
+  summary.step_count = end.ticks;
+  summary.simulated_time_s = static_cast<double>(end.ticks) * dt;
+  summary.wall_time_s = end.wall_time_s;
+  summary.real_time_factor = end.wall_time_s > 0.0 ? summary.simulated_time_s / end.wall_time_s : 0.0;
   return summary;
 }
 

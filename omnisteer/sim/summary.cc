@@ -10,10 +10,18 @@ const char* TerminationName(Termination termination) noexcept {
   switch (termination) {
     case Termination::kCompleted:
       return "completed";
+    case Termination::kGoalReached:
+      return "goal_reached";
+    case Termination::kMonitorFault:
+      return "monitor_fault";
+    case Termination::kDuration:
+      return "duration";
     case Termination::kNonFinite:
       return "non_finite_state";
     case Termination::kWallTimeLimit:
       return "wall_time_limit";
+    case Termination::kFaultUndetected:
+      return "fault_undetected";
   }
   return "unknown";
 }

@@ -10,14 +10,21 @@
 
 namespace omnisteer::sim {
 
-/// How a run ended.
+/// How a run ended, for every driver of the run loop (run_loop.h). Which ones a run can end
+/// with depends on its driver: the open-loop rig ends kCompleted, kNonFinite or kWallTimeLimit;
+/// the closed loop any but kCompleted (closed_loop.h).
 enum class Termination {
-  kCompleted,      ///< reached the scenario's duration
-  kNonFinite,      ///< the plant state became non-finite (the time series up to it is kept)
-  kWallTimeLimit,  ///< the wall-clock limit of the run was reached
+  kCompleted,        ///< open loop: reached the scenario's duration
+  kGoalReached,      ///< closed loop: at the goal and standing (closed_loop.h)
+  kMonitorFault,     ///< closed loop: a fault monitor fired (the controlled stop followed)
+  kDuration,         ///< closed loop: the scenario's duration was reached first
+  kNonFinite,        ///< the plant state became non-finite (the time series up to it is kept)
+  kWallTimeLimit,    ///< the wall-clock limit of the run was reached
+  kFaultUndetected,  ///< closed loop: an injected fault was never detected (closed_loop.h)
 };
 
-/// Text of a termination: "completed", "non_finite_state", "wall_time_limit".
+/// Text of a termination (summary.json): "completed", "goal_reached", "monitor_fault",
+/// "duration", "non_finite_state", "wall_time_limit", "fault_undetected".
 [[nodiscard]] const char* TerminationName(Termination termination) noexcept;
 
 /// Everything a run reports (summary.json).

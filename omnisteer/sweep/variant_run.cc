@@ -58,31 +58,21 @@ std::string ReasonOf(const InputError& e) {
   return out.empty() ? std::string(e.what()) : out;
 }
 
-const char* StatusOfClosedLoop(sim::ClosedLoopTermination t) {
-  switch (t) {
-    case sim::ClosedLoopTermination::kGoalReached:
-    case sim::ClosedLoopTermination::kDuration:
-      return "passed";
-    case sim::ClosedLoopTermination::kMonitorFault:
-      return "monitor_fault";
-    case sim::ClosedLoopTermination::kNonFinite:
-      return "non_finite";
-    case sim::ClosedLoopTermination::kWallTimeLimit:
-      return "time_limit";
-    case sim::ClosedLoopTermination::kFaultUndetected:
-      return "fault_undetected";
-  }
-  return "error";
-}
-
-const char* StatusOfOpenLoop(sim::Termination t) {
+// the status of a run in the sweep's table, from how it ended (open or closed loop)
+const char* StatusOf(sim::Termination t) {
   switch (t) {
     case sim::Termination::kCompleted:
+    case sim::Termination::kGoalReached:
+    case sim::Termination::kDuration:
       return "passed";
+    case sim::Termination::kMonitorFault:
+      return "monitor_fault";
     case sim::Termination::kNonFinite:
       return "non_finite";
     case sim::Termination::kWallTimeLimit:
       return "time_limit";
+    case sim::Termination::kFaultUndetected:
+      return "fault_undetected";
   }
   return "error";
 }
@@ -295,7 +285,7 @@ nlohmann::json RunVariant(VariantBuilder& builder, long long run_id,
       const sim::ClosedLoopSummary summary = sim::RunClosedLoop(setup, nullptr);
       t2 = Clock::now();
       record["summary"] = io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle);
-      record["status"] = StatusOfClosedLoop(summary.termination);
+      record["status"] = StatusOf(summary.termination);
       if (record["status"] != "passed") {
         // name the monitor that stopped the run
         std::string reason = summary.termination_detail;
@@ -325,7 +315,7 @@ nlohmann::json RunVariant(VariantBuilder& builder, long long run_id,
       const sim::RunSummary summary = sim::RunScenario(setup, run_options, nullptr);
       t2 = Clock::now();
       record["summary"] = io::SummaryToJson(summary, spec);
-      record["status"] = StatusOfOpenLoop(summary.termination);
+      record["status"] = StatusOf(summary.termination);
       if (record["status"] != "passed") record["reason"] = summary.termination_detail;
     }
   } catch (const std::exception& e) {

@@ -45,10 +45,10 @@ std::string ReadError(const std::string& yaml, const std::string& name) {
 }
 
 // the recorded samples' times and the first sample's state and reference
-class FirstRow final : public sim::ClosedLoopRecorder {
+class FirstRow final : public sim::Recorder {
  public:
-  void Begin(const plant::VehicleParams&) override {}
-  void Record(const sim::ClosedLoopSample& s) override {
+  void Begin(const plant::VehicleParams&, sim::RunKind) override {}
+  void Record(const sim::RunSample& s) override {
     if (times.empty()) {
       plant = *s.plant;
       reference = s.reference;
@@ -75,7 +75,7 @@ TEST(ClosedLoopTest, Iso3888DoubleLaneChangeRobotModeAt30KmhHitsNoCone) {
   ASSERT_TRUE(spec.closed_loop.has_value());
   ASSERT_TRUE(spec.closed_loop->track.has_value());
   const sim::ClosedLoopSummary s = RunScenario(spec);
-  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
+  EXPECT_EQ(s.termination, sim::Termination::kGoalReached) << s.termination_detail;
   EXPECT_EQ(s.cones_hit, 0);
   EXPECT_FALSE(AnyFault(s));
   // bands: docs/closed_loop.md
@@ -99,7 +99,7 @@ trajectory: {generator: straight, length: 20, speed_kmh: 10, start_speed_kmh: 2,
 )") + kTunedController;
   const sim::ScenarioSpec spec = sim::ReadScenarioYaml(yaml, "straight.yaml", ".");
   const sim::ClosedLoopSummary s = RunScenario(spec);
-  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
+  EXPECT_EQ(s.termination, sim::Termination::kGoalReached) << s.termination_detail;
   EXPECT_LE(s.final_position_error_m, 0.1 + 1e-9);
   EXPECT_LT(s.max_abs_cross_track_error_m, 0.02);
   EXPECT_FALSE(AnyFault(s));
@@ -130,7 +130,7 @@ controller:
   // the steering for the whole 0.3 s of the saturation monitor
   const sim::ScenarioSpec spec = sim::ReadScenarioYaml(yaml, "corner.yaml", ".");
   const sim::ClosedLoopSummary s = RunScenario(spec);
-  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
+  EXPECT_EQ(s.termination, sim::Termination::kGoalReached) << s.termination_detail;
   EXPECT_LE(s.final_position_error_m, 0.1 + 1e-9);
   // the wheels need ~0.6 s to turn by 90° at the 60 N m limit, 0.9 m of travel at 1.5 m/s
   EXPECT_LT(s.max_abs_cross_track_error_m, 0.8);
@@ -171,9 +171,9 @@ sensors:
   EXPECT_EQ(sensors.seed, 7u);
 
   const sim::ClosedLoopSummary noisy = RunScenario(spec);
-  EXPECT_NE(noisy.termination, sim::ClosedLoopTermination::kMonitorFault)
+  EXPECT_NE(noisy.termination, sim::Termination::kMonitorFault)
       << noisy.termination_detail;
-  EXPECT_NE(noisy.termination, sim::ClosedLoopTermination::kNonFinite);
+  EXPECT_NE(noisy.termination, sim::Termination::kNonFinite);
   EXPECT_LT(noisy.final_position_error_m, spec.closed_loop->goal_tolerance + 3.0 * 0.01);
   EXPECT_EQ(noisy.cones_hit, 0);
   EXPECT_FALSE(AnyFault(noisy));
@@ -225,7 +225,7 @@ initial: {yaw_deg: 60}
 trajectory: {generator: straight, length: 20, speed_kmh: 5, mode: robot}
 )",
                                                                          "fault.yaml", "."));
-  EXPECT_EQ(fault.termination, sim::ClosedLoopTermination::kMonitorFault);
+  EXPECT_EQ(fault.termination, sim::Termination::kMonitorFault);
   EXPECT_NE(fault.termination_detail.find("fault at t = 0.000 s"), std::string::npos)
       << fault.termination_detail;
   ASSERT_FALSE(fault.monitor_events.empty());
@@ -248,8 +248,8 @@ trajectory: {generator: straight, length: 20, speed_kmh: 5}
                                                  "blown.yaml", ".");
   tiny.plant_step = 0.01;
   const sim::ClosedLoopSummary blown = RunScenario(tiny);
-  EXPECT_EQ(blown.termination, sim::ClosedLoopTermination::kNonFinite);
-  EXPECT_NE(blown.termination_detail.find("plant state non-finite at t = "), std::string::npos)
+  EXPECT_EQ(blown.termination, sim::Termination::kNonFinite);
+  EXPECT_NE(blown.termination_detail.find(" non-finite at t = "), std::string::npos)
       << blown.termination_detail;
   EXPECT_LT(blown.run.simulated_time_s, 5.0);
 
@@ -257,7 +257,7 @@ trajectory: {generator: straight, length: 20, speed_kmh: 5}
       sim::MakeClosedLoopScenario(sim::ReadScenarioFile("scenarios/thesis/iso3888_2_robot.yaml"));
   setup.wall_time_limit = 1e-9;  // [s]: over at the first check, after 1000 plant steps
   const sim::ClosedLoopSummary limited = sim::RunClosedLoop(setup, nullptr);
-  EXPECT_EQ(limited.termination, sim::ClosedLoopTermination::kWallTimeLimit);
+  EXPECT_EQ(limited.termination, sim::Termination::kWallTimeLimit);
   EXPECT_EQ(limited.run.step_count, 1000);
   EXPECT_NE(limited.termination_detail.find("wall-clock limit"), std::string::npos);
 }
@@ -411,7 +411,7 @@ TEST(ClosedLoopTest, TheFirstRowIsTheInitialStateAtTimeZero) {
   const sim::ScenarioSpec step = sim::ReadScenarioFile("scenarios/thesis/steering_step.yaml");
   FirstRow twist;
   const sim::ClosedLoopSummary t = sim::RunClosedLoop(sim::MakeClosedLoopScenario(step), &twist);
-  ASSERT_EQ(t.termination, sim::ClosedLoopTermination::kDuration) << t.termination_detail;
+  ASSERT_EQ(t.termination, sim::Termination::kDuration) << t.termination_detail;
   EXPECT_EQ(twist.times.size(), 8u * 200u + 1u);  // 8 s at 5 ms
   EXPECT_EQ(twist.times[0], 0.0);
   EXPECT_NEAR(twist.times.back(), 8.0, 1e-9);
@@ -467,8 +467,8 @@ TEST(ClosedLoopTest, NoShippedManoeuvreHasItsWheelsFightingEachOther) {
   for (const char* name : names) {
     sim::ScenarioSpec spec = sim::ReadScenarioFile(std::string("scenarios/thesis/") + name + ".yaml");
     const sim::ClosedLoopSummary s = RunScenario(spec);
-    EXPECT_TRUE(s.termination == sim::ClosedLoopTermination::kGoalReached ||
-                s.termination == sim::ClosedLoopTermination::kDuration)
+    EXPECT_TRUE(s.termination == sim::Termination::kGoalReached ||
+                s.termination == sim::Termination::kDuration)
         << name << ": " << s.termination_detail;
     EXPECT_GT(s.run.drive_energy_wh, 0.0) << name;
     EXPECT_LE(s.run.circulating_energy_share, 0.03) << name;
@@ -501,7 +501,7 @@ TEST(ClosedLoopTest, TheFastestProfileDrivesEveryShippedPathFasterWithoutAFault)
     const FeasibilityReport report = sim::CheckScenarioFeasibility(spec, setup);
     EXPECT_TRUE(report.feasible()) << name << ":\n" << report.ToString();
     const sim::ClosedLoopSummary fastest = RunScenario(spec);
-    EXPECT_EQ(fastest.termination, sim::ClosedLoopTermination::kGoalReached)
+    EXPECT_EQ(fastest.termination, sim::Termination::kGoalReached)
         << name << ": " << fastest.termination_detail;
     for (const motion_control::MonitorEvent& e : fastest.monitor_events) {
       EXPECT_FALSE(e.fault) << name << " at " << e.time;
@@ -528,17 +528,17 @@ goal_tolerance: 0.1
 )";
   const sim::ScenarioSpec spec = sim::ReadScenarioYaml(yaml, "one_g.yaml", ".");
   const sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
-  class Furthest final : public sim::ClosedLoopRecorder {
+  class Furthest final : public sim::Recorder {
    public:
-    void Begin(const plant::VehicleParams&) override {}
-    void Record(const sim::ClosedLoopSample& s) override {
+    void Begin(const plant::VehicleParams&, sim::RunKind) override {}
+    void Record(const sim::RunSample& s) override {
       x = std::max(x, s.plant->pose.x);
     }
     void End() override {}
     double x = -1e9;
   } furthest;
   const sim::ClosedLoopSummary s = sim::RunClosedLoop(setup, &furthest);
-  ASSERT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
+  ASSERT_EQ(s.termination, sim::Termination::kGoalReached) << s.termination_detail;
   bool saturated = false;
   for (const motion_control::MonitorEvent& e : s.monitor_events) {
     EXPECT_FALSE(e.fault) << motion_control::MonitorName(e.monitor) << " at " << e.time;
@@ -589,7 +589,7 @@ TEST(ClosedLoopTest, TheDefaultControllerDrivesPlainPathsForLightAndHeavyVehicle
                              c.pieces;
     const sim::ClosedLoopSummary s = RunScenario(sim::ReadScenarioYaml(yaml, c.name, "."));
     const std::string what = c.name + " " + c.mode + " " + std::to_string(c.mass);
-    EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached)
+    EXPECT_EQ(s.termination, sim::Termination::kGoalReached)
         << what << ": " << s.termination_detail;
     // the flips of the robot-mode circle cost 0.29 m (1.63 m without slowing through them)
     EXPECT_LT(s.max_abs_cross_track_error_m, c.mode == "robot" && c.name == "circle" ? 0.35 : 0.2)
@@ -602,7 +602,7 @@ TEST(ClosedLoopTest, TheDefaultControllerDrivesPlainPathsForLightAndHeavyVehicle
                                "}\ntrajectory: {generator: iso3888_2, mode: " + mode +
                                ", speed_kmh: 30}\n";
       const sim::ClosedLoopSummary s = RunScenario(sim::ReadScenarioYaml(yaml, "lane", "."));
-      EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached)
+      EXPECT_EQ(s.termination, sim::Termination::kGoalReached)
           << mode << " " << mass << ": " << s.termination_detail;
       // the 500 kg car brushes one cone: its body lags 0.46 rad at 30 km/h
       EXPECT_LE(s.cones_hit, std::string(mass) == "500" && std::string(mode) == "car" ? 1 : 0)
@@ -632,7 +632,7 @@ controller: {preset: thesis}
   EXPECT_EQ(c.drive.mode, motion_control::DriveAllocation::kPerWheel);
   EXPECT_FALSE(c.twist.body_angle.feed_forward);
   const sim::ClosedLoopSummary s = RunScenario(spec);
-  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kMonitorFault) << s.termination_detail;
+  EXPECT_EQ(s.termination, sim::Termination::kMonitorFault) << s.termination_detail;
   EXPECT_GT(s.cones_hit, 0);
   // a key after the preset changes it
   const sim::ScenarioSpec tuned = sim::ReadScenarioYaml(

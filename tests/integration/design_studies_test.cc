@@ -27,11 +27,11 @@ namespace fs = std::filesystem;
 // keeps the speed and lateral acceleration of every recorded sample
 class Trace final : public sim::Recorder {
  public:
-  void Begin(const plant::VehicleParams&) override {}
-  void Record(double t, const plant::VehicleOutput& o, const sim::OpenLoopOutput&) override {
-    time.push_back(t);
-    speed.push_back(o.speed);
-    ay.push_back(o.acceleration_B.y());
+  void Begin(const plant::VehicleParams&, sim::RunKind) override {}
+  void Record(const sim::RunSample& s) override {
+    time.push_back(s.t);
+    speed.push_back(s.plant->speed);
+    ay.push_back(s.plant->acceleration_B.y());
   }
   void End() override {}
   std::vector<double> time, speed, ay;

@@ -28,10 +28,10 @@ std::string IsoText() {
 }
 
 // every recorded sample's plant output and controller command, bit for bit
-class Samples final : public sim::ClosedLoopRecorder {
+class Samples final : public sim::Recorder {
  public:
-  void Begin(const plant::VehicleParams&) override {}
-  void Record(const sim::ClosedLoopSample& s) override {
+  void Begin(const plant::VehicleParams&, sim::RunKind) override {}
+  void Record(const sim::RunSample& s) override {
     times.push_back(s.t);
     plants.push_back(*s.plant);
     controllers.push_back(*s.controller);
@@ -87,7 +87,7 @@ void ExpectCaughtAndStopped(const Expected& e) {
   EXPECT_EQ(f.monitor_wheel, e.monitor_wheel);
   EXPECT_GE(f.detected_at_s, f.fault.at_s);
   EXPECT_LE(f.detected_at_s - f.fault.at_s, e.bound_s);
-  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kMonitorFault) << s.termination_detail;
+  EXPECT_EQ(s.termination, sim::Termination::kMonitorFault) << s.termination_detail;
   EXPECT_NE(s.termination_detail.find("stopped at"), std::string::npos) << s.termination_detail;
   EXPECT_LT(s.run.final_speed_mps, 0.05);
 }
@@ -134,7 +134,7 @@ TEST(FaultInjectionTest, ABlockedSteeringMotorOnTheStraightIsCaughtOnceTheWheelI
   ASSERT_GE(f.detected_at_s, 0.0);
   EXPECT_GT(f.detected_at_s, 3.5);
   EXPECT_LE(f.detected_at_s, 3.6 + 0.5);
-  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kMonitorFault);
+  EXPECT_EQ(s.termination, sim::Termination::kMonitorFault);
 }
 
 // A friction drop to 0.1 under every wheel before the stop is caught only when the robot needs
@@ -147,7 +147,7 @@ TEST(FaultInjectionTest, AFrictionDropThatTheBrakingNeedsIsCaughtLateAndTheRobot
   EXPECT_EQ(f.fault.wheel, -1);
   ASSERT_GE(f.detected_at_s, 0.0) << s.termination_detail;
   EXPECT_GT(f.detected_at_s - f.fault.at_s, 0.5);  // late: no bound for mu_drop
-  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kMonitorFault) << s.termination_detail;
+  EXPECT_EQ(s.termination, sim::Termination::kMonitorFault) << s.termination_detail;
 }
 
 // A friction drop the manoeuvre does not need (0.3 under one wheel) is not seen by any monitor:
@@ -158,7 +158,7 @@ TEST(FaultInjectionTest, AFrictionDropNoMonitorSeesEndsFaultUndetectedNotGoalRea
   ASSERT_EQ(s.injected_faults.size(), 1u);
   EXPECT_TRUE(s.injected_faults[0].applied);
   EXPECT_LT(s.injected_faults[0].detected_at_s, 0.0);
-  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kFaultUndetected) << s.termination_detail;
+  EXPECT_EQ(s.termination, sim::Termination::kFaultUndetected) << s.termination_detail;
   EXPECT_STREQ(sim::TerminationName(s.termination), "fault_undetected");
   EXPECT_NE(s.termination_detail.find("faults[0] mu_drop at t = 5.000 s was not detected"),
             std::string::npos)
@@ -173,7 +173,7 @@ TEST(FaultInjectionTest, APoseDropoutShorterThanTheTimeoutEndsFaultUndetected) {
       RunIso("faults:\n  - {type: pose_dropout, at_s: 5.0, duration_s: 0.05}\n");
   ASSERT_EQ(s.injected_faults.size(), 1u);
   EXPECT_LT(s.injected_faults[0].detected_at_s, 0.0);
-  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kFaultUndetected) << s.termination_detail;
+  EXPECT_EQ(s.termination, sim::Termination::kFaultUndetected) << s.termination_detail;
 }
 
 // The heaviest robot of the shipped speed-mass sweep at 35 km/h: its rear-right wheel stands
@@ -187,7 +187,7 @@ TEST(FaultInjectionTest, ATyreThatHoldsAHealthyWheelIsNoSteeringResponseFault) {
   text += "vehicle: {mass: 350}\n";
   const sim::ScenarioSpec spec = sim::ReadScenarioYaml(text, "iso_35_kmh_350_kg.yaml", ".");
   const sim::ClosedLoopSummary s = sim::RunClosedLoop(sim::MakeClosedLoopScenario(spec), nullptr);
-  EXPECT_EQ(s.termination, sim::ClosedLoopTermination::kGoalReached) << s.termination_detail;
+  EXPECT_EQ(s.termination, sim::Termination::kGoalReached) << s.termination_detail;
   for (const motion_control::MonitorEvent& e : s.monitor_events) {
     EXPECT_FALSE(e.fault) << motion_control::MonitorName(e.monitor) << " at " << e.time;
   }
@@ -199,7 +199,7 @@ TEST(FaultInjectionTest, WithoutFaultsEverySampleIsTheSameBitForBit) {
   Samples plain, empty;
   const sim::ClosedLoopSummary a = RunIso("", &plain);
   const sim::ClosedLoopSummary b = RunIso("faults: []\n", &empty);
-  EXPECT_EQ(a.termination, sim::ClosedLoopTermination::kGoalReached);
+  EXPECT_EQ(a.termination, sim::Termination::kGoalReached);
   EXPECT_EQ(b.termination, a.termination);
   EXPECT_TRUE(a.injected_faults.empty());
   EXPECT_TRUE(b.injected_faults.empty());

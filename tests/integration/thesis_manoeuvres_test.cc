@@ -31,10 +31,10 @@ struct Sample {
   std::array<double, 4> delta_target{};
 };
 
-class Keep final : public sim::ClosedLoopRecorder {
+class Keep final : public sim::Recorder {
  public:
-  void Begin(const plant::VehicleParams&) override {}
-  void Record(const sim::ClosedLoopSample& s) override {
+  void Begin(const plant::VehicleParams&, sim::RunKind) override {}
+  void Record(const sim::RunSample& s) override {
     Sample k;
     k.t = s.t;
     k.yaw = s.plant->pose.theta;
@@ -112,7 +112,7 @@ constexpr double kStaticFront = 296.09 * 9.80665 * (0.4979 / 1.0) / 2.0;  // ≈
 constexpr double kStaticRear = 296.09 * 9.80665 * (0.5021 / 1.0) / 2.0;   // ≈ 729 N
 
 void ExpectGoalWithoutFault(const ManoeuvreRun& r) {
-  EXPECT_EQ(r.summary.termination, sim::ClosedLoopTermination::kGoalReached)
+  EXPECT_EQ(r.summary.termination, sim::Termination::kGoalReached)
       << r.summary.termination_detail;
   EXPECT_FALSE(AnyFault(r.summary));
   EXPECT_LE(r.summary.final_position_error_m, r.spec.closed_loop->goal_tolerance + 1e-9);
@@ -123,7 +123,7 @@ void ExpectGoalWithoutFault(const ManoeuvreRun& r) {
 
 TEST(ThesisManoeuvresTest, SteeringStepFollowsWithoutOvershootBeyondFivePercent) {
   const ManoeuvreRun r = RunThesis("steering_step");
-  EXPECT_EQ(r.summary.termination, sim::ClosedLoopTermination::kDuration);
+  EXPECT_EQ(r.summary.termination, sim::Termination::kDuration);
   EXPECT_FALSE(AnyFault(r.summary));
   EXPECT_FALSE(r.summary.tracking);  // a commanded twist: no reference to track
   const double step = DegToRad(10.0);
@@ -156,7 +156,7 @@ TEST(ThesisManoeuvresTest, UnfilteredWheelSpeedStepUnloadsTheFrontFarMoreThanFil
   const ManoeuvreRun filtered = RunThesis("wheel_speed_step_filtered");
   const ManoeuvreRun unfiltered = RunThesis("wheel_speed_step_unfiltered");
   for (const ManoeuvreRun* r : {&filtered, &unfiltered}) {
-    EXPECT_EQ(r->summary.termination, sim::ClosedLoopTermination::kDuration);
+    EXPECT_EQ(r->summary.termination, sim::Termination::kDuration);
     EXPECT_FALSE(AnyFault(r->summary));
     EXPECT_NEAR(r->samples.back().speed, 30.0 / 3.6, 0.5);  // both get to 30 km/h
   }

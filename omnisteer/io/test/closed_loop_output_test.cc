@@ -11,7 +11,7 @@ namespace {
 // index the vehicle does not have
 sim::ClosedLoopSummary SummaryWithEvents() {
   sim::ClosedLoopSummary s;
-  s.termination = sim::ClosedLoopTermination::kMonitorFault;
+  s.termination = sim::Termination::kMonitorFault;
   s.monitor_events.push_back({0.0, motion_control::Monitor::kBodyAngleError, -1, 1.0472, true});
   s.monitor_events.push_back({0.25, motion_control::Monitor::kSteeringAngleError, 2, 0.125, false});
   s.monitor_events.push_back({0.5, motion_control::Monitor::kWheelSpeedError, 7, 3.5, false});

@@ -14,17 +14,23 @@ ScenarioSpec Spec(const std::string& text) { return ReadScenarioYaml(text, "s.ya
 // counts what the loop hands a recorder
 class CountingRecorder final : public Recorder {
  public:
-  void Begin(const plant::VehicleParams& vehicle) override { wheels = vehicle.wheels.size(); }
-  void Record(double t, const plant::VehicleOutput& o, const OpenLoopOutput&) override {
+  void Begin(const plant::VehicleParams& vehicle, RunKind run_kind) override {
+    wheels = vehicle.wheels.size();
+    kind = run_kind;
+  }
+  void Record(const RunSample& s) override {
     if (rows == 0) {
-      first_t = t;
-      first = o;
+      first_t = s.t;
+      first = *s.plant;
     }
-    last_t = t;
+    rigged = rigged && s.rig != nullptr && s.controller == nullptr;
+    last_t = s.t;
     ++rows;
   }
   void End() override { ended = true; }
   std::size_t wheels = 0;
+  RunKind kind = RunKind::kClosedLoop;
+  bool rigged = true;  // every sample with the rig's output, none with a controller's
   int rows = 0;
   double first_t = -1.0;
   double last_t = -1.0;
@@ -45,6 +51,8 @@ TEST(ScenarioRunTest, StandingStillCompletesWithStaticLoadsAndDecimatedOutput) {
   EXPECT_DOUBLE_EQ(rec.last_t, 1.0);
   EXPECT_TRUE(rec.ended);
   EXPECT_EQ(rec.wheels, 4u);
+  EXPECT_EQ(rec.kind, RunKind::kOpenLoop);
+  EXPECT_TRUE(rec.rigged);
   // at rest the loads stay near m·g/4 and nothing moves
   EXPECT_NEAR(s.min_wheel_load_n, 296.09 * kGravity / 4.0, 25.0);
   EXPECT_EQ(s.wheel_lift_time_s, 0.0);
