@@ -118,7 +118,7 @@ void BM_Iso3888WholeRun(benchmark::State& state) {
     const sim::ClosedLoopSetup setup = sim::MakeClosedLoopScenario(spec);
     const auto setup_end = Clock::now();
     {
-      io::ClosedLoopCsvWriter csv(dir / "timeseries.csv");
+      io::CsvWriter csv(dir / "timeseries.csv");
       s = sim::RunClosedLoop(setup, &csv);
     }
     io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(s, spec, setup.vehicle),

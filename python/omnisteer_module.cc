@@ -6,8 +6,8 @@
 //
 // Everything here is glue: the scenario is read, set up and run by the same functions as the
 // tool's (sweep::ReadScenarioWithOverrides, sim::MakeClosedLoopScenario, sim::RunClosedLoop, …),
-// and the time series holds the cells the CSV writers write (io::ForEachClosedLoopCell,
-// io::ForEachTimeSeriesCell), so a run gives the numbers of `omnisteer run` to the bit.
+// and the time series holds the cells the CSV writer writes (io::ForEachTimeSeriesCell), so a
+// run gives the numbers of `omnisteer run` to the bit.
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -200,35 +200,18 @@ struct Table {
   std::vector<double> cells;
 };
 
-class ClosedLoopMemory final : public sim::Recorder {
+/// A run's samples in memory, the cells of its CSV (io::ForEachTimeSeriesCell of its kind).
+class Memory final : public sim::Recorder {
  public:
-  explicit ClosedLoopMemory(Table* table, std::size_t rows) : table_(table), rows_(rows) {}
-  void Begin(const plant::VehicleParams& vehicle, sim::RunKind /*kind*/) override {
+  explicit Memory(Table* table, std::size_t rows) : table_(table), rows_(rows) {}
+  void Begin(const plant::VehicleParams& vehicle, sim::RunKind kind) override {
+    kind_ = kind;
     wheel_count_ = static_cast<int>(vehicle.wheels.size());
-    table_->channels = io::ClosedLoopChannels(vehicle);
+    table_->channels = io::TimeSeriesChannels(vehicle, kind);
     table_->cells.reserve(rows_ * table_->channels.size());
   }
   void Record(const sim::RunSample& sample) override {
-    io::ForEachClosedLoopCell(sample, wheel_count_, [this](double v) { table_->cells.push_back(v); });
-  }
-  void End() override {}
-
- private:
-  Table* table_;
-  std::size_t rows_;
-  int wheel_count_ = 0;
-};
-
-class OpenLoopMemory final : public sim::Recorder {
- public:
-  explicit OpenLoopMemory(Table* table, std::size_t rows) : table_(table), rows_(rows) {}
-  void Begin(const plant::VehicleParams& vehicle, sim::RunKind /*kind*/) override {
-    wheel_count_ = static_cast<int>(vehicle.wheels.size());
-    table_->channels = io::TimeSeriesChannels(vehicle);
-    table_->cells.reserve(rows_ * table_->channels.size());
-  }
-  void Record(const sim::RunSample& sample) override {
-    io::ForEachTimeSeriesCell(sample.t, *sample.plant, *sample.rig, wheel_count_,
+    io::ForEachTimeSeriesCell(kind_, sample, wheel_count_,
                               [this](double v) { table_->cells.push_back(v); });
   }
   void End() override {}
@@ -236,6 +219,7 @@ class OpenLoopMemory final : public sim::Recorder {
  private:
   Table* table_;
   std::size_t rows_;
+  sim::RunKind kind_ = sim::RunKind::kOpenLoop;
   int wheel_count_ = 0;
 };
 
@@ -286,8 +270,8 @@ RunResult Run(const py::object& scenario, const py::object& set, const py::objec
     }
     sim::ClosedLoopSummary summary;
     {
-      ClosedLoopMemory recorder(&table, static_cast<std::size_t>(
-                                            setup.tick_count / std::max(1LL, setup.output_every) + 2));
+      Memory recorder(&table, static_cast<std::size_t>(
+                                  setup.tick_count / std::max(1LL, setup.output_every) + 2));
       py::gil_scoped_release release;
       summary = sim::RunClosedLoop(setup, &recorder);
     }
@@ -297,8 +281,8 @@ RunResult Run(const py::object& scenario, const py::object& set, const py::objec
     const sim::ScenarioSetup setup = sim::MakeScenarioSetup(spec);
     sim::RunSummary summary;
     {
-      OpenLoopMemory recorder(&table, static_cast<std::size_t>(
-                                          setup.tick_count / std::max(1LL, setup.output_every) + 2));
+      Memory recorder(&table, static_cast<std::size_t>(
+                                  setup.tick_count / std::max(1LL, setup.output_every) + 2));
       py::gil_scoped_release release;
       summary = sim::RunScenario(setup, sim::RunOptions{}, &recorder);
     }

@@ -122,9 +122,9 @@ int RunClosedLoop(const RunCommandOptions& o, const sim::ScenarioSpec& spec,
   std::exception_ptr failure;
   sim::ClosedLoopSummary summary;
   try {
-    std::unique_ptr<io::ClosedLoopCsvWriter> csv;
+    std::unique_ptr<io::CsvWriter> csv;
     if (!o.no_time_series) {
-      csv = std::make_unique<io::ClosedLoopCsvWriter>(dir / "timeseries.csv");
+      csv = std::make_unique<io::CsvWriter>(dir / "timeseries.csv");
     }
     summary = sim::RunClosedLoop(setup, csv.get());
     csv.reset();

@@ -10,66 +10,6 @@
 
 namespace omnisteer::io {
 
-std::vector<std::string> ClosedLoopChannels(const plant::VehicleParams& vehicle) {
-  std::vector<std::string> c = {"t[s]",
-                                "x_ref[m]",
-                                "y_ref[m]",
-                                "yaw_ref[rad]",
-                                "v_ref[m/s]",
-                                "x[m]",
-                                "y[m]",
-                                "yaw[rad]",
-                                "vx[m/s]",
-                                "vy[m/s]",
-                                "yaw_rate[rad/s]",
-                                "speed[m/s]",
-                                "ax[m/s^2]",
-                                "ay[m/s^2]",
-                                "az[m/s^2]",
-                                "roll[rad]",
-                                "pitch[rad]",
-                                "cross_track[m]",
-                                "cross_track_ctrl[m]",
-                                "look_ahead[m]",
-                                "v_target[m/s]",
-                                "phi_target[rad]",
-                                "phi[rad]",
-                                "phi_error[rad]",
-                                "omega_b[rad/s]",
-                                "twist_vx[m/s]",
-                                "twist_vy[m/s]",
-                                "twist_omega[rad/s]",
-                                "mode[-]",
-                                "wheels_lifted[-]"};
-  for (const plant::WheelParams& w : vehicle.wheels) {
-    for (const char* f :
-         {"delta_target_{}[rad]", "delta_{}[rad]", "omega_target_{}[rad/s]", "omega_{}[rad/s]",
-          "steer_torque_{}[Nm]", "drive_torque_{}[Nm]", "steer_restoring_{}[Nm]",
-          "drive_restoring_{}[Nm]", "fz_{}[N]", "kappa_{}[-]", "alpha_{}[rad]"}) {
-      c.push_back(fmt::format(fmt::runtime(f), w.name));
-    }
-  }
-  return c;
-}
-
-ClosedLoopCsvWriter::ClosedLoopCsvWriter(std::filesystem::path path, CsvFile::Formatting formatting)
-    : file_(std::move(path), formatting) {}
-
-ClosedLoopCsvWriter::~ClosedLoopCsvWriter() = default;
-
-void ClosedLoopCsvWriter::Begin(const plant::VehicleParams& vehicle, sim::RunKind /*kind*/) {
-  wheel_count_ = static_cast<int>(vehicle.wheels.size());
-  file_.Open(ClosedLoopChannels(vehicle));
-}
-
-void ClosedLoopCsvWriter::Record(const sim::RunSample& s) {
-  if (!file_.is_open()) return;
-  ForEachClosedLoopCell(s, wheel_count_, [this](double v) { file_.Put(v); });
-  file_.EndRow();
-}
-
-void ClosedLoopCsvWriter::End() { file_.Close(); }
-
 nlohmann::json ClosedLoopSummaryToJson(const sim::ClosedLoopSummary& s,
                                        const sim::ScenarioSpec& spec,
                                        const plant::VehicleParams& vehicle) {

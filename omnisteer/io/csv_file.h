@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The file underneath both time-series writers (csv_writer.h, closed_loop_output.h): a CSV
+/// The file underneath the time-series writer (csv_writer.h, open and closed loop): a CSV
 /// (numbers with 9 significant digits as printf's %.9g, number_text.h; non-finite values
 /// spelled `nan`, `inf`, `-inf` as NumPy and pandas read them) written into `path.tmp` and
 /// renamed to `path` at Close(), so a reader never sees a half file under the final name.

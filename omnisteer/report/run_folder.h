@@ -4,7 +4,7 @@
 ///   summary.json   required — how the run ended and its metrics (io/json_summary.h,
 ///                  io/closed_loop_output.h);
 ///   timeseries.csv required — one header row `name[unit],…` whose first column is `t[s]`, then
-///                  one row of numbers per sample (io/csv_writer.h, io/closed_loop_output.h);
+///                  one row of numbers per sample (io/csv_writer.h, either kind of run);
 ///   run.json       optional — the vehicle's geometry, cones and lanes (io/run_description.h);
 ///   reference.csv  the reference table `x,y,s,beta,v,t,…,user_point`: required when run.json
 ///                  names it (`reference_file`), ignored with a note when run.json says the run

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "omnisteer/sim/closed_loop_run.h"
 #include "omnisteer/sim/scenario_file.h"
 
 namespace omnisteer::io {
@@ -66,6 +67,30 @@ TEST(CsvWriterTest, HeaderHasUnitsAndEveryRowEveryChannel) {
   EXPECT_DOUBLE_EQ(std::stod(Cells(lines.back())[0]), 0.5);
   // x grows at ≈ 10 km/h
   EXPECT_NEAR(std::stod(Cells(lines.back())[1]), 0.5 * 10.0 / 3.6, 0.01);
+}
+
+// The same writer writes a closed-loop run's columns (RunKind at Begin)
+TEST(CsvWriterTest, OneWriterForTheClosedLoopToo) {
+  const fs::path dir = TempDir("closed");
+  const sim::ScenarioSpec spec = sim::ReadScenarioYaml(
+      "duration: 0.5\noutput_step: 0.01\n"
+      "trajectory: {generator: straight, length: 20, speed_kmh: 5}\n",
+      "c.yaml", ".");
+  {
+    CsvWriter csv(dir / "timeseries.csv");
+    const sim::ClosedLoopSummary s = sim::RunClosedLoop(sim::MakeClosedLoopScenario(spec), &csv);
+    EXPECT_EQ(s.termination, sim::Termination::kDuration) << s.termination_detail;
+    EXPECT_EQ(csv.rows(), 51);  // t = 0, then every 10 ms
+  }
+  const std::vector<std::string> lines = Lines(dir / "timeseries.csv");
+  ASSERT_EQ(lines.size(), 52u);
+  const std::vector<std::string> header = Cells(lines[0]);
+  EXPECT_EQ(header, TimeSeriesChannels(sim::MakeClosedLoopScenario(spec).vehicle,
+                                       sim::RunKind::kClosedLoop));
+  EXPECT_EQ(header[1], "x_ref[m]");
+  EXPECT_EQ(header.size(), 30u + 4u * 11u);
+  for (std::size_t i = 1; i < lines.size(); ++i) ASSERT_EQ(Cells(lines[i]).size(), header.size());
+  EXPECT_DOUBLE_EQ(std::stod(Cells(lines.back())[0]), 0.5);
 }
 
 TEST(CsvWriterTest, ARunThatGoesNonFiniteKeepsItsTimeSeries) {
