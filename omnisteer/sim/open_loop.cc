@@ -289,6 +289,14 @@ OpenLoopOutput StepOpenLoop(const OpenLoopParams& params, double t,
                             const plant::VehicleState& vehicle_state, double dt,
                             OpenLoopState* state) noexcept {
   OpenLoopOutput out;
+  StepOpenLoop(params, t, vehicle_state, dt, state, &out);
+  return out;
+}
+
+void StepOpenLoop(const OpenLoopParams& params, double t, const plant::VehicleState& vehicle_state,
+                  double dt, OpenLoopState* state, OpenLoopOutput* output) noexcept {
+  OpenLoopOutput& out = *output;
+  out = OpenLoopOutput{};
   std::array<double, kMaxVehicleWheels> angle{}, rate{}, accel{};
   SteerTargets(params, t, angle.data(), rate.data(), accel.data());
   for (int i = 0; i < params.wheel_count; ++i) {
@@ -353,7 +361,6 @@ OpenLoopOutput StepOpenLoop(const OpenLoopParams& params, double t,
     // brake
     if (w.has_brake) out.input.brake_torque[i] = std::max(0.0, EvaluateProfile(w.brake, t).value);
   }
-  return out;
 }
 
 }  // namespace omnisteer::sim

@@ -214,4 +214,9 @@ OpenLoopOutput StepOpenLoop(const OpenLoopParams& params, double t,
                             const plant::VehicleState& vehicle_state, double dt,
                             OpenLoopState* state) noexcept;
 
+/// The same step writing into `output` (every field overwritten), for a loop that keeps one
+/// output. Bit-identical to the form above.
+void StepOpenLoop(const OpenLoopParams& params, double t, const plant::VehicleState& vehicle_state,
+                  double dt, OpenLoopState* state, OpenLoopOutput* output) noexcept;
+
 }  // namespace omnisteer::sim

@@ -90,14 +90,14 @@ enum class EndTime { kTicksTimesStep, kStartPlusStep };
 
 /// The vehicle and input the plant steps (a driver that injects faults passes copies).
 struct PlantInput {
-  const plant::VehicleParams* vehicle = nullptr;
-  const plant::VehicleInput* input = nullptr;
+  const plant::VehicleParams* vehicle = nullptr;  ///< made (MakeVehicleParams), as the setup's
+  const plant::VehicleInput* input = nullptr;     ///< torques [N m] and friction overrides
 };
 
 /// The plant side of a run (what the loop needs besides the driver; referenced, not owned).
 struct LoopSetup {
   const plant::VehicleParams* vehicle = nullptr;       ///< made (MakeVehicleParams)
-  const plant::Road* road = nullptr;
+  const plant::Road* road = nullptr;                   ///< height and friction over W
   const plant::VehicleState* initial_state = nullptr;  ///< at t = 0
   double plant_step = 0.001;                           ///< dt [s] (> 0)
   long long tick_count = 0;                            ///< plant steps of the full duration
@@ -107,12 +107,12 @@ struct LoopSetup {
 
 /// How the loop ended.
 struct LoopEnd {
-  Termination termination = Termination::kCompleted;
-  std::string detail;
-  long long ticks = 0;        ///< plant steps taken (the non-finite one included)
-  double wall_time_s = 0.0;   ///< wall-clock time of the loop, the recorder's End() excluded [s]
-  plant::VehicleState state;  ///< the plant state at the end
-  plant::VehicleOutput output;  ///< the last step's output
+  Termination termination = Termination::kCompleted;  ///< the loop's or the driver's
+  std::string detail;          ///< what ended the run, and when ("goal reached at t = …")
+  long long ticks = 0;         ///< plant steps taken (the non-finite one included)
+  double wall_time_s = 0.0;    ///< wall-clock time of the loop, the recorder's End() excluded [s]
+  plant::VehicleState state;   ///< the plant state after the last step
+  plant::VehicleOutput output;  ///< the last step's output (non-finite when the run ended so)
 };
 
 /// The plant output a sensor reads from `state` before the first step (the closed loop's first

@@ -26,7 +26,7 @@ class OpenLoopDriver {
 
   const plant::VehicleInput& Command(long long /*tick*/, double t, const plant::VehicleState& state,
                                      const plant::VehicleOutput& /*output*/) noexcept {
-    rig_ = StepOpenLoop(setup_.rig, t, state, setup_.spec.plant_step, &rig_state_);
+    StepOpenLoop(setup_.rig, t, state, setup_.spec.plant_step, &rig_state_, &rig_);
     for (std::size_t i = 0; i < wheel_count_; ++i) {
       demands_[i].steer_target = rig_.wheels[i].steer_target;
       demands_[i].steer_torque_demand = rig_.wheels[i].steer_torque_demand;
