@@ -269,6 +269,12 @@
           'good' : 'warn')],
       ['wheel_lift_time_s', 'wheel lift time [s]', null,
         (s) => (s.wheel_lift_time_s > 0 ? 'warn' : 'good')],
+      ['plant_warnings', 'plant warnings [wheel-steps]: tyre input at the .tir range end, ' +
+        'non-finite torque applied as 0, wheel lifted', (s) => (s.plant_warnings ?
+        [s.plant_warnings.tyre_input_clamped, s.plant_warnings.non_finite_input_zeroed,
+          s.plant_warnings.wheel_lifted].join(' / ') : '–'),
+      (s) => (!s.plant_warnings ? '' : s.plant_warnings.tyre_input_clamped > 0 ||
+        s.plant_warnings.non_finite_input_zeroed > 0 ? 'warn' : 'good')],
       ['final_speed_mps', 'final speed [m/s]'],
       ['distance_m', 'distance driven [m]'],
       ['simulated_time_s', 'simulated time [s]'],

@@ -105,6 +105,7 @@ std::string FormatClosedLoopSummary(const sim::ClosedLoopSummary& s,
       fmt::format("{:.3f} ({} steps)", s.run.simulated_time_s, s.run.step_count));
   row("wall-clock time [ms]", fmt::format("{:.1f} (real-time factor {:.0f})",
                                           s.run.wall_time_s * 1e3, s.run.real_time_factor));
+  row("plant warnings [wheel-steps]", sim::FormatPlantWarnings(s.run.plant_warnings));
   if (s.tracking) {
     row("max |cross-track error| [m]", fmt::format("{:.4f}", s.max_abs_cross_track_error_m));
     row("rms cross-track error [m]", fmt::format("{:.4f}", s.rms_cross_track_error_m));

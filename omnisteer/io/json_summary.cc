@@ -26,6 +26,10 @@ nlohmann::json SummaryToJson(const sim::RunSummary& s, const sim::ScenarioSpec& 
   j["step_count"] = s.step_count;
   j["wall_time_s"] = JsonNumber(s.wall_time_s);
   j["real_time_factor"] = JsonNumber(s.real_time_factor);
+  // wheel-steps whose input the plant corrected (plant::VehicleWarnings)
+  j["plant_warnings"] = {{"tyre_input_clamped", s.plant_warnings.tyre_input_clamped},
+                         {"non_finite_input_zeroed", s.plant_warnings.non_finite_input_zeroed},
+                         {"wheel_lifted", s.plant_warnings.wheel_lifted}};
 #define OMNISTEER_FIELD(name) j[#name] = JsonNumber(s.name)
   OMNISTEER_FIELD(max_longitudinal_acceleration_g);
   OMNISTEER_FIELD(min_longitudinal_acceleration_g);

@@ -562,6 +562,7 @@ ClosedLoopSummary RunClosedLoop(const ClosedLoopSetup& setup, Recorder* recorder
   result.run.scenario = setup.name;
   result.run.simulated_time_s = static_cast<double>(end.ticks) * dt;
   result.run.step_count = end.ticks;
+  result.run.plant_warnings = end.state.warnings;
   result.run.wall_time_s = end.wall_time_s;
   result.run.real_time_factor =
       result.run.wall_time_s > 0.0 ? result.run.simulated_time_s / result.run.wall_time_s : 0.0;

@@ -121,6 +121,7 @@ RunSummary RunScenario(const ScenarioSetup& setup, const RunOptions& options, Re
   summary.termination = end.termination;
   summary.termination_detail = end.detail;
   summary.step_count = end.ticks;
+  summary.plant_warnings = end.state.warnings;
   summary.simulated_time_s = static_cast<double>(end.ticks) * dt;
   summary.wall_time_s = end.wall_time_s;
   summary.real_time_factor = end.wall_time_s > 0.0 ? summary.simulated_time_s / end.wall_time_s : 0.0;

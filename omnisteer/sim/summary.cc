@@ -26,6 +26,18 @@ const char* TerminationName(Termination termination) noexcept {
   return "unknown";
 }
 
+std::string FormatPlantWarnings(const plant::VehicleWarnings& w) {
+  std::string out;
+  auto add = [&](const char* what, long long n) {
+    if (n == 0) return;
+    out += (out.empty() ? "" : ", ") + fmt::format("{} {}", what, n);
+  };
+  add("tyre input at the .tir range end", w.tyre_input_clamped);
+  add("non-finite torque applied as 0", w.non_finite_input_zeroed);
+  add("wheel lifted", w.wheel_lifted);
+  return out.empty() ? "none" : out;
+}
+
 std::string FormatSummaryTable(const RunSummary& s) {
   std::string t;
   auto row = [&](const char* what, const std::string& value) {
@@ -37,6 +49,7 @@ std::string FormatSummaryTable(const RunSummary& s) {
   row("simulated time [s]", fmt::format("{:.3f} ({} steps)", s.simulated_time_s, s.step_count));
   row("wall-clock time [ms]",
       fmt::format("{:.1f} (real-time factor {:.0f})", s.wall_time_s * 1e3, s.real_time_factor));
+  row("plant warnings [wheel-steps]", FormatPlantWarnings(s.plant_warnings));
   row("max / final speed [km/h]",
       fmt::format("{:.2f} / {:.2f}", MpsToKmh(s.max_speed_mps), MpsToKmh(s.final_speed_mps)));
   row("distance [m]", fmt::format("{:.2f}", s.distance_m));

@@ -36,6 +36,10 @@ struct RunSummary {
   long long step_count = 0;        ///< plant steps
   double wall_time_s = 0.0;        ///< wall-clock time of the loop [s]
   double real_time_factor = 0.0;   ///< simulated / wall-clock time
+  /// what the plant's steps had to correct in their inputs, in wheel-steps
+  /// (plant::VehicleWarnings: tyre inputs taken at the .tir file's range end, non-finite
+  /// torques applied as 0, wheels lifted)
+  plant::VehicleWarnings plant_warnings;
 
   double max_longitudinal_acceleration_g = 0.0;           ///< max a_x (driving) [g]
   double min_longitudinal_acceleration_g = 0.0;           ///< min a_x (braking) [g]
@@ -89,5 +93,8 @@ struct RunSummary {
 
 /// A short table for the terminal (one metric a line).
 [[nodiscard]] std::string FormatSummaryTable(const RunSummary& summary);
+
+/// "none", or the non-zero counters: "tyre input at the .tir range end 120, wheel lifted 4".
+[[nodiscard]] std::string FormatPlantWarnings(const plant::VehicleWarnings& warnings);
 
 }  // namespace omnisteer::sim
