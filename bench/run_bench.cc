@@ -121,7 +121,7 @@ void BM_Iso3888WholeRun(benchmark::State& state) {
       io::ClosedLoopCsvWriter csv(dir / "timeseries.csv");
       s = sim::RunClosedLoop(setup, &csv);
     }
-    io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(s, spec, setup.vehicle),
+    io::WriteJsonAtomically(io::ClosedLoopSummaryToJson(s, spec, setup.vehicle.params()),
                             dir / "summary.json");
     io::WriteRunDescription(io::ClosedLoopRunDescription(spec.name, setup), dir);
     const auto end = Clock::now();

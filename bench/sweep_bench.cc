@@ -67,7 +67,7 @@ void BM_RunOverheadOutsideSimulation(benchmark::State& state) {
     const auto t2 = Clock::now();
     nlohmann::json record = {{"run_id", id % 48}, {"status", "passed"}, {"reason", ""},
                              {"seed", spec.seed}, {"variant", {{"seed", std::to_string(id % 48 + 1)}}}};
-    record["summary"] = io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle);
+    record["summary"] = io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle.params());
     const std::string row = sweep::CsvLine(sweep::RecordCells(record, Spec(), columns));
     sweep::WriteRunRecord(dir, record);
     benchmark::DoNotOptimize(row.data());

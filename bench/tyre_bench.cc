@@ -18,8 +18,13 @@ const MagicFormulaParams& Params() {
   return params;
 }
 
+const omnisteer::plant::TyreModel& Tyre() {
+  static const omnisteer::plant::TyreModel tyre(Params());
+  return tyre;
+}
+
 void BM_MagicFormulaCombined(benchmark::State& state) {
-  const MagicFormulaParams& p = Params();
+  const omnisteer::plant::TyreModel& p = Tyre();
   omnisteer::plant::MagicFormulaInput in{700.0, 0.05, 0.04, 0.0, 5.0, 1.0};
   for (auto _ : state) {
     // vary the input a little so the call cannot be hoisted
@@ -31,7 +36,7 @@ void BM_MagicFormulaCombined(benchmark::State& state) {
 BENCHMARK(BM_MagicFormulaCombined);
 
 void BM_MagicFormulaPure(benchmark::State& state) {
-  const MagicFormulaParams& p = Params();
+  const omnisteer::plant::TyreModel& p = Tyre();
   omnisteer::plant::MagicFormulaInput in{700.0, 0.05, 0.04, 0.0, 5.0, 1.0};
   for (auto _ : state) {
     in.kappa += 1e-9;
@@ -44,8 +49,7 @@ BENCHMARK(BM_MagicFormulaPure);
 
 // four wheels of a vehicle step: load terms and combined-slip forces, one wheel per lane
 void BM_MagicFormulaFourLanes(benchmark::State& state) {
-  const MagicFormulaParams& p = Params();
-  const auto c = omnisteer::plant::MakeMagicFormulaConstants(p);
+  const omnisteer::plant::TyreModel& p = Tyre();
   omnisteer::plant::MagicFormulaLanesInput in;
   for (int k = 0; k < omnisteer::kLaneWidth; ++k) in.fz[k] = 600.0 + 50.0 * k;
   in.kappa = omnisteer::lanes::Splat(0.05);
@@ -55,7 +59,7 @@ void BM_MagicFormulaFourLanes(benchmark::State& state) {
   in.vx = omnisteer::lanes::Splat(5.0);
   for (auto _ : state) {
     in.kappa += 1e-9;
-    const auto out = omnisteer::plant::EvaluateMagicFormula(p, c, in);
+    const auto out = omnisteer::plant::EvaluateMagicFormula(p, in);
     benchmark::DoNotOptimize(out);
   }
 }

@@ -11,16 +11,16 @@
 
 namespace {
 
-using omnisteer::plant::VehicleParams;
+using omnisteer::plant::VehicleModel;
 
-const VehicleParams& Params() {
-  static const VehicleParams params = omnisteer::plant::ThesisRobotParams(
+const VehicleModel& Model() {
+  static const VehicleModel model = omnisteer::plant::ThesisRobotModel(
       omnisteer::plant::LoadMagicFormulaParams("data/tyres/robot_10in.tir"));
-  return params;
+  return model;
 }
 
 void RunSteps(benchmark::State& state, const omnisteer::plant::Road& road) {
-  const VehicleParams& p = Params();
+  const VehicleModel& p = Model();
   omnisteer::plant::VehicleState s =
       omnisteer::plant::InitialState(p, road, omnisteer::Pose2{}, 8.0);
   omnisteer::plant::VehicleInput in;

@@ -20,6 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (plant::HasPressureTerms(params)) {
       params = plant::WithInflationPressure(std::move(params), 2.0e5);
     }
+    const plant::TyreModel tyre(params);
     for (const plant::SlipCombination combination :
          {plant::SlipCombination::kPure, plant::SlipCombination::kCombined}) {
       for (const double kappa : {-1.0, -0.1, 0.0, 0.05, 1.0}) {
@@ -30,7 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           in.alpha = alpha;
           in.gamma = 0.02;
           in.vx = params.model.longvl;
-          (void)plant::EvaluateMagicFormula(params, in, combination);
+          (void)plant::EvaluateMagicFormula(tyre, in, combination);
         }
       }
     }

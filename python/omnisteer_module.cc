@@ -292,7 +292,7 @@ RunResult Run(const py::object& scenario, const py::object& set, const py::objec
       py::gil_scoped_release release;
       summary = sim::RunClosedLoop(setup, &recorder);
     }
-    result.summary = JsonToPython(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle));
+    result.summary = JsonToPython(io::ClosedLoopSummaryToJson(summary, spec, setup.vehicle.params()));
   } else {
     result.kind = "open_loop";
     const sim::ScenarioSetup setup = sim::MakeScenarioSetup(spec);
@@ -344,7 +344,7 @@ class Vehicle {
   }
 
   py::dict Step(const py::handle& steer, const py::handle& drive, const py::handle& brake) {
-    const std::size_t n = vehicle_.wheels.size();
+    const std::size_t n = vehicle_.wheel_count();
     const std::vector<double> s = Doubles(steer, n, "steer_torques");
     const std::vector<double> d = Doubles(drive, n, "drive_torques");
     const std::vector<double> b =
@@ -353,7 +353,7 @@ class Vehicle {
     for (std::size_t i = 0; i < n; ++i) {
       input.steer_torque[i] = s[i];
       // motor side, as the motion controller commands it (WheelCommands::motor_torque)
-      input.motor_torque[i] = d[i] / vehicle_.motor.gear_ratio;
+      input.motor_torque[i] = d[i] / vehicle_.params().motor.gear_ratio;
       input.brake_torque[i] = b[i];
     }
     plant::Step(vehicle_, *road_, input, dt_, &state_, &output_);
@@ -365,7 +365,7 @@ class Vehicle {
   [[nodiscard]] double time() const { return static_cast<double>(ticks_) * dt_; }
 
   py::dict Output() const {
-    const std::size_t n = vehicle_.wheels.size();
+    const std::size_t n = vehicle_.wheel_count();
     const plant::VehicleOutput& o = output_;
     py::dict d;
     d["t"] = output_time_;
@@ -403,7 +403,7 @@ class Vehicle {
 
   py::dict Measurement() {
     const motion_control::RobotMeasurement m = sim::Measure(sensors_, output_, time(), &sensor_state_);
-    const std::size_t n = vehicle_.wheels.size();
+    const std::size_t n = vehicle_.wheel_count();
     py::dict d;
     d["t"] = m.time;
     d["pose"] = ToArray(std::array<double, 3>{m.pose_W.x, m.pose_W.y, m.pose_W.theta}, 3);
@@ -419,26 +419,27 @@ class Vehicle {
   [[nodiscard]] double dt() const { return dt_; }
   [[nodiscard]] std::vector<std::string> WheelNames() const {
     std::vector<std::string> names;
-    for (const plant::WheelParams& w : vehicle_.wheels) names.push_back(w.name);
+    for (const plant::WheelParams& w : vehicle_.params().wheels) names.push_back(w.name);
     return names;
   }
   [[nodiscard]] py::array_t<double> WheelPositions() const {
-    py::array_t<double> a({static_cast<py::ssize_t>(vehicle_.wheels.size()), py::ssize_t{2}});
+    py::array_t<double> a({static_cast<py::ssize_t>(vehicle_.wheel_count()), py::ssize_t{2}});
     auto r = a.mutable_unchecked<2>();
-    for (std::size_t i = 0; i < vehicle_.wheels.size(); ++i) {
-      r(static_cast<py::ssize_t>(i), 0) = vehicle_.wheels[i].position_B.x();
-      r(static_cast<py::ssize_t>(i), 1) = vehicle_.wheels[i].position_B.y();
+    for (std::size_t i = 0; i < vehicle_.wheel_count(); ++i) {
+      r(static_cast<py::ssize_t>(i), 0) = vehicle_.params().wheels[i].position_B.x();
+      r(static_cast<py::ssize_t>(i), 1) = vehicle_.params().wheels[i].position_B.y();
     }
     return a;
   }
-  [[nodiscard]] double Mass() const { return vehicle_.mass; }
+  [[nodiscard]] double Mass() const { return vehicle_.params().mass; }
   [[nodiscard]] double WheelRadius() const {
-    return plant::EffectiveRollingRadius(vehicle_, vehicle_.derived.static_deflection[0]);
+    return plant::EffectiveRollingRadius(vehicle_.params(),
+                                         vehicle_.derived().static_deflection[0]);
   }
-  [[nodiscard]] double GearRatio() const { return vehicle_.motor.gear_ratio; }
+  [[nodiscard]] double GearRatio() const { return vehicle_.params().motor.gear_ratio; }
 
  private:
-  plant::VehicleParams vehicle_;
+  plant::VehicleModel vehicle_;
   std::shared_ptr<const plant::Road> road_;
   plant::VehicleState initial_;
   plant::VehicleState state_;
@@ -710,6 +711,7 @@ class Tyre {
       }
       params_ = plant::WithInflationPressure(std::move(params_), pressure.cast<double>());
     }
+    tyre_ = plant::TyreModel(params_);
   }
 
   py::dict Evaluate(const py::object& fz, const py::object& kappa, const py::object& alpha,
@@ -737,7 +739,7 @@ class Tyre {
       x.gamma = in[3].data()[i];
       x.vx = in[4].data()[i];
       x.friction_scale = in[5].data()[i];
-      const plant::MagicFormulaOutput o = plant::EvaluateMagicFormula(params_, x, combination);
+      const plant::MagicFormulaOutput o = plant::EvaluateMagicFormula(tyre_, x, combination);
       fx.mutable_data()[i] = o.fx;
       fy.mutable_data()[i] = o.fy;
       mz.mutable_data()[i] = o.mz;
@@ -759,6 +761,7 @@ class Tyre {
  private:
   std::string file_;
   plant::MagicFormulaParams params_;
+  plant::TyreModel tyre_;  ///< params_, compiled
 };
 
 // ---------------------------------------------------------------------------------------------

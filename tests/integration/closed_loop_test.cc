@@ -405,7 +405,8 @@ TEST(ClosedLoopTest, TheFirstRowIsTheInitialStateAtTimeZero) {
   EXPECT_NEAR(rec.cross_track, 0.0, 1e-9);  // on the path
   double load = 0.0;
   for (int i = 0; i < 4; ++i) load += rec.plant.wheels[i].fz;
-  EXPECT_NEAR(load, setup.vehicle.mass * kGravity, 1e-3 * setup.vehicle.mass * kGravity);
+  EXPECT_NEAR(load, setup.vehicle.params().mass * kGravity,
+              1e-3 * setup.vehicle.params().mass * kGravity);
 
   // a commanded twist from rest at the origin: the duration in output steps, + 1 row
   const sim::ScenarioSpec step = sim::ReadScenarioFile("scenarios/thesis/steering_step.yaml");

@@ -65,7 +65,7 @@ double MeanOver(const Trace& tr, const std::vector<double>& v, double t0, double
 
 TEST(DesignStudiesTest, FullAccelerationIsBoundByMotorWheelInertiaAndFrontGrip) {
   const Study s = RunStudy("full_acceleration");
-  const plant::VehicleParams& v = s.setup.vehicle;
+  const plant::VehicleParams& v = s.setup.vehicle.params();
   const double g = kGravity;
   const double re = s.setup.rig.rolling_radius;
   const double wheel_torque = v.motor.peak_torque * v.motor.gear_ratio * v.motor.gear_efficiency;
@@ -140,7 +140,7 @@ TEST(DesignStudiesTest, ConstantSteerTwoDegreesReachesTheHalfGRegionAndStaysTher
 
 TEST(DesignStudiesTest, SlalomAtWalkingPaceCostsTheBoreTorqueOfThePatch) {
   const Study s = RunStudy("slalom_1kmh");
-  const plant::VehicleParams& v = s.setup.vehicle;
+  const plant::VehicleDerived& v = s.setup.vehicle.derived();
   // a steered patch at walking pace is a torsion spring relaxing over its length σ = a as the
   // tyre rolls (brush model): σ·dφ/dt + |Vx|·φ = σ·δ̇, so in quasi-steady state the bore torque is
   // k·σ·δ̇/|Vx| — set by the steering rate, as §3.2.4 says — capped by sliding at μ·Fz·r_bore
@@ -151,9 +151,9 @@ TEST(DesignStudiesTest, SlalomAtWalkingPaceCostsTheBoreTorqueOfThePatch) {
     max_rate = std::max({max_rate, std::abs(rate[0]), std::abs(rate[1])});
   }
   double max_static = 0.0;
-  for (std::size_t i = 0; i < 2; ++i) max_static = std::max(max_static, v.derived.static_load[i]);
-  const double sliding = 1.0 * max_static * v.derived.bore_radius;
-  const double spring = v.derived.bore_stiffness * v.derived.bore_relaxation_length * max_rate /
+  for (std::size_t i = 0; i < 2; ++i) max_static = std::max(max_static, v.static_load[i]);
+  const double sliding = 1.0 * max_static * v.bore_radius;
+  const double spring = v.bore_stiffness * v.bore_relaxation_length * max_rate /
                         KmhToMps(1.0);
   // the spring estimate is a lower bound (the patch damping and Mz add to it), sliding the cap
   const double expected = std::min(spring, sliding);

@@ -100,7 +100,7 @@ TEST(RunDescriptionTest, LimitsForTheReportAreWritten) {
 // a closed-loop run's description takes the steering controller's torque limits
 TEST(RunDescriptionTest, ClosedLoopDescriptionHasTheControllerTorqueLimits) {
   sim::ClosedLoopSetup setup;
-  setup.vehicle = plant::ThesisRobotParams(LoadScenarioTyre("", "."));
+  setup.vehicle = plant::ThesisRobotModel(LoadScenarioTyre("", "."));
   setup.spec.controller.steering.min_torque = -42.0;
   setup.spec.controller.steering.max_torque = 44.0;
   setup.spec.goal_tolerance = 0.25;

@@ -41,14 +41,14 @@ TEST(StepStabilityTest, TheBoundIsTheJuryLimitOfTheSemiImplicitEulerMap) {
   }
 }
 
-VehicleParams Robot(double spin_inertia, double steer_inertia) {
-  VehicleParams p = ThesisRobotDefinition(RobotTyre());
+VehicleModel Robot(double spin_inertia, double steer_inertia) {
+  VehicleParams p = ThesisRobotParams(RobotTyre());
   for (WheelParams& w : p.wheels) {
     w.spin_inertia = spin_inertia;
     w.steer_inertia = steer_inertia;
   }
   p.motor.rotor_inertia = 0.0;
-  return MakeVehicleParams(p);
+  return VehicleModel(p);
 }
 
 struct Outcome {
@@ -58,11 +58,11 @@ struct Outcome {
 };
 
 // 2 s from 5 m/s with 2 N m on every motor and no steering torque
-Outcome Drive(const VehicleParams& p, double dt) {
+Outcome Drive(const VehicleModel& p, double dt) {
   const Road road;
   VehicleState s = InitialState(p, road, Pose2{}, 5.0);
   VehicleInput in;
-  for (std::size_t i = 0; i < p.wheels.size(); ++i) in.motor_torque[i] = 2.0;
+  for (std::size_t i = 0; i < p.wheel_count(); ++i) in.motor_torque[i] = 2.0;
   Outcome o;
   const long n = std::lround(2.0 / dt);
   for (long k = 0; k < n; ++k) {
@@ -87,9 +87,9 @@ TEST(StepStabilityTest, TheThesisRobotsFastestModeIsTheWheelSpinOnTheTyrePatch) 
   EXPECT_NE(m.keys.find("spin_inertia"), std::string::npos);
   // by hand from the printed values: Cκ/σκ = 1.438e4/0.4106 = 3.502e4 N/m between J/Re² =
   // (1.3154 + 7²·rotor)/0.2123² and the corner mass 74.3 kg
-  const VehicleParams& p = testing::Robot();
+  const VehicleModel& p = testing::Robot();
   const double re = 0.2123;
-  const double reduced = 1.0 / (re * re / p.derived.spin_inertia[m.wheel] + 1.0 / 74.33);
+  const double reduced = 1.0 / (re * re / p.derived().spin_inertia[m.wheel] + 1.0 / 74.33);
   EXPECT_NEAR(m.omega, std::sqrt(3.502e4 / reduced), 0.01 * m.omega);
   EXPECT_GT(m.max_stable_step, 0.02);  // the shipped 1 ms is far inside
 }
@@ -99,7 +99,7 @@ TEST(StepStabilityTest, TheThesisRobotsFastestModeIsTheWheelSpinOnTheTyrePatch) 
 // patches twist the steering to its stops and the robot stops (the 1e-3 kg m² wheels of the
 // reliability issue's D8 at plant_step 0.01 s: 0.38 km/h, 135° of steering).
 TEST(StepStabilityTest, AboveTheSpinBoundTheVehicleGoesUnstableBelowItNot) {
-  const VehicleParams p = Robot(1e-3, 1e-3);
+  const VehicleModel p = Robot(1e-3, 1e-3);
   const PlantMode m = PlantModes(p).front();
   ASSERT_EQ(m.name, "wheel spin on the longitudinal tyre patch");
   EXPECT_NEAR(m.max_stable_step, 9.84e-4, 1e-5);
@@ -123,7 +123,7 @@ TEST(StepStabilityTest, AboveTheSpinBoundTheVehicleGoesUnstableBelowItNot) {
 // stable up to 1.2 h*, unstable at 1.5 h* (the bore and aligning springs and the joint's own
 // damping act together).
 TEST(StepStabilityTest, LightSteeringJointsBoundTheStepByTheirPatchTwist) {
-  const VehicleParams p = Robot(1.3154, 1e-3);
+  const VehicleModel p = Robot(1.3154, 1e-3);
   const PlantMode m = PlantModes(p).front();
   ASSERT_EQ(m.name, "steering joint on the tyre patch's twist (bore torque)");
   EXPECT_NE(m.keys.find("steer_inertia"), std::string::npos);

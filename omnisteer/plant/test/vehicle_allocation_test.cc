@@ -14,7 +14,7 @@ namespace omnisteer::plant {
 namespace {
 
 TEST(VehicleAllocationTest, StepAllocatesNothing) {
-  const VehicleParams& p = testing::Robot();
+  const VehicleModel& p = testing::Robot();
   RoadSpec spec;
   spec.rough = true;
   const Road rough(spec);

@@ -20,6 +20,7 @@ namespace omnisteer::plant {
 namespace {
 
 using testing::Robot;
+using testing::RobotParams;
 
 constexpr double kDt = 1e-3;
 // thesis Tab. B.4 in ISO axes (docs/conventions.md)
@@ -28,10 +29,10 @@ constexpr double kRearX = -0.4979;
 constexpr double kWheelbase = kFrontX - kRearX;
 
 /// Runs `steps` steps with constant input; returns the last output.
-VehicleOutput RunSteps(const VehicleParams& p, const Road& road, const VehicleInput& in, int steps,
+VehicleOutput RunSteps(const VehicleModel& m, const Road& road, const VehicleInput& in, int steps,
                        VehicleState* s) {
   VehicleOutput out;
-  for (int k = 0; k < steps; ++k) out = Step(p, road, in, kDt, s);
+  for (int k = 0; k < steps; ++k) out = Step(m, road, in, kDt, s);
   return out;
 }
 
@@ -42,9 +43,19 @@ double SumFz(const VehicleOutput& out) {
 }
 
 TEST(VehicleModelTest, ThesisRobotIsValidWithIsoInertia) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
+  const VehicleParams& p = m.params();
   EXPECT_TRUE(ValidateVehicleParams(p).empty());
-  EXPECT_TRUE(p.derived.ready);
+  // the model is made: four wheels, their static loads carry the weight, the wheel centres sit
+  // the loaded radius R0 − ρ above the road, below the CoG at cog_height
+  ASSERT_EQ(m.wheel_count(), 4u);
+  double load = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) load += m.derived().static_load[i];
+  EXPECT_NEAR(load, p.mass * p.gravity, 1e-9 * p.mass * p.gravity);
+  ASSERT_TRUE(std::isfinite(m.derived().wheel_centre_z_B));
+  EXPECT_NEAR(m.derived().wheel_centre_z_B,
+              p.tyre.dimension.unloaded_radius - m.derived().static_deflection[0] - p.cog_height,
+              1e-3);
   // Fig. 3.5 translated to ISO axes: the product entry keeps its sign (docs/vehicle_model.md)
   EXPECT_NEAR(p.inertia_B(0, 2), 37.56, 0.01);
   EXPECT_NEAR(p.inertia_B(2, 0), 37.56, 0.01);
@@ -55,10 +66,11 @@ TEST(VehicleModelTest, ThesisRobotIsValidWithIsoInertia) {
 }
 
 TEST(VehicleModelTest, StaticEquilibriumCarriesWeightSplitByCogPosition) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
+  const VehicleParams& p = m.params();
   const Road road;
-  VehicleState s = InitialState(p, road, Pose2{}, 0.0);
-  const VehicleOutput out = RunSteps(p, road, VehicleInput{}, 3000, &s);
+  VehicleState s = InitialState(m, road, Pose2{}, 0.0);
+  const VehicleOutput out = RunSteps(m, road, VehicleInput{}, 3000, &s);
   const double weight = p.mass * p.gravity;
   EXPECT_NEAR(SumFz(out), weight, 1e-3 * weight);
   // lever rule: front axle carries m·g·|x_rear|/L, rear m·g·x_front/L, halves left/right
@@ -80,7 +92,7 @@ TEST(VehicleModelTest, StaticEquilibriumCarriesWeightSplitByCogPosition) {
 // symmetric one stays symmetric (no side speed, no yaw)
 TEST(VehicleModelTest, PartlyFilledWheelBatchesCarryTheirShareAndDriveStraight) {
   for (const int n : {3, 5, 6, 8}) {
-    VehicleParams p = Robot();
+    VehicleParams p = RobotParams();
     p.inertia_B = Eigen::Vector3d(120.0, 120.0, 150.0).asDiagonal();
     const WheelParams wheel = p.wheels[0];
     p.wheels.clear();
@@ -92,10 +104,11 @@ TEST(VehicleModelTest, PartlyFilledWheelBatchesCarryTheirShareAndDriveStraight) 
       p.wheels.push_back(w);
     }
     ASSERT_TRUE(ValidateVehicleParams(p).empty()) << n;
-    p = MakeVehicleParams(p);
+    const VehicleModel m(p);
+    ASSERT_EQ(m.wheel_count(), static_cast<std::size_t>(n));
     const Road road;
-    VehicleState s = InitialState(p, road, Pose2{}, 0.0);
-    const VehicleOutput rest = RunSteps(p, road, VehicleInput{}, 3000, &s);
+    VehicleState s = InitialState(m, road, Pose2{}, 0.0);
+    const VehicleOutput rest = RunSteps(m, road, VehicleInput{}, 3000, &s);
     ASSERT_EQ(rest.wheel_count, n);
     const double weight = p.mass * p.gravity;
     EXPECT_NEAR(SumFz(rest), weight, 1e-3 * weight) << n;
@@ -103,9 +116,9 @@ TEST(VehicleModelTest, PartlyFilledWheelBatchesCarryTheirShareAndDriveStraight) 
 
     VehicleInput in;
     for (int i = 0; i < n; ++i) in.motor_torque[i] = 3.0;
-    VehicleState moving = InitialState(p, road, Pose2{}, 2.0);
-    const VehicleOutput before = RunSteps(p, road, in, 2000, &moving);
-    const VehicleOutput after = RunSteps(p, road, in, 500, &moving);
+    VehicleState moving = InitialState(m, road, Pose2{}, 2.0);
+    const VehicleOutput before = RunSteps(m, road, in, 2000, &moving);
+    const VehicleOutput after = RunSteps(m, road, in, 500, &moving);
     const double a = (after.twist_B.vx - before.twist_B.vx) / 0.5;
     double fx = 0.0;
     for (int i = 0; i < n; ++i) fx += after.wheels[i].fx;
@@ -120,23 +133,23 @@ TEST(VehicleModelTest, PartlyFilledWheelBatchesCarryTheirShareAndDriveStraight) 
 }
 
 TEST(VehicleModelTest, SteadyAccelerationTransfersLoadByMomentBalance) {
-  VehicleParams p = Robot();
+  VehicleParams p = RobotParams();
   p.tyre.rolling.present = false;  // no rolling resistance moment in the balance
   p.tyre.rolling.qsy1 = 0.0;
-  p = MakeVehicleParams(p);
+  const VehicleModel m(p);
   const Road road;
-  VehicleState s0 = InitialState(p, road, Pose2{}, 0.0);
-  const VehicleOutput rest = RunSteps(p, road, VehicleInput{}, 2000, &s0);
-  VehicleState s = InitialState(p, road, Pose2{}, 2.0);
+  VehicleState s0 = InitialState(m, road, Pose2{}, 0.0);
+  const VehicleOutput rest = RunSteps(m, road, VehicleInput{}, 2000, &s0);
+  VehicleState s = InitialState(m, road, Pose2{}, 2.0);
   VehicleInput in;
   for (int i = 0; i < 4; ++i) in.motor_torque[i] = 5.0;  // 33 N m at each wheel
-  RunSteps(p, road, in, 3000, &s);  // the pitch transient decays (5 % damped, ≈ 5 Hz)
+  RunSteps(m, road, in, 3000, &s);  // the pitch transient decays (5 % damped, ≈ 5 Hz)
   double a = 0.0;
   double transfer = 0.0;
   double re = 0.0;
   const int samples = 500;
   for (int k = 0; k < samples; ++k) {
-    const VehicleOutput out = Step(p, road, in, kDt, &s);
+    const VehicleOutput out = Step(m, road, in, kDt, &s);
     a += out.acceleration_B.x() / samples;
     transfer +=
         (out.wheels[2].fz + out.wheels[3].fz - rest.wheels[2].fz - rest.wheels[3].fz) / samples;
@@ -158,15 +171,15 @@ TEST(VehicleModelTest, SteadyAccelerationTransfersLoadByMomentBalance) {
 }
 
 TEST(VehicleModelTest, CoastDownLosesKineticEnergyToDissipation) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
   const Road road;
-  VehicleState s = InitialState(p, road, Pose2{}, 10.0);
-  VehicleOutput out = Step(p, road, VehicleInput{}, kDt, &s);
+  VehicleState s = InitialState(m, road, Pose2{}, 10.0);
+  VehicleOutput out = Step(m, road, VehicleInput{}, kDt, &s);
   const double e0 = out.kinetic_energy + out.potential_energy;
   const double ke0 = out.kinetic_energy;
   double dissipated = out.dissipated_power * kDt;
   for (int k = 1; k < 10000; ++k) {
-    out = Step(p, road, VehicleInput{}, kDt, &s);
+    out = Step(m, road, VehicleInput{}, kDt, &s);
     if (k < 9999) dissipated += out.dissipated_power * kDt;
   }
   // the last output holds the energy of the state after 9999 steps
@@ -181,14 +194,14 @@ TEST(VehicleModelTest, CoastDownLosesKineticEnergyToDissipation) {
 }
 
 TEST(VehicleModelTest, StandstillSixtySecondsNoDriftNoNaN) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
   const Road road;
-  VehicleState s = InitialState(p, road, Pose2{1.0, 2.0, 0.3}, 0.0);
+  VehicleState s = InitialState(m, road, Pose2{1.0, 2.0, 0.3}, 0.0);
   VehicleOutput out;
   bool finite = true;
   double max_drift = 0.0;
   for (int k = 0; k < 60000; ++k) {
-    out = Step(p, road, VehicleInput{}, kDt, &s);
+    out = Step(m, road, VehicleInput{}, kDt, &s);
     finite = finite && out.finite;
     max_drift = std::max(max_drift, std::hypot(out.pose.x - 1.0, out.pose.y - 2.0));
   }
@@ -207,20 +220,21 @@ TEST(VehicleModelTest, StandstillSixtySecondsNoDriftNoNaN) {
 // efficiency with the sign of the held wheel's rounding noise (it did: the drive torque jumped
 // between 6.65 and 7.37 N m every step).
 TEST(VehicleModelTest, StandstillHasNoChatterInTheStickingFrictions) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
+  const VehicleParams& p = m.params();
   const Road road;
   const double steer[4] = {0.17, 0.17, 0.17, 0.17};
-  VehicleState s = InitialState(p, road, Pose2{}, 0.0, steer);
+  VehicleState s = InitialState(m, road, Pose2{}, 0.0, steer);
   VehicleInput in;
   for (int i = 0; i < 4; ++i) {
     in.brake_torque[i] = 50.0;
     in.motor_torque[i] = 1.0;  // held by the brake
     in.steer_torque[i] = 0.5;  // held by the joint friction (1 N m) and the bore torque
   }
-  VehicleOutput previous = Step(p, road, in, kDt, &s);
+  VehicleOutput previous = Step(m, road, in, kDt, &s);
   double max_change = 0.0;
   for (int k = 1; k < 60000; ++k) {
-    const VehicleOutput out = Step(p, road, in, kDt, &s);
+    const VehicleOutput out = Step(m, road, in, kDt, &s);
     if (k >= 59000) {
       for (int i = 0; i < 4; ++i) {
         const WheelOutput& a = out.wheels[i];
@@ -248,7 +262,8 @@ TEST(VehicleModelTest, StandstillHasNoChatterInTheStickingFrictions) {
 }
 
 TEST(VehicleModelTest, SpinInPlaceStanceAtZeroTorqueStaysPut) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
+  const VehicleParams& p = m.params();
   const Road road;
   // wheels tangent to circles about the CoG: heading ⟂ position, folded into (−90°, 90°]
   std::vector<double> angles;
@@ -258,9 +273,9 @@ TEST(VehicleModelTest, SpinInPlaceStanceAtZeroTorqueStaysPut) {
     if (a <= -kPi / 2) a += kPi;
     angles.push_back(a);
   }
-  VehicleState s = InitialState(p, road, Pose2{}, 0.0, angles);
-  const VehicleOutput mid = RunSteps(p, road, VehicleInput{}, 10000, &s);
-  const VehicleOutput out = RunSteps(p, road, VehicleInput{}, 10000, &s);
+  VehicleState s = InitialState(m, road, Pose2{}, 0.0, angles);
+  const VehicleOutput mid = RunSteps(m, road, VehicleInput{}, 10000, &s);
+  const VehicleOutput out = RunSteps(m, road, VehicleInput{}, 10000, &s);
   EXPECT_TRUE(out.finite);
   EXPECT_LT(std::hypot(out.pose.x, out.pose.y), 1e-3);
   EXPECT_LT(std::abs(out.pose.theta), 1e-5);
@@ -273,19 +288,20 @@ TEST(VehicleModelTest, SpinInPlaceStanceAtZeroTorqueStaysPut) {
 }
 
 TEST(VehicleModelTest, DroppedVehicleLiftsOffAndTouchesDown) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
+  const VehicleParams& p = m.params();
   const Road road;
-  VehicleState s = InitialState(p, road, Pose2{}, 0.0);
+  VehicleState s = InitialState(m, road, Pose2{}, 0.0);
   const double lift = 0.05;
   s.position_W.z() += lift;
   // free fall until the lowest wheel meets the road: gap = lift − static deflection
-  const double gap = lift - p.derived.static_deflection[0];
+  const double gap = lift - m.derived().static_deflection[0];
   const double t_contact = std::sqrt(2.0 * gap / p.gravity);
   double first_contact = -1.0;
   int airborne_steps = 0;
   VehicleOutput out;
   for (int k = 0; k < 8000; ++k) {
-    out = Step(p, road, VehicleInput{}, kDt, &s);
+    out = Step(m, road, VehicleInput{}, kDt, &s);
     if (first_contact < 0.0) {
       if (out.wheels_lifted == 4) {
         ++airborne_steps;
@@ -304,29 +320,30 @@ TEST(VehicleModelTest, DroppedVehicleLiftsOffAndTouchesDown) {
 }
 
 TEST(VehicleModelTest, SteeringStandingVehicleCostsBoreTorqueWithoutCreep) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
+  const VehicleParams& p = m.params();
   const Road road;
-  const double fz = p.derived.static_load[0];
-  const double bore_limit = 1.0 * fz * p.derived.bore_radius;  // μ = 1
+  const double fz = m.derived().static_load[0];
+  const double bore_limit = 1.0 * fz * m.derived().bore_radius;  // μ = 1
   const double friction = p.wheels[0].steer_friction;
   // a torque below the bore limit twists the patch elastically and stops: no creep
   {
-    VehicleState s = InitialState(p, road, Pose2{}, 0.0);
+    VehicleState s = InitialState(m, road, Pose2{}, 0.0);
     VehicleInput in;
     in.steer_torque[0] = 0.5 * bore_limit;
-    RunSteps(p, road, in, 3000, &s);
+    RunSteps(m, road, in, 3000, &s);
     const double angle_3s = s.wheels[0].steer_angle;
-    RunSteps(p, road, in, 3000, &s);
+    RunSteps(m, road, in, 3000, &s);
     EXPECT_GT(angle_3s, 0.0);
-    EXPECT_LT(angle_3s, (0.5 * bore_limit) / p.derived.bore_stiffness * 1.2);
+    EXPECT_LT(angle_3s, (0.5 * bore_limit) / m.derived().bore_stiffness * 1.2);
     EXPECT_LT(std::abs(s.wheels[0].steer_angle - angle_3s), 1e-6);
   }
   // a torque above it turns the wheel, against a sliding bore torque of μ·Fz·r_bore
   {
-    VehicleState s = InitialState(p, road, Pose2{}, 0.0);
+    VehicleState s = InitialState(m, road, Pose2{}, 0.0);
     VehicleInput in;
     in.steer_torque[0] = bore_limit + friction + 4.0;
-    VehicleOutput out = RunSteps(p, road, in, 2000, &s);
+    VehicleOutput out = RunSteps(m, road, in, 2000, &s);
     EXPECT_GT(s.wheels[0].steer_angle, 0.5);
     EXPECT_GT(out.wheels[0].steer_rate, 0.3);
     EXPECT_NEAR(out.wheels[0].bore_torque, -bore_limit, 0.05 * bore_limit);
@@ -335,9 +352,9 @@ TEST(VehicleModelTest, SteeringStandingVehicleCostsBoreTorqueWithoutCreep) {
 }
 
 TEST(VehicleModelTest, BrakedWheelsHoldAgainstDriveTorqueAtStandstill) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
   const Road road;
-  VehicleState s = InitialState(p, road, Pose2{}, 0.0);
+  VehicleState s = InitialState(m, road, Pose2{}, 0.0);
   VehicleInput in;
   for (int i = 0; i < 4; ++i) {
     in.brake_torque[i] = 200.0;
@@ -346,7 +363,7 @@ TEST(VehicleModelTest, BrakedWheelsHoldAgainstDriveTorqueAtStandstill) {
   VehicleOutput out;
   double max_spin = 0.0;
   for (int k = 0; k < 10000; ++k) {
-    out = Step(p, road, in, kDt, &s);
+    out = Step(m, road, in, kDt, &s);
     for (int i = 0; i < 4; ++i) max_spin = std::max(max_spin, std::abs(out.wheels[i].spin_rate));
   }
   EXPECT_LT(max_spin, 1e-9);
@@ -376,15 +393,16 @@ TEST(VehicleModelTest, MotorTorqueLimitIsConstantTorqueThenConstantPower) {
 // braking demand gives no motor torque at all.
 TEST(VehicleModelTest, RegenerativeBrakingReturnsPowerThroughTheGearAndIsOffWhenDisabled) {
   const Road road;
-  VehicleParams p = Robot();
+  const VehicleModel& m = Robot();
+  const VehicleParams& p = m.params();
   const double ratio = p.motor.gear_ratio;
   const double eta = p.motor.gear_efficiency;
   for (const double demand : {6.0, -6.0}) {
-    VehicleState s = InitialState(p, road, Pose2{}, 5.0);  // ≈ 24 rad/s, below base speed
+    VehicleState s = InitialState(m, road, Pose2{}, 5.0);  // ≈ 24 rad/s, below base speed
     VehicleInput in;
     for (int i = 0; i < 4; ++i) in.motor_torque[i] = demand;
     VehicleOutput out;
-    Step(p, road, in, kDt, &s, &out, Energies::kComputed);
+    Step(m, road, in, kDt, &s, &out, Energies::kComputed);
     for (int i = 0; i < 4; ++i) {
       EXPECT_EQ(out.wheels[i].motor_torque, demand) << i;
       EXPECT_DOUBLE_EQ(out.wheels[i].drive_torque,
@@ -394,7 +412,7 @@ TEST(VehicleModelTest, RegenerativeBrakingReturnsPowerThroughTheGearAndIsOffWhen
     EXPECT_EQ(out.drive_power > 0.0, demand > 0.0) << out.drive_power;
   }
   // a second of regeneration slows the robot more than coasting does
-  const auto speed_after = [&](const VehicleParams& params, double demand) {
+  const auto speed_after = [&](const VehicleModel& params, double demand) {
     VehicleState s = InitialState(params, road, Pose2{}, 5.0);
     VehicleInput in;
     for (int i = 0; i < 4; ++i) in.motor_torque[i] = demand;
@@ -402,23 +420,25 @@ TEST(VehicleModelTest, RegenerativeBrakingReturnsPowerThroughTheGearAndIsOffWhen
     for (int k = 0; k < 1000; ++k) out = Step(params, road, in, kDt, &s);
     return out.speed;
   };
-  const double coasting = speed_after(p, 0.0);
-  EXPECT_LT(speed_after(p, -6.0), coasting - 0.5);
-  p.motor.regenerative = false;
-  p = MakeVehicleParams(p);
-  VehicleState s = InitialState(p, road, Pose2{}, 5.0);
+  const double coasting = speed_after(m, 0.0);
+  EXPECT_LT(speed_after(m, -6.0), coasting - 0.5);
+  VehicleParams spec = p;
+  spec.motor.regenerative = false;
+  const VehicleModel without(spec);
+  VehicleState s = InitialState(without, road, Pose2{}, 5.0);
   VehicleInput in;
   for (int i = 0; i < 4; ++i) in.motor_torque[i] = -6.0;
-  const VehicleOutput out = Step(p, road, in, kDt, &s);
+  const VehicleOutput out = Step(without, road, in, kDt, &s);
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(out.wheels[i].motor_torque, 0.0) << i;
     EXPECT_EQ(out.wheels[i].drive_torque, 0.0) << i;
   }
-  EXPECT_EQ(speed_after(p, -6.0), coasting);
+  EXPECT_EQ(speed_after(without, -6.0), coasting);
 }
 
 TEST(VehicleModelTest, EffectiveRollingRadiusIsThePac2002Curve) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
+  const VehicleParams& p = m.params();
   const TyreVerticalParams& v = p.tyre.vertical;
   const double r0 = p.tyre.dimension.unloaded_radius;
   ASSERT_TRUE(EffectiveRollingRadiusHasAtan(p));
@@ -446,20 +466,20 @@ TEST(VehicleModelTest, EffectiveRollingRadiusIsThePac2002Curve) {
 }
 
 TEST(VehicleModelTest, SteadyLowSpeedCorneringHasLateralAccelerationVSquaredOverR) {
-  VehicleParams p = Robot();
+  VehicleParams p = RobotParams();
   for (WheelParams& w : p.wheels) w.steer_locked = true;
-  p = MakeVehicleParams(p);
+  const VehicleModel m(p);
   const Road road;
   const double radius = 10.0;  // turn centre at (0, R) in B
   std::vector<double> angles;
   for (const WheelParams& w : p.wheels) {
     angles.push_back(std::atan2(w.position_B.x(), radius - w.position_B.y()));
   }
-  VehicleState s = InitialState(p, road, Pose2{}, 3.0, angles);
+  VehicleState s = InitialState(m, road, Pose2{}, 3.0, angles);
   VehicleInput in;
   for (int i = 0; i < 4; ++i) in.motor_torque[i] = 0.4;  // about the rolling resistance
-  RunSteps(p, road, in, 4000, &s);
-  const VehicleOutput out = Step(p, road, in, kDt, &s);
+  RunSteps(m, road, in, 4000, &s);
+  const VehicleOutput out = Step(m, road, in, kDt, &s);
   const double v = std::hypot(s.velocity_B.x(), s.velocity_B.y());
   // path radius from the planar kinematics: R = v/ψ̇; the ICR geometry sets it at low speed
   EXPECT_NEAR(v / out.twist_B.omega, radius, 0.02 * radius);
@@ -480,14 +500,14 @@ TEST(VehicleModelTest, SteadyLowSpeedCorneringHasLateralAccelerationVSquaredOver
 // chassis): the orientation turns by |ω|·dt about ω and stays a unit quaternion; and the same
 // for a turn inside the series range (|ω|·dt = 0.01 rad), against the closed form
 TEST(VehicleModelTest, LargeTurnInOneStepIsTheExactRotation) {
-  const VehicleParams p = Robot();
+  const VehicleModel& m = Robot();
   const Road road;
   for (const double rate : {50.0, 10.0}) {  // 0.05 rad (closed form), 0.01 rad (series)
-    VehicleState s = InitialState(p, road, Pose2{}, 0.0);
+    VehicleState s = InitialState(m, road, Pose2{}, 0.0);
     s.position_W.z() += 5.0;  // in the air: no tyre forces
     s.angular_velocity_B = Eigen::Vector3d(0.0, 0.0, rate);
     const Eigen::Quaterniond q0 = s.orientation_WB;
-    const VehicleOutput out = Step(p, road, VehicleInput{}, kDt, &s);
+    const VehicleOutput out = Step(m, road, VehicleInput{}, kDt, &s);
     EXPECT_NEAR(s.orientation_WB.norm(), 1.0, 1e-15) << rate;
     const double turned = 2.0 * std::atan2((q0.conjugate() * s.orientation_WB).vec().norm(),
                                            (q0.conjugate() * s.orientation_WB).w());
@@ -498,7 +518,7 @@ TEST(VehicleModelTest, LargeTurnInOneStepIsTheExactRotation) {
 }
 
 TEST(VehicleModelTest, ValidationReportsEveryProblemAtOnce) {
-  VehicleParams p = Robot();
+  VehicleParams p = RobotParams();
   p.mass = -1.0;
   p.inertia_B(2, 2) = -5.0;
   p.wheels[2].steer_inertia = 0.0;
@@ -519,10 +539,10 @@ TEST(VehicleModelTest, ValidationReportsEveryProblemAtOnce) {
   EXPECT_TRUE(has("vehicle.contact_samples"));
   EXPECT_TRUE(has("vehicle.wheels[3].steer_damping"));
   EXPECT_EQ(problems.size(), 6u);
-  EXPECT_THROW((void)MakeVehicleParams(p), InputError);
+  EXPECT_THROW((void)VehicleModel(p), InputError);
 
   // CoG outside the wheels, and a tensor that breaks the triangle inequality
-  VehicleParams q = Robot();
+  VehicleParams q = RobotParams();
   for (WheelParams& w : q.wheels) w.position_B.x() += 2.0;
   q.inertia_B = Eigen::Vector3d(1.0, 1.0, 5.0).asDiagonal();
   const std::vector<std::string> q_problems = ValidateVehicleParams(q);
@@ -531,10 +551,10 @@ TEST(VehicleModelTest, ValidationReportsEveryProblemAtOnce) {
   EXPECT_NE(q_problems[1].find("convex hull"), std::string::npos);
 
   // too few wheels, and coincident wheels
-  VehicleParams r = Robot();
+  VehicleParams r = RobotParams();
   r.wheels.resize(2);
   EXPECT_FALSE(ValidateVehicleParams(r).empty());
-  VehicleParams c = Robot();
+  VehicleParams c = RobotParams();
   c.wheels[1].position_B = c.wheels[0].position_B;
   bool coincident = false;
   for (const std::string& text : ValidateVehicleParams(c)) {
@@ -545,7 +565,7 @@ TEST(VehicleModelTest, ValidationReportsEveryProblemAtOnce) {
 
 TEST(VehicleModelTest, WithoutTheTyreTheChecksLeaveOutTheTyreDataAndTheStatics) {
   // a tyre without data (as when its file could not be read) on the thesis robot's body
-  VehicleParams p = ThesisRobotDefinition(MagicFormulaParams{});
+  VehicleParams p = ThesisRobotParams(MagicFormulaParams{});
   p.tyre.vertical.vertical_stiffness = 0.0;
   const std::vector<std::string> all = ValidateVehicleParams(p);
   bool tyre_problem = false;
@@ -559,10 +579,12 @@ TEST(VehicleModelTest, WithoutTheTyreTheChecksLeaveOutTheTyreDataAndTheStatics) 
   const std::vector<std::string> body = ValidateVehicleParams(p, VehicleChecks::kWithoutTyre);
   ASSERT_EQ(body.size(), 1u);
   EXPECT_EQ(body[0].rfind("vehicle.mass:", 0), 0u) << body[0];
-  // the definition is what ThesisRobotParams makes
-  const VehicleParams made = MakeVehicleParams(ThesisRobotDefinition(Robot().tyre));
-  EXPECT_EQ(made.mass, Robot().mass);
-  EXPECT_EQ(made.wheel_centre_z_B, Robot().wheel_centre_z_B);
+  // the spec is what ThesisRobotModel makes
+  const VehicleModel made = ThesisRobotModel(RobotParams().tyre);
+  EXPECT_EQ(made.params().mass, RobotParams().mass);
+  EXPECT_EQ(made.derived().wheel_centre_z_B, Robot().derived().wheel_centre_z_B);
+  EXPECT_EQ(VehicleModel(ThesisRobotParams(RobotParams().tyre)).derived().wheel_centre_z_B,
+            Robot().derived().wheel_centre_z_B);
 }
 
 /// An ISO 8608 class C road (the default seed).
@@ -584,14 +606,14 @@ VehicleInput VaryingInput(int k, double motor_amplitude) {
 }
 
 TEST(VehicleModelTest, SameInputsGiveBitIdenticalStates) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
   const Road road = RoughRoad();
-  VehicleState a = InitialState(p, road, Pose2{}, 5.0);
+  VehicleState a = InitialState(m, road, Pose2{}, 5.0);
   VehicleState b = a;
   for (int k = 0; k < 3000; ++k) {
     const VehicleInput in = VaryingInput(k, 10.0);
-    const VehicleOutput oa = Step(p, road, in, kDt, &a);
-    const VehicleOutput ob = Step(p, road, in, kDt, &b);
+    const VehicleOutput oa = Step(m, road, in, kDt, &a);
+    const VehicleOutput ob = Step(m, road, in, kDt, &b);
     ASSERT_TRUE(oa.finite);
     ASSERT_EQ(oa.dissipated_power, ob.dissipated_power);
   }
@@ -611,9 +633,9 @@ TEST(VehicleModelTest, SameInputsGiveBitIdenticalStates) {
 // also into an output that holds garbage from before (here: NaN in every byte pattern) and
 // through a lift-off (a wheel's slip and outputs drop to zero)
 TEST(VehicleModelTest, StepIntoAKeptOutputGivesTheReturnedOutput) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
   const Road road = RoughRoad();
-  VehicleState a = InitialState(p, road, Pose2{}, 5.0);
+  VehicleState a = InitialState(m, road, Pose2{}, 5.0);
   VehicleState b = a;
   VehicleOutput kept;
   std::memset(static_cast<void*>(&kept), 0xff, sizeof(kept));
@@ -621,8 +643,8 @@ TEST(VehicleModelTest, StepIntoAKeptOutputGivesTheReturnedOutput) {
   for (int k = 0; k < 3000; ++k) {
     const VehicleInput in = VaryingInput(k, 20.0);
     if (k == 1000) a.velocity_B.z() = b.velocity_B.z() = 1.5;  // a hop: the wheels lift
-    const VehicleOutput returned = Step(p, road, in, kDt, &a);
-    Step(p, road, in, kDt, &b, &kept);
+    const VehicleOutput returned = Step(m, road, in, kDt, &a);
+    Step(m, road, in, kDt, &b, &kept);
     lifted_steps += returned.wheels_lifted > 0 ? 1 : 0;
     ASSERT_EQ(returned.wheel_count, kept.wheel_count);
     // every field but the padding and the wheels beyond wheel_count
@@ -671,17 +693,17 @@ TEST(VehicleModelTest, StepIntoAKeptOutputGivesTheReturnedOutput) {
 
 // skipping the energy terms changes no bit of the motion, and leaves those terms at 0
 TEST(VehicleModelTest, SkippedEnergiesLeaveTheMotionAsItIs) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
   const Road road = RoughRoad();
-  VehicleState a = InitialState(p, road, Pose2{}, 5.0);
+  VehicleState a = InitialState(m, road, Pose2{}, 5.0);
   VehicleState b = a;
   VehicleOutput computed;
   VehicleOutput skipped;
   for (int k = 0; k < 3000; ++k) {
     const VehicleInput in = VaryingInput(k, 20.0);
     if (k == 1000) a.velocity_B.z() = b.velocity_B.z() = 1.5;  // a hop: the wheels lift
-    Step(p, road, in, kDt, &a, &computed, Energies::kComputed);
-    Step(p, road, in, kDt, &b, &skipped, Energies::kSkipped);
+    Step(m, road, in, kDt, &a, &computed, Energies::kComputed);
+    Step(m, road, in, kDt, &b, &skipped, Energies::kSkipped);
     ASSERT_EQ(std::memcmp(a.position_W.data(), b.position_W.data(), 3 * sizeof(double)), 0) << k;
     ASSERT_EQ(std::memcmp(a.orientation_WB.coeffs().data(), b.orientation_WB.coeffs().data(),
                           4 * sizeof(double)),
@@ -714,7 +736,7 @@ TEST(VehicleModelTest, SkippedEnergiesLeaveTheMotionAsItIs) {
 // a uniform road (flat, one μ) skips the per-wheel road queries; a friction patch the vehicle
 // never reaches makes them run, and the states are the same to the bit
 TEST(VehicleModelTest, UniformRoadShortcutGivesTheQueriedRoadsStates) {
-  const VehicleParams& p = Robot();
+  const VehicleModel& m = Robot();
   RoadSpec uniform_spec;
   uniform_spec.friction.mu = 0.8;
   RoadSpec patched_spec = uniform_spec;
@@ -723,16 +745,16 @@ TEST(VehicleModelTest, UniformRoadShortcutGivesTheQueriedRoadsStates) {
   const Road patched(patched_spec);
   ASSERT_TRUE(uniform.IsUniform());
   ASSERT_FALSE(patched.IsUniform());
-  VehicleState a = InitialState(p, uniform, Pose2{}, 6.0);
-  VehicleState b = InitialState(p, patched, Pose2{}, 6.0);
+  VehicleState a = InitialState(m, uniform, Pose2{}, 6.0);
+  VehicleState b = InitialState(m, patched, Pose2{}, 6.0);
   for (int k = 0; k < 2000; ++k) {
     VehicleInput in;
     for (int i = 0; i < 4; ++i) {
       in.motor_torque[i] = 15.0 * std::sin(0.004 * k + i);
       in.steer_torque[i] = 25.0 * std::cos(0.003 * k);
     }
-    const VehicleOutput oa = Step(p, uniform, in, kDt, &a);
-    const VehicleOutput ob = Step(p, patched, in, kDt, &b);
+    const VehicleOutput oa = Step(m, uniform, in, kDt, &a);
+    const VehicleOutput ob = Step(m, patched, in, kDt, &b);
     ASSERT_EQ(oa.wheels[0].mu, 0.8);
     ASSERT_EQ(oa.wheels[2].fx, ob.wheels[2].fx) << "step " << k;
   }
@@ -741,12 +763,17 @@ TEST(VehicleModelTest, UniformRoadShortcutGivesTheQueriedRoadsStates) {
   for (int i = 0; i < 4; ++i) EXPECT_EQ(a.wheels[i].road_height, b.wheels[i].road_height);
 }
 
-TEST(VehicleModelTest, StepRefusesParamsNotMadeAndBadStep) {
-  VehicleParams p = Robot();
-  p.derived.ready = false;
+TEST(VehicleModelTest, StepRefusesNoVehicleAndBadStep) {
+  const VehicleModel none;  // no vehicle: no wheels
+  EXPECT_EQ(none.wheel_count(), 0u);
   const Road road;
   VehicleState s = InitialState(Robot(), road, Pose2{}, 0.0);
-  EXPECT_FALSE(Step(p, road, VehicleInput{}, kDt, &s).finite);
+  EXPECT_TRUE(Step(Robot(), road, VehicleInput{}, kDt, &s).finite);
+  EXPECT_FALSE(Step(none, road, VehicleInput{}, kDt, &s).finite);
+  VehicleOutput out;
+  Step(none, road, VehicleInput{}, kDt, &s, &out);
+  EXPECT_FALSE(out.finite);
+  EXPECT_EQ(out.wheel_count, 0);
   EXPECT_FALSE(Step(Robot(), road, VehicleInput{}, 0.0, &s).finite);
   VehicleState bad = s;
   bad.velocity_B.x() = std::nan("");

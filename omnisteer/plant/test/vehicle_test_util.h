@@ -11,9 +11,17 @@ inline const MagicFormulaParams& RobotTyre() {
   return tyre;
 }
 
-inline const VehicleParams& Robot() {
+/// The thesis robot's spec on the default tyre (for a test that changes fields and makes a
+/// model of them).
+inline const VehicleParams& RobotParams() {
   static const VehicleParams params = ThesisRobotParams(RobotTyre());
   return params;
+}
+
+/// The model of the thesis robot on the default tyre.
+inline const VehicleModel& Robot() {
+  static const VehicleModel model(RobotParams());
+  return model;
 }
 
 }  // namespace omnisteer::plant::testing

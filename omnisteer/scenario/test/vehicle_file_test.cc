@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 
 struct Read {
   plant::VehicleParams vehicle;
+  plant::VehicleModel model;  ///< made of `vehicle` when there are no problems
   plant::RoadSpec road;
   std::vector<Problem> problems;
 };
@@ -30,6 +31,7 @@ Read ReadText(const std::string& text, const fs::path& base_dir = ".") {
   out.vehicle = ReadVehicleSection(r, r.root()["vehicle"], "vehicle", base_dir);
   out.road = ReadRoadSection(r, r.root()["road"], "road");
   out.problems = r.diagnostics().problems();
+  if (out.problems.empty()) out.model = plant::VehicleModel(out.vehicle);
   return out;
 }
 
@@ -69,7 +71,10 @@ TEST(VehicleFileTest, EmptySectionsGiveTheThesisRobotOnAFlatRoad) {
   ASSERT_EQ(r.vehicle.wheels.size(), 4u);
   EXPECT_EQ(r.vehicle.wheels[0].name, "fl");
   EXPECT_DOUBLE_EQ(r.vehicle.tyre.dimension.unloaded_radius, 0.215);
-  EXPECT_TRUE(r.vehicle.derived.ready);
+  // the spec is valid and makes a model of its four wheels
+  EXPECT_TRUE(plant::ValidateVehicleParams(r.vehicle).empty());
+  EXPECT_EQ(r.model.wheel_count(), 4u);
+  EXPECT_EQ(r.model.params().mass, r.vehicle.mass);
   EXPECT_FALSE(r.road.rough);
   EXPECT_DOUBLE_EQ(r.road.friction.mu, 1.0);
 }
@@ -96,7 +101,7 @@ TEST(VehicleFileTest, KeysOverrideTheDefaultsAndTheDerivedValuesFollow) {
   EXPECT_NEAR(r.vehicle.motor.max_wheel_speed, (40.0 / 3.6) / radius, 1e-9);
   // the static loads are those of the new mass: Σ Fz = m·g
   double sum = 0.0;
-  for (std::size_t i = 0; i < 4; ++i) sum += r.vehicle.derived.static_load[i];
+  for (std::size_t i = 0; i < 4; ++i) sum += r.model.derived().static_load[i];
   EXPECT_NEAR(sum, 148.045 * r.vehicle.gravity, 1e-6);
 }
 
@@ -264,11 +269,11 @@ TEST(VehicleFileTest, TyrePressureActsOnAnMf61TyreAndIsAnErrorForAPac2002One) {
   const Read pumped = ReadText("vehicle:\n  tyre_file: mf61.tir\n  tyre_pressure_bar: 2.6\n", dir);
   ASSERT_TRUE(pumped.problems.empty()) << Dump(pumped.problems);
   EXPECT_DOUBLE_EQ(pumped.vehicle.tyre.operating.inflation_pressure, 2.6e5);
-  EXPECT_DOUBLE_EQ(pumped.vehicle.derived.vertical_stiffness,
-                   nominal.vehicle.derived.vertical_stiffness * (1.0 + 0.6 * 0.3));
+  EXPECT_DOUBLE_EQ(pumped.model.derived().vertical_stiffness,
+                   nominal.model.derived().vertical_stiffness * (1.0 + 0.6 * 0.3));
   // stiffer tyres deflect less under the same robot
-  EXPECT_LT(pumped.vehicle.derived.static_deflection[0],
-            nominal.vehicle.derived.static_deflection[0]);
+  EXPECT_LT(pumped.model.derived().static_deflection[0],
+            nominal.model.derived().static_deflection[0]);
 
   const Read pac = ReadText("vehicle:\n  mass: 250\n  tyre_pressure_bar: 2.2\n");
   ASSERT_EQ(pac.problems.size(), 1u) << Dump(pac.problems);

@@ -68,7 +68,7 @@ TEST(VehicleLayoutTest, TakesTheWheelsAndTheirStopsAndKeepsTheRest) {
 TEST(VehicleLimitsOfTest, TheThesisRobotIsTheDefaultOfTheFeasibilityCheck) {
   // VehicleLimits' defaults are literals (the trajectory library knows no plant): they must be
   // what the plant makes of the thesis robot on the shipped tyre
-  const plant::VehicleParams robot = plant::ThesisRobotParams(LoadScenarioTyre("", "."));
+  const plant::VehicleModel robot = plant::ThesisRobotModel(LoadScenarioTyre("", "."));
   const VehicleLimits made =
       VehicleLimitsOf(robot, std::make_shared<const plant::Road>(plant::RoadSpec{}));
   const VehicleLimits defaults;
@@ -93,12 +93,12 @@ TEST(VehicleLimitsOfTest, TheThesisRobotIsTheDefaultOfTheFeasibilityCheck) {
   EXPECT_FALSE(made.road_mu_at);  // a uniform road: one μ
   // the motor curve is the plant's
   for (double w : {0.0, 20.0, 40.0, 40.5, 55.0, 66.0, 66.1, 100.0, -50.0}) {
-    EXPECT_EQ(MotorTorqueAt(made, w), plant::MotorTorqueLimit(robot.motor, w)) << w;
+    EXPECT_EQ(MotorTorqueAt(made, w), plant::MotorTorqueLimit(robot.params().motor, w)) << w;
   }
 }
 
 TEST(VehicleLimitsOfTest, TakesTheScenariosVehicleAndReadsAMuSplitAtTheWheels) {
-  plant::VehicleParams v = plant::ThesisRobotDefinition(LoadScenarioTyre("", "."));
+  plant::VehicleParams v = plant::ThesisRobotParams(LoadScenarioTyre("", "."));
   v.mass = 150.0;
   v.motor.peak_torque = 30.0;
   v.motor.regenerative = false;
@@ -110,7 +110,7 @@ TEST(VehicleLimitsOfTest, TakesTheScenariosVehicleAndReadsAMuSplitAtTheWheels) {
   road.friction.mu_left = 1.0;
   road.friction.mu_right = 0.5;
   const VehicleLimits limits =
-      VehicleLimitsOf(plant::MakeVehicleParams(v), std::make_shared<const plant::Road>(road));
+      VehicleLimitsOf(plant::VehicleModel(v), std::make_shared<const plant::Road>(road));
   EXPECT_EQ(limits.mass, 150.0);
   EXPECT_EQ(limits.motor_peak_torque, 30.0);
   EXPECT_FALSE(limits.regenerative);

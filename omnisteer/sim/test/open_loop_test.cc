@@ -11,9 +11,14 @@
 namespace omnisteer::sim {
 namespace {
 
-plant::VehicleParams Robot() {
+const plant::VehicleParams& RobotSpec() {
   static const plant::VehicleParams robot =
       plant::ThesisRobotParams(LoadScenarioTyre("", "."));
+  return robot;
+}
+
+const plant::VehicleModel& RobotModel() {
+  static const plant::VehicleModel robot(RobotSpec());
   return robot;
 }
 
@@ -42,7 +47,7 @@ TEST(ProfileTest, ClosedForms) {
 }
 
 TEST(OpenLoopTest, FrontAckermannMeetsTheAckermannConditionAndLocksTheRear) {
-  plant::VehicleParams v = Robot();
+  plant::VehicleParams v = RobotSpec();
   OpenLoopSpec spec;
   spec.steer.layout = SteerLayout::kFrontAckermann;
   spec.steer.angle = ProfileSpec{.value = DegToRad(10.0)};
@@ -50,7 +55,7 @@ TEST(OpenLoopTest, FrontAckermannMeetsTheAckermannConditionAndLocksTheRear) {
   EXPECT_FALSE(v.wheels[0].steer_locked);
   EXPECT_TRUE(v.wheels[2].steer_locked);
   EXPECT_TRUE(v.wheels[3].steer_locked);
-  const OpenLoopParams p = MakeOpenLoopParams(spec, v);
+  const OpenLoopParams p = MakeOpenLoopParams(spec, plant::VehicleModel(v));
   EXPECT_NEAR(p.wheelbase, 1.0, 1e-12);
   std::array<double, kMaxVehicleWheels> a{};
   SteerTargets(p, 0.0, a.data(), nullptr, nullptr);
@@ -77,7 +82,7 @@ TEST(OpenLoopTest, FrontAckermannMeetsTheAckermannConditionAndLocksTheRear) {
 }
 
 TEST(OpenLoopTest, AckermannRatesAreTheDerivativesOfTheAngles) {
-  const plant::VehicleParams v = Robot();
+  const plant::VehicleModel& v = RobotModel();
   OpenLoopSpec spec;
   spec.steer.layout = SteerLayout::kFrontAckermann;
   spec.steer.angle = ProfileSpec{.kind = ProfileSpec::Kind::kSine,
@@ -95,7 +100,7 @@ TEST(OpenLoopTest, AckermannRatesAreTheDerivativesOfTheAngles) {
 }
 
 TEST(OpenLoopTest, SteeringServoIsPdWithFeedForwardAndTorqueLimited) {
-  const plant::VehicleParams v = Robot();
+  const plant::VehicleModel& v = RobotModel();
   OpenLoopSpec spec;
   spec.steer.layout = SteerLayout::kAllWheels;
   spec.steer.angle = ProfileSpec{.value = 0.01};
@@ -119,7 +124,7 @@ TEST(OpenLoopTest, SteeringServoIsPdWithFeedForwardAndTorqueLimited) {
 }
 
 TEST(OpenLoopTest, SpeedServoIsLimitedByTheMotorAndDoesNotWindUp) {
-  const plant::VehicleParams v = Robot();
+  const plant::VehicleModel& v = RobotModel();
   OpenLoopSpec spec;
   DriveSpec servo;
   servo.mode = DriveMode::kSpeedServo;
@@ -143,7 +148,7 @@ TEST(OpenLoopTest, SpeedServoIsLimitedByTheMotorAndDoesNotWindUp) {
 }
 
 TEST(OpenLoopTest, KinematicSpeedTargetsFollowTheWheelsPath) {
-  const plant::VehicleParams v = Robot();
+  const plant::VehicleModel& v = RobotModel();
   OpenLoopSpec spec;
   DriveSpec servo;
   servo.mode = DriveMode::kSpeedServo;
@@ -161,12 +166,12 @@ TEST(OpenLoopTest, KinematicSpeedTargetsFollowTheWheelsPath) {
 }
 
 TEST(OpenLoopTest, BadSpecsAreRejectedWithTheirKeys) {
-  const plant::VehicleParams v = Robot();
+  const plant::VehicleModel& v = RobotModel();
   OpenLoopSpec spec;
   spec.steer.layout = SteerLayout::kPerWheel;  // no angles
   spec.steer.servo.max_torque = -1.0;
   spec.drive.assign(5, DriveSpec{});
-  const std::vector<std::string> problems = ValidateOpenLoopSpec(spec, v);
+  const std::vector<std::string> problems = ValidateOpenLoopSpec(spec, v.params());
   ASSERT_EQ(problems.size(), 3u);
   EXPECT_THROW((void)MakeOpenLoopParams(spec, v), InputError);
 }

@@ -77,7 +77,8 @@ TEST(ScenarioRunTest, TheFirstRowIsTheInitialStateAtTimeZero) {
     EXPECT_EQ(rec.first.wheels[i].spin_rate, setup.initial_state.wheels[i].spin_rate);
     load += rec.first.wheels[i].fz;
   }
-  EXPECT_NEAR(load, setup.vehicle.mass * kGravity, 1e-3 * setup.vehicle.mass * kGravity);
+  EXPECT_NEAR(load, setup.vehicle.params().mass * kGravity,
+              1e-3 * setup.vehicle.params().mass * kGravity);
   EXPECT_EQ(rec.first.wheels_lifted, 0);
   // the row is not a step: the summary still counts 500 steps from t = 1 ms
   EXPECT_EQ(s.step_count, 500);

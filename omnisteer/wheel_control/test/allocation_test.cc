@@ -23,7 +23,8 @@ TEST(ActuatorsAllocationTest, StepFunctionsDoNotAllocate) {
   const WheelSpeedControllerParams wheel;
   const SteeringObserverModel steering_model = MakeSteeringObserverModel({});
   const WheelObserverModel wheel_model = MakeWheelObserverModel({});
-  const Pt1Params filter{0.05};
+  const Pt1Model filter_nominal = MakePt1Model(Pt1Params{0.05}, 0.005);
+  const Pt1Model filter_off = MakePt1Model(Pt1Params{0.05}, 0.002);
   SteeringControllerState sc;
   SteeringObserverState so;
   WheelSpeedControllerState wc;
@@ -36,7 +37,8 @@ TEST(ActuatorsAllocationTest, StepFunctionsDoNotAllocate) {
     const double t = 0.005 * k;
     // the off-nominal period on every fourth step exercises the on-the-fly gains
     const double dt = k % 4 == 3 ? 0.002 : 0.005;
-    const double target = Step(filter, 0.3 * std::sin(t), dt, &fs);
+    const Pt1Model& filter = k % 4 == 3 ? filter_off : filter_nominal;
+    const double target = Step(filter, 0.3 * std::sin(t), &fs);
     const SteeringObserverOutput se =
         Step(steering_model, {0.1 * std::sin(t), steer_torque}, dt, &so);
     const SteeringControllerOutput s =

@@ -185,7 +185,7 @@ LoopResult RunSteeringLoop(const std::function<double(double)>& restoring_torque
   // SteeringObserverTest); from M̂_r = 0 the unobserved torque first pushes the wheel away
   SteeringObserverState observer{0.0, 0.0, restoring_torque(0.0), true};
   SteeringControllerState controller;
-  const Pt1Params filter{0.05};
+  const Pt1Model filter = MakePt1Model(Pt1Params{0.05}, kControllerPeriod);
   Pt1State filtered;
   LoopResult r;
   double angle = 0.0, rate = 0.0, torque = 0.0;
@@ -196,7 +196,7 @@ LoopResult RunSteeringLoop(const std::function<double(double)>& restoring_torque
     if (k % 5 == 0) {
       const SteeringObserverOutput est = Step(model, {angle, torque}, kControllerPeriod, &observer);
       const double target_raw = t >= step_time ? step : 0.0;
-      const double target = Step(filter, target_raw, kControllerPeriod, &filtered);
+      const double target = Step(filter, target_raw, &filtered);
       const double target_rate = Derivative(filter, target_raw, filtered);
       const SteeringControllerOutput out =
           Step(params, {target, target_rate, angle, est.rate, est.restoring_torque},

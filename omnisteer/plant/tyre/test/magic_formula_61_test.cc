@@ -39,7 +39,7 @@ MagicFormulaOutput Evaluate(const MagicFormulaParams& p, double fz, double kappa
   in.alpha = alpha;
   in.gamma = gamma;
   in.vx = 10.0;
-  return EvaluateMagicFormula(p, in, combination);
+  return EvaluateMagicFormula(TyreModel(p), in, combination);
 }
 
 /// The x in [lo, hi] where f is largest (f unimodal there), by golden-section search.

@@ -395,6 +395,8 @@ std::string ConvertedFixture(const Units& u) {
 /// Fx, Fy, Mz and My of two parameter sets over loads, slips and cambers agree within 1e-12
 /// relative (a 1 N floor for values near zero).
 void ExpectSameForces(const MagicFormulaParams& a, const MagicFormulaParams& b) {
+  const TyreModel tyre_a(a);
+  const TyreModel tyre_b(b);
   int compared = 0;
   for (const double fz : {400.0, 3800.0, 7600.0}) {
     for (const double kappa : {-0.4, -0.05, 0.0, 0.03, 0.25}) {
@@ -406,8 +408,8 @@ void ExpectSameForces(const MagicFormulaParams& a, const MagicFormulaParams& b) 
           in.alpha = alpha;
           in.gamma = gamma;
           in.vx = 12.0;
-          const MagicFormulaOutput x = EvaluateMagicFormula(a, in);
-          const MagicFormulaOutput y = EvaluateMagicFormula(b, in);
+          const MagicFormulaOutput x = EvaluateMagicFormula(tyre_a, in);
+          const MagicFormulaOutput y = EvaluateMagicFormula(tyre_b, in);
           const auto tol = [](double v) { return 1e-12 * std::max(std::abs(v), 1.0); };
           EXPECT_NEAR(x.fx, y.fx, tol(y.fx)) << fz << " " << kappa << " " << alpha << " " << gamma;
           EXPECT_NEAR(x.fy, y.fy, tol(y.fy)) << fz << " " << kappa << " " << alpha << " " << gamma;
@@ -474,8 +476,8 @@ TEST(TirUnitsTest, AnSiFileKeepsTheFilesNumbersBitForBit) {
   input.alpha = -0.09;
   input.gamma = 0.02;
   input.vx = 15.0;
-  const MagicFormulaOutput a = EvaluateMagicFormula(without, input);
-  const MagicFormulaOutput b = EvaluateMagicFormula(with, input);
+  const MagicFormulaOutput a = EvaluateMagicFormula(TyreModel(without), input);
+  const MagicFormulaOutput b = EvaluateMagicFormula(TyreModel(with), input);
   EXPECT_EQ(a.fx, b.fx);
   EXPECT_EQ(a.fy, b.fy);
   EXPECT_EQ(a.mz, b.mz);

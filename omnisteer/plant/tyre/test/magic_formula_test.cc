@@ -64,7 +64,7 @@ MagicFormulaOutput Pure(const MagicFormulaParams& p, double fz, double kappa, do
   in.alpha = alpha;
   in.gamma = gamma;
   in.vx = 10.0;
-  return EvaluateMagicFormula(p, in, SlipCombination::kPure);
+  return EvaluateMagicFormula(TyreModel(p), in, SlipCombination::kPure);
 }
 
 MagicFormulaOutput Combined(const MagicFormulaParams& p, double fz, double kappa, double alpha) {
@@ -73,7 +73,7 @@ MagicFormulaOutput Combined(const MagicFormulaParams& p, double fz, double kappa
   in.kappa = kappa;
   in.alpha = alpha;
   in.vx = 10.0;
-  return EvaluateMagicFormula(p, in, SlipCombination::kCombined);
+  return EvaluateMagicFormula(TyreModel(p), in, SlipCombination::kCombined);
 }
 
 /// The shared file with every shift and sign-dependent term switched off.
@@ -168,9 +168,10 @@ TEST(MagicFormulaTest, FrictionScaleScalesThePeak) {
   MagicFormulaInput in;
   in.fz = fz;
   in.friction_scale = 0.5;
+  const TyreModel tyre(p);
   const auto fx = [&](double k) {
     in.kappa = k;
-    return EvaluateMagicFormula(p, in, SlipCombination::kPure).fx;
+    return EvaluateMagicFormula(tyre, in, SlipCombination::kPure).fx;
   };
   // at Fz = FNOMIN: Dx = PDX1·Fz, SVx = PVX1·Fz, both scaled by road mu
   const double peak = fx(ArgMax(fx, 0.0, 1.0));
@@ -256,15 +257,16 @@ TEST(MagicFormulaTest, ResidualTorqueAtZeroSlip) {
 
 TEST(MagicFormulaTest, RollingResistanceAtMeasurementSpeed) {
   const MagicFormulaParams& p = Shared();
+  const TyreModel tyre(p);
   MagicFormulaInput in;
   in.fz = 3800.0;
   in.vx = 16.7;  // LONGVL
   // My = −R0·Fz·(QSY1 + QSY3 + QSY4)·LMY with QSY2..4 = 0
-  EXPECT_NEAR(EvaluateMagicFormula(p, in).my, -0.376 * 3800.0 * 0.01, 1e-9);
+  EXPECT_NEAR(EvaluateMagicFormula(tyre, in).my, -0.376 * 3800.0 * 0.01, 1e-9);
   in.vx = -16.7;
-  EXPECT_NEAR(EvaluateMagicFormula(p, in).my, 0.376 * 3800.0 * 0.01, 1e-9);
+  EXPECT_NEAR(EvaluateMagicFormula(tyre, in).my, 0.376 * 3800.0 * 0.01, 1e-9);
   in.vx = 0.0;
-  EXPECT_EQ(EvaluateMagicFormula(p, in).my, 0.0);
+  EXPECT_EQ(EvaluateMagicFormula(tyre, in).my, 0.0);
 }
 
 TEST(MagicFormulaTest, ZeroLoadGivesZeroForces) {
@@ -287,12 +289,13 @@ TEST(MagicFormulaTest, ExtremeInputsGiveFiniteResults) {
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double values[] = {-1e12, -50.0, -1.0, 0.0, 1.0, 50.0, 1e12, inf, -inf, nan};
+  const TyreModel tyre(p);
   for (const double kappa : values) {
     for (const double alpha : values) {
       for (const double vx : {0.0, 1e-9, -3.0, 1e6, nan}) {
         for (const double mu : {0.0, 0.3, 1.0}) {
           MagicFormulaInput in{3800.0, kappa, alpha, 0.05, vx, mu};
-          const MagicFormulaOutput out = EvaluateMagicFormula(p, in);
+          const MagicFormulaOutput out = EvaluateMagicFormula(tyre, in);
           ASSERT_TRUE(std::isfinite(out.fx) && std::isfinite(out.fy) && std::isfinite(out.mz) &&
                       std::isfinite(out.my))
               << kappa << " " << alpha << " " << vx << " " << mu;
@@ -305,13 +308,14 @@ TEST(MagicFormulaTest, ExtremeInputsGiveFiniteResults) {
   EXPECT_EQ(Combined(p, 1e12, 0.1, 0.1).fx, Combined(p, 8550.0, 0.1, 0.1).fx);
   // no friction, no force
   MagicFormulaInput ice{3800.0, 0.1, 0.1, 0.0, 10.0, 0.0};
-  EXPECT_EQ(EvaluateMagicFormula(p, ice).fx, 0.0);
-  EXPECT_EQ(EvaluateMagicFormula(p, ice).fy, 0.0);
+  EXPECT_EQ(EvaluateMagicFormula(tyre, ice).fx, 0.0);
+  EXPECT_EQ(EvaluateMagicFormula(tyre, ice).fy, 0.0);
 }
 
 TEST(MagicFormulaTest, EvaluationAndRelaxationStepAllocateNothing) {
   const MagicFormulaParams& p = Shared();
   const RelaxationParams relaxation = MakeRelaxationParams(p);
+  const TyreModel tyre(p);
   RelaxationState state;
   double sum = 0.0;
   const long before = omnisteer::test_support::g_allocation_calls.load();
@@ -320,7 +324,7 @@ TEST(MagicFormulaTest, EvaluationAndRelaxationStepAllocateNothing) {
     RelaxationInput slip{5.0, -0.1, 0.2, ComputeRelaxationLengths(p, fz, 0.01)};
     const RelaxationOutput relaxed = Step(relaxation, slip, 1e-3, &state);
     MagicFormulaInput in{fz, relaxed.kappa + 0.001 * i - 0.5, relaxed.alpha, 0.01, 5.0, 0.9};
-    const MagicFormulaOutput out = EvaluateMagicFormula(p, in);
+    const MagicFormulaOutput out = EvaluateMagicFormula(tyre, in);
     sum += out.fx + out.fy + out.mz + out.my;
   }
   const long after = omnisteer::test_support::g_allocation_calls.load();
@@ -332,7 +336,7 @@ TEST(MagicFormulaTest, EvaluationAndRelaxationStepAllocateNothing) {
 // for bit, whatever the other lanes hold (lifted, sliding, NaN, cambered, on ice).
 TEST(MagicFormulaTest, EachLaneIsTheSingleTyreEvaluationOfItsInputs) {
   const MagicFormulaParams& p = Shared();
-  const MagicFormulaConstants c = MakeMagicFormulaConstants(p);
+  const TyreModel tyre(p);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   struct Case {
     double fz, kappa, alpha, gamma, vx, mu;
@@ -353,11 +357,11 @@ TEST(MagicFormulaTest, EachLaneIsTheSingleTyreEvaluationOfItsInputs) {
       in.vx[k] = x.vx;
       in.friction_scale[k] = x.mu;
     }
-    const MagicFormulaLanesOutput out = EvaluateMagicFormula(p, c, in);
+    const MagicFormulaLanesOutput out = EvaluateMagicFormula(tyre, in);
     for (int k = 0; k < kLaneWidth; ++k) {
       const Case& x = cases[(rotation + k) % 8];
       const MagicFormulaOutput one =
-          EvaluateMagicFormula(p, MagicFormulaInput{x.fz, x.kappa, x.alpha, x.gamma, x.vx, x.mu});
+          EvaluateMagicFormula(tyre, MagicFormulaInput{x.fz, x.kappa, x.alpha, x.gamma, x.vx, x.mu});
       EXPECT_EQ(out.fx[k], one.fx) << rotation << " " << k;
       EXPECT_EQ(out.fy[k], one.fy) << rotation << " " << k;
       EXPECT_EQ(out.mz[k], one.mz) << rotation << " " << k;
