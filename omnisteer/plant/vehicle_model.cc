@@ -212,7 +212,11 @@ void StepImpl(const VehicleModel& model, const Road& road, const VehicleInput& i
     Lanes motor_in = lanes::Load(&input.motor_torque[first]);
     Lanes brake_in = lanes::Load(&input.brake_torque[first]);
     // a joint the input holds (a seized joint) is locked as the model's locked ones are
-    const LaneMask steer_free = wl.steer_free;
+    LaneMask steer_free = wl.steer_free;
+#pragma GCC unroll 4
+    for (std::size_t k = 0; k < kLaneWidth; ++k) {
+      if (input.steer_held[first + k]) steer_free[k] = 0;
+    }
     if (count < kLaneWidth) {
       for (Lanes* x : {&delta, &rate, &omega, &kappa0, &tan_alpha0, &bore0, &road_height0,
                        &steer_in, &motor_in, &brake_in}) {
