@@ -1,7 +1,8 @@
 # The command-line tool. Every subcommand but `sweep` is compiled once (an object library whose
 # include path and libraries both programs inherit); main.cc and the sweep command go into each.
 add_library(omnisteer_cli_commands OBJECT trajectory_command.cc kinematics_command.cc
-            tire_command.cc run_command.cc validate_command.cc limit_command.cc report_command.cc)
+            tire_command.cc run_command.cc validate_command.cc limit_command.cc report_command.cc
+            keys_command.cc)
 target_include_directories(omnisteer_cli_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(omnisteer_cli_commands PUBLIC omnisteer::tooling CLI11::CLI11 fmt::fmt-header-only
                       nlohmann_json::nlohmann_json)

@@ -38,6 +38,8 @@ CommandRunner RegisterValidateCommand(CLI::App& app);
 CommandRunner RegisterSweepCommand(CLI::App& app);
 /// `omnisteer limit SCENARIO.yaml --key K --range A:B --until "EXPR" [--tolerance T] [-o DIR]`
 CommandRunner RegisterLimitCommand(CLI::App& app);
+/// `omnisteer keys [--markdown]`
+CommandRunner RegisterKeysCommand(CLI::App& app);
 /// `omnisteer report DIR [DIR2 ...] [-o report.html] [--png OUTDIR]`
 CommandRunner RegisterReportCommand(CLI::App& app);
 

@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
   add(&RegisterSweepCommand);
   add(&RegisterLimitCommand);
   add(&RegisterReportCommand);
+  add(&RegisterKeysCommand);
 
   try {
     app.parse(argc, argv);

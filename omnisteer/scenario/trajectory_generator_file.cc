@@ -1,6 +1,7 @@
 #include "omnisteer/scenario/trajectory_generator_file.h"
 
 #include <cstddef>
+#include <iterator>
 #include <string_view>
 #include <vector>
 
@@ -104,10 +105,9 @@ void CheckGeneratorKeys(YamlReader& r, const YAML::Node& node, const std::string
     for (std::string_view a : kCommon) known = known || key == a;
     for (std::string_view a : specific) known = known || key == a;
     if (known) continue;
-    std::string list;
-    for (std::string_view a : kCommon) list += (list.empty() ? "" : ", ") + std::string(a);
-    for (std::string_view a : specific) list += ", " + std::string(a);
-    r.Report(item.first, YamlReader::Join(path, key), "unknown key; expected one of: " + list);
+    std::vector<std::string_view> allowed(std::begin(kCommon), std::end(kCommon));
+    allowed.insert(allowed.end(), specific.begin(), specific.end());
+    r.Report(item.first, YamlReader::Join(path, key), UnknownKeyMessage(key, allowed));
   }
 }
 

@@ -118,7 +118,43 @@ std::size_t Utf8Length(std::string_view text, std::size_t i) {
 
 constexpr const char* kExpectUtf8 = ", expected UTF-8 YAML";
 
+// the Levenshtein distance of two keys
+std::size_t KeyEditDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
 }  // namespace
+
+std::string UnknownKeyMessage(std::string_view key, const std::vector<std::string_view>& allowed) {
+  std::string_view nearest;
+  std::size_t nearest_distance = 0;
+  std::string list;
+  for (std::string_view a : allowed) {
+    const std::size_t distance = KeyEditDistance(key, a);
+    if (nearest.empty() || distance < nearest_distance) {
+      nearest = a;
+      nearest_distance = distance;
+    }
+    list += (list.empty() ? "" : ", ") + std::string(a);
+  }
+  const std::size_t near_enough = std::max<std::size_t>(2, key.size() / 3);
+  std::string hint;
+  if (!nearest.empty() && nearest_distance <= near_enough && nearest_distance < key.size()) {
+    hint = " did you mean '" + std::string(nearest) + "'?";
+  }
+  return "unknown key;" + hint + " expected one of: " + list;
+}
 
 std::optional<Problem> CheckUtf8Text(std::string_view text, const std::string& name) {
   const auto whole_file = [&name](std::string message) {
@@ -247,6 +283,12 @@ bool YamlReader::ExpectSequence(const YAML::Node& node, const std::string& path)
 
 void YamlReader::CheckKeys(const YAML::Node& node, const std::string& path,
                            std::initializer_list<std::string_view> allowed) {
+  CheckKeys(node, path, std::vector<std::string_view>(allowed));
+}
+
+void YamlReader::CheckKeys(const YAML::Node& node, const std::string& path,
+                           const std::vector<std::string_view>& allowed,
+                           const std::vector<std::string_view>& also_accepted) {
   if (!node.IsMap()) return;
   // the keys met so far with their lines: YAML keeps the first of a repeated key and drops the
   // rest without a word, so a repeat is an error here
@@ -265,16 +307,14 @@ void YamlReader::CheckKeys(const YAML::Node& node, const std::string& path,
     seen.emplace_back(key, line);
     bool known = false;
     for (std::string_view a : allowed) known = known || key == a;
-    if (!known) {
-      std::string list;
-      for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      Report(item.first, Join(path, key), "unknown key; expected one of: " + list);
-    }
+    for (std::string_view a : also_accepted) known = known || key == a;
+    if (!known) Report(item.first, Join(path, key), UnknownKeyMessage(key, allowed));
   }
 }
 
 bool YamlReader::Has(const YAML::Node& node, std::string_view key) {
-  return node.IsMap() && node[std::string(key)].IsDefined();
+  // (a node looked up under a missing key of a const map is invalid: IsMap would throw)
+  return node.IsDefined() && node.IsMap() && node[std::string(key)].IsDefined();
 }
 
 std::optional<double> YamlReader::NumberValue(const YAML::Node& value, const std::string& path,
@@ -319,6 +359,13 @@ std::optional<std::string> YamlReader::String(const YAML::Node& node, std::strin
                                               const std::string& path,
                                               std::initializer_list<std::string_view> choices,
                                               bool required) {
+  return String(node, key, path, std::vector<std::string_view>(choices), required);
+}
+
+std::optional<std::string> YamlReader::String(const YAML::Node& node, std::string_view key,
+                                              const std::string& path,
+                                              const std::vector<std::string_view>& choices,
+                                              bool required) {
   const std::string child = Join(path, key);
   if (!Has(node, key)) {
     if (required) Report(node, child, "required key is missing (expected a text value)");
@@ -330,7 +377,7 @@ std::optional<std::string> YamlReader::String(const YAML::Node& node, std::strin
     return std::nullopt;
   }
   const std::string s = value.Scalar();
-  if (choices.size() == 0) return s;
+  if (choices.empty()) return s;
   std::string list;
   for (std::string_view c : choices) {
     if (s == c) return s;

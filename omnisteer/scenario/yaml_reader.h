@@ -22,6 +22,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "omnisteer/core/diagnostics.h"
 
@@ -49,6 +50,13 @@ inline constexpr NumberRule kCoordinate{.min_inclusive = -1e7, .max_inclusive = 
 ///     column and the byte in hex.
 /// `name` is the file name of the problem.
 [[nodiscard]] std::optional<Problem> CheckUtf8Text(std::string_view text, const std::string& name);
+
+/// The problem text of an unknown key `key` of a map whose keys are `allowed` (in order):
+/// "unknown key; did you mean 'mass'? expected one of: mass, cog_height, …", the hint naming the
+/// allowed key nearest by edit distance when it is near enough to be a typo of it (at most
+/// max(2, a third of the key's length) edits), left out otherwise.
+[[nodiscard]] std::string UnknownKeyMessage(std::string_view key,
+                                            const std::vector<std::string_view>& allowed);
 
 class YamlReader {
  public:
@@ -85,6 +93,10 @@ class YamlReader {
   /// Records every key of map `node` that is not in `allowed`, with the allowed keys listed.
   void CheckKeys(const YAML::Node& node, const std::string& path,
                  std::initializer_list<std::string_view> allowed);
+  /// As above; the keys of `also_accepted` (older spellings) are known too but not listed.
+  void CheckKeys(const YAML::Node& node, const std::string& path,
+                 const std::vector<std::string_view>& allowed,
+                 const std::vector<std::string_view>& also_accepted = {});
 
   /// True when `node` is a map holding `key`.
   [[nodiscard]] static bool Has(const YAML::Node& node, std::string_view key);
@@ -106,6 +118,11 @@ class YamlReader {
   std::optional<std::string> String(const YAML::Node& node, std::string_view key,
                                     const std::string& path,
                                     std::initializer_list<std::string_view> choices = {},
+                                    bool required = false);
+  /// As above with the choices in a vector.
+  std::optional<std::string> String(const YAML::Node& node, std::string_view key,
+                                    const std::string& path,
+                                    const std::vector<std::string_view>& choices,
                                     bool required = false);
   /// An integer at `node[key]` within [min, max].
   std::optional<long long> Integer(const YAML::Node& node, std::string_view key,

@@ -1,7 +1,7 @@
 # sim: the open-loop rig of the design studies, the scenario file and the run loop with its summary.
 omnisteer_add_module(sim
   SOURCES open_loop.cc scenario_file.cc scenario_run.cc summary.cc sensors.cc closed_loop.cc faults.cc
-          closed_loop_file.cc closed_loop_run.cc
+          closed_loop_file.cc closed_loop_run.cc scenario_keys.cc
   DEPS omnisteer::plant omnisteer::scenario omnisteer::motion_control
   PRIVATE_DEPS fmt::fmt-header-only)
 

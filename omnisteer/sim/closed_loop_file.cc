@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <limits>
+#include <utility>
 
 #include "omnisteer/core/units.h"
 #include "omnisteer/scenario/trajectory_generator_file.h"
@@ -12,330 +14,484 @@ namespace omnisteer::sim {
 
 namespace {
 
+using motion_control::MotionControllerParams;
+using Controller = SectionSchema<MotionControllerParams>;
+using Sensors = SectionSchema<SensorParams>;
+
 constexpr NumberRule kUnbounded{};
 constexpr NumberRule kNonNegative{.min_inclusive = 0.0};
+constexpr NumberRule kPositive{.min_exclusive = 0.0};
+constexpr NumberRule kNegative{.max_exclusive = 0.0};
+constexpr NumberRule kShare{.min_inclusive = 0.0, .max_inclusive = 1.0};
+constexpr NumberRule kPositiveShare{.min_exclusive = 0.0, .max_inclusive = 1.0};
+constexpr long long kBig = 1000000000LL;
+constexpr double kDeg = kPi / 180.0;
 
-void Set(YamlReader& r, const YAML::Node& node, const char* key, const std::string& path,
-         double* value, double scale = 1.0, const NumberRule& rule = kUnbounded) {
-  if (auto v = r.Number(node, key, path, rule)) *value = *v * scale;
+// `observer_poles`: a list of `count` numbers into poles[0..count-1]
+template <std::size_t N>
+Controller::ReadFn PolesReader(std::array<double, N>& (*field)(MotionControllerParams&)) {
+  return [field](YamlReader& r, const YAML::Node& map, const std::string& key,
+                 const std::string& path, MotionControllerParams& c) {
+    const std::string p = YamlReader::Join(path, key);
+    const YAML::Node list = map[key];
+    if (!r.ExpectSequence(list, p)) return;
+    if (list.size() != N) {
+      r.Report(list, p,
+               "found " + std::to_string(list.size()) + " poles, expected " + std::to_string(N));
+      return;
+    }
+    for (std::size_t i = 0; i < N; ++i) {
+      if (auto v = r.NumberValue(list[i], YamlReader::Index(p, i), kUnbounded)) field(c)[i] = *v;
+    }
+  };
 }
 
-void ReadPoles(YamlReader& r, const YAML::Node& node, const std::string& path, double* poles,
-               std::size_t count) {
-  if (!YamlReader::Has(node, "observer_poles")) return;
-  const std::string p = YamlReader::Join(path, "observer_poles");
-  const YAML::Node list = node["observer_poles"];
-  if (!r.ExpectSequence(list, p)) return;
-  if (list.size() != count) {
-    r.Report(list, p,
-             "found " + std::to_string(list.size()) + " poles, expected " + std::to_string(count));
-    return;
-  }
-  for (std::size_t i = 0; i < count; ++i) {
-    if (auto v = r.NumberValue(list[i], YamlReader::Index(p, i), kUnbounded)) poles[i] = *v;
-  }
+template <std::size_t N>
+Controller::ShowFn PolesShower(std::array<double, N>& (*field)(MotionControllerParams&)) {
+  return [field](const MotionControllerParams& c) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < N; ++i) {
+      out += (i == 0 ? "" : ", ") +
+             FormatReferenceNumber(field(const_cast<MotionControllerParams&>(c))[i]);
+    }
+    return out + "]";
+  };
 }
 
-void ReadTable(YamlReader& r, const YAML::Node& node, const char* key, const std::string& path,
-               InterpolationTable* table) {
-  if (!YamlReader::Has(node, key)) return;
-  const std::string p = YamlReader::Join(path, key);
-  const YAML::Node t = node[key];
-  if (!r.ExpectMap(t, p)) return;
-  r.CheckKeys(t, p, {"breakpoints", "values"});
-  for (const char* part : {"breakpoints", "values"}) {
-    const std::string pp = YamlReader::Join(p, part);
-    const YAML::Node list = t[part];
-    if (!list.IsDefined()) {
-      r.Report(t, pp, "required key is missing");
-      continue;
-    }
-    if (!r.ExpectSequence(list, pp)) continue;
-    std::vector<double>& out =
-        std::string(part) == "breakpoints" ? table->breakpoints : table->values;
-    out.clear();
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      out.push_back(r.NumberValue(list[i], YamlReader::Index(pp, i), kUnbounded).value_or(0.0));
-    }
-  }
-}
-
-void ReadController(YamlReader& r, const YAML::Node& node, motion_control::MotionControllerParams* c) {
-  const std::string path = "controller";
-  if (!r.ExpectMap(node, path)) return;
-  r.CheckKeys(node, path,
-              {"preset",
-               "period_s",
-               "steering_law",
-               "max_velocity_deviation_error",
-               "p_v",
-               "k_v",
-               "t_pt1_v",
-               "t_pt2_v",
-               "stop_controller",
-               "stop_distance",
-               "speed_reference",
-               "speed_reference_lead_s",
-               "stop_deceleration_mps2",
-               "braking_deceleration_mps2",
-               "braking_lag_s",
-               "stop_turn_rate_per_m",
-               "look_ahead_points",
-               "number_of_user_points_ahead",
-               "smooth_user_point_cap",
-               "p_table",
-               "ratio_table",
-               "max_direction_correction",
-               "body_angle_target",
-               "body_angle_feed_forward",
-               "max_phi_error",
-               "epsilon",
-               "u",
-               "t_csim",
-               "backward_window_rows",
-               "tracker",
-               "look_ahead_time_s",
-               "look_ahead_min_m",
-               "cross_track_gain_per_m",
-               "cross_track_damping_s",
-               "heading_gain_per_s",
-               "heading_look_ahead_time_s",
-               "slip_gain_rad_per_mps2",
-               "path_window_m",
-               "max_direction_rate_rad_s",
-               "hold_compensation",
-               "t_steering_angle_s",
-               "hold_speed_mps",
-               "t_current_angle_s",
-               "t_current_rotation_s",
-               "steering",
-               "wheel",
-               "monitors",
-               "flips",
-               "drive"});
-  // a preset first, the keys after it change it
-  if (auto v = r.String(node, "preset", path, {"default", "thesis"})) {
-    *c = motion_control::PresetControllerParams(*v == "thesis" ? motion_control::ControllerPreset::kThesis
-                                                        : motion_control::ControllerPreset::kDefault);
-  }
-  Set(r, node, "period_s", path, &c->period);
-  if (auto v = r.String(node, "steering_law", path, {"thesis", "equivalent_control"})) {
-    c->steering_law =
-        *v == "thesis" ? motion_control::SteeringLaw::kThesis : motion_control::SteeringLaw::kEquivalentControl;
-  }
-  TwistControllerParams& t = c->twist;
-  Set(r, node, "max_velocity_deviation_error", path, &t.speed.max_velocity_deviation_error);
-  Set(r, node, "p_v", path, &t.speed.p_v);
-  Set(r, node, "k_v", path, &t.speed.k_v);
-  Set(r, node, "t_pt1_v", path, &t.speed.t_pt1_v);
-  Set(r, node, "t_pt2_v", path, &t.speed.t_pt2_v);
-  if (auto v = r.Bool(node, "stop_controller", path)) t.speed.stop_controller = *v;
-  Set(r, node, "stop_distance", path, &t.speed.stop_distance);
-  if (auto v = r.String(node, "speed_reference", path, {"located_row", "time"})) {
-    t.speed.reference = *v == "time" ? SpeedReference::kTime : SpeedReference::kLocatedRow;
-  }
-  Set(r, node, "speed_reference_lead_s", path, &t.speed.reference_lead);
-  Set(r, node, "stop_deceleration_mps2", path, &t.speed.stop_deceleration);
-  Set(r, node, "braking_lag_s", path, &t.speed.braking_lag);
-  if (YamlReader::Has(node, "stop_turn_rate_per_m") && node["stop_turn_rate_per_m"].IsScalar() &&
-      node["stop_turn_rate_per_m"].Scalar() == "off") {
-    t.stop_turn_rate = std::numeric_limits<double>::infinity();
-  } else {
-    Set(r, node, "stop_turn_rate_per_m", path, &t.stop_turn_rate);
-  }
-  if (YamlReader::Has(node, "braking_deceleration_mps2")) {
-    if (node["braking_deceleration_mps2"].IsScalar() &&
-        node["braking_deceleration_mps2"].Scalar() == "off") {
-      t.speed.braking_deceleration = std::numeric_limits<double>::infinity();
-    } else {
-      Set(r, node, "braking_deceleration_mps2", path, &t.speed.braking_deceleration);
-    }
-  }
-  constexpr long long kBig = 1000000000LL;
-  if (auto v = r.Integer(node, "look_ahead_points", path, -kBig, kBig)) {
-    t.direction.look_ahead_points = static_cast<int>(*v);
-  }
-  if (auto v = r.Integer(node, "number_of_user_points_ahead", path, -kBig, kBig)) {
-    t.direction.number_of_user_points_ahead = static_cast<int>(*v);
-  }
-  if (auto v = r.Bool(node, "smooth_user_point_cap", path)) t.direction.smooth_user_point_cap = *v;
-  ReadTable(r, node, "p_table", path, &t.direction.p_table);
-  ReadTable(r, node, "ratio_table", path, &t.direction.ratio_table);
-  Set(r, node, "max_direction_correction", path, &t.direction.max_direction_correction);
-  if (auto v = r.String(node, "body_angle_target", path, {"geometric", "integrated"})) {
-    t.body_angle.target =
-        *v == "geometric" ? BodyAngleTarget::kGeometric : BodyAngleTarget::kIntegrated;
-  }
-  Set(r, node, "max_phi_error", path, &t.body_angle.max_phi_error);
-  if (auto v = r.Bool(node, "body_angle_feed_forward", path)) t.body_angle.feed_forward = *v;
-  Set(r, node, "epsilon", path, &t.body_angle.epsilon);
-  Set(r, node, "u", path, &t.body_angle.u);
-  Set(r, node, "t_csim", path, &t.body_angle.t_csim);
-  if (auto v = r.Integer(node, "backward_window_rows", path, -kBig, kBig)) {
-    t.locator.backward_window_rows = static_cast<int>(*v);
-  }
-  if (auto v = r.String(node, "tracker", path, {"thesis", "improved"})) {
-    t.tracker = *v == "improved" ? TrackerLaw::kImproved : TrackerLaw::kThesis;
-  }
-  Set(r, node, "look_ahead_time_s", path, &t.path.look_ahead_time);
-  Set(r, node, "look_ahead_min_m", path, &t.path.look_ahead_min);
-  Set(r, node, "cross_track_gain_per_m", path, &t.path.cross_track_gain);
-  Set(r, node, "cross_track_damping_s", path, &t.path.cross_track_damping);
-  Set(r, node, "heading_gain_per_s", path, &t.path.heading_gain);
-  Set(r, node, "heading_look_ahead_time_s", path, &t.path.heading_look_ahead_time);
-  Set(r, node, "slip_gain_rad_per_mps2", path, &t.path.slip_gain);
-  Set(r, node, "path_window_m", path, &t.path.path_window);
-  if (YamlReader::Has(node, "max_direction_rate_rad_s") &&
-      node["max_direction_rate_rad_s"].IsScalar() &&
-      node["max_direction_rate_rad_s"].Scalar() == "off") {
-    t.path.max_direction_rate = std::numeric_limits<double>::infinity();
-  } else {
-    Set(r, node, "max_direction_rate_rad_s", path, &t.path.max_direction_rate);
-  }
-  if (auto v = r.Bool(node, "hold_compensation", path)) t.path.hold_compensation = *v;
-  Set(r, node, "t_steering_angle_s", path, &c->steering_target_filter.time_constant);
-  Set(r, node, "hold_speed_mps", path, &c->layout.hold_speed);
-  Set(r, node, "t_current_angle_s", path, &c->current_angle_filter.time_constant);
-  Set(r, node, "t_current_rotation_s", path, &c->current_rotation_filter.time_constant);
-
-  if (const YAML::Node s = node["steering"]; s.IsDefined()) {
-    const std::string p = "controller.steering";
-    if (r.ExpectMap(s, p)) {
-      r.CheckKeys(s, p,
-                  {"inertia_kgm2", "U_s", "p", "epsilon", "max_torque_nm", "min_torque_nm",
-                   "max_angle_error_deg", "observer_poles"});
-      Set(r, s, "inertia_kgm2", p, &c->steering.inertia);
-      c->steering_observer.inertia = c->steering.inertia;
-      Set(r, s, "U_s", p, &c->steering.U_s);
-      Set(r, s, "p", p, &c->steering.p);
-      Set(r, s, "epsilon", p, &c->steering.epsilon);
-      Set(r, s, "max_torque_nm", p, &c->steering.max_torque);
-      Set(r, s, "min_torque_nm", p, &c->steering.min_torque);
-      Set(r, s, "max_angle_error_deg", p, &c->steering.max_angle_error, kPi / 180.0);
-      ReadPoles(r, s, p, c->steering_observer.poles.data(), 3);
-    }
-  }
-  if (const YAML::Node w = node["wheel"]; w.IsDefined()) {
-    const std::string p = "controller.wheel";
-    if (r.ExpectMap(w, p)) {
-      r.CheckKeys(
-          w, p,
-          {"inertia_kgm2", "P_motion", "I_motion", "a_w_motion", "motor_max_torque_nm",
-           "motor_min_torque_nm", "max_speed_error_rad_s", "warning_delay_s", "observer_poles"});
-      Set(r, w, "inertia_kgm2", p, &c->wheel.inertia);
-      c->wheel_observer.inertia = c->wheel.inertia;
-      Set(r, w, "P_motion", p, &c->wheel.P_motion);
-      Set(r, w, "I_motion", p, &c->wheel.I_motion);
-      Set(r, w, "a_w_motion", p, &c->wheel.a_w_motion);
-      Set(r, w, "motor_max_torque_nm", p, &c->wheel.motor_max_torque);
-      Set(r, w, "motor_min_torque_nm", p, &c->wheel.motor_min_torque);
-      Set(r, w, "max_speed_error_rad_s", p, &c->wheel.max_speed_error);
-      Set(r, w, "warning_delay_s", p, &c->wheel.warning_delay);
-      ReadPoles(r, w, p, c->wheel_observer.poles.data(), 2);
-    }
-  }
-  if (const YAML::Node m = node["monitors"]; m.IsDefined()) {
-    const std::string p = "controller.monitors";
-    if (r.ExpectMap(m, p)) {
-      r.CheckKeys(m, p,
-                  {"stop_on_fault", "steering_saturation_time_s", "stop_deceleration_mps2",
-                   "standstill_speed_mps", "stop_brake_torque_nm", "max_reorientation_time_s",
-                   "arrival_distance_m", "pose_timeout_s", "steering_response_time_s",
-                   "steering_response_error_deg", "steering_response_torque_nm",
-                   "wheel_speed_stale_time_s", "stale_wheel_speed_rad_s", "torque_loss_time_s",
-                   "torque_loss_fraction", "torque_loss_min_torque_nm",
-                   "circulating_energy_window_s", "circulating_energy_share",
-                   "circulating_energy_min_power_w"});
-      if (auto v = r.Bool(m, "stop_on_fault", p)) c->monitors.stop_on_fault = *v;
-      Set(r, m, "steering_saturation_time_s", p, &c->monitors.steering_saturation_time);
-      Set(r, m, "stop_deceleration_mps2", p, &c->monitors.stop_deceleration);
-      Set(r, m, "standstill_speed_mps", p, &c->monitors.standstill_speed);
-      Set(r, m, "stop_brake_torque_nm", p, &c->monitors.stop_brake_torque);
-      Set(r, m, "max_reorientation_time_s", p, &c->monitors.max_reorientation_time);
-      Set(r, m, "arrival_distance_m", p, &c->monitors.arrival_distance);
-      Set(r, m, "pose_timeout_s", p, &c->monitors.pose_timeout);
-      Set(r, m, "steering_response_time_s", p, &c->monitors.steering_response_time);
-      Set(r, m, "steering_response_error_deg", p, &c->monitors.steering_response_error,
-          kPi / 180.0);
-      Set(r, m, "steering_response_torque_nm", p, &c->monitors.steering_response_torque);
-      Set(r, m, "wheel_speed_stale_time_s", p, &c->monitors.wheel_speed_stale_time);
-      Set(r, m, "stale_wheel_speed_rad_s", p, &c->monitors.stale_wheel_speed);
-      Set(r, m, "torque_loss_time_s", p, &c->monitors.torque_loss_time);
-      Set(r, m, "torque_loss_fraction", p, &c->monitors.torque_loss_fraction);
-      Set(r, m, "torque_loss_min_torque_nm", p, &c->monitors.torque_loss_min_torque);
-      Set(r, m, "circulating_energy_window_s", p, &c->monitors.circulating_energy_window);
-      Set(r, m, "circulating_energy_share", p, &c->monitors.circulating_energy_share);
-      Set(r, m, "circulating_energy_min_power_w", p,
-          &c->monitors.circulating_energy_min_power);
-    }
-  }
-  if (const YAML::Node d = node["drive"]; d.IsDefined()) {
-    const std::string p = "controller.drive";
-    if (r.ExpectMap(d, p)) {
-      r.CheckKeys(d, p,
-                  {"allocation", "acceleration_filter_s", "min_load_share", "slip_band",
-                   "slip_band_min_rad_s", "nominal_friction", "min_friction",
-                   "friction_recovery_s"});
-      if (auto v = r.String(d, "allocation", p, {"load", "per_wheel"})) {
-        c->drive.mode = *v == "per_wheel" ? motion_control::DriveAllocation::kPerWheel
-                                          : motion_control::DriveAllocation::kLoad;
+// a table {breakpoints: [...], values: [...]}
+Controller::ReadFn TableReader(InterpolationTable& (*field)(MotionControllerParams&)) {
+  return [field](YamlReader& r, const YAML::Node& map, const std::string& key,
+                 const std::string& path, MotionControllerParams& c) {
+    const std::string p = YamlReader::Join(path, key);
+    const YAML::Node t = map[key];
+    if (!r.ExpectMap(t, p)) return;
+    r.CheckKeys(t, p, {"breakpoints", "values"});
+    for (const char* part : {"breakpoints", "values"}) {
+      const std::string pp = YamlReader::Join(p, part);
+      const YAML::Node list = t[part];
+      if (!list.IsDefined()) {
+        r.Report(t, pp, "required key is missing");
+        continue;
       }
-      Set(r, d, "acceleration_filter_s", p, &c->drive.acceleration_filter);
-      Set(r, d, "min_load_share", p, &c->drive.min_load_share);
-      Set(r, d, "slip_band", p, &c->drive.slip.band);
-      Set(r, d, "slip_band_min_rad_s", p, &c->drive.slip.band_min);
-      Set(r, d, "nominal_friction", p, &c->drive.nominal_friction);
-      Set(r, d, "min_friction", p, &c->drive.min_friction);
-      Set(r, d, "friction_recovery_s", p, &c->drive.friction_recovery);
+      if (!r.ExpectSequence(list, pp)) continue;
+      std::vector<double>& out =
+          std::string(part) == "breakpoints" ? field(c).breakpoints : field(c).values;
+      out.clear();
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        out.push_back(r.NumberValue(list[i], YamlReader::Index(pp, i), kUnbounded).value_or(0.0));
+      }
     }
-  }
-  if (const YAML::Node f = node["flips"]; f.IsDefined()) {
-    const std::string p = "controller.flips";
-    if (r.ExpectMap(f, p)) {
-      r.CheckKeys(f, p,
-                  {"staggered", "first_angle_deg", "last_angle_deg", "diagonal_pairs",
-                   "slow_margin_deg", "slow_share"});
-      if (auto v = r.Bool(f, "staggered", p)) c->flips.staggered = *v;
-      if (auto v = r.Bool(f, "diagonal_pairs", p)) c->flips.diagonal_pairs = *v;
-      Set(r, f, "first_angle_deg", p, &c->flips.first_angle, kPi / 180.0);
-      Set(r, f, "last_angle_deg", p, &c->flips.last_angle, kPi / 180.0);
-      Set(r, f, "slow_margin_deg", p, &c->flips.slow_margin, kPi / 180.0);
-      Set(r, f, "slow_share", p, &c->flips.slow_share);
-    }
-  }
+  };
 }
 
-void ReadChannel(YamlReader& r, const YAML::Node& node, const char* key, const char* unit,
-                 double scale, SensorChannel* channel) {
-  if (!YamlReader::Has(node, key)) return;
-  const std::string p = YamlReader::Join("sensors", key);
-  const YAML::Node c = node[key];
-  if (!r.ExpectMap(c, p)) return;
-  const std::string noise = std::string("noise_") + unit;
-  const std::string quantum = std::string("quantum_") + unit;
-  r.CheckKeys(c, p, {noise, quantum});
-  // checked here, in the file's unit and under the file's key (Validate would name the SI value)
-  Set(r, c, noise.c_str(), p, &channel->noise, scale, kNonNegative);
-  Set(r, c, quantum.c_str(), p, &channel->quantum, scale, kNonNegative);
+Controller::ShowFn TableShower(InterpolationTable& (*field)(MotionControllerParams&)) {
+  return [field](const MotionControllerParams& c) {
+    const InterpolationTable& t = field(const_cast<MotionControllerParams&>(c));
+    const auto list = [](const std::vector<double>& v) {
+      std::string out = "[";
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        out += (i == 0 ? "" : ", ") + FormatReferenceNumber(v[i]);
+      }
+      return out + "]";
+    };
+    return "{breakpoints: " + list(t.breakpoints) + ", values: " + list(t.values) + "}";
+  };
 }
 
-void ReadSensors(YamlReader& r, const YAML::Node& node, SensorParams* s) {
-  if (!r.ExpectMap(node, "sensors")) return;
-  r.CheckKeys(
-      node, "sensors",
-      {"position", "yaw", "velocity", "steer_angle", "wheel_speed", "delay_periods", "seed"});
-  const double deg = kPi / 180.0;
-  ReadChannel(r, node, "position", "m", 1.0, &s->position);
-  ReadChannel(r, node, "yaw", "deg", deg, &s->yaw);
-  ReadChannel(r, node, "velocity", "mps", 1.0, &s->velocity);
-  ReadChannel(r, node, "steer_angle", "deg", deg, &s->steer_angle);
-  ReadChannel(r, node, "wheel_speed", "rad_s", 1.0, &s->wheel_speed);
-  if (auto v = r.Integer(node, "delay_periods", "sensors", -1000, 1000)) {
-    s->delay_periods = static_cast<int>(*v);
+Controller SteeringSchema() {
+  Controller s("steering", "the steering-angle controller and observer of each wheel");
+  s.Number("inertia_kgm2", "kg m^2",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, steering.inertia), kPositive,
+           "J_δ, wheel inertia about the steering axis (the observer's too)");
+  s.Number("U_s", "-", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, steering.U_s), kPositive,
+           "U_s, super-twisting gain: λ = √U_s, W = 1.1·U_s");
+  s.Number("p", "1/s", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, steering.p), kPositive,
+           "slope of the sliding surface σ = p·e + ė");
+  s.Number("epsilon", "rad/s", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, steering.epsilon),
+           kPositive, "ε, boundary layer of the smoothed sign");
+  s.Number("max_torque_nm", "N m",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, steering.max_torque), kPositive,
+           "largest steering torque");
+  s.Number("min_torque_nm", "N m",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, steering.min_torque), kNegative,
+           "smallest (most negative) steering torque");
+  s.Number("max_angle_error_deg", "deg",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, steering.max_angle_error), kPositive,
+           "steering-angle error above which the wheel's flag is raised", kDeg);
+  s.Custom("observer_poles", "list of 3 numbers", "1/s", "< 0 each",
+           PolesReader<3>(OMNISTEER_SCHEMA_FIELD(MotionControllerParams, steering_observer.poles)),
+           PolesShower<3>(OMNISTEER_SCHEMA_FIELD(MotionControllerParams, steering_observer.poles)),
+           "λ_Bδ1,2,3, the steering observer's poles");
+  // the observer models the same joint
+  s.After([](MotionControllerParams& c) { c.steering_observer.inertia = c.steering.inertia; });
+  return s;
+}
+
+Controller WheelSchema() {
+  Controller w("wheel", "the wheel-speed controller and observer of each wheel");
+  w.Number("inertia_kgm2", "kg m^2", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, wheel.inertia),
+           kPositive, "J_ω about the spin axis (the observer's too)");
+  w.Number("P_motion", "1/s", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, wheel.P_motion),
+           kPositive, "proportional gain");
+  w.Number("I_motion", "1/s^2", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, wheel.I_motion),
+           kPositive, "integral gain");
+  w.Number("a_w_motion", "1/(N m s) rad/s^2",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, wheel.a_w_motion), kNonNegative,
+           "back-calculation (anti-windup) gain");
+  w.Number("motor_max_torque_nm", "N m",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, wheel.motor_max_torque), kPositive,
+           "largest drive torque at the motor");
+  w.Number("motor_min_torque_nm", "N m",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, wheel.motor_min_torque), kNegative,
+           "smallest (most negative) drive torque at the motor");
+  w.Number("max_speed_error_rad_s", "rad/s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, wheel.max_speed_error), kPositive,
+           "wheel-speed error above which the wheel's flag is raised");
+  w.Number("warning_delay_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, wheel.warning_delay), kNonNegative,
+           "how long a flag must hold before it becomes a warning (0: at once)");
+  w.Custom("observer_poles", "list of 2 numbers", "1/s", "< 0 each",
+           PolesReader<2>(OMNISTEER_SCHEMA_FIELD(MotionControllerParams, wheel_observer.poles)),
+           PolesShower<2>(OMNISTEER_SCHEMA_FIELD(MotionControllerParams, wheel_observer.poles)),
+           "the wheel observer's poles");
+  w.After([](MotionControllerParams& c) { c.wheel_observer.inertia = c.wheel.inertia; });
+  return w;
+}
+
+Controller MonitorsSchema() {
+  Controller m("monitors", "the fault monitors and the controlled stop (docs/closed_loop.md)");
+  m.Bool("stop_on_fault", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.stop_on_fault),
+         "a fault starts the controlled stop");
+  m.Number("steering_saturation_time_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.steering_saturation_time),
+           kNonNegative, "steering saturation must persist this long to be a fault");
+  m.Number("stop_deceleration_mps2", "m/s^2",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.stop_deceleration), kPositive,
+           "ramp of the speed targets in the controlled stop");
+  m.Number("standstill_speed_mps", "m/s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.standstill_speed), kPositive,
+           "below it the robot counts as standing");
+  m.Number("stop_brake_torque_nm", "N m",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.stop_brake_torque), kNonNegative,
+           "holding brake per wheel when stopped");
+  m.Number("max_reorientation_time_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.max_reorientation_time),
+           kNonNegative, "longest re-orientation of a wheel after an IK flip");
+  m.Number("arrival_distance_m", "m",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.arrival_distance), kNonNegative,
+           "within it of the goal and standing the robot holds (0: no hold)");
+  m.Number("pose_timeout_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.pose_timeout), kNonNegative,
+           "no new pose stamp for this long is a fault (0: off)");
+  m.Number("steering_response_time_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.steering_response_time),
+           kNonNegative,
+           "a steering angle frozen this long against its target and torque is a fault (0: off)");
+  m.Number("steering_response_error_deg", "deg",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.steering_response_error),
+           kNonNegative, "the target's distance that counts for steering_response", kDeg);
+  m.Number("steering_response_torque_nm", "N m",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.steering_response_torque),
+           kNonNegative, "the torque change that counts for steering_response");
+  m.Number("wheel_speed_stale_time_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.wheel_speed_stale_time),
+           kNonNegative,
+           "a wheel speed frozen this long above stale_wheel_speed is a fault (0: off)");
+  m.Number("stale_wheel_speed_rad_s", "rad/s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.stale_wheel_speed), kNonNegative,
+           "the wheel speed above which a frozen one counts");
+  m.Number("torque_loss_time_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.torque_loss_time), kNonNegative,
+           "a motor short of its commanded torque this long is a fault (0: off)");
+  m.Number("torque_loss_fraction", "-",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.torque_loss_fraction),
+           kNonNegative, "the share of the commanded torque below which a motor is short");
+  m.Number("torque_loss_min_torque_nm", "N m",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.torque_loss_min_torque),
+           kNonNegative, "the smallest commanded torque that is judged");
+  m.Number("circulating_energy_window_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.circulating_energy_window),
+           kNonNegative, "filter time of the wheels-fighting warning (0: off)");
+  m.Number("circulating_energy_share", "-",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.circulating_energy_share),
+           kShare, "share of circulating power above which the wheels fight");
+  m.Number("circulating_energy_min_power_w", "W",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, monitors.circulating_energy_min_power),
+           kNonNegative, "the driving power below which the share is not judged");
+  return m;
+}
+
+Controller DriveSchema() {
+  Controller d("drive", "how the drive torques are split (drive_allocation.h)");
+  d.Choice("allocation", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, drive.mode),
+           {{"load", motion_control::DriveAllocation::kLoad},
+            {"per_wheel", motion_control::DriveAllocation::kPerWheel}},
+           "split by the wheels' loads, or each wheel's own speed controller");
+  d.Number("acceleration_filter_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, drive.acceleration_filter), kNonNegative,
+           "filter time of the acceleration the loads are estimated from");
+  d.Number("min_load_share", "-",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, drive.min_load_share), kPositiveShare,
+           "the smallest share of the mean load a wheel is given");
+  d.Number("slip_band", "-", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, drive.slip.band),
+           kNonNegative, "slip band as a share of the ground rate");
+  d.Number("slip_band_min_rad_s", "rad/s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, drive.slip.band_min), kNonNegative,
+           "slip band at standstill");
+  d.Number("nominal_friction", "-",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, drive.nominal_friction), kPositive,
+           "the friction coefficient assumed at the start");
+  d.Number("min_friction", "-", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, drive.min_friction),
+           kUnbounded, "the lowest friction the estimate goes to")
+      .Range("(0, nominal_friction]");
+  d.Number("friction_recovery_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, drive.friction_recovery), kNonNegative,
+           "time the friction estimate takes to recover");
+  return d;
+}
+
+Controller FlipsSchema() {
+  Controller f("flips", "re-orienting the wheels after an IK flip (docs/closed_loop.md)");
+  f.Bool("staggered", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, flips.staggered),
+         "flip the wheels one after another, each at its own threshold");
+  f.Bool("diagonal_pairs", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, flips.diagonal_pairs),
+         "flip each wheel together with the wheel opposite it through the CoG");
+  f.Number("first_angle_deg", "deg",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, flips.first_angle), kUnbounded,
+           "flip threshold of wheel 0", kDeg)
+      .Range("(90, the steering stop)");
+  f.Number("last_angle_deg", "deg",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, flips.last_angle), kUnbounded,
+           "flip threshold of the last wheel", kDeg)
+      .Range("[first_angle_deg, the steering stop)");
+  f.Number("slow_margin_deg", "deg",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, flips.slow_margin), kNonNegative,
+           "slow the twist while a wheel is this close to its stop (0: off)", kDeg);
+  f.Number("slow_share", "-", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, flips.slow_share),
+           kPositiveShare, "the smallest share the twist is slowed to");
+  return f;
+}
+
+Controller MakeControllerSchema() {
+  Controller c("controller", "the motion controller; every key optional (Tab. B.1–B.3)");
+  c.Custom(
+      "preset", "one of default \\| thesis", "", "",
+      [](YamlReader& r, const YAML::Node& map, const std::string& key, const std::string& path,
+         MotionControllerParams& p) {
+        // read first: the keys after it change it
+        if (auto v = r.String(map, key, path, {"default", "thesis"})) {
+          p = motion_control::PresetControllerParams(
+              *v == "thesis" ? motion_control::ControllerPreset::kThesis
+                             : motion_control::ControllerPreset::kDefault);
+        }
+      },
+      [](const MotionControllerParams&) { return std::string("default"); },
+      "the values every other key starts from (thesis: Tab. B.1–B.3 exactly)");
+  c.Number("period_s", "s", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, period), kPositive,
+           "T_csim, the controller period (a whole multiple of plant_step)");
+  c.Choice("steering_law", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, steering_law),
+           {{"thesis", motion_control::SteeringLaw::kThesis},
+            {"equivalent_control", motion_control::SteeringLaw::kEquivalentControl}},
+           "eq. 4.41 as printed, or with the equivalent control added");
+  c.Number("max_velocity_deviation_error_mps", "m/s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.speed.max_velocity_deviation_error),
+           kPositive, "bound on the speed error")
+      .Alias("max_velocity_deviation_error");
+  c.Number("p_v", "-", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.speed.p_v), kUnbounded,
+           "gain of the speed controller, eq. 4.21");
+  c.Number("k_v", "1/s", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.speed.k_v), kPositive,
+           "gain of the stop controller, eq. 4.22");
+  c.Number("t_pt1_v_s", "s", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.speed.t_pt1_v),
+           kPositive, "PT1 time constant on the reference speed v(t)")
+      .Alias("t_pt1_v");
+  c.Number("t_pt2_v_s", "s", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.speed.t_pt2_v),
+           kPositive, "PT1 time constant on the current speed")
+      .Alias("t_pt2_v");
+  c.Bool("stop_controller",
+         OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.speed.stop_controller),
+         "use the stop controller (eq. 4.22) near the goal");
+  c.Number("stop_distance_m", "m",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.speed.stop_distance), kNonNegative,
+           "distance to the goal below which the stop controller acts")
+      .Alias("stop_distance");
+  c.Choice("speed_reference", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.speed.reference),
+           {{"located_row", SpeedReference::kLocatedRow}, {"time", SpeedReference::kTime}},
+           "where v(t) is sampled: at the located row, or at the run's time");
+  c.Number("speed_reference_lead_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.speed.reference_lead), kNonNegative,
+           "located_row: v is read this far ahead in table time");
+  c.Number("stop_deceleration_mps2", "m/s^2",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.speed.stop_deceleration), kPositive,
+           "fastest fall of the speed target while stopping");
+  c.Number("braking_lag_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.speed.braking_lag), kNonNegative,
+           "response time the braking curve is begun early by");
+  c.NumberOrOff("stop_turn_rate_per_m", "1/m",
+                OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.stop_turn_rate), kNonNegative,
+                "while stopping, |ω| at most this times the speed target (off: no limit)");
+  c.NumberOrOff("braking_deceleration_mps2", "m/s^2",
+                OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.speed.braking_deceleration),
+                kPositive, "a_b of the braking curve √(2·a_b·d) towards the goal (off: none)")
+      .WhenUnset("80 % of the motors' force / mass");
+  c.Integer("look_ahead_points",
+            OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.direction.look_ahead_points), 1,
+            kBig, "rows of the reference to look ahead for the direction");
+  c.Integer(
+      "number_of_user_points_ahead",
+      OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.direction.number_of_user_points_ahead),
+      1, kBig, "at most this many user points ahead");
+  c.Bool("smooth_user_point_cap",
+         OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.direction.smooth_user_point_cap),
+         "the remedy of §4.3.4.2 for the user-point cap's jumps");
+  c.Custom("p_table", "table", "m → -", "",
+           TableReader(OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.direction.p_table)),
+           TableShower(OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.direction.p_table)),
+           "p over |S_e| {breakpoints, values}, extrapolated linearly");
+  c.Custom("ratio_table", "table", "- → -", "",
+           TableReader(OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.direction.ratio_table)),
+           TableShower(OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.direction.ratio_table)),
+           "ratio over omega_ratio {breakpoints, values}, clamped");
+  c.Number("max_direction_correction_rad", "rad",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.direction.max_direction_correction),
+           NumberRule{.min_exclusive = 0.0, .max_inclusive = kPi},
+           "bound on the direction correction")
+      .Alias("max_direction_correction");
+  c.Choice(
+      "body_angle_target", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.body_angle.target),
+      {{"geometric", BodyAngleTarget::kGeometric}, {"integrated", BodyAngleTarget::kIntegrated}},
+      "the body-angle target: the path's, or the integrated yaw rate");
+  c.Number("max_phi_error_rad", "rad",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.body_angle.max_phi_error),
+           kPositive, "bound on the body-angle error")
+      .Alias("max_phi_error");
+  c.Bool("body_angle_feed_forward",
+         OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.body_angle.feed_forward),
+         "add the target's rate to the body-angle sliding mode");
+  c.Number("epsilon", "rad",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.body_angle.epsilon), kPositive,
+           "ε, boundary layer of the body-angle sliding mode");
+  c.Number("u", "rad/s", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.body_angle.u),
+           kPositive, "U, gain of the body-angle sliding mode");
+  c.Number("t_csim_s", "s", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.body_angle.t_csim),
+           kPositive, "PT1 time constant on both body angles")
+      .Alias("t_csim");
+  c.Integer("backward_window_rows",
+            OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.locator.backward_window_rows), 1,
+            kBig, "segments a step may search backward before it rescans the whole table");
+  c.Choice("tracker", OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.tracker),
+           {{"thesis", TrackerLaw::kThesis}, {"improved", TrackerLaw::kImproved}},
+           "which law gives the direction and the body rate");
+  c.Number("look_ahead_time_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.path.look_ahead_time), kNonNegative,
+           "improved: T_la, look-ahead time");
+  c.Number("look_ahead_min_m", "m",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.path.look_ahead_min), kNonNegative,
+           "improved: L_min, shortest look-ahead");
+  c.Number("cross_track_gain_per_m", "1/m",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.path.cross_track_gain),
+           kNonNegative, "improved: k_y, cross-track gain");
+  c.Number("cross_track_damping_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.path.cross_track_damping),
+           kNonNegative, "improved: T_d, cross-track damping");
+  c.Number("heading_gain_per_s", "1/s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.path.heading_gain), kNonNegative,
+           "improved: k_φ, heading gain");
+  c.Number("heading_look_ahead_time_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.path.heading_look_ahead_time),
+           kNonNegative, "improved: T_h, the body yaw's preview time");
+  c.Number("slip_gain_rad_per_mps2", "rad/(m/s^2)",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.path.slip_gain), kNonNegative,
+           "improved: K_s, the tyres' slip fed forward");
+  c.Number("path_window_m", "m",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.path.path_window), kNonNegative,
+           "improved: W, the path's direction is taken over ±max(L, W, 5 cm)");
+  c.NumberOrOff("max_direction_rate_rad_s", "rad/s",
+                OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.path.max_direction_rate),
+                kPositive, "improved: fastest change of the direction in B (off: no limit)");
+  c.Bool("hold_compensation",
+         OMNISTEER_SCHEMA_FIELD(MotionControllerParams, twist.path.hold_compensation),
+         "improved: add the hold term ½·(v·κ_p − ω)·Δt");
+  c.Number("t_steering_angle_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, steering_target_filter.time_constant),
+           kPositive, "PT1 time constant on the steering-angle targets");
+  c.Number("hold_speed_mps", "m/s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, layout.hold_speed), kUnbounded,
+           "the inverse kinematics hold a wheel's angle below this wheel speed")
+      .Range(">= 0");
+  c.Number("t_current_angle_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, current_angle_filter.time_constant),
+           kPositive, "PT1 time constant on the steering angles for the monitors");
+  c.Number("t_current_rotation_s", "s",
+           OMNISTEER_SCHEMA_FIELD(MotionControllerParams, current_rotation_filter.time_constant),
+           kPositive, "PT1 time constant on the wheel speeds for the monitors");
+  c.Section(SteeringSchema());
+  c.Section(WheelSchema());
+  c.Section(MonitorsSchema());
+  c.Section(DriveSchema());
+  c.Section(FlipsSchema());
+  return c;
+}
+
+// one measured channel {noise_<unit>, quantum_<unit>}, checked in the file's unit
+Sensors ChannelSchema(const char* name, SensorChannel& (*field)(SensorParams&),
+                      const std::string& unit, const std::string& unit_text, double scale,
+                      const char* doc) {
+  Sensors s(name, doc);
+  s.Custom(
+      "noise_" + unit, "number", unit_text, ">= 0",
+      [field, scale](YamlReader& r, const YAML::Node& map, const std::string& key,
+                     const std::string& path, SensorParams& p) {
+        if (auto v = r.Number(map, key, path, kNonNegative)) field(p).noise = *v * scale;
+      },
+      [field, scale](const SensorParams& p) {
+        return FormatReferenceNumber(field(const_cast<SensorParams&>(p)).noise / scale);
+      },
+      "standard deviation of the white noise added");
+  s.Custom(
+      "quantum_" + unit, "number", unit_text, ">= 0",
+      [field, scale](YamlReader& r, const YAML::Node& map, const std::string& key,
+                     const std::string& path, SensorParams& p) {
+        if (auto v = r.Number(map, key, path, kNonNegative)) field(p).quantum = *v * scale;
+      },
+      [field, scale](const SensorParams& p) {
+        return FormatReferenceNumber(field(const_cast<SensorParams&>(p)).quantum / scale);
+      },
+      "resolution the value is rounded to (0: none)");
+  return s;
+}
+
+Sensors MakeSensorsSchema() {
+  Sensors s("sensors", "what the controller measures (sensors.h); all exact by default");
+  s.Section(ChannelSchema("position", OMNISTEER_SCHEMA_FIELD(SensorParams, position), "m", "m", 1.0,
+                          "the CoG position"));
+  s.Section(ChannelSchema("yaw", OMNISTEER_SCHEMA_FIELD(SensorParams, yaw), "deg", "deg", kDeg,
+                          "the body's yaw angle"));
+  s.Section(ChannelSchema("velocity", OMNISTEER_SCHEMA_FIELD(SensorParams, velocity), "mps", "m/s",
+                          1.0, "the CoG velocity"));
+  s.Section(ChannelSchema("steer_angle", OMNISTEER_SCHEMA_FIELD(SensorParams, steer_angle), "deg",
+                          "deg", kDeg, "each wheel's steering angle"));
+  s.Section(ChannelSchema("wheel_speed", OMNISTEER_SCHEMA_FIELD(SensorParams, wheel_speed), "rad_s",
+                          "rad/s", 1.0, "each wheel's spin speed"));
+  s.Integer("delay_periods", OMNISTEER_SCHEMA_FIELD(SensorParams, delay_periods), -1000, 1000,
+            "the controller sees the measurement taken this many periods earlier")
+      .Range("[0, " + std::to_string(kMaxSensorDelay) + "]");
+  s.Integer("seed", OMNISTEER_SCHEMA_FIELD(SensorParams, seed), 0, 1LL << 53,
+            "seed of the sensor noise");
+  return s;
+}
+
+// the blocks' Validate messages name a key of controller: as the file spells it
+std::vector<std::string> InFileSpelling(const YAML::Node& root, std::vector<std::string> messages) {
+  const std::string prefix = "controller.";
+  for (std::string& m : messages) {
+    const std::size_t colon = m.find(':');
+    if (m.rfind(prefix, 0) != 0 || colon == std::string::npos) continue;
+    const std::string path = m.substr(prefix.size(), colon - prefix.size());
+    const YAML::Node controller =
+        YamlReader::Has(root, "controller") ? root["controller"] : YAML::Node();
+    m = prefix + ControllerSchema().AsSpelledIn(controller, path) + m.substr(colon);
   }
-  if (auto v = r.Integer(node, "seed", "sensors", 0, (1LL << 53))) {
-    s->seed = static_cast<std::uint64_t>(*v);
-  }
+  return messages;
 }
 
 }  // namespace
@@ -413,6 +569,16 @@ std::vector<FaultSpec> ReadFaults(YamlReader& r, const YAML::Node& node, double 
   return faults;
 }
 
+const SectionSchema<motion_control::MotionControllerParams>& ControllerSchema() {
+  static const Controller schema = MakeControllerSchema();
+  return schema;
+}
+
+const SectionSchema<SensorParams>& SensorsSchema() {
+  static const Sensors schema = MakeSensorsSchema();
+  return schema;
+}
+
 ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& r, const YAML::Node& root,
                                               const plant::VehicleParams& vehicle) {
   ClosedLoopScenarioSpec spec;
@@ -431,9 +597,11 @@ ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& r, const YAML::Node& r
     spec.track = std::move(section.iso3888_track);
   }
   if (const YAML::Node c = root["controller"]; c.IsDefined()) {
-    ReadController(r, c, &spec.controller);
+    ControllerSchema().Read(r, c, "controller", &spec.controller);
   }
-  if (const YAML::Node s = root["sensors"]; s.IsDefined()) ReadSensors(r, s, &spec.sensors);
+  if (const YAML::Node s = root["sensors"]; s.IsDefined()) {
+    SensorsSchema().Read(r, s, "sensors", &spec.sensors);
+  }
   if (auto v =
           r.Number(root, "goal_tolerance", "", {.min_exclusive = 0.0, .max_inclusive = 100.0})) {
     spec.goal_tolerance = *v;
@@ -441,7 +609,7 @@ ClosedLoopScenarioSpec ReadClosedLoopSections(YamlReader& r, const YAML::Node& r
   // every parameter through the blocks' Validate functions (layout: checked with the vehicle)
   motion_control::MotionControllerParams check = spec.controller;
   check.layout = ThesisRobotLayout();
-  AddValidationProblems(r, motion_control::Validate(check));
+  AddValidationProblems(r, InFileSpelling(root, motion_control::Validate(check)));
   AddValidationProblems(r, Validate(spec.sensors));
   return spec;
 }

@@ -35,8 +35,10 @@
 ///     - {type: pose_dropout, at_s: 3.0, duration_s: 0.5}
 ///     - {type: mu_drop, at_s: 2.0, value: 0.2}          # wheel optional: all wheels
 /// @endcode
-/// Controller values are read as given and checked by the blocks' own Validate functions, so a
-/// non-positive time constant, a right-half-plane observer pole or a look-ahead of zero points is
+/// Each key of `controller:` and `sensors:` is declared once, in ControllerSchema() and
+/// SensorsSchema() (their reference: docs/scenario_keys.md); a value outside its range is a problem
+/// at its line. The blocks' own Validate functions then check the rest (a right-half-plane
+/// observer pole, a flip threshold beyond the steering stop, a period off the plant step), each
 /// reported with its key and what was expected, together with every other problem of the file.
 
 #include <optional>
@@ -45,6 +47,7 @@
 #include "omnisteer/plant/vehicle_model.h"
 #include "omnisteer/sim/closed_loop.h"
 #include "omnisteer/sim/faults.h"
+#include "omnisteer/scenario/schema.h"
 #include "omnisteer/scenario/yaml_reader.h"
 #include "omnisteer/sim/sensors.h"
 #include "omnisteer/trajectory/generators.h"
@@ -78,6 +81,12 @@ struct ClosedLoopScenarioSpec {
 /// diagnostics at its key and line.
 [[nodiscard]] std::vector<FaultSpec> ReadFaults(YamlReader& reader, const YAML::Node& node,
                                                 double duration, int wheel_count);
+
+/// The keys of `controller:` (docs/scenario_keys.md): its reading, unknown-key and range
+/// problems and its reference rows.
+[[nodiscard]] const SectionSchema<motion_control::MotionControllerParams>& ControllerSchema();
+/// The keys of `sensors:`.
+[[nodiscard]] const SectionSchema<SensorParams>& SensorsSchema();
 
 /// Reads `trajectory`, `controller`, `sensors` and `goal_tolerance` of the scenario map `root`;
 /// problems go to the reader's diagnostics.

@@ -7,6 +7,7 @@
 
 #include "omnisteer/core/units.h"
 #include "omnisteer/plant/step_stability.h"
+#include "omnisteer/scenario/schema.h"
 #include "omnisteer/scenario/vehicle_file.h"
 #include "omnisteer/scenario/yaml_reader.h"
 
@@ -350,10 +351,7 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
                  " s), found " + FormatNumber(spec.output_step));
   }
   if (auto s = r.Integer(root, "seed", "", 0, (1LL << 53))) spec.seed = static_cast<std::uint64_t>(*s);
-  if (YamlReader::Has(root, "output") && r.ExpectMap(root["output"], "output")) {
-    r.CheckKeys(root["output"], "output", {"mat"});
-    spec.write_mat = r.Bool(root["output"], "mat", "output").value_or(false);
-  }
+  if (YamlReader::Has(root, "output")) OutputSchema().Read(r, root["output"], "output", &spec);
 
   spec.vehicle = ReadVehicleSection(r, root["vehicle"], "vehicle", base_dir);
   if (r.diagnostics().empty() && spec.vehicle.derived.ready) CheckPlantStep(r, root, spec);
@@ -364,18 +362,7 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
 
   if (const YAML::Node init = root["initial"]; init.IsDefined()) {
     spec.has_initial = true;
-    if (r.ExpectMap(init, "initial")) {
-      r.CheckKeys(init, "initial", {"x", "y", "yaw_deg", "speed_kmh"});
-      constexpr NumberRule kCoord{.min_inclusive = -1e6, .max_inclusive = 1e6};
-      spec.initial.x = r.Number(init, "x", "initial", kCoord).value_or(0.0);
-      spec.initial.y = r.Number(init, "y", "initial", kCoord).value_or(0.0);
-      spec.initial.yaw = DegToRad(
-          r.Number(init, "yaw_deg", "initial", {.min_inclusive = -720.0, .max_inclusive = 720.0})
-              .value_or(0.0));
-      spec.initial.speed = KmhToMps(
-          r.Number(init, "speed_kmh", "initial", {.min_inclusive = -200.0, .max_inclusive = 200.0})
-              .value_or(0.0));
-    }
+    InitialSchema().Read(r, init, "initial", &spec.initial);
   }
 
   if (const YAML::Node in = root["inputs"]; in.IsDefined()) {
@@ -435,6 +422,32 @@ ScenarioSpec Read(YamlReader& r, const fs::path& base_dir) {
 }
 
 }  // namespace
+
+const SectionSchema<InitialSpec>& InitialSchema() {
+  static const SectionSchema<InitialSpec> schema = [] {
+    SectionSchema<InitialSpec> s("initial", "the start of the run");
+    constexpr NumberRule kCoord{.min_inclusive = -1e6, .max_inclusive = 1e6};
+    s.Number("x", "m", OMNISTEER_SCHEMA_FIELD(InitialSpec, x), kCoord, "CoG x in W");
+    s.Number("y", "m", OMNISTEER_SCHEMA_FIELD(InitialSpec, y), kCoord, "CoG y in W");
+    s.Number("yaw_deg", "deg", OMNISTEER_SCHEMA_FIELD(InitialSpec, yaw),
+             {.min_inclusive = -720.0, .max_inclusive = 720.0}, "body yaw", &DegToRad, &RadToDeg);
+    s.Number("speed_kmh", "km/h", OMNISTEER_SCHEMA_FIELD(InitialSpec, speed),
+             {.min_inclusive = -200.0, .max_inclusive = 200.0},
+             "speed along body x, the wheels free rolling", &KmhToMps, &MpsToKmh);
+    return s;
+  }();
+  return schema;
+}
+
+const SectionSchema<ScenarioSpec>& OutputSchema() {
+  static const SectionSchema<ScenarioSpec> schema = [] {
+    SectionSchema<ScenarioSpec> s("output", "what a run writes besides its CSV and JSON files");
+    s.Bool("mat", OMNISTEER_SCHEMA_FIELD(ScenarioSpec, write_mat),
+           "also timeseries.mat (MATLAB level 5, io/mat_file.h)");
+    return s;
+  }();
+  return schema;
+}
 
 ScenarioSpec ReadScenarioFile(const std::string& path) {
   YamlReader r = YamlReader::FromFile(path);

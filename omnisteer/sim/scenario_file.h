@@ -49,6 +49,7 @@
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/plant/road/road.h"
 #include "omnisteer/plant/vehicle_model.h"
+#include "omnisteer/scenario/schema.h"
 #include "omnisteer/sim/closed_loop_file.h"
 #include "omnisteer/sim/open_loop.h"
 
@@ -90,6 +91,11 @@ struct ScenarioSpec {
 /// Reads a scenario file; throws InputError listing every problem of it (and of the tyre file
 /// it names).
 [[nodiscard]] ScenarioSpec ReadScenarioFile(const std::string& path);
+
+/// The keys of `initial:` (docs/scenario_keys.md).
+[[nodiscard]] const SectionSchema<InitialSpec>& InitialSchema();
+/// The keys of `output:`.
+[[nodiscard]] const SectionSchema<ScenarioSpec>& OutputSchema();
 
 /// Reads scenario YAML text; `name` stands for the file in messages, `base_dir` resolves a
 /// relative tyre_file.

@@ -7,6 +7,7 @@
 
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/files/read_file.h"
+#include "omnisteer/sim/scenario_keys.h"
 #include "omnisteer/sweep/key_path.h"
 
 namespace omnisteer::sweep {
@@ -50,7 +51,8 @@ sim::ScenarioSpec ReadScenarioWithOverrides(const std::string& path,
   std::string with;
   for (const Override& o : overrides) {
     std::string error;
-    const std::vector<PathStep> steps = *ParseKeyPath(o.key, &error);
+    const std::vector<PathStep> steps =
+        *ParseKeyPath(sim::ScenarioKeyAsSpelledIn(root, o.key), &error);
     const std::string problem = SetByPath(root, steps, YAML::Load(o.value));
     if (!problem.empty()) {
       throw InputError({Problem{"", 0, 0, "--set", "'" + o.text + "': " + problem}});

@@ -11,6 +11,7 @@
 #include "omnisteer/io/closed_loop_output.h"
 #include "omnisteer/io/json_summary.h"
 #include "omnisteer/sim/closed_loop_run.h"
+#include "omnisteer/sim/scenario_keys.h"
 #include "omnisteer/sim/scenario_run.h"
 #include "omnisteer/sweep/variants.h"
 
@@ -124,7 +125,9 @@ std::string CellOf(const nlohmann::json& v) {
 VariantBuilder::VariantBuilder(const SweepSpec& spec) : spec_(spec), base_(ParseBase(spec)) {
   for (const Variation& v : spec.variations) {
     std::string error;
-    auto path = ParseKeyPath(v.key, &error);
+    // a key a schema declares is set under the spelling the base file uses (its older name or
+    // its name), so that a sweep of either spelling varies the one value
+    auto path = ParseKeyPath(sim::ScenarioKeyAsSpelledIn(base_, v.key), &error);
     if (!path) throw InputError({Problem{v.where, 0, 0, v.key, error}});
     paths_.push_back(*path);
     std::vector<YAML::Node> parsed;

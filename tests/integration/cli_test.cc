@@ -1007,4 +1007,25 @@ TEST(RunCliTest, SetChangesAKeyAndIsRecorded) {
       << r.output;
 }
 
+// docs/scenario_keys.md is what `omnisteer keys --markdown` writes, so the reference of the keys
+// cannot drift from the schemas the readers use. After a change of a schema:
+//   omnisteer keys --markdown > docs/scenario_keys.md
+TEST(CliTest, TheScenarioKeyReferenceIsWhatTheProgramWrites) {
+  const Result r = RunCli("keys --markdown");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in("docs/scenario_keys.md", std::ios::binary);
+  ASSERT_TRUE(in) << "docs/scenario_keys.md is missing";
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(file == r.output)
+      << "docs/scenario_keys.md is not what `omnisteer keys --markdown` writes; rewrite it with "
+         "`omnisteer keys --markdown > docs/scenario_keys.md`";
+  // the plain list names every key with its unit and default
+  const Result list = RunCli("keys");
+  ASSERT_EQ(list.exit_code, 0) << list.output;
+  EXPECT_NE(list.output.find("controller.t_pt1_v_s  number  [s]  > 0  default 0.1  (older name "
+                             "t_pt1_v)"),
+            std::string::npos)
+      << list.output;
+}
+
 }  // namespace

@@ -212,8 +212,8 @@ TEST(SweepCliTest, TheSweepFilesAndTheBaseScenariosProblemsComeAtOnce) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find((dir / "base.yaml").string() +
-                          ":3:3: vehicle.mas: in the base scenario: unknown key; expected one of: "
-                          "mass, "),
+                          ":3:3: vehicle.mas: in the base scenario: unknown key; did you mean "
+                          "'mass'? expected one of: mass, "),
             std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir / "out" / "results.csv"));

@@ -256,5 +256,38 @@ TEST(ScenarioFileTest, AFaultListIsReadWithItsDefaults) {
   EXPECT_TRUE(Has(open, "faults", "applies to a closed-loop scenario only", 3)) << Dump(open);
 }
 
+// The controller's keys come from its schema: a key renamed to carry its unit is read under its
+// older name too, to exactly the same value; a misspelt key is named with the nearest one; a
+// value out of range is a problem at its line.
+TEST(ScenarioFileTest, ControllerKeysByTheirNewAndOlderNames) {
+  const std::string head = "duration: 5\ntrajectory: {generator: straight}\ncontroller:\n";
+  const ScenarioSpec renamed = ReadScenarioYaml(
+      head + "  t_pt1_v_s: 0.2\n  stop_distance_m: 0.7\n  t_csim_s: 0.01\n", "new.yaml", ".");
+  const ScenarioSpec older = ReadScenarioYaml(
+      head + "  t_pt1_v: 0.2\n  stop_distance: 0.7\n  t_csim: 0.01\n", "old.yaml", ".");
+  const TwistControllerParams& a = renamed.closed_loop->controller.twist;
+  const TwistControllerParams& b = older.closed_loop->controller.twist;
+  EXPECT_EQ(a.speed.t_pt1_v, 0.2);
+  EXPECT_EQ(a.speed.stop_distance, 0.7);
+  EXPECT_EQ(a.body_angle.t_csim, 0.01);
+  EXPECT_EQ(a.speed.t_pt1_v, b.speed.t_pt1_v);
+  EXPECT_EQ(a.speed.stop_distance, b.speed.stop_distance);
+  EXPECT_EQ(a.body_angle.t_csim, b.body_angle.t_csim);
+
+  const std::vector<Problem> p = Problems(head +
+                                          "  perod_s: 0.01\n"               // 4
+                                          "  t_pt1_v: 0\n"                  // 5
+                                          "  steering: {p: -1}\n"           // 6
+                                          "  t_pt2_v_s: 0.1\n"              // 7
+                                          "  t_pt2_v: 0.2\n"                // 8
+                                          "sensors: {yaw: {noise_dge: 1}}\n");  // 9
+  EXPECT_TRUE(Has(p, "controller.perod_s", "unknown key; did you mean 'period_s'?", 4)) << Dump(p);
+  EXPECT_TRUE(Has(p, "controller.t_pt1_v", "must be > 0, found 0", 5)) << Dump(p);
+  EXPECT_TRUE(Has(p, "controller.steering.p", "must be > 0, found -1", 6)) << Dump(p);
+  EXPECT_TRUE(Has(p, "controller.t_pt2_v", "both spell the key t_pt2_v_s", 8)) << Dump(p);
+  EXPECT_TRUE(Has(p, "sensors.yaw.noise_dge", "did you mean 'noise_deg'?", 9)) << Dump(p);
+  EXPECT_EQ(p.size(), 5U) << Dump(p);
+}
+
 }  // namespace
 }  // namespace omnisteer::sim

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "omnisteer/core/diagnostics.h"
 #include "omnisteer/sweep/test/test_support.h"
 
@@ -35,6 +38,21 @@ TEST(OverridesTest, EachSetChangesItsKeyInOrder) {
   EXPECT_DOUBLE_EQ(
       ReadScenarioWithOverrides(base, ParseOverrides({"vehicle.cog_height=0.3"})).vehicle.cog_height,
       0.3);
+}
+
+// A key the controller's schema renamed is set by either spelling: the one the file holds
+TEST(OverridesTest, AKeyIsSetUnderTheSpellingOfTheFile) {
+  const std::filesystem::path dir = TempDirWithBase("overrides_alias");
+  const std::string base = (dir / "closed.yaml").string();
+  std::ofstream(base) << "duration: 2\ntrajectory: {generator: straight}\n"
+                         "controller: {t_pt1_v: 0.2}\n";
+  const sim::ScenarioSpec s =
+      ReadScenarioWithOverrides(base, ParseOverrides({"controller.t_pt1_v_s=0.3"}));
+  EXPECT_DOUBLE_EQ(s.closed_loop->controller.twist.speed.t_pt1_v, 0.3);
+  const sim::ScenarioSpec t = ReadScenarioWithOverrides(
+      base, ParseOverrides({"controller.t_pt1_v=0.4", "controller.max_phi_error=0.3"}));
+  EXPECT_DOUBLE_EQ(t.closed_loop->controller.twist.speed.t_pt1_v, 0.4);
+  EXPECT_DOUBLE_EQ(t.closed_loop->controller.twist.body_angle.max_phi_error, 0.3);
 }
 
 TEST(OverridesTest, BadSetsAreNamedWithTheirText) {

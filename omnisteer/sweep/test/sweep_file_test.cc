@@ -114,7 +114,9 @@ variations:
   EXPECT_TRUE(HasProblem(p, "variations[0].colour", "unknown key", 6)) << Dump(p);
   const std::string base = (dir / "base.yaml").string();
   EXPECT_TRUE(
-      HasProblem(p, "vehicle.mas", "in the base scenario: unknown key; expected one of: mass", 3))
+      HasProblem(p, "vehicle.mas",
+                 "in the base scenario: unknown key; did you mean 'mass'? expected one of: mass",
+                 3))
       << Dump(p);
   EXPECT_TRUE(HasProblem(p, "plant_step", "in the base scenario: must be <= 0.01, found 0.5", 2))
       << Dump(p);
