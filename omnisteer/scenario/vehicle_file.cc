@@ -6,9 +6,12 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "omnisteer/core/units.h"
 #include "omnisteer/scenario/data_dir.h"
+#include "omnisteer/scenario/road_keys.h"
+#include "omnisteer/scenario/schema.h"
 
 namespace omnisteer {
 
@@ -77,14 +80,18 @@ YAML::Node DeepestNode(const YAML::Node& root, std::string_view path) {
   return node;
 }
 
-// the file spells some keys of the spec differently: road.roughness.* are flat under road
-std::string FileKeyPath(const std::string& key) {
+// the file spells some keys of the spec differently: road.roughness.* are flat under road, and
+// a key of the road's schema is named as the file spells it
+std::string FileKeyPath(const YAML::Node& root, const std::string& key) {
   const std::string roughness = "road.roughness.";
+  const std::string road = "road.";
+  const YAML::Node section = YamlReader::Has(root, "road") ? root["road"] : YAML::Node();
   if (key.rfind(roughness, 0) == 0) {
     std::string rest = key.substr(roughness.size());
     if (rest == "road_class") rest = "class";
-    return "road." + rest;
+    return road + RoadSchema().AsSpelledIn(section, rest);
   }
+  if (key.rfind(road, 0) == 0) return road + RoadSchema().AsSpelledIn(section, key.substr(road.size()));
   return key;
 }
 
@@ -163,29 +170,22 @@ void ReadInertia(YamlReader& r, const YAML::Node& node, const std::string& path,
   if (auto v = r.Number(node, "iyz", path, kInertiaEntry)) inertia(1, 2) = inertia(2, 1) = *v;
 }
 
-void ReadFriction(YamlReader& r, const YAML::Node& node, const std::string& path,
-                  plant::FrictionSpec& f) {
-  if (!r.ExpectMap(node, path)) return;
-  r.CheckKeys(node, path, {"mu", "mu_left", "mu_right", "split_y", "split_x_start", "patches"});
-  Set(r.Number(node, "mu", path, kFriction), &f.mu);
-  if (YamlReader::Has(node, "mu_left") || YamlReader::Has(node, "mu_right")) {
-    f.split = true;
-    f.mu_left = f.mu;
-    f.mu_right = f.mu;
-  }
-  Set(r.Number(node, "mu_left", path, kFriction), &f.mu_left);
-  Set(r.Number(node, "mu_right", path, kFriction), &f.mu_right);
-  Set(r.Number(node, "split_y", path, kCoordinate), &f.split_y);
-  Set(r.Number(node, "split_x_start", path, kCoordinate), &f.split_x_start);
-  if ((YamlReader::Has(node, "split_y") || YamlReader::Has(node, "split_x_start")) && !f.split) {
-    r.Report(node, path, "split_y and split_x_start need mu_left or mu_right (the μ-split)");
-  }
-  const YAML::Node patches = node["patches"];
-  if (!patches.IsDefined() || !r.ExpectSequence(patches, YamlReader::Join(path, "patches"))) {
-    return;
-  }
+// mu_left or mu_right makes the road a μ-split: both start from mu
+void StartSplit(plant::FrictionSpec& f) {
+  if (f.split) return;
+  f.split = true;
+  f.mu_left = f.mu;
+  f.mu_right = f.mu;
+}
+
+// `patches`: a list of rectangles {x_min, x_max, y_min, y_max, mu}, every key required
+void ReadPatches(YamlReader& r, const YAML::Node& map, const std::string& key,
+                 const std::string& path, RoadSpec& spec) {
+  const std::string list_path = YamlReader::Join(path, key);
+  const YAML::Node patches = map[key];
+  if (!r.ExpectSequence(patches, list_path)) return;
   for (std::size_t i = 0; i < patches.size(); ++i) {
-    const std::string p = YamlReader::Index(YamlReader::Join(path, "patches"), i);
+    const std::string p = YamlReader::Index(list_path, i);
     const YAML::Node item = patches[i];
     if (!r.ExpectMap(item, p)) continue;
     r.CheckKeys(item, p, {"x_min", "x_max", "y_min", "y_max", "mu"});
@@ -195,8 +195,93 @@ void ReadFriction(YamlReader& r, const YAML::Node& node, const std::string& path
     patch.y_min = r.RequiredNumber(item, "y_min", p, kCoordinate).value_or(0.0);
     patch.y_max = r.RequiredNumber(item, "y_max", p, kCoordinate).value_or(0.0);
     patch.mu = r.RequiredNumber(item, "mu", p, kFriction).value_or(1.0);
-    f.patches.push_back(patch);
+    spec.friction.patches.push_back(patch);
   }
+}
+
+SectionSchema<RoadSpec> FrictionSchema() {
+  SectionSchema<RoadSpec> f("friction", "the ground's friction coefficient: a μ-split, patches");
+  f.Number("mu", "-", OMNISTEER_SCHEMA_FIELD(RoadSpec, friction.mu), kFriction,
+           "friction where nothing else applies");
+  for (const bool left : {true, false}) {
+    f.Custom(
+        left ? "mu_left" : "mu_right", "number", "-", DescribeRule(kFriction),
+        [left](YamlReader& r, const YAML::Node& map, const std::string& key,
+               const std::string& path, RoadSpec& spec) {
+          StartSplit(spec.friction);
+          if (auto v = r.Number(map, key, path, kFriction)) {
+            (left ? spec.friction.mu_left : spec.friction.mu_right) = *v;
+          }
+        },
+        [](const RoadSpec&) { return std::string("mu"); },
+        left ? "μ-split: friction for y > split_y" : "μ-split: friction for y ≤ split_y");
+  }
+  f.Number("split_y", "m", OMNISTEER_SCHEMA_FIELD(RoadSpec, friction.split_y), kCoordinate,
+           "μ-split: the line y = split_y in W (needs mu_left or mu_right)");
+  f.Number("split_x_start", "m", OMNISTEER_SCHEMA_FIELD(RoadSpec, friction.split_x_start),
+           kCoordinate, "μ-split: applies for x ≥ this (needs mu_left or mu_right)");
+  f.Custom("patches", "list of maps", "m, -", "", &ReadPatches,
+           [](const RoadSpec&) { return std::string("[]"); },
+           "rectangles {x_min, x_max, y_min, y_max, mu} in W with their own friction (the last "
+           "one holding a point wins)");
+  return f;
+}
+
+// the keys of an ISO 8608 profile (type: iso8608)
+const char* const kRoughKeys[] = {"class",
+                                  "seed",
+                                  "length_m",
+                                  "x_start",
+                                  "sample_spacing_m",
+                                  "min_wavenumber_per_m",
+                                  "max_wavenumber_per_m",
+                                  "track_correlation"};
+
+SectionSchema<RoadSpec> MakeRoadSchema() {
+  SectionSchema<RoadSpec> s("road", "the road: flat or an ISO 8608 profile, and its friction");
+  s.Choice("type", OMNISTEER_SCHEMA_FIELD(RoadSpec, rough), {{"flat", false}, {"iso8608", true}},
+           "a flat road, or a random ISO 8608 profile (the keys below up to friction)");
+  s.Custom(
+      "class", "one of A … H", "", "",
+      [](YamlReader& r, const YAML::Node& map, const std::string& key, const std::string& path,
+         RoadSpec& spec) {
+        if (const auto c = r.String(map, key, path)) {
+          if (const auto parsed = ParseRoadClass(*c)) {
+            spec.roughness.road_class = *parsed;
+          } else {
+            r.Report(map[key], YamlReader::Join(path, key),
+                     "found '" + *c + "', expected an ISO 8608 class: A, B, C, D, E, F, G or H");
+          }
+        }
+      },
+      [](const RoadSpec& spec) {
+        return std::string(1, static_cast<char>('A' + static_cast<int>(spec.roughness.road_class)));
+      },
+      "iso8608: the road class (its roughness)");
+  s.Integer("seed", OMNISTEER_SCHEMA_FIELD(RoadSpec, roughness.seed), 0, 1LL << 53,
+            "iso8608: seed of the profile (default: the scenario's seed)");
+  s.Number("length_m", "m", OMNISTEER_SCHEMA_FIELD(RoadSpec, roughness.length),
+           {.min_exclusive = 0.0, .max_inclusive = 1e6}, "iso8608: profile length along x")
+      .Alias("length");
+  s.Number("x_start", "m", OMNISTEER_SCHEMA_FIELD(RoadSpec, roughness.x_start), kCoordinate,
+           "iso8608: where the profile starts (flat outside it)");
+  s.Number("sample_spacing_m", "m", OMNISTEER_SCHEMA_FIELD(RoadSpec, roughness.sample_spacing),
+           {.min_exclusive = 0.0, .max_inclusive = 10.0},
+           "iso8608: profile grid (heights interpolated linearly)")
+      .Alias("sample_spacing");
+  s.Number("min_wavenumber_per_m", "cycles/m",
+           OMNISTEER_SCHEMA_FIELD(RoadSpec, roughness.min_wavenumber),
+           {.min_exclusive = 0.0, .max_inclusive = 1e3}, "iso8608: lower band limit")
+      .Alias("min_wavenumber");
+  s.Number("max_wavenumber_per_m", "cycles/m",
+           OMNISTEER_SCHEMA_FIELD(RoadSpec, roughness.max_wavenumber),
+           {.min_exclusive = 0.0, .max_inclusive = 1e3}, "iso8608: upper band limit")
+      .Alias("max_wavenumber");
+  s.Number("track_correlation", "-", OMNISTEER_SCHEMA_FIELD(RoadSpec, roughness.track_correlation),
+           {.min_inclusive = 0.0, .max_inclusive = 1.0},
+           "iso8608: 0 independent left and right tracks, 1 identical");
+  s.Section(FrictionSchema());
+  return s;
 }
 
 }  // namespace
@@ -236,7 +321,7 @@ double StaticLoadedRadius(const VehicleParams& params) {
 void AddValidationProblems(YamlReader& r, const std::vector<std::string>& messages) {
   for (const std::string& m : messages) {
     const Problem p = ProblemFromText(m);
-    const std::string file_key = FileKeyPath(p.key_path);
+    const std::string file_key = FileKeyPath(r.root(), p.key_path);
     const YAML::Node node = p.key_path.empty() ? r.root() : DeepestNode(r.root(), file_key);
     r.Report(node, file_key, p.message);
   }
@@ -340,49 +425,37 @@ VehicleParams ReadVehicleSection(YamlReader& r, const YAML::Node& node, const st
   return params;
 }
 
+const SectionSchema<RoadSpec>& RoadSchema() {
+  static const SectionSchema<RoadSpec> schema = MakeRoadSchema();
+  return schema;
+}
+
 RoadSpec ReadRoadSection(YamlReader& r, const YAML::Node& node, const std::string& path) {
   RoadSpec spec;
   if (!node.IsDefined() || node.IsNull()) return spec;
-  if (!r.ExpectMap(node, path)) return spec;
-  r.CheckKeys(node, path,
-              {"type", "class", "seed", "length", "x_start", "sample_spacing", "min_wavenumber",
-               "max_wavenumber", "track_correlation", "friction"});
-  const std::string type = r.String(node, "type", path, {"flat", "iso8608"}).value_or("flat");
-  spec.rough = type == "iso8608";
-  plant::RoughnessSpec& g = spec.roughness;
-  const char* rough_keys[] = {"class",          "seed",           "length",
-                              "x_start",        "sample_spacing", "min_wavenumber",
-                              "max_wavenumber", "track_correlation"};
+  RoadSchema().Read(r, node, path, &spec);
+  if (!node.IsMap()) return spec;
+  // the profile's keys on a flat road, under either spelling
   if (!spec.rough) {
-    for (const char* k : rough_keys) {
-      if (YamlReader::Has(node, k)) {
-        r.Report(node[k], YamlReader::Join(path, k), "applies to type: iso8608 only");
+    const std::vector<std::pair<std::string, std::string>> aliases = RoadSchema().Aliases();
+    for (const char* k : kRoughKeys) {
+      std::vector<std::string> spellings{k};
+      for (const std::pair<std::string, std::string>& a : aliases) {
+        if (a.first == k) spellings.push_back(a.second);
+      }
+      for (const std::string& key : spellings) {
+        if (YamlReader::Has(node, key)) {
+          r.Report(node[key], YamlReader::Join(path, key), "applies to type: iso8608 only");
+        }
       }
     }
   }
-  if (const auto c = r.String(node, "class", path)) {
-    if (const auto parsed = ParseRoadClass(*c)) {
-      g.road_class = *parsed;
-    } else {
-      r.Report(node["class"], YamlReader::Join(path, "class"),
-               "found '" + *c + "', expected an ISO 8608 class: A, B, C, D, E, F, G or H");
-    }
-  }
-  if (auto s = r.Integer(node, "seed", path, 0, (1LL << 53))) {
-    g.seed = static_cast<std::uint64_t>(*s);
-  }
-  Set(r.Number(node, "length", path, {.min_exclusive = 0.0, .max_inclusive = 1e6}), &g.length);
-  Set(r.Number(node, "x_start", path, kCoordinate), &g.x_start);
-  Set(r.Number(node, "sample_spacing", path, {.min_exclusive = 0.0, .max_inclusive = 10.0}),
-      &g.sample_spacing);
-  Set(r.Number(node, "min_wavenumber", path, {.min_exclusive = 0.0, .max_inclusive = 1e3}),
-      &g.min_wavenumber);
-  Set(r.Number(node, "max_wavenumber", path, {.min_exclusive = 0.0, .max_inclusive = 1e3}),
-      &g.max_wavenumber);
-  Set(r.Number(node, "track_correlation", path, {.min_inclusive = 0.0, .max_inclusive = 1.0}),
-      &g.track_correlation);
-  if (const YAML::Node friction = node["friction"]; friction.IsDefined()) {
-    ReadFriction(r, friction, YamlReader::Join(path, "friction"), spec.friction);
+  const YAML::Node friction = YamlReader::Has(node, "friction") ? node["friction"] : YAML::Node();
+  if (friction.IsMap() &&
+      (YamlReader::Has(friction, "split_y") || YamlReader::Has(friction, "split_x_start")) &&
+      !spec.friction.split) {
+    r.Report(friction, YamlReader::Join(path, "friction"),
+             "split_y and split_x_start need mu_left or mu_right (the μ-split)");
   }
   AddValidationProblems(r, plant::ValidateRoadSpec(spec));
   return spec;

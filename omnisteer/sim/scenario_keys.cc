@@ -1,5 +1,6 @@
 #include "omnisteer/sim/scenario_keys.h"
 
+#include "omnisteer/scenario/road_keys.h"
 #include "omnisteer/sim/closed_loop_file.h"
 #include "omnisteer/sim/scenario_file.h"
 
@@ -34,55 +35,70 @@ given in the table. Keys that were spelled without their unit are still read und
 name, with exactly the same value ("older name" in the doc column); giving both spellings is an
 error. Positions in a frame keep the frame's axis names (`x`, `y` [m]), as everywhere in the
 files. The rule holds for the sections listed here; the sections not yet declared by a schema
-(`vehicle`, `road`, `inputs`, `trajectory`, `command`, `faults`, the top level) are described in
+(`vehicle`, `inputs`, `trajectory`, `command`, `faults`, the top level) are described in
 scenario_files.md and keep their names.
 
 )";
+
+// one section of the reference: its key, a line about it and its rows
+struct ReferenceSection {
+  const char* name;
+  const char* intro;
+  std::vector<KeyReference> rows;
+};
+
+std::vector<ReferenceSection> ReferenceSections() {
+  std::vector<ReferenceSection> sections{
+      {"road",
+       "The road under the vehicle (plant/road/road.h); the profile's keys apply to `type: "
+       "iso8608` only.",
+       {}},
+      {"initial",
+       "The start of the run; without it a closed loop starts on the first point of its "
+       "trajectory, an open loop at rest at the origin.",
+       {}},
+      {"output", "What a run writes besides its CSV and JSON files.", {}},
+      {"controller", "The motion controller (docs/closed_loop.md).", {}},
+      {"sensors", "What the controller measures (sim/sensors.h).", {}}};
+  RoadSchema().Reference("road", plant::RoadSpec{}, &sections[0].rows);
+  InitialSchema().Reference("initial", InitialSpec{}, &sections[1].rows);
+  OutputSchema().Reference("output", ScenarioSpec{}, &sections[2].rows);
+  ControllerSchema().Reference("controller", DefaultController(), &sections[3].rows);
+  SensorsSchema().Reference("sensors", SensorParams{}, &sections[4].rows);
+  return sections;
+}
 
 }  // namespace
 
 std::vector<KeyReference> ScenarioKeyReference() {
   std::vector<KeyReference> rows;
-  InitialSchema().Reference("initial", InitialSpec{}, &rows);
-  OutputSchema().Reference("output", ScenarioSpec{}, &rows);
-  ControllerSchema().Reference("controller", DefaultController(), &rows);
-  SensorsSchema().Reference("sensors", SensorParams{}, &rows);
+  for (ReferenceSection& section : ReferenceSections()) {
+    rows.insert(rows.end(), section.rows.begin(), section.rows.end());
+  }
   return rows;
 }
 
 std::string ScenarioKeyAsSpelledIn(const YAML::Node& root, const std::string& path) {
-  for (const auto* name : {"controller", "sensors"}) {
-    const std::string prefix = std::string(name) + ".";
-    if (path.rfind(prefix, 0) != 0) continue;
-    const YAML::Node section = root.IsMap() ? root[name] : YAML::Node();
-    const std::string rest = path.substr(prefix.size());
-    return prefix + (name == std::string("controller")
-                         ? ControllerSchema().AsSpelledIn(section, rest)
-                         : SensorsSchema().AsSpelledIn(section, rest));
-  }
+  const std::size_t dot = path.find('.');
+  if (dot == std::string::npos) return path;
+  const std::string name = path.substr(0, dot);
+  const std::string rest = path.substr(dot + 1);
+  const YAML::Node section = YamlReader::Has(root, name) ? root[name] : YAML::Node();
+  if (name == "controller") return name + "." + ControllerSchema().AsSpelledIn(section, rest);
+  if (name == "sensors") return name + "." + SensorsSchema().AsSpelledIn(section, rest);
+  if (name == "road") return name + "." + RoadSchema().AsSpelledIn(section, rest);
+  if (name == "initial") return name + "." + InitialSchema().AsSpelledIn(section, rest);
   return path;
 }
 
 std::string ScenarioKeysMarkdown() {
   std::string out = kPreamble;
-  std::vector<KeyReference> rows;
-  out +=
-      "## `initial`\n\nThe start of the run; without it a closed loop starts on the first "
-      "point of its trajectory, an open loop at rest at the origin.\n\n";
-  InitialSchema().Reference("initial", InitialSpec{}, &rows);
-  out += KeyReferenceMarkdown(rows);
-  rows.clear();
-  out += "\n## `output`\n\nWhat a run writes besides its CSV and JSON files.\n\n";
-  OutputSchema().Reference("output", ScenarioSpec{}, &rows);
-  out += KeyReferenceMarkdown(rows);
-  rows.clear();
-  out += "\n## `controller`\n\n" + std::string("The motion controller (docs/closed_loop.md).\n\n");
-  ControllerSchema().Reference("controller", DefaultController(), &rows);
-  out += KeyReferenceMarkdown(rows);
-  rows.clear();
-  out += "\n## `sensors`\n\n" + std::string("What the controller measures (sim/sensors.h).\n\n");
-  SensorsSchema().Reference("sensors", SensorParams{}, &rows);
-  out += KeyReferenceMarkdown(rows);
+  bool first = true;
+  for (const ReferenceSection& section : ReferenceSections()) {
+    out += std::string(first ? "" : "\n") + "## `" + section.name + "`\n\n" + section.intro +
+           "\n\n" + KeyReferenceMarkdown(section.rows);
+    first = false;
+  }
   return out;
 }
 

@@ -11,7 +11,7 @@ seed: 1
 road:
   type: iso8608
   class: C
-  length: 300
+  length_m: 300
   x_start: -10
 initial: {x: -12, y: 0, yaw_deg: 0, speed_kmh: 50}   # on the flat lead-in before the profile
 inputs:

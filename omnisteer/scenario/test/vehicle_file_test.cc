@@ -279,6 +279,40 @@ TEST(VehicleFileTest, TyrePressureActsOnAnMf61TyreAndIsAnErrorForAPac2002One) {
       << Dump(negative.problems);
 }
 
+// length_m and max_wavenumber_per_m were length and max_wavenumber: both spellings read the same
+TEST(VehicleFileTest, RoadKeysByTheirNewAndOlderNames) {
+  const Read renamed = ReadText(
+      "road: {type: iso8608, length_m: 200, sample_spacing_m: 0.05, min_wavenumber_per_m: 0.02, "
+      "max_wavenumber_per_m: 5}\n");
+  const Read older = ReadText(
+      "road: {type: iso8608, length: 200, sample_spacing: 0.05, min_wavenumber: 0.02, "
+      "max_wavenumber: 5}\n");
+  ASSERT_TRUE(renamed.problems.empty()) << Dump(renamed.problems);
+  ASSERT_TRUE(older.problems.empty()) << Dump(older.problems);
+  EXPECT_EQ(renamed.road.roughness.length, 200.0);
+  EXPECT_EQ(renamed.road.roughness.length, older.road.roughness.length);
+  EXPECT_EQ(renamed.road.roughness.sample_spacing, older.road.roughness.sample_spacing);
+  EXPECT_EQ(renamed.road.roughness.min_wavenumber, older.road.roughness.min_wavenumber);
+  EXPECT_EQ(renamed.road.roughness.max_wavenumber, older.road.roughness.max_wavenumber);
+  // both spellings, a typo, an old name on a flat road, and a value out of range under the old
+  // name, named as written
+  const Read bad = ReadText(
+      "road:\n"
+      "  length_m: 100\n"          // 2
+      "  length: 200\n"            // 3
+      "  sampel_spacing_m: 1\n"    // 4
+      "  min_wavenumber: -1\n");   // 5
+  EXPECT_TRUE(HasProblem(bad.problems, "road.length", "both spell the key length_m", 3))
+      << Dump(bad.problems);
+  EXPECT_TRUE(HasProblem(bad.problems, "road.sampel_spacing_m",
+                         "did you mean 'sample_spacing_m'?", 4))
+      << Dump(bad.problems);
+  EXPECT_TRUE(HasProblem(bad.problems, "road.min_wavenumber", "must be > 0, found -1", 5))
+      << Dump(bad.problems);
+  EXPECT_TRUE(HasProblem(bad.problems, "road.length_m", "applies to type: iso8608 only", 2))
+      << Dump(bad.problems);
+}
+
 TEST(VehicleFileTest, RoughnessKeysOnAFlatRoadAreErrors) {
   const Read r = ReadText("road:\n  class: C\n");
   ASSERT_EQ(r.problems.size(), 1u) << Dump(r.problems);
@@ -295,7 +329,7 @@ TEST(VehicleFileTest, ValidationMessagesLandOnTheLineOfTheirKey) {
   ASSERT_EQ(p.size(), 3u);
   EXPECT_EQ(p[0].key_path, "vehicle.wheels[0].y");
   EXPECT_EQ(p[0].line, 3);
-  EXPECT_EQ(p[1].key_path, "road.length");  // the file's spelling
+  EXPECT_EQ(p[1].key_path, "road.length_m");  // the key's name (the file has no road)
   EXPECT_EQ(p[2].key_path, "");
   EXPECT_EQ(p[2].message, "no key here");
 }
