@@ -85,7 +85,7 @@ TEST(CsvWriterTest, OneWriterForTheClosedLoopToo) {
   const std::vector<std::string> lines = Lines(dir / "timeseries.csv");
   ASSERT_EQ(lines.size(), 52u);
   const std::vector<std::string> header = Cells(lines[0]);
-  EXPECT_EQ(header, TimeSeriesChannels(sim::MakeClosedLoopScenario(spec).vehicle,
+  EXPECT_EQ(header, TimeSeriesChannels(sim::MakeClosedLoopScenario(spec).vehicle.params(),
                                        sim::RunKind::kClosedLoop));
   EXPECT_EQ(header[1], "x_ref[m]");
   EXPECT_EQ(header.size(), 30u + 4u * 11u);
