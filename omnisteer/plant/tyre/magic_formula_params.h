@@ -296,7 +296,7 @@ struct MagicFormulaParams {
 }
 
 /// `params` at the inflation pressure `pressure` [Pa] (INFLPRES): the vertical stiffness
-/// follows PFZ1; the force terms follow through MakeMagicFormulaConstants. A PAC2002 file has
+/// follows PFZ1; the force terms follow through the TyreModel's constants. A PAC2002 file has
 /// no pressure terms: only INFLPRES changes.
 [[nodiscard]] MagicFormulaParams WithInflationPressure(MagicFormulaParams params, double pressure);
 
