@@ -23,7 +23,12 @@ CommandRunner RegisterKeysCommand(CLI::App& app) {
       return kExitOk;
     }
     for (const KeyReference& k : sim::ScenarioKeyReference()) {
-      std::string line = k.path + "  " + k.type;
+      // the type of a choice holds its bars escaped for the Markdown table
+      std::string type = k.type;
+      for (std::size_t at = type.find("\\|"); at != std::string::npos; at = type.find("\\|", at)) {
+        type.erase(at, 1);
+      }
+      std::string line = k.path + "  " + type;
       if (!k.unit.empty()) line += "  [" + k.unit + "]";
       if (!k.range.empty()) line += "  " + k.range;
       if (!k.default_value.empty()) line += "  default " + k.default_value;
