@@ -8,6 +8,8 @@
 #include <limits>
 #include <string>
 
+#include "omnisteer/plant/vehicle_model.h"
+
 namespace omnisteer::sim {
 
 /// How a run ended, for every driver of the run loop (run_loop.h). Which ones a run can end
