@@ -21,9 +21,7 @@ bool ChassisIsFinite(const VehicleState& s) {
          s.orientation_WB.coeffs().allFinite();
 }
 
-using lanes::Select;
 using lanes::SelectOrZero;
-using lanes::Splat;
 
 static_assert(kMaxVehicleWheels % kLaneWidth == 0, "every batch of wheels fills its lanes");
 

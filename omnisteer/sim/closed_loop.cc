@@ -408,8 +408,8 @@ class ClosedLoopDriver {
   }
 
   // the plant-side faults at the step's start time t (see the file comment of closed_loop.h)
-  PlantInput Plant(double t, const plant::VehicleInput& input) noexcept {
-    if (!have_faults_) return PlantInput{&input};
+  const plant::VehicleInput& Plant(double t, const plant::VehicleInput& input) noexcept {
+    if (!have_faults_) return input;
     faulted_input_ = input;
     for (const FaultSpec& f : faults_) {
       if (!FaultActive(f, t)) continue;
@@ -433,7 +433,7 @@ class ClosedLoopDriver {
           break;  // the sensor faults act at the controller samples
       }
     }
-    return PlantInput{&faulted_input_};
+    return faulted_input_;
   }
 
   std::span<const WheelDemand> Demands() const noexcept { return {demands_.data(), n_}; }

@@ -10,9 +10,9 @@
 ///                                                   // plant at t (before the first step:
 ///                                                   // OutputOfState of the initial state)
 ///   k = 0: recorder->Record(t = 0, OutputAtState(…, input, state), driver's part)
-///   plant  = driver.Plant(t, input)                // the vehicle and input the plant steps
+///   plant  = driver.Plant(t, input)                // the input the plant steps (faults applied)
 ///                                                   // (fault injection changes them)
-///   output = plant::Step(vehicle, road, plant.input, dt, &state)
+///   output = plant::Step(vehicle, road, plant, dt, &state)
 ///   non-finite output: record the step, end kNonFinite (the step is not in the metrics)
 ///   metrics.Accumulate(output, driver.Demands(), t_end)   // every step, never decimated
 ///   driver.AfterStep(output, t_end, &termination, &detail) // true: the driver ends the run
@@ -29,7 +29,7 @@
 ///   static constexpr EndTime kEndTime;
 ///   const plant::VehicleInput& Command(long long tick, double t, const plant::VehicleState&,
 ///                                      const plant::VehicleOutput&) noexcept;
-///   PlantInput Plant(double t, const plant::VehicleInput& input) noexcept;
+///   const plant::VehicleInput& Plant(double t, const plant::VehicleInput& input) noexcept;
 ///   std::span<const WheelDemand> Demands() const noexcept;
 ///   bool AfterStep(const plant::VehicleOutput&, double t_end, Termination*, std::string* detail);
 ///   void Describe(double t, RunSample* sample) const;  // the driver's part of a sample
@@ -87,12 +87,6 @@ class Recorder {
 /// (k + 1)·dt, the closed loop's t + dt; the two differ in the last bit for some k, so each
 /// keeps its own (its results stay those it always had).
 enum class EndTime { kTicksTimesStep, kStartPlusStep };
-
-/// The input the plant steps (a driver that injects faults passes a changed copy: a seized
-/// joint held, a lost motor's torque 0, a friction drop).
-struct PlantInput {
-  const plant::VehicleInput* input = nullptr;  ///< torques [N m], held joints, friction
-};
 
 /// The plant side of a run (what the loop needs besides the driver; referenced, not owned).
 struct LoopSetup {
@@ -159,8 +153,8 @@ template <class Driver>
       driver.Describe(0.0, &sample);
       recorder->Record(sample);
     }
-    const PlantInput plant_input = driver.Plant(t, input);
-    plant::Step(vehicle, road, *plant_input.input, dt, &state, &output,
+    const plant::VehicleInput& plant_input = driver.Plant(t, input);
+    plant::Step(vehicle, road, plant_input, dt, &state, &output,
                 plant::Energies::kSkipped);
     const double t_end = Driver::kEndTime == EndTime::kTicksTimesStep
                              ? static_cast<double>(tick + 1) * dt

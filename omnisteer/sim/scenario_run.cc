@@ -34,8 +34,8 @@ class OpenLoopDriver {
     }
     return rig_.input;
   }
-  PlantInput Plant(double /*t*/, const plant::VehicleInput& input) const noexcept {
-    return PlantInput{&input};
+  const plant::VehicleInput& Plant(double /*t*/, const plant::VehicleInput& input) const noexcept {
+    return input;
   }
   std::span<const WheelDemand> Demands() const noexcept {
     return {demands_.data(), wheel_count_};
